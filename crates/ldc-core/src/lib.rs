@@ -1,0 +1,29 @@
+//! Building blocks shared by every `ldcurves` crate.
+//!
+//! This crate sits at the bottom of the workspace and changes slowly. It holds
+//! the pieces several concerns need and that must be written once:
+//!
+//! * [`Par`]: explicit parallelism control (sequential, or rayon with `n`
+//!   threads), in the style of faer's `Par`.
+//! * [`Dd`]: double-double arithmetic (about 106 bits), used where plain
+//!   `f64` would lose digits: positions on very long curves, and the final
+//!   combination of discrepancy sums.
+//! * [`sum`]: compensated (Neumaier) and double-double accumulators with a
+//!   deterministic reduction order.
+//!
+//! ```
+//! use ldc_core::{Dd, Par};
+//! // 0.1 + 0.2 - 0.3 is not zero in f64, but it is (to ~1e-33) in double-double.
+//! let x = Dd::from(0.1) + Dd::from(0.2) - Dd::from(0.3);
+//! assert!(x.to_f64().abs() < 1e-16);
+//! assert_eq!(Par::Seq.threads(), 1);
+//! ```
+#![warn(missing_docs)]
+
+mod dd;
+mod par;
+pub mod sum;
+
+pub use dd::{floor_small, split, split_bits, two_prod, two_sum, Dd};
+pub mod geom;
+pub use par::{Par, ParError};

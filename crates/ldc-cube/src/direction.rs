@@ -1,0 +1,198 @@
+//! Directions of the straight-line flow: validated user directions and the
+//! built-in badly approximable families (MATH.md section 1).
+
+use crate::CubeError;
+use nalgebra::SVector;
+
+/// The `n`-th prime (0-based: `nth_prime(0) = 2`), by trial division.
+fn nth_prime(n: usize) -> u64 {
+    let mut count = 0;
+    let mut p = 1u64;
+    loop {
+        p += 1;
+        if (2..).take_while(|q| q * q <= p).all(|q| p % q != 0) {
+            if count == n {
+                return p;
+            }
+            count += 1;
+        }
+    }
+}
+
+/// A direction `a` of the unfolded line `y(t) = x0 + t a`: finite, every
+/// component non-zero. Its length is irrelevant for the curve (arc length is
+/// `|a| t`), only its ratios matter.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Direction<const D: usize> {
+    a: SVector<f64, D>,
+}
+
+/// Named built-in direction families (for the command line and reports).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum DirectionFamily {
+    /// Roberts' generalised golden direction `(1, phi^-1, ..., phi^-(d-1))`
+    /// with `phi = phi_(d-1)` the root of `x^d = x + 1`.
+    Golden,
+    /// `(sqrt 2, sqrt 3, sqrt 5, ...)`: square roots of the first `d` primes.
+    SqrtPrimes,
+}
+
+impl<const D: usize> Direction<D> {
+    /// Validate a user direction: finite and non-zero components.
+    pub fn new(a: SVector<f64, D>) -> Result<Self, CubeError> {
+        if D == 0 {
+            return Err(CubeError::Dimension {
+                d: 0,
+                max: usize::MAX,
+            });
+        }
+        for (axis, &v) in a.iter().enumerate() {
+            if !v.is_finite() {
+                return Err(CubeError::NonFinite {
+                    what: "direction",
+                    axis,
+                    value: v,
+                });
+            }
+            if v == 0.0 {
+                return Err(CubeError::ZeroComponent { axis });
+            }
+        }
+        // Guard against overflow in |a|^2.
+        let m = a.amax();
+        if !(m * m * D as f64).is_finite() || m < 1e-150 {
+            return Err(CubeError::Argument {
+                what: "direction magnitude",
+                value: m,
+                valid: "components must lie between 1e-150 and 1e150 in absolute value",
+            });
+        }
+        Ok(Direction { a })
+    }
+
+    /// Validate a direction given as a slice (length must be `D`).
+    pub fn from_slice(a: &[f64]) -> Result<Self, CubeError> {
+        if a.len() != D {
+            return Err(CubeError::Length {
+                what: "direction",
+                got: a.len(),
+                d: D,
+            });
+        }
+        Self::new(SVector::from_column_slice(a))
+    }
+
+    /// A built-in family (any `D >= 1`).
+    pub fn family(f: DirectionFamily) -> Self {
+        let a = match f {
+            DirectionFamily::Golden => {
+                let inv = 1.0 / generalised_golden(D.saturating_sub(1));
+                SVector::from_fn(|i, _| inv.powi(i as i32))
+            }
+            DirectionFamily::SqrtPrimes => SVector::from_fn(|i, _| (nth_prime(i) as f64).sqrt()),
+        };
+        Direction { a }
+    }
+
+    /// The generalised golden direction `(1, phi^-1, ..., phi^-(D-1))`,
+    /// `phi = phi_(D-1)`, the positive root of `x^D = x + 1` (the default).
+    /// In 2D the slope is `(sqrt5 - 1)/2`.
+    pub fn golden() -> Self {
+        Self::family(DirectionFamily::Golden)
+    }
+
+    /// `(sqrt 2, sqrt 3, sqrt 5, ...)`.
+    pub fn sqrt_primes() -> Self {
+        Self::family(DirectionFamily::SqrtPrimes)
+    }
+
+    /// The direction as given.
+    pub fn vector(&self) -> &SVector<f64, D> {
+        &self.a
+    }
+
+    /// The unit vector `a / |a|` (the velocity in arc-length parametrisation).
+    pub fn unit(&self) -> SVector<f64, D> {
+        self.a / self.a.norm()
+    }
+}
+
+impl<const D: usize> Default for Direction<D> {
+    /// The golden direction.
+    fn default() -> Self {
+        Self::golden()
+    }
+}
+
+/// `phi_k`: the positive root of `x^(k+1) = x + 1` (Roberts' generalised golden
+/// ratio; `phi_1 = 1.618...`, `phi_2 = 1.3247...`). `phi_0` is taken as 1
+/// (the 1-D direction is `(1)`).
+pub fn generalised_golden(k: usize) -> f64 {
+    if k == 0 {
+        return 1.0;
+    }
+    // Fixed point x = (1 + x)^(1/(k+1)) converges monotonically from 2; finish with Newton.
+    let n = (k + 1) as i32;
+    let mut x = 2.0f64;
+    for _ in 0..60 {
+        x = (1.0 + x).powf(1.0 / f64::from(n));
+    }
+    for _ in 0..3 {
+        let f = x.powi(n) - x - 1.0;
+        let df = f64::from(n) * x.powi(n - 1) - 1.0;
+        x -= f / df;
+    }
+    x
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use approx::assert_relative_eq;
+
+    #[test]
+    fn golden_values_match_math_md() {
+        assert_relative_eq!(
+            generalised_golden(1),
+            1.618_033_988_749_895,
+            epsilon = 1e-15
+        );
+        assert_relative_eq!(
+            generalised_golden(2),
+            1.324_717_957_244_746,
+            epsilon = 1e-15
+        );
+        assert_relative_eq!(
+            generalised_golden(3),
+            1.220_744_084_605_759_5,
+            epsilon = 1e-15
+        );
+        let d3 = Direction::<3>::golden();
+        assert_relative_eq!(d3.vector()[1], 0.754_877_666_2, epsilon = 1e-10);
+        assert_relative_eq!(d3.vector()[2], 0.569_840_291_0, epsilon = 1e-10);
+        let d2 = Direction::<2>::golden();
+        assert_relative_eq!(d2.vector()[1], (5f64.sqrt() - 1.0) / 2.0, epsilon = 1e-15);
+        for k in 1..40 {
+            let x = generalised_golden(k);
+            assert_relative_eq!(x.powi(k as i32 + 1), x + 1.0, epsilon = 1e-13);
+        }
+    }
+
+    #[test]
+    fn validation() {
+        assert_eq!(
+            Direction::<2>::from_slice(&[1.0, 0.0]),
+            Err(CubeError::ZeroComponent { axis: 1 })
+        );
+        assert!(matches!(
+            Direction::<2>::from_slice(&[f64::NAN, 1.0]),
+            Err(CubeError::NonFinite { axis: 0, .. })
+        ));
+        assert!(matches!(
+            Direction::<3>::from_slice(&[1.0, 1.0]),
+            Err(CubeError::Length { got: 2, d: 3, .. })
+        ));
+        assert_eq!(nth_prime(11), 37);
+        assert_relative_eq!(Direction::<4>::sqrt_primes().vector()[3], 7f64.sqrt());
+    }
+}

@@ -1,0 +1,4 @@
+//! Cross-crate integration tests (one binary, one module per area).
+#![allow(clippy::unwrap_used, clippy::expect_used, missing_docs)]
+
+mod cli_curve;

@@ -1,0 +1,16 @@
+//! `cargo xtask verify`: see [`verify`].
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
+mod verify;
+
+fn main() {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let code = match args.first().map(String::as_str) {
+        Some("verify") => verify::main(&args[1..]),
+        _ => {
+            eprintln!("usage: cargo xtask verify [--quick] [--out DIR]");
+            2
+        }
+    };
+    std::process::exit(code);
+}
