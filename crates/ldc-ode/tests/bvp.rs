@@ -1,0 +1,266 @@
+//! Boundary value problems: Bratu (both branches, fold), Troesch (multiple
+//! shooting), vector Newton and Broyden.
+
+use ldc_ode::*;
+use nalgebra::SVector;
+
+type V2 = SVector<f64, 2>;
+
+fn bratu(lambda: f64) -> impl Fn(f64, &V2, &mut V2) {
+    move |_t, y, dy| {
+        dy[0] = y[1];
+        dy[1] = -lambda * y[0].exp();
+    }
+}
+
+fn bratu_shoot(lambda: f64, bracket: (f64, f64)) -> ScalarShot<2> {
+    shoot_scalar(
+        Method::Dop853,
+        |_s| bratu(lambda),
+        |s| V2::from([0.0, s]),
+        |y1| y1[0],
+        0.0,
+        1.0,
+        bracket,
+        &Options::tol(1e-13, 1e-13),
+        &RootOptions::xtol(1e-14),
+    )
+    .unwrap()
+}
+
+#[test]
+fn bratu_both_branches() {
+    // references from the issue (closed form: y'(0) = theta tanh(theta/4),
+    // theta = sqrt(2 lambda) cosh(theta/4))
+    for (lambda, lo, hi) in [
+        (1.0, 0.549_352_728_775_270_8, 10.846_899_019_389_452),
+        (3.5, 3.703_967_031_156_578, 4.306_550_837_417_965),
+    ] {
+        let (b_lo, b_hi) = if lambda < 2.0 {
+            ((0.0, 4.0), (4.0, 20.0))
+        } else {
+            ((3.0, 4.0), (4.0, 5.0))
+        };
+        let a = bratu_shoot(lambda, b_lo);
+        let b = bratu_shoot(lambda, b_hi);
+        assert!((a.s - lo).abs() < 1e-9, "lambda {lambda}: {} vs {lo}", a.s);
+        assert!(
+            (b.s - hi).abs() < 1e-9 * hi,
+            "lambda {lambda}: {} vs {hi}",
+            b.s
+        );
+        assert!(a.y1[0].abs() < 1e-10 && b.y1[0].abs() < 1e-10);
+        // independent check through the closed form
+        let theta_c = brent(
+            |th: f64| th * (th / 4.0).tanh() - 4.0,
+            1.0,
+            10.0,
+            &RootOptions::xtol(1e-15),
+        )
+        .unwrap()
+        .x;
+        let theta = brent(
+            |th: f64| th - (2.0 * lambda).sqrt() * (th / 4.0).cosh(),
+            0.0,
+            theta_c,
+            &RootOptions::xtol(1e-15),
+        )
+        .unwrap()
+        .x;
+        assert!((theta * (theta / 4.0).tanh() - lo).abs() < 1e-9);
+    }
+    // same lower branch by vector Newton single shooting, both sensitivities
+    for sens in [Sensitivity::Ind, Sensitivity::Variational] {
+        let r = shoot_newton(
+            Method::Dop853,
+            &bratu(1.0),
+            |s: &SVector<f64, 1>| V2::from([0.0, s[0]]),
+            |y1: &V2| SVector::<f64, 1>::from([y1[0]]),
+            0.0,
+            1.0,
+            SVector::<f64, 1>::from([1.0]),
+            &Options::tol(1e-13, 1e-13),
+            &NewtonOptions::default(),
+            sens,
+        )
+        .unwrap();
+        assert!((r.s[0] - 0.549_352_728_775_270_8).abs() < 1e-9, "{sens:?}");
+        assert!(r.iterations <= 8);
+    }
+}
+
+#[test]
+fn bratu_fold() {
+    // For fixed y'(0) = s the shooting residual is monotone in lambda; solve
+    // for lambda(s). The fold is the maximum of lambda(s), at s = 4.
+    let lambda_of = |s: f64| {
+        brent(
+            |l: f64| {
+                solve(
+                    Method::Dop853,
+                    &bratu(l),
+                    0.0,
+                    V2::from([0.0, s]),
+                    1.0,
+                    &Options::tol(1e-13, 1e-13),
+                )
+                .map(|r| r.y[0])
+                .unwrap_or(f64::NAN)
+            },
+            0.5,
+            6.0,
+            &RootOptions::xtol(1e-14),
+        )
+        .unwrap()
+        .x
+    };
+    let lc = lambda_of(4.0);
+    assert!((lc - 3.513_830_719_125_161).abs() < 1e-9, "{lc}");
+    // closed form: theta_c tanh(theta_c / 4) = 4, lambda_c = theta_c^2 / (2 cosh^2(theta_c / 4))
+    let tc = brent(
+        |th: f64| th * (th / 4.0).tanh() - 4.0,
+        1.0,
+        10.0,
+        &RootOptions::xtol(1e-15),
+    )
+    .unwrap()
+    .x;
+    assert!((lc - tc * tc / (2.0 * (tc / 4.0).cosh().powi(2))).abs() < 1e-9);
+    for ds in [-0.05, 0.05, -0.3, 0.3] {
+        assert!(lambda_of(4.0 + ds) < lc, "lambda({}) >= lambda_c", 4.0 + ds);
+    }
+    // beyond the fold there is no solution: no sign change on the bracket of y'(0)
+    let r = shoot_scalar(
+        Method::Dop853,
+        |_s| bratu(3.6),
+        |s| V2::from([0.0, s]),
+        |y1| y1[0],
+        0.0,
+        1.0,
+        (0.0, 4.0),
+        &Options::tol(1e-12, 1e-12),
+        &RootOptions::default(),
+    );
+    assert!(matches!(r, Err(Error::NoSignChange { .. })), "{r:?}");
+}
+
+fn troesch(mu: f64) -> impl Fn(f64, &V2, &mut V2) {
+    move |_t, y, dy| {
+        dy[0] = y[1];
+        dy[1] = mu * (mu * y[0]).sinh();
+    }
+}
+
+#[test]
+fn troesch_multiple_shooting() {
+    let mu = 5.0;
+    let opts = Options::tol(1e-12, 1e-12);
+    // single shooting from y'(0) = 0.5 runs into the pole of the IVP
+    let single = shoot_newton(
+        Method::Dop853,
+        &troesch(mu),
+        |s: &SVector<f64, 1>| V2::from([0.0, s[0]]),
+        |y1: &V2| SVector::<f64, 1>::from([y1[0] - 1.0]),
+        0.0,
+        1.0,
+        SVector::<f64, 1>::from([0.5]),
+        &opts,
+        &NewtonOptions::default(),
+        Sensitivity::Ind,
+    );
+    assert!(single.is_err(), "{single:?}");
+    // multiple shooting with a node profile converges from the same guesses:
+    // nodes cluster towards t = 1 where the solution turns steep (spacing
+    // ~0.003 there, below the IVP's distance to its pole), states start on the
+    // straight line between the boundary values with slope s0
+    let m = 20;
+    let nodes: Vec<f64> = (0..=m)
+        .map(|i| (std::f64::consts::FRAC_PI_2 * i as f64 / m as f64).sin())
+        .collect();
+    for s0 in [0.1, 0.5] {
+        for sens in [Sensitivity::Ind, Sensitivity::Variational] {
+            let r = multiple_shooting(
+                Method::Dop853,
+                &troesch(mu),
+                &nodes,
+                |t| V2::from([t, s0]),
+                |ya: &V2, yb: &V2| V2::from([ya[0], yb[0] - 1.0]),
+                &opts,
+                &NewtonOptions {
+                    max_iter: 100,
+                    ..NewtonOptions::default()
+                },
+                sens,
+            )
+            .unwrap();
+            assert!(
+                (r.states[0][1] - 0.045_750_461_406_3).abs() < 1e-9,
+                "s0 {s0} {sens:?}: {}",
+                r.states[0][1]
+            );
+            assert!((r.states[m][0] - 1.0).abs() < 1e-10);
+        }
+    }
+}
+
+#[test]
+fn newton_and_broyden() {
+    // Rosenbrock-type system with solution (1, 1)
+    let f = |x: &[f64], r: &mut [f64]| -> Result<()> {
+        r[0] = 10.0 * (x[1] - x[0] * x[0]);
+        r[1] = 1.0 - x[0];
+        Ok(())
+    };
+    let none = None::<fn(&[f64], &mut faer::Mat<f64>) -> Result<()>>;
+    let a = newton(f, none, &[-1.2, 1.0], &NewtonOptions::default()).unwrap();
+    assert!((a.x[0] - 1.0).abs() < 1e-12 && (a.x[1] - 1.0).abs() < 1e-12);
+    let b = newton(
+        f,
+        none,
+        &[-1.2, 1.0],
+        &NewtonOptions {
+            broyden: true,
+            max_iter: 200,
+            ..NewtonOptions::default()
+        },
+    )
+    .unwrap();
+    assert!((b.x[0] - 1.0).abs() < 1e-10 && (b.x[1] - 1.0).abs() < 1e-10);
+    // Broyden saves Jacobians on a mildly nonlinear problem
+    let g = |x: &[f64], r: &mut [f64]| -> Result<()> {
+        r[0] = x[0] + 0.1 * x[1].sin() - 1.0;
+        r[1] = x[1] + 0.1 * x[0].cos() - 2.0;
+        Ok(())
+    };
+    let full = newton(g, none, &[0.0, 0.0], &NewtonOptions::default()).unwrap();
+    let br = newton(
+        g,
+        none,
+        &[0.0, 0.0],
+        &NewtonOptions {
+            broyden: true,
+            ..NewtonOptions::default()
+        },
+    )
+    .unwrap();
+    assert!(
+        br.jac_evals < full.jac_evals,
+        "{} vs {}",
+        br.jac_evals,
+        full.jac_evals
+    );
+    for (x, y) in full.x.iter().zip(&br.x) {
+        assert!((x - y).abs() < 1e-10);
+    }
+    // no solution: typed error, not a panic or a hang
+    let h = |x: &[f64], r: &mut [f64]| -> Result<()> {
+        r[0] = x[0] * x[0] + 1.0;
+        Ok(())
+    };
+    assert!(matches!(
+        newton(h, none, &[0.5], &NewtonOptions::default()),
+        Err(Error::NewtonNotConverged { .. })
+            | Err(Error::SingularJacobian { .. })
+            | Err(Error::NonFiniteValue { .. })
+    ));
+}
