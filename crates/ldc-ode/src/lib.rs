@@ -51,6 +51,8 @@
 //! assert!((sol.eval(0.5).unwrap()[0] - (q * 0.5).tan()).abs() < 1e-11);
 //! ```
 #![warn(missing_docs)]
+// `!(x > 0)` is used on purpose throughout: it also rejects NaN.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 mod dop853_coeffs;
 mod error;

@@ -111,11 +111,12 @@ where
             "Newton needs at least one unknown".into(),
         ));
     }
-    if !(opts.ftol >= 0.0)
-        || !(opts.xtol >= 0.0)
-        || opts.max_iter == 0
-        || !(opts.min_damping > 0.0 && opts.min_damping <= 1.0)
-    {
+    let valid = opts.ftol >= 0.0
+        && opts.xtol >= 0.0
+        && opts.max_iter > 0
+        && opts.min_damping > 0.0
+        && opts.min_damping <= 1.0;
+    if !valid {
         return Err(Error::InvalidOption {
             name: "NewtonOptions",
             value: format!("{opts:?}"),

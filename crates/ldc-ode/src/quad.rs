@@ -191,6 +191,7 @@ impl Ord for Panel {
 /// let r = gauss_kronrod(|x: f64| x.sin(), 0.0, std::f64::consts::PI, &QuadOptions::default()).unwrap();
 /// assert!((r.value - 2.0).abs() < 1e-13);
 /// ```
+#[allow(clippy::float_cmp)] // `a == b`: an exactly empty interval
 pub fn gauss_kronrod<F: FnMut(f64) -> f64>(
     mut f: F,
     a: f64,
@@ -294,6 +295,7 @@ pub fn gauss_kronrod<F: FnMut(f64) -> f64>(
 /// let r = tanh_sinh(|_x, da, _db| 1.0 / da.sqrt(), 0.0, 1.0, &QuadOptions::tol(0.0, 1e-12)).unwrap();
 /// assert!((r.value - 2.0).abs() < 1e-11);
 /// ```
+#[allow(clippy::float_cmp)] // `a == b`: an exactly empty interval
 pub fn tanh_sinh<F: FnMut(f64, f64, f64) -> f64>(
     mut f: F,
     a: f64,

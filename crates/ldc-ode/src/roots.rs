@@ -79,6 +79,7 @@ pub fn brent<T: Real, F: FnMut(T) -> T>(
 }
 
 /// [`brent`] when `f(a)` and `f(b)` are already known (they are not re-evaluated).
+#[allow(clippy::explicit_counter_loop)] // evals starts at the caller's count
 pub fn brent_with_values<T: Real, F: FnMut(T) -> T>(
     mut f: F,
     a: T,
@@ -232,6 +233,7 @@ pub struct Bracket<T> {
 
 /// Expands `[a, b]` geometrically (factor 1.6, moving the end with the smaller
 /// `|f|`) until `f` changes sign, at most `max_iter` times.
+#[allow(clippy::explicit_counter_loop)]
 pub fn expand_bracket<T: Real, F: FnMut(T) -> T>(
     mut f: F,
     a: T,
@@ -285,6 +287,7 @@ pub fn expand_bracket<T: Real, F: FnMut(T) -> T>(
 /// Safeguarded Newton on a bracket (`rtsafe`): Newton steps from the current
 /// point, falling back to bisection whenever a step would leave the bracket
 /// or does not halve the bracket fast enough. `fdf` returns `(f(x), f'(x))`.
+#[allow(clippy::explicit_counter_loop)]
 pub fn newton_safe<T: Real, F: FnMut(T) -> (T, T)>(
     mut fdf: F,
     a: T,

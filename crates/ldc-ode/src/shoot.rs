@@ -309,7 +309,8 @@ where
     }
     let inc = nodes[1] > nodes[0];
     for w in nodes.windows(2) {
-        if !(w[0].is_finite() && w[1].is_finite()) || (w[1] > w[0]) != inc || w[1] == w[0] {
+        let monotone = if inc { w[1] > w[0] } else { w[1] < w[0] };
+        if !w[0].is_finite() || !w[1].is_finite() || !monotone {
             return Err(Error::InvalidInput(
                 "nodes must be finite and strictly monotone".into(),
             ));
