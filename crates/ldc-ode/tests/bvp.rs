@@ -1,6 +1,8 @@
 //! Boundary value problems: Bratu (both branches, fold), Troesch (multiple
 //! shooting), vector Newton and Broyden.
 
+#![allow(clippy::unwrap_used)] // test helpers outside #[test] functions
+
 use ldc_ode::*;
 use nalgebra::SVector;
 

@@ -275,7 +275,7 @@ fn arenstorf() -> impl Fn(f64, &V4, &mut V4) {
         dy[3] = y[1] - 2.0 * y[2] - mp * y[1] / d1 - mu * y[1] / d2;
     }
 }
-const ARENSTORF_T: f64 = 17.065_216_560_157_962;
+const ARENSTORF_T: f64 = 17.065_216_560_157_96;
 const ARENSTORF_Y0: [f64; 4] = [0.994, 0.0, 0.0, -2.001_585_106_379_082_5];
 
 #[test]
@@ -398,7 +398,7 @@ fn brent_counts_and_errors() {
     assert_eq!(r.evals, 8);
     assert_eq!(n, 8);
     match brent(|x: f64| x * x + 1.0, -1.0, 1.0, &RootOptions::default()) {
-        Err(Error::NoSignChange { a, b, .. }) => assert!(a == -1.0 && b == 1.0),
+        Err(Error::NoSignChange { a, b, .. }) => assert_eq!((a, b), (-1.0, 1.0)),
         other => panic!("{other:?}"),
     }
     let br = expand_bracket(|x: f64| x - 10.0, 0.0, 1.0, 50).unwrap();
