@@ -74,6 +74,29 @@ pub fn floor_small(x: f64) -> f64 {
     r - if r > x { 1.0 } else { 0.0 }
 }
 
+/// An integer `n` with `x - 1 <= n <= x` for `|x| < 2^51`: `floor(x)`,
+/// except that for an integer `x` it may return `x - 1` (round-half-even of
+/// `x - 1/2`). Three flops and no comparison, so loops over it vectorise.
+///
+/// Good for period reductions where either representative is fine: for an
+/// integer `x`, `x - round_down_half(x)` is `0` or `1`, both exact.
+#[inline(always)]
+pub fn round_down_half(x: f64) -> f64 {
+    const MAGIC: f64 = 6755399441055744.0; // 1.5 * 2^52
+    ((x - 0.5) + MAGIC) - MAGIC
+}
+
+/// `floor(x)` for any `x`: [`floor_small`] inside `|x| < 2^51` (no library
+/// call on targets without SSE4.1), `f64::floor` outside.
+#[inline(always)]
+pub fn floor_fast(x: f64) -> f64 {
+    if x.abs() < 2251799813685248.0 {
+        floor_small(x)
+    } else {
+        x.floor()
+    }
+}
+
 /// A double-double number `hi + lo`.
 #[derive(Clone, Copy, Debug, Default, PartialEq, PartialOrd)]
 pub struct Dd {
@@ -132,10 +155,10 @@ impl Dd {
 
     /// Largest integer not above `self`, as a double-double.
     pub fn floor(self) -> Self {
-        let f = self.hi.floor();
+        let f = floor_fast(self.hi);
         if f == self.hi {
             // hi is an integer: the fraction is in lo.
-            Dd::new(f, self.lo.floor())
+            Dd::new(f, floor_fast(self.lo))
         } else {
             Dd { hi: f, lo: 0.0 }
         }
@@ -276,6 +299,15 @@ mod tests {
     }
 
     proptest! {
+        #[test]
+        fn round_down_half_prop(x in -1e14f64..1e14, k in -1000i32..1000) {
+            let n = round_down_half(x);
+            prop_assert!(n <= x && x - n <= 1.0 && n.fract() == 0.0);
+            let xi = f64::from(k);
+            let ni = round_down_half(xi);
+            prop_assert!(ni == xi || ni == xi - 1.0);
+        }
+
         #[test]
         fn floor_small_prop(x in -1e14f64..1e14) {
             prop_assert_eq!(floor_small(x), x.floor());

@@ -24,6 +24,6 @@ mod dd;
 mod par;
 pub mod sum;
 
-pub use dd::{floor_small, split, split_bits, two_prod, two_sum, Dd};
+pub use dd::{floor_fast, floor_small, round_down_half, split, split_bits, two_prod, two_sum, Dd};
 pub mod geom;
 pub use par::{Par, ParError};

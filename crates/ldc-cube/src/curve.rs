@@ -2,7 +2,9 @@
 //! (paper section 3, classes A, B, C and Theorem 3; MATH.md section 1).
 
 use crate::{CubeError, Direction};
-use ldc_core::{floor_small, split_bits, two_prod, two_sum, Dd, Par, ParError};
+use ldc_core::{
+    floor_fast, floor_small, round_down_half, split_bits, two_prod, two_sum, Dd, Par, ParError,
+};
 use nalgebra::SVector;
 
 /// What the flow does when it reaches a wall of one axis.
@@ -71,9 +73,9 @@ impl Class {
 fn fold(p: f64, r: f64, rule: Boundary) -> f64 {
     match rule {
         Boundary::Wrap => {
-            let m = p - p.floor(); // exact
+            let m = p - floor_fast(p); // exact
             let f = m + r;
-            let v = f - f.floor();
+            let v = f - floor_small(f);
             if v >= 1.0 {
                 0.0
             } else {
@@ -81,21 +83,9 @@ fn fold(p: f64, r: f64, rule: Boundary) -> f64 {
             }
         }
         Boundary::Reflect => {
-            let m = p - 2.0 * (0.5 * p).floor(); // exact, in [0, 2)
+            let m = p - 2.0 * floor_fast(0.5 * p); // exact, in [0, 2)
             let f = m + r;
-            let f = f - 2.0 * (0.5 * f).floor();
-            1.0 - (1.0 - f).abs()
-        }
-    }
-}
-
-/// As [`fold`] for `|p + r| < 2^50`, branch-free (the sample loop).
-#[inline(always)]
-fn fold_fast(y: f64, rule: Boundary) -> f64 {
-    match rule {
-        Boundary::Wrap => y - floor_small(y),
-        Boundary::Reflect => {
-            let f = y - 2.0 * floor_small(0.5 * y);
+            let f = f - 2.0 * floor_small(0.5 * f);
             1.0 - (1.0 - f).abs()
         }
     }
@@ -412,6 +402,10 @@ struct SampleStepper<'a, const D: usize> {
     ch: [f64; D],
     /// `c_i - ch_i`, rounded to f64.
     cl: [f64; D],
+    /// Unfolded period per axis (1 wrap, 2 reflect), its inverse, and 1.0 for reflecting axes.
+    per: [f64; D],
+    inv_per: [f64; D],
+    reflect: [f64; D],
 }
 
 impl<'a, const D: usize> SampleStepper<'a, D> {
@@ -444,7 +438,18 @@ impl<'a, const D: usize> SampleStepper<'a, D> {
                 });
             }
         }
-        Ok(SampleStepper { curve, c, ch, cl })
+        let per: [f64; D] = std::array::from_fn(|i| curve.rules[i].period());
+        Ok(SampleStepper {
+            curve,
+            c,
+            ch,
+            cl,
+            per,
+            inv_per: std::array::from_fn(|i| 1.0 / per[i]),
+            reflect: std::array::from_fn(|i| {
+                f64::from(u8::from(curve.rules[i] == Boundary::Reflect))
+            }),
+        })
     }
 
     /// Phase at block base index `b`: `x0 + b c` reduced modulo the period,
@@ -458,9 +463,9 @@ impl<'a, const D: usize> SampleStepper<'a, D> {
             let per = self.curve.rules[i].period();
             let (p, e) = two_prod(bf, self.c[i].hi);
             let r = e + bf * self.c[i].lo + self.curve.start[i];
-            let m = p - per * (p / per).floor();
+            let m = p - per * floor_fast(p / per);
             let (h, l) = two_sum(m, r);
-            hi[i] = h - per * (h / per).floor();
+            hi[i] = h - per * floor_small(h / per);
             lo[i] = l;
         }
         (hi, lo)
@@ -479,8 +484,20 @@ impl<'a, const D: usize> SampleStepper<'a, D> {
             let mut jf = j0 as f64;
             for x in dst.iter_mut() {
                 for i in 0..D {
-                    let y = (ph[i] + jf * self.ch[i]) + (jf * self.cl[i] + pl[i]);
-                    x[i] = fold_fast(y, self.curve.rules[i]);
+                    // j * ch is exact; removing whole periods is exact too
+                    // (either representative at an integer is fine), so the
+                    // only rounding happens on numbers of order 1.
+                    let t = jf * self.ch[i];
+                    let t = t - self.per[i] * round_down_half(t * self.inv_per[i]);
+                    let y = (ph[i] + t) + (jf * self.cl[i] + pl[i]);
+                    // Fold by the period into z in [0, 1] (z = 1 only where 0
+                    // is meant too), then map to the rule: wrap keeps z,
+                    // reflect takes the tent 1 - |1 - 2z|.
+                    let z = y * self.inv_per[i];
+                    let z = z - round_down_half(z);
+                    let tent = 1.0 - (1.0 - 2.0 * z).abs();
+                    let w = if z < 1.0 { z } else { 0.0 }; // a wrapped 1.0 is 0.0
+                    x[i] = w + self.reflect[i] * (tent - w);
                 }
                 jf += 1.0;
             }
@@ -628,26 +645,6 @@ impl<'a, const D: usize> Polyline<'a, D> {
     fn event_s(&self, i: usize) -> f64 {
         (self.k[i] - self.y0[i]) / self.u[i]
     }
-
-    /// Closed-form position at `s` on the segment that starts at `self.p`,
-    /// with wrapping axes kept on the side the segment moves towards (near a
-    /// wall the closed form may already have wrapped by an ulp).
-    #[inline]
-    fn point_at(&self, s: f64) -> SVector<f64, D> {
-        let mut q = self.curve.position(s);
-        let ds = s - self.s;
-        for i in 0..D {
-            if self.curve.rules[i] == Boundary::Wrap {
-                let predicted = self.p[i] + ds * self.u[i];
-                if q[i] - predicted > 0.5 {
-                    q[i] = 0.0;
-                } else if predicted - q[i] > 0.5 {
-                    q[i] = 1.0;
-                }
-            }
-        }
-        q
-    }
 }
 
 impl<const D: usize> Iterator for Polyline<'_, D> {
@@ -657,18 +654,17 @@ impl<const D: usize> Iterator for Polyline<'_, D> {
         if self.done {
             return None;
         }
-        let mut s_ev = f64::INFINITY;
-        for &t in &self.next_s {
+        let mut s_ev = self.next_s[0];
+        for &t in &self.next_s[1..] {
             s_ev = s_ev.min(t);
         }
-        if s_ev >= self.length {
+        // Events closer than rounding are simultaneous (corners of rational
+        // curves); an event within rounding of the end is the end.
+        let tol = 4.0 * f64::EPSILON * s_ev.abs().max(1.0);
+        let at_end = s_ev >= self.length - tol;
+        if at_end && s_ev > self.length + tol {
             self.done = true;
-            let b = if s_ev == self.length {
-                // End exactly on a wall: report the exit point.
-                self.event_point(s_ev).0
-            } else {
-                self.point_at(self.length)
-            };
+            let b = self.point_at(self.length);
             return Some(Segment {
                 s0: self.s,
                 s1: self.length,
@@ -676,57 +672,78 @@ impl<const D: usize> Iterator for Polyline<'_, D> {
                 b,
             });
         }
-        let (b, entry) = self.event_point(s_ev);
-        let seg = Segment {
-            s0: self.s,
-            s1: s_ev,
-            a: self.p,
-            b,
-        };
-        // Advance the hitting axes.
-        let tol = 4.0 * f64::EPSILON * s_ev.abs().max(1.0);
+        let mut exit = SVector::<f64, D>::zeros();
+        let mut entry = SVector::<f64, D>::zeros();
+        let ds = s_ev - self.s;
         for i in 0..D {
+            let rule = self.curve.rules[i];
             if self.next_s[i] - s_ev <= tol {
-                self.k[i] += self.u[i].signum();
-                self.next_s[i] = self.event_s(i);
+                // This axis is on its wall.
+                let (out, inn) = match rule {
+                    Boundary::Wrap => {
+                        if self.u[i] > 0.0 {
+                            (1.0, 0.0)
+                        } else {
+                            (0.0, 1.0)
+                        }
+                    }
+                    Boundary::Reflect => {
+                        let w = if floor_fast(self.k[i] * 0.5) * 2.0 == self.k[i] {
+                            0.0
+                        } else {
+                            1.0
+                        };
+                        (w, w)
+                    }
+                };
+                exit[i] = out;
+                entry[i] = inn;
+                if !at_end {
+                    self.k[i] += self.u[i].signum();
+                    self.next_s[i] = self.event_s(i);
+                }
+            } else {
+                let v = self.wrap_consistent(i, self.curve.axis_position(i, s_ev), ds);
+                exit[i] = v;
+                entry[i] = v;
             }
         }
-        self.s = s_ev;
-        self.p = entry;
+        let seg = Segment {
+            s0: self.s,
+            s1: if at_end { self.length } else { s_ev },
+            a: self.p,
+            b: exit,
+        };
+        if at_end {
+            // End exactly on a wall: the segment ends at the exit point.
+            self.done = true;
+        } else {
+            self.s = s_ev;
+            self.p = entry;
+        }
         Some(seg)
     }
 }
 
 impl<const D: usize> Polyline<'_, D> {
-    /// Exit and entry points of the event at `s_ev`.
-    fn event_point(&self, s_ev: f64) -> (SVector<f64, D>, SVector<f64, D>) {
-        let mut exit = self.point_at(s_ev);
-        let tol = 4.0 * f64::EPSILON * s_ev.abs().max(1.0);
-        let mut entry = exit;
-        for i in 0..D {
-            if self.next_s[i] - s_ev <= tol {
-                match self.curve.rules[i] {
-                    Boundary::Wrap => {
-                        let (out, inn) = if self.u[i] > 0.0 {
-                            (1.0, 0.0)
-                        } else {
-                            (0.0, 1.0)
-                        };
-                        exit[i] = out;
-                        entry[i] = inn;
-                    }
-                    Boundary::Reflect => {
-                        let w = if (self.k[i] * 0.5).floor() * 2.0 == self.k[i] {
-                            0.0
-                        } else {
-                            1.0
-                        };
-                        exit[i] = w;
-                        entry[i] = w;
-                    }
-                }
+    /// Keep a wrapping axis on the side the segment moves towards: near a
+    /// wall the closed form may already have wrapped by an ulp.
+    #[inline(always)]
+    fn wrap_consistent(&self, i: usize, q: f64, ds: f64) -> f64 {
+        if self.curve.rules[i] == Boundary::Wrap {
+            let predicted = self.p[i] + ds * self.u[i];
+            if q - predicted > 0.5 {
+                return 0.0;
+            } else if predicted - q > 0.5 {
+                return 1.0;
             }
         }
-        (exit, entry)
+        q
+    }
+
+    /// Closed-form position at `s` on the current segment.
+    fn point_at(&self, s: f64) -> SVector<f64, D> {
+        let ds = s - self.s;
+        SVector::from_fn(|i, _| self.wrap_consistent(i, self.curve.axis_position(i, s), ds))
     }
 }

@@ -1,0 +1,38 @@
+//! Quick throughput probe: `cargo run --release -p ldc-cube --example throughput`.
+//! (The benchmark of record is `cargo bench -p ldc-cube`.)
+use ldc_cube::{CubeCurve, Direction};
+use nalgebra::SVector;
+use std::time::Instant;
+
+fn main() {
+    let n_total: u64 = std::env::args()
+        .nth(1)
+        .and_then(|a| a.parse().ok())
+        .unwrap_or(50_000_000);
+    let curve = CubeCurve::<2>::class_c(Direction::golden()).expect("valid");
+    let mut buf = vec![SVector::<f64, 2>::zeros(); 8192];
+    let t = Instant::now();
+    let mut first = 0;
+    let mut acc = 0.0;
+    while first < n_total {
+        curve.fill_samples(0.001, first, &mut buf).expect("valid");
+        acc += buf[17][0];
+        first += buf.len() as u64;
+    }
+    let dt = t.elapsed().as_secs_f64();
+    println!(
+        "samples: {:.1} M/s (checksum {acc})",
+        n_total as f64 / dt / 1e6
+    );
+    let t = Instant::now();
+    let mut count = 0u64;
+    for s in curve.polyline(n_total as f64 / 50.0).expect("valid") {
+        acc += s.b[1];
+        count += 1;
+    }
+    let dt = t.elapsed().as_secs_f64();
+    println!(
+        "segments: {:.1} M/s ({count} segments, checksum {acc})",
+        count as f64 / dt / 1e6
+    );
+}
