@@ -95,10 +95,16 @@ where
             if code == 0 {
                 let _ = write!(out, "{e}");
             } else {
-                // clap's message is multi-line; keep the first line (the error itself).
+                // clap's message is multi-line: fold the part before the
+                // usage section into one line.
                 let text = e.to_string();
-                let first = text.lines().next().unwrap_or("invalid arguments");
-                let _ = writeln!(err, "{first} (see `ldc --help`)");
+                let msg: Vec<&str> = text
+                    .lines()
+                    .take_while(|l| !l.starts_with("Usage:") && !l.starts_with("For more"))
+                    .map(str::trim)
+                    .filter(|l| !l.is_empty())
+                    .collect();
+                let _ = writeln!(err, "{} (see `ldc --help`)", msg.join(" "));
             }
             return code;
         }
