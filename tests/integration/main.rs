@@ -1,4 +1,10 @@
 //! Cross-crate integration tests (one binary, one module per area).
-#![allow(clippy::unwrap_used, clippy::expect_used, missing_docs)]
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    missing_docs,
+    clippy::float_cmp
+)]
 
 mod cli_curve;
+mod coverage;

@@ -1,6 +1,8 @@
 //! `cargo xtask verify`: see [`verify`].
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
+mod cube;
+mod report;
 mod verify;
 
 fn main() {

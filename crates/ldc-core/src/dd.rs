@@ -154,6 +154,7 @@ impl Dd {
     }
 
     /// Largest integer not above `self`, as a double-double.
+    #[allow(clippy::float_cmp)] // testing whether hi is an integer
     pub fn floor(self) -> Self {
         let f = floor_fast(self.hi);
         if f == self.hi {
@@ -259,6 +260,7 @@ impl SubAssign for Dd {
 }
 
 #[cfg(test)]
+#[allow(clippy::float_cmp)] // exact values are the point of these checks
 mod tests {
     use super::*;
     use num_bigint::BigInt;

@@ -20,6 +20,7 @@ pub fn segment_box_length(a: &[f64], b: &[f64], lo: &[f64], hi: &[f64]) -> f64 {
     (t1 - t0) * len
 }
 
+#[allow(clippy::float_cmp)] // an exactly axis-parallel segment is a different case
 /// Parameter interval `[t0, t1] ⊂ [0, 1]` of the segment `a + t (b - a)` that
 /// lies in the closed box `[lo, hi]`, or `None` when it misses the box.
 pub fn clip_interval(a: &[f64], b: &[f64], lo: &[f64], hi: &[f64]) -> Option<(f64, f64)> {
@@ -50,6 +51,7 @@ pub fn clip_interval(a: &[f64], b: &[f64], lo: &[f64], hi: &[f64]) -> Option<(f6
 }
 
 #[cfg(test)]
+#[allow(clippy::float_cmp)] // exact values are the point of these checks
 mod tests {
     use super::*;
     use approx::assert_relative_eq;

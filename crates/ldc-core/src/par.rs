@@ -75,6 +75,7 @@ impl Par {
 }
 
 #[cfg(test)]
+#[allow(clippy::float_cmp)] // exact values are the point of these checks
 mod tests {
     use super::*;
 

@@ -74,6 +74,7 @@ where
 }
 
 #[cfg(test)]
+#[allow(clippy::float_cmp)] // exact values are the point of these checks
 mod tests {
     use super::*;
 

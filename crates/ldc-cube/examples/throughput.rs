@@ -1,5 +1,6 @@
 //! Quick throughput probe: `cargo run --release -p ldc-cube --example throughput`.
 //! (The benchmark of record is `cargo bench -p ldc-cube`.)
+#![allow(clippy::expect_used)]
 use ldc_cube::{CubeCurve, Direction};
 use nalgebra::SVector;
 use std::time::Instant;

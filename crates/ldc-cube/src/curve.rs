@@ -423,20 +423,15 @@ impl<'a, const D: usize> SampleStepper<'a, D> {
         let ch: [f64; D] = std::array::from_fn(|i| split_bits::<SAMPLE_BITS>(c[i].hi).0);
         let cl: [f64; D] = std::array::from_fn(|i| (c[i].hi - ch[i]) + c[i].lo);
         // The fast fold needs |y| < 2^50 inside a block.
-        for (i, &chi) in ch.iter().enumerate() {
-            if !(chi.abs() * SAMPLE_BLOCK as f64).is_finite()
-                || chi.abs() * (SAMPLE_BLOCK as f64) > 1e12
-            {
-                return Err(CubeError::Argument {
-                    what: "step",
-                    value: ds,
-                    valid: if i == 0 {
-                        "the step must be below 1e9"
-                    } else {
-                        "the step must be below 1e9"
-                    },
-                });
-            }
+        if !ch.iter().all(|&chi| {
+            (chi.abs() * (SAMPLE_BLOCK as f64)).is_finite()
+                && chi.abs() * (SAMPLE_BLOCK as f64) < 1e12
+        }) {
+            return Err(CubeError::Argument {
+                what: "step",
+                value: ds,
+                valid: "the step must be below 1e9",
+            });
         }
         let per: [f64; D] = std::array::from_fn(|i| curve.rules[i].period());
         Ok(SampleStepper {
@@ -599,6 +594,7 @@ pub struct Polyline<'a, const D: usize> {
 }
 
 impl<'a, const D: usize> Polyline<'a, D> {
+    #[allow(clippy::float_cmp)] // a start exactly on a wall is a distinct case
     fn new(curve: &'a CubeCurve<D>, length: f64) -> Self {
         let u: [f64; D] = std::array::from_fn(|i| curve.u[i].to_f64());
         let mut p = curve.position(0.0);
@@ -688,10 +684,12 @@ impl<const D: usize> Iterator for Polyline<'_, D> {
                         }
                     }
                     Boundary::Reflect => {
-                        let w = if floor_fast(self.k[i] * 0.5) * 2.0 == self.k[i] {
-                            0.0
-                        } else {
+                        // Even integers are the wall 0, odd ones the wall 1.
+                        let half = self.k[i] * 0.5;
+                        let w = if half - floor_fast(half) > 0.25 {
                             1.0
+                        } else {
+                            0.0
                         };
                         (w, w)
                     }

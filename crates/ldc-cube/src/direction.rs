@@ -146,6 +146,7 @@ pub fn generalised_golden(k: usize) -> f64 {
 }
 
 #[cfg(test)]
+#[allow(clippy::float_cmp)] // exact values are the point of these checks
 mod tests {
     use super::*;
     use approx::assert_relative_eq;

@@ -212,6 +212,7 @@ pub fn best_rational_approximations<const D: usize>(
 }
 
 #[cfg(test)]
+#[allow(clippy::float_cmp)] // exact values are the point of these checks
 mod tests {
     use super::*;
 

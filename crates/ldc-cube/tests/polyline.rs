@@ -1,6 +1,6 @@
 //! The exact polyline and the sample streams, checked against the closed form
 //! and against counts derived independently from the unfolded line.
-#![allow(clippy::unwrap_used)]
+#![allow(clippy::unwrap_used, clippy::float_cmp, clippy::needless_range_loop)] // exact comparisons check bitwise reproducibility
 
 use ldc_core::Par;
 use ldc_cube::{Boundary, Class, CubeCurve, Direction};

@@ -1,6 +1,6 @@
 //! Positions against an exact fixed-point reference (2^-256 resolution),
 //! computed with big integers from the very `f64` inputs the curve gets.
-#![allow(clippy::unwrap_used)]
+#![allow(clippy::unwrap_used, clippy::float_cmp)] // exact comparisons check bitwise reproducibility
 
 use ldc_cube::{Boundary, CubeCurve, Direction};
 use nalgebra::SVector;

@@ -15,11 +15,15 @@
 //! assert!(p.iter().all(|x| (0.0..=1.0).contains(x)));
 //! ```
 #![warn(missing_docs)]
+#[cfg(doctest)]
+#[doc = include_str!("../../../README.md")]
+pub struct ReadmeDoctests;
 
 pub use ldc_core as core;
 pub use ldc_cube as cube;
 
 pub mod cli;
+pub mod coverage;
 
 /// The types most programs need.
 pub mod prelude {

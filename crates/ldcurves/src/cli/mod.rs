@@ -27,6 +27,7 @@ pub struct Cli {
 
 /// Subcommands of `ldc`.
 #[derive(Debug, Subcommand)]
+#[allow(clippy::large_enum_variant)] // parsed once per process
 pub enum Command {
     /// Generate a curve: samples at equal arc-length steps, or its exact polyline.
     Curve(curve::CurveArgs),

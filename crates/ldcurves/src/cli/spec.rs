@@ -137,6 +137,7 @@ pub fn parse_list(arg: &str, text: &str, d: usize) -> Result<Vec<f64>, CliError>
 }
 
 #[cfg(test)]
+#[allow(clippy::float_cmp)] // exact values are the point of these checks
 mod tests {
     use super::*;
 

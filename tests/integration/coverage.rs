@@ -1,0 +1,56 @@
+//! The cheap versions of `cargo xtask verify`'s unit-cube claims.
+
+use ldcurves::coverage::{random_boxes, worst_box_error};
+use ldcurves::cube::{best_rational_approximations, Class, CubeCurve, Direction, Segment};
+use ldcurves::prelude::Par;
+use nalgebra::SVector;
+
+fn segs<const D: usize>(c: &CubeCurve<D>, l: f64) -> Vec<Segment<D>> {
+    c.polyline(l).unwrap().collect()
+}
+
+#[test]
+fn box_fractions_match_volume_and_improve_with_length() {
+    let boxes = random_boxes::<2>(300, 11);
+    for class in [Class::A, Class::B, Class::C] {
+        let c = CubeCurve::<2>::with_class(Direction::golden(), class).unwrap();
+        let e100 = worst_box_error(&segs(&c, 100.0), &boxes, Par::Seq);
+        let e1000 = worst_box_error(&segs(&c, 1000.0), &boxes, Par::threads_n(2));
+        assert!(
+            e1000 < 2e-3 && e1000 < 0.6 * e100,
+            "{class:?}: {e100} -> {e1000}"
+        );
+    }
+    // A badly chosen (rational) direction does not equidistribute: the test can fail.
+    let bad = CubeCurve::<2>::class_a(Direction::from_slice(&[1.0, 0.5]).unwrap()).unwrap();
+    assert!(worst_box_error(&segs(&bad, 1000.0), &boxes, Par::Seq) > 0.05);
+}
+
+#[test]
+fn rational_approximation_closes_and_tracks_the_irrational_curve() {
+    let dir = Direction::<2>::golden();
+    let best = *best_rational_approximations(&dir, 150)
+        .unwrap()
+        .last()
+        .unwrap();
+    let rules = Class::A.rules::<2>().unwrap();
+    let period = best.direction.closed_length(&rules);
+    let x0 = SVector::from([0.3, 0.2]);
+    let rc = CubeCurve::class_a(best.direction.direction())
+        .unwrap()
+        .with_start(x0)
+        .unwrap();
+    let ic = CubeCurve::class_a(dir).unwrap().with_start(x0).unwrap();
+    let back = (rc.position(period) - x0)
+        .abs()
+        .map(|v| v.min(1.0 - v))
+        .max();
+    assert!(back < 1e-10);
+    let boxes = random_boxes::<2>(300, 5);
+    let er = worst_box_error(&segs(&rc, 0.5 * period), &boxes, Par::Seq);
+    let ei = worst_box_error(&segs(&ic, 0.5 * period), &boxes, Par::Seq);
+    assert!((er / ei - 1.0).abs() < 0.1, "{er} vs {ei}");
+    let e1 = worst_box_error(&segs(&rc, period), &boxes, Par::Seq);
+    let e5 = worst_box_error(&segs(&rc, 5.0 * period), &boxes, Par::Seq);
+    assert!(((e5 - e1) / e1).abs() < 1e-6);
+}
