@@ -2,6 +2,9 @@
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
 mod cube;
+mod figures;
+#[allow(dead_code)] // panels used by figures as the sections land
+mod plot;
 mod report;
 mod verify;
 
