@@ -1,0 +1,43 @@
+//! # ldc-metric: Riemannian metrics on normalised parameter boxes
+//!
+//! A space is the parameter box `[0,1]^D` (every built-in space is
+//! normalised so that a direction means the same thing everywhere) with a
+//! metric tensor `g(u)`, a topology per axis (periodic or bounded), and
+//! optionally an embedding `f: [0,1]^D -> R^M` whose induced metric is
+//! `J^T J` (paper section 4, eqs. 23-27). The Jacobian comes from
+//! forward-mode automatic differentiation (`num-dual`), exact to rounding.
+//!
+//! ```
+//! use ldc_metric::{Embedding, Metric, Space, Torus};
+//! use nalgebra::SVector;
+//! let t = Torus::new(2.0, 1.0).unwrap();
+//! let u = SVector::from([0.1, 0.3]);
+//! // Closed-form tensor against J^T J of the embedding.
+//! assert!((t.tensor(&u) - t.induced_tensor(&u)).norm() < 1e-10);
+//! // Specifications as on the command line.
+//! let s: Space = "torus:a=3,b=1".parse().unwrap();
+//! assert_eq!(s.to_string(), "torus:a=3,b=1");
+//! assert!("torus:a=1,b=2".parse::<Space>().is_err());
+//! ```
+//!
+//! Modules: [`metric`] (the trait and its checks), [`embed`] (embeddings,
+//! `J^T J`), [`spaces`] (the built-in spaces), [`spec`] (parsing and the
+//! catalogue), [`rolling`] (the cube surface by rolling, paper 5.1).
+#![warn(missing_docs)]
+
+pub mod embed;
+mod error;
+pub mod metric;
+pub mod rolling;
+pub mod spaces;
+pub mod spec;
+
+pub use embed::{Axes, Embedding, Induced, Real};
+pub use error::MetricError;
+pub use metric::{check_point, check_tensor, Dependence, Metric, Topology};
+pub use rolling::{roll, RolledPoint, Roller};
+pub use spaces::{Annulus, Arm2, BuiltIn, Euclidean, So3Zone, SphereZone, Torus};
+pub use spec::{ParamInfo, Space, SpaceInfo, CATALOGUE, MAX_CUBE_DIM};
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,287 @@
+//! Space specifications `NAME[:KEY=VALUE,...]` and the catalogue of
+//! built-in spaces (what `ldc spaces` prints).
+
+use crate::spaces::{Annulus, Arm2, So3Zone, SphereZone, Torus};
+use crate::MetricError;
+use std::fmt;
+use std::str::FromStr;
+
+/// Largest cube dimension accepted by `cube:d=D`.
+pub const MAX_CUBE_DIM: usize = 8;
+
+/// One parameter of a built-in space.
+#[derive(Debug, Clone, Copy)]
+pub struct ParamInfo {
+    /// Key in the specification.
+    pub name: &'static str,
+    /// Default value.
+    pub default: f64,
+    /// What it means and what is valid.
+    pub meaning: &'static str,
+}
+
+/// A built-in space as listed by `ldc spaces`.
+#[derive(Debug, Clone, Copy)]
+pub struct SpaceInfo {
+    /// Name in the specification.
+    pub name: &'static str,
+    /// Dimension (`"d"` for the cube).
+    pub dim: &'static str,
+    /// Parameters with defaults.
+    pub params: &'static [ParamInfo],
+    /// One-line description.
+    pub about: &'static str,
+    /// Normalised parametrisation `p1..pd`.
+    pub parametrisation: &'static str,
+    /// Embedding (the `x` columns of `ldc curve`).
+    pub embedding: &'static str,
+    /// Boundary rule per axis and the reparametrised axis.
+    pub boundary: &'static str,
+}
+
+/// Every built-in space.
+pub const CATALOGUE: &[SpaceInfo] = &[
+    SpaceInfo {
+        name: "cube",
+        dim: "d",
+        params: &[ParamInfo { name: "d", default: 2.0, meaning: "dimension, integer 1..=8" }],
+        about: "the unit cube [0,1]^d with the Euclidean metric (paper section 3, Theorem 3)",
+        parametrisation: "p_i = x_i",
+        embedding: "x_i = p_i (m = d)",
+        boundary: "one rule per axis, chosen by the curve's class (A: wrap, B: axis 2 reflects, C: reflect); no reparametrisation",
+    },
+    SpaceInfo {
+        name: "annulus",
+        dim: "2",
+        params: &[
+            ParamInfo { name: "r0", default: 1.0, meaning: "inner radius, > 0" },
+            ParamInfo { name: "r1", default: 2.0, meaning: "outer radius, > r0" },
+        ],
+        about: "planar annulus r0 <= r <= r1 (paper section 5.2, closed form eq. 31)",
+        parametrisation: "p1: radius r = r0 + (r1 - r0) p1; p2: angle 2 pi p2",
+        embedding: "(r cos 2 pi p2, r sin 2 pi p2) in R^2",
+        boundary: "p1 reflects (reparametrised), p2 wraps",
+    },
+    SpaceInfo {
+        name: "torus",
+        dim: "2",
+        params: &[
+            ParamInfo { name: "a", default: 2.0, meaning: "major radius, > b" },
+            ParamInfo { name: "b", default: 1.0, meaning: "tube radius, > 0" },
+        ],
+        about: "torus of revolution (paper section 5.3, eq. 37)",
+        parametrisation: "p1: angle 2 pi p1 around the main axis; p2: angle 2 pi p2 around the tube",
+        embedding: "((a + b cos 2 pi p2) cos 2 pi p1, (a + b cos 2 pi p2) sin 2 pi p1, b sin 2 pi p2) in R^3",
+        boundary: "both wrap; p2 reparametrised (h'(0) = h'(1), smooth across the seam)",
+    },
+    SpaceInfo {
+        name: "sphere-zone",
+        dim: "2",
+        params: &[
+            ParamInfo { name: "v0", default: 0.2, meaning: "lower polar angle in units of pi, 0 < v0 < v1" },
+            ParamInfo { name: "v1", default: 0.8, meaning: "upper polar angle in units of pi, v1 < 1" },
+        ],
+        about: "zone of the unit sphere between polar angles pi v0 and pi v1 (paper section 5.4, eq. 38)",
+        parametrisation: "p1: azimuth 2 pi p1; p2: polar angle pi (v0 + (v1 - v0) p2)",
+        embedding: "(sin th cos ph, sin th sin ph, cos th) in R^3",
+        boundary: "p1 wraps, p2 reflects (reparametrised)",
+    },
+    SpaceInfo {
+        name: "cube-surface",
+        dim: "2",
+        params: &[],
+        about: "surface of the unit cube, drawn by rolling the cube along a straight line (paper section 5.1)",
+        parametrisation: "p1, p2: the point in the current face's own coordinates (the other two body coordinates in axis order)",
+        embedding: "the point of [0,1]^3, plus a `face` column 0..5 (2*axis + side: 0 x=0, 1 x=1, 2 y=0, 3 y=1, 4 z=0, 5 z=1)",
+        boundary: "none: the cube rolls over an edge whenever the line crosses a grid line; flat faces, no reparametrisation",
+    },
+    SpaceInfo {
+        name: "so3-zone",
+        dim: "3",
+        params: &[
+            ParamInfo { name: "b0", default: 0.3, meaning: "lower tilt (radians), 0 < b0 < b1" },
+            ParamInfo { name: "b1", default: 2.8, meaning: "upper tilt (radians), b1 < pi" },
+        ],
+        about: "rotations, ZYZ Euler angles, tilt in a zone; bi-invariant metric, Haar volume (MATH.md section 5)",
+        parametrisation: "p1: alpha = 2 pi p1; p2: beta = b0 + (b1 - b0) p2; p3: gamma = 2 pi p3",
+        embedding: "the rotation matrix Rz(alpha) Ry(beta) Rz(gamma), row-major in R^9",
+        boundary: "p1, p3 wrap; p2 reflects (reparametrised; its cross term is between the two periodic axes only)",
+    },
+    SpaceInfo {
+        name: "arm2",
+        dim: "2",
+        params: &[
+            ParamInfo { name: "l1", default: 1.0, meaning: "first link length, > 0" },
+            ParamInfo { name: "l2", default: 0.7, meaning: "second link length, > 0" },
+            ParamInfo { name: "t0", default: 0.3, meaning: "lower elbow angle (radians), 0 < t0 < t1" },
+            ParamInfo { name: "t1", default: 2.8, meaning: "upper elbow angle (radians), t1 < pi" },
+        ],
+        about: "planar two-link arm, metric of end-effector motion J^T J, elbow zone (MATH.md section 5)",
+        parametrisation: "p1: shoulder angle 2 pi p1; p2: elbow angle t0 + (t1 - t0) p2",
+        embedding: "end-effector position (l1 cos q1 + l2 cos(q1 + q2), l1 sin q1 + l2 sin(q1 + q2)) in R^2",
+        boundary: "p1 wraps, p2 reflects (reparametrised, after the shear that removes the cross term)",
+    },
+];
+
+/// A parsed, validated built-in space.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Space {
+    /// `cube:d=D`.
+    Cube {
+        /// Dimension.
+        d: usize,
+    },
+    /// `annulus:r0=..,r1=..`.
+    Annulus(Annulus),
+    /// `torus:a=..,b=..`.
+    Torus(Torus),
+    /// `sphere-zone:v0=..,v1=..`.
+    SphereZone(SphereZone),
+    /// `cube-surface`.
+    CubeSurface,
+    /// `so3-zone:b0=..,b1=..`.
+    So3Zone(So3Zone),
+    /// `arm2:l1=..,l2=..,t0=..,t1=..`.
+    Arm2(Arm2),
+}
+
+impl Space {
+    /// The catalogue entry.
+    pub fn info(&self) -> &'static SpaceInfo {
+        let name = match self {
+            Space::Cube { .. } => "cube",
+            Space::Annulus(_) => "annulus",
+            Space::Torus(_) => "torus",
+            Space::SphereZone(_) => "sphere-zone",
+            Space::CubeSurface => "cube-surface",
+            Space::So3Zone(_) => "so3-zone",
+            Space::Arm2(_) => "arm2",
+        };
+        CATALOGUE
+            .iter()
+            .find(|i| i.name == name)
+            .unwrap_or(&CATALOGUE[0])
+    }
+
+    /// Dimension of the parameter box.
+    pub fn dim(&self) -> usize {
+        match self {
+            Space::Cube { d } => *d,
+            Space::So3Zone(_) => 3,
+            _ => 2,
+        }
+    }
+
+    /// Dimension of the embedding (without the cube surface's face column).
+    pub fn embedding_dim(&self) -> usize {
+        match self {
+            Space::Cube { d } => *d,
+            Space::Annulus(_) | Space::Arm2(_) => 2,
+            Space::Torus(_) | Space::SphereZone(_) | Space::CubeSurface => 3,
+            Space::So3Zone(_) => 9,
+        }
+    }
+}
+
+impl fmt::Display for Space {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Space::Cube { d } => write!(f, "cube:d={d}"),
+            Space::Annulus(s) => write!(f, "annulus:r0={},r1={}", s.r0(), s.r1()),
+            Space::Torus(s) => write!(f, "torus:a={},b={}", s.a(), s.b()),
+            Space::SphereZone(s) => write!(f, "sphere-zone:v0={},v1={}", s.v0(), s.v1()),
+            Space::CubeSurface => write!(f, "cube-surface"),
+            Space::So3Zone(s) => write!(f, "so3-zone:b0={},b1={}", s.b0(), s.b1()),
+            Space::Arm2(s) => {
+                let (l1, l2) = s.links();
+                let (t0, t1) = s.zone();
+                write!(f, "arm2:l1={l1},l2={l2},t0={t0},t1={t1}")
+            }
+        }
+    }
+}
+
+impl FromStr for Space {
+    type Err = MetricError;
+
+    fn from_str(spec: &str) -> Result<Self, MetricError> {
+        let spec = spec.trim();
+        let (name, rest) = match spec.split_once(':') {
+            Some((n, r)) => (n.trim(), Some(r)),
+            None => (spec, None),
+        };
+        let info =
+            CATALOGUE
+                .iter()
+                .find(|i| i.name == name)
+                .ok_or_else(|| MetricError::UnknownSpace {
+                    name: name.to_string(),
+                    known: CATALOGUE
+                        .iter()
+                        .map(|i| i.name)
+                        .collect::<Vec<_>>()
+                        .join(", "),
+                })?;
+        let mut values: Vec<f64> = info.params.iter().map(|p| p.default).collect();
+        let mut seen = vec![false; values.len()];
+        if let Some(rest) = rest {
+            for kv in rest.split(',').filter(|s| !s.trim().is_empty()) {
+                let (key, val) = kv.split_once('=').ok_or_else(|| MetricError::Spec {
+                    spec: spec.to_string(),
+                    reason: format!("`{kv}` is not KEY=VALUE"),
+                })?;
+                let key = key.trim();
+                let idx = info
+                    .params
+                    .iter()
+                    .position(|p| p.name == key)
+                    .ok_or_else(|| MetricError::UnknownParameter {
+                        space: info.name,
+                        name: key.to_string(),
+                        valid: if info.params.is_empty() {
+                            "none".to_string()
+                        } else {
+                            info.params
+                                .iter()
+                                .map(|p| p.name)
+                                .collect::<Vec<_>>()
+                                .join(", ")
+                        },
+                    })?;
+                if seen[idx] {
+                    return Err(MetricError::Spec {
+                        spec: spec.to_string(),
+                        reason: format!("parameter `{key}` given twice"),
+                    });
+                }
+                seen[idx] = true;
+                let v: f64 = val.trim().parse().map_err(|_| MetricError::Spec {
+                    spec: spec.to_string(),
+                    reason: format!("`{}` is not a number (parameter `{key}`)", val.trim()),
+                })?;
+                values[idx] = v;
+            }
+        }
+        Ok(match info.name {
+            "cube" => {
+                let d = values[0];
+                let ok = d.fract() == 0.0 && (1.0..=MAX_CUBE_DIM as f64).contains(&d);
+                if !ok {
+                    return Err(MetricError::Parameter {
+                        space: "cube",
+                        name: "d",
+                        value: d,
+                        valid: format!("dimension d must be an integer in 1..={MAX_CUBE_DIM}"),
+                    });
+                }
+                Space::Cube { d: d as usize }
+            }
+            "annulus" => Space::Annulus(Annulus::new(values[0], values[1])?),
+            "torus" => Space::Torus(Torus::new(values[0], values[1])?),
+            "sphere-zone" => Space::SphereZone(SphereZone::new(values[0], values[1])?),
+            "cube-surface" => Space::CubeSurface,
+            "so3-zone" => Space::So3Zone(So3Zone::new(values[0], values[1])?),
+            _ => Space::Arm2(Arm2::new(values[0], values[1], values[2], values[3])?),
+        })
+    }
+}
