@@ -631,6 +631,22 @@ impl<M: Metric<D> + Clone, const D: usize> Reparam<M, D> {
         u
     }
 
+    /// The inverse of [`Reparam::to_original`]: `y_k = w(u_k)`,
+    /// `y_i = u_i + s_i(u_k)` wrapped into `[0,1)` on sheared axes.
+    pub fn from_original(&self, u: &SVector<f64, D>) -> SVector<f64, D> {
+        let k = self.red.k;
+        let s = self.shear(u[k]);
+        let mut y = *u;
+        y[k] = self.w(u[k]);
+        for i in 0..D {
+            if i != k && self.shear_tabs[i].is_some() {
+                let v = u[i] + s[i];
+                y[i] = v - v.floor();
+            }
+        }
+        y
+    }
+
     /// The Jacobian `du/dy` at `y`, using `h'` from the formula.
     pub fn jacobian(&self, y: &SVector<f64, D>) -> SMatrix<f64, D, D> {
         self.jacobian_with(y, self.h_prime(y[self.red.k]))

@@ -160,6 +160,9 @@ fn arm2_shear_and_reference() {
         let want = (psi(arm.elbow(h)) - psi(arm.elbow(0.0))) / (2.0 * PI);
         assert!((r.shear(h)[0] - want).abs() < 1e-12);
         assert!(r.shear(h)[1].abs() < 1e-300);
+        let y = SVector::from([0.37, h]);
+        let back = r.from_original(&r.to_original(&y));
+        assert!((back - y).norm() < 1e-12);
     }
 }
 

@@ -18,11 +18,18 @@
 
 pub use ldc_core as core;
 pub use ldc_cube as cube;
+pub use ldc_fair as fairness;
+pub use ldc_metric as metric;
+
+pub mod fair;
 
 pub mod cli;
 
 /// The types most programs need.
 pub mod prelude {
+    pub use crate::fair::{FairCurve, RolledCurve};
     pub use ldc_core::Par;
     pub use ldc_cube::{Boundary, CubeCurve, Direction};
+    pub use ldc_fair::{Reparam, SolveOptions};
+    pub use ldc_metric::{Metric, Space};
 }

@@ -6,6 +6,12 @@
 //! every wall event and the end; where a wrapping axis jumps, two rows with
 //! the same `s` (exit point, then re-entry point) mark a jump that no
 //! segment joins.
+//!
+//! Other spaces (`ldc spaces`): rows at equal steps of *Riemannian* arc
+//! length on the space, `p` the original normalised parameters (after the
+//! fair reparametrisation is undone), `x` the embedding; `--naive` skips the
+//! reparametrisation. The cube surface adds a `face` column after `x3` and
+//! its `p1, p2` are the point in that face's own coordinates.
 
 use super::output::{json_string, open_out, Format, RowWriter};
 use super::spec::{parse_list, SpaceSpec};
@@ -52,6 +58,10 @@ pub struct CurveArgs {
     /// The exact polyline: the start, every wall event, the end.
     #[arg(long)]
     pub polyline: bool,
+    /// No fairness reparametrisation (spaces other than the cube): the
+    /// cube curve drawn straight in the original parameters.
+    #[arg(long)]
+    pub naive: bool,
     /// Output format.
     #[arg(long, value_enum, default_value = "csv")]
     pub format: Format,
@@ -124,9 +134,7 @@ impl CurveArgs {
 pub fn run(args: CurveArgs, out: &mut dyn Write) -> Result<(), CliError> {
     match args.space.name.as_str() {
         "cube" => run_cube(&args, out),
-        other => Err(CliError::usage(format!(
-            "--space: unknown space `{other}` (see `ldc spaces`; built in: cube)"
-        ))),
+        _ => super::space_curve::run(&args, out),
     }
 }
 

@@ -13,6 +13,7 @@ pub mod curve;
 pub mod discrepancy;
 pub mod fairness;
 pub mod output;
+pub mod space_curve;
 pub mod spaces;
 pub mod spec;
 
