@@ -2,3 +2,5 @@
 #![allow(clippy::unwrap_used, clippy::expect_used, missing_docs)]
 
 mod cli_curve;
+mod cli_fairness;
+mod fair_spaces;

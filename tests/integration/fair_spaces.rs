@@ -1,0 +1,202 @@
+//! Equidistribution on every space: the fraction of a fair curve's length
+//! inside a region of the embedding matches the region's share of the
+//! area/volume (closed forms below), and the same test fails for the naive
+//! curve where the naive curve is unfair.
+//!
+//! Length fractions are estimated from samples at equal Riemannian
+//! arc-length steps `ds` (the fraction of samples in the region is a
+//! Riemann sum of the length fraction; its error is at most about
+//! `ds * crossings / L`, below 1e-4 here). The tolerance `TOL = 3e-3` is
+//! an order of magnitude above the observed errors of the fair curves at
+//! length 1000-2000 (1e-4 .. 1e-3, printed by the tests; a curve's
+//! discrepancy decays like 1/L) and an order of magnitude below the naive
+//! curves' errors (2e-2 .. 1e-1).
+#![allow(clippy::float_cmp, clippy::panic)] // exact round-trip comparisons are intended in tests
+
+use ldcurves::fair::{FairCurve, RolledCurve};
+use ldcurves::metric::{Annulus, Arm2, BuiltIn, So3Zone, SphereZone, Torus};
+use nalgebra::SVector;
+use std::f64::consts::PI;
+
+const TOL: f64 = 3e-3;
+const LEN_ARM: f64 = 6000.0;
+
+fn fraction<M: BuiltIn<D, E> + Clone, const D: usize, const E: usize>(
+    space: &M,
+    alpha: Option<SVector<f64, D>>,
+    naive: bool,
+    length: f64,
+    ds: f64,
+    region: impl Fn(&SVector<f64, E>) -> bool,
+) -> f64 {
+    let c = FairCurve::<M, D, E>::new(space.clone(), alpha, None, naive).unwrap();
+    let n = (length / ds) as usize;
+    let mut inside = 0usize;
+    for i in 0..n {
+        let (_, x) = c.point((i as f64 + 0.5) * ds).unwrap();
+        inside += usize::from(region(&x));
+    }
+    inside as f64 / n as f64
+}
+
+fn check<M: BuiltIn<D, E> + Clone, const D: usize, const E: usize>(
+    name: &str,
+    space: M,
+    alpha: Option<SVector<f64, D>>,
+    length: f64,
+    share: f64,
+    region: impl Fn(&SVector<f64, E>) -> bool + Copy,
+) {
+    let fair = fraction(&space, alpha, false, length, 0.02, region);
+    let naive = fraction(&space, alpha, true, length, 0.02, region);
+    println!(
+        "{name}: share {share:.5}, fair {fair:.5} (err {:.1e}), naive {naive:.5} (err {:.1e})",
+        fair - share,
+        naive - share
+    );
+    assert!(
+        (fair - share).abs() < TOL,
+        "{name}: fair fraction {fair} vs share {share}"
+    );
+    assert!(
+        (naive - share).abs() > TOL,
+        "{name}: the naive curve should be unfair: {naive} vs {share}"
+    );
+}
+
+#[test]
+fn torus_outer_half() {
+    // Outer half x1^2 + x2^2 > a^2: share 1/2 + b / (pi a).
+    let (a, b) = (2.0, 1.0);
+    check(
+        "torus",
+        Torus::new(a, b).unwrap(),
+        None,
+        1500.0,
+        0.5 + b / (PI * a),
+        |x| x[0] * x[0] + x[1] * x[1] > a * a,
+    );
+}
+
+#[test]
+fn annulus_inner_ring() {
+    // r < 1.5 in the annulus 1 <= r <= 2: share (1.5^2 - 1) / (2^2 - 1).
+    // A steep radial direction so that the naive curve is visibly unfair.
+    check(
+        "annulus",
+        Annulus::default(),
+        Some(SVector::from([6.0, 1.0])),
+        1500.0,
+        1.25 / 3.0,
+        |x| x[0].hypot(x[1]) < 1.5,
+    );
+}
+
+#[test]
+fn sphere_zone_cap() {
+    // Polar angle < 0.3 pi inside the zone [0.2 pi, 0.8 pi]; a steep polar
+    // direction (feasible up to 2.85) so that the naive curve is visibly
+    // unfair (with the default direction it is nearly fair on this zone).
+    let (c0, c1, cm) = ((0.2 * PI).cos(), (0.8 * PI).cos(), (0.3 * PI).cos());
+    check(
+        "sphere-zone",
+        SphereZone::default(),
+        Some(SVector::from([1.0, 2.5])),
+        1500.0,
+        (c0 - cm) / (c0 - c1),
+        move |x| x[2] > cm,
+    );
+}
+
+#[test]
+fn arm2_workspace_disc() {
+    // The end effector covers its annular workspace uniformly: reach < 1
+    // has share (1 - r_min^2) / (r_max^2 - r_min^2), r(t)^2 = l1^2 + l2^2 + 2 l1 l2 cos t.
+    let arm = Arm2::default();
+    let (l1, l2) = arm.links();
+    let (t0, t1) = arm.zone();
+    let r2 = |t: f64| l1 * l1 + l2 * l2 + 2.0 * l1 * l2 * t.cos();
+    let share = (1.0 - r2(t1)) / (r2(t0) - r2(t1));
+    check("arm2", arm, None, LEN_ARM, share, |x| {
+        x[0].hypot(x[1]) < 1.0
+    });
+}
+
+#[test]
+fn so3_zone_tilt_cap() {
+    // Haar measure of tilt < 1 in the zone [0.3, 2.8]: (cos 0.3 - cos 1) / (cos 0.3 - cos 2.8);
+    // R33 = cos(tilt).
+    let (b0, b1) = (0.3_f64, 2.8_f64);
+    let share = (b0.cos() - 1.0_f64.cos()) / (b0.cos() - b1.cos());
+    check("so3-zone", So3Zone::default(), None, 2000.0, share, |x| {
+        x[8] > 1.0_f64.cos()
+    });
+}
+
+#[test]
+fn cube_surface_faces() {
+    let g = (5.0_f64.sqrt() - 1.0) / 2.0;
+    let mut c = RolledCurve::new([1.0, g], [0.0, 0.0]).unwrap();
+    let (len, ds) = (3000.0, 0.02);
+    let n = (len / ds) as usize;
+    let mut faces = [0usize; 6];
+    let mut high = 0usize;
+    for i in 0..n {
+        let p = c.next_point((i as f64 + 0.5) * ds).unwrap();
+        faces[p.face] += 1;
+        high += usize::from(p.point[0] > 0.8);
+    }
+    // MATH.md: 0.1656 .. 0.1676 per face at length 3000.
+    for f in faces {
+        assert!((f as f64 / n as f64 - 1.0 / 6.0).abs() < TOL, "{faces:?}");
+    }
+    assert!((high as f64 / n as f64 - 0.3).abs() < TOL);
+}
+
+// Samples are at equal steps of Riemannian arc length: the embedded
+// length between consecutive samples (a fine chord sum on the smooth torus
+// curve, independent of the arc-length tables) is the step, to 1e-9.
+#[test]
+fn samples_are_equally_spaced_in_riemannian_length() {
+    for naive in [false, true] {
+        let c = FairCurve::<Torus, 2, 3>::new(Torus::default(), None, None, naive).unwrap();
+        for r0 in [0.0, 37.0, 512.5] {
+            let (p0, _) = c.point(r0).unwrap();
+            let _ = p0;
+            // cube arc lengths of r0 and r0 + 1
+            let s0 = cube_arc_of(&c, r0);
+            let s1 = cube_arc_of(&c, r0 + 1.0);
+            let n = 20_000;
+            let mut len = 0.0;
+            let mut prev = emb(&c, s0);
+            for i in 1..=n {
+                let x = emb(&c, s0 + (s1 - s0) * i as f64 / n as f64);
+                len += (x - prev).norm();
+                prev = x;
+            }
+            assert!((len - 1.0).abs() < 1e-9, "naive {naive}, r0 {r0}: {len}");
+        }
+    }
+}
+
+fn cube_arc_of(c: &FairCurve<Torus, 2, 3>, r: f64) -> f64 {
+    // Bisection on the monotone length function (independent of its inverse).
+    let (mut lo, mut hi) = (0.0, 1.0);
+    while c.length_at_cube_arc(hi) < r {
+        hi *= 2.0;
+    }
+    for _ in 0..200 {
+        let m = 0.5 * (lo + hi);
+        if c.length_at_cube_arc(m) < r {
+            lo = m;
+        } else {
+            hi = m;
+        }
+    }
+    0.5 * (lo + hi)
+}
+
+fn emb(c: &FairCurve<Torus, 2, 3>, s: f64) -> SVector<f64, 3> {
+    use ldcurves::metric::Embedding;
+    c.space().embed(&c.params_at_cube_arc(s))
+}
