@@ -8,5 +8,5 @@
 
 mod cli_curve;
 mod cli_fairness;
-mod fair_spaces;
 mod coverage;
+mod fair_spaces;
