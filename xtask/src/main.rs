@@ -3,6 +3,7 @@
 
 mod cube;
 mod report;
+mod spaces;
 mod verify;
 
 fn main() {
