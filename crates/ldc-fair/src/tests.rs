@@ -126,7 +126,8 @@ fn annulus_reference_and_closed_form() {
         assert_relative_eq!(rep.q(), q, max_relative = 1e-10);
         for i in 0..=20 {
             let h = i as f64 / 20.0;
-            assert!((rep.w(h) - w_closed(q, ann.radius(h))).abs() < 1e-10);
+            assert!((rep.w(h) - w_closed(q, ann.radius(h))).abs() < 1e-12);
+            assert!((rep.h(w_closed(q, ann.radius(h))) - h).abs() < 1e-12);
         }
     }
 }
