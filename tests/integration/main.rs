@@ -7,4 +7,6 @@
 )]
 
 mod cli_curve;
+mod cli_fairness;
 mod coverage;
+mod fair_spaces;

@@ -6,6 +6,7 @@ mod figures;
 #[allow(dead_code)] // panels used by figures as the sections land
 mod plot;
 mod report;
+mod spaces;
 mod verify;
 
 fn main() {

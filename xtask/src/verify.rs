@@ -30,6 +30,7 @@ pub fn main(args: &[String]) -> i32 {
     let t0 = Instant::now();
     let mut r = Report::default();
     crate::cube::run(&mut r, quick);
+    crate::spaces::run(&mut r, quick);
     let fig_dir = out.join("figures");
     let mut figures = Vec::new();
     for res in [

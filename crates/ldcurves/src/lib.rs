@@ -21,12 +21,19 @@ pub struct ReadmeDoctests;
 
 pub use ldc_core as core;
 pub use ldc_cube as cube;
+pub use ldc_fair as fairness;
+pub use ldc_metric as metric;
+
+pub mod fair;
 
 pub mod cli;
 pub mod coverage;
 
 /// The types most programs need.
 pub mod prelude {
+    pub use crate::fair::{FairCurve, RolledCurve};
     pub use ldc_core::Par;
     pub use ldc_cube::{Boundary, CubeCurve, Direction};
+    pub use ldc_fair::{Reparam, SolveOptions};
+    pub use ldc_metric::{Metric, Space};
 }
