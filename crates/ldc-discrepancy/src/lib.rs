@@ -6,3 +6,4 @@
 //! * star and extreme discrepancy of curves (paper eq. 8);
 //! * the L-infinity star discrepancy of point sets (paper eq. 1), in `star`.
 #![warn(missing_docs)]
+pub mod star;

@@ -1,0 +1,558 @@
+//! Exact star discrepancy: the 1-D closed form, brute force over the critical
+//! grid (for tests), and the Dobkin-Eppstein-Mitchell decomposition for any d.
+//!
+//! The sup in paper eq. 1 is over anchored boxes. With `Gamma_k` the set of
+//! point coordinates on axis `k` (and `Gamma_k + {1}` for open boxes),
+//! `D* = max( max_{r in Gamma} (#[0,r]/n - vol r), max_{r in Gamma+1} (vol r - #[0,r)/n) )`
+//! (MATH.md section 2): the first term is the limit of open boxes shrinking
+//! onto a closed one.
+
+use super::input::{counts, volume, Pts};
+use super::{BoxKind, StarBox, StarError, StarResult};
+use ldc_core::Par;
+use rayon::prelude::*;
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
+use std::time::Instant;
+
+/// The attaining box of a value, for an upper corner and a kind.
+pub(crate) fn make_box(p: &Pts, corner: Vec<f64>, kind: BoxKind) -> StarBox {
+    let (open, closed) = counts(p, &corner);
+    let volume = volume(&corner);
+    let nf = p.n as f64;
+    let (count, local) = match kind {
+        BoxKind::Closed => (closed, closed as f64 / nf - volume),
+        BoxKind::Open => (open, volume - open as f64 / nf),
+    };
+    StarBox {
+        corner,
+        kind,
+        count,
+        volume,
+        local,
+    }
+}
+
+/// d = 1 exactly, from the sorted coordinates.
+pub(crate) fn exact_1d(p: &Pts) -> StarResult {
+    let mut xs: Vec<f64> = p.x.clone();
+    xs.sort_unstable_by(f64::total_cmp);
+    let nf = p.n as f64;
+    // best: (value, corner, kind)
+    let mut best = (f64::NEG_INFINITY, 1.0, BoxKind::Open);
+    let mut i = 0;
+    while i < xs.len() {
+        let v = xs[i];
+        let mut j = i;
+        while j < xs.len() && xs[j] <= v {
+            j += 1;
+        }
+        // closed [0, v] holds j points; open [0, v) holds i points
+        let closed = j as f64 / nf - v;
+        if closed > best.0 {
+            best = (closed, v, BoxKind::Closed);
+        }
+        let open = v - i as f64 / nf;
+        if open > best.0 {
+            best = (open, v, BoxKind::Open);
+        }
+        i = j;
+    }
+    let below_one = xs.iter().filter(|&&x| x < 1.0).count();
+    let last = 1.0 - below_one as f64 / nf;
+    if last > best.0 {
+        best = (last, 1.0, BoxKind::Open);
+    }
+    let b = make_box(p, vec![best.1], best.2);
+    StarResult {
+        value: b.local,
+        attained: b,
+    }
+}
+
+/// Brute force over the critical grid, `O(n^(d+1))`: every corner with
+/// coordinates in `Gamma_k + {1}`, both kinds. For tests and tiny sets.
+pub(crate) fn brute_force(p: &Pts) -> StarResult {
+    let d = p.d;
+    let grids: Vec<Vec<f64>> = (0..d)
+        .map(|k| {
+            let mut g: Vec<f64> = (0..p.n).map(|i| p.c(i, k)).collect();
+            g.push(1.0);
+            g.sort_unstable_by(f64::total_cmp);
+            g.dedup();
+            g
+        })
+        .collect();
+    let nf = p.n as f64;
+    let mut idx = vec![0usize; d];
+    let mut r = vec![0.0; d];
+    let mut best = (f64::NEG_INFINITY, vec![0.0; d], BoxKind::Open);
+    loop {
+        for k in 0..d {
+            r[k] = grids[k][idx[k]];
+        }
+        let (open, closed) = counts(p, &r);
+        let v = volume(&r);
+        let c = closed as f64 / nf - v;
+        if c > best.0 {
+            best = (c, r.clone(), BoxKind::Closed);
+        }
+        let o = v - open as f64 / nf;
+        if o > best.0 {
+            best = (o, r.clone(), BoxKind::Open);
+        }
+        let mut k = 0;
+        loop {
+            if k == d {
+                let b = make_box(p, best.1, best.2);
+                return StarResult {
+                    value: b.local,
+                    attained: b,
+                };
+            }
+            idx[k] += 1;
+            if idx[k] < grids[k].len() {
+                break;
+            }
+            idx[k] = 0;
+            k += 1;
+        }
+    }
+}
+
+/// One cell (or sub-slab) of the decomposition at some level.
+#[derive(Clone, Copy, Debug)]
+struct Slab {
+    low: f64,
+    high: f64,
+    /// `rem[..nrem]` are at most `low` on this axis (and on all earlier ones).
+    nrem: usize,
+    /// `forced[..nforced]` survive into the cell.
+    nforced: usize,
+    /// `rem[nrem..rem_hi]` lie strictly inside `(low, high)`: they become forced.
+    rem_hi: usize,
+}
+
+/// Thread-local best: value and box, found in sequential order.
+struct Local {
+    value: f64,
+    corner: Vec<f64>,
+    kind: BoxKind,
+}
+
+/// Scratch space for one cell evaluation.
+#[derive(Default)]
+struct CellScratch {
+    coords: Vec<Vec<f64>>,
+    small: Vec<f64>,
+    big: Vec<f64>,
+    small2: Vec<f64>,
+    big2: Vec<f64>,
+}
+
+struct Dem<'a> {
+    p: &'a Pts,
+    nf: f64,
+    threshold: f64,
+    /// Best value found by any thread, as `f64` bits (values compared here
+    /// are non-negative, whose bit patterns order like the values).
+    best: &'a AtomicU64,
+    deadline: Option<Instant>,
+    expired: &'a AtomicBool,
+}
+
+impl Dem<'_> {
+    fn coord(&self, i: u32, k: usize) -> f64 {
+        self.p.x[i as usize * self.p.d + k]
+    }
+
+    fn global(&self) -> f64 {
+        f64::from_bits(self.best.load(Ordering::Relaxed))
+    }
+
+    /// The cells of one level along axis `cdim`; `rem` and `forced` sorted on it.
+    ///
+    /// A new boundary is placed at every forced coordinate and after about
+    /// `sqrt(n)` remaining points, so that each forced point lies strictly
+    /// inside a cell on at most one axis (DEM's decomposition).
+    fn slabs(&self, rem: &[u32], forced: &[u32], cdim: usize) -> Vec<Slab> {
+        let c = |i: u32| self.coord(i, cdim);
+        let mut out = Vec::new();
+        let (mut i, mut fi, mut newcount, mut low, mut previdx) = (0usize, 0usize, 0usize, 0.0, 0);
+        while i < rem.len() || fi < forced.len() {
+            let coord = if i < rem.len() { c(rem[i]) } else { 1.0 };
+            let fcoord = if fi < forced.len() {
+                c(forced[fi])
+            } else {
+                1.0
+            };
+            let high;
+            if fcoord > coord && (newcount as f64) <= self.threshold {
+                newcount += 1;
+                i += 1;
+                if i < rem.len() || fi < forced.len() {
+                    continue;
+                }
+                high = 1.0;
+            } else if fcoord <= coord {
+                high = fcoord;
+            } else {
+                high = coord;
+            }
+            let nforced = forced.partition_point(|&f| c(f) < high);
+            let mut j = previdx;
+            while j < rem.len() && c(rem[j]) <= low {
+                j += 1;
+            }
+            let nrem = j;
+            while j < rem.len() && c(rem[j]) < high {
+                j += 1;
+            }
+            out.push(Slab {
+                low,
+                high,
+                nrem,
+                nforced,
+                rem_hi: j,
+            });
+            while fi < forced.len() && c(forced[fi]) <= high {
+                fi += 1;
+            }
+            while i < rem.len() && c(rem[i]) <= high {
+                i += 1;
+            }
+            low = high;
+            previdx = i;
+            newcount = 0;
+        }
+        // the border case: boxes reaching 1 on this axis
+        out.push(Slab {
+            low,
+            high: 1.0,
+            nrem: rem.len(),
+            nforced: forced.len(),
+            rem_hi: rem.len(),
+        });
+        out
+    }
+
+    fn sort_on(&self, v: &mut [u32], k: usize) {
+        v.sort_unstable_by(|&a, &b| self.coord(a, k).total_cmp(&self.coord(b, k)));
+    }
+
+    /// Recursive level: `bufs[0]` holds this level's forced points.
+    #[allow(clippy::too_many_arguments)]
+    fn level(
+        &self,
+        rem: &mut [u32],
+        bufs: &mut [Vec<u32>],
+        cdim: usize,
+        lower: &mut [f64],
+        upper: &mut [f64],
+        local: &mut Local,
+        scratch: &mut CellScratch,
+    ) {
+        let d = self.p.d;
+        if cdim == d {
+            self.cell(rem.len(), &bufs[0], lower, upper, local, scratch);
+            return;
+        }
+        if cdim + 1 == d {
+            if let Some(t) = self.deadline {
+                if self.expired.load(Ordering::Relaxed) || Instant::now() > t {
+                    self.expired.store(true, Ordering::Relaxed);
+                    return;
+                }
+            }
+        }
+        let (this, rest) = bufs.split_at_mut(1);
+        let forced = &mut this[0];
+        self.sort_on(rem, cdim);
+        self.sort_on(forced, cdim);
+        let slabs = self.slabs(rem, forced, cdim);
+        for s in slabs {
+            let next = &mut rest[0];
+            next.clear();
+            next.extend_from_slice(&forced[..s.nforced]);
+            next.extend_from_slice(&rem[s.nrem..s.rem_hi]);
+            lower[cdim] = s.low;
+            upper[cdim] = s.high;
+            self.level(
+                &mut rem[..s.nrem],
+                rest,
+                cdim + 1,
+                lower,
+                upper,
+                local,
+                scratch,
+            );
+        }
+    }
+
+    /// Evaluate one cell: `nrem` points lie in every box with corner in the
+    /// cell, the `forced` points are inside the cell on at most one axis.
+    fn cell(
+        &self,
+        nrem: usize,
+        forced: &[u32],
+        lower: &[f64],
+        upper: &[f64],
+        local: &mut Local,
+        s: &mut CellScratch,
+    ) {
+        let d = self.p.d;
+        let nf = self.nf;
+        let vol_lo = volume(lower);
+        let vol_hi = volume(upper);
+        let bound = (vol_hi - nrem as f64 / nf).max((nrem + forced.len()) as f64 / nf - vol_lo);
+        let floor = self.global().max(local.value);
+        if bound < floor {
+            return;
+        }
+        s.coords.resize_with(d, Vec::new);
+        for c in s.coords.iter_mut() {
+            c.clear();
+        }
+        let mut rem = nrem;
+        for &f in forced {
+            let row = self.p.row(f as usize);
+            let mut inside_on = None;
+            let mut out = false;
+            for k in 0..d {
+                let x = row[k];
+                if x <= lower[k] {
+                    continue;
+                }
+                if x >= upper[k] {
+                    out = true;
+                    break;
+                }
+                inside_on = Some(k);
+            }
+            if out {
+                continue;
+            }
+            match inside_on {
+                Some(k) => s.coords[k].push(row[k]),
+                None => rem += 1,
+            }
+        }
+        for c in s.coords.iter_mut() {
+            c.sort_unstable_by(f64::total_cmp);
+        }
+        let total: usize = s.coords.iter().map(Vec::len).sum();
+        // small[j]: smallest volume over axes 0..=i of a corner holding j
+        // more points in the closed box; big[j]: biggest volume holding j
+        // more points in the open box.
+        let (small, big, small2, big2) = (&mut s.small, &mut s.big, &mut s.small2, &mut s.big2);
+        for v in [&mut *small, &mut *small2] {
+            v.clear();
+            v.resize(total + 1, f64::INFINITY);
+        }
+        for v in [&mut *big, &mut *big2] {
+            v.clear();
+            v.resize(total + 1, f64::NEG_INFINITY);
+        }
+        let c0 = &s.coords[0];
+        small[0] = lower[0];
+        for (j, &c) in c0.iter().enumerate() {
+            small[j + 1] = c;
+            big[j] = c;
+        }
+        big[c0.len()] = upper[0];
+        let mut maxp = c0.len();
+        for i in 1..d {
+            let ci = &s.coords[i];
+            for j in 0..=maxp + ci.len() {
+                small2[j] = f64::INFINITY;
+                big2[j] = f64::NEG_INFINITY;
+            }
+            for j in 0..=maxp {
+                small2[j] = small[j] * lower[i];
+            }
+            for (j, &c) in ci.iter().enumerate() {
+                for k in 0..=maxp {
+                    let b = big[k] * c;
+                    if b > big2[j + k] {
+                        big2[j + k] = b;
+                    }
+                    let v = small[k] * c;
+                    if v < small2[j + k + 1] {
+                        small2[j + k + 1] = v;
+                    }
+                }
+            }
+            let add = ci.len();
+            for k in 0..=maxp {
+                let b = big[k] * upper[i];
+                if b > big2[k + add] {
+                    big2[k + add] = b;
+                }
+            }
+            maxp += add;
+            std::mem::swap(small, small2);
+            std::mem::swap(big, big2);
+        }
+        let mut best = f64::NEG_INFINITY;
+        for j in 0..=maxp {
+            let cnt = (rem + j) as f64 / nf;
+            best = best.max(cnt - small[j]).max(big[j] - cnt);
+        }
+        if best > local.value {
+            let (corner, kind) = self.cell_box(rem, lower, upper, &s.coords, best);
+            local.value = best;
+            local.corner = corner;
+            local.kind = kind;
+            self.best
+                .fetch_max(best.max(0.0).to_bits(), Ordering::Relaxed);
+        }
+    }
+
+    /// Recover the corner attaining `target` in a cell (run rarely: only when
+    /// a thread's best improves). Same dynamic programme with choices kept.
+    fn cell_box(
+        &self,
+        rem: usize,
+        lower: &[f64],
+        upper: &[f64],
+        coords: &[Vec<f64>],
+        target: f64,
+    ) -> (Vec<f64>, BoxKind) {
+        let d = self.p.d;
+        let total: usize = coords.iter().map(Vec::len).sum();
+        // per axis, per count: (value, coordinate chosen, previous count)
+        let mut small = vec![vec![(f64::INFINITY, 0.0, 0usize); total + 1]; d];
+        let mut big = vec![vec![(f64::NEG_INFINITY, 0.0, 0usize); total + 1]; d];
+        small[0][0] = (lower[0], lower[0], 0);
+        for (j, &c) in coords[0].iter().enumerate() {
+            small[0][j + 1] = (c, c, 0);
+            big[0][j] = (c, c, 0);
+        }
+        big[0][coords[0].len()] = (upper[0], upper[0], 0);
+        let mut maxp = coords[0].len();
+        for i in 1..d {
+            for k in 0..=maxp {
+                small[i][k] = (small[i - 1][k].0 * lower[i], lower[i], k);
+            }
+            for (j, &c) in coords[i].iter().enumerate() {
+                for k in 0..=maxp {
+                    let b = big[i - 1][k].0 * c;
+                    if b > big[i][j + k].0 {
+                        big[i][j + k] = (b, c, k);
+                    }
+                    let v = small[i - 1][k].0 * c;
+                    if v < small[i][j + k + 1].0 {
+                        small[i][j + k + 1] = (v, c, k);
+                    }
+                }
+            }
+            let add = coords[i].len();
+            for k in 0..=maxp {
+                let b = big[i - 1][k].0 * upper[i];
+                if b > big[i][k + add].0 {
+                    big[i][k + add] = (b, upper[i], k);
+                }
+            }
+            maxp += add;
+        }
+        let nf = self.nf;
+        let mut pick = None;
+        for j in 0..=maxp {
+            let cnt = (rem + j) as f64 / nf;
+            if cnt - small[d - 1][j].0 >= target {
+                pick = Some((j, BoxKind::Closed));
+                break;
+            }
+            if big[d - 1][j].0 - cnt >= target {
+                pick = Some((j, BoxKind::Open));
+                break;
+            }
+        }
+        let (mut j, kind) = pick.unwrap_or((0, BoxKind::Closed));
+        let table = match kind {
+            BoxKind::Closed => &small,
+            BoxKind::Open => &big,
+        };
+        let mut corner = vec![0.0; d];
+        for i in (0..d).rev() {
+            let (_, c, prev) = table[i][j];
+            corner[i] = c;
+            j = prev;
+        }
+        (corner, kind)
+    }
+}
+
+/// Exact star discrepancy by the DEM decomposition, `d >= 2`, parallel over
+/// the first-axis slabs. The value is the max over cells, each evaluated
+/// exactly, so it does not depend on the thread count; the attaining box is
+/// the first in slab order.
+pub(crate) fn exact_dem(
+    p: &Pts,
+    par: Par,
+    deadline: Option<Instant>,
+) -> Result<StarResult, StarError> {
+    let d = p.d;
+    let best = AtomicU64::new(0.0f64.to_bits());
+    let expired = AtomicBool::new(false);
+    let dem = Dem {
+        p,
+        nf: p.n as f64,
+        threshold: (p.n as f64).sqrt(),
+        best: &best,
+        deadline,
+        expired: &expired,
+    };
+    let mut order: Vec<u32> = (0..p.n as u32).collect();
+    dem.sort_on(&mut order, 0);
+    let slabs = dem.slabs(&order, &[], 0);
+    let run = |s: &Slab| -> Local {
+        let mut rem: Vec<u32> = order[..s.nrem].to_vec();
+        let mut bufs = vec![Vec::new(); d + 1];
+        bufs[1].extend_from_slice(&order[s.nrem..s.rem_hi]);
+        let mut lower = vec![0.0; d];
+        let mut upper = vec![1.0; d];
+        lower[0] = s.low;
+        upper[0] = s.high;
+        let mut local = Local {
+            value: f64::NEG_INFINITY,
+            corner: Vec::new(),
+            kind: BoxKind::Closed,
+        };
+        let mut scratch = CellScratch::default();
+        dem.level(
+            &mut rem,
+            &mut bufs[1..],
+            1,
+            &mut lower,
+            &mut upper,
+            &mut local,
+            &mut scratch,
+        );
+        local
+    };
+    let locals: Vec<Local> = if par.is_parallel() {
+        par.install(|| slabs.par_iter().rev().map(run).collect::<Vec<_>>())?
+            .into_iter()
+            .rev()
+            .collect()
+    } else {
+        slabs.iter().map(run).collect()
+    };
+    if expired.load(Ordering::Relaxed) {
+        return Err(StarError::BudgetExceeded {
+            lower: dem.global(),
+        });
+    }
+    let mut win: Option<&Local> = None;
+    for l in &locals {
+        if l.value.is_finite() && win.is_none_or(|w| l.value > w.value) {
+            win = Some(l);
+        }
+    }
+    let w = win.ok_or(StarError::Internal("no cell evaluated"))?;
+    let b = make_box(p, w.corner.clone(), w.kind);
+    Ok(StarResult {
+        value: w.value,
+        attained: b,
+    })
+}

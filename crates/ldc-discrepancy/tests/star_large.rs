@@ -1,0 +1,87 @@
+//! Large star-discrepancy cases: `#[ignore]`d (minutes in debug builds).
+//! Run with `cargo test --release -p ldc-discrepancy --test star_large -- --ignored --nocapture`.
+#![allow(missing_docs)]
+
+use ldc_core::Par;
+use ldc_discrepancy::star::{star_bounds, star_exact, BoundsOptions};
+use std::time::Instant;
+
+const PRIMES: [u64; 10] = [2, 3, 5, 7, 11, 13, 17, 19, 23, 29];
+
+fn radical_inverse(mut i: u64, b: u64) -> f64 {
+    let inv = 1.0 / b as f64;
+    let mut f = inv;
+    let mut r = 0.0;
+    while i > 0 {
+        r += (i % b) as f64 * f;
+        i /= b;
+        f *= inv;
+    }
+    r
+}
+
+fn halton(n: usize, d: usize) -> Vec<Vec<f64>> {
+    (0..n as u64)
+        .map(|i| (0..d).map(|k| radical_inverse(i, PRIMES[k])).collect())
+        .collect()
+}
+
+fn env_list(name: &str, default: &str) -> Vec<(usize, usize)> {
+    std::env::var(name)
+        .unwrap_or_else(|_| default.to_string())
+        .split(',')
+        .filter_map(|s| {
+            let (d, n) = s.split_once(':')?;
+            Some((d.parse().ok()?, n.parse().ok()?))
+        })
+        .collect()
+}
+
+/// Exact on unscrambled Halton sets (the sizes of the reference timings).
+#[test]
+#[ignore]
+fn star_exact_large() {
+    for (d, n) in env_list("STAR_EXACT", "2:16384,3:4096,4:1000") {
+        let p = halton(n, d);
+        for par in [Par::Seq, Par::threads_n(2)] {
+            let t = Instant::now();
+            let r = star_exact(&p, par, None).unwrap();
+            println!(
+                "exact d={d} n={n} threads={} value={:.17} kind={} corner={:?} time={:.3}s",
+                par.threads(),
+                r.value,
+                r.attained.kind.name(),
+                r.attained.corner,
+                t.elapsed().as_secs_f64()
+            );
+        }
+    }
+}
+
+/// Bounds on Halton sets.
+#[test]
+#[ignore]
+fn star_bounds_large() {
+    let gap: f64 = std::env::var("STAR_GAP")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(0.01);
+    for (d, n) in env_list("STAR_BOUNDS", "8:1000") {
+        let p = halton(n, d);
+        let t = Instant::now();
+        let o = BoundsOptions {
+            gap,
+            par: Par::threads_n(2),
+            ..BoundsOptions::default()
+        };
+        let b = star_bounds(&p, &o).unwrap();
+        println!(
+            "bounds d={d} n={n} gap={gap} lower={:.6} upper={:.6} reached={} cells={} time={:.3}s",
+            b.lower,
+            b.upper,
+            b.gap_reached,
+            b.cells,
+            t.elapsed().as_secs_f64()
+        );
+    }
+}
