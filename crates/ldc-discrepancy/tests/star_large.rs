@@ -71,6 +71,9 @@ fn star_bounds_large() {
         let t = Instant::now();
         let o = BoundsOptions {
             gap,
+            budget: Some(std::time::Duration::from_secs(
+                std::env::var("STAR_BUDGET").ok().and_then(|s| s.parse().ok()).unwrap_or(120),
+            )),
             par: Par::threads_n(2),
             ..BoundsOptions::default()
         };

@@ -369,16 +369,13 @@ impl Dem<'_> {
             for j in 0..=maxp {
                 small2[j] = small[j] * lower[i];
             }
+            let (bigp, smallp) = (&big[..=maxp], &small[..=maxp]);
             for (j, &c) in ci.iter().enumerate() {
-                for k in 0..=maxp {
-                    let b = big[k] * c;
-                    if b > big2[j + k] {
-                        big2[j + k] = b;
-                    }
-                    let v = small[k] * c;
-                    if v < small2[j + k + 1] {
-                        small2[j + k + 1] = v;
-                    }
+                for (o, &b) in big2[j..=j + maxp].iter_mut().zip(bigp) {
+                    *o = o.max(b * c);
+                }
+                for (o, &v) in small2[j + 1..=j + 1 + maxp].iter_mut().zip(smallp) {
+                    *o = o.min(v * c);
                 }
             }
             let add = ci.len();
@@ -490,9 +487,10 @@ pub(crate) fn exact_dem(
     p: &Pts,
     par: Par,
     deadline: Option<Instant>,
+    warm: f64,
 ) -> Result<StarResult, StarError> {
     let d = p.d;
-    let best = AtomicU64::new(0.0f64.to_bits());
+    let best = AtomicU64::new(warm.max(0.0).to_bits());
     let expired = AtomicBool::new(false);
     let dem = Dem {
         p,
@@ -531,10 +529,7 @@ pub(crate) fn exact_dem(
         local
     };
     let locals: Vec<Local> = if par.is_parallel() {
-        par.install(|| slabs.par_iter().rev().map(run).collect::<Vec<_>>())?
-            .into_iter()
-            .rev()
-            .collect()
+        par.install(|| slabs.par_iter().map(run).collect::<Vec<_>>())?
     } else {
         slabs.iter().map(run).collect()
     };

@@ -162,7 +162,13 @@ pub fn star_exact<P: AsRef<[f64]>>(
     if p.d == 1 {
         return Ok(exact::exact_1d(&p));
     }
-    exact::exact_dem(&p, par, deadline)
+    exact_warm(&p, par, deadline)
+}
+
+/// DEM from a zero starting bound (a heuristic warm start was tried: the
+/// bound found by the first cells prunes as well, and the warm-up cost more).
+fn exact_warm(p: &Pts, par: Par, deadline: Option<Instant>) -> Result<StarResult, StarError> {
+    exact::exact_dem(p, par, deadline, 0.0)
 }
 
 /// Brute force over the whole critical grid, `O(n^(d+1))`: a reference for
@@ -280,7 +286,7 @@ pub fn star_discrepancy<P: AsRef<[f64]>>(
             let r = if p.d == 1 {
                 exact::exact_1d(&p)
             } else {
-                exact::exact_dem(&p, opts.par, Some(deadline))?
+                exact_warm(&p, opts.par, Some(deadline))?
             };
             Ok(StarReport {
                 method,
