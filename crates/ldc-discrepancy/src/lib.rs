@@ -5,4 +5,16 @@
 //! * the ergodic metric of Mathew and Mezic, for points and polylines;
 //! * star and extreme discrepancy of curves (paper eq. 8);
 //! * the L-infinity star discrepancy of point sets (paper eq. 1), in `star`.
+//!
+//! ```
+//! use ldc_discrepancy::PointSet;
+//! let p = PointSet::new(vec![0.25, 0.75, 0.75, 0.25], 2).unwrap();
+//! assert_eq!(p.n(), 2);
+//! ```
 #![warn(missing_docs)]
+
+mod error;
+mod points;
+
+pub use error::DiscrepancyError;
+pub use points::PointSet;
