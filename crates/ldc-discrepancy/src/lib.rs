@@ -14,7 +14,9 @@
 #![warn(missing_docs)]
 
 mod error;
+pub mod l2;
 mod points;
 
 pub use error::DiscrepancyError;
+pub use l2::{l2_discrepancy, l2_discrepancy_with, L2Discrepancy, L2Kind, L2Method};
 pub use points::PointSet;

@@ -1,0 +1,661 @@
+//! The L2 family of point-set discrepancies: Warnock's L2-star and
+//! Hickernell's centered, wrap-around and mixture discrepancies, with the
+//! definitions of `scipy.stats.qmc.discrepancy` (MATH.md section 2).
+//!
+//! Every member is `C - (a/n) sum_i p(x_i) + (1/n^2) sum_ij q(x_i, x_j)`,
+//! a small number left after the three terms cancel. We therefore
+//! * evaluate the constant `C`, the single sum and the diagonal of the
+//!   double sum in double-double (`5/3`, `13/12`, ... are not doubles);
+//! * sum the `n(n-1)/2` off-diagonal terms once (i-j symmetry), each product
+//!   in `f64` (all factors are positive, so there is no cancellation inside
+//!   the double sum) with compensated lanes per row and double-double row
+//!   totals, reduced in a fixed order: bitwise identical for every thread
+//!   count;
+//! * for L2-star in `d = 2, 3` use an `O(n log^(d-1) n)` sweep (Fenwick tree
+//!   over fixed-point integers, exact) instead of the `O(n^2 d)` double sum.
+
+use crate::{DiscrepancyError, PointSet};
+use ldc_core::sum::DdSum;
+use ldc_core::{two_sum, Dd, Par};
+
+/// Which member of the L2 family.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum L2Kind {
+    /// Warnock's L2-star discrepancy (scipy `"L2-star"`; scipy returns the root).
+    L2Star,
+    /// Hickernell's centered discrepancy (scipy `"CD"`; scipy returns the square).
+    Centered,
+    /// Wrap-around discrepancy (scipy `"WD"`; scipy returns the square).
+    WrapAround,
+    /// Mixture discrepancy (scipy `"MD"`; scipy returns the square).
+    Mixture,
+}
+
+impl L2Kind {
+    /// Whether `scipy.stats.qmc.discrepancy` returns the squared value.
+    pub fn scipy_squared(self) -> bool {
+        !matches!(self, L2Kind::L2Star)
+    }
+
+    /// scipy's method name.
+    pub fn scipy_name(self) -> &'static str {
+        match self {
+            L2Kind::L2Star => "L2-star",
+            L2Kind::Centered => "CD",
+            L2Kind::WrapAround => "WD",
+            L2Kind::Mixture => "MD",
+        }
+    }
+}
+
+/// Algorithm choice for [`l2_discrepancy_with`].
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum L2Method {
+    /// The fast sweep where one exists (L2-star in `d = 2, 3`), else the double sum.
+    #[default]
+    Auto,
+    /// Always the `O(n^2 d)` double sum.
+    DoubleSum,
+}
+
+/// A value of the L2 family. The discrepancy `D` is the square root of the
+/// closed form; both forms are available.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct L2Discrepancy {
+    /// Which discrepancy.
+    pub kind: L2Kind,
+    /// `D^2` in double-double (before rounding).
+    pub squared_dd: Dd,
+}
+
+impl L2Discrepancy {
+    /// `D^2`.
+    pub fn squared(&self) -> f64 {
+        self.squared_dd.to_f64()
+    }
+
+    /// `D` (the square root; 0 if rounding made `D^2` slightly negative).
+    pub fn root(&self) -> f64 {
+        self.squared_dd.sqrt().to_f64()
+    }
+
+    /// The value in the form scipy returns (squared for CD, WD, MD; root for L2-star).
+    pub fn scipy(&self) -> f64 {
+        if self.kind.scipy_squared() {
+            self.squared()
+        } else {
+            self.root()
+        }
+    }
+}
+
+/// The L2 discrepancy `kind` of `points`, with the default algorithm.
+///
+/// ```
+/// use ldc_core::Par;
+/// use ldc_discrepancy::{l2_discrepancy, L2Kind, PointSet};
+/// // One point at the centre of the square: T^2 = 1/9 - 2^(-1) (3/4)^2 + 1/4.
+/// let p = PointSet::new(vec![0.5, 0.5], 2).unwrap();
+/// let t = l2_discrepancy(&p, L2Kind::L2Star, Par::Seq).unwrap();
+/// assert!((t.squared() - (1.0 / 9.0 - 0.5 * 0.5625 + 0.25)).abs() < 1e-15);
+/// ```
+pub fn l2_discrepancy(
+    points: &PointSet,
+    kind: L2Kind,
+    par: Par,
+) -> Result<L2Discrepancy, DiscrepancyError> {
+    l2_discrepancy_with(points, kind, par, L2Method::Auto)
+}
+
+/// [`l2_discrepancy`] with an explicit algorithm.
+pub fn l2_discrepancy_with(
+    points: &PointSet,
+    kind: L2Kind,
+    par: Par,
+    method: L2Method,
+) -> Result<L2Discrepancy, DiscrepancyError> {
+    let d = points.d();
+    let fast = method == L2Method::Auto && kind == L2Kind::L2Star && (d == 2 || d == 3);
+    let squared_dd = par.install(|| {
+        let parallel = par.is_parallel();
+        if fast {
+            let (single, pairs) = if d == 2 {
+                l2star_sweep_2d(points, parallel)
+            } else {
+                l2star_cdq_3d(points, parallel)
+            };
+            combine(kind, points, single, pairs)
+        } else {
+            let single = single_sum(points, kind);
+            let pairs = double_sum(points, kind, parallel);
+            combine(kind, points, single, pairs)
+        }
+    })?;
+    Ok(L2Discrepancy { kind, squared_dd })
+}
+
+fn dd_ratio(a: f64, b: f64) -> Dd {
+    Dd::from(a) / Dd::from(b)
+}
+
+fn dd_pow(x: Dd, d: usize) -> Dd {
+    let mut r = Dd::ONE;
+    for _ in 0..d {
+        r = r * x;
+    }
+    r
+}
+
+/// `|x - 1/2|` exactly, as a double-double.
+fn dist_half(x: f64) -> Dd {
+    let (s, e) = two_sum(x, -0.5);
+    Dd::new(s, e).abs()
+}
+
+/// The closed forms (MATH.md section 2, scipy's definitions):
+/// `T^2 = C - a/n S1 + S2 / n^2` where `S2` is the full double sum.
+fn combine(kind: L2Kind, points: &PointSet, single: Dd, pairs: Dd) -> Dd {
+    let d = points.d();
+    let n = Dd::from(points.n() as f64);
+    let (c, a) = match kind {
+        L2Kind::L2Star => (
+            dd_pow(dd_ratio(1.0, 3.0), d),
+            Dd::from(2.0f64.powi(1 - d as i32)),
+        ),
+        L2Kind::Centered => (dd_pow(dd_ratio(13.0, 12.0), d), Dd::from(2.0)),
+        L2Kind::WrapAround => (-dd_pow(dd_ratio(4.0, 3.0), d), Dd::ZERO),
+        L2Kind::Mixture => (dd_pow(dd_ratio(19.0, 12.0), d), Dd::from(2.0)),
+    };
+    c - a * single / n + pairs / (n * n)
+}
+
+/// `sum_i p(x_i)` in double-double, plus nothing else.
+fn single_sum(points: &PointSet, kind: L2Kind) -> Dd {
+    let five_thirds = dd_ratio(5.0, 3.0);
+    let mut s = DdSum::new();
+    for p in points.iter() {
+        let mut prod = Dd::ONE;
+        for &x in p {
+            let f = match kind {
+                // 1 - x^2
+                L2Kind::L2Star => Dd::ONE - Dd::mul_f64(x, x),
+                // 1 + a/2 - a^2/2
+                L2Kind::Centered => {
+                    let a = dist_half(x);
+                    Dd::ONE + (a - a * a).scale(0.5)
+                }
+                L2Kind::WrapAround => Dd::ZERO,
+                // 5/3 - a/4 - a^2/4
+                L2Kind::Mixture => {
+                    let a = dist_half(x);
+                    five_thirds - (a + a * a).scale(0.25)
+                }
+            };
+            prod = prod * f;
+        }
+        s.add_dd(prod);
+    }
+    s.value()
+}
+
+/// Diagonal term `q(x, x)` in double-double.
+fn diagonal_term(p: &[f64], kind: L2Kind) -> Dd {
+    let mut prod = Dd::ONE;
+    for &x in p {
+        let f = match kind {
+            L2Kind::L2Star => Dd::ONE - Dd::from(x),
+            L2Kind::Centered => Dd::ONE + dist_half(x),
+            L2Kind::WrapAround => Dd::from(1.5),
+            L2Kind::Mixture => Dd::from(15.0 / 8.0) - dist_half(x).scale(0.5),
+        };
+        prod = prod * f;
+    }
+    prod
+}
+
+/// Rows per work unit of the double sum (fixed: the reduction tree does not
+/// depend on the thread count).
+const ROW_BLOCK: usize = 32;
+
+/// `sum_{i,j} q(x_i, x_j)` = diagonal + 2 * upper triangle.
+fn double_sum(points: &PointSet, kind: L2Kind, parallel: bool) -> Dd {
+    let n = points.n();
+    let d = points.d();
+    // Column-major copies and per-point precomputed parts.
+    let cols: Vec<Vec<f64>> = (0..d).map(|k| points.column(k)).collect();
+    // u = first operand (depends on i), v = second (depends on j).
+    let (us, vs): (Vec<Vec<f64>>, Vec<Vec<f64>>) = cols
+        .iter()
+        .map(|c| {
+            let a: Vec<f64> = c.iter().map(|&x| (x - 0.5).abs()).collect();
+            match kind {
+                L2Kind::L2Star => {
+                    let u: Vec<f64> = c.iter().map(|&x| 1.0 - x).collect();
+                    (u.clone(), u)
+                }
+                L2Kind::Centered => (
+                    a.iter().map(|&a| 1.0 + 0.5 * a).collect(),
+                    a.iter().map(|&a| 0.5 * a).collect(),
+                ),
+                L2Kind::WrapAround => (vec![], vec![]),
+                L2Kind::Mixture => (
+                    a.iter().map(|&a| 15.0 / 8.0 - 0.25 * a).collect(),
+                    a.iter().map(|&a| -0.25 * a).collect(),
+                ),
+            }
+        })
+        .unzip();
+    let row = |i: usize, buf: &mut Vec<f64>| -> Dd {
+        let m = n - i - 1;
+        buf.clear();
+        buf.resize(m, 1.0);
+        for k in 0..d {
+            let c = &cols[k][i + 1..];
+            let xi = cols[k][i];
+            match kind {
+                L2Kind::L2Star => {
+                    let ui = us[k][i];
+                    for (b, &uj) in buf.iter_mut().zip(&vs[k][i + 1..]) {
+                        *b *= ui.min(uj);
+                    }
+                }
+                L2Kind::Centered => {
+                    let ui = us[k][i];
+                    for ((b, &vj), &xj) in buf.iter_mut().zip(&vs[k][i + 1..]).zip(c) {
+                        *b *= (ui + vj) - 0.5 * (xi - xj).abs();
+                    }
+                }
+                L2Kind::WrapAround => {
+                    for (b, &xj) in buf.iter_mut().zip(c) {
+                        let t = (xi - xj).abs();
+                        *b *= 1.5 - t * (1.0 - t);
+                    }
+                }
+                L2Kind::Mixture => {
+                    let ui = us[k][i];
+                    for ((b, &vj), &xj) in buf.iter_mut().zip(&vs[k][i + 1..]).zip(c) {
+                        let t = (xi - xj).abs();
+                        *b *= (ui + vj) + t * (0.5 * t - 0.75);
+                    }
+                }
+            }
+        }
+        compensated_sum(buf).scale(2.0) + diagonal_term(points.point(i), kind)
+    };
+    // Pair row i with row n-1-i so that every block has the same work.
+    let half = n.div_ceil(2);
+    let blocks = half.div_ceil(ROW_BLOCK);
+    let block = |b: usize| -> Dd {
+        let mut buf = Vec::with_capacity(n);
+        let mut s = DdSum::new();
+        for i in b * ROW_BLOCK..((b + 1) * ROW_BLOCK).min(half) {
+            s.add_dd(row(i, &mut buf));
+            let j = n - 1 - i;
+            if j != i {
+                s.add_dd(row(j, &mut buf));
+            }
+        }
+        s.value()
+    };
+    let parts: Vec<Dd> = if parallel {
+        use rayon::prelude::*;
+        (0..blocks).into_par_iter().map(block).collect()
+    } else {
+        (0..blocks).map(block).collect()
+    };
+    let mut total = DdSum::new();
+    for p in parts {
+        total.add_dd(p);
+    }
+    total.value()
+}
+
+/// Sum of `f64` terms with four compensated (two-sum) lanes, as a double-double.
+fn compensated_sum(xs: &[f64]) -> Dd {
+    const L: usize = 4;
+    let mut s = [0.0f64; L];
+    let mut c = [0.0f64; L];
+    let mut chunks = xs.chunks_exact(L);
+    for ch in &mut chunks {
+        for l in 0..L {
+            let (t, e) = two_sum(s[l], ch[l]);
+            s[l] = t;
+            c[l] += e;
+        }
+    }
+    let mut acc = DdSum::new();
+    for &x in chunks.remainder() {
+        acc.add(x);
+    }
+    for l in 0..L {
+        acc.add(s[l]);
+        acc.add(c[l]);
+    }
+    acc.value()
+}
+
+/// Fixed-point scale for the exact sweeps: `2^100`.
+const FIX_BITS: i32 = 100;
+
+/// `x * 2^100` truncated to an integer (exact for `x >= 2^-47`, error below
+/// `2^-100` otherwise).
+fn to_fix(x: f64) -> i128 {
+    (x * 2f64.powi(FIX_BITS)) as i128
+}
+
+/// A fixed-point integer (scale `2^100`) as a double-double.
+fn from_fix(q: i128) -> Dd {
+    let hi = q as f64;
+    let lo = (q - hi as i128) as f64;
+    Dd::new(hi, lo).scale(2f64.powi(-FIX_BITS))
+}
+
+/// Integer Fenwick tree over ranks, `K` values per node.
+struct Fenwick<const K: usize> {
+    t: Vec<[i128; K]>,
+}
+
+impl<const K: usize> Fenwick<K> {
+    fn new(n: usize) -> Self {
+        Fenwick {
+            t: vec![[0; K]; n + 1],
+        }
+    }
+    fn add(&mut self, rank: usize, v: &[i128; K], sign: i128) {
+        let mut i = rank + 1;
+        while i < self.t.len() {
+            for k in 0..K {
+                self.t[i][k] += sign * v[k];
+            }
+            i += i & i.wrapping_neg();
+        }
+    }
+    /// Sum over ranks `0..=rank`.
+    fn prefix(&self, rank: usize) -> [i128; K] {
+        let mut s = [0; K];
+        let mut i = rank + 1;
+        while i > 0 {
+            for k in 0..K {
+                s[k] += self.t[i][k];
+            }
+            i -= i & i.wrapping_neg();
+        }
+        s
+    }
+}
+
+/// Ranks of `v` among its sorted distinct values.
+fn ranks(v: &[f64]) -> (Vec<usize>, usize) {
+    let mut sorted = v.to_vec();
+    sorted.sort_by(f64::total_cmp);
+    sorted.dedup();
+    let r = v
+        .iter()
+        .map(|x| sorted.partition_point(|y| y < x))
+        .collect();
+    (r, sorted.len())
+}
+
+/// Indices sorted lexicographically by the coordinates (a total order, so
+/// the result does not depend on the input order).
+fn lex_order(points: &PointSet, parallel: bool) -> Vec<usize> {
+    let mut idx: Vec<usize> = (0..points.n()).collect();
+    let cmp = |&a: &usize, &b: &usize| {
+        let (p, q) = (points.point(a), points.point(b));
+        p.iter()
+            .zip(q)
+            .map(|(x, y)| x.total_cmp(y))
+            .find(|o| o.is_ne())
+            .unwrap_or(std::cmp::Ordering::Equal)
+    };
+    if parallel {
+        use rayon::prelude::*;
+        idx.par_sort_by(cmp);
+    } else {
+        idx.sort_by(cmp);
+    }
+    idx
+}
+
+/// L2-star in 2D: single sum and full double sum `sum_ij (1 - max x)(1 - max y)`
+/// by a sweep in `x` with a Fenwick tree over `y` ranks (`O(n log n)`).
+///
+/// For `j` before `i` in `x` order, `1 - max(x_i, x_j) = 1 - x_i` and
+/// `sum_j (1 - max(y_i, y_j)) = (1 - y_i) #{y_j <= y_i} + sum_{y_j > y_i} (1 - y_j)`;
+/// the counts and the sums of `y_j` are exact fixed-point integers.
+fn l2star_sweep_2d(points: &PointSet, parallel: bool) -> (Dd, Dd) {
+    let order = lex_order(points, parallel);
+    let ys = points.column(1);
+    let (ry, m) = ranks(&ys);
+    let mut fw = Fenwick::<2>::new(m);
+    let (mut tot_c, mut tot_y) = (0i128, 0i128);
+    let one = 1i128 << FIX_BITS;
+    let mut pairs = DdSum::new();
+    for &i in &order {
+        let p = points.point(i);
+        let [c_le, y_le] = fw.prefix(ry[i]);
+        let (c_gt, y_gt) = (tot_c - c_le, tot_y - y_le);
+        // (1 - y_i) c_le + (c_gt - sum y_gt)
+        let inner = (Dd::ONE - Dd::from(p[1])).scale(c_le as f64) + from_fix(c_gt * one - y_gt);
+        pairs.add_dd(((Dd::ONE - Dd::from(p[0])) * inner).scale(2.0));
+        pairs.add_dd(diagonal_term(p, L2Kind::L2Star));
+        let v = [1, to_fix(p[1])];
+        fw.add(ry[i], &v, 1);
+        tot_c += 1;
+        tot_y += v[1];
+    }
+    (single_sum(points, L2Kind::L2Star), pairs.value())
+}
+
+/// Per-point accumulators of the 3D divide and conquer (fixed point, scale 2^100):
+/// `[#Q1, sum_Q2 (1 - z_j), sum_Q3 (1 - y_j), sum_Q4 (1 - y_j)(1 - z_j)]`.
+type Acc3 = [i128; 4];
+
+/// L2-star in 3D by divide and conquer over the `x` order (CDQ) with a
+/// sweep in `y` and a Fenwick tree over `z` ranks: `O(n log^2 n)`.
+///
+/// For `j` before `i` in `x` order the pair term is `(1 - x_i)` times
+/// `(1 - max(y_i, y_j)) (1 - max(z_i, z_j))`, split into the four quadrants
+/// of `(y_j <= y_i, z_j <= z_i)`; every quadrant sum is an exact integer.
+fn l2star_cdq_3d(points: &PointSet, parallel: bool) -> (Dd, Dd) {
+    let order = lex_order(points, parallel);
+    let n = order.len();
+    let ys: Vec<f64> = order.iter().map(|&i| points.point(i)[1]).collect();
+    let zs: Vec<f64> = order.iter().map(|&i| points.point(i)[2]).collect();
+    let (rz, m) = ranks(&zs);
+    let fy: Vec<i128> = ys.iter().map(|&y| to_fix(y)).collect();
+    let fz: Vec<i128> = zs.iter().map(|&z| to_fix(z)).collect();
+    let fyz: Vec<i128> = ys
+        .iter()
+        .zip(&zs)
+        .map(|(&y, &z)| {
+            let p = Dd::mul_f64(y, z);
+            to_fix(p.hi) + to_fix(p.lo)
+        })
+        .collect();
+    let mut acc: Vec<Acc3> = vec![[0; 4]; n];
+    let mut fw = Fenwick::<4>::new(m);
+    let mut fw_all = Fenwick::<4>::new(m);
+    // Recursion on index ranges, iteratively (explicit stack) to avoid deep recursion.
+    let mut stack = vec![(0usize, n)];
+    let one = 1i128 << FIX_BITS;
+    while let Some((lo, hi)) = stack.pop() {
+        if hi - lo < 2 {
+            continue;
+        }
+        let mid = (lo + hi) / 2;
+        stack.push((lo, mid));
+        stack.push((mid, hi));
+        // Cross pairs: j in [lo, mid), i in [mid, hi).
+        let mut left: Vec<usize> = (lo..mid).collect();
+        let mut right: Vec<usize> = (mid..hi).collect();
+        left.sort_by(|&a, &b| ys[a].total_cmp(&ys[b]));
+        right.sort_by(|&a, &b| ys[a].total_cmp(&ys[b]));
+        let val = |j: usize| [1i128, fy[j], fz[j], fyz[j]];
+        let mut all = [0i128; 4];
+        for &j in &left {
+            fw_all.add(rz[j], &val(j), 1);
+            let v = val(j);
+            for k in 0..4 {
+                all[k] += v[k];
+            }
+        }
+        let mut ins = [0i128; 4];
+        let mut li = 0;
+        for &i in &right {
+            while li < left.len() && ys[left[li]] <= ys[i] {
+                let j = left[li];
+                fw.add(rz[j], &val(j), 1);
+                let v = val(j);
+                for k in 0..4 {
+                    ins[k] += v[k];
+                }
+                li += 1;
+            }
+            let q1 = fw.prefix(rz[i]); // y<=, z<=
+            let zle = fw_all.prefix(rz[i]); // any y, z<=
+            let q2: Vec<i128> = (0..4).map(|k| ins[k] - q1[k]).collect(); // y<=, z>
+            let q3: Vec<i128> = (0..4).map(|k| zle[k] - q1[k]).collect(); // y>, z<=
+            let q4: Vec<i128> = (0..4).map(|k| all[k] - ins[k] - zle[k] + q1[k]).collect();
+            let a = &mut acc[i];
+            a[0] += q1[0];
+            a[1] += q2[0] * one - q2[2];
+            a[2] += q3[0] * one - q3[1];
+            a[3] += q4[0] * one - q4[1] - q4[2] + q4[3];
+        }
+        for &j in &left[..li] {
+            fw.add(rz[j], &val(j), -1);
+        }
+        for &j in &left {
+            fw_all.add(rz[j], &val(j), -1);
+        }
+    }
+    let mut pairs = DdSum::new();
+    for (pos, &i) in order.iter().enumerate() {
+        let p = points.point(i);
+        let a = &acc[pos];
+        let uy = Dd::ONE - Dd::from(p[1]);
+        let uz = Dd::ONE - Dd::from(p[2]);
+        let inner = (uy * uz).scale(a[0] as f64)
+            + uy * from_fix(a[1])
+            + uz * from_fix(a[2])
+            + from_fix(a[3]);
+        pairs.add_dd(((Dd::ONE - Dd::from(p[0])) * inner).scale(2.0));
+        pairs.add_dd(diagonal_term(p, L2Kind::L2Star));
+    }
+    (single_sum(points, L2Kind::L2Star), pairs.value())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use approx::assert_relative_eq;
+
+    fn lcg_points(n: usize, d: usize, seed: u64) -> PointSet {
+        let mut s = seed;
+        let data = (0..n * d)
+            .map(|_| {
+                s = s
+                    .wrapping_mul(6364136223846793005)
+                    .wrapping_add(1442695040888963407);
+                (s >> 11) as f64 / (1u64 << 53) as f64
+            })
+            .collect();
+        PointSet::new(data, d).unwrap()
+    }
+
+    /// Naive formula in plain f64, a second independent implementation.
+    fn naive(p: &PointSet, kind: L2Kind) -> f64 {
+        let (n, d) = (p.n() as f64, p.d() as i32);
+        let mut s1 = 0.0;
+        let mut s2 = 0.0;
+        for x in p.iter() {
+            s1 += x
+                .iter()
+                .map(|&x| {
+                    let a = (x - 0.5).abs();
+                    match kind {
+                        L2Kind::L2Star => 1.0 - x * x,
+                        L2Kind::Centered => 1.0 + 0.5 * a - 0.5 * a * a,
+                        L2Kind::WrapAround => 0.0,
+                        L2Kind::Mixture => 5.0 / 3.0 - 0.25 * a - 0.25 * a * a,
+                    }
+                })
+                .product::<f64>();
+            for y in p.iter() {
+                s2 += x
+                    .iter()
+                    .zip(y)
+                    .map(|(&x, &y)| {
+                        let (a, b, t) = ((x - 0.5).abs(), (y - 0.5).abs(), (x - y).abs());
+                        match kind {
+                            L2Kind::L2Star => 1.0 - x.max(y),
+                            L2Kind::Centered => 1.0 + 0.5 * a + 0.5 * b - 0.5 * t,
+                            L2Kind::WrapAround => 1.5 - t * (1.0 - t),
+                            L2Kind::Mixture => {
+                                15.0 / 8.0 - 0.25 * a - 0.25 * b - 0.75 * t + 0.5 * t * t
+                            }
+                        }
+                    })
+                    .product::<f64>();
+            }
+        }
+        match kind {
+            L2Kind::L2Star => 3f64.powi(-d) - 2f64.powi(1 - d) / n * s1 + s2 / (n * n),
+            L2Kind::Centered => (13.0f64 / 12.0).powi(d) - 2.0 / n * s1 + s2 / (n * n),
+            L2Kind::WrapAround => -(4.0f64 / 3.0).powi(d) + s2 / (n * n),
+            L2Kind::Mixture => (19.0f64 / 12.0).powi(d) - 2.0 / n * s1 + s2 / (n * n),
+        }
+    }
+
+    const KINDS: [L2Kind; 4] = [
+        L2Kind::L2Star,
+        L2Kind::Centered,
+        L2Kind::WrapAround,
+        L2Kind::Mixture,
+    ];
+
+    #[test]
+    fn agrees_with_naive() {
+        for d in 1..5 {
+            let p = lcg_points(37, d, d as u64);
+            for kind in KINDS {
+                let v = l2_discrepancy(&p, kind, Par::Seq).unwrap().squared();
+                // naive f64 loses ~1e-13 relative at this size
+                assert_relative_eq!(v, naive(&p, kind), max_relative = 1e-10);
+            }
+        }
+    }
+
+    #[test]
+    fn fast_sweeps_match_double_sum() {
+        for d in [2, 3] {
+            let mut p = lcg_points(300, d, 7).into_data();
+            // ties in every coordinate
+            p[3 * d] = p[0];
+            p[5 * d + 1] = p[1];
+            let first = p[0..d].to_vec();
+            p[8 * d..9 * d].copy_from_slice(&first);
+            p[9 * d + d - 1] = 1.0;
+            p[10 * d] = 0.0;
+            let p = PointSet::new(p, d).unwrap();
+            let f = l2_discrepancy_with(&p, L2Kind::L2Star, Par::Seq, L2Method::Auto).unwrap();
+            let s = l2_discrepancy_with(&p, L2Kind::L2Star, Par::Seq, L2Method::DoubleSum).unwrap();
+            assert_relative_eq!(f.squared(), s.squared(), max_relative = 1e-13);
+        }
+    }
+
+    #[test]
+    fn thread_count_invariant() {
+        let p = lcg_points(3000, 3, 11);
+        for kind in KINDS {
+            for method in [L2Method::Auto, L2Method::DoubleSum] {
+                let a = l2_discrepancy_with(&p, kind, Par::Seq, method).unwrap();
+                let b = l2_discrepancy_with(&p, kind, Par::threads_n(2), method).unwrap();
+                let c = l2_discrepancy_with(&p, kind, Par::threads_n(3), method).unwrap();
+                assert_eq!(a.squared_dd, b.squared_dd);
+                assert_eq!(a.squared_dd, c.squared_dd);
+            }
+        }
+    }
+}
