@@ -13,10 +13,16 @@
 //! ```
 #![warn(missing_docs)]
 
+pub mod curve;
+pub mod ergodic;
 mod error;
 pub mod l2;
 mod points;
+mod polyline;
 
+pub use curve::{curve_discrepancy, curve_star_exact_2d, CurveBounds, CurveMeasure, CurveOptions};
+pub use ergodic::{ergodic_points, ergodic_polyline, ErgodicParams};
 pub use error::DiscrepancyError;
 pub use l2::{l2_discrepancy, l2_discrepancy_with, L2Discrepancy, L2Kind, L2Method};
 pub use points::PointSet;
+pub use polyline::Polyline;

@@ -18,6 +18,7 @@
 
 pub use ldc_core as core;
 pub use ldc_cube as cube;
+pub use ldc_discrepancy as discrepancy;
 
 pub mod cli;
 
