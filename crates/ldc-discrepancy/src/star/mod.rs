@@ -171,6 +171,15 @@ fn exact_warm(p: &Pts, par: Par, deadline: Option<Instant>) -> Result<StarResult
     exact::exact_dem(p, par, deadline, 0.0)
 }
 
+/// [`star_discrepancy`] of the crate's validated [`crate::PointSet`].
+pub fn star_discrepancy_set(
+    points: &crate::PointSet,
+    opts: &StarOptions,
+) -> Result<StarReport, StarError> {
+    let rows: Vec<&[f64]> = points.iter().collect();
+    star_discrepancy(&rows, opts)
+}
+
 /// Brute force over the whole critical grid, `O(n^(d+1))`: a reference for
 /// tests on tiny sets (a few dozen points in d <= 3). Same result as
 /// [`star_exact`].
