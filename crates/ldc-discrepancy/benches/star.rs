@@ -1,0 +1,73 @@
+//! Star discrepancy benches on unscrambled Halton sets (from the origin).
+//!
+//! Default sizes are small so `cargo bench` stays quick; the reference sizes
+//! (d=2 n=16384, d=3 n=4096, d=4 n=1000, d=5 n=1000, d=8 n=128) run with
+//! `STAR_BENCH_FULL=1`. Compare with Wahlstrom's DEM C code run on the same
+//! Halton files side by side (see the issue note).
+#![allow(missing_docs)]
+
+use criterion::{criterion_group, criterion_main, Criterion};
+use ldc_core::Par;
+use ldc_discrepancy::star::{star_bounds, star_exact, BoundsOptions};
+use std::hint::black_box;
+use std::time::Duration;
+
+const PRIMES: [u64; 8] = [2, 3, 5, 7, 11, 13, 17, 19];
+
+fn radical_inverse(mut i: u64, b: u64) -> f64 {
+    let inv = 1.0 / b as f64;
+    let mut f = inv;
+    let mut r = 0.0;
+    while i > 0 {
+        r += (i % b) as f64 * f;
+        i /= b;
+        f *= inv;
+    }
+    r
+}
+
+fn halton(n: usize, d: usize) -> Vec<Vec<f64>> {
+    (0..n as u64)
+        .map(|i| (0..d).map(|k| radical_inverse(i, PRIMES[k])).collect())
+        .collect()
+}
+
+fn exact(c: &mut Criterion) {
+    let full = std::env::var_os("STAR_BENCH_FULL").is_some();
+    let sizes: &[(usize, usize)] = if full {
+        &[(2, 16384), (3, 4096), (4, 1000), (5, 1000), (8, 128)]
+    } else {
+        &[(2, 4096), (3, 1024), (4, 256)]
+    };
+    let mut g = c.benchmark_group("star_exact");
+    g.sample_size(10).measurement_time(Duration::from_secs(3));
+    for &(d, n) in sizes {
+        let p = halton(n, d);
+        for (name, par) in [("seq", Par::Seq), ("2threads", Par::threads_n(2))] {
+            g.bench_function(format!("halton_d{d}_n{n}_{name}"), |b| {
+                b.iter(|| black_box(star_exact(&p, par, None).unwrap().value))
+            });
+        }
+    }
+    g.finish();
+}
+
+fn bounds(c: &mut Criterion) {
+    let mut g = c.benchmark_group("star_bounds");
+    g.sample_size(10).measurement_time(Duration::from_secs(3));
+    let p = halton(1000, 3);
+    g.bench_function("halton_d3_n1000_gap0.01", |b| {
+        b.iter(|| {
+            let o = BoundsOptions {
+                gap: 0.01,
+                par: Par::threads_n(2),
+                ..BoundsOptions::default()
+            };
+            black_box(star_bounds(&p, &o).unwrap().upper)
+        })
+    });
+    g.finish();
+}
+
+criterion_group!(benches, exact, bounds);
+criterion_main!(benches);
