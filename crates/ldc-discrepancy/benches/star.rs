@@ -4,7 +4,7 @@
 //! (d=2 n=16384, d=3 n=4096, d=4 n=1000, d=5 n=1000, d=8 n=128) run with
 //! `STAR_BENCH_FULL=1`. Compare with Wahlstrom's DEM C code run on the same
 //! Halton files side by side (see the issue note).
-#![allow(missing_docs)]
+#![allow(missing_docs, clippy::unwrap_used)]
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use ldc_core::Par;

@@ -117,16 +117,15 @@ struct Ctx<'a> {
 impl Ctx<'_> {
     /// Upper bound of a cell; raises `low` with its corner values.
     fn evaluate(&self, c: &Cell, low: &mut Low) -> f64 {
-        let d = self.p.d;
         let mut open_b = c.base;
         let mut closed_a = c.base;
         for &i in &c.pts {
             let row = self.p.row(i as usize);
             let mut lt_b = true;
             let mut le_a = true;
-            for k in 0..d {
-                lt_b &= row[k] < c.b[k];
-                le_a &= row[k] <= c.a[k];
+            for ((&x, &b), &a) in row.iter().zip(&c.b).zip(&c.a) {
+                lt_b &= x < b;
+                le_a &= x <= a;
             }
             open_b += usize::from(lt_b);
             closed_a += usize::from(le_a);

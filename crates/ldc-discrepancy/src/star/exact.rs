@@ -404,6 +404,7 @@ impl Dem<'_> {
         }
     }
 
+    #[allow(clippy::needless_range_loop)] // tables indexed by axis and by count
     /// Recover the corner attaining `target` in a cell (run rarely: only when
     /// a thread's best improves). Same dynamic programme with choices kept.
     fn cell_box(

@@ -50,6 +50,6 @@ impl Rng {
 
     /// Uniform integer in `0..m` (`m >= 1`).
     pub fn below(&mut self, m: usize) -> usize {
-        ((self.next_u64() >> 32) * m as u64 >> 32) as usize
+        (((self.next_u64() >> 32) * m as u64) >> 32) as usize
     }
 }
