@@ -25,6 +25,7 @@ pub use ldc_fair as fairness;
 pub use ldc_metric as metric;
 
 pub mod fair;
+pub use ldc_discrepancy as discrepancy;
 
 pub mod cli;
 pub mod coverage;
