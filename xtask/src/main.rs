@@ -2,6 +2,7 @@
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
 mod cube;
+mod discrepancy;
 mod figures;
 #[allow(dead_code)] // panels used by figures as the sections land
 mod plot;

@@ -20,11 +20,22 @@ pub struct Claim {
     pub pass: bool,
 }
 
+/// A figure in the report.
+#[derive(Clone, Debug)]
+pub struct FigureRef {
+    /// PNG path relative to the report directory.
+    pub png: String,
+    /// What it shows.
+    pub caption: String,
+}
+
 /// Claims collected so far.
 #[derive(Default)]
 pub struct Report {
     /// All claims in order.
     pub claims: Vec<Claim>,
+    /// Figures in order.
+    pub figures: Vec<FigureRef>,
     section: String,
 }
 
@@ -88,6 +99,12 @@ impl Report {
                 if c.pass { "pass" } else { "**FAIL**" }
             );
         }
+        if !self.figures.is_empty() {
+            let _ = writeln!(s, "\n## Figures\n");
+            for f in &self.figures {
+                let _ = writeln!(s, "**{}**\n\n![{}]({})\n", f.caption, f.caption, f.png);
+            }
+        }
         let n = self.claims.len();
         let f = self.failures();
         let _ = writeln!(
@@ -103,9 +120,89 @@ impl Report {
         s
     }
 
-    /// Write `report.md` into `dir`.
+    /// HTML text of the report, with the PNGs embedded (data URIs), so the
+    /// file stands alone.
+    pub fn html(&self, dir: &Path, title: &str, notes: &[String]) -> String {
+        let esc = |t: &str| t.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;");
+        let mut s = String::new();
+        let _ = writeln!(
+            s,
+            "<!doctype html><html><head><meta charset=\"utf-8\"><title>{0}</title><style>\
+             body{{font-family:sans-serif;max-width:1250px;margin:2em auto;}}\
+             table{{border-collapse:collapse;width:100%;margin-bottom:1em}}\
+             td,th{{border:1px solid #ccc;padding:4px 6px;font-size:13px;vertical-align:top}}\
+             th{{background:#f0f0f0}} .pass{{color:#1a7f37;font-weight:bold}} .fail{{color:#c00;font-weight:bold}}\
+             img{{max-width:100%;border:1px solid #ddd}}</style></head><body><h1>{0}</h1>",
+            esc(title)
+        );
+        for n in notes {
+            let _ = writeln!(s, "<p>{}</p>", esc(n));
+        }
+        let mut current = String::new();
+        for c in &self.claims {
+            if c.section != current {
+                if !current.is_empty() {
+                    let _ = writeln!(s, "</table>");
+                }
+                current = c.section.clone();
+                let _ = writeln!(
+                    s,
+                    "<h2>{}</h2><table><tr><th>claim</th><th>source</th><th>measured</th><th>threshold</th><th>result</th></tr>",
+                    esc(&current)
+                );
+            }
+            let _ = writeln!(
+                s,
+                "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td class=\"{}\">{}</td></tr>",
+                esc(&c.claim),
+                esc(&c.source),
+                esc(&c.measured),
+                esc(&c.threshold),
+                if c.pass { "pass" } else { "fail" },
+                if c.pass { "pass" } else { "FAIL" }
+            );
+        }
+        if !current.is_empty() {
+            let _ = writeln!(s, "</table>");
+        }
+        let n = self.claims.len();
+        let f = self.failures();
+        let _ = writeln!(s, "<h2>Summary: {} of {n} claims pass{}</h2>", n - f, if f > 0 { format!(", {f} FAIL") } else { String::new() });
+        if !self.figures.is_empty() {
+            let _ = writeln!(s, "<h2>Figures</h2>");
+            for fig in &self.figures {
+                let data = std::fs::read(dir.join(&fig.png)).unwrap_or_default();
+                let _ = writeln!(
+                    s,
+                    "<figure><img alt=\"{0}\" src=\"data:image/png;base64,{1}\"><figcaption>{0}</figcaption></figure>",
+                    esc(&fig.caption),
+                    base64(&data)
+                );
+            }
+        }
+        let _ = writeln!(s, "</body></html>");
+        s
+    }
+
+    /// Write `report.md` and `report.html` into `dir`.
     pub fn write(&self, dir: &Path, title: &str, notes: &[String]) -> std::io::Result<()> {
         std::fs::create_dir_all(dir)?;
-        std::fs::write(dir.join("report.md"), self.markdown(title, notes))
+        std::fs::write(dir.join("report.md"), self.markdown(title, notes))?;
+        std::fs::write(dir.join("report.html"), self.html(dir, title, notes))
     }
+}
+
+/// Standard base64 (RFC 4648) of `data`.
+pub fn base64(data: &[u8]) -> String {
+    const T: &[u8; 64] = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    let mut o = String::with_capacity(data.len().div_ceil(3) * 4);
+    for c in data.chunks(3) {
+        let b = [c[0], *c.get(1).unwrap_or(&0), *c.get(2).unwrap_or(&0)];
+        let n = (u32::from(b[0]) << 16) | (u32::from(b[1]) << 8) | u32::from(b[2]);
+        o.push(T[(n >> 18) as usize & 63] as char);
+        o.push(T[(n >> 12) as usize & 63] as char);
+        o.push(if c.len() > 1 { T[(n >> 6) as usize & 63] as char } else { '=' });
+        o.push(if c.len() > 2 { T[n as usize & 63] as char } else { '=' });
+    }
+    o
 }
