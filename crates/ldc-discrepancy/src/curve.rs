@@ -103,7 +103,7 @@ fn seg_len(curve: &Polyline, s: usize, lo: &[f64], hi: &[f64], open: bool) -> f6
     let (a, b) = (curve.start(s), curve.end(s));
     if open {
         for i in 0..a.len() {
-            if a[i] == b[i] && (a[i] <= lo[i] || a[i] >= hi[i]) {
+            if same(a[i], b[i]) && (a[i] <= lo[i] || a[i] >= hi[i]) {
                 return 0.0;
             }
             if lo[i] >= hi[i] {
@@ -127,6 +127,13 @@ fn frac_in_box(curve: &Polyline, lo: &[f64], hi: &[f64], open: bool) -> f64 {
         }
     }
     s.value().to_f64() / curve.length()
+}
+
+/// Exact equality of coordinates: the geometry here needs exact ties (a
+/// segment lying in a box face), not a tolerance.
+#[allow(clippy::float_cmp)]
+fn same(a: f64, b: f64) -> bool {
+    a == b
 }
 
 fn total_order(a: &f64, b: &f64) -> Ordering {
@@ -174,7 +181,8 @@ fn line_sweeps(curve: &Polyline, parallel: bool) -> f64 {
         .collect();
     xs.sort_by(total_order);
     xs.dedup();
-    let has_vertical = |a: f64| (0..n).any(|s| curve.start(s)[0] == a && curve.end(s)[0] == a);
+    let has_vertical =
+        |a: f64| (0..n).any(|s| same(curve.start(s)[0], a) && same(curve.end(s)[0], a));
     par_max(xs.len(), parallel, |ia| {
         let a = xs[ia];
         let mut best = sweep_b(curve, a, false);
@@ -199,7 +207,7 @@ fn sweep_b(curve: &Polyline, a: f64, open_a: bool) -> f64 {
     let mut ev: Vec<Event> = Vec::with_capacity(2 * n);
     for s in 0..n {
         let (p, q) = (curve.start(s), curve.end(s));
-        if open_a && p[0] == a && q[0] == a {
+        if open_a && same(p[0], a) && same(q[0], a) {
             continue;
         }
         let Some((t0, t1)) = clip_interval(p, q, &[0.0, 0.0], &[a, 1.0]) else {

@@ -355,6 +355,7 @@ struct Fenwick<const K: usize> {
     t: Vec<[i128; K]>,
 }
 
+#[allow(clippy::needless_range_loop)]
 impl<const K: usize> Fenwick<K> {
     fn new(n: usize) -> Self {
         Fenwick {

@@ -1,4 +1,10 @@
 //! Curve discrepancy: analytic cases, brute force, certified bounds, properties.
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::panic,
+    clippy::needless_range_loop
+)]
 
 use ldc_core::Par;
 use ldc_cube::{CubeCurve, Direction};

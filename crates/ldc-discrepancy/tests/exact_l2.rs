@@ -1,4 +1,10 @@
 //! The L2 family against exact rational arithmetic (integer numerators over
+#![allow(
+    clippy::unwrap_used,
+    clippy::expect_used,
+    clippy::panic,
+    clippy::needless_range_loop
+)]
 //! per-axis common denominators, combined in `BigRational`), on Halton sets.
 
 mod common;
