@@ -1,15 +1,35 @@
 //! # ldc-discrepancy: how uniform is a point set or a curve?
 //!
-//! Modules (filled by issues 5 and 6):
-//! * L2 family of point sets (Warnock L2-star, centered, wrap-around, mixture);
-//! * the ergodic metric of Mathew and Mezic, for points and polylines;
-//! * star and extreme discrepancy of curves (paper eq. 8);
-//! * the L-infinity star discrepancy of point sets (paper eq. 1), in `star`.
+//! * [`l2`]: the L2 family of point sets (Warnock's L2-star, Hickernell's
+//!   centered, wrap-around and mixture discrepancies) with the definitions of
+//!   `scipy.stats.qmc.discrepancy`, accurate to about `1e-15` relative
+//!   (double-double constants, single sums and reductions; i-j symmetry),
+//!   bitwise independent of the thread count; L2-star in `O(n log n)` (2D)
+//!   and `O(n log^2 n)` (3D).
+//! * [`ergodic`]: the ergodic metric of Mathew and Mezic with the paper's
+//!   weights, for point sets and (exactly, per segment) for polylines.
+//! * [`curve`]: star and extreme discrepancy of polylines (paper eq. 8):
+//!   exact star discrepancy in 2D, certified `[lower, upper]` in any `d`.
+//! * `star` (issue 6): the L-infinity star discrepancy of point sets (eq. 1).
+//!
+//! Inputs are validated once: [`PointSet`] (row-major `n x d` in `[0,1]^d`)
+//! and [`Polyline`]; every error is a [`DiscrepancyError`]. Threads are
+//! explicit ([`ldc_core::Par`]).
 //!
 //! ```
-//! use ldc_discrepancy::PointSet;
-//! let p = PointSet::new(vec![0.25, 0.75, 0.75, 0.25], 2).unwrap();
-//! assert_eq!(p.n(), 2);
+//! use ldc_core::Par;
+//! use ldc_discrepancy::*;
+//! // Points: the four centres of the quadrants.
+//! let p = PointSet::new(vec![0.25, 0.25, 0.25, 0.75, 0.75, 0.25, 0.75, 0.75], 2).unwrap();
+//! let cd = l2_discrepancy(&p, L2Kind::Centered, Par::Seq).unwrap();
+//! assert!(cd.squared() > 0.0 && cd.scipy() == cd.squared()); // scipy reports CD squared
+//! // A curve: the diagonal of the square has star discrepancy exactly 1/4.
+//! let diag = Polyline::from_vertices(&PointSet::new(vec![0.0, 0.0, 1.0, 1.0], 2).unwrap()).unwrap();
+//! let d = curve_discrepancy(&diag, CurveMeasure::Star, CurveOptions::default()).unwrap();
+//! assert!(d.exact && (d.upper - 0.25).abs() < 1e-15);
+//! // Its ergodic metric (k_i in 0..9): the reference value.
+//! let phi2 = ergodic_polyline(&diag, ErgodicParams::default(), Par::Seq).unwrap();
+//! assert!((phi2 - 0.25336390784746216).abs() < 1e-15);
 //! ```
 #![warn(missing_docs)]
 
@@ -20,7 +40,9 @@ pub mod l2;
 mod points;
 mod polyline;
 
-pub use curve::{curve_discrepancy, curve_star_exact_2d, CurveBounds, CurveMeasure, CurveOptions};
+pub use curve::{
+    curve_bounds, curve_discrepancy, curve_star_exact_2d, CurveBounds, CurveMeasure, CurveOptions,
+};
 pub use ergodic::{ergodic_points, ergodic_polyline, ErgodicParams};
 pub use error::DiscrepancyError;
 pub use l2::{l2_discrepancy, l2_discrepancy_with, L2Discrepancy, L2Kind, L2Method};
