@@ -95,10 +95,10 @@ fn curves(c: &mut Criterion) {
         });
     }
     let c3 = CubeCurve::<3>::class_a(Direction::golden()).unwrap();
-    for length in [100.0, 1000.0] {
+    for (length, gap) in [(100.0, 1e-3)] {
         let p3 = polyline(&c3, length);
         let opts = |par| CurveOptions {
-            gap: 1e-4,
+            gap,
             budget: 200_000_000,
             par,
         };
@@ -111,7 +111,7 @@ fn curves(c: &mut Criterion) {
             r.evaluations
         );
         for (tn, par) in [("seq", Par::Seq), ("2threads", Par::threads_n(2))] {
-            g.bench_function(format!("certified_3d_L{length}_gap1e-4_{tn}"), |b| {
+            g.bench_function(format!("certified_3d_L{length}_gap{gap:e}_{tn}"), |b| {
                 b.iter(|| curve_bounds(&p3, CurveMeasure::Star, opts(par)).unwrap())
             });
         }

@@ -117,18 +117,6 @@ fn seg_len(curve: &Polyline, s: usize, lo: &[f64], hi: &[f64], open: bool) -> f6
     }
 }
 
-/// `l([lo, hi]) / L`, compensated.
-fn frac_in_box(curve: &Polyline, lo: &[f64], hi: &[f64], open: bool) -> f64 {
-    let mut s = DdSum::new();
-    for i in 0..curve.segments() {
-        let l = seg_len(curve, i, lo, hi, open);
-        if l > 0.0 {
-            s.add(l);
-        }
-    }
-    s.value().to_f64() / curve.length()
-}
-
 /// Exact equality of coordinates: the geometry here needs exact ties (a
 /// segment lying in a box face), not a tolerance.
 #[allow(clippy::float_cmp)]
@@ -389,6 +377,10 @@ struct Cell {
     r_lo: Vec<f64>,
     r_hi: Vec<f64>,
     upper: f64,
+    /// Total length of the segments inside every box of the cell.
+    base: f64,
+    /// Segments that may be partly inside some box of the cell.
+    active: Vec<u32>,
 }
 
 impl PartialEq for Cell {
@@ -425,21 +417,78 @@ impl Ord for Cell {
     }
 }
 
+/// Parameter interval of segment `s` inside the box `[lo, hi]`; with `open`
+/// the box is open (on its lower faces too when `open_lo`), which only
+/// matters for axis-parallel pieces lying in a face.
+fn seg_clip(
+    curve: &Polyline,
+    s: usize,
+    lo: &[f64],
+    hi: &[f64],
+    open: bool,
+    open_lo: bool,
+) -> Option<(f64, f64)> {
+    let (a, b) = (curve.start(s), curve.end(s));
+    if open {
+        for i in 0..a.len() {
+            if lo[i] >= hi[i] && (open_lo || hi[i] <= 0.0) {
+                return None;
+            }
+            if same(a[i], b[i]) && (a[i] >= hi[i] || (open_lo && a[i] <= lo[i])) {
+                return None;
+            }
+        }
+    }
+    clip_interval(a, b, lo, hi)
+}
+
 /// Evaluate a cell: its certified upper bound and the best attained value
-/// (the lower-bound candidate).
-fn eval_cell(curve: &Polyline, cell: &mut Cell) -> f64 {
+/// (the lower-bound candidate). Segments inside every box of the cell move
+/// to `base`, segments outside every box are dropped: children only look
+/// at the rest, so small cells are cheap.
+fn eval_cell(curve: &Polyline, cell: &mut Cell, extreme: bool) -> f64 {
     let d = curve.d();
     // largest box: [c_lo, r_hi] closed; smallest: (c_hi, r_lo) open
-    let lmax = frac_in_box(curve, &cell.c_lo, &cell.r_hi, false);
+    let empty = (0..d).any(|i| cell.c_hi[i] >= cell.r_lo[i] && (extreme || cell.r_lo[i] <= 0.0));
+    let mut lmax = DdSum::new();
+    let mut lmin = DdSum::new();
+    lmax.add(cell.base);
+    lmin.add(cell.base);
+    let mut base = DdSum::new();
+    base.add(cell.base);
+    let mut keep = Vec::with_capacity(cell.active.len());
+    for &s in &cell.active {
+        let si = s as usize;
+        let len = curve.segment_length(si);
+        let Some((t0, t1)) = clip_interval(curve.start(si), curve.end(si), &cell.c_lo, &cell.r_hi)
+        else {
+            continue; // outside every box of the cell
+        };
+        lmax.add((t1 - t0) * len);
+        if !empty {
+            if let Some((u0, u1)) = seg_clip(curve, si, &cell.c_hi, &cell.r_lo, true, extreme) {
+                if u0 <= 0.0 && u1 >= 1.0 {
+                    lmin.add(len);
+                    base.add(len); // inside every box of the cell
+                    continue;
+                }
+                lmin.add((u1 - u0) * len);
+            }
+        }
+        keep.push(s);
+    }
+    cell.active = keep;
+    cell.base = base.value().to_f64();
+    let ltot = curve.length();
+    let lmax = lmax.value().to_f64() / ltot;
     let vmax: f64 = (0..d)
         .map(|i| (cell.r_hi[i] - cell.c_lo[i]).max(0.0))
         .product();
-    let empty = (0..d).any(|i| cell.c_hi[i] >= cell.r_lo[i]);
     let (lmin, vmin) = if empty {
         (0.0, 0.0)
     } else {
         (
-            frac_in_box(curve, &cell.c_hi, &cell.r_lo, true),
+            lmin.value().to_f64() / ltot,
             (0..d).map(|i| cell.r_lo[i] - cell.c_hi[i]).product(),
         )
     };
@@ -448,6 +497,123 @@ fn eval_cell(curve: &Polyline, cell: &mut Cell) -> f64 {
     if !empty {
         attained = attained.max((lmin - vmin).abs());
     }
+    attained
+}
+
+/// Star cells with an exact sweep in the last coordinate: the cell
+/// brackets the first `d - 1` corner coordinates (`A- <= A <= A+`), and for
+/// every `z` the bounds
+/// `l([0,A-) x [0,z))/L - V+ z <= F(A, z) <= l([0,A+] x [0,z])/L - V- z`
+/// (`V = prod A_i`) are piecewise linear in `z`, so their extremes over
+/// `z in [0,1]` are found exactly at the breakpoints (one-sided limits at
+/// steps). Far fewer cells than bracketing all `d` coordinates.
+fn eval_cell_star_sweep(curve: &Polyline, cell: &mut Cell) -> f64 {
+    let d = curve.d();
+    let k = d - 1;
+    let ltot = curve.length();
+    let vmin: f64 = cell.r_lo[..k].iter().product();
+    let vmax: f64 = cell.r_hi[..k].iter().product();
+    let mut hi_box = cell.r_hi.clone();
+    hi_box[k] = 1.0;
+    let mut lo_box = cell.r_lo.clone();
+    lo_box[k] = 1.0;
+    let zero = vec![0.0; d];
+    let empty = cell.r_lo[..k].iter().any(|&x| x <= 0.0);
+    let mut ev_max: Vec<Event> = Vec::with_capacity(2 * cell.active.len());
+    let mut ev_min: Vec<Event> = Vec::with_capacity(2 * cell.active.len());
+    let mut keep = Vec::with_capacity(cell.active.len());
+    let push = |ev: &mut Vec<Event>, s: usize, t0: f64, t1: f64| {
+        let (p, q) = (curve.start(s), curve.end(s));
+        let len = (t1 - t0) * curve.segment_length(s);
+        let z0 = p[k] + t0 * (q[k] - p[k]);
+        let z1 = p[k] + t1 * (q[k] - p[k]);
+        let (lo, hi) = if z0 <= z1 { (z0, z1) } else { (z1, z0) };
+        if hi > lo {
+            let sl = len / (hi - lo);
+            ev.push(Event {
+                at: lo,
+                dslope: sl,
+                step: 0.0,
+            });
+            ev.push(Event {
+                at: hi,
+                dslope: -sl,
+                step: 0.0,
+            });
+        } else if len > 0.0 {
+            ev.push(Event {
+                at: lo,
+                dslope: 0.0,
+                step: len,
+            });
+        }
+    };
+    for &s in &cell.active {
+        let si = s as usize;
+        let Some((t0, t1)) = clip_interval(curve.start(si), curve.end(si), &zero, &hi_box) else {
+            continue;
+        };
+        keep.push(s);
+        push(&mut ev_max, si, t0, t1);
+        if !empty {
+            if let Some((u0, u1)) = seg_clip(curve, si, &zero, &lo_box, true, false) {
+                // open in the first k axes; the last axis is handled by one-sided limits
+                let (p, q) = (curve.start(si), curve.end(si));
+                let on_face = (0..k).any(|i| same(p[i], q[i]) && p[i] >= lo_box[i]);
+                if !on_face {
+                    push(&mut ev_min, si, u0, u1);
+                }
+            }
+        }
+    }
+    cell.active = keep;
+    // sweep: returns (max over z of (l/L - a z), max over z of (b z - l/L)) using
+    // one-sided values, and the attained |l/L - c z| for closed boxes.
+    let sweep = |ev: &mut Vec<Event>, use_open: bool| -> Vec<(f64, f64, f64)> {
+        ev.push(Event {
+            at: 1.0,
+            dslope: 0.0,
+            step: 0.0,
+        });
+        ev.push(Event {
+            at: 0.0,
+            dslope: 0.0,
+            step: 0.0,
+        });
+        ev.sort_by(|x, y| total_order(&x.at, &y.at));
+        let mut out = Vec::with_capacity(ev.len());
+        let mut l = DdSum::new();
+        let (mut slope, mut z, mut i) = (0.0, 0.0, 0);
+        while i < ev.len() {
+            let at = ev[i].at;
+            l.add(slope * (at - z));
+            z = at;
+            let before = l.value().to_f64() / ltot;
+            while i < ev.len() && ev[i].at.total_cmp(&at).is_eq() {
+                slope += ev[i].dslope;
+                l.add(ev[i].step);
+                i += 1;
+            }
+            let after = l.value().to_f64() / ltot;
+            out.push((z, if use_open { before } else { after }, after));
+        }
+        out
+    };
+    let mut upper = f64::NEG_INFINITY;
+    let mut attained = 0.0f64;
+    for (z, _, closed) in sweep(&mut ev_max, false) {
+        upper = upper.max(closed - vmin * z);
+        attained = attained.max((closed - vmax * z).abs());
+    }
+    if empty {
+        upper = upper.max(vmax);
+    } else {
+        for (z, open, _) in sweep(&mut ev_min, true) {
+            upper = upper.max(vmax * z - open);
+            attained = attained.max((open - vmin * z).abs());
+        }
+    }
+    cell.upper = upper;
     attained
 }
 
@@ -476,6 +642,8 @@ pub fn curve_bounds(
         r_lo: vec![0.0; d],
         r_hi: vec![1.0; d],
         upper: f64::INFINITY,
+        base: 0.0,
+        active: (0..curve.segments() as u32).collect(),
     };
     let root = if extreme {
         Cell {
@@ -486,6 +654,7 @@ pub fn curve_bounds(
         root
     };
     let par = options.par;
+    let sweep_last = !extreme && d >= 2;
     let run = || -> Result<CurveBounds, DiscrepancyError> {
         let mut heap = BinaryHeap::new();
         let mut lower = 0.0f64;
@@ -497,14 +666,18 @@ pub fn curve_bounds(
             // split and evaluate the batch
             let children: Vec<Cell> = batch
                 .into_iter()
-                .flat_map(|c| split(c, d, extreme))
+                .flat_map(|c| split(c, if sweep_last { d - 1 } else { d }, extreme))
                 .collect();
             let evaluated: Vec<(Cell, f64)> = if par.is_parallel() {
                 use rayon::prelude::*;
                 children
                     .into_par_iter()
                     .map(|mut c| {
-                        let a = eval_cell(curve, &mut c);
+                        let a = if sweep_last {
+                            eval_cell_star_sweep(curve, &mut c)
+                        } else {
+                            eval_cell(curve, &mut c, extreme)
+                        };
                         (c, a)
                     })
                     .collect()
@@ -512,7 +685,11 @@ pub fn curve_bounds(
                 children
                     .into_iter()
                     .map(|mut c| {
-                        let a = eval_cell(curve, &mut c);
+                        let a = if sweep_last {
+                            eval_cell_star_sweep(curve, &mut c)
+                        } else {
+                            eval_cell(curve, &mut c, extreme)
+                        };
                         (c, a)
                     })
                     .collect()

@@ -1,0 +1,34 @@
+//! Certified 3D curve star discrepancy: bounds and evaluation counts.
+#![allow(clippy::unwrap_used)]
+use ldc_core::Par;
+use ldc_cube::{CubeCurve, Direction};
+use ldc_discrepancy::{curve_bounds, CurveMeasure, CurveOptions, Polyline};
+
+fn main() {
+    let args: Vec<f64> = std::env::args()
+        .skip(1)
+        .map(|a| a.parse().unwrap())
+        .collect();
+    let (length, gap) = (args[0], args[1]);
+    let c3 = CubeCurve::<3>::class_a(Direction::golden()).unwrap();
+    let mut p = Polyline::new(3).unwrap();
+    for (i, s) in c3.polyline(length).unwrap().enumerate() {
+        p.push(s.a.as_slice(), s.b.as_slice(), i).unwrap();
+    }
+    let t = std::time::Instant::now();
+    let r = curve_bounds(
+        &p,
+        CurveMeasure::Star,
+        CurveOptions {
+            gap,
+            budget: 500_000_000,
+            par: Par::threads_n(2),
+        },
+    );
+    println!(
+        "L={length} segs={} gap={gap}: {:?} in {:?}",
+        p.segments(),
+        r,
+        t.elapsed()
+    );
+}
