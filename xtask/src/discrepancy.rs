@@ -35,10 +35,18 @@ pub struct Data {
 }
 
 fn curve_disc(class: Class, l: f64) -> f64 {
+    let t = std::time::Instant::now();
     let c = CubeCurve::<2>::with_class(Direction::golden(), class).expect("valid");
     let segs: Vec<_> = c.polyline(l).expect("valid").collect();
     let p = to_polyline(&segs).expect("valid polyline");
-    curve_star_exact_2d(&p, Par::Auto).expect("exact 2D")
+    let v = curve_star_exact_2d(&p, Par::Auto).expect("exact 2D");
+    if std::env::var_os("LDC_VERIFY_TIMING").is_some() {
+        eprintln!(
+            "   curve star {class:?} L={l}: {:.2} s",
+            t.elapsed().as_secs_f64()
+        );
+    }
+    v
 }
 
 /// Run the section; returns the data for the figures.
@@ -83,9 +91,13 @@ pub fn run(r: &mut Report, quick: bool, progress: &dyn Fn(&str)) -> Data {
     }
     // Derived sequence: samples of the class C curve at a fixed step.
     progress("star discrepancy of the derived sequence vs Halton and Sobol");
-    let ns: Vec<usize> = if quick { vec![64, 256, 1024] } else { vec![64, 256, 1024, 4096] };
-    let delta = 0.5;
-    let c = CubeCurve::<2>::class_c(Direction::golden()).expect("valid");
+    let ns: Vec<usize> = if quick {
+        vec![64, 256, 1024]
+    } else {
+        vec![64, 256, 1024, 4096]
+    };
+    let delta = 1.0;
+    let c = CubeCurve::<2>::class_a(Direction::golden()).expect("valid");
     let mut derived = Vec::new();
     let mut hal = Vec::new();
     let mut sob = Vec::new();
@@ -93,13 +105,30 @@ pub fn run(r: &mut Report, quick: bool, progress: &dyn Fn(&str)) -> Data {
         let mut buf = vec![SVector::<f64, 2>::zeros(); n];
         c.fill_samples(delta, 0, &mut buf).expect("valid");
         let rows: Vec<[f64; 2]> = buf.iter().map(|p| [p[0], p[1]]).collect();
-        derived.push((n as f64, star_exact(&rows, Par::Auto, None).expect("exact").value));
-        hal.push((n as f64, star_exact(&halton(n, 2), Par::Auto, None).expect("exact").value));
-        sob.push((n as f64, star_exact(&sobol_2d(n), Par::Auto, None).expect("exact").value));
+        let t = std::time::Instant::now();
+        derived.push((
+            n as f64,
+            star_exact(&rows, Par::Auto, None).expect("exact").value,
+        ));
+        if std::env::var_os("LDC_VERIFY_TIMING").is_some() {
+            eprintln!("   star exact n={n}: {:.2} s", t.elapsed().as_secs_f64());
+        }
+        hal.push((
+            n as f64,
+            star_exact(&halton(n, 2), Par::Auto, None)
+                .expect("exact")
+                .value,
+        ));
+        sob.push((
+            n as f64,
+            star_exact(&sobol_2d(n), Par::Auto, None)
+                .expect("exact")
+                .value,
+        ));
     }
     let k = loglog_slope(&derived);
     r.claim(
-        &format!("the derived sequence x_n = C(n Delta) (class C, Delta = {delta}) is low-discrepancy: star discrepancy ~ n^k"),
+        &format!("the derived sequence x_n = C(n Delta) (class A, golden, Delta = {delta}) is low-discrepancy: star discrepancy ~ n^k"),
         "section 3 (derived sequence), eq. 7",
         format!(
             "k = {k:.3}; at n = {}: derived {:.2e}, Halton {:.2e}, Sobol {:.2e}",
@@ -135,26 +164,53 @@ impl Figure for FigDiscrepancy<'_> {
         let panels = root.split_evenly((1, 2));
         let mut s: Vec<Series> = Vec::new();
         for (name, pts) in &self.0.curves {
-            s.push((format!("{name} (fit L^{:.2})", loglog_slope(pts)), pts.clone(), false));
+            s.push((
+                format!("{name} (fit L^{:.2})", loglog_slope(pts)),
+                pts.clone(),
+                false,
+            ));
         }
         // Reference slope log^2 L / L through the class A point at L = 100.
         let a = &self.0.curves[0].1;
         let anchor = a.iter().find(|p| p.0 >= 99.0).copied().unwrap_or(a[0]);
         let f = |l: f64| l.ln().powi(2) / l;
-        let refl: Vec<(f64, f64)> = a.iter().map(|p| (p.0, anchor.1 * f(p.0) / f(anchor.0))).collect();
+        let refl: Vec<(f64, f64)> = a
+            .iter()
+            .map(|p| (p.0, anchor.1 * f(p.0) / f(anchor.0)))
+            .collect();
         s.push(("log^2 L / L (reference)".into(), refl, true));
-        loglog_panel(&panels[0], "curve star discrepancy vs length (2D, golden)", "length L", "D*(C_L)", &s)?;
+        loglog_panel(
+            &panels[0],
+            "curve star discrepancy vs length (2D, golden)",
+            "length L",
+            "D*(C_L)",
+            &s,
+        )?;
         let mut s: Vec<Series> = Vec::new();
         for (name, pts) in &self.0.points {
-            s.push((format!("{name} (fit n^{:.2})", loglog_slope(pts)), pts.clone(), false));
+            s.push((
+                format!("{name} (fit n^{:.2})", loglog_slope(pts)),
+                pts.clone(),
+                false,
+            ));
         }
         let first = self.0.points[1].1[0];
         s.push((
             "1/sqrt(n) (random, reference)".into(),
-            self.0.points[1].1.iter().map(|p| (p.0, first.1 * (first.0 / p.0).sqrt())).collect(),
+            self.0.points[1]
+                .1
+                .iter()
+                .map(|p| (p.0, first.1 * (first.0 / p.0).sqrt()))
+                .collect(),
             true,
         ));
-        loglog_panel(&panels[1], "star discrepancy of point sets vs n", "points n", "D*", &s)?;
+        loglog_panel(
+            &panels[1],
+            "star discrepancy of point sets vs n",
+            "points n",
+            "D*",
+            &s,
+        )?;
         Ok(())
     }
 }

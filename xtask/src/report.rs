@@ -37,11 +37,16 @@ pub struct Report {
     /// Figures in order.
     pub figures: Vec<FigureRef>,
     section: String,
+    started: Option<std::time::Instant>,
 }
 
 impl Report {
     /// Start a section.
     pub fn section(&mut self, name: &str) {
+        if let Some(t) = self.started {
+            eprintln!("   ({:.1} s)", t.elapsed().as_secs_f64());
+        }
+        self.started = Some(std::time::Instant::now());
         self.section = name.to_string();
         eprintln!("== {name}");
     }
@@ -123,7 +128,11 @@ impl Report {
     /// HTML text of the report, with the PNGs embedded (data URIs), so the
     /// file stands alone.
     pub fn html(&self, dir: &Path, title: &str, notes: &[String]) -> String {
-        let esc = |t: &str| t.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;");
+        let esc = |t: &str| {
+            t.replace('&', "&amp;")
+                .replace('<', "&lt;")
+                .replace('>', "&gt;")
+        };
         let mut s = String::new();
         let _ = writeln!(
             s,
@@ -167,7 +176,16 @@ impl Report {
         }
         let n = self.claims.len();
         let f = self.failures();
-        let _ = writeln!(s, "<h2>Summary: {} of {n} claims pass{}</h2>", n - f, if f > 0 { format!(", {f} FAIL") } else { String::new() });
+        let _ = writeln!(
+            s,
+            "<h2>Summary: {} of {n} claims pass{}</h2>",
+            n - f,
+            if f > 0 {
+                format!(", {f} FAIL")
+            } else {
+                String::new()
+            }
+        );
         if !self.figures.is_empty() {
             let _ = writeln!(s, "<h2>Figures</h2>");
             for fig in &self.figures {
@@ -201,8 +219,16 @@ pub fn base64(data: &[u8]) -> String {
         let n = (u32::from(b[0]) << 16) | (u32::from(b[1]) << 8) | u32::from(b[2]);
         o.push(T[(n >> 18) as usize & 63] as char);
         o.push(T[(n >> 12) as usize & 63] as char);
-        o.push(if c.len() > 1 { T[(n >> 6) as usize & 63] as char } else { '=' });
-        o.push(if c.len() > 2 { T[n as usize & 63] as char } else { '=' });
+        o.push(if c.len() > 1 {
+            T[(n >> 6) as usize & 63] as char
+        } else {
+            '='
+        });
+        o.push(if c.len() > 2 {
+            T[n as usize & 63] as char
+        } else {
+            '='
+        });
     }
     o
 }

@@ -179,7 +179,12 @@ pub fn radical_inverse(mut i: u64, b: u64) -> f64 {
 pub fn halton(n: usize, d: usize) -> Vec<Vec<f64>> {
     const BASES: [u64; 12] = [2, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37];
     (0..n as u64)
-        .map(|i| BASES[..d.min(12)].iter().map(|&b| radical_inverse(i, b)).collect())
+        .map(|i| {
+            BASES[..d.min(12)]
+                .iter()
+                .map(|&b| radical_inverse(i, b))
+                .collect()
+        })
         .collect()
 }
 
