@@ -2,6 +2,8 @@
 //! (`ode_solvers`), Bratu lambda = 1 by shooting (`differential-equations`).
 //! Evaluation counts and errors are printed once before timing.
 
+#![allow(missing_docs)] // criterion_group! generates undocumented items
+
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use std::time::Duration;
 
