@@ -3,6 +3,7 @@
 
 mod cube;
 mod figures;
+mod figures_spaces;
 #[allow(dead_code)] // panels used by figures as the sections land
 mod plot;
 mod report;
@@ -13,6 +14,7 @@ fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let code = match args.first().map(String::as_str) {
         Some("verify") => verify::main(&args[1..]),
+        Some("figures-spaces") => figures_spaces::main(&args[1..]),
         _ => {
             eprintln!("usage: cargo xtask verify [--quick] [--out DIR]");
             2
