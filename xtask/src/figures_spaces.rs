@@ -16,6 +16,17 @@ use std::path::{Path, PathBuf};
 
 const GREY: RGBColor = RGBColor(120, 120, 120);
 
+/// Golden ratio conjugate `(sqrt 5 - 1) / 2`.
+const G: f64 = 0.618_033_988_749_894_9;
+
+/// Annulus direction (radius, angle): mostly radial, so the naive curve is
+/// visibly unfair; irrational, so the curve is dense.
+const ANNULUS_ALPHA: [f64; 2] = [5.0, G];
+
+/// Sphere-zone direction (azimuth, polar): `(1, sqrt 6)`, steep in the
+/// polar angle so the naive curve is visibly unfair; irrational.
+const SPHERE_ALPHA: [f64; 2] = [1.0, 2.449_489_742_783_178];
+
 /// One polyline of a 2D panel.
 struct Path2 {
     pts: Vec<(f64, f64)>,
@@ -99,6 +110,8 @@ fn plane_panel<DB: DrawingBackend>(
 type Path3 = (Vec<(f64, f64, f64)>, RGBColor, Option<String>);
 
 /// A 3D chart of coloured polylines (labelled ones go in the legend).
+/// Points and ranges are `(x, y, z)` with `z` drawn upwards (plotters draws
+/// its second coordinate upwards, so the last two are swapped here).
 fn space_panel<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     caption: &str,
@@ -106,18 +119,16 @@ fn space_panel<DB: DrawingBackend>(
     paths: &[Path3],
     view: (f64, f64),
 ) -> DrawResult<DB> {
+    let [(x0, x1), (y0, y1), (z0, z1)] = ranges;
     let mut chart = ChartBuilder::on(area)
         .caption(caption, ("sans-serif", 18))
         .margin(10)
-        .build_cartesian_3d(
-            ranges[0].0..ranges[0].1,
-            ranges[1].0..ranges[1].1,
-            ranges[2].0..ranges[2].1,
-        )?;
+        .margin_top(25)
+        .build_cartesian_3d(x0..x1, z0..z1, y0..y1)?;
     chart.with_projection(|mut p| {
         p.yaw = view.0;
         p.pitch = view.1;
-        p.scale = 0.8;
+        p.scale = 0.75;
         p.into_matrix()
     });
     chart
@@ -125,10 +136,19 @@ fn space_panel<DB: DrawingBackend>(
         .light_grid_style(BLACK.mix(0.08))
         .max_light_lines(3)
         .draw()?;
+    let font = ("sans-serif", 18).into_font().color(&BLACK);
+    chart.draw_series([
+        Text::new("x", (x1 + 0.15 * (x1 - x0), z0, y0), font.clone()),
+        Text::new("y", (x0, z0, y1 + 0.15 * (y1 - y0)), font.clone()),
+        Text::new("z", (x0, z1 + 0.08 * (z1 - z0), y0), font),
+    ])?;
     let mut any_label = false;
     for (pts, color, label) in paths {
         let c = *color;
-        let ann = chart.draw_series(LineSeries::new(pts.iter().copied(), c.stroke_width(1)))?;
+        let ann = chart.draw_series(LineSeries::new(
+            pts.iter().map(|p| (p.0, p.2, p.1)),
+            c.mix(0.85).stroke_width(2),
+        ))?;
         if let Some(l) = label {
             any_label = true;
             ann.label(l.as_str()).legend(move |(x, y)| {
@@ -227,8 +247,18 @@ impl Figure for Fig3 {
     }
     fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> DrawResult<DB> {
         let (left, right) = root.split_horizontally(820);
-        let xmax = self.rolled.iter().map(|r| r.0 .0).fold(1.0, f64::max).ceil();
-        let ymax = self.rolled.iter().map(|r| r.0 .1).fold(1.0, f64::max).ceil();
+        let xmax = self
+            .rolled
+            .iter()
+            .map(|r| r.0 .0)
+            .fold(1.0, f64::max)
+            .ceil();
+        let ymax = self
+            .rolled
+            .iter()
+            .map(|r| r.0 .1)
+            .fold(1.0, f64::max)
+            .ceil();
         let mut chart = ChartBuilder::on(&left)
             .caption(
                 format!(
@@ -256,13 +286,19 @@ impl Figure for Fig3 {
         }
         chart.draw_series(cells.iter().map(|(c, f)| {
             Rectangle::new(
-                [(c[0] as f64, c[1] as f64), (c[0] as f64 + 1.0, c[1] as f64 + 1.0)],
+                [
+                    (c[0] as f64, c[1] as f64),
+                    (c[0] as f64 + 1.0, c[1] as f64 + 1.0),
+                ],
                 PALETTE[*f].mix(0.3).filled(),
             )
         }))?;
         chart.draw_series(cells.iter().map(|(c, _)| {
             Rectangle::new(
-                [(c[0] as f64, c[1] as f64), (c[0] as f64 + 1.0, c[1] as f64 + 1.0)],
+                [
+                    (c[0] as f64, c[1] as f64),
+                    (c[0] as f64 + 1.0, c[1] as f64 + 1.0),
+                ],
                 BLACK.stroke_width(1),
             )
         }))?;
@@ -277,8 +313,7 @@ impl Figure for Fig3 {
             self.rolled.iter().map(|r| r.0),
             BLACK.stroke_width(2),
         ))?;
-        for f in 0..6 {
-            let c = PALETTE[f];
+        for (f, &c) in PALETTE.iter().enumerate().take(6) {
             chart
                 .draw_series(std::iter::empty::<Circle<(f64, f64), i32>>())?
                 .label(format!("face {}", face_name(f)))
@@ -352,7 +387,7 @@ impl Fig4 {
     /// `frac_length`.
     pub fn new(length: f64, frac_length: f64) -> Result<Self, String> {
         let s = Annulus::default();
-        let alpha = [6.0, 1.0];
+        let alpha = ANNULUS_ALPHA;
         let mut pts = Vec::new();
         let mut frac = Vec::new();
         for naive in [false, true] {
@@ -414,9 +449,7 @@ impl Figure for Fig4 {
                 Path2::new(pts.clone(), PALETTE[k], 1),
                 Path2::new(circle(1.0), BLACK, 2),
                 Path2::new(circle(2.0), BLACK, 2),
-                Path2::new(circle(1.5), GREY, 2)
-                    .dashed()
-                    .label("r = 1.5"),
+                Path2::new(circle(1.5), GREY, 2).dashed().label("r = 1.5"),
             ];
             plane_panel(
                 &panels[k],
@@ -483,22 +516,39 @@ impl Figure for Fig5 {
             ),
             [(-3.0, 3.0), (-3.0, 3.0), (-3.0, 3.0)],
             &[(self.path.clone(), PALETTE[0], None)],
-            (0.6, 0.55),
+            (0.6, 0.6),
         )?;
-        let ymax = self.hp.iter().map(|p| p.1).fold(1.0, f64::max) * 1.08;
+        let (top, bottom) = right.split_vertically(300);
         plane_panel(
-            &right,
+            &top,
             &format!("(b) g = h: tube angle u2 = h(w), q = {:.6}", self.q),
             (0.0, 1.0),
-            (0.0, ymax),
+            (0.0, 1.0),
             "w (reparametrised tube coordinate)",
-            "u2 = h(w),  h'(w)",
+            "u2 = h(w)",
             &[
-                Path2::new(self.h.clone(), PALETTE[0], 2).label("h(w)"),
-                Path2::new(self.hp.clone(), PALETTE[1], 2).label("h'(w)"),
+                Path2::new(self.h.clone(), PALETTE[0], 2).label("h(w) (fair)"),
                 Path2::new(vec![(0.0, 0.0), (1.0, 1.0)], GREY, 2)
                     .dashed()
                     .label("identity (naive)"),
+            ],
+            Some(SeriesLabelPosition::UpperLeft),
+        )?;
+        let dev: Vec<(f64, f64)> = self.h.iter().map(|&(w, h)| (w, h - w)).collect();
+        let dp: Vec<(f64, f64)> = self.hp.iter().map(|&(w, d)| (w, d - 1.0)).collect();
+        let lo = dev.iter().chain(&dp).map(|p| p.1).fold(0.0, f64::min) * 1.15;
+        let hi = dev.iter().chain(&dp).map(|p| p.1).fold(0.0, f64::max) * 1.15;
+        plane_panel(
+            &bottom,
+            "(c) departure from the naive identity",
+            (0.0, 1.0),
+            (lo, hi),
+            "w",
+            "difference",
+            &[
+                Path2::new(dev, PALETTE[0], 2).label("h(w) - w"),
+                Path2::new(dp, PALETTE[1], 2).label("h'(w) - 1"),
+                Path2::new(vec![(0.0, 0.0), (1.0, 0.0)], GREY, 1).dashed(),
             ],
             Some(SeriesLabelPosition::UpperLeft),
         )
@@ -519,7 +569,7 @@ impl Fig6 {
     /// The fair curve of Riemannian `length`.
     pub fn new(length: f64) -> Result<Self, String> {
         let s = SphereZone::default();
-        let alpha = [1.0, 2.5];
+        let alpha = SPHERE_ALPHA;
         let c = curve(&s, Some(alpha), false)?;
         let path = samples(&c, length, 0.01, 0.0)?
             .iter()
@@ -719,7 +769,7 @@ pub fn scatter_data(quick: bool) -> Result<Vec<SpaceScatter>, String> {
         band_scatter(
             "annulus r in [1, 2]",
             &an,
-            Some([6.0, 1.0]),
+            Some(ANNULUS_ALPHA),
             0,
             1,
             &|p| {
@@ -732,7 +782,7 @@ pub fn scatter_data(quick: bool) -> Result<Vec<SpaceScatter>, String> {
         band_scatter(
             "sphere zone [0.2 pi, 0.8 pi]",
             &sz,
-            Some([1.0, 2.5]),
+            Some(SPHERE_ALPHA),
             1,
             0,
             &|p| (c0 - sz.polar(p).cos()) / (c0 - c1),
@@ -866,9 +916,9 @@ pub fn render_all(dir: &Path, quick: bool) -> Vec<Result<PathBuf, String>> {
     let q = |full: f64, short: f64| if quick { short } else { full };
     vec![
         Fig3::new(q(16.0, 16.0)).and_then(|f| render(&f, dir)),
-        Fig4::new(q(120.0, 120.0), q(2000.0, 500.0)).and_then(|f| render(&f, dir)),
-        Fig5::new(q(300.0, 150.0)).and_then(|f| render(&f, dir)),
-        Fig6::new(q(80.0, 60.0)).and_then(|f| render(&f, dir)),
+        Fig4::new(q(160.0, 160.0), q(2000.0, 500.0)).and_then(|f| render(&f, dir)),
+        Fig5::new(q(200.0, 150.0)).and_then(|f| render(&f, dir)),
+        Fig6::new(q(100.0, 100.0)).and_then(|f| render(&f, dir)),
         scatter_data(quick).and_then(|data| {
             render(
                 &FigScatter {
