@@ -916,7 +916,7 @@ pub fn render_all(dir: &Path, quick: bool) -> Vec<Result<PathBuf, String>> {
     let q = |full: f64, short: f64| if quick { short } else { full };
     vec![
         Fig3::new(q(16.0, 16.0)).and_then(|f| render(&f, dir)),
-        Fig4::new(q(160.0, 160.0), q(2000.0, 500.0)).and_then(|f| render(&f, dir)),
+        Fig4::new(q(260.0, 260.0), q(2000.0, 500.0)).and_then(|f| render(&f, dir)),
         Fig5::new(q(200.0, 150.0)).and_then(|f| render(&f, dir)),
         Fig6::new(q(100.0, 100.0)).and_then(|f| render(&f, dir)),
         scatter_data(quick).and_then(|data| {
