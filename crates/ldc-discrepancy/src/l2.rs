@@ -245,42 +245,53 @@ fn double_sum(points: &PointSet, kind: L2Kind, parallel: bool) -> Dd {
             }
         })
         .unzip();
-    let row = |i: usize, buf: &mut Vec<f64>| -> Dd {
-        let m = n - i - 1;
-        buf.clear();
-        buf.resize(m, 1.0);
-        for k in 0..d {
-            let c = &cols[k][i + 1..];
-            let xi = cols[k][i];
-            match kind {
-                L2Kind::L2Star => {
-                    let ui = us[k][i];
-                    for (b, &uj) in buf.iter_mut().zip(&vs[k][i + 1..]) {
-                        *b *= ui.min(uj);
+    let row = |i: usize, _buf: &mut Vec<f64>| -> Dd {
+        // Tiles of TILE partners j > i: the products stay in L1 (registers),
+        // each tile is summed in plain f64 in 8 lanes of at most 8 terms
+        // (all terms positive: a few ulp), and the tile sums are accumulated
+        // with error-free two-sums.
+        const TILE: usize = 64;
+        let mut acc = Compensated::default();
+        let mut j0 = i + 1;
+        while j0 < n {
+            let len = TILE.min(n - j0);
+            let mut t = [1.0f64; TILE];
+            let t = &mut t[..len];
+            for k in 0..d {
+                let xi = cols[k][i];
+                let xs = &cols[k][j0..j0 + len];
+                match kind {
+                    L2Kind::L2Star => {
+                        let ui = us[k][i];
+                        for (b, &uj) in t.iter_mut().zip(&vs[k][j0..j0 + len]) {
+                            *b *= if ui < uj { ui } else { uj };
+                        }
                     }
-                }
-                L2Kind::Centered => {
-                    let ui = us[k][i];
-                    for ((b, &vj), &xj) in buf.iter_mut().zip(&vs[k][i + 1..]).zip(c) {
-                        *b *= (ui + vj) - 0.5 * (xi - xj).abs();
+                    L2Kind::Centered => {
+                        let ui = us[k][i];
+                        for ((b, &vj), &xj) in t.iter_mut().zip(&vs[k][j0..j0 + len]).zip(xs) {
+                            *b *= (ui + vj) - 0.5 * (xi - xj).abs();
+                        }
                     }
-                }
-                L2Kind::WrapAround => {
-                    for (b, &xj) in buf.iter_mut().zip(c) {
-                        let t = (xi - xj).abs();
-                        *b *= 1.5 - t * (1.0 - t);
+                    L2Kind::WrapAround => {
+                        for (b, &xj) in t.iter_mut().zip(xs) {
+                            let u = (xi - xj).abs();
+                            *b *= 1.5 - u * (1.0 - u);
+                        }
                     }
-                }
-                L2Kind::Mixture => {
-                    let ui = us[k][i];
-                    for ((b, &vj), &xj) in buf.iter_mut().zip(&vs[k][i + 1..]).zip(c) {
-                        let t = (xi - xj).abs();
-                        *b *= (ui + vj) + t * (0.5 * t - 0.75);
+                    L2Kind::Mixture => {
+                        let ui = us[k][i];
+                        for ((b, &vj), &xj) in t.iter_mut().zip(&vs[k][j0..j0 + len]).zip(xs) {
+                            let u = (xi - xj).abs();
+                            *b *= (ui + vj) + u * (0.5 * u - 0.75);
+                        }
                     }
                 }
             }
+            acc.add(tile_sum(t));
+            j0 += len;
         }
-        compensated_sum(buf).scale(2.0) + diagonal_term(points.point(i), kind)
+        acc.value().scale(2.0) + diagonal_term(points.point(i), kind)
     };
     // Pair row i with row n-1-i so that every block has the same work.
     let half = n.div_ceil(2);
@@ -310,28 +321,42 @@ fn double_sum(points: &PointSet, kind: L2Kind, parallel: bool) -> Dd {
     total.value()
 }
 
-/// Sum of `f64` terms with four compensated (two-sum) lanes, as a double-double.
-fn compensated_sum(xs: &[f64]) -> Dd {
-    const L: usize = 4;
+/// Plain sum of at most 64 positive terms in 8 lanes (vectorises; error a
+/// few ulp of the sum since every lane adds at most 8 terms).
+#[inline(always)]
+fn tile_sum(t: &[f64]) -> f64 {
+    const L: usize = 8;
     let mut s = [0.0f64; L];
-    let mut c = [0.0f64; L];
-    let mut chunks = xs.chunks_exact(L);
-    for ch in &mut chunks {
+    let mut ch = t.chunks_exact(L);
+    for c in &mut ch {
         for l in 0..L {
-            let (t, e) = two_sum(s[l], ch[l]);
-            s[l] = t;
-            c[l] += e;
+            s[l] += c[l];
         }
     }
-    let mut acc = DdSum::new();
-    for &x in chunks.remainder() {
-        acc.add(x);
+    let mut r = 0.0;
+    for &x in ch.remainder() {
+        r += x;
     }
-    for l in 0..L {
-        acc.add(s[l]);
-        acc.add(c[l]);
+    ((s[0] + s[1]) + (s[2] + s[3])) + ((s[4] + s[5]) + (s[6] + s[7])) + r
+}
+
+/// Neumaier-style running sum with an error-free two-sum per term.
+#[derive(Default)]
+struct Compensated {
+    s: f64,
+    c: f64,
+}
+
+impl Compensated {
+    #[inline(always)]
+    fn add(&mut self, x: f64) {
+        let (s, e) = two_sum(self.s, x);
+        self.s = s;
+        self.c += e;
     }
-    acc.value()
+    fn value(&self) -> Dd {
+        Dd::new(self.s, self.c)
+    }
 }
 
 /// Fixed-point scale for the exact sweeps: `2^100`.
@@ -355,6 +380,7 @@ struct Fenwick<const K: usize> {
     t: Vec<[i128; K]>,
 }
 
+#[allow(clippy::needless_range_loop)]
 impl<const K: usize> Fenwick<K> {
     fn new(n: usize) -> Self {
         Fenwick {

@@ -566,6 +566,45 @@ mod tests {
     }
 
     #[test]
+    fn reads_ldc_curve_polyline_output() {
+        // class A wraps on both axes: the polyline output has jumps (equal s).
+        let dir = std::env::temp_dir().join(format!("ldc-disc-cli-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let f = dir.join("curve.csv").display().to_string();
+        let mut out = vec![];
+        let mut err = vec![];
+        let args = [
+            "ldc",
+            "curve",
+            "--class",
+            "a",
+            "--length",
+            "10",
+            "--polyline",
+            "--out",
+            &f,
+        ];
+        assert_eq!(
+            main_with(args, &mut out, &mut err),
+            0,
+            "{}",
+            String::from_utf8_lossy(&err)
+        );
+        let (c, o, e) = run(&["--input", &f, "--as", "polyline", "--measure", "star"]);
+        assert_eq!(c, 0, "{e}");
+        let v: f64 = field(&o, "value").parse().unwrap();
+        // the same curve built by the library (MATH.md: about 0.046 at L = 10)
+        let cc = ldc_cube::CubeCurve::<2>::class_a(ldc_cube::Direction::golden()).unwrap();
+        let mut p = ldc_discrepancy::Polyline::new(2).unwrap();
+        for (i, s) in cc.polyline(10.0).unwrap().enumerate() {
+            p.push(s.a.as_slice(), s.b.as_slice(), i).unwrap();
+        }
+        let want = ldc_discrepancy::curve_star_exact_2d(&p, ldc_core::Par::Seq).unwrap();
+        assert!((v - want).abs() < 1e-9, "{v} vs {want}");
+        assert!((v - 0.046).abs() < 0.002);
+    }
+
+    #[test]
     fn bad_input_names_file_line_column() {
         let f = file("bad.csv", "p1,p2\n0.1,0.2\n0.3,1.5\n");
         let (c, o, e) = run(&["--input", &f, "--measure", "mixture"]);
