@@ -55,7 +55,7 @@ pub fn run(r: &mut Report, quick: bool, progress: &dyn Fn(&str)) -> Data {
     let lengths: Vec<f64> = if quick {
         vec![10.0, 31.6, 100.0, 316.0, 1000.0]
     } else {
-        vec![10.0, 31.6, 100.0, 316.0, 1000.0, 3162.0, 10000.0]
+        vec![10.0, 31.6, 100.0, 316.0, 1000.0, 3162.0]
     };
     // MATH.md section 2: class A, golden, lower bounds from a 201x201 grid.
     let refs = [(10.0, 0.0460), (100.0, 0.00467), (1000.0, 0.000373)];

@@ -140,7 +140,9 @@ pub fn run(r: &mut Report, quick: bool) {
         r,
         "annulus r0=1, r1=2",
         Annulus::default(),
-        Some(SVector::from([6.0, 1.0])),
+        // Irrational, so the curve is dense (a rational direction closes);
+        // steep enough that the naive curve is visibly unfair.
+        Some(SVector::from([5.0, (5f64.sqrt() - 1.0) / 2.0])),
         "r < 1.5",
         1.25 / 3.0,
         &|x: &SVector<f64, 2>| x[0].hypot(x[1]) < 1.5,
@@ -151,7 +153,7 @@ pub fn run(r: &mut Report, quick: bool) {
         r,
         "sphere zone v0=0.2, v1=0.8",
         SphereZone::default(),
-        Some(SVector::from([1.0, 2.5])),
+        Some(SVector::from([1.0, 6f64.sqrt()])),
         "polar angle < 0.3 pi",
         (c0 - cm) / (c0 - c1),
         &move |x: &SVector<f64, 3>| x[2] > cm,

@@ -43,6 +43,37 @@ pub fn main(args: &[String]) -> i32 {
     progress("fair curves on spaces");
     crate::spaces::run(&mut r, quick);
     let data = crate::discrepancy::run(&mut r, quick, &progress);
+    progress("length fraction against area share, every space");
+    r.section("Length fraction against area share, every space (figure data)");
+    match crate::figures_spaces::scatter_data(quick) {
+        Ok(data) => {
+            for sp in &data {
+                let (wf, wn) = (sp.worst_fair(), sp.worst_naive());
+                let limit = if quick { 1e-2 } else { 3e-3 };
+                let naive = if wn.is_nan() {
+                    "no naive curve (flat faces)".to_string()
+                } else {
+                    format!("naive {wn:.1e}")
+                };
+                r.claim(
+                    &format!(
+                        "{}: worst |length fraction - share| over {} regions",
+                        sp.name,
+                        sp.share.len()
+                    ),
+                    "sections 4-5 (Q constant => length tracks area)",
+                    format!("fair {wf:.1e}; {naive}"),
+                    format!("fair < {limit:.0e}"),
+                    wf < limit,
+                );
+            }
+        }
+        Err(e) => {
+            spinner.finish_and_clear();
+            eprintln!("error: scatter data failed: {e}");
+            return 1;
+        }
+    }
     progress("figures");
     let t_fig = Instant::now();
     let fig_dir = out.join("figures");
@@ -60,6 +91,20 @@ pub fn main(args: &[String]) -> i32 {
             "Curve star discrepancy against L for classes A, B, C (log^2 L / L reference), and the derived sequence C(n Delta) against Halton and Sobol points",
         ),
     ];
+    let space_captions = [
+        "Fig. 3: the cube surface by rolling: the unrolled strip (squares coloured by the face in contact) and the curve on the cube",
+        "Fig. 4: the annulus (radii 1, 2): fair curve beside the naive one, same direction and length",
+        "Fig. 5: the fair curve on the torus (a = 2, b = 1) in 3D and the reparametrisation g = h",
+        "Fig. 6: the sphere zone curve in 3D and its three axis-plane projections",
+        "Length fraction against area/volume share for every space, fair (solved) against naive",
+    ];
+    let mut figs = figs;
+    for (res, caption) in crate::figures_spaces::render_all(&fig_dir, quick)
+        .into_iter()
+        .zip(space_captions)
+    {
+        figs.push((res, caption));
+    }
     for (res, caption) in figs {
         match res {
             Ok(p) => r.figures.push(crate::report::FigureRef {
@@ -124,4 +169,9 @@ pub fn main(args: &[String]) -> i32 {
 
 /// Figures the README shows (committed under `docs/figures`, refreshed by
 /// `cargo xtask verify --update-readme-figures`).
-pub const README_FIGURES: &[&str] = &["fig1_classes.png", "fig_discrepancy.png"];
+pub const README_FIGURES: &[&str] = &[
+    "fig1_classes.png",
+    "fig_discrepancy.png",
+    "fig4_annulus.png",
+    "fig5_torus.png",
+];
