@@ -44,7 +44,7 @@ pub const CATALOGUE: &[SpaceInfo] = &[
     SpaceInfo {
         name: "cube",
         dim: "d",
-        params: &[ParamInfo { name: "d", default: 2.0, meaning: "dimension, integer 1..=8" }],
+        params: &[ParamInfo { name: "d", default: 2.0, meaning: "dimension, integer 1..=16 (`ldc fairness`: 1..=8)" }],
         about: "the unit cube [0,1]^d with the Euclidean metric (paper section 3, Theorem 3)",
         parametrisation: "p_i = x_i",
         embedding: "x_i = p_i (m = d)",
