@@ -1,20 +1,8 @@
 //! `ldc curve` end to end (in-process, through the same entry point as the binary).
 
-use ldcurves::cli::main_with;
 use ldcurves::prelude::*;
 
-fn run(args: &[&str]) -> (i32, String, String) {
-    let mut out = Vec::new();
-    let mut err = Vec::new();
-    let mut all = vec!["ldc"];
-    all.extend_from_slice(args);
-    let code = main_with(all, &mut out, &mut err);
-    (
-        code,
-        String::from_utf8(out).unwrap(),
-        String::from_utf8(err).unwrap(),
-    )
-}
+use crate::run;
 
 fn parse_csv(text: &str) -> (Vec<String>, Vec<Vec<f64>>) {
     let mut lines = text.lines();

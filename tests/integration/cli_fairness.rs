@@ -1,20 +1,7 @@
 //! `ldc fairness`, `ldc spaces` and `ldc curve --space` on every space.
 #![allow(clippy::float_cmp, clippy::panic)] // exact round-trip comparisons are intended in tests
 
-use ldcurves::cli::main_with;
-
-fn run(args: &[&str]) -> (i32, String, String) {
-    let mut out = Vec::new();
-    let mut err = Vec::new();
-    let mut all = vec!["ldc"];
-    all.extend_from_slice(args);
-    let code = main_with(all, &mut out, &mut err);
-    (
-        code,
-        String::from_utf8(out).unwrap(),
-        String::from_utf8(err).unwrap(),
-    )
-}
+use crate::run;
 
 /// The number after `"key": ` in a flat JSON object.
 fn field(json: &str, key: &str) -> f64 {
