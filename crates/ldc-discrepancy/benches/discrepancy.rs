@@ -11,23 +11,9 @@ use ldc_discrepancy::{
 };
 use std::time::Duration;
 
-const PRIMES: [u64; 10] = [2, 3, 5, 7, 11, 13, 17, 19, 23, 29];
-
 /// The first `n` unscrambled Halton points (scipy's `Halton(d, scramble=False)`).
 fn halton(n: usize, d: usize) -> PointSet {
-    let mut v = Vec::with_capacity(n * d);
-    for i in 0..n as u64 {
-        for &b in &PRIMES[..d] {
-            let (mut x, mut f, mut k) = (0.0, 1.0 / b as f64, i);
-            while k > 0 {
-                x += (k % b) as f64 * f;
-                k /= b;
-                f /= b as f64;
-            }
-            v.push(x);
-        }
-    }
-    PointSet::new(v, d).unwrap()
+    PointSet::from_rows(&ldc_discrepancy::sequences::halton(n, d)).unwrap()
 }
 
 fn polyline<const D: usize>(c: &CubeCurve<D>, length: f64) -> Polyline {

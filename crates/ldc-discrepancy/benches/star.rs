@@ -8,29 +8,10 @@
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use ldc_core::Par;
+use ldc_discrepancy::sequences::halton;
 use ldc_discrepancy::star::{star_bounds, star_exact, BoundsOptions};
 use std::hint::black_box;
 use std::time::Duration;
-
-const PRIMES: [u64; 8] = [2, 3, 5, 7, 11, 13, 17, 19];
-
-fn radical_inverse(mut i: u64, b: u64) -> f64 {
-    let inv = 1.0 / b as f64;
-    let mut f = inv;
-    let mut r = 0.0;
-    while i > 0 {
-        r += (i % b) as f64 * f;
-        i /= b;
-        f *= inv;
-    }
-    r
-}
-
-fn halton(n: usize, d: usize) -> Vec<Vec<f64>> {
-    (0..n as u64)
-        .map(|i| (0..d).map(|k| radical_inverse(i, PRIMES[k])).collect())
-        .collect()
-}
 
 fn exact(c: &mut Criterion) {
     let full = std::env::var_os("STAR_BENCH_FULL").is_some();

@@ -39,6 +39,7 @@ mod error;
 pub mod l2;
 mod points;
 mod polyline;
+pub mod sequences;
 pub mod star;
 
 pub use curve::{

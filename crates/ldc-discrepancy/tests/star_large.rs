@@ -3,28 +3,9 @@
 #![allow(missing_docs)]
 
 use ldc_core::Par;
+use ldc_discrepancy::sequences::halton;
 use ldc_discrepancy::star::{star_bounds, star_exact, BoundsOptions};
 use std::time::Instant;
-
-const PRIMES: [u64; 10] = [2, 3, 5, 7, 11, 13, 17, 19, 23, 29];
-
-fn radical_inverse(mut i: u64, b: u64) -> f64 {
-    let inv = 1.0 / b as f64;
-    let mut f = inv;
-    let mut r = 0.0;
-    while i > 0 {
-        r += (i % b) as f64 * f;
-        i /= b;
-        f *= inv;
-    }
-    r
-}
-
-fn halton(n: usize, d: usize) -> Vec<Vec<f64>> {
-    (0..n as u64)
-        .map(|i| (0..d).map(|k| radical_inverse(i, PRIMES[k])).collect())
-        .collect()
-}
 
 fn env_list(name: &str, default: &str) -> Vec<(usize, usize)> {
     std::env::var(name)

@@ -1,29 +1,7 @@
 use super::*;
+use crate::sequences::halton;
 use approx::assert_abs_diff_eq;
 use proptest::prelude::*;
-
-/// Radical inverse of `i` in base `b` (exact in binary for base 2).
-fn radical_inverse(mut i: u64, b: u64) -> f64 {
-    let mut inv = 1.0 / b as f64;
-    let mut f = inv;
-    let mut r = 0.0;
-    while i > 0 {
-        r += (i % b) as f64 * f;
-        i /= b;
-        f *= inv;
-    }
-    inv = r;
-    inv
-}
-
-const PRIMES: [u64; 8] = [2, 3, 5, 7, 11, 13, 17, 19];
-
-/// The first `n` points of the Halton sequence in `d` dimensions, from the origin.
-fn halton(n: usize, d: usize) -> Vec<Vec<f64>> {
-    (0..n as u64)
-        .map(|i| (0..d).map(|k| radical_inverse(i, PRIMES[k])).collect())
-        .collect()
-}
 
 fn lcg_points(n: usize, d: usize, seed: u64, levels: u64) -> Vec<Vec<f64>> {
     let mut r = rng::Rng::new(seed, 99);
