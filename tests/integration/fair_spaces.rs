@@ -85,7 +85,8 @@ fn annulus_inner_ring() {
     check(
         "annulus",
         Annulus::default(),
-        Some(SVector::from([6.0, 1.0])),
+        // Irrational (a rational direction gives a closed curve that is not dense).
+        Some(SVector::from([5.0, (5f64.sqrt() - 1.0) / 2.0])),
         1500.0,
         1.25 / 3.0,
         |x| x[0].hypot(x[1]) < 1.5,
@@ -101,7 +102,7 @@ fn sphere_zone_cap() {
     check(
         "sphere-zone",
         SphereZone::default(),
-        Some(SVector::from([1.0, 2.5])),
+        Some(SVector::from([1.0, 6f64.sqrt()])),
         1500.0,
         (c0 - cm) / (c0 - c1),
         move |x| x[2] > cm,
