@@ -94,13 +94,15 @@ impl Report {
                 let _ = writeln!(s, "| claim | source | measured | threshold | result |");
                 let _ = writeln!(s, "|---|---|---|---|---|");
             }
+            // A bare `|` inside a cell would end it.
+            let cell = |t: &str| t.replace('|', "\\|");
             let _ = writeln!(
                 s,
                 "| {} | {} | {} | {} | {} |",
-                c.claim,
-                c.source,
-                c.measured,
-                c.threshold,
+                cell(&c.claim),
+                cell(&c.source),
+                cell(&c.measured),
+                cell(&c.threshold),
                 if c.pass { "pass" } else { "**FAIL**" }
             );
         }
