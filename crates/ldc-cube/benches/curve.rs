@@ -18,13 +18,17 @@ fn samples<const D: usize>(c: &mut Criterion) {
     let mut buf = vec![SVector::<f64, D>::zeros(); n];
     g.throughput(Throughput::Elements(n as u64));
     let mut first = 1_000_000u64;
-    g.bench_function(BenchmarkId::new("fill_samples", n), |b| {
-        b.iter(|| {
-            curve.fill_samples(0.001, first, &mut buf).unwrap();
-            first += n as u64;
-            black_box(&buf);
-        })
-    });
+    // ds = 0.001: the small-step loop; ds = 0.37: the general loop (whole
+    // periods of j c removed exactly in every sample).
+    for ds in [0.001, 0.37] {
+        g.bench_function(BenchmarkId::new(format!("fill_samples_ds{ds}"), n), |b| {
+            b.iter(|| {
+                curve.fill_samples(ds, first, &mut buf).unwrap();
+                first += n as u64;
+                black_box(&buf);
+            })
+        });
+    }
     g.finish();
 }
 

@@ -378,6 +378,8 @@ fn check_step(ds: f64) -> Result<(), CubeError> {
 /// Block length of the sample loop (indices per exactly computed phase).
 pub const SAMPLE_BLOCK: usize = 1 << SAMPLE_BITS;
 const SAMPLE_BITS: u32 = 10;
+/// Smallest block of the fast (small-step) loop.
+const MIN_FAST_BITS: u32 = 6;
 const PAR_CHUNK: usize = 1 << 16;
 /// Largest sample index supported by the fast sample loop.
 pub const MAX_STEPS: u64 = 1 << 50;
@@ -402,6 +404,10 @@ struct SampleStepper<'a, const D: usize> {
     ch: [f64; D],
     /// `c_i - ch_i`, rounded to f64.
     cl: [f64; D],
+    /// Block length (a power of two, at most [`SAMPLE_BLOCK`]); depends only on the step.
+    block: usize,
+    /// Whether `|j c| <= 2` inside a block (the fast loop).
+    small: bool,
     /// Unfolded period per axis (1 wrap, 2 reflect), its inverse, and 1.0 for reflecting axes.
     per: [f64; D],
     inv_per: [f64; D],
@@ -419,14 +425,18 @@ impl<'a, const D: usize> SampleStepper<'a, D> {
                 valid: "sample indices must stay below 2^50",
             });
         }
-        let c: [Dd; D] = std::array::from_fn(|i| curve.u[i].scale(ds));
+        // The step per index, reduced by whole periods (exact: an integer
+        // multiple of the period is subtracted), so |c| <= period / 2.
+        let c: [Dd; D] = std::array::from_fn(|i| {
+            let per = curve.rules[i].period();
+            let c = curve.u[i].scale(ds);
+            c.add_f64(-per * (c.hi / per).round())
+        });
         let ch: [f64; D] = std::array::from_fn(|i| split_bits::<SAMPLE_BITS>(c[i].hi).0);
         let cl: [f64; D] = std::array::from_fn(|i| (c[i].hi - ch[i]) + c[i].lo);
-        // The fast fold needs |y| < 2^50 inside a block.
-        if !ch.iter().all(|&chi| {
-            (chi.abs() * (SAMPLE_BLOCK as f64)).is_finite()
-                && chi.abs() * (SAMPLE_BLOCK as f64) < 1e12
-        }) {
+        // The reduced step keeps every digit only while ds u_i is far below
+        // 2^53; the check comes first in `check_step` order of importance.
+        if ds >= 1e9 {
             return Err(CubeError::Argument {
                 what: "step",
                 value: ds,
@@ -434,7 +444,20 @@ impl<'a, const D: usize> SampleStepper<'a, D> {
             });
         }
         let per: [f64; D] = std::array::from_fn(|i| curve.rules[i].period());
+        // Small steps: choose the block so that |j c| <= 2 inside it; then the
+        // whole periods of j c need not be removed (the sum stays of order 1).
+        let cmax = c.iter().map(|v| v.hi.abs()).fold(0.0, f64::max);
+        let mut block_bits = SAMPLE_BITS;
+        while block_bits > MIN_FAST_BITS && cmax * f64::from(1u32 << block_bits) > 2.0 {
+            block_bits -= 1;
+        }
+        let small = cmax * f64::from(1u32 << block_bits) <= 2.0;
+        if !small {
+            block_bits = SAMPLE_BITS;
+        }
         Ok(SampleStepper {
+            block: 1usize << block_bits,
+            small,
             curve,
             c,
             ch,
@@ -467,16 +490,33 @@ impl<'a, const D: usize> SampleStepper<'a, D> {
     }
 
     fn fill(&self, first: u64, out: &mut [SVector<f64, D>]) {
-        let block = SAMPLE_BLOCK as u64;
+        let block = self.block as u64;
         let mut idx = first;
         let mut done = 0usize;
         while done < out.len() {
             let base = idx - idx % block;
             let j0 = (idx - base) as usize;
-            let take = (SAMPLE_BLOCK - j0).min(out.len() - done);
+            let take = (self.block - j0).min(out.len() - done);
             let (ph, pl) = self.phase(base);
             let dst = &mut out[done..done + take];
             let mut jf = j0 as f64;
+            if self.small {
+                for x in dst.iter_mut() {
+                    for i in 0..D {
+                        // |j ch| <= 2: no period removal needed before the sum.
+                        let y = (ph[i] + jf * self.ch[i]) + (jf * self.cl[i] + pl[i]);
+                        let z = y * self.inv_per[i];
+                        let z = z - round_down_half(z);
+                        let tent = 1.0 - (1.0 - 2.0 * z).abs();
+                        let w = if z < 1.0 { z } else { 0.0 };
+                        x[i] = w + self.reflect[i] * (tent - w);
+                    }
+                    jf += 1.0;
+                }
+                done += take;
+                idx += take as u64;
+                continue;
+            }
             for x in dst.iter_mut() {
                 for i in 0..D {
                     // j * ch is exact; removing whole periods is exact too
