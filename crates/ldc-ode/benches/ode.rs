@@ -1,6 +1,7 @@
 //! Side-by-side benchmarks against peer crates: Arenstorf with DOP853
 //! (`ode_solvers`), Bratu lambda = 1 by shooting (`differential-equations`).
 //! Evaluation counts and errors are printed once before timing.
+#![allow(missing_docs)] // criterion_group! generates an undocumented fn
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use std::time::Duration;
