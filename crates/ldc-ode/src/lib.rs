@@ -29,6 +29,12 @@
 //! * Quadrature: [`gauss_kronrod`] (adaptive G7K15 with error estimate),
 //!   [`tanh_sinh`] (integrable end-point singularities), options
 //!   [`QuadOptions`], result [`Integral`].
+//! * Systems of equations: [`newton`] (damped, optional Broyden updates,
+//!   faer LU), [`NewtonOptions`], [`fd_jacobian`].
+//! * Shooting: [`shoot_scalar`] (bracketed, Brent), [`shoot_newton`] (vector
+//!   unknowns), [`multiple_shooting`] (user node profile); Jacobians by
+//!   [`Sensitivity::Ind`] (internal numerical differentiation along the
+//!   nominal step sequence) or [`Sensitivity::Variational`].
 //! * Errors: one typed [`Error`] enum.
 //!
 //! # Example: a fairness-type BVP by shooting
