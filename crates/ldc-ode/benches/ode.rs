@@ -3,7 +3,6 @@
 //! Evaluation counts and errors are printed once before timing.
 #![allow(missing_docs)] // criterion_group! generates an undocumented fn
 
-
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use std::time::Duration;
 
