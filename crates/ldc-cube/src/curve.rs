@@ -626,6 +626,8 @@ pub struct Polyline<'a, const D: usize> {
     y0: [f64; D],
     /// Unit direction rounded to f64.
     u: [f64; D],
+    /// `1 / u`.
+    inv_u: [f64; D],
     /// Next integer the unfolded coordinate crosses.
     k: [f64; D],
     /// Arc length of that crossing.
@@ -667,6 +669,7 @@ impl<'a, const D: usize> Polyline<'a, D> {
             p,
             y0,
             u,
+            inv_u: std::array::from_fn(|i| 1.0 / u[i]),
             k,
             next_s: [0.0; D],
             done: false,
@@ -679,7 +682,9 @@ impl<'a, const D: usize> Polyline<'a, D> {
 
     #[inline(always)]
     fn event_s(&self, i: usize) -> f64 {
-        (self.k[i] - self.y0[i]) / self.u[i]
+        // A multiply, not a divide: this is on the loop-carried path from one
+        // event to the next. Monotone in k, within an ulp of the quotient.
+        (self.k[i] - self.y0[i]) * self.inv_u[i]
     }
 }
 
