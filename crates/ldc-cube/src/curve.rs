@@ -378,6 +378,9 @@ fn check_step(ds: f64) -> Result<(), CubeError> {
 /// Block length of the sample loop (indices per exactly computed phase).
 pub const SAMPLE_BLOCK: usize = 1 << SAMPLE_BITS;
 const SAMPLE_BITS: u32 = 10;
+const WRAP: u8 = 0;
+const REFLECT: u8 = 1;
+const MIXED: u8 = 2;
 /// Smallest block of the fast (small-step) loop.
 const MIN_FAST_BITS: u32 = 6;
 const PAR_CHUNK: usize = 1 << 16;
@@ -408,6 +411,8 @@ struct SampleStepper<'a, const D: usize> {
     block: usize,
     /// Whether `|j c| <= 2` inside a block (the fast loop).
     small: bool,
+    /// The rule when every axis has the same one.
+    uniform: Option<Boundary>,
     /// Unfolded period per axis (1 wrap, 2 reflect), its inverse, and 1.0 for reflecting axes.
     per: [f64; D],
     inv_per: [f64; D],
@@ -458,6 +463,11 @@ impl<'a, const D: usize> SampleStepper<'a, D> {
         Ok(SampleStepper {
             block: 1usize << block_bits,
             small,
+            uniform: if curve.rules.iter().all(|r| *r == curve.rules[0]) {
+                Some(curve.rules[0])
+            } else {
+                None
+            },
             curve,
             c,
             ch,
@@ -489,6 +499,41 @@ impl<'a, const D: usize> SampleStepper<'a, D> {
         (hi, lo)
     }
 
+    /// The small-step loop (`|j ch| <= 2`: no period removal needed before
+    /// the sum); `MODE` is [`WRAP`], [`REFLECT`] or [`MIXED`].
+    #[inline(always)]
+    fn small_loop<const MODE: u8>(
+        &self,
+        ph: &[f64; D],
+        pl: &[f64; D],
+        mut jf: f64,
+        dst: &mut [SVector<f64, D>],
+    ) {
+        for x in dst.iter_mut() {
+            for i in 0..D {
+                let y = (ph[i] + jf * self.ch[i]) + (jf * self.cl[i] + pl[i]);
+                let z = y * self.inv_per[i];
+                let z = z - round_down_half(z);
+                x[i] = match MODE {
+                    WRAP => {
+                        if z < 1.0 {
+                            z
+                        } else {
+                            0.0
+                        }
+                    }
+                    REFLECT => 1.0 - (1.0 - 2.0 * z).abs(),
+                    _ => {
+                        let tent = 1.0 - (1.0 - 2.0 * z).abs();
+                        let w = if z < 1.0 { z } else { 0.0 };
+                        w + self.reflect[i] * (tent - w)
+                    }
+                };
+            }
+            jf += 1.0;
+        }
+    }
+
     fn fill(&self, first: u64, out: &mut [SVector<f64, D>]) {
         let block = self.block as u64;
         let mut idx = first;
@@ -501,17 +546,12 @@ impl<'a, const D: usize> SampleStepper<'a, D> {
             let dst = &mut out[done..done + take];
             let mut jf = j0 as f64;
             if self.small {
-                for x in dst.iter_mut() {
-                    for i in 0..D {
-                        // |j ch| <= 2: no period removal needed before the sum.
-                        let y = (ph[i] + jf * self.ch[i]) + (jf * self.cl[i] + pl[i]);
-                        let z = y * self.inv_per[i];
-                        let z = z - round_down_half(z);
-                        let tent = 1.0 - (1.0 - 2.0 * z).abs();
-                        let w = if z < 1.0 { z } else { 0.0 };
-                        x[i] = w + self.reflect[i] * (tent - w);
-                    }
-                    jf += 1.0;
+                // One loop per rule pattern, so that uniform classes (A, C) do
+                // not pay for the blend between the two folds.
+                match self.uniform {
+                    Some(Boundary::Wrap) => self.small_loop::<WRAP>(&ph, &pl, jf, dst),
+                    Some(Boundary::Reflect) => self.small_loop::<REFLECT>(&ph, &pl, jf, dst),
+                    None => self.small_loop::<MIXED>(&ph, &pl, jf, dst),
                 }
                 done += take;
                 idx += take as u64;
