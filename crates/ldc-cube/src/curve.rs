@@ -668,6 +668,9 @@ pub struct Polyline<'a, const D: usize> {
     u: [f64; D],
     /// `1 / u`.
     inv_u: [f64; D],
+    /// Folded value at the next crossing of a reflecting axis: 0 for an even
+    /// integer, 1 for an odd one.
+    wall: [f64; D],
     /// Next integer the unfolded coordinate crosses.
     k: [f64; D],
     /// Arc length of that crossing.
@@ -710,6 +713,14 @@ impl<'a, const D: usize> Polyline<'a, D> {
             y0,
             u,
             inv_u: std::array::from_fn(|i| 1.0 / u[i]),
+            wall: std::array::from_fn(|i| {
+                let half = k[i] * 0.5;
+                if half - half.floor() > 0.25 {
+                    1.0
+                } else {
+                    0.0
+                }
+            }),
             k,
             next_s: [0.0; D],
             done: false,
@@ -768,22 +779,15 @@ impl<const D: usize> Iterator for Polyline<'_, D> {
                             (0.0, 1.0)
                         }
                     }
-                    Boundary::Reflect => {
-                        // Even integers are the wall 0, odd ones the wall 1.
-                        let half = self.k[i] * 0.5;
-                        let w = if half - floor_fast(half) > 0.25 {
-                            1.0
-                        } else {
-                            0.0
-                        };
-                        (w, w)
-                    }
+                    Boundary::Reflect => (self.wall[i], self.wall[i]),
                 };
                 exit[i] = out;
                 entry[i] = inn;
                 if !at_end {
                     self.k[i] += self.u[i].signum();
                     self.next_s[i] = self.event_s(i);
+                    // Consecutive integers alternate between the walls 0 and 1.
+                    self.wall[i] = 1.0 - self.wall[i];
                 }
             } else {
                 let v = self.wrap_consistent(i, self.curve.axis_position(i, s_ev), ds);
