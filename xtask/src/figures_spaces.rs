@@ -68,18 +68,7 @@ fn plane_panel<DB: DrawingBackend>(
     paths: &[Path2],
     legend: Option<SeriesLabelPosition>,
 ) -> DrawResult<DB> {
-    let mut chart = ChartBuilder::on(area)
-        .caption(caption, ("sans-serif", 18))
-        .margin(10)
-        .x_label_area_size(35)
-        .y_label_area_size(45)
-        .build_cartesian_2d(xr.0..xr.1, yr.0..yr.1)?;
-    chart
-        .configure_mesh()
-        .x_desc(xlabel)
-        .y_desc(ylabel)
-        .light_line_style(WHITE)
-        .draw()?;
+    let mut chart = crate::plot::plane_chart(area, caption, 18, xr, yr, xlabel, ylabel)?;
     for p in paths {
         let st = p.color.stroke_width(p.width);
         let c = p.color;

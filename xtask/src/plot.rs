@@ -51,6 +51,40 @@ pub const PALETTE: [RGBColor; 6] = [
     RGBColor(23, 190, 207),
 ];
 
+/// A planar chart with `f64` axes.
+pub type PlaneChart<'a, DB> = ChartContext<
+    'a,
+    DB,
+    Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
+>;
+
+/// A 2D chart over `xr x yr` with caption, labelled axes and a light mesh
+/// (the frame every planar panel shares).
+#[allow(clippy::too_many_arguments)]
+pub fn plane_chart<'a, DB: DrawingBackend>(
+    area: &'a DrawingArea<DB, Shift>,
+    caption: &str,
+    font_size: u32,
+    xr: (f64, f64),
+    yr: (f64, f64),
+    xlabel: &str,
+    ylabel: &str,
+) -> Result<PlaneChart<'a, DB>, DrawingAreaErrorKind<DB::ErrorType>> {
+    let mut chart = ChartBuilder::on(area)
+        .caption(caption, ("sans-serif", font_size))
+        .margin(10)
+        .x_label_area_size(35)
+        .y_label_area_size(45)
+        .build_cartesian_2d(xr.0..xr.1, yr.0..yr.1)?;
+    chart
+        .configure_mesh()
+        .x_desc(xlabel)
+        .y_desc(ylabel)
+        .light_line_style(WHITE)
+        .draw()?;
+    Ok(chart)
+}
+
 /// Draw 2D line pieces in the unit square (or the given ranges) with a caption.
 #[allow(clippy::too_many_arguments)]
 pub fn pieces_panel<DB: DrawingBackend>(
@@ -63,18 +97,7 @@ pub fn pieces_panel<DB: DrawingBackend>(
     pieces: &[[(f64, f64); 2]],
     color: RGBColor,
 ) -> DrawResult<DB> {
-    let mut chart = ChartBuilder::on(area)
-        .caption(caption, ("sans-serif", 20))
-        .margin(10)
-        .x_label_area_size(35)
-        .y_label_area_size(45)
-        .build_cartesian_2d(xr.0..xr.1, yr.0..yr.1)?;
-    chart
-        .configure_mesh()
-        .x_desc(xlabel)
-        .y_desc(ylabel)
-        .light_line_style(WHITE)
-        .draw()?;
+    let mut chart = plane_chart(area, caption, 20, xr, yr, xlabel, ylabel)?;
     chart.draw_series(
         pieces
             .iter()
