@@ -22,6 +22,7 @@
 
 mod dd;
 mod par;
+pub mod simd;
 pub mod sum;
 
 pub use dd::{floor_fast, floor_small, round_down_half, split, split_bits, two_prod, two_sum, Dd};

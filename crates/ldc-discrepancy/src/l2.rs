@@ -246,6 +246,66 @@ fn double_sum(points: &PointSet, kind: L2Kind, parallel: bool) -> Dd {
         })
         .unzip();
     let row = |i: usize, _buf: &mut Vec<f64>| -> Dd {
+        ldc_core::simd::dispatch(Row {
+            cols: &cols,
+            us: &us,
+            vs: &vs,
+            kind,
+            i,
+        })
+        .scale(2.0)
+            + diagonal_term(points.point(i), kind)
+    };
+    // Pair row i with row n-1-i so that every block has the same work.
+    let half = n.div_ceil(2);
+    let blocks = half.div_ceil(ROW_BLOCK);
+    let block = |b: usize| -> Dd {
+        let mut buf = Vec::with_capacity(n);
+        let mut s = DdSum::new();
+        for i in b * ROW_BLOCK..((b + 1) * ROW_BLOCK).min(half) {
+            s.add_dd(row(i, &mut buf));
+            let j = n - 1 - i;
+            if j != i {
+                s.add_dd(row(j, &mut buf));
+            }
+        }
+        s.value()
+    };
+    let parts: Vec<Dd> = if parallel {
+        use rayon::prelude::*;
+        (0..blocks).into_par_iter().map(block).collect()
+    } else {
+        (0..blocks).map(block).collect()
+    };
+    let mut total = DdSum::new();
+    for p in parts {
+        total.add_dd(p);
+    }
+    total.value()
+}
+
+/// The upper-triangle part of row `i` of the double sum.
+struct Row<'a> {
+    cols: &'a [Vec<f64>],
+    us: &'a [Vec<f64>],
+    vs: &'a [Vec<f64>],
+    kind: L2Kind,
+    i: usize,
+}
+
+impl ldc_core::simd::Kernel for Row<'_> {
+    type Output = Dd;
+    #[inline(always)]
+    fn run(self) -> Dd {
+        let Row {
+            cols,
+            us,
+            vs,
+            kind,
+            i,
+        } = self;
+        let n = cols[0].len();
+        let d = cols.len();
         // Tiles of TILE partners j > i: the products stay in L1 (registers),
         // each tile is summed in plain f64 in 8 lanes of at most 8 terms
         // (all terms positive: a few ulp), and the tile sums are accumulated
@@ -291,34 +351,8 @@ fn double_sum(points: &PointSet, kind: L2Kind, parallel: bool) -> Dd {
             acc.add(tile_sum(t));
             j0 += len;
         }
-        acc.value().scale(2.0) + diagonal_term(points.point(i), kind)
-    };
-    // Pair row i with row n-1-i so that every block has the same work.
-    let half = n.div_ceil(2);
-    let blocks = half.div_ceil(ROW_BLOCK);
-    let block = |b: usize| -> Dd {
-        let mut buf = Vec::with_capacity(n);
-        let mut s = DdSum::new();
-        for i in b * ROW_BLOCK..((b + 1) * ROW_BLOCK).min(half) {
-            s.add_dd(row(i, &mut buf));
-            let j = n - 1 - i;
-            if j != i {
-                s.add_dd(row(j, &mut buf));
-            }
-        }
-        s.value()
-    };
-    let parts: Vec<Dd> = if parallel {
-        use rayon::prelude::*;
-        (0..blocks).into_par_iter().map(block).collect()
-    } else {
-        (0..blocks).map(block).collect()
-    };
-    let mut total = DdSum::new();
-    for p in parts {
-        total.add_dd(p);
+        acc.value()
     }
-    total.value()
 }
 
 /// Plain sum of at most 64 positive terms in 8 lanes (vectorises; error a
