@@ -92,7 +92,20 @@ pub enum DiscrepancyError {
         /// The requested gap.
         gap: f64,
     },
+    /// A wall-clock budget ran out before an exact value was found.
+    #[error("{what} stopped at the time budget of {seconds} s; the best value so far, {lower}, is a lower bound (raise the budget, or ask for certified bounds)")]
+    TimeBudgetExceeded {
+        /// The computation.
+        what: &'static str,
+        /// The budget in seconds.
+        seconds: f64,
+        /// The best value found before stopping (a lower bound).
+        lower: f64,
+    },
     /// The thread pool could not be built.
     #[error(transparent)]
     Par(#[from] ParError),
+    /// A broken invariant (a bug): please report it.
+    #[error("internal error: {0} (a bug: please report it)")]
+    Internal(&'static str),
 }

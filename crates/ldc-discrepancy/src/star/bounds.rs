@@ -1,32 +1,45 @@
-//! Certified bounds by a bracketing cover of the corners (after Thiemard,
-//! "An algorithm to compute bounds for the star discrepancy", 2001).
+//! Certified bounds by branch and bound over cells of upper corners (after
+//! Thiemard, "An algorithm to compute bounds for the star discrepancy",
+//! 2001, with the bracketing of Gnewuch, "Bracketing numbers for
+//! axis-parallel boxes", 2008).
 //!
-//! A cell is a set of corners `a <= r <= b`. Point counts and volume are
-//! non-decreasing in `r`, so on the cell
+//! A cell is a set of corners between `a` and `b` (`a < b` on every axis).
+//! Point counts and volume are non-decreasing in the corner `r`, so with
+//! `C(a) = #[0, a]` and `O(b) = #[0, b)`:
 //!
-//! * `#[0,r]/n - vol r <= #[0,b]/n - vol a`,
-//! * `vol r - #[0,r)/n <= vol b - #[0,a)/n`,
+//! * open boxes, corners `a < r <= b`: `vol r - #[0,r)/n <= vol b - C(a)/n`;
+//! * closed boxes, corners `a <= r < b`: `#[0,r]/n - vol r <= O(b)/n - vol a`.
 //!
-//! and the four corner values `#[0,b]/n - vol b`, `vol b - #[0,b)/n`,
-//! `#[0,a]/n - vol a`, `vol a - #[0,a)/n` are exact local discrepancies, so
-//! lower bounds. The upper bound exceeds the best corner value by at most
-//! `vol b - vol a`, so splitting cells until that is below the gap (or until
-//! the cell's upper bound is below the best lower bound plus the gap)
-//! certifies `upper - lower <= gap`.
+//! These half-open cells tile the corners when cells are split at a value
+//! `m` into `[a, b with b_k = m]` and `[a with a_k = m, b]`; the root is
+//! `[0, 1+]^d` with `1+` the float after 1 (so closed boxes reaching 1 are
+//! inside it; open corners beyond 1 only loosen the bound by an ulp, and
+//! cells with some `a_k = 1` hold no real open corner).
 //!
-//! Each cell keeps `#[0,a)` and the list of points that are in `[0, b]` but
-//! not in `[0, a)`; a child only scans that list. Cells are split along the
-//! axis and at the place that minimise the larger child's `vol b - vol a`.
-//! The search is depth first per subtree (little memory), the subtrees run in
-//! parallel, and each settles its cells against its own lower bound (started
-//! from the heuristic's), so the result does not depend on the thread count.
+//! Cells are split at point coordinates only: the counts change only there,
+//! so a cell whose boundary set (the points `p < b` that are not `<= a`) is
+//! empty has no coordinate strictly inside it, and its bounds are attained
+//! (open at `b`, closed at `a`): it is solved exactly. Each cell carries
+//! `C(a)` and its boundary points only, so counting is `O(#boundary)`.
+//!
+//! Every corner evaluated is an actual box, so the best of them is a
+//! certified lower bound (started from the heuristic's). A cell is split
+//! only while its upper bound exceeds `lower + gap`; cells are taken best
+//! first (largest upper bound first, from a heap) in fixed-size batches that
+//! run in parallel, each task expanding a fixed number of cells depth first
+//! against the lower bound of its batch. Batches, tasks and merges do not
+//! depend on the thread count, so neither does the result.
 
 use super::exact::make_box;
 use super::heuristic::{self, HeuristicOptions};
 use super::input::{volume, Pts};
-use super::{BoxKind, StarBox, StarError};
+use super::BoxKind;
+use super::StarBox;
+use crate::DiscrepancyError;
 use ldc_core::Par;
 use rayon::prelude::*;
+use std::cmp::Ordering;
+use std::collections::BinaryHeap;
 use std::time::{Duration, Instant};
 
 /// Options of [`star_bounds`].
@@ -79,20 +92,26 @@ pub struct StarBounds {
 pub fn star_bounds<P: AsRef<[f64]>>(
     points: &[P],
     opts: &BoundsOptions,
-) -> Result<StarBounds, StarError> {
+) -> Result<StarBounds, DiscrepancyError> {
     let p = Pts::from_rows(points)?;
     run(&p, opts)
 }
 
+/// The float after 1: the upper end of the root cell.
+const ONE_PLUS: f64 = 1.0 + f64::EPSILON;
+
 struct Cell {
     a: Vec<f64>,
     b: Vec<f64>,
-    /// `#[0, a)`.
+    /// `C(a) = #[0, a]`.
     base: usize,
-    /// Points in `[0, b]` and not in `[0, a)`.
+    /// Points `p < b` that are not `<= a`.
     pts: Vec<u32>,
+    /// Upper bound of the local discrepancy over the cell's corners.
+    upper: f64,
 }
 
+/// The best box found so far.
 #[derive(Clone)]
 struct Low {
     value: f64,
@@ -100,10 +119,40 @@ struct Low {
     kind: BoxKind,
 }
 
-struct Outcome {
+impl Low {
+    fn offer(&mut self, value: f64, corner: &[f64], kind: BoxKind) {
+        if value > self.value {
+            self.value = value;
+            self.corner.clear();
+            self.corner.extend_from_slice(corner);
+            self.kind = kind;
+        }
+    }
+}
+
+/// Scratch space of the split search.
+#[derive(Default)]
+struct Scratch {
+    /// Per axis: coordinates of the boundary points above `a` on that axis only.
+    above: Vec<Vec<f64>>,
+    corner: Vec<f64>,
+    /// Programme tables, axis-major: smallest / biggest product of the
+    /// corner coordinates of axes `0..=i` taking `j` one-axis points.
+    small: Vec<f64>,
+    big: Vec<f64>,
+    /// How many of axis `i`'s points the best entry takes.
+    take_small: Vec<u32>,
+    take_big: Vec<u32>,
+}
+
+/// The programme's bound of a cell.
+struct Refined {
     upper: f64,
-    low: Low,
-    cells: u64,
+    /// Whether the bound is the cell's exact maximum (no boundary point
+    /// leaves `a` on two or more axes).
+    exact: bool,
+    /// Kind and number of one-axis points of the best entry.
+    best: (BoxKind, usize),
 }
 
 struct Ctx<'a> {
@@ -111,53 +160,71 @@ struct Ctx<'a> {
     nf: f64,
     gap: f64,
     slack: f64,
-    deadline: Option<Instant>,
 }
 
 impl Ctx<'_> {
-    /// Upper bound of a cell; raises `low` with its corner values.
-    fn evaluate(&self, c: &Cell, low: &mut Low) -> f64 {
-        let mut open_b = c.base;
-        let mut closed_a = c.base;
-        for &i in &c.pts {
-            let row = self.p.row(i as usize);
-            let mut lt_b = true;
-            let mut le_a = true;
-            for ((&x, &b), &a) in row.iter().zip(&c.b).zip(&c.a) {
-                lt_b &= x < b;
-                le_a &= x <= a;
-            }
-            open_b += usize::from(lt_b);
-            closed_a += usize::from(le_a);
-        }
-        let closed_b = c.base + c.pts.len();
-        let (va, vb, nf) = (volume(&c.a), volume(&c.b), self.nf);
-        let cands = [
-            (closed_b as f64 / nf - vb, &c.b, BoxKind::Closed),
-            (vb - open_b as f64 / nf, &c.b, BoxKind::Open),
-            (closed_a as f64 / nf - va, &c.a, BoxKind::Closed),
-            (va - c.base as f64 / nf, &c.a, BoxKind::Open),
-        ];
-        for (v, r, kind) in cands {
-            if v > low.value {
-                low.value = v;
-                low.corner.clone_from(r);
-                low.kind = kind;
-            }
-        }
-        (vb - c.base as f64 / nf).max(closed_b as f64 / nf - va) + self.slack
+    /// Upper bound of a cell from `C(a)` and its number of boundary points.
+    fn upper(&self, a: &[f64], b: &[f64], base: usize, npts: usize) -> f64 {
+        let closed = (base + npts) as f64 / self.nf - volume(a);
+        let open = if a.iter().any(|&x| x >= 1.0) {
+            f64::NEG_INFINITY
+        } else {
+            volume(b) - base as f64 / self.nf
+        };
+        open.max(closed) + self.slack
     }
 
-    /// Split along the axis minimising the larger child's `vol b - vol a`;
-    /// `Err(cell)` when no split makes progress (widths at rounding level).
-    fn split(&self, c: Cell) -> Result<(Cell, Cell), Cell> {
-        let d = self.p.d;
-        // (larger child's vol b - vol a, minus the slab volume, axis, place)
-        let mut best = (f64::INFINITY, 0.0, usize::MAX, 0.0);
-        for k in 0..d {
-            if c.b[k] <= c.a[k] {
-                continue;
+    /// Offer the cell's actual boxes to `low`: closed at `a`, closed at the
+    /// corner snapped onto its points, open at `b` (clamped to 1).
+    fn offer(&self, c: &Cell, low: &mut Low, s: &mut Scratch) {
+        let nf = self.nf;
+        low.offer(c.base as f64 / nf - volume(&c.a), &c.a, BoxKind::Closed);
+        if !c.pts.is_empty() {
+            s.corner.clone_from(&c.a);
+            for &i in &c.pts {
+                for (m, &x) in s.corner.iter_mut().zip(self.p.row(i as usize)) {
+                    if x > *m {
+                        *m = x;
+                    }
+                }
             }
+            let v = (c.base + c.pts.len()) as f64 / nf - volume(&s.corner);
+            low.offer(v, &s.corner, BoxKind::Closed);
+        }
+        if c.a.iter().all(|&x| x < 1.0) {
+            s.corner.clear();
+            s.corner.extend(c.b.iter().map(|&x| x.min(1.0)));
+            let clamped = c.b.iter().any(|&x| x > 1.0);
+            let inside = if clamped {
+                let r = &s.corner;
+                c.pts
+                    .iter()
+                    .filter(|&&i| self.p.row(i as usize).iter().zip(r).all(|(&x, &y)| x < y))
+                    .count()
+            } else {
+                c.pts.len()
+            };
+            let v = volume(&s.corner) - (c.base + inside) as f64 / nf;
+            low.offer(v, &s.corner, BoxKind::Open);
+        }
+    }
+
+    /// Where to split (Thiemard's rule, moved onto the points): per axis the
+    /// value `m*` that equalises the children's volume widths
+    /// `vol b - vol a`, moved to the nearest boundary-point coordinate in
+    /// `(a_k, b_k)`; the axis whose larger child width is smallest wins.
+    /// `None` for an exact cell (no boundary point).
+    fn choose(&self, c: &Cell, s: &mut Scratch) -> Option<(usize, f64)> {
+        let d = self.p.d;
+        if c.pts.is_empty() {
+            return None;
+        }
+        // per axis: (pa, pb, m*, nearest below, nearest above)
+        s.above.resize_with(d, Vec::new);
+        let cand = &mut s.corner;
+        cand.clear();
+        let mut star = Vec::with_capacity(d);
+        for k in 0..d {
             let (mut pa, mut pb) = (1.0, 1.0);
             for j in 0..d {
                 if j != k {
@@ -166,92 +233,316 @@ impl Ctx<'_> {
                 }
             }
             let (ak, bk) = (c.a[k], c.b[k]);
-            let mut m = (ak * pa + bk * pb) / (pa + pb);
+            let m = (ak * pa + bk * pb) / (pa + pb);
+            let m = if m > ak && m < bk { m } else { 0.5 * (ak + bk) };
+            star.push((pa, pb, m, f64::NEG_INFINITY, f64::INFINITY));
+        }
+        // (larger child width, minus the slab volume: ties go to the axis
+        // cutting most volume, as when a is 0 on several axes)
+        let mut best: Option<(f64, f64, usize, f64)> = None;
+        for (k, &(pa, pb, m, _, _)) in star.iter().enumerate() {
+            let (ak, bk) = (c.a[k], c.b[k]);
             if !(m > ak && m < bk) {
-                m = 0.5 * (ak + bk);
-                if !(m > ak && m < bk) {
-                    continue;
-                }
+                continue;
             }
             let worst = (m * pb - ak * pa).max(bk * pb - m * pa);
             let slab = -(bk - ak) * pb;
-            if worst < best.0 || (worst <= best.0 && slab < best.1) {
-                best = (worst, slab, k, m);
+            if best.is_none_or(|b| worst < b.0 || (worst <= b.0 && slab < b.1)) {
+                best = Some((worst, slab, k, m));
             }
         }
-        let (_, _, k, m) = best;
-        if k == usize::MAX {
-            return Err(c);
-        }
+        best.map(|(_, _, k, m)| (k, m))
+    }
+
+    /// Split at `(k, m)` into the lower and the upper child.
+    fn split(&self, c: Cell, k: usize, m: f64) -> (Cell, Cell) {
         let mut b1 = c.b.clone();
         b1[k] = m;
         let mut a2 = c.a.clone();
         a2[k] = m;
-        let mut p1 = Vec::with_capacity(c.pts.len());
+        let mut p1 = Vec::new();
         let mut p2 = Vec::with_capacity(c.pts.len());
         let mut base2 = c.base;
         for &i in &c.pts {
             let row = self.p.row(i as usize);
-            if row[k] <= m {
+            if row[k] < m {
                 p1.push(i);
             }
-            if row.iter().zip(&a2).all(|(&x, &a)| x < a) {
+            if row.iter().zip(&a2).all(|(&x, &y)| x <= y) {
                 base2 += 1;
             } else {
                 p2.push(i);
             }
         }
-        Ok((
+        let u1 = self.upper(&c.a, &b1, c.base, p1.len());
+        let u2 = self.upper(&a2, &c.b, base2, p2.len());
+        (
             Cell {
                 a: c.a,
                 b: b1,
                 base: c.base,
                 pts: p1,
+                upper: u1,
             },
             Cell {
                 a: a2,
                 b: c.b,
                 base: base2,
                 pts: p2,
+                upper: u2,
             },
-        ))
+        )
     }
 
-    /// Depth-first search of one subtree.
-    fn subtree(&self, root: Cell, mut low: Low) -> (Outcome, bool) {
-        let mut stack = vec![root];
-        let mut upper = f64::NEG_INFINITY;
-        let mut cells = 0u64;
-        let mut expired = false;
-        while let Some(c) = stack.pop() {
-            cells += 1;
-            if cells % 256 == 0 {
-                if let Some(t) = self.deadline {
-                    if Instant::now() > t {
-                        expired = true;
+    /// A sharper bound by DEM's cell programme (Dobkin, Eppstein and
+    /// Mitchell; Wahlstrom's `oydiscr_cell`): the boundary points above `a`
+    /// on one axis `k` only enter the box exactly when `r_k` passes their
+    /// coordinate, so for them the best corner is a dynamic programme over
+    /// the axes; the points above `a` on two or more axes are counted as
+    /// always in (closed boxes) or never in (open boxes), which keeps the
+    /// result an upper bound, exact when there are none.
+    fn refine(&self, c: &Cell, s: &mut Scratch) -> Refined {
+        let d = self.p.d;
+        let nf = self.nf;
+        s.above.resize_with(d, Vec::new);
+        for v in s.above.iter_mut() {
+            v.clear();
+        }
+        let mut multi = 0usize;
+        for &i in &c.pts {
+            let row = self.p.row(i as usize);
+            let mut cnt = 0;
+            let mut axis = 0;
+            for k in 0..d {
+                if row[k] > c.a[k] {
+                    cnt += 1;
+                    axis = k;
+                }
+            }
+            if cnt == 1 {
+                s.above[axis].push(row[axis]);
+            } else {
+                multi += 1;
+            }
+        }
+        let mut total = 0;
+        for v in s.above.iter_mut() {
+            v.sort_unstable_by(f64::total_cmp);
+            total += v.len();
+        }
+        let w = total + 1;
+        for (t, init) in [
+            (&mut s.small, f64::INFINITY),
+            (&mut s.big, f64::NEG_INFINITY),
+        ] {
+            t.clear();
+            t.resize(d * w, init);
+        }
+        for t in [&mut s.take_small, &mut s.take_big] {
+            t.clear();
+            t.resize(d * w, 0);
+        }
+        let c0 = &s.above[0];
+        for j in 0..=c0.len() {
+            s.small[j] = if j == 0 { c.a[0] } else { c0[j - 1] };
+            s.big[j] = if j < c0.len() { c0[j] } else { c.b[0] };
+            s.take_small[j] = j as u32;
+            s.take_big[j] = j as u32;
+        }
+        let mut maxp = c0.len();
+        for i in 1..d {
+            let ci = &s.above[i];
+            let prev = (i - 1) * w;
+            for q in 0..=maxp {
+                let (ps, pb) = (s.small[prev + q], s.big[prev + q]);
+                for t in 0..=ci.len() {
+                    let rs = if t == 0 { c.a[i] } else { ci[t - 1] };
+                    let rb = if t < ci.len() { ci[t] } else { c.b[i] };
+                    let j = i * w + q + t;
+                    let v = ps * rs;
+                    if v < s.small[j] {
+                        s.small[j] = v;
+                        s.take_small[j] = t as u32;
+                    }
+                    let v = pb * rb;
+                    if v > s.big[j] {
+                        s.big[j] = v;
+                        s.take_big[j] = t as u32;
                     }
                 }
             }
-            let u = self.evaluate(&c, &mut low);
-            if expired || u <= low.value + self.gap {
-                upper = upper.max(u);
-                continue;
+            maxp += ci.len();
+        }
+        let open_ok = c.a.iter().all(|&x| x < 1.0);
+        let last = (d - 1) * w;
+        let mut best = (f64::NEG_INFINITY, (BoxKind::Closed, 0));
+        for j in 0..=maxp {
+            let closed = (c.base + multi + j) as f64 / nf - s.small[last + j];
+            if closed > best.0 {
+                best = (closed, (BoxKind::Closed, j));
             }
-            match self.split(c) {
-                Ok((c1, c2)) => {
-                    stack.push(c2);
-                    stack.push(c1);
+            if open_ok {
+                let open = s.big[last + j] - (c.base + j) as f64 / nf;
+                if open > best.0 {
+                    best = (open, (BoxKind::Open, j));
                 }
-                Err(_) => upper = upper.max(u),
             }
         }
-        (Outcome { upper, low, cells }, expired)
+        Refined {
+            upper: best.0 + self.slack,
+            exact: multi == 0,
+            best: best.1,
+        }
+    }
+
+    /// The corner of the programme's entry `(kind, j)` (after [`Ctx::refine`]
+    /// on the same cell), offered to `low` with its true local discrepancy.
+    fn offer_refined(
+        &self,
+        c: &Cell,
+        (kind, mut j): (BoxKind, usize),
+        low: &mut Low,
+        s: &mut Scratch,
+    ) {
+        let d = self.p.d;
+        let w: usize = s.above.iter().map(Vec::len).sum::<usize>() + 1;
+        let mut r = vec![0.0; d];
+        for i in (0..d).rev() {
+            let ci = &s.above[i];
+            let t = match kind {
+                BoxKind::Closed => s.take_small[i * w + j],
+                BoxKind::Open => s.take_big[i * w + j],
+            } as usize;
+            r[i] = match kind {
+                BoxKind::Closed if t == 0 => c.a[i],
+                BoxKind::Closed => ci[t - 1],
+                BoxKind::Open if t < ci.len() => ci[t],
+                BoxKind::Open => c.b[i].min(1.0),
+            };
+            j -= t;
+        }
+        let inside = c
+            .pts
+            .iter()
+            .filter(|&&i| {
+                let row = self.p.row(i as usize);
+                match kind {
+                    BoxKind::Closed => row.iter().zip(&r).all(|(&x, &y)| x <= y),
+                    BoxKind::Open => row.iter().zip(&r).all(|(&x, &y)| x < y),
+                }
+            })
+            .count();
+        let cnt = (c.base + inside) as f64 / self.nf;
+        let v = match kind {
+            BoxKind::Closed => cnt - volume(&r),
+            BoxKind::Open => volume(&r) - cnt,
+        };
+        low.offer(v, &r, kind);
+    }
+
+    /// Expand up to `budget` cells depth first from `root`, pruning against
+    /// `low` (raised by every box met). Returns the largest upper bound of
+    /// the cells settled and the cells left over.
+    fn task(&self, root: Cell, mut low: Low, budget: usize, s: &mut Scratch) -> TaskOut {
+        let mut stack = vec![root];
+        let mut settled = f64::NEG_INFINITY;
+        let mut expanded = 0u64;
+        while let Some(c) = stack.pop() {
+            if c.upper <= low.value + self.gap {
+                settled = settled.max(c.upper);
+                continue;
+            }
+            if expanded as usize >= budget {
+                stack.push(c);
+                break;
+            }
+            expanded += 1;
+            let r = self.refine(&c, s);
+            let mut c = c;
+            c.upper = c.upper.min(r.upper);
+            if r.exact {
+                if c.upper > low.value + self.gap {
+                    self.offer_refined(&c, r.best, &mut low, s);
+                }
+                settled = settled.max(c.upper);
+                continue;
+            }
+            if c.upper <= low.value + self.gap {
+                settled = settled.max(c.upper);
+                continue;
+            }
+            let cap = c.upper;
+            match self.choose(&c, s) {
+                None => settled = settled.max(c.upper),
+                Some((k, m)) => {
+                    let (mut c1, mut c2) = self.split(c, k, m);
+                    c1.upper = c1.upper.min(cap);
+                    c2.upper = c2.upper.min(cap);
+                    self.offer(&c1, &mut low, s);
+                    self.offer(&c2, &mut low, s);
+                    if c1.upper >= c2.upper {
+                        stack.push(c2);
+                        stack.push(c1);
+                    } else {
+                        stack.push(c1);
+                        stack.push(c2);
+                    }
+                }
+            }
+        }
+        TaskOut {
+            settled,
+            low,
+            left: stack,
+            expanded,
+        }
     }
 }
 
-pub(crate) fn run(p: &Pts, opts: &BoundsOptions) -> Result<StarBounds, StarError> {
+struct TaskOut {
+    settled: f64,
+    low: Low,
+    left: Vec<Cell>,
+    expanded: u64,
+}
+
+/// Heap entry: largest upper bound first, then the earliest pushed.
+struct Entry {
+    cell: Cell,
+    seq: u64,
+}
+
+impl PartialEq for Entry {
+    fn eq(&self, o: &Self) -> bool {
+        self.cmp(o) == Ordering::Equal
+    }
+}
+impl Eq for Entry {}
+impl PartialOrd for Entry {
+    fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
+        Some(self.cmp(o))
+    }
+}
+impl Ord for Entry {
+    fn cmp(&self, o: &Self) -> Ordering {
+        self.cell
+            .upper
+            .total_cmp(&o.cell.upper)
+            .then_with(|| o.seq.cmp(&self.seq))
+    }
+}
+
+/// Cells taken from the heap per batch (fixed: the result must not depend
+/// on the thread count).
+const BATCH: usize = 64;
+
+pub(crate) fn run(p: &Pts, opts: &BoundsOptions) -> Result<StarBounds, DiscrepancyError> {
     if !(opts.gap.is_finite() && opts.gap > 0.0) {
-        return Err(StarError::InvalidGap { gap: opts.gap });
+        return Err(DiscrepancyError::InvalidParameter {
+            name: "gap",
+            value: opts.gap.to_string(),
+            valid: "a finite number > 0 (e.g. 0.01)",
+        });
     }
     let start = Instant::now();
     let deadline = opts.budget.map(|b| start + b);
@@ -281,55 +572,90 @@ pub(crate) fn run(p: &Pts, opts: &BoundsOptions) -> Result<StarBounds, StarError
         nf: p.n as f64,
         gap: opts.gap,
         slack: 4.0 * (d as f64 + 1.0) * f64::EPSILON,
-        deadline,
     };
+    let a = vec![0.0; d];
+    let b = vec![ONE_PLUS; d];
+    let pts: Vec<u32> = (0..p.n as u32).collect();
     let root = Cell {
-        a: vec![0.0; d],
-        b: vec![1.0; d],
+        upper: ctx.upper(&a, &b, 0, pts.len()),
+        a,
+        b,
         base: 0,
-        pts: (0..p.n as u32).collect(),
+        pts,
     };
-    // breadth-first to a frontier of subtrees (fixed size: thread-independent)
-    let mut frontier = vec![root];
-    let mut settled_upper = f64::NEG_INFINITY;
-    let mut cells = 0u64;
-    while !frontier.is_empty() && frontier.len() < 256 {
-        let mut next = Vec::with_capacity(2 * frontier.len());
-        for c in frontier {
-            cells += 1;
-            let u = ctx.evaluate(&c, &mut low);
-            if u <= low.value + ctx.gap {
-                settled_upper = settled_upper.max(u);
-            } else {
-                match ctx.split(c) {
-                    Ok((c1, c2)) => {
-                        next.push(c1);
-                        next.push(c2);
+    let mut scratch = Scratch::default();
+    ctx.offer(&root, &mut low, &mut scratch);
+    let parallel = opts.par.is_parallel();
+    let search = move || {
+        let mut low = low;
+        let mut heap = BinaryHeap::new();
+        let mut seq = 0u64;
+        heap.push(Entry { cell: root, seq });
+        let mut settled = f64::NEG_INFINITY;
+        let mut cells = 1u64;
+        let mut expired = false;
+        loop {
+            let Some(top) = heap.peek() else { break };
+            if top.cell.upper <= low.value + ctx.gap {
+                break;
+            }
+            if deadline.is_some_and(|t| Instant::now() > t) {
+                expired = true;
+                break;
+            }
+            // expand one level while the heap is small (the lower bound
+            // rises fastest best first), then bounded depth-first tasks
+            let budget = if heap.len() < 1 << 12 { 1 } else { 1 << 10 };
+            let mut batch = Vec::with_capacity(BATCH);
+            while batch.len() < BATCH {
+                match heap.pop() {
+                    Some(e) if e.cell.upper > low.value + ctx.gap => batch.push(e.cell),
+                    Some(e) => {
+                        heap.push(e);
+                        break;
                     }
-                    Err(_) => settled_upper = settled_upper.max(u),
+                    None => break,
+                }
+            }
+            let low0 = low.clone();
+            let go = |c: Cell| {
+                let mut s = Scratch::default();
+                ctx.task(c, low0.clone(), budget, &mut s)
+            };
+            let outs: Vec<TaskOut> = if parallel && batch.len() > 1 {
+                batch.into_par_iter().map(go).collect()
+            } else {
+                batch.into_iter().map(go).collect()
+            };
+            for o in &outs {
+                if o.low.value > low.value {
+                    low = o.low.clone();
+                }
+            }
+            for o in outs {
+                settled = settled.max(o.settled);
+                cells += 2 * o.expanded;
+                for c in o.left {
+                    if c.upper <= low.value + ctx.gap {
+                        settled = settled.max(c.upper);
+                    } else {
+                        seq += 1;
+                        heap.push(Entry { cell: c, seq });
+                    }
                 }
             }
         }
-        frontier = next;
-    }
-    let low0 = low.clone();
-    let go = |c: Cell| ctx.subtree(c, low0.clone());
-    let outs: Vec<(Outcome, bool)> = if opts.par.is_parallel() {
-        opts.par
-            .install(|| frontier.into_par_iter().map(go).collect::<Vec<_>>())?
-    } else {
-        frontier.into_iter().map(go).collect()
-    };
-    let mut upper = settled_upper;
-    let mut expired = false;
-    for (o, e) in outs {
-        upper = upper.max(o.upper);
-        cells += o.cells;
-        expired |= e;
-        if o.low.value > low.value {
-            low = o.low;
+        if let Some(top) = heap.peek() {
+            settled = settled.max(top.cell.upper);
         }
-    }
+        (low, settled, cells, expired)
+    };
+    let (low, settled, cells, expired) = if parallel {
+        opts.par.install(search)?
+    } else {
+        search()
+    };
+    let upper = settled;
     let attained = make_box(p, low.corner, low.kind);
     let lower = attained.local;
     let upper = upper.max(lower);

@@ -8,11 +8,12 @@
 //! onto a closed one.
 
 use super::input::{counts, volume, Pts};
-use super::{BoxKind, StarBox, StarError, StarResult};
+use super::{BoxKind, StarBox, StarResult};
+use crate::DiscrepancyError;
 use ldc_core::Par;
 use rayon::prelude::*;
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
-use std::time::Instant;
+use std::time::{Duration, Instant};
 
 /// The attaining box of a value, for an upper corner and a kind.
 pub(crate) fn make_box(p: &Pts, corner: Vec<f64>, kind: BoxKind) -> StarBox {
@@ -487,9 +488,11 @@ impl Dem<'_> {
 pub(crate) fn exact_dem(
     p: &Pts,
     par: Par,
-    deadline: Option<Instant>,
+    budget: Option<Duration>,
     warm: f64,
-) -> Result<StarResult, StarError> {
+) -> Result<StarResult, DiscrepancyError> {
+    let deadline = budget.map(|b| Instant::now() + b);
+    let budget_secs = budget.map_or(f64::INFINITY, |b| b.as_secs_f64());
     let d = p.d;
     let best = AtomicU64::new(warm.max(0.0).to_bits());
     let expired = AtomicBool::new(false);
@@ -535,7 +538,9 @@ pub(crate) fn exact_dem(
         slabs.iter().map(run).collect()
     };
     if expired.load(Ordering::Relaxed) {
-        return Err(StarError::BudgetExceeded {
+        return Err(DiscrepancyError::TimeBudgetExceeded {
+            what: "exact star discrepancy",
+            seconds: budget_secs,
             lower: dem.global(),
         });
     }
@@ -545,7 +550,7 @@ pub(crate) fn exact_dem(
             win = Some(l);
         }
     }
-    let w = win.ok_or(StarError::Internal("no cell evaluated"))?;
+    let w = win.ok_or(DiscrepancyError::Internal("no cell evaluated"))?;
     let b = make_box(p, w.corner.clone(), w.kind);
     Ok(StarResult {
         value: w.value,

@@ -13,7 +13,8 @@
 use super::exact::make_box;
 use super::input::{volume, Pts};
 use super::rng::Rng;
-use super::{BoxKind, StarError, StarResult};
+use super::{BoxKind, StarResult};
+use crate::DiscrepancyError;
 use ldc_core::Par;
 use rayon::prelude::*;
 use std::time::{Duration, Instant};
@@ -52,7 +53,7 @@ impl Default for HeuristicOptions {
 pub fn star_heuristic<P: AsRef<[f64]>>(
     points: &[P],
     opts: &HeuristicOptions,
-) -> Result<StarResult, StarError> {
+) -> Result<StarResult, DiscrepancyError> {
     let p = Pts::from_rows(points)?;
     run(&p, opts)
 }
@@ -198,7 +199,7 @@ impl Search<'_> {
     }
 }
 
-pub(crate) fn run(p: &Pts, opts: &HeuristicOptions) -> Result<StarResult, StarError> {
+pub(crate) fn run(p: &Pts, opts: &HeuristicOptions) -> Result<StarResult, DiscrepancyError> {
     let grids: Vec<Vec<f64>> = (0..p.d)
         .map(|k| {
             let mut g: Vec<f64> = (0..p.n).map(|i| p.c(i, k)).collect();
@@ -229,7 +230,7 @@ pub(crate) fn run(p: &Pts, opts: &HeuristicOptions) -> Result<StarResult, StarEr
             best = Some(r);
         }
     }
-    let b = best.ok_or(StarError::Internal("no restart ran"))?;
+    let b = best.ok_or(DiscrepancyError::Internal("no restart ran"))?;
     let boxed = make_box(p, b.corner, b.kind);
     Ok(StarResult {
         value: boxed.local,

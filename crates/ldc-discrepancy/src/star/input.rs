@@ -1,9 +1,6 @@
 //! Validated point sets for the star discrepancy (flat, row-major).
-//!
-//! Temporary private validation: replaced by the crate's shared input types
-//! once they land (issue 5).
 
-use super::StarError;
+use crate::{DiscrepancyError, PointSet};
 
 /// A validated point set: `n >= 1` points in `[0, 1]^d`, `d >= 1`, row-major.
 #[derive(Clone, Debug)]
@@ -14,41 +11,23 @@ pub(crate) struct Pts {
 }
 
 impl Pts {
-    /// Validate rows of equal length with coordinates in `[0, 1]`.
-    pub fn from_rows<P: AsRef<[f64]>>(points: &[P]) -> Result<Self, StarError> {
-        let n = points.len();
-        if n == 0 {
-            return Err(StarError::Empty);
+    /// Validate rows of equal length with coordinates in `[0, 1]` (the
+    /// crate's [`PointSet`] rules), at most `u32::MAX` of them.
+    pub fn from_rows<P: AsRef<[f64]>>(points: &[P]) -> Result<Self, DiscrepancyError> {
+        if points.len() > u32::MAX as usize {
+            return Err(DiscrepancyError::InvalidParameter {
+                name: "number of points",
+                value: points.len().to_string(),
+                valid: "at most 4294967295 points for the star discrepancy",
+            });
         }
-        let d = points[0].as_ref().len();
-        if d == 0 {
-            return Err(StarError::ZeroDimension);
-        }
-        if n > u32::MAX as usize {
-            return Err(StarError::TooManyPoints { n });
-        }
-        let mut x = Vec::with_capacity(n * d);
-        for (i, p) in points.iter().enumerate() {
-            let p = p.as_ref();
-            if p.len() != d {
-                return Err(StarError::Ragged {
-                    index: i,
-                    len: p.len(),
-                    expected: d,
-                });
-            }
-            for (k, &v) in p.iter().enumerate() {
-                if !(0.0..=1.0).contains(&v) {
-                    return Err(StarError::OutsideUnitCube {
-                        index: i,
-                        axis: k,
-                        value: v,
-                    });
-                }
-                x.push(v);
-            }
-        }
-        Ok(Pts { n, d, x })
+        let s = PointSet::from_rows(points)?;
+        let (n, d) = (s.n(), s.d());
+        Ok(Pts {
+            n,
+            d,
+            x: s.into_data(),
+        })
     }
 
     /// Coordinate `k` of point `i`.

@@ -42,9 +42,10 @@ mod rng;
 pub use bounds::{star_bounds, BoundsOptions, StarBounds};
 pub use heuristic::{star_heuristic, HeuristicOptions};
 
+use crate::DiscrepancyError;
 use input::Pts;
-use ldc_core::{Par, ParError};
-use std::time::{Duration, Instant};
+use ldc_core::Par;
+use std::time::Duration;
 
 /// Whether a box is the open `[0, r)` or the closed `[0, r]`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -89,93 +90,35 @@ pub struct StarResult {
     pub attained: StarBox,
 }
 
-/// What was wrong with a star-discrepancy request.
-#[derive(Debug, thiserror::Error)]
-pub enum StarError {
-    /// No points.
-    #[error("the point set is empty: the star discrepancy needs at least one point")]
-    Empty,
-    /// Points of dimension zero.
-    #[error("points have dimension 0: need at least one coordinate")]
-    ZeroDimension,
-    /// More points than the algorithms index.
-    #[error("{n} points: at most 4294967295 are supported")]
-    TooManyPoints {
-        /// The number given.
-        n: usize,
-    },
-    /// A point of another dimension.
-    #[error("point {index} has {len} coordinates, expected {expected} like point 0")]
-    Ragged {
-        /// Which point.
-        index: usize,
-        /// Its length.
-        len: usize,
-        /// The dimension of point 0.
-        expected: usize,
-    },
-    /// A coordinate outside `[0, 1]` (or NaN).
-    #[error("point {index} has coordinate {value} on axis {axis}: must be in [0, 1]")]
-    OutsideUnitCube {
-        /// Which point.
-        index: usize,
-        /// Which axis.
-        axis: usize,
-        /// The value.
-        value: f64,
-    },
-    /// A gap that is not a positive finite number.
-    #[error("gap {gap} is invalid: must be a finite number > 0 (e.g. 0.01)")]
-    InvalidGap {
-        /// The value given.
-        gap: f64,
-    },
-    /// The budget ran out before an exact value was found.
-    #[error(
-        "exact computation stopped at the time budget; best value so far {lower} is a lower bound"
-    )]
-    BudgetExceeded {
-        /// The best value found before stopping (a lower bound).
-        lower: f64,
-    },
-    /// Could not build the thread pool.
-    #[error(transparent)]
-    Par(#[from] ParError),
-    /// A broken invariant (a bug): please report it.
-    #[error("internal error: {0}")]
-    Internal(&'static str),
-}
-
 /// Exact star discrepancy and an attaining box.
 ///
 /// `d = 1`: sorted coordinates (`1/(2n) + max_i |x_(i) - (2i-1)/(2n)|`);
 /// `d >= 2`: the DEM decomposition, parallel per `par`. The value does not
 /// depend on `par` or on the order of the points. `budget`, if set, stops the
-/// computation with [`StarError::BudgetExceeded`] (carrying a lower bound).
+/// computation with [`DiscrepancyError::TimeBudgetExceeded`] (carrying a lower bound).
 pub fn star_exact<P: AsRef<[f64]>>(
     points: &[P],
     par: Par,
     budget: Option<Duration>,
-) -> Result<StarResult, StarError> {
+) -> Result<StarResult, DiscrepancyError> {
     let p = Pts::from_rows(points)?;
-    let deadline = budget.map(|b| Instant::now() + b);
     if p.d == 1 {
         return Ok(exact::exact_1d(&p));
     }
-    exact_warm(&p, par, deadline)
+    exact_warm(&p, par, budget)
 }
 
 /// DEM from a zero starting bound (a heuristic warm start was tried: the
 /// bound found by the first cells prunes as well, and the warm-up cost more).
-fn exact_warm(p: &Pts, par: Par, deadline: Option<Instant>) -> Result<StarResult, StarError> {
-    exact::exact_dem(p, par, deadline, 0.0)
+fn exact_warm(p: &Pts, par: Par, budget: Option<Duration>) -> Result<StarResult, DiscrepancyError> {
+    exact::exact_dem(p, par, budget, 0.0)
 }
 
 /// [`star_discrepancy`] of the crate's validated [`crate::PointSet`].
 pub fn star_discrepancy_set(
     points: &crate::PointSet,
     opts: &StarOptions,
-) -> Result<StarReport, StarError> {
+) -> Result<StarReport, DiscrepancyError> {
     let rows: Vec<&[f64]> = points.iter().collect();
     star_discrepancy(&rows, opts)
 }
@@ -183,7 +126,7 @@ pub fn star_discrepancy_set(
 /// Brute force over the whole critical grid, `O(n^(d+1))`: a reference for
 /// tests on tiny sets (a few dozen points in d <= 3). Same result as
 /// [`star_exact`].
-pub fn star_brute_force<P: AsRef<[f64]>>(points: &[P]) -> Result<StarResult, StarError> {
+pub fn star_brute_force<P: AsRef<[f64]>>(points: &[P]) -> Result<StarResult, DiscrepancyError> {
     let p = Pts::from_rows(points)?;
     Ok(exact::brute_force(&p))
 }
@@ -273,10 +216,14 @@ pub fn exact_cost_estimate(n: usize, d: usize) -> f64 {
 pub fn star_discrepancy<P: AsRef<[f64]>>(
     points: &[P],
     opts: &StarOptions,
-) -> Result<StarReport, StarError> {
+) -> Result<StarReport, DiscrepancyError> {
     let p = Pts::from_rows(points)?;
     if !(opts.gap.is_finite() && opts.gap > 0.0) {
-        return Err(StarError::InvalidGap { gap: opts.gap });
+        return Err(DiscrepancyError::InvalidParameter {
+            name: "gap",
+            value: opts.gap.to_string(),
+            valid: "a finite number > 0 (e.g. 0.01)",
+        });
     }
     let method = match opts.method {
         StarMethod::Auto => {
@@ -289,13 +236,12 @@ pub fn star_discrepancy<P: AsRef<[f64]>>(
         }
         m => m,
     };
-    let deadline = Instant::now() + opts.budget;
     match method {
         StarMethod::Exact => {
             let r = if p.d == 1 {
                 exact::exact_1d(&p)
             } else {
-                exact_warm(&p, opts.par, Some(deadline))?
+                exact_warm(&p, opts.par, Some(opts.budget))?
             };
             Ok(StarReport {
                 method,

@@ -98,19 +98,19 @@ fn bad_input_is_reported() {
     let empty: Vec<Vec<f64>> = vec![];
     assert!(matches!(
         star_exact(&empty, Par::Seq, None),
-        Err(StarError::Empty)
+        Err(DiscrepancyError::Empty)
     ));
     assert!(matches!(
         star_exact(&[vec![0.5, 0.5], vec![0.5]], Par::Seq, None),
-        Err(StarError::Ragged { index: 1, .. })
+        Err(DiscrepancyError::DimensionMismatch { point: 1, .. })
     ));
     assert!(matches!(
         star_exact(&[[0.5, f64::NAN]], Par::Seq, None),
-        Err(StarError::OutsideUnitCube { axis: 1, .. })
+        Err(DiscrepancyError::NonFinite { coord: 1, .. })
     ));
     assert!(matches!(
         star_exact(&[[1.5]], Par::Seq, None),
-        Err(StarError::OutsideUnitCube { axis: 0, .. })
+        Err(DiscrepancyError::OutsideCube { coord: 0, .. })
     ));
     let b = BoundsOptions {
         gap: 0.0,
@@ -118,7 +118,7 @@ fn bad_input_is_reported() {
     };
     assert!(matches!(
         star_bounds(&[[0.5]], &b),
-        Err(StarError::InvalidGap { .. })
+        Err(DiscrepancyError::InvalidParameter { name: "gap", .. })
     ));
 }
 
@@ -196,7 +196,10 @@ fn auto_picks_exact_for_small_sets() {
 fn exact_budget_stops() {
     let p = halton(3000, 5);
     let r = star_exact(&p, Par::Seq, Some(Duration::from_millis(50)));
-    assert!(matches!(r, Err(StarError::BudgetExceeded { .. })));
+    assert!(matches!(
+        r,
+        Err(DiscrepancyError::TimeBudgetExceeded { .. })
+    ));
 }
 
 proptest! {

@@ -20,7 +20,7 @@
 
 use super::CliError;
 use ldc_core::Par;
-use ldc_discrepancy::star::{star_discrepancy_set, StarError, StarMethod, StarOptions, StarReport};
+use ldc_discrepancy::star::{star_discrepancy_set, StarMethod, StarOptions, StarReport};
 use ldc_discrepancy::{
     curve_discrepancy, ergodic_points, ergodic_polyline, l2_discrepancy, CurveMeasure,
     CurveOptions, DiscrepancyError, ErgodicParams, L2Kind, PointSet, Polyline,
@@ -273,11 +273,11 @@ fn star_points(p: &PointSet, par: Par, args: &DiscrepancyArgs) -> Result<StarRep
         seed: args.seed,
     };
     star_discrepancy_set(p, &opts).map_err(|e| match e {
-        StarError::BudgetExceeded { .. } => CliError::failure(format!(
+        DiscrepancyError::TimeBudgetExceeded { .. } => CliError::failure(format!(
             "{e} (raise --budget, or use --method bounds or auto)"
         )),
-        StarError::Par(_) | StarError::Internal(_) => CliError::failure(e.to_string()),
-        _ => CliError::usage(e.to_string()),
+        DiscrepancyError::Internal(_) => CliError::failure(e.to_string()),
+        e => lib_err(e),
     })
 }
 
