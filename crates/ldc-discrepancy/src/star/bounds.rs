@@ -254,6 +254,63 @@ impl Ctx<'_> {
         best.map(|(_, _, k, m)| (k, m))
     }
 
+    /// Where to split once the cell programme has run: its slack comes from
+    /// the boundary points above `a` on two or more axes ("multi" points),
+    /// so split the axis and at the median coordinate that leave the fewest
+    /// multi points in the worse child (a multi point leaves the lower child
+    /// when `p_k >= m` and loses axis `k` in the upper one when `p_k <= m`).
+    /// Falls back to [`Ctx::choose`] when no multi point is left.
+    fn choose_multi(&self, c: &Cell, s: &mut Scratch) -> Option<(usize, f64)> {
+        let d = self.p.d;
+        s.above.resize_with(d, Vec::new);
+        for v in s.above.iter_mut() {
+            v.clear();
+        }
+        // per axis: coordinates of multi points above a there, and of those
+        // with three or more axes above a
+        let mut multi = 0usize;
+        let mut deep: Vec<Vec<f64>> = vec![Vec::new(); d];
+        for &i in &c.pts {
+            let row = self.p.row(i as usize);
+            let cnt = (0..d).filter(|&k| row[k] > c.a[k]).count();
+            if cnt < 2 {
+                continue;
+            }
+            multi += 1;
+            for k in 0..d {
+                if row[k] > c.a[k] {
+                    s.above[k].push(row[k]);
+                    if cnt >= 3 {
+                        deep[k].push(row[k]);
+                    }
+                }
+            }
+        }
+        if multi == 0 {
+            return self.choose(c, s);
+        }
+        let mut best: Option<((usize, usize), usize, f64)> = None;
+        for k in 0..d {
+            let v = &mut s.above[k];
+            if v.is_empty() {
+                continue;
+            }
+            v.sort_unstable_by(f64::total_cmp);
+            let m = v[v.len() / 2];
+            let out = multi - v.len();
+            let below = v.partition_point(|&x| x < m);
+            let above = v.len() - v.partition_point(|&x| x <= m);
+            let still = deep[k].iter().filter(|&&x| x <= m).count();
+            let m1 = out + below;
+            let m2 = out + above + still;
+            let key = (m1.max(m2), m1 + m2);
+            if best.is_none_or(|b| key < b.0) {
+                best = Some((key, k, m));
+            }
+        }
+        best.map(|(_, k, m)| (k, m))
+    }
+
     /// Split at `(k, m)` into the lower and the upper child.
     fn split(&self, c: Cell, k: usize, m: f64) -> (Cell, Cell) {
         let mut b1 = c.b.clone();
@@ -472,7 +529,7 @@ impl Ctx<'_> {
                 continue;
             }
             let cap = c.upper;
-            match self.choose(&c, s) {
+            match self.choose_multi(&c, s) {
                 None => settled = settled.max(c.upper),
                 Some((k, m)) => {
                     let (mut c1, mut c2) = self.split(c, k, m);
