@@ -143,6 +143,8 @@ struct Scratch {
     /// How many of axis `i`'s points the best entry takes.
     take_small: Vec<u32>,
     take_big: Vec<u32>,
+    small2: Vec<f64>,
+    big2: Vec<f64>,
 }
 
 /// The programme's bound of a cell.
@@ -260,6 +262,7 @@ impl Ctx<'_> {
     /// multi points in the worse child (a multi point leaves the lower child
     /// when `p_k >= m` and loses axis `k` in the upper one when `p_k <= m`).
     /// Falls back to [`Ctx::choose`] when no multi point is left.
+    #[inline(never)]
     fn choose_multi(&self, c: &Cell, s: &mut Scratch) -> Option<(usize, f64)> {
         let d = self.p.d;
         s.above.resize_with(d, Vec::new);
@@ -312,6 +315,7 @@ impl Ctx<'_> {
     }
 
     /// Split at `(k, m)` into the lower and the upper child.
+    #[inline(never)]
     fn split(&self, c: Cell, k: usize, m: f64) -> (Cell, Cell) {
         let mut b1 = c.b.clone();
         b1[k] = m;
@@ -358,6 +362,7 @@ impl Ctx<'_> {
     /// the axes; the points above `a` on two or more axes are counted as
     /// always in (closed boxes) or never in (open boxes), which keeps the
     /// result an upper bound, exact when there are none.
+    #[inline(never)]
     fn refine(&self, c: &Cell, s: &mut Scratch) -> Refined {
         let d = self.p.d;
         let nf = self.nf;
@@ -387,6 +392,83 @@ impl Ctx<'_> {
             v.sort_unstable_by(f64::total_cmp);
             total += v.len();
         }
+        // rolling rows (no choices kept: vectorises); small2/big2 reuse the
+        // choice buffers' allocation through separate vectors
+        let (small, big) = (&mut s.small, &mut s.big);
+        let (small2, big2) = (&mut s.small2, &mut s.big2);
+        for v in [&mut *small, &mut *small2] {
+            v.clear();
+            v.resize(total + 1, f64::INFINITY);
+        }
+        for v in [&mut *big, &mut *big2] {
+            v.clear();
+            v.resize(total + 1, f64::NEG_INFINITY);
+        }
+        let c0 = &s.above[0];
+        small[0] = c.a[0];
+        for (j, &x) in c0.iter().enumerate() {
+            small[j + 1] = x;
+            big[j] = x;
+        }
+        big[c0.len()] = c.b[0];
+        let mut maxp = c0.len();
+        for i in 1..d {
+            let ci = &s.above[i];
+            for j in 0..=maxp + ci.len() {
+                small2[j] = f64::INFINITY;
+                big2[j] = f64::NEG_INFINITY;
+            }
+            let ai = c.a[i];
+            for j in 0..=maxp {
+                small2[j] = small[j] * ai;
+            }
+            let (bp, sp) = (&big[..=maxp], &small[..=maxp]);
+            for (t, &x) in ci.iter().enumerate() {
+                for (o, &v) in big2[t..=t + maxp].iter_mut().zip(bp) {
+                    *o = o.max(v * x);
+                }
+                for (o, &v) in small2[t + 1..=t + 1 + maxp].iter_mut().zip(sp) {
+                    *o = o.min(v * x);
+                }
+            }
+            let (add, bi) = (ci.len(), c.b[i]);
+            for q in 0..=maxp {
+                let v = big[q] * bi;
+                if v > big2[q + add] {
+                    big2[q + add] = v;
+                }
+            }
+            maxp += add;
+            std::mem::swap(small, small2);
+            std::mem::swap(big, big2);
+        }
+        let open_ok = c.a.iter().all(|&x| x < 1.0);
+        let last = 0;
+        let mut best = (f64::NEG_INFINITY, (BoxKind::Closed, 0));
+        for j in 0..=maxp {
+            let closed = (c.base + multi + j) as f64 / nf - s.small[last + j];
+            if closed > best.0 {
+                best = (closed, (BoxKind::Closed, j));
+            }
+            if open_ok {
+                let open = s.big[last + j] - (c.base + j) as f64 / nf;
+                if open > best.0 {
+                    best = (open, (BoxKind::Open, j));
+                }
+            }
+        }
+        Refined {
+            upper: best.0 + self.slack,
+            exact: multi == 0,
+            best: best.1,
+        }
+    }
+
+    /// The programme with its choices kept, over the one-axis points left
+    /// in `s.above` by [`Ctx::refine`]: axis-major tables of width `total + 1`.
+    fn tables(&self, c: &Cell, s: &mut Scratch) -> usize {
+        let d = self.p.d;
+        let total: usize = s.above.iter().map(Vec::len).sum();
         let w = total + 1;
         for (t, init) in [
             (&mut s.small, f64::INFINITY),
@@ -430,26 +512,7 @@ impl Ctx<'_> {
             }
             maxp += ci.len();
         }
-        let open_ok = c.a.iter().all(|&x| x < 1.0);
-        let last = (d - 1) * w;
-        let mut best = (f64::NEG_INFINITY, (BoxKind::Closed, 0));
-        for j in 0..=maxp {
-            let closed = (c.base + multi + j) as f64 / nf - s.small[last + j];
-            if closed > best.0 {
-                best = (closed, (BoxKind::Closed, j));
-            }
-            if open_ok {
-                let open = s.big[last + j] - (c.base + j) as f64 / nf;
-                if open > best.0 {
-                    best = (open, (BoxKind::Open, j));
-                }
-            }
-        }
-        Refined {
-            upper: best.0 + self.slack,
-            exact: multi == 0,
-            best: best.1,
-        }
+        w
     }
 
     /// The corner of the programme's entry `(kind, j)` (after [`Ctx::refine`]
@@ -462,7 +525,7 @@ impl Ctx<'_> {
         s: &mut Scratch,
     ) {
         let d = self.p.d;
-        let w: usize = s.above.iter().map(Vec::len).sum::<usize>() + 1;
+        let w = self.tables(c, s);
         let mut r = vec![0.0; d];
         for i in (0..d).rev() {
             let ci = &s.above[i];
