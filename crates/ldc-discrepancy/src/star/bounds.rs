@@ -262,7 +262,6 @@ impl Ctx<'_> {
     /// multi points in the worse child (a multi point leaves the lower child
     /// when `p_k >= m` and loses axis `k` in the upper one when `p_k <= m`).
     /// Falls back to [`Ctx::choose`] when no multi point is left.
-    #[inline(never)]
     fn choose_multi(&self, c: &Cell, s: &mut Scratch) -> Option<(usize, f64)> {
         let d = self.p.d;
         s.above.resize_with(d, Vec::new);
@@ -315,7 +314,6 @@ impl Ctx<'_> {
     }
 
     /// Split at `(k, m)` into the lower and the upper child.
-    #[inline(never)]
     fn split(&self, c: Cell, k: usize, m: f64) -> (Cell, Cell) {
         let mut b1 = c.b.clone();
         b1[k] = m;
@@ -362,7 +360,6 @@ impl Ctx<'_> {
     /// the axes; the points above `a` on two or more axes are counted as
     /// always in (closed boxes) or never in (open boxes), which keeps the
     /// result an upper bound, exact when there are none.
-    #[inline(never)]
     fn refine(&self, c: &Cell, s: &mut Scratch) -> Refined {
         let d = self.p.d;
         let nf = self.nf;

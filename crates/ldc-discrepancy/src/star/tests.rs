@@ -193,6 +193,54 @@ fn auto_picks_exact_for_small_sets() {
 }
 
 #[test]
+fn bounds_meet_small_gaps_in_five_and_six_dimensions() {
+    // d = 5: exact is cheap enough to check against; d = 6: the gap only
+    for (n, d, gap) in [(120, 5, 0.005), (100, 6, 0.01)] {
+        let p = halton(n, d);
+        let b = star_bounds(
+            &p,
+            &BoundsOptions {
+                gap,
+                par: Par::threads_n(2),
+                ..BoundsOptions::default()
+            },
+        )
+        .unwrap();
+        assert!(b.gap_reached && b.upper - b.lower <= gap);
+        if d == 5 {
+            let e = star_exact(&p, Par::threads_n(2), None).unwrap().value;
+            assert!(
+                b.lower <= e && e <= b.upper,
+                "{} <= {e} <= {}",
+                b.lower,
+                b.upper
+            );
+        }
+    }
+}
+
+#[test]
+fn errors_name_what_is_valid() {
+    let e = star_bounds(
+        &[[0.5, 0.5]],
+        &BoundsOptions {
+            gap: f64::NAN,
+            ..BoundsOptions::default()
+        },
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(e.contains("gap") && e.contains("> 0"), "{e}");
+    let e = star_exact(&halton(3000, 5), Par::Seq, Some(Duration::from_millis(20)))
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("time budget") && e.contains("lower bound"),
+        "{e}"
+    );
+}
+
+#[test]
 fn exact_budget_stops() {
     let p = halton(3000, 5);
     let r = star_exact(&p, Par::Seq, Some(Duration::from_millis(50)));
@@ -221,6 +269,11 @@ proptest! {
         let b = star_bounds(&p, &BoundsOptions { gap: 0.02, par: Par::Seq, heuristic_iterations: 100, ..BoundsOptions::default() }).unwrap();
         prop_assert!(b.lower <= e.value + 1e-15 && e.value <= b.upper);
         prop_assert!(b.upper - b.lower <= 0.02);
+        // a tiny gap: the cells end exact, so the lower bound is the value
+        let t = star_bounds(&p, &BoundsOptions { gap: 1e-12, par: Par::Seq, heuristic_iterations: 0, ..BoundsOptions::default() }).unwrap();
+        prop_assert!(t.gap_reached);
+        prop_assert!((t.lower - e.value).abs() <= 1e-15, "{} vs {}", t.lower, e.value);
+        prop_assert!(t.upper >= e.value && t.upper - t.lower <= 1e-12);
     }
 
     #[test]
