@@ -1,22 +1,32 @@
-//! Quick throughput probe: `cargo run --release -p ldc-cube --example throughput`.
-//! (The benchmark of record is `cargo bench -p ldc-cube`.)
+//! Quick throughput probe:
+//! `cargo run --release -p ldc-cube --example throughput -- [N] [DS] [a|c]`
+//! (N samples at step DS, and about N/50 polyline segments, of a 2D class
+//! A or C curve; defaults 50e6, 0.001, c). Under `perf stat -e cycles:u` it
+//! gives cycles per item that do not depend on the machine's load. The
+//! benchmark of record is `cargo bench -p ldc-cube`.
 #![allow(clippy::expect_used)]
 use ldc_cube::{CubeCurve, Direction};
 use nalgebra::SVector;
 use std::time::Instant;
 
 fn main() {
-    let n_total: u64 = std::env::args()
-        .nth(1)
+    let args: Vec<String> = std::env::args().collect();
+    let n_total: u64 = args
+        .get(1)
         .and_then(|a| a.parse().ok())
         .unwrap_or(50_000_000);
-    let curve = CubeCurve::<2>::class_c(Direction::golden()).expect("valid");
+    let ds: f64 = args.get(2).and_then(|a| a.parse().ok()).unwrap_or(0.001);
+    let curve = match args.get(3).map(String::as_str) {
+        Some("a") => CubeCurve::<2>::class_a(Direction::golden()),
+        _ => CubeCurve::<2>::class_c(Direction::golden()),
+    }
+    .expect("valid");
     let mut buf = vec![SVector::<f64, 2>::zeros(); 8192];
     let t = Instant::now();
     let mut first = 0;
     let mut acc = 0.0;
     while first < n_total {
-        curve.fill_samples(0.001, first, &mut buf).expect("valid");
+        curve.fill_samples(ds, first, &mut buf).expect("valid");
         acc += buf[17][0];
         first += buf.len() as u64;
     }

@@ -307,10 +307,11 @@ impl<const D: usize> CubeCurve<D> {
                 valid: "the number of samples must be below 2^50",
             });
         }
+        let count = n_max as u64 + 1;
         Ok(Samples {
-            curve: self,
+            stepper: SampleStepper::new(self, ds, 0, count as usize)?,
             ds,
-            count: n_max as u64 + 1,
+            count,
             next: 0,
             buf: Vec::new(),
             pos: 0,
@@ -377,13 +378,13 @@ fn check_step(ds: f64) -> Result<(), CubeError> {
 
 /// Block length of the sample loop (indices per exactly computed phase).
 pub const SAMPLE_BLOCK: usize = 1 << SAMPLE_BITS;
-const SAMPLE_BITS: u32 = 10;
+const SAMPLE_BITS: u32 = 6;
 const WRAP: u8 = 0;
 const REFLECT: u8 = 1;
 const MIXED: u8 = 2;
-/// Smallest block of the fast (small-step) loop.
-const MIN_FAST_BITS: u32 = 6;
 const PAR_CHUNK: usize = 1 << 16;
+/// Samples the [`Samples`] iterator computes at a time.
+const ITER_BUFFER: usize = 1024;
 /// Largest sample index supported by the fast sample loop.
 pub const MAX_STEPS: u64 = 1 << 50;
 
@@ -403,18 +404,13 @@ struct SampleStepper<'a, const D: usize> {
     curve: &'a CubeCurve<D>,
     /// Step per index, `ds u_i` in double-double.
     c: [Dd; D],
-    /// Leading part of `c_i.hi` with `53 - SAMPLE_BITS` bits (so `j * ch` is exact).
-    ch: [f64; D],
-    /// `c_i - ch_i`, rounded to f64.
-    cl: [f64; D],
-    /// Block length (a power of two, at most [`SAMPLE_BLOCK`]); depends only on the step.
-    block: usize,
-    /// Whether `|j c| <= 2` inside a block (the fast loop).
-    small: bool,
+    /// `j c` reduced to `[0, period)` for `j < SAMPLE_BLOCK`, as an exact leading
+    /// part and a rounded tail.
+    tab_hi: Vec<[f64; D]>,
+    tab_lo: Vec<[f64; D]>,
     /// The rule when every axis has the same one.
     uniform: Option<Boundary>,
-    /// Unfolded period per axis (1 wrap, 2 reflect), its inverse, and 1.0 for reflecting axes.
-    per: [f64; D],
+    /// Inverse of the unfolded period per axis (1 wrap, 2 reflect), and 1.0 for reflecting axes.
     inv_per: [f64; D],
     reflect: [f64; D],
 }
@@ -437,8 +433,6 @@ impl<'a, const D: usize> SampleStepper<'a, D> {
             let c = curve.u[i].scale(ds);
             c.add_f64(-per * (c.hi / per).round())
         });
-        let ch: [f64; D] = std::array::from_fn(|i| split_bits::<SAMPLE_BITS>(c[i].hi).0);
-        let cl: [f64; D] = std::array::from_fn(|i| (c[i].hi - ch[i]) + c[i].lo);
         // The reduced step keeps every digit only while ds u_i is far below
         // 2^53; the check comes first in `check_step` order of importance.
         if ds >= 1e9 {
@@ -449,20 +443,25 @@ impl<'a, const D: usize> SampleStepper<'a, D> {
             });
         }
         let per: [f64; D] = std::array::from_fn(|i| curve.rules[i].period());
-        // Small steps: choose the block so that |j c| <= 2 inside it; then the
-        // whole periods of j c need not be removed (the sum stays of order 1).
-        let cmax = c.iter().map(|v| v.hi.abs()).fold(0.0, f64::max);
-        let mut block_bits = SAMPLE_BITS;
-        while block_bits > MIN_FAST_BITS && cmax * f64::from(1u32 << block_bits) > 2.0 {
-            block_bits -= 1;
-        }
-        let small = cmax * f64::from(1u32 << block_bits) <= 2.0;
-        if !small {
-            block_bits = SAMPLE_BITS;
+        // Blocks of SAMPLE_BLOCK samples, with `j c mod period` tabulated. `j ch` is
+        // exact (ch has 53 - SAMPLE_BITS bits and j < SAMPLE_BLOCK = 2^SAMPLE_BITS), and so is
+        // removing whole periods from it: the sum with the block phase stays
+        // below two periods and rounds once, on a number of order 1.
+        let mut tab_hi = Vec::with_capacity(SAMPLE_BLOCK);
+        let mut tab_lo = Vec::with_capacity(SAMPLE_BLOCK);
+        let ch: [f64; D] = std::array::from_fn(|i| split_bits::<SAMPLE_BITS>(c[i].hi).0);
+        let cl: [f64; D] = std::array::from_fn(|i| (c[i].hi - ch[i]) + c[i].lo);
+        for j in 0..SAMPLE_BLOCK {
+            let jf = j as f64;
+            tab_hi.push(std::array::from_fn(|i| {
+                let t = jf * ch[i];
+                t - per[i] * floor_small(t / per[i])
+            }));
+            tab_lo.push(std::array::from_fn(|i| jf * cl[i]));
         }
         Ok(SampleStepper {
-            block: 1usize << block_bits,
-            small,
+            tab_hi,
+            tab_lo,
             uniform: if curve.rules.iter().all(|r| *r == curve.rules[0]) {
                 Some(curve.rules[0])
             } else {
@@ -470,9 +469,6 @@ impl<'a, const D: usize> SampleStepper<'a, D> {
             },
             curve,
             c,
-            ch,
-            cl,
-            per,
             inv_per: std::array::from_fn(|i| 1.0 / per[i]),
             reflect: std::array::from_fn(|i| {
                 f64::from(u8::from(curve.rules[i] == Boundary::Reflect))
@@ -499,82 +495,67 @@ impl<'a, const D: usize> SampleStepper<'a, D> {
         (hi, lo)
     }
 
-    /// The small-step loop (`|j ch| <= 2`: no period removal needed before
-    /// the sum); `MODE` is [`WRAP`], [`REFLECT`] or [`MIXED`].
+    /// Folds the unfolded coordinate `y` of axis `i` (with `y / period` in
+    /// `[-2, 3)`) into `[0, 1]`; `MODE` is [`WRAP`], [`REFLECT`] or [`MIXED`].
     #[inline(always)]
-    fn small_loop<const MODE: u8>(
+    fn fold_small<const MODE: u8>(&self, i: usize, y: f64) -> f64 {
+        // z in (0, 1] (z = 1 only where 0 is meant too); wrap keeps z,
+        // reflect takes the tent 1 - |1 - 2z|.
+        let z = y * self.inv_per[i];
+        let z = z - round_down_half(z);
+        match MODE {
+            WRAP => {
+                if z < 1.0 {
+                    z
+                } else {
+                    0.0
+                }
+            }
+            REFLECT => 1.0 - (1.0 - 2.0 * z).abs(),
+            _ => {
+                let tent = 1.0 - (1.0 - 2.0 * z).abs();
+                let w = if z < 1.0 { z } else { 0.0 };
+                w + self.reflect[i] * (tent - w)
+            }
+        }
+    }
+
+    /// The sample loop of one block: `j c mod period` from the table, so
+    /// the sum with the phase stays below two periods.
+    #[inline(always)]
+    fn table_loop<const MODE: u8>(
         &self,
         ph: &[f64; D],
         pl: &[f64; D],
-        mut jf: f64,
+        j0: usize,
         dst: &mut [SVector<f64, D>],
     ) {
-        for x in dst.iter_mut() {
+        let hi = &self.tab_hi[j0..j0 + dst.len()];
+        let lo = &self.tab_lo[j0..j0 + dst.len()];
+        for ((x, th), tl) in dst.iter_mut().zip(hi).zip(lo) {
             for i in 0..D {
-                let y = (ph[i] + jf * self.ch[i]) + (jf * self.cl[i] + pl[i]);
-                let z = y * self.inv_per[i];
-                let z = z - round_down_half(z);
-                x[i] = match MODE {
-                    WRAP => {
-                        if z < 1.0 {
-                            z
-                        } else {
-                            0.0
-                        }
-                    }
-                    REFLECT => 1.0 - (1.0 - 2.0 * z).abs(),
-                    _ => {
-                        let tent = 1.0 - (1.0 - 2.0 * z).abs();
-                        let w = if z < 1.0 { z } else { 0.0 };
-                        w + self.reflect[i] * (tent - w)
-                    }
-                };
+                let y = (ph[i] + th[i]) + (tl[i] + pl[i]);
+                x[i] = self.fold_small::<MODE>(i, y);
             }
-            jf += 1.0;
         }
     }
 
     fn fill(&self, first: u64, out: &mut [SVector<f64, D>]) {
-        let block = self.block as u64;
+        let block = SAMPLE_BLOCK as u64;
         let mut idx = first;
         let mut done = 0usize;
         while done < out.len() {
             let base = idx - idx % block;
             let j0 = (idx - base) as usize;
-            let take = (self.block - j0).min(out.len() - done);
+            let take = (SAMPLE_BLOCK - j0).min(out.len() - done);
             let (ph, pl) = self.phase(base);
             let dst = &mut out[done..done + take];
-            let mut jf = j0 as f64;
-            if self.small {
-                // One loop per rule pattern, so that uniform classes (A, C) do
-                // not pay for the blend between the two folds.
-                match self.uniform {
-                    Some(Boundary::Wrap) => self.small_loop::<WRAP>(&ph, &pl, jf, dst),
-                    Some(Boundary::Reflect) => self.small_loop::<REFLECT>(&ph, &pl, jf, dst),
-                    None => self.small_loop::<MIXED>(&ph, &pl, jf, dst),
-                }
-                done += take;
-                idx += take as u64;
-                continue;
-            }
-            for x in dst.iter_mut() {
-                for i in 0..D {
-                    // j * ch is exact; removing whole periods is exact too
-                    // (either representative at an integer is fine), so the
-                    // only rounding happens on numbers of order 1.
-                    let t = jf * self.ch[i];
-                    let t = t - self.per[i] * round_down_half(t * self.inv_per[i]);
-                    let y = (ph[i] + t) + (jf * self.cl[i] + pl[i]);
-                    // Fold by the period into z in [0, 1] (z = 1 only where 0
-                    // is meant too), then map to the rule: wrap keeps z,
-                    // reflect takes the tent 1 - |1 - 2z|.
-                    let z = y * self.inv_per[i];
-                    let z = z - round_down_half(z);
-                    let tent = 1.0 - (1.0 - 2.0 * z).abs();
-                    let w = if z < 1.0 { z } else { 0.0 }; // a wrapped 1.0 is 0.0
-                    x[i] = w + self.reflect[i] * (tent - w);
-                }
-                jf += 1.0;
+            // One loop per rule pattern, so that uniform classes (A, C) do
+            // not pay for the blend between the two folds.
+            match self.uniform {
+                Some(Boundary::Wrap) => self.table_loop::<WRAP>(&ph, &pl, j0, dst),
+                Some(Boundary::Reflect) => self.table_loop::<REFLECT>(&ph, &pl, j0, dst),
+                None => self.table_loop::<MIXED>(&ph, &pl, j0, dst),
             }
             done += take;
             idx += take as u64;
@@ -584,7 +565,7 @@ impl<'a, const D: usize> SampleStepper<'a, D> {
 
 /// Iterator of `(s, x)` at equal arc-length steps; see [`CubeCurve::samples`].
 pub struct Samples<'a, const D: usize> {
-    curve: &'a CubeCurve<D>,
+    stepper: SampleStepper<'a, D>,
     ds: f64,
     count: u64,
     next: u64,
@@ -604,16 +585,13 @@ impl<const D: usize> Iterator for Samples<'_, D> {
 
     fn next(&mut self) -> Option<Self::Item> {
         if self.pos == self.buf.len() {
-            let remaining = self.count - self.next + self.pos as u64;
             let base = self.next;
             if base >= self.count {
                 return None;
             }
-            let _ = remaining;
-            let take = (self.count - base).min(SAMPLE_BLOCK as u64) as usize;
+            let take = (self.count - base).min(ITER_BUFFER as u64) as usize;
             self.buf.resize(take, SVector::zeros());
-            let stepper = SampleStepper::new(self.curve, self.ds, base, take).ok()?;
-            stepper.fill(base, &mut self.buf);
+            self.stepper.fill(base, &mut self.buf);
             self.pos = 0;
         }
         let n = self.next;

@@ -84,24 +84,35 @@ fn check_dim<const D: usize>(dir: Direction<D>, rules: [Boundary; D], x0: SVecto
         (7, 1.234_567_891_234e8),
         (999_999_937, 1.000_000_1),
     ];
+    // A run of samples from n on crosses block boundaries and every table
+    // offset of the sample loop.
+    const RUN: usize = 150;
     for &(n, ds) in &cases {
         let s = n as f64 * ds;
-        let want = reference(c.direction().vector(), &x0, &rules, n, ds);
+        let mut buf = [SVector::<f64, D>::zeros(); RUN];
+        c.fill_samples(ds, n, &mut buf).unwrap();
+        for (j, x) in buf.iter().enumerate() {
+            let m = n + j as u64;
+            let sj = m as f64 * ds;
+            let want = reference(c.direction().vector(), &x0, &rules, m, ds);
+            let tol = 1e-15 + 1e-24 * sj; // the tolerance the design promises, far below 1e-9 @ 1e6, 1e-6 @ 1e9
+            for i in 0..D {
+                let e_fill = wrap_dist(x[i], want[i], rules[i]);
+                assert!(
+                    e_fill <= tol,
+                    "fill_samples axis {i} at s = {m} * {ds}: error {e_fill:e} > {tol:e}"
+                );
+                worst = worst.max(e_fill);
+            }
+        }
         // position(s) is evaluated at the rounded s; compare with the
         // reference at that s when n*ds is not exact in f64.
         let exact_s = (n as f64 * ds) as u128 as f64 == s && (s / ds) as u64 == n;
-        let mut buf = [SVector::<f64, D>::zeros(); 1];
-        c.fill_samples(ds, n, &mut buf).unwrap();
-        let p = c.position(s);
-        let tol = 1e-15 + 1e-24 * s; // the tolerance the design promises, far below 1e-9 @ 1e6, 1e-6 @ 1e9
-        for i in 0..D {
-            let e_fill = wrap_dist(buf[0][i], want[i], rules[i]);
-            assert!(
-                e_fill <= tol,
-                "fill_samples axis {i} at s = {s}: error {e_fill:e} > {tol:e}"
-            );
-            worst = worst.max(e_fill);
-            if exact_s {
+        if exact_s {
+            let want = reference(c.direction().vector(), &x0, &rules, n, ds);
+            let p = c.position(s);
+            let tol = 1e-15 + 1e-24 * s;
+            for i in 0..D {
                 let e_pos = wrap_dist(p[i], want[i], rules[i]);
                 assert!(
                     e_pos <= tol,
