@@ -38,6 +38,16 @@ pub trait Kernel {
     type Output;
     /// Does the work. Mark the implementation `#[inline(always)]`.
     fn run(self) -> Self::Output;
+    /// Does the work where fused multiply-add is fast (the x86-64-v3 path):
+    /// override it to call a variant that uses [`two_prod_fused`]. The
+    /// default calls [`Kernel::run`].
+    #[inline(always)]
+    fn run_fma(self) -> Self::Output
+    where
+        Self: Sized,
+    {
+        self.run()
+    }
 }
 
 /// Runs `k` compiled for the best instruction set this CPU offers
@@ -50,10 +60,30 @@ pub fn dispatch<K: Kernel>(k: K) -> K::Output {
         type Output = K::Output;
         #[inline(always)]
         fn with_simd<S: pulp::Simd>(self, _simd: S) -> K::Output {
-            self.0.run()
+            if is_fma::<S>() {
+                self.0.run_fma()
+            } else {
+                self.0.run()
+            }
         }
     }
     pulp::Arch::new().dispatch(Op(k))
+}
+
+/// Whether the instruction set `S` has fused multiply-add (known at
+/// compile time: the comparison folds away).
+#[inline(always)]
+fn is_fma<S: pulp::Simd>() -> bool {
+    use std::any::TypeId;
+    #[cfg(target_arch = "x86_64")]
+    {
+        TypeId::of::<S>() == TypeId::of::<pulp::x86::V3>()
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        let _ = TypeId::of::<S>;
+        cfg!(any(target_feature = "fma", target_arch = "aarch64"))
+    }
 }
 
 /// Whether [`dispatch`] runs the x86-64-v3 (AVX2 + FMA) path on this CPU.
@@ -98,6 +128,24 @@ mod tests {
             let f = dispatch(Prod(x, y));
             assert_eq!(f, crate::two_prod(x, y));
         }
+    }
+
+    struct Which;
+    impl Kernel for Which {
+        type Output = bool;
+        #[inline(always)]
+        fn run(self) -> bool {
+            false
+        }
+        #[inline(always)]
+        fn run_fma(self) -> bool {
+            true
+        }
+    }
+
+    #[test]
+    fn the_fma_variant_runs_exactly_where_the_cpu_has_fma() {
+        assert_eq!(dispatch(Which), has_fma());
     }
 
     struct Prod(f64, f64);

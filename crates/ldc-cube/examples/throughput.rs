@@ -1,9 +1,10 @@
 //! Quick throughput probe:
-//! `cargo run --release -p ldc-cube --example throughput -- [N] [DS] [a|c]`
-//! (N samples at step DS, and about N/50 polyline segments, of a 2D class
-//! A or C curve; defaults 50e6, 0.001, c). Under `perf stat -e cycles:u` it
-//! gives cycles per item that do not depend on the machine's load. The
-//! benchmark of record is `cargo bench -p ldc-cube`.
+//! `cargo run --release -p ldc-cube --example throughput -- [N] [DS] [a|c] [samples|polyline|both]`
+//! (N samples at step DS, and about N/36 polyline segments (length N/50), of
+//! a 2D class A or C curve; defaults 50e6, 0.001, c, both). Run one part
+//! under `perf stat -e task-clock` for a rate that depends less on the
+//! machine's load (CPU time, not wall time). The benchmark of record is
+//! `cargo bench -p ldc-cube`.
 #![allow(clippy::expect_used)]
 use ldc_cube::{CubeCurve, Direction};
 use nalgebra::SVector;
@@ -21,6 +22,17 @@ fn main() {
         _ => CubeCurve::<2>::class_c(Direction::golden()),
     }
     .expect("valid");
+    let part = args.get(4).map_or("both", String::as_str);
+    let mut acc = 0.0;
+    if part != "polyline" {
+        acc += samples(&curve, n_total, ds);
+    }
+    if part != "samples" {
+        polyline(&curve, n_total, acc);
+    }
+}
+
+fn samples(curve: &CubeCurve<2>, n_total: u64, ds: f64) -> f64 {
     let mut buf = vec![SVector::<f64, 2>::zeros(); 8192];
     let t = Instant::now();
     let mut first = 0;
@@ -35,6 +47,10 @@ fn main() {
         "samples: {:.1} M/s (checksum {acc})",
         n_total as f64 / dt / 1e6
     );
+    acc
+}
+
+fn polyline(curve: &CubeCurve<2>, n_total: u64, mut acc: f64) {
     let t = Instant::now();
     let mut count = 0u64;
     for s in curve.polyline(n_total as f64 / 50.0).expect("valid") {

@@ -210,9 +210,16 @@ impl<const D: usize> CubeCurve<D> {
 
     #[inline(always)]
     fn axis_position(&self, i: usize, s: f64) -> f64 {
+        self.axis_position_rule(i, s, self.rules[i])
+    }
+
+    /// [`CubeCurve::axis_position`] with the rule of the axis given (a
+    /// constant in loops specialised for one rule).
+    #[inline(always)]
+    fn axis_position_rule(&self, i: usize, s: f64, rule: Boundary) -> f64 {
         let (p, e) = two_prod(s, self.u[i].hi);
         let r = e + s * self.u[i].lo + self.start[i];
-        fold(p, r, self.rules[i])
+        fold(p, r, rule)
     }
 
     /// Unfolded coordinate `y_i(s) = x0_i + s u_i` as a double-double.
@@ -478,7 +485,7 @@ impl<'a, const D: usize> SampleStepper<'a, D> {
 
     /// Phase at block base index `b`: `x0 + b c` reduced modulo the period,
     /// as `(hi, lo)` with `hi` in `[0, period)`.
-    #[inline]
+    #[inline(always)]
     fn phase(&self, b: u64) -> ([f64; D], [f64; D]) {
         let bf = b as f64; // exact: b < 2^50
         let mut hi = [0.0; D];
@@ -654,6 +661,8 @@ pub struct Polyline<'a, const D: usize> {
     /// Arc length of that crossing.
     next_s: [f64; D],
     done: bool,
+    /// [`WRAP`] or [`REFLECT`] when every axis has that rule, else [`MIXED`].
+    mode: u8,
 }
 
 impl<'a, const D: usize> Polyline<'a, D> {
@@ -702,6 +711,11 @@ impl<'a, const D: usize> Polyline<'a, D> {
             k,
             next_s: [0.0; D],
             done: false,
+            mode: match curve.rules {
+                r if r.iter().all(|&b| b == Boundary::Wrap) => WRAP,
+                r if r.iter().all(|&b| b == Boundary::Reflect) => REFLECT,
+                _ => MIXED,
+            },
         };
         for i in 0..D {
             pl.next_s[i] = pl.event_s(i);
@@ -720,7 +734,32 @@ impl<'a, const D: usize> Polyline<'a, D> {
 impl<const D: usize> Iterator for Polyline<'_, D> {
     type Item = Segment<D>;
 
+    #[inline]
     fn next(&mut self) -> Option<Segment<D>> {
+        // One loop per rule pattern, so that classes A and C do not test
+        // the rule of every axis.
+        match self.mode {
+            WRAP => self.step::<WRAP>(),
+            REFLECT => self.step::<REFLECT>(),
+            _ => self.step::<MIXED>(),
+        }
+    }
+}
+
+/// The rule of an axis in a loop specialised by `MODE`.
+#[inline(always)]
+fn rule_in<const MODE: u8>(rule: Boundary) -> Boundary {
+    match MODE {
+        WRAP => Boundary::Wrap,
+        REFLECT => Boundary::Reflect,
+        _ => rule,
+    }
+}
+
+impl<const D: usize> Polyline<'_, D> {
+    /// The next segment, from the event counters and the closed form.
+    #[inline(always)]
+    fn step<const MODE: u8>(&mut self) -> Option<Segment<D>> {
         if self.done {
             return None;
         }
@@ -734,7 +773,7 @@ impl<const D: usize> Iterator for Polyline<'_, D> {
         let at_end = s_ev >= self.length - tol;
         if at_end && s_ev > self.length + tol {
             self.done = true;
-            let b = self.point_at(self.length);
+            let b = self.point_at::<MODE>(self.length);
             return Some(Segment {
                 s0: self.s,
                 s1: self.length,
@@ -746,7 +785,7 @@ impl<const D: usize> Iterator for Polyline<'_, D> {
         let mut entry = SVector::<f64, D>::zeros();
         let ds = s_ev - self.s;
         for i in 0..D {
-            let rule = self.curve.rules[i];
+            let rule = rule_in::<MODE>(self.curve.rules[i]);
             if self.next_s[i] - s_ev <= tol {
                 // This axis is on its wall.
                 let (out, inn) = match rule {
@@ -768,7 +807,8 @@ impl<const D: usize> Iterator for Polyline<'_, D> {
                     self.wall[i] = 1.0 - self.wall[i];
                 }
             } else {
-                let v = self.wrap_consistent(i, self.curve.axis_position(i, s_ev), ds);
+                let q = self.curve.axis_position_rule(i, s_ev, rule);
+                let v = self.wrap_consistent(i, q, ds, rule);
                 exit[i] = v;
                 entry[i] = v;
             }
@@ -794,8 +834,8 @@ impl<const D: usize> Polyline<'_, D> {
     /// Keep a wrapping axis on the side the segment moves towards: near a
     /// wall the closed form may already have wrapped by an ulp.
     #[inline(always)]
-    fn wrap_consistent(&self, i: usize, q: f64, ds: f64) -> f64 {
-        if self.curve.rules[i] == Boundary::Wrap {
+    fn wrap_consistent(&self, i: usize, q: f64, ds: f64, rule: Boundary) -> f64 {
+        if rule == Boundary::Wrap {
             let predicted = self.p[i] + ds * self.u[i];
             if q - predicted > 0.5 {
                 return 0.0;
@@ -807,8 +847,12 @@ impl<const D: usize> Polyline<'_, D> {
     }
 
     /// Closed-form position at `s` on the current segment.
-    fn point_at(&self, s: f64) -> SVector<f64, D> {
+    #[inline(always)]
+    fn point_at<const MODE: u8>(&self, s: f64) -> SVector<f64, D> {
         let ds = s - self.s;
-        SVector::from_fn(|i, _| self.wrap_consistent(i, self.curve.axis_position(i, s), ds))
+        SVector::from_fn(|i, _| {
+            let rule = rule_in::<MODE>(self.curve.rules[i]);
+            self.wrap_consistent(i, self.curve.axis_position_rule(i, s, rule), ds, rule)
+        })
     }
 }
