@@ -802,18 +802,6 @@ pub fn scatter_data(quick: bool) -> Result<Vec<SpaceScatter>, String> {
     ])
 }
 
-/// Per space: (name, worst fair `|fraction - share|`, worst naive; NaN for
-/// the cube surface, which has no naive curve).
-pub fn scatter_worst(quick: bool) -> Vec<(String, f64, f64)> {
-    match scatter_data(quick) {
-        Ok(v) => v
-            .iter()
-            .map(|s| (s.name.clone(), s.worst_fair(), s.worst_naive()))
-            .collect(),
-        Err(e) => vec![(format!("error: {e}"), f64::NAN, f64::NAN)],
-    }
-}
-
 /// The scatter of length fraction against area share, one panel per space.
 pub struct FigScatter {
     data: Vec<SpaceScatter>,
@@ -899,24 +887,27 @@ impl Figure for FigScatter {
     }
 }
 
-/// Render figs. 3-6 and the scatter into `dir`; the PNG paths in order
-/// (fig3, fig4, fig5, fig6, scatter).
-pub fn render_all(dir: &Path, quick: bool) -> Vec<Result<PathBuf, String>> {
+/// Render figs. 3-6 and the scatter of `scatter` (from [`scatter_data`],
+/// computed once by the caller) into `dir`; the PNG paths in order (fig3,
+/// fig4, fig5, fig6, scatter).
+pub fn render_all(
+    dir: &Path,
+    quick: bool,
+    scatter: Vec<SpaceScatter>,
+) -> Vec<Result<PathBuf, String>> {
     let q = |full: f64, short: f64| if quick { short } else { full };
     vec![
         Fig3::new(q(16.0, 16.0)).and_then(|f| render(&f, dir)),
         Fig4::new(q(260.0, 260.0), q(2000.0, 500.0)).and_then(|f| render(&f, dir)),
         Fig5::new(q(200.0, 150.0)).and_then(|f| render(&f, dir)),
         Fig6::new(q(100.0, 100.0)).and_then(|f| render(&f, dir)),
-        scatter_data(quick).and_then(|data| {
-            render(
-                &FigScatter {
-                    data,
-                    length: q(3000.0, 600.0),
-                },
-                dir,
-            )
-        }),
+        render(
+            &FigScatter {
+                data: scatter,
+                length: q(3000.0, 600.0),
+            },
+            dir,
+        ),
     ]
 }
 
@@ -930,8 +921,23 @@ pub fn main(args: &[String]) -> i32 {
         .and_then(|i| args.get(i + 1))
         .map_or_else(|| PathBuf::from("target/verify/figures"), PathBuf::from);
     let t0 = std::time::Instant::now();
+    let data = match scatter_data(quick) {
+        Ok(d) => d,
+        Err(e) => {
+            eprintln!("error: scatter data failed: {e}");
+            return 1;
+        }
+    };
+    for sp in &data {
+        println!(
+            "{}: worst fair {:.2e}, naive {:.2e}",
+            sp.name,
+            sp.worst_fair(),
+            sp.worst_naive()
+        );
+    }
     let mut code = 0;
-    for r in render_all(&dir, quick) {
+    for r in render_all(&dir, quick, data) {
         match r {
             Ok(p) => println!("{}", p.display()),
             Err(e) => {
@@ -941,8 +947,5 @@ pub fn main(args: &[String]) -> i32 {
         }
     }
     println!("figures: {:.2} s", t0.elapsed().as_secs_f64());
-    for (name, f, n) in scatter_worst(quick) {
-        println!("{name}: worst fair {f:.2e}, naive {n:.2e}");
-    }
     code
 }

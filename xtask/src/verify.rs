@@ -45,7 +45,7 @@ pub fn main(args: &[String]) -> i32 {
     let data = crate::discrepancy::run(&mut r, quick, &progress);
     progress("length fraction against area share, every space");
     r.section("Length fraction against area share, every space (figure data)");
-    match crate::figures_spaces::scatter_data(quick) {
+    let scatter = match crate::figures_spaces::scatter_data(quick) {
         Ok(data) => {
             for sp in &data {
                 let (wf, wn) = (sp.worst_fair(), sp.worst_naive());
@@ -67,13 +67,14 @@ pub fn main(args: &[String]) -> i32 {
                     wf < limit,
                 );
             }
+            data
         }
         Err(e) => {
             spinner.finish_and_clear();
             eprintln!("error: scatter data failed: {e}");
             return 1;
         }
-    }
+    };
     progress("figures");
     let t_fig = Instant::now();
     let fig_dir = out.join("figures");
@@ -99,7 +100,7 @@ pub fn main(args: &[String]) -> i32 {
         "Length fraction against area/volume share for every space, fair (solved) against naive",
     ];
     let mut figs = figs;
-    for (res, caption) in crate::figures_spaces::render_all(&fig_dir, quick)
+    for (res, caption) in crate::figures_spaces::render_all(&fig_dir, quick, scatter)
         .into_iter()
         .zip(space_captions)
     {
