@@ -33,20 +33,32 @@ fn exact(c: &mut Criterion) {
     g.finish();
 }
 
+/// Certified bounds on the first 1000 Halton points; with
+/// `STAR_BENCH_FULL=1` also d = 6 (gap 0.01) and d = 8 (gap 0.05).
 fn bounds(c: &mut Criterion) {
+    let full = std::env::var_os("STAR_BENCH_FULL").is_some();
+    let cases: &[(usize, f64)] = if full {
+        &[(4, 0.01), (5, 0.01), (6, 0.01), (8, 0.05)]
+    } else {
+        &[(4, 0.01), (5, 0.01)]
+    };
     let mut g = c.benchmark_group("star_bounds");
     g.sample_size(10).measurement_time(Duration::from_secs(3));
-    let p = halton(1000, 3);
-    g.bench_function("halton_d3_n1000_gap0.01", |b| {
-        b.iter(|| {
-            let o = BoundsOptions {
-                gap: 0.01,
-                par: Par::threads_n(2),
-                ..BoundsOptions::default()
-            };
-            black_box(star_bounds(&p, &o).unwrap().upper)
-        })
-    });
+    for &(d, gap) in cases {
+        let p = halton(1000, d);
+        g.bench_function(format!("halton_d{d}_n1000_gap{gap}_2threads"), |b| {
+            b.iter(|| {
+                let o = BoundsOptions {
+                    gap,
+                    par: Par::threads_n(2),
+                    ..BoundsOptions::default()
+                };
+                let r = star_bounds(&p, &o).unwrap();
+                assert!(r.gap_reached);
+                black_box(r.upper)
+            })
+        });
+    }
     g.finish();
 }
 

@@ -211,20 +211,17 @@ impl Ctx<'_> {
         }
     }
 
-    /// Where to split (Thiemard's rule, moved onto the points): per axis the
-    /// value `m*` that equalises the children's volume widths
-    /// `vol b - vol a`, moved to the nearest boundary-point coordinate in
-    /// `(a_k, b_k)`; the axis whose larger child width is smallest wins.
-    /// `None` for an exact cell (no boundary point).
-    fn choose(&self, c: &Cell, s: &mut Scratch) -> Option<(usize, f64)> {
+    /// Where to split by volume (Thiemard's rule): per axis the value `m*`
+    /// that equalises the children's volume widths `vol b - vol a`; the axis
+    /// whose larger child width is smallest wins (then the one cutting the
+    /// most volume). Splitting between point coordinates is allowed: the
+    /// bounds hold for any `m`. `None` for an exact cell (no boundary point).
+    fn choose(&self, c: &Cell) -> Option<(usize, f64)> {
         let d = self.p.d;
         if c.pts.is_empty() {
             return None;
         }
-        // per axis: (pa, pb, m*, nearest below, nearest above)
-        s.above.resize_with(d, Vec::new);
-        let cand = &mut s.corner;
-        cand.clear();
+        // per axis: (products of the other axes of a and of b, m*)
         let mut star = Vec::with_capacity(d);
         for k in 0..d {
             let (mut pa, mut pb) = (1.0, 1.0);
@@ -237,12 +234,12 @@ impl Ctx<'_> {
             let (ak, bk) = (c.a[k], c.b[k]);
             let m = (ak * pa + bk * pb) / (pa + pb);
             let m = if m > ak && m < bk { m } else { 0.5 * (ak + bk) };
-            star.push((pa, pb, m, f64::NEG_INFINITY, f64::INFINITY));
+            star.push((pa, pb, m));
         }
         // (larger child width, minus the slab volume: ties go to the axis
         // cutting most volume, as when a is 0 on several axes)
         let mut best: Option<(f64, f64, usize, f64)> = None;
-        for (k, &(pa, pb, m, _, _)) in star.iter().enumerate() {
+        for (k, &(pa, pb, m)) in star.iter().enumerate() {
             let (ak, bk) = (c.a[k], c.b[k]);
             if !(m > ak && m < bk) {
                 continue;
@@ -262,6 +259,7 @@ impl Ctx<'_> {
     /// multi points in the worse child (a multi point leaves the lower child
     /// when `p_k >= m` and loses axis `k` in the upper one when `p_k <= m`).
     /// Falls back to [`Ctx::choose`] when no multi point is left.
+    #[allow(clippy::needless_range_loop)] // rows, corners and lists indexed by axis
     fn choose_multi(&self, c: &Cell, s: &mut Scratch) -> Option<(usize, f64)> {
         let d = self.p.d;
         s.above.resize_with(d, Vec::new);
@@ -289,7 +287,7 @@ impl Ctx<'_> {
             }
         }
         if multi == 0 {
-            return self.choose(c, s);
+            return self.choose(c);
         }
         let mut best: Option<((usize, usize), usize, f64)> = None;
         for k in 0..d {
@@ -360,6 +358,7 @@ impl Ctx<'_> {
     /// the axes; the points above `a` on two or more axes are counted as
     /// always in (closed boxes) or never in (open boxes), which keeps the
     /// result an upper bound, exact when there are none.
+    #[allow(clippy::needless_range_loop)] // rows and corners indexed by axis
     fn refine(&self, c: &Cell, s: &mut Scratch) -> Refined {
         let d = self.p.d;
         let nf = self.nf;
@@ -711,8 +710,7 @@ pub(crate) fn run(p: &Pts, opts: &BoundsOptions) -> Result<StarBounds, Discrepan
         let mut settled = f64::NEG_INFINITY;
         let mut cells = 1u64;
         let mut expired = false;
-        loop {
-            let Some(top) = heap.peek() else { break };
+        while let Some(top) = heap.peek() {
             if top.cell.upper <= low.value + ctx.gap {
                 break;
             }
