@@ -8,10 +8,11 @@
 //!   `O(n^(1 + d/2))`, cells pruned against the best value so far, parallel
 //!   over the first-axis slabs;
 //! * [`star_bounds`]: certified `[lower, upper]` with `upper - lower <= gap`,
-//!   from a bracketing cover of the corners `r` in the spirit of Thiemard
-//!   (the counts are monotone in `r`, so a cell `a <= r <= b` has
-//!   `#[0,r]/n - vol r <= #[0,b]/n - vol a` and
-//!   `vol r - #[0,r)/n <= vol b - #[0,a)/n`);
+//!   by branch and bound over cells of upper corners in the spirit of
+//!   Thiemard: half-open cells carry `#[0, a]` and their boundary points,
+//!   each cell's bound is DEM's cell programme over the points that leave
+//!   `a` on one axis only (exact when no other boundary point is left), and
+//!   only cells whose bound exceeds `lower + gap` are split;
 //! * [`star_heuristic`]: a lower bound by threshold accepting on the
 //!   critical grid, with closed boxes snapped down to the points they hold
 //!   (Winker-Fang; Gnewuch-Wahlstrom-Winzen), seeded and reproducible.
