@@ -556,23 +556,29 @@ impl Ctx<'_> {
         low.offer(v, &r, kind);
     }
 
-    /// Expand up to `budget` cells depth first from `root`, pruning against
+    /// Expand cells depth first from `root` until their estimated cost
+    /// reaches `budget` (a count of operations, so tasks of a batch are of
+    /// similar size whatever their cells), pruning against
     /// `low` (raised by every box met). Returns the largest upper bound of
     /// the cells settled and the cells left over.
-    fn task(&self, root: Cell, mut low: Low, budget: usize, s: &mut Scratch) -> TaskOut {
+    fn task(&self, root: Cell, mut low: Low, budget: u64, s: &mut Scratch) -> TaskOut {
         let mut stack = vec![root];
         let mut settled = f64::NEG_INFINITY;
         let mut expanded = 0u64;
+        let mut work = 0u64;
         while let Some(c) = stack.pop() {
             if c.upper <= low.value + self.gap {
                 settled = settled.max(c.upper);
                 continue;
             }
-            if expanded as usize >= budget {
+            if work >= budget {
                 stack.push(c);
                 break;
             }
             expanded += 1;
+            // the cell programme costs about K^2 / d for K boundary points
+            let k = c.pts.len() as u64;
+            work += 1 + k + k * k / self.p.d as u64;
             let r = self.refine(&c, s);
             let mut c = c;
             c.upper = c.upper.min(r.upper);
@@ -720,7 +726,7 @@ pub(crate) fn run(p: &Pts, opts: &BoundsOptions) -> Result<StarBounds, Discrepan
             }
             // expand one level while the heap is small (the lower bound
             // rises fastest best first), then bounded depth-first tasks
-            let budget = if heap.len() < 1 << 12 { 1 } else { 1 << 10 };
+            let budget = if heap.len() < 1 << 8 { 1 } else { 1 << 20 };
             let mut batch = Vec::with_capacity(BATCH);
             while batch.len() < BATCH {
                 match heap.pop() {
