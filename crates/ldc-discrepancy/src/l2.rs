@@ -217,65 +217,160 @@ fn diagonal_term(p: &[f64], kind: L2Kind) -> Dd {
 /// depend on the thread count).
 const ROW_BLOCK: usize = 32;
 
+/// Partners per register block of the double sum (two AVX2 vectors).
+const LANES: usize = 8;
+/// Rows that share each block of partner loads.
+const GROUP: usize = 2;
+/// Partner blocks per cache chunk (512 points: the chunk's columns stay in L2).
+const CHUNK_BLOCKS: usize = 64;
+/// Blocks per flush of the plain lane sums into the compensated row sum
+/// (every lane then holds at most 8 positive terms: a few ulp).
+const FLUSH_BLOCKS: usize = 8;
+
+/// One coordinate's factor `q_k(x_i, x_j)` of the double sum (MATH.md
+/// section 2, scipy's definitions), from precomputed per-point parts: the
+/// row point contributes `(r0, r1)`, the partner `(c0, c1)`.
+trait PairFactor {
+    /// `(r0, r1, c0, c1)` of a coordinate `x`.
+    fn prep(x: f64) -> [f64; 4];
+    /// The factor.
+    fn f(r0: f64, r1: f64, c0: f64, c1: f64) -> f64;
+}
+
+/// L2-star: `1 - max(x_i, x_j) = min(1 - x_i, 1 - x_j)`.
+struct StarF;
+impl PairFactor for StarF {
+    fn prep(x: f64) -> [f64; 4] {
+        [1.0 - x, 0.0, 1.0 - x, 0.0]
+    }
+    #[inline(always)]
+    fn f(r0: f64, _r1: f64, c0: f64, _c1: f64) -> f64 {
+        if r0 < c0 {
+            r0
+        } else {
+            c0
+        }
+    }
+}
+
+/// Centered: `1 + a_i/2 + a_j/2 - |x_i - x_j|/2`, `a = |x - 1/2|`.
+struct CenteredF;
+impl PairFactor for CenteredF {
+    fn prep(x: f64) -> [f64; 4] {
+        let a = (x - 0.5).abs();
+        [0.5 * x, 1.0 + 0.5 * a, 0.5 * x, 0.5 * a]
+    }
+    #[inline(always)]
+    fn f(r0: f64, r1: f64, c0: f64, c1: f64) -> f64 {
+        (r1 + c1) - (r0 - c0).abs()
+    }
+}
+
+/// Wrap-around: `3/2 - u (1 - u)`, `u = |x_i - x_j|`.
+struct WrapF;
+impl PairFactor for WrapF {
+    fn prep(x: f64) -> [f64; 4] {
+        [x, 0.0, x, 0.0]
+    }
+    #[inline(always)]
+    fn f(r0: f64, _r1: f64, c0: f64, _c1: f64) -> f64 {
+        let u = (r0 - c0).abs();
+        (1.5 - u) + u * u
+    }
+}
+
+/// Mixture: `15/8 - a_i/4 - a_j/4 - 3u/4 + u^2/2`.
+struct MixtureF;
+impl PairFactor for MixtureF {
+    fn prep(x: f64) -> [f64; 4] {
+        let a = (x - 0.5).abs();
+        [x, 15.0 / 8.0 - 0.25 * a, x, -0.25 * a]
+    }
+    #[inline(always)]
+    fn f(r0: f64, r1: f64, c0: f64, c1: f64) -> f64 {
+        let u = (r0 - c0).abs();
+        (r1 + c1) + u * (0.5 * u - 0.75)
+    }
+}
+
+/// Precomputed operands of the double sum: row parts row-major, partner
+/// parts in blocks of [`LANES`] points (`[(b d + k) LANES + l]` holds
+/// coordinate `k` of point `b LANES + l`; the last block is padded).
+struct Operands {
+    n: usize,
+    d: usize,
+    r0: Vec<f64>,
+    r1: Vec<f64>,
+    c0: Vec<f64>,
+    c1: Vec<f64>,
+}
+
+impl Operands {
+    fn new<P: PairFactor>(points: &PointSet) -> Self {
+        let (n, d) = (points.n(), points.d());
+        let nb = n.div_ceil(LANES);
+        let mut o = Operands {
+            n,
+            d,
+            r0: Vec::with_capacity(n * d),
+            r1: Vec::with_capacity(n * d),
+            c0: vec![0.0; nb * d * LANES],
+            c1: vec![0.0; nb * d * LANES],
+        };
+        for (j, p) in points.iter().enumerate() {
+            for (k, &x) in p.iter().enumerate() {
+                let [r0, r1, c0, c1] = P::prep(x);
+                o.r0.push(r0);
+                o.r1.push(r1);
+                let at = ((j / LANES) * d + k) * LANES + j % LANES;
+                o.c0[at] = c0;
+                o.c1[at] = c1;
+            }
+        }
+        o
+    }
+}
+
 /// `sum_{i,j} q(x_i, x_j)` = diagonal + 2 * upper triangle.
 fn double_sum(points: &PointSet, kind: L2Kind, parallel: bool) -> Dd {
+    match kind {
+        L2Kind::L2Star => double_sum_with::<StarF>(points, kind, parallel),
+        L2Kind::Centered => double_sum_with::<CenteredF>(points, kind, parallel),
+        L2Kind::WrapAround => double_sum_with::<WrapF>(points, kind, parallel),
+        L2Kind::Mixture => double_sum_with::<MixtureF>(points, kind, parallel),
+    }
+}
+
+fn double_sum_with<P: PairFactor>(points: &PointSet, kind: L2Kind, parallel: bool) -> Dd {
     let n = points.n();
-    let d = points.d();
-    // Column-major copies and per-point precomputed parts.
-    let cols: Vec<Vec<f64>> = (0..d).map(|k| points.column(k)).collect();
-    // u = first operand (depends on i), v = second (depends on j).
-    let (us, vs): (Vec<Vec<f64>>, Vec<Vec<f64>>) = cols
-        .iter()
-        .map(|c| {
-            let a: Vec<f64> = c.iter().map(|&x| (x - 0.5).abs()).collect();
-            match kind {
-                L2Kind::L2Star => {
-                    let u: Vec<f64> = c.iter().map(|&x| 1.0 - x).collect();
-                    (u.clone(), u)
-                }
-                L2Kind::Centered => (
-                    a.iter().map(|&a| 1.0 + 0.5 * a).collect(),
-                    a.iter().map(|&a| 0.5 * a).collect(),
-                ),
-                L2Kind::WrapAround => (vec![], vec![]),
-                L2Kind::Mixture => (
-                    a.iter().map(|&a| 15.0 / 8.0 - 0.25 * a).collect(),
-                    a.iter().map(|&a| -0.25 * a).collect(),
-                ),
-            }
-        })
-        .unzip();
-    let row = |i: usize, _buf: &mut Vec<f64>| -> Dd {
-        ldc_core::simd::dispatch(Row {
-            cols: &cols,
-            us: &us,
-            vs: &vs,
-            kind,
-            i,
-        })
-        .scale(2.0)
-            + diagonal_term(points.point(i), kind)
-    };
-    // Pair row i with row n-1-i so that every block has the same work.
+    let ops = Operands::new::<P>(points);
+    // Unit u: top rows [u RB, (u+1) RB) and their mirrors n-1-i, so that
+    // every unit has the same work. The units are fixed (independent of the
+    // thread count) and reduced in index order.
     let half = n.div_ceil(2);
-    let blocks = half.div_ceil(ROW_BLOCK);
-    let block = |b: usize| -> Dd {
-        let mut buf = Vec::with_capacity(n);
+    let units = half.div_ceil(ROW_BLOCK);
+    let unit = |u: usize| -> Dd {
+        let top = (u * ROW_BLOCK, ((u + 1) * ROW_BLOCK).min(half));
+        // Mirrors of the top rows, ascending, without the self-mirrored middle row.
+        let bottom = ((n - top.1).max(top.1), n - top.0);
+        let sums = ldc_core::simd::dispatch(Unit::<P> {
+            ops: &ops,
+            ranges: [top, bottom],
+            _p: std::marker::PhantomData,
+        });
         let mut s = DdSum::new();
-        for i in b * ROW_BLOCK..((b + 1) * ROW_BLOCK).min(half) {
-            s.add_dd(row(i, &mut buf));
-            let j = n - 1 - i;
-            if j != i {
-                s.add_dd(row(j, &mut buf));
+        for (r, (a, b)) in [top, bottom].into_iter().enumerate() {
+            for (t, i) in (a..b).enumerate() {
+                s.add_dd(sums[r][t].scale(2.0) + diagonal_term(points.point(i), kind));
             }
         }
         s.value()
     };
     let parts: Vec<Dd> = if parallel {
         use rayon::prelude::*;
-        (0..blocks).into_par_iter().map(block).collect()
+        (0..units).into_par_iter().map(unit).collect()
     } else {
-        (0..blocks).map(block).collect()
+        (0..units).map(unit).collect()
     };
     let mut total = DdSum::new();
     for p in parts {
@@ -284,74 +379,115 @@ fn double_sum(points: &PointSet, kind: L2Kind, parallel: bool) -> Dd {
     total.value()
 }
 
-/// The upper-triangle part of row `i` of the double sum.
-struct Row<'a> {
-    cols: &'a [Vec<f64>],
-    us: &'a [Vec<f64>],
-    vs: &'a [Vec<f64>],
-    kind: L2Kind,
-    i: usize,
+/// The upper-triangle row sums `sum_{j > i} q(x_i, x_j)` of two row ranges.
+struct Unit<'a, P> {
+    ops: &'a Operands,
+    ranges: [(usize, usize); 2],
+    _p: std::marker::PhantomData<P>,
 }
 
-impl ldc_core::simd::Kernel for Row<'_> {
-    type Output = Dd;
+/// Running state of one row: plain lane sums and their compensated total.
+#[derive(Clone, Copy, Default)]
+struct RowState {
+    lanes: [f64; LANES],
+    acc: Compensated,
+}
+
+impl<P: PairFactor> ldc_core::simd::Kernel for Unit<'_, P> {
+    type Output = [Vec<Dd>; 2];
     #[inline(always)]
-    fn run(self) -> Dd {
-        let Row {
-            cols,
-            us,
-            vs,
-            kind,
-            i,
-        } = self;
-        let n = cols[0].len();
-        let d = cols.len();
-        // Tiles of TILE partners j > i: the products stay in L1 (registers),
-        // each tile is summed in plain f64 in 8 lanes of at most 8 terms
-        // (all terms positive: a few ulp), and the tile sums are accumulated
-        // with error-free two-sums.
-        const TILE: usize = 64;
-        let mut acc = Compensated::default();
-        let mut j0 = i + 1;
-        while j0 < n {
-            let len = TILE.min(n - j0);
-            let mut t = [1.0f64; TILE];
-            let t = &mut t[..len];
-            for k in 0..d {
-                let xi = cols[k][i];
-                let xs = &cols[k][j0..j0 + len];
-                match kind {
-                    L2Kind::L2Star => {
-                        let ui = us[k][i];
-                        for (b, &uj) in t.iter_mut().zip(&vs[k][j0..j0 + len]) {
-                            *b *= if ui < uj { ui } else { uj };
-                        }
-                    }
-                    L2Kind::Centered => {
-                        let ui = us[k][i];
-                        for ((b, &vj), &xj) in t.iter_mut().zip(&vs[k][j0..j0 + len]).zip(xs) {
-                            *b *= (ui + vj) - 0.5 * (xi - xj).abs();
-                        }
-                    }
-                    L2Kind::WrapAround => {
-                        for (b, &xj) in t.iter_mut().zip(xs) {
-                            let u = (xi - xj).abs();
-                            *b *= 1.5 - u * (1.0 - u);
-                        }
-                    }
-                    L2Kind::Mixture => {
-                        let ui = us[k][i];
-                        for ((b, &vj), &xj) in t.iter_mut().zip(&vs[k][j0..j0 + len]).zip(xs) {
-                            let u = (xi - xj).abs();
-                            *b *= (ui + vj) + u * (0.5 * u - 0.75);
-                        }
+    fn run(self) -> [Vec<Dd>; 2] {
+        let ops = self.ops;
+        let nb = ops.n.div_ceil(LANES);
+        let mut states: [Vec<RowState>; 2] = self
+            .ranges
+            .map(|(a, b)| vec![RowState::default(); b.saturating_sub(a)]);
+        let first_block = self.ranges[0].0.min(self.ranges[1].0) / LANES;
+        // Chunks of partners, so that their operands stay in cache while
+        // every row of the unit passes over them.
+        let mut cs = first_block;
+        while cs < nb {
+            let ce = (cs + CHUNK_BLOCKS).min(nb);
+            for (r, &(a, b)) in self.ranges.iter().enumerate() {
+                let st = &mut states[r];
+                let mut i = a;
+                while i + GROUP <= b {
+                    group::<P, GROUP>(ops, i, cs, ce, &mut st[i - a..i - a + GROUP]);
+                    i += GROUP;
+                }
+                while i < b {
+                    group::<P, 1>(ops, i, cs, ce, &mut st[i - a..i - a + 1]);
+                    i += 1;
+                }
+            }
+            cs = ce;
+        }
+        states.map(|s| s.iter().map(|r| r.acc.value()).collect())
+    }
+}
+
+/// Rows `i..i + G` against partner blocks `[cs, ce)` (only partners `j > row`
+/// count; blocks before a row's first partner are skipped or masked).
+#[inline(always)]
+fn group<P: PairFactor, const G: usize>(
+    ops: &Operands,
+    i: usize,
+    cs: usize,
+    ce: usize,
+    st: &mut [RowState],
+) {
+    let (n, d) = (ops.n, ops.d);
+    let nb = n.div_ceil(LANES);
+    let b0 = cs.max((i + 1) / LANES);
+    if b0 >= ce || st.len() != G {
+        return;
+    }
+    let rows0: [&[f64]; G] = std::array::from_fn(|g| &ops.r0[(i + g) * d..(i + g + 1) * d]);
+    let rows1: [&[f64]; G] = std::array::from_fn(|g| &ops.r1[(i + g) * d..(i + g + 1) * d]);
+    let mut lanes: [[f64; LANES]; G] = std::array::from_fn(|g| st[g].lanes);
+    let mut acc: [Compensated; G] = std::array::from_fn(|g| st[g].acc);
+    let w = d * LANES;
+    for b in b0..ce {
+        let blk0 = &ops.c0[b * w..(b + 1) * w];
+        let blk1 = &ops.c1[b * w..(b + 1) * w];
+        let mut p = [[1.0f64; LANES]; G];
+        for (k, (x, v)) in blk0.chunks_exact(LANES).zip(blk1.chunks_exact(LANES)).enumerate() {
+            let (Ok(x), Ok(v)) = (<&[f64; LANES]>::try_from(x), <&[f64; LANES]>::try_from(v))
+            else {
+                continue;
+            };
+            for g in 0..G {
+                let (a, c) = (rows0[g][k], rows1[g][k]);
+                for l in 0..LANES {
+                    p[g][l] *= P::f(a, c, x[l], v[l]);
+                }
+            }
+        }
+        let j0 = b * LANES;
+        for g in 0..G {
+            if j0 <= i + g || j0 + LANES > n {
+                for (l, t) in p[g].iter_mut().enumerate() {
+                    if j0 + l <= i + g || j0 + l >= n {
+                        *t = 0.0;
                     }
                 }
             }
-            acc.add(tile_sum(t));
-            j0 += len;
+            for l in 0..LANES {
+                lanes[g][l] += p[g][l];
+            }
         }
-        acc.value()
+        if (b + 1) % FLUSH_BLOCKS == 0 || b + 1 == nb {
+            for g in 0..G {
+                acc[g].add(tile_sum(&lanes[g]));
+                lanes[g] = [0.0; LANES];
+            }
+        }
+    }
+    for g in 0..G {
+        st[g] = RowState {
+            lanes: lanes[g],
+            acc: acc[g],
+        };
     }
 }
 
@@ -375,7 +511,7 @@ fn tile_sum(t: &[f64]) -> f64 {
 }
 
 /// Neumaier-style running sum with an error-free two-sum per term.
-#[derive(Default)]
+#[derive(Clone, Copy, Default)]
 struct Compensated {
     s: f64,
     c: f64,
