@@ -219,8 +219,6 @@ const ROW_BLOCK: usize = 32;
 
 /// Partners per register block of the double sum (two AVX2 vectors).
 const LANES: usize = 8;
-/// Rows that share each block of partner loads.
-const GROUP: usize = 2;
 /// Partner blocks per cache chunk (512 points: the chunk's columns stay in L2).
 const CHUNK_BLOCKS: usize = 64;
 /// Blocks per flush of the plain lane sums into the compensated row sum
@@ -231,6 +229,8 @@ const FLUSH_BLOCKS: usize = 8;
 /// section 2, scipy's definitions), from precomputed per-point parts: the
 /// row point contributes `(r0, r1)`, the partner `(c0, c1)`.
 trait PairFactor {
+    /// Rows that share each block of partner loads (register pressure decides).
+    const GROUP: usize;
     /// `(r0, r1, c0, c1)` of a coordinate `x`.
     fn prep(x: f64) -> [f64; 4];
     /// The factor.
@@ -240,6 +240,7 @@ trait PairFactor {
 /// L2-star: `1 - max(x_i, x_j) = min(1 - x_i, 1 - x_j)`.
 struct StarF;
 impl PairFactor for StarF {
+    const GROUP: usize = 4;
     fn prep(x: f64) -> [f64; 4] {
         [1.0 - x, 0.0, 1.0 - x, 0.0]
     }
@@ -256,6 +257,7 @@ impl PairFactor for StarF {
 /// Centered: `1 + a_i/2 + a_j/2 - |x_i - x_j|/2`, `a = |x - 1/2|`.
 struct CenteredF;
 impl PairFactor for CenteredF {
+    const GROUP: usize = 2;
     fn prep(x: f64) -> [f64; 4] {
         let a = (x - 0.5).abs();
         [0.5 * x, 1.0 + 0.5 * a, 0.5 * x, 0.5 * a]
@@ -269,19 +271,22 @@ impl PairFactor for CenteredF {
 /// Wrap-around: `3/2 - u (1 - u)`, `u = |x_i - x_j|`.
 struct WrapF;
 impl PairFactor for WrapF {
+    const GROUP: usize = 2;
     fn prep(x: f64) -> [f64; 4] {
         [x, 0.0, x, 0.0]
     }
     #[inline(always)]
     fn f(r0: f64, _r1: f64, c0: f64, _c1: f64) -> f64 {
-        let u = (r0 - c0).abs();
-        (1.5 - u) + u * u
+        // One fused multiply-add (fast under `simd::dispatch` on FMA CPUs).
+        let t = r0 - c0;
+        t.mul_add(t, 1.5 - t.abs())
     }
 }
 
 /// Mixture: `15/8 - a_i/4 - a_j/4 - 3u/4 + u^2/2`.
 struct MixtureF;
 impl PairFactor for MixtureF {
+    const GROUP: usize = 2;
     fn prep(x: f64) -> [f64; 4] {
         let a = (x - 0.5).abs();
         [x, 15.0 / 8.0 - 0.25 * a, x, -0.25 * a]
@@ -289,7 +294,7 @@ impl PairFactor for MixtureF {
     #[inline(always)]
     fn f(r0: f64, r1: f64, c0: f64, c1: f64) -> f64 {
         let u = (r0 - c0).abs();
-        (r1 + c1) + u * (0.5 * u - 0.75)
+        u.mul_add(0.5f64.mul_add(u, -0.75), r1 + c1)
     }
 }
 
@@ -411,9 +416,15 @@ impl<P: PairFactor> ldc_core::simd::Kernel for Unit<'_, P> {
             for (r, &(a, b)) in self.ranges.iter().enumerate() {
                 let st = &mut states[r];
                 let mut i = a;
-                while i + GROUP <= b {
-                    group::<P, GROUP>(ops, i, cs, ce, &mut st[i - a..i - a + GROUP]);
-                    i += GROUP;
+                if P::GROUP == 4 {
+                    while i + 4 <= b {
+                        group::<P, 4>(ops, i, cs, ce, &mut st[i - a..i - a + 4]);
+                        i += 4;
+                    }
+                }
+                while i + 2 <= b {
+                    group::<P, 2>(ops, i, cs, ce, &mut st[i - a..i - a + 2]);
+                    i += 2;
                 }
                 while i < b {
                     group::<P, 1>(ops, i, cs, ce, &mut st[i - a..i - a + 1]);
