@@ -544,9 +544,24 @@ impl Compensated {
 const FIX_BITS: i32 = 100;
 
 /// `x * 2^100` truncated to an integer (exact for `x >= 2^-47`, error below
-/// `2^-100` otherwise).
+/// `2^-100` otherwise), for `x` in `[0, 1]`, by integer operations on the
+/// bits (a float-to-`i128` cast is a slow library call).
 fn to_fix(x: f64) -> i128 {
-    (x * 2f64.powi(FIX_BITS)) as i128
+    let b = x.to_bits();
+    let e = ((b >> 52) & 0x7ff) as i32;
+    if e == 0 || b >> 63 != 0 {
+        return 0; // zero, -0 or subnormal (below 2^-1022)
+    }
+    let m = ((b & ((1u64 << 52) - 1)) | (1u64 << 52)) as i128;
+    // x = m 2^(e - 1075), so x 2^100 = m 2^(e - 975).
+    let s = e - (1075 - FIX_BITS);
+    if s >= 0 {
+        m << s
+    } else if s > -64 {
+        m >> -s
+    } else {
+        0
+    }
 }
 
 /// A fixed-point integer (scale `2^100`) as a double-double.
@@ -591,16 +606,69 @@ impl<const K: usize> Fenwick<K> {
     }
 }
 
-/// Ranks of `v` among its sorted distinct values.
-fn ranks(v: &[f64]) -> (Vec<usize>, usize) {
-    let mut sorted = v.to_vec();
-    sorted.sort_by(f64::total_cmp);
-    sorted.dedup();
-    let r = v
+/// Order key of a coordinate in `[0, 1]`: the bits of a non-negative double
+/// order like its value (`-0` is mapped to `+0`).
+fn key(x: f64) -> u64 {
+    (x + 0.0).to_bits()
+}
+
+/// Sorts `v` (in parallel if asked; unstable is fine: the keys are distinct
+/// or identical).
+fn sort_keys(v: &mut [u128], parallel: bool) {
+    if parallel {
+        use rayon::prelude::*;
+        v.par_sort_unstable();
+    } else {
+        v.sort_unstable();
+    }
+}
+
+/// For the values `v`: each one's slot in sorted order (distinct slots,
+/// ties in index order) and the last slot of its tie group.
+fn slots(v: &[f64], parallel: bool) -> (Vec<u32>, Vec<u32>) {
+    let mut kv: Vec<u128> = v
         .iter()
-        .map(|x| sorted.partition_point(|y| y < x))
+        .enumerate()
+        .map(|(i, &x)| (u128::from(key(x)) << 64) | i as u128)
         .collect();
-    (r, sorted.len())
+    sort_keys(&mut kv, parallel);
+    let n = v.len();
+    let (mut slot, mut last) = (vec![0u32; n], vec![0u32; n]);
+    let mut a = 0;
+    while a < n {
+        let k = kv[a] >> 64;
+        let mut b = a + 1;
+        while b < n && kv[b] >> 64 == k {
+            b += 1;
+        }
+        for (t, &e) in kv.iter().enumerate().take(b).skip(a) {
+            let i = (e as u64) as usize;
+            slot[i] = t as u32;
+            last[i] = (b - 1) as u32;
+        }
+        a = b;
+    }
+    (slot, last)
+}
+
+/// Ranks of `v` among its sorted distinct values, and their number.
+fn ranks(v: &[f64], parallel: bool) -> (Vec<usize>, usize) {
+    let (slot, last) = slots(v, parallel);
+    // Walk the slots in order: a new rank starts after every group end.
+    let n = v.len();
+    let mut at_slot = vec![0usize; n];
+    for (i, &s) in slot.iter().enumerate() {
+        at_slot[s as usize] = i;
+    }
+    let mut dense = vec![0usize; n];
+    let mut r = 0;
+    for (s, &i) in at_slot.iter().enumerate() {
+        dense[i] = r;
+        if last[i] as usize == s {
+            r += 1;
+        }
+    }
+    (dense, r)
 }
 
 /// Indices sorted lexicographically by the coordinates (a total order, so
@@ -625,31 +693,37 @@ fn lex_order(points: &PointSet, parallel: bool) -> Vec<usize> {
 }
 
 /// L2-star in 2D: single sum and full double sum `sum_ij (1 - max x)(1 - max y)`
-/// by a sweep in `x` with a Fenwick tree over `y` ranks (`O(n log n)`).
+/// by a sweep in `x` with a Fenwick tree over `y` slots (`O(n log n)`).
 ///
 /// For `j` before `i` in `x` order, `1 - max(x_i, x_j) = 1 - x_i` and
 /// `sum_j (1 - max(y_i, y_j)) = (1 - y_i) #{y_j <= y_i} + sum_{y_j > y_i} (1 - y_j)`;
-/// the counts and the sums of `y_j` are exact fixed-point integers.
+/// the counts and the sums of `y_j` are exact fixed-point integers, and so is
+/// the whole inner sum (plus the diagonal term's `1 - y_i`).
 fn l2star_sweep_2d(points: &PointSet, parallel: bool) -> (Dd, Dd) {
-    let order = lex_order(points, parallel);
-    let ys = points.column(1);
-    let (ry, m) = ranks(&ys);
-    let mut fw = Fenwick::<2>::new(m);
+    let n = points.n();
+    // Lexicographic (x, y) order: the keys carry both coordinates.
+    let mut xy: Vec<u128> = points
+        .iter()
+        .map(|p| (u128::from(key(p[0])) << 64) | u128::from(key(p[1])))
+        .collect();
+    sort_keys(&mut xy, parallel);
+    let ys: Vec<f64> = xy.iter().map(|&k| f64::from_bits(k as u64)).collect();
+    let (slot, last) = slots(&ys, parallel);
+    let mut fw = Fenwick::<2>::new(n);
     let (mut tot_c, mut tot_y) = (0i128, 0i128);
     let one = 1i128 << FIX_BITS;
     let mut pairs = DdSum::new();
-    for &i in &order {
-        let p = points.point(i);
-        let [c_le, y_le] = fw.prefix(ry[i]);
+    for (pos, &k) in xy.iter().enumerate() {
+        let x = f64::from_bits((k >> 64) as u64);
+        let fy = to_fix(ys[pos]);
+        let [c_le, y_le] = fw.prefix(last[pos] as usize);
         let (c_gt, y_gt) = (tot_c - c_le, tot_y - y_le);
-        // (1 - y_i) c_le + (c_gt - sum y_gt)
-        let inner = (Dd::ONE - Dd::from(p[1])).scale(c_le as f64) + from_fix(c_gt * one - y_gt);
-        pairs.add_dd(((Dd::ONE - Dd::from(p[0])) * inner).scale(2.0));
-        pairs.add_dd(diagonal_term(p, L2Kind::L2Star));
-        let v = [1, to_fix(p[1])];
-        fw.add(ry[i], &v, 1);
+        // 2 sum_{j before i} (1 - max(y_i, y_j)) + (1 - y_i), times 2^100.
+        let inner = 2 * ((one - fy) * c_le + c_gt * one - y_gt) + (one - fy);
+        pairs.add_dd((Dd::ONE - Dd::from(x)) * from_fix(inner));
+        fw.add(slot[pos] as usize, &[1, fy], 1);
         tot_c += 1;
-        tot_y += v[1];
+        tot_y += fy;
     }
     (single_sum(points, L2Kind::L2Star), pairs.value())
 }
@@ -669,7 +743,7 @@ fn l2star_cdq_3d(points: &PointSet, parallel: bool) -> (Dd, Dd) {
     let n = order.len();
     let ys: Vec<f64> = order.iter().map(|&i| points.point(i)[1]).collect();
     let zs: Vec<f64> = order.iter().map(|&i| points.point(i)[2]).collect();
-    let (rz, m) = ranks(&zs);
+    let (rz, m) = ranks(&zs, parallel);
     let fy: Vec<i128> = ys.iter().map(|&y| to_fix(y)).collect();
     let fz: Vec<i128> = zs.iter().map(|&z| to_fix(z)).collect();
     let fyz: Vec<i128> = ys
