@@ -592,6 +592,10 @@ impl<const K: usize> Fenwick<K> {
             i += i & i.wrapping_neg();
         }
     }
+    /// Back to all zeros.
+    fn clear(&mut self) {
+        self.t.fill([0; K]);
+    }
     /// Sum over ranks `0..=rank`.
     fn prefix(&self, rank: usize) -> [i128; K] {
         let mut s = [0; K];
@@ -700,7 +704,6 @@ fn lex_order(points: &PointSet, parallel: bool) -> Vec<usize> {
 /// the counts and the sums of `y_j` are exact fixed-point integers, and so is
 /// the whole inner sum (plus the diagonal term's `1 - y_i`).
 fn l2star_sweep_2d(points: &PointSet, parallel: bool) -> (Dd, Dd) {
-    let n = points.n();
     // Lexicographic (x, y) order: the keys carry both coordinates.
     let mut xy: Vec<u128> = points
         .iter()
@@ -709,23 +712,89 @@ fn l2star_sweep_2d(points: &PointSet, parallel: bool) -> (Dd, Dd) {
     sort_keys(&mut xy, parallel);
     let ys: Vec<f64> = xy.iter().map(|&k| f64::from_bits(k as u64)).collect();
     let (slot, last) = slots(&ys, parallel);
-    let mut fw = Fenwick::<2>::new(n);
-    let (mut tot_c, mut tot_y) = (0i128, 0i128);
+    let fy: Vec<i128> = ys.iter().map(|&y| to_fix(y)).collect();
+    let acc = dominance_sums(&slot, &last, &fy, SLOT_BLOCK);
     let one = 1i128 << FIX_BITS;
+    let (mut tot_c, mut tot_y) = (0i128, 0i128);
     let mut pairs = DdSum::new();
     for (pos, &k) in xy.iter().enumerate() {
         let x = f64::from_bits((k >> 64) as u64);
-        let fy = to_fix(ys[pos]);
-        let [c_le, y_le] = fw.prefix(last[pos] as usize);
+        let [c_le, y_le] = acc[pos];
         let (c_gt, y_gt) = (tot_c - c_le, tot_y - y_le);
         // 2 sum_{j before i} (1 - max(y_i, y_j)) + (1 - y_i), times 2^100.
-        let inner = 2 * ((one - fy) * c_le + c_gt * one - y_gt) + (one - fy);
+        let inner = 2 * ((one - fy[pos]) * c_le + c_gt * one - y_gt) + (one - fy[pos]);
         pairs.add_dd((Dd::ONE - Dd::from(x)) * from_fix(inner));
-        fw.add(slot[pos] as usize, &[1, fy], 1);
         tot_c += 1;
-        tot_y += fy;
+        tot_y += fy[pos];
     }
     (single_sum(points, L2Kind::L2Star), pairs.value())
+}
+
+/// Slots per cache block of [`dominance_sums`] (its Fenwick tree, 256 KiB, stays in L2).
+const SLOT_BLOCK: usize = 8192;
+
+/// For every position `i`: the number of earlier positions `j < i` with
+/// `slot[j] <= last[i]` and the sum of their `fy[j]` (exact integers).
+///
+/// The same as one Fenwick sweep over all slots, but cache-blocked: a coarse
+/// tree over blocks of [`SLOT_BLOCK`] slots handles whole blocks, and each
+/// block's partial prefix is a second sweep over just the positions that
+/// touch it (events bucketed by a stable counting sort).
+fn dominance_sums(slot: &[u32], last: &[u32], fy: &[i128], block: usize) -> Vec<[i128; 2]> {
+    let n = slot.len();
+    let blocks = n.div_ceil(block).max(1);
+    let blk = |s: u32| s as usize / block;
+    // Whole blocks below the query's block, in position order.
+    let mut acc = vec![[0i128; 2]; n];
+    let mut coarse = Fenwick::<2>::new(blocks);
+    for i in 0..n {
+        let b = blk(last[i]);
+        if b > 0 {
+            acc[i] = coarse.prefix(b - 1);
+        }
+        coarse.add(blk(slot[i]), &[1, fy[i]], 1);
+    }
+    // Bucket queries (by the block of `last`) and insertions (by the block
+    // of `slot`); a stable counting sort keeps positions ascending.
+    let bucket = |key: &dyn Fn(usize) -> usize| -> (Vec<usize>, Vec<u32>) {
+        let mut start = vec![0usize; blocks + 1];
+        for i in 0..n {
+            start[key(i) + 1] += 1;
+        }
+        for b in 0..blocks {
+            start[b + 1] += start[b];
+        }
+        let mut fill = start.clone();
+        let mut out = vec![0u32; n];
+        for i in 0..n {
+            let b = key(i);
+            out[fill[b]] = i as u32;
+            fill[b] += 1;
+        }
+        (start, out)
+    };
+    let (qs, qv) = bucket(&|i| blk(last[i]));
+    let (is, iv) = bucket(&|i| blk(slot[i]));
+    let mut fine = Fenwick::<2>::new(block.min(n));
+    for b in 0..blocks {
+        let base = b * block;
+        let (queries, inserts) = (&qv[qs[b]..qs[b + 1]], &iv[is[b]..is[b + 1]]);
+        let mut t = 0;
+        for &q in queries {
+            // Insert everything strictly before the query's position.
+            while t < inserts.len() && inserts[t] < q {
+                let j = inserts[t] as usize;
+                fine.add(slot[j] as usize - base, &[1, fy[j]], 1);
+                t += 1;
+            }
+            let q = q as usize;
+            let [c, y] = fine.prefix(last[q] as usize - base);
+            acc[q][0] += c;
+            acc[q][1] += y;
+        }
+        fine.clear();
+    }
+    acc
 }
 
 /// Per-point accumulators of the 3D divide and conquer (fixed point, scale 2^100):
@@ -923,6 +992,48 @@ mod tests {
             let f = l2_discrepancy_with(&p, L2Kind::L2Star, Par::Seq, L2Method::Auto).unwrap();
             let s = l2_discrepancy_with(&p, L2Kind::L2Star, Par::Seq, L2Method::DoubleSum).unwrap();
             assert_relative_eq!(f.squared(), s.squared(), max_relative = 1e-13);
+        }
+    }
+
+    #[test]
+    fn sweep_2d_over_several_slot_blocks_matches_double_sum() {
+        let mut p = lcg_points(SLOT_BLOCK + 900, 2, 5).into_data();
+        for i in 0..400 {
+            p[2 * i + 1] = (i % 5) as f64 / 4.0; // tie groups of y
+        }
+        let p = PointSet::new(p, 2).unwrap();
+        let f = l2_discrepancy_with(&p, L2Kind::L2Star, Par::Seq, L2Method::Auto).unwrap();
+        let s = l2_discrepancy_with(&p, L2Kind::L2Star, Par::Seq, L2Method::DoubleSum).unwrap();
+        assert_relative_eq!(f.squared(), s.squared(), max_relative = 1e-12);
+    }
+
+    #[test]
+    fn blocked_dominance_sums_match_brute_force() {
+        // Many ties (values on a grid of 7), so tie groups cross block ends.
+        let ys: Vec<f64> = (0..200u64)
+            .map(|i| ((i * 2654435761) % 7) as f64 / 7.0)
+            .collect();
+        let (slot, last) = slots(&ys, false);
+        let fy: Vec<i128> = ys.iter().map(|&y| to_fix(y)).collect();
+        for block in [1, 3, 4, 64, 1000] {
+            let acc = dominance_sums(&slot, &last, &fy, block);
+            for i in 0..ys.len() {
+                let (mut c, mut s) = (0i128, 0i128);
+                for j in 0..i {
+                    if ys[j] <= ys[i] {
+                        c += 1;
+                        s += fy[j];
+                    }
+                }
+                assert_eq!(acc[i], [c, s], "block {block}, position {i}");
+            }
+        }
+    }
+
+    #[test]
+    fn fixed_point_matches_float_scaling() {
+        for x in [0.0, 1.0, 0.5, 0.1, 1e-10, 1e-20, 3e-31, 1e-300, 0.999999] {
+            assert_eq!(to_fix(x), (x * 2f64.powi(FIX_BITS)) as i128, "{x}");
         }
     }
 
