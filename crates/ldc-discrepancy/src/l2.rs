@@ -235,6 +235,9 @@ trait PairFactor {
     fn prep(x: f64) -> [f64; 4];
     /// The factor.
     fn f(r0: f64, r1: f64, c0: f64, c1: f64) -> f64;
+    /// The factor of coordinate 0, where the points are sorted so that the
+    /// partner's coordinate is at least the row's (no absolute value needed).
+    fn first(r0: f64, r1: f64, c0: f64, c1: f64) -> f64;
 }
 
 /// L2-star: `1 - max(x_i, x_j) = min(1 - x_i, 1 - x_j)`.
@@ -252,6 +255,10 @@ impl PairFactor for StarF {
             c0
         }
     }
+    #[inline(always)]
+    fn first(_r0: f64, _r1: f64, c0: f64, _c1: f64) -> f64 {
+        c0 // 1 - x_j <= 1 - x_i
+    }
 }
 
 /// Centered: `1 + a_i/2 + a_j/2 - |x_i - x_j|/2`, `a = |x - 1/2|`.
@@ -265,6 +272,10 @@ impl PairFactor for CenteredF {
     #[inline(always)]
     fn f(r0: f64, r1: f64, c0: f64, c1: f64) -> f64 {
         (r1 + c1) - (r0 - c0).abs()
+    }
+    #[inline(always)]
+    fn first(r0: f64, r1: f64, c0: f64, c1: f64) -> f64 {
+        (r1 + c1) - (c0 - r0)
     }
 }
 
@@ -281,6 +292,11 @@ impl PairFactor for WrapF {
         let t = r0 - c0;
         t.mul_add(t, 1.5 - t.abs())
     }
+    #[inline(always)]
+    fn first(r0: f64, _r1: f64, c0: f64, _c1: f64) -> f64 {
+        let u = c0 - r0;
+        u.mul_add(u, 1.5 - u)
+    }
 }
 
 /// Mixture: `15/8 - a_i/4 - a_j/4 - 3u/4 + u^2/2`.
@@ -294,6 +310,11 @@ impl PairFactor for MixtureF {
     #[inline(always)]
     fn f(r0: f64, r1: f64, c0: f64, c1: f64) -> f64 {
         let u = (r0 - c0).abs();
+        u.mul_add(0.5f64.mul_add(u, -0.75), r1 + c1)
+    }
+    #[inline(always)]
+    fn first(r0: f64, r1: f64, c0: f64, c1: f64) -> f64 {
+        let u = c0 - r0;
         u.mul_add(0.5f64.mul_add(u, -0.75), r1 + c1)
     }
 }
@@ -311,7 +332,8 @@ struct Operands {
 }
 
 impl Operands {
-    fn new<P: PairFactor>(points: &PointSet) -> Self {
+    /// `order` lists the points by their coordinate 0 (ascending).
+    fn new<P: PairFactor>(points: &PointSet, order: &[usize]) -> Self {
         let (n, d) = (points.n(), points.d());
         let nb = n.div_ceil(LANES);
         let mut o = Operands {
@@ -322,7 +344,7 @@ impl Operands {
             c0: vec![0.0; nb * d * LANES],
             c1: vec![0.0; nb * d * LANES],
         };
-        for (j, p) in points.iter().enumerate() {
+        for (j, p) in order.iter().map(|&i| points.point(i)).enumerate() {
             for (k, &x) in p.iter().enumerate() {
                 let [r0, r1, c0, c1] = P::prep(x);
                 o.r0.push(r0);
@@ -348,7 +370,16 @@ fn double_sum(points: &PointSet, kind: L2Kind, parallel: bool) -> Dd {
 
 fn double_sum_with<P: PairFactor>(points: &PointSet, kind: L2Kind, parallel: bool) -> Dd {
     let n = points.n();
-    let ops = Operands::new::<P>(points);
+    // Sorted by coordinate 0 (ties by index): the coordinate-0 factor of a
+    // pair then needs no absolute value.
+    let mut keyed: Vec<u128> = points
+        .iter()
+        .enumerate()
+        .map(|(i, p)| (u128::from(key(p[0])) << 64) | i as u128)
+        .collect();
+    sort_keys(&mut keyed, parallel);
+    let order: Vec<usize> = keyed.iter().map(|&k| (k as u64) as usize).collect();
+    let ops = Operands::new::<P>(points, &order);
     // Unit u: top rows [u RB, (u+1) RB) and their mirrors n-1-i, so that
     // every unit has the same work. The units are fixed (independent of the
     // thread count) and reduced in index order.
@@ -366,7 +397,7 @@ fn double_sum_with<P: PairFactor>(points: &PointSet, kind: L2Kind, parallel: boo
         let mut s = DdSum::new();
         for (r, (a, b)) in [top, bottom].into_iter().enumerate() {
             for (t, i) in (a..b).enumerate() {
-                s.add_dd(sums[r][t].scale(2.0) + diagonal_term(points.point(i), kind));
+                s.add_dd(sums[r][t].scale(2.0) + diagonal_term(points.point(order[i]), kind));
             }
         }
         s.value()
@@ -461,8 +492,16 @@ fn group<P: PairFactor, const G: usize>(
     for b in b0..ce {
         let blk0 = &ops.c0[b * w..(b + 1) * w];
         let blk1 = &ops.c1[b * w..(b + 1) * w];
-        let mut p = [[1.0f64; LANES]; G];
-        for (k, (x, v)) in blk0.chunks_exact(LANES).zip(blk1.chunks_exact(LANES)).enumerate() {
+        let (Some(x0), Some(v0)) = (blk0.first_chunk::<LANES>(), blk1.first_chunk::<LANES>())
+        else {
+            continue;
+        };
+        let mut p: [[f64; LANES]; G] = std::array::from_fn(|g| {
+            let (a, c) = (rows0[g][0], rows1[g][0]);
+            std::array::from_fn(|l| P::first(a, c, x0[l], v0[l]))
+        });
+        let rest = blk0.chunks_exact(LANES).zip(blk1.chunks_exact(LANES));
+        for (k, (x, v)) in rest.enumerate().skip(1) {
             let (Ok(x), Ok(v)) = (<&[f64; LANES]>::try_from(x), <&[f64; LANES]>::try_from(v))
             else {
                 continue;
