@@ -496,10 +496,15 @@ fn group<P: PairFactor, const G: usize>(
         else {
             continue;
         };
-        let mut p: [[f64; LANES]; G] = std::array::from_fn(|g| {
+        // (No closures here: they would not be compiled for the wide
+        // instruction set.)
+        let mut p = [[0.0f64; LANES]; G];
+        for g in 0..G {
             let (a, c) = (rows0[g][0], rows1[g][0]);
-            std::array::from_fn(|l| P::first(a, c, x0[l], v0[l]))
-        });
+            for l in 0..LANES {
+                p[g][l] = P::first(a, c, x0[l], v0[l]);
+            }
+        }
         let rest = blk0.chunks_exact(LANES).zip(blk1.chunks_exact(LANES));
         for (k, (x, v)) in rest.enumerate().skip(1) {
             let (Ok(x), Ok(v)) = (<&[f64; LANES]>::try_from(x), <&[f64; LANES]>::try_from(v))
