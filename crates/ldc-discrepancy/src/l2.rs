@@ -587,24 +587,29 @@ impl Compensated {
 /// Fixed-point scale for the exact sweeps: `2^100`.
 const FIX_BITS: i32 = 100;
 
-/// `x * 2^100` truncated to an integer (exact for `x >= 2^-47`, error below
-/// `2^-100` otherwise), for `x` in `[0, 1]`, by integer operations on the
-/// bits (a float-to-`i128` cast is a slow library call).
+/// `x * 2^100` truncated toward zero (exact for `|x| >= 2^-47`, error below
+/// `2^-100` otherwise), for `|x| <= 1`, by integer operations on the bits
+/// (a float-to-`i128` cast is a slow library call).
 fn to_fix(x: f64) -> i128 {
     let b = x.to_bits();
     let e = ((b >> 52) & 0x7ff) as i32;
-    if e == 0 || b >> 63 != 0 {
-        return 0; // zero, -0 or subnormal (below 2^-1022)
+    if e == 0 {
+        return 0; // zero or subnormal (below 2^-1022)
     }
     let m = ((b & ((1u64 << 52) - 1)) | (1u64 << 52)) as i128;
-    // x = m 2^(e - 1075), so x 2^100 = m 2^(e - 975).
+    // |x| = m 2^(e - 1075), so |x| 2^100 = m 2^(e - 975).
     let s = e - (1075 - FIX_BITS);
-    if s >= 0 {
+    let q = if s >= 0 {
         m << s
     } else if s > -64 {
         m >> -s
     } else {
         0
+    };
+    if b >> 63 == 0 {
+        q
+    } else {
+        -q
     }
 }
 
@@ -1076,7 +1081,9 @@ mod tests {
 
     #[test]
     fn fixed_point_matches_float_scaling() {
-        for x in [0.0, 1.0, 0.5, 0.1, 1e-10, 1e-20, 3e-31, 1e-300, 0.999999] {
+        for x in [
+            0.0, -0.0, 1.0, 0.5, 0.1, 1e-10, 1e-20, 3e-31, 1e-300, 0.999999, -1.0, -0.3, -1e-17, -3e-31,
+        ] {
             assert_eq!(to_fix(x), (x * 2f64.powi(FIX_BITS)) as i128, "{x}");
         }
     }
