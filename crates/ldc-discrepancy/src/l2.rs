@@ -850,6 +850,104 @@ fn dominance_sums(slot: &[u32], last: &[u32], fy: &[i128], block: usize) -> Vec<
 /// `[#Q1, sum_Q2 (1 - z_j), sum_Q3 (1 - y_j), sum_Q4 (1 - y_j)(1 - z_j)]`.
 type Acc3 = [i128; 4];
 
+/// State of the 3D divide and conquer: positions in `x` order, their `y`
+/// slots (`sy`, distinct) and tie-group ends (`ly`), `z` ranks, the values
+/// `[1, y, z, y z]` in fixed point, the accumulators, two Fenwick trees over
+/// `z` ranks, and the positions of each finished range sorted by `y`.
+struct Cdq3 {
+    sy: Vec<u32>,
+    ly: Vec<u32>,
+    rz: Vec<usize>,
+    vals: Vec<Acc3>,
+    acc: Vec<Acc3>,
+    fw: Fenwick<4>,
+    fw_all: Fenwick<4>,
+    sorted: Vec<u32>,
+    tmp: Vec<u32>,
+}
+
+impl Cdq3 {
+    /// Adds the cross pairs of `[lo, hi)` to the accumulators (recursively:
+    /// depth `log2 n`) and leaves `sorted[lo..hi]` ordered by `y` (merge sort;
+    /// the integer sums do not depend on the processing order).
+    fn rec(&mut self, lo: usize, hi: usize) {
+        if hi - lo < 2 {
+            if hi > lo {
+                self.sorted[lo] = lo as u32;
+            }
+            return;
+        }
+        let mid = (lo + hi) / 2;
+        self.rec(lo, mid);
+        self.rec(mid, hi);
+        self.cross(lo, mid, hi);
+        // Merge the two y-sorted halves.
+        let (mut a, mut b) = (lo, mid);
+        for t in lo..hi {
+            let take_left =
+                b >= hi || (a < mid && self.sy[self.sorted[a] as usize] < self.sy[self.sorted[b] as usize]);
+            if take_left {
+                self.tmp[t] = self.sorted[a];
+                a += 1;
+            } else {
+                self.tmp[t] = self.sorted[b];
+                b += 1;
+            }
+        }
+        self.sorted[lo..hi].copy_from_slice(&self.tmp[lo..hi]);
+    }
+
+    /// Pairs `j` in `[lo, mid)`, `i` in `[mid, hi)` (`j` before `i` in `x`).
+    #[allow(clippy::needless_range_loop)]
+    fn cross(&mut self, lo: usize, mid: usize, hi: usize) {
+        let one = 1i128 << FIX_BITS;
+        let mut all = [0i128; 4];
+        for t in lo..mid {
+            let j = self.sorted[t] as usize;
+            self.fw_all.add(self.rz[j], &self.vals[j], 1);
+            for k in 0..4 {
+                all[k] += self.vals[j][k];
+            }
+        }
+        let mut ins = [0i128; 4];
+        let mut li = lo;
+        for t in mid..hi {
+            let i = self.sorted[t] as usize;
+            while li < mid && self.sy[self.sorted[li] as usize] <= self.ly[i] {
+                let j = self.sorted[li] as usize;
+                self.fw.add(self.rz[j], &self.vals[j], 1);
+                for k in 0..4 {
+                    ins[k] += self.vals[j][k];
+                }
+                li += 1;
+            }
+            let q1 = self.fw.prefix(self.rz[i]); // y<=, z<=
+            let zle = self.fw_all.prefix(self.rz[i]); // any y, z<=
+            let mut q2 = [0i128; 4]; // y<=, z>
+            let mut q3 = [0i128; 4]; // y>, z<=
+            let mut q4 = [0i128; 4]; // y>, z>
+            for k in 0..4 {
+                q2[k] = ins[k] - q1[k];
+                q3[k] = zle[k] - q1[k];
+                q4[k] = all[k] - ins[k] - zle[k] + q1[k];
+            }
+            let a = &mut self.acc[i];
+            a[0] += q1[0];
+            a[1] += q2[0] * one - q2[2];
+            a[2] += q3[0] * one - q3[1];
+            a[3] += q4[0] * one - q4[1] - q4[2] + q4[3];
+        }
+        for t in lo..li {
+            let j = self.sorted[t] as usize;
+            self.fw.add(self.rz[j], &self.vals[j], -1);
+        }
+        for t in lo..mid {
+            let j = self.sorted[t] as usize;
+            self.fw_all.add(self.rz[j], &self.vals[j], -1);
+        }
+    }
+}
+
 /// L2-star in 3D by divide and conquer over the `x` order (CDQ) with a
 /// sweep in `y` and a Fenwick tree over `z` ranks: `O(n log^2 n)`.
 ///
@@ -872,63 +970,20 @@ fn l2star_cdq_3d(points: &PointSet, parallel: bool) -> (Dd, Dd) {
             to_fix(p.hi) + to_fix(p.lo)
         })
         .collect();
-    let mut acc: Vec<Acc3> = vec![[0; 4]; n];
-    let mut fw = Fenwick::<4>::new(m);
-    let mut fw_all = Fenwick::<4>::new(m);
-    // Recursion on index ranges, iteratively (explicit stack) to avoid deep recursion.
-    let mut stack = vec![(0usize, n)];
-    let one = 1i128 << FIX_BITS;
-    while let Some((lo, hi)) = stack.pop() {
-        if hi - lo < 2 {
-            continue;
-        }
-        let mid = (lo + hi) / 2;
-        stack.push((lo, mid));
-        stack.push((mid, hi));
-        // Cross pairs: j in [lo, mid), i in [mid, hi).
-        let mut left: Vec<usize> = (lo..mid).collect();
-        let mut right: Vec<usize> = (mid..hi).collect();
-        left.sort_by(|&a, &b| ys[a].total_cmp(&ys[b]));
-        right.sort_by(|&a, &b| ys[a].total_cmp(&ys[b]));
-        let val = |j: usize| [1i128, fy[j], fz[j], fyz[j]];
-        let mut all = [0i128; 4];
-        for &j in &left {
-            fw_all.add(rz[j], &val(j), 1);
-            let v = val(j);
-            for k in 0..4 {
-                all[k] += v[k];
-            }
-        }
-        let mut ins = [0i128; 4];
-        let mut li = 0;
-        for &i in &right {
-            while li < left.len() && ys[left[li]] <= ys[i] {
-                let j = left[li];
-                fw.add(rz[j], &val(j), 1);
-                let v = val(j);
-                for k in 0..4 {
-                    ins[k] += v[k];
-                }
-                li += 1;
-            }
-            let q1 = fw.prefix(rz[i]); // y<=, z<=
-            let zle = fw_all.prefix(rz[i]); // any y, z<=
-            let q2: Vec<i128> = (0..4).map(|k| ins[k] - q1[k]).collect(); // y<=, z>
-            let q3: Vec<i128> = (0..4).map(|k| zle[k] - q1[k]).collect(); // y>, z<=
-            let q4: Vec<i128> = (0..4).map(|k| all[k] - ins[k] - zle[k] + q1[k]).collect();
-            let a = &mut acc[i];
-            a[0] += q1[0];
-            a[1] += q2[0] * one - q2[2];
-            a[2] += q3[0] * one - q3[1];
-            a[3] += q4[0] * one - q4[1] - q4[2] + q4[3];
-        }
-        for &j in &left[..li] {
-            fw.add(rz[j], &val(j), -1);
-        }
-        for &j in &left {
-            fw_all.add(rz[j], &val(j), -1);
-        }
-    }
+    let (sy, ly) = slots(&ys, parallel);
+    let mut cdq = Cdq3 {
+        sy,
+        ly,
+        rz,
+        vals: (0..n).map(|j| [1i128, fy[j], fz[j], fyz[j]]).collect(),
+        acc: vec![[0; 4]; n],
+        fw: Fenwick::<4>::new(m),
+        fw_all: Fenwick::<4>::new(m),
+        sorted: vec![0; n],
+        tmp: vec![0; n],
+    };
+    cdq.rec(0, n);
+    let acc = cdq.acc;
     let mut pairs = DdSum::new();
     for (pos, &i) in order.iter().enumerate() {
         let p = points.point(i);
