@@ -857,13 +857,65 @@ type Acc3 = [i128; 4];
 struct Cdq3 {
     sy: Vec<u32>,
     ly: Vec<u32>,
+    sz: Vec<u32>,
+    lz: Vec<u32>,
     rz: Vec<usize>,
     vals: Vec<Acc3>,
     acc: Vec<Acc3>,
-    fw: Fenwick<4>,
-    fw_all: Fenwick<4>,
+    fw: StampedFenwick,
     sorted: Vec<u32>,
+    zsorted: Vec<u32>,
+    zle: Vec<Acc3>,
     tmp: Vec<u32>,
+}
+
+/// A Fenwick tree over `[i128; 4]` that is emptied in `O(1)` by a new stamp
+/// (stale nodes read as zero).
+struct StampedFenwick {
+    t: Vec<Acc3>,
+    stamp: Vec<u32>,
+    cur: u32,
+}
+
+impl StampedFenwick {
+    fn new(n: usize) -> Self {
+        StampedFenwick {
+            t: vec![[0; 4]; n + 1],
+            stamp: vec![0; n + 1],
+            cur: 0,
+        }
+    }
+    fn clear(&mut self) {
+        self.cur += 1;
+    }
+    #[allow(clippy::needless_range_loop)]
+    fn add(&mut self, rank: usize, v: &Acc3) {
+        let mut i = rank + 1;
+        while i < self.t.len() {
+            if self.stamp[i] != self.cur {
+                self.stamp[i] = self.cur;
+                self.t[i] = [0; 4];
+            }
+            for k in 0..4 {
+                self.t[i][k] += v[k];
+            }
+            i += i & i.wrapping_neg();
+        }
+    }
+    #[allow(clippy::needless_range_loop)]
+    fn prefix(&self, rank: usize) -> Acc3 {
+        let mut s = [0; 4];
+        let mut i = rank + 1;
+        while i > 0 {
+            if self.stamp[i] == self.cur {
+                for k in 0..4 {
+                    s[k] += self.t[i][k];
+                }
+            }
+            i -= i & i.wrapping_neg();
+        }
+        s
+    }
 }
 
 impl Cdq3 {
@@ -874,6 +926,7 @@ impl Cdq3 {
         if hi - lo < 2 {
             if hi > lo {
                 self.sorted[lo] = lo as u32;
+                self.zsorted[lo] = lo as u32;
             }
             return;
         }
@@ -881,48 +934,49 @@ impl Cdq3 {
         self.rec(lo, mid);
         self.rec(mid, hi);
         self.cross(lo, mid, hi);
-        // Merge the two y-sorted halves.
-        let (mut a, mut b) = (lo, mid);
-        for t in lo..hi {
-            let take_left =
-                b >= hi || (a < mid && self.sy[self.sorted[a] as usize] < self.sy[self.sorted[b] as usize]);
-            if take_left {
-                self.tmp[t] = self.sorted[a];
-                a += 1;
-            } else {
-                self.tmp[t] = self.sorted[b];
-                b += 1;
-            }
-        }
-        self.sorted[lo..hi].copy_from_slice(&self.tmp[lo..hi]);
+        merge_by(&mut self.sorted, &mut self.tmp, &self.sy, lo, mid, hi);
+        merge_by(&mut self.zsorted, &mut self.tmp, &self.sz, lo, mid, hi);
     }
 
     /// Pairs `j` in `[lo, mid)`, `i` in `[mid, hi)` (`j` before `i` in `x`).
     #[allow(clippy::needless_range_loop)]
     fn cross(&mut self, lo: usize, mid: usize, hi: usize) {
         let one = 1i128 << FIX_BITS;
+        // z <= z_i over the whole left half: merge by z.
         let mut all = [0i128; 4];
-        for t in lo..mid {
-            let j = self.sorted[t] as usize;
-            self.fw_all.add(self.rz[j], &self.vals[j], 1);
+        let mut li = lo;
+        for t in mid..hi {
+            let i = self.zsorted[t] as usize;
+            while li < mid && self.sz[self.zsorted[li] as usize] <= self.lz[i] {
+                let j = self.zsorted[li] as usize;
+                for k in 0..4 {
+                    all[k] += self.vals[j][k];
+                }
+                li += 1;
+            }
+            self.zle[i] = all;
+        }
+        for t in li..mid {
+            let j = self.zsorted[t] as usize;
             for k in 0..4 {
                 all[k] += self.vals[j][k];
             }
         }
+        self.fw.clear();
         let mut ins = [0i128; 4];
         let mut li = lo;
         for t in mid..hi {
             let i = self.sorted[t] as usize;
             while li < mid && self.sy[self.sorted[li] as usize] <= self.ly[i] {
                 let j = self.sorted[li] as usize;
-                self.fw.add(self.rz[j], &self.vals[j], 1);
+                self.fw.add(self.rz[j], &self.vals[j]);
                 for k in 0..4 {
                     ins[k] += self.vals[j][k];
                 }
                 li += 1;
             }
             let q1 = self.fw.prefix(self.rz[i]); // y<=, z<=
-            let zle = self.fw_all.prefix(self.rz[i]); // any y, z<=
+            let zle = self.zle[i]; // any y, z<=
             let mut q2 = [0i128; 4]; // y<=, z>
             let mut q3 = [0i128; 4]; // y>, z<=
             let mut q4 = [0i128; 4]; // y>, z>
@@ -937,15 +991,22 @@ impl Cdq3 {
             a[2] += q3[0] * one - q3[1];
             a[3] += q4[0] * one - q4[1] - q4[2] + q4[3];
         }
-        for t in lo..li {
-            let j = self.sorted[t] as usize;
-            self.fw.add(self.rz[j], &self.vals[j], -1);
-        }
-        for t in lo..mid {
-            let j = self.sorted[t] as usize;
-            self.fw_all.add(self.rz[j], &self.vals[j], -1);
+    }
+}
+
+/// Merges the sorted runs `idx[lo..mid]` and `idx[mid..hi]` by `key`.
+fn merge_by(idx: &mut [u32], tmp: &mut [u32], key: &[u32], lo: usize, mid: usize, hi: usize) {
+    let (mut a, mut b) = (lo, mid);
+    for t in tmp.iter_mut().take(hi).skip(lo) {
+        if b >= hi || (a < mid && key[idx[a] as usize] < key[idx[b] as usize]) {
+            *t = idx[a];
+            a += 1;
+        } else {
+            *t = idx[b];
+            b += 1;
         }
     }
+    idx[lo..hi].copy_from_slice(&tmp[lo..hi]);
 }
 
 /// L2-star in 3D by divide and conquer over the `x` order (CDQ) with a
@@ -971,15 +1032,19 @@ fn l2star_cdq_3d(points: &PointSet, parallel: bool) -> (Dd, Dd) {
         })
         .collect();
     let (sy, ly) = slots(&ys, parallel);
+    let (sz, lz) = slots(&zs, parallel);
     let mut cdq = Cdq3 {
         sy,
         ly,
+        sz,
+        lz,
         rz,
         vals: (0..n).map(|j| [1i128, fy[j], fz[j], fyz[j]]).collect(),
         acc: vec![[0; 4]; n],
-        fw: Fenwick::<4>::new(m),
-        fw_all: Fenwick::<4>::new(m),
+        fw: StampedFenwick::new(m),
         sorted: vec![0; n],
+        zsorted: vec![0; n],
+        zle: vec![[0; 4]; n],
         tmp: vec![0; n],
     };
     cdq.rec(0, n);
