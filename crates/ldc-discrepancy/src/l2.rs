@@ -1202,7 +1202,8 @@ mod tests {
     #[test]
     fn fixed_point_matches_float_scaling() {
         for x in [
-            0.0, -0.0, 1.0, 0.5, 0.1, 1e-10, 1e-20, 3e-31, 1e-300, 0.999999, -1.0, -0.3, -1e-17, -3e-31,
+            0.0, -0.0, 1.0, 0.5, 0.1, 1e-10, 1e-20, 3e-31, 1e-300, 0.999999, -1.0, -0.3, -1e-17,
+            -3e-31,
         ] {
             assert_eq!(to_fix(x), (x * 2f64.powi(FIX_BITS)) as i128, "{x}");
         }
