@@ -234,10 +234,22 @@ trait PairFactor {
     /// `(r0, r1, c0, c1)` of a coordinate `x`.
     fn prep(x: f64) -> [f64; 4];
     /// The factor.
-    fn f(r0: f64, r1: f64, c0: f64, c1: f64) -> f64;
+    fn f<const FMA: bool>(r0: f64, r1: f64, c0: f64, c1: f64) -> f64;
     /// The factor of coordinate 0, where the points are sorted so that the
     /// partner's coordinate is at least the row's (no absolute value needed).
-    fn first(r0: f64, r1: f64, c0: f64, c1: f64) -> f64;
+    fn first<const FMA: bool>(r0: f64, r1: f64, c0: f64, c1: f64) -> f64;
+}
+
+/// `a b + c`: one fused multiply-add where that is fast (`FMA`, the
+/// `run_fma` path of [`ldc_core::simd::dispatch`]), else a product and a sum
+/// (`f64::mul_add` without hardware FMA is a slow library call).
+#[inline(always)]
+fn madd<const FMA: bool>(a: f64, b: f64, c: f64) -> f64 {
+    if FMA {
+        a.mul_add(b, c)
+    } else {
+        a * b + c
+    }
 }
 
 /// L2-star: `1 - max(x_i, x_j) = min(1 - x_i, 1 - x_j)`.
@@ -248,7 +260,7 @@ impl PairFactor for StarF {
         [1.0 - x, 0.0, 1.0 - x, 0.0]
     }
     #[inline(always)]
-    fn f(r0: f64, _r1: f64, c0: f64, _c1: f64) -> f64 {
+    fn f<const FMA: bool>(r0: f64, _r1: f64, c0: f64, _c1: f64) -> f64 {
         if r0 < c0 {
             r0
         } else {
@@ -256,7 +268,7 @@ impl PairFactor for StarF {
         }
     }
     #[inline(always)]
-    fn first(_r0: f64, _r1: f64, c0: f64, _c1: f64) -> f64 {
+    fn first<const FMA: bool>(_r0: f64, _r1: f64, c0: f64, _c1: f64) -> f64 {
         c0 // 1 - x_j <= 1 - x_i
     }
 }
@@ -270,11 +282,11 @@ impl PairFactor for CenteredF {
         [0.5 * x, 1.0 + 0.5 * a, 0.5 * x, 0.5 * a]
     }
     #[inline(always)]
-    fn f(r0: f64, r1: f64, c0: f64, c1: f64) -> f64 {
+    fn f<const FMA: bool>(r0: f64, r1: f64, c0: f64, c1: f64) -> f64 {
         (r1 + c1) - (r0 - c0).abs()
     }
     #[inline(always)]
-    fn first(r0: f64, r1: f64, c0: f64, c1: f64) -> f64 {
+    fn first<const FMA: bool>(r0: f64, r1: f64, c0: f64, c1: f64) -> f64 {
         (r1 + c1) - (c0 - r0)
     }
 }
@@ -287,15 +299,14 @@ impl PairFactor for WrapF {
         [x, 0.0, x, 0.0]
     }
     #[inline(always)]
-    fn f(r0: f64, _r1: f64, c0: f64, _c1: f64) -> f64 {
-        // One fused multiply-add (fast under `simd::dispatch` on FMA CPUs).
+    fn f<const FMA: bool>(r0: f64, _r1: f64, c0: f64, _c1: f64) -> f64 {
         let t = r0 - c0;
-        t.mul_add(t, 1.5 - t.abs())
+        madd::<FMA>(t, t, 1.5 - t.abs())
     }
     #[inline(always)]
-    fn first(r0: f64, _r1: f64, c0: f64, _c1: f64) -> f64 {
+    fn first<const FMA: bool>(r0: f64, _r1: f64, c0: f64, _c1: f64) -> f64 {
         let u = c0 - r0;
-        u.mul_add(u, 1.5 - u)
+        madd::<FMA>(u, u, 1.5 - u)
     }
 }
 
@@ -308,14 +319,14 @@ impl PairFactor for MixtureF {
         [x, 15.0 / 8.0 - 0.25 * a, x, -0.25 * a]
     }
     #[inline(always)]
-    fn f(r0: f64, r1: f64, c0: f64, c1: f64) -> f64 {
+    fn f<const FMA: bool>(r0: f64, r1: f64, c0: f64, c1: f64) -> f64 {
         let u = (r0 - c0).abs();
-        u.mul_add(0.5f64.mul_add(u, -0.75), r1 + c1)
+        madd::<FMA>(u, madd::<FMA>(0.5, u, -0.75), r1 + c1)
     }
     #[inline(always)]
-    fn first(r0: f64, r1: f64, c0: f64, c1: f64) -> f64 {
+    fn first<const FMA: bool>(r0: f64, r1: f64, c0: f64, c1: f64) -> f64 {
         let u = c0 - r0;
-        u.mul_add(0.5f64.mul_add(u, -0.75), r1 + c1)
+        madd::<FMA>(u, madd::<FMA>(0.5, u, -0.75), r1 + c1)
     }
 }
 
@@ -433,6 +444,17 @@ impl<P: PairFactor> ldc_core::simd::Kernel for Unit<'_, P> {
     type Output = [Vec<Dd>; 2];
     #[inline(always)]
     fn run(self) -> [Vec<Dd>; 2] {
+        self.sums::<false>()
+    }
+    #[inline(always)]
+    fn run_fma(self) -> [Vec<Dd>; 2] {
+        self.sums::<true>()
+    }
+}
+
+impl<P: PairFactor> Unit<'_, P> {
+    #[inline(always)]
+    fn sums<const FMA: bool>(self) -> [Vec<Dd>; 2] {
         let ops = self.ops;
         let nb = ops.n.div_ceil(LANES);
         let mut states: [Vec<RowState>; 2] = self
@@ -449,16 +471,16 @@ impl<P: PairFactor> ldc_core::simd::Kernel for Unit<'_, P> {
                 let mut i = a;
                 if P::GROUP == 4 {
                     while i + 4 <= b {
-                        group::<P, 4>(ops, i, cs, ce, &mut st[i - a..i - a + 4]);
+                        group::<P, 4, FMA>(ops, i, cs, ce, &mut st[i - a..i - a + 4]);
                         i += 4;
                     }
                 }
                 while i + 2 <= b {
-                    group::<P, 2>(ops, i, cs, ce, &mut st[i - a..i - a + 2]);
+                    group::<P, 2, FMA>(ops, i, cs, ce, &mut st[i - a..i - a + 2]);
                     i += 2;
                 }
                 while i < b {
-                    group::<P, 1>(ops, i, cs, ce, &mut st[i - a..i - a + 1]);
+                    group::<P, 1, FMA>(ops, i, cs, ce, &mut st[i - a..i - a + 1]);
                     i += 1;
                 }
             }
@@ -471,7 +493,7 @@ impl<P: PairFactor> ldc_core::simd::Kernel for Unit<'_, P> {
 /// Rows `i..i + G` against partner blocks `[cs, ce)` (only partners `j > row`
 /// count; blocks before a row's first partner are skipped or masked).
 #[inline(always)]
-fn group<P: PairFactor, const G: usize>(
+fn group<P: PairFactor, const G: usize, const FMA: bool>(
     ops: &Operands,
     i: usize,
     cs: usize,
@@ -502,7 +524,7 @@ fn group<P: PairFactor, const G: usize>(
         for g in 0..G {
             let (a, c) = (rows0[g][0], rows1[g][0]);
             for l in 0..LANES {
-                p[g][l] = P::first(a, c, x0[l], v0[l]);
+                p[g][l] = P::first::<FMA>(a, c, x0[l], v0[l]);
             }
         }
         let rest = blk0.chunks_exact(LANES).zip(blk1.chunks_exact(LANES));
@@ -514,7 +536,7 @@ fn group<P: PairFactor, const G: usize>(
             for g in 0..G {
                 let (a, c) = (rows0[g][k], rows1[g][k]);
                 for l in 0..LANES {
-                    p[g][l] *= P::f(a, c, x[l], v[l]);
+                    p[g][l] *= P::f::<FMA>(a, c, x[l], v[l]);
                 }
             }
         }
@@ -1174,6 +1196,34 @@ mod tests {
         let f = l2_discrepancy_with(&p, L2Kind::L2Star, Par::Seq, L2Method::Auto).unwrap();
         let s = l2_discrepancy_with(&p, L2Kind::L2Star, Par::Seq, L2Method::DoubleSum).unwrap();
         assert_relative_eq!(f.squared(), s.squared(), max_relative = 1e-12);
+    }
+
+    fn both_paths<P: PairFactor>(p: &PointSet) {
+        let order: Vec<usize> = (0..p.n()).collect();
+        let mut sorted = order.clone();
+        sorted.sort_by(|&a, &b| p.point(a)[0].total_cmp(&p.point(b)[0]));
+        let ops = Operands::new::<P>(p, &sorted);
+        let n = p.n();
+        let unit = || Unit::<P> {
+            ops: &ops,
+            ranges: [(0, n / 2), (n / 2, n)],
+            _p: std::marker::PhantomData,
+        };
+        let (a, b) = (unit().sums::<false>(), unit().sums::<true>());
+        for r in 0..2 {
+            for (x, y) in a[r].iter().zip(&b[r]) {
+                assert_relative_eq!(x.to_f64(), y.to_f64(), max_relative = 1e-13);
+            }
+        }
+    }
+
+    #[test]
+    fn fused_and_plain_kernels_agree() {
+        let p = lcg_points(150, 3, 9);
+        both_paths::<StarF>(&p);
+        both_paths::<CenteredF>(&p);
+        both_paths::<WrapF>(&p);
+        both_paths::<MixtureF>(&p);
     }
 
     #[test]
