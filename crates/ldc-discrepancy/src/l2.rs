@@ -699,7 +699,8 @@ fn sort_keys(v: &mut [u128], parallel: bool) {
 }
 
 /// For the values `v`: each one's slot in sorted order (distinct slots,
-/// ties in index order) and the last slot of its tie group.
+/// ties in index order) and the last slot of its tie group. (Slots are
+/// `u32`: fine below 2^32 points, i.e. 64 GiB of 2D coordinates.)
 fn slots(v: &[f64], parallel: bool) -> (Vec<u32>, Vec<u32>) {
     let mut kv: Vec<u128> = v
         .iter()
