@@ -43,7 +43,8 @@ pub mod sequences;
 pub mod star;
 
 pub use curve::{
-    curve_bounds, curve_discrepancy, curve_star_exact_2d, CurveBounds, CurveMeasure, CurveOptions,
+    curve_bounds, curve_discrepancy, curve_extreme_exact_2d, curve_star_exact_2d, CurveBounds,
+    CurveMeasure, CurveOptions,
 };
 pub use ergodic::{ergodic_points, ergodic_polyline, ErgodicParams};
 pub use error::DiscrepancyError;

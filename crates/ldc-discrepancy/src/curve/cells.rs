@@ -1,0 +1,863 @@
+//! Branch and bound over boxes with a linear model of `l` on every cell.
+//!
+//! Parameters: star, `z = r` (`m = d`); extreme, by inclusion-exclusion
+//! `l([c, r]) = sum over corners of +-S(corner)` with `S(z) = l([0, z])`
+//! the star length, so `F = sum +-S(corner)/L - prod (r_k - c_k)` over
+//! `(c, r)` in `[0,1]^(2d)` with `c` and `r` unordered (`c_k > r_k` gives
+//! `-F` of the box with the ends swapped), `m = 2d`.
+//!
+//! For one segment `p + t (q - p)` the clipped star length is
+//! `|pq| (t_hi - t_lo)^+` with `t_hi = min(1, (z_k - p_k)/d_k : d_k > 0)`,
+//! `t_lo = max(0, (z_k - p_k)/d_k : d_k < 0)` (and a step `[p_k <= z_k]` on
+//! axes with `d_k = 0`): every candidate depends on one coordinate. On a
+//! cell (a box of parameters) a term is *linear* when the same candidates
+//! win everywhere and `t_hi >= t_lo` throughout, *zero* when `t_hi <= t_lo`
+//! throughout, otherwise *kinked*. Linear terms are folded into an affine
+//! function `lin` inherited by the children; only kinked terms are passed
+//! down (a kd-tree of the segments that matter). On the cell
+//! `F = lin - vol + K`, `lin - vol` multilinear (its extremes over the cell
+//! are at vertices) and `K` the kinked terms, bracketed by monotonicity of
+//! `S`: this gives a proven upper bound whose slack is the variation of the
+//! kinked terms only, and the value at the best vertex is attained.
+//!
+//! Parameter intervals live on the extended line where every `x` has two
+//! copies `x^- < x^+` (`S(x^+)` counts the segments lying in the face
+//! `z_k = x`, `S(x^-)` does not): the domain `[0^-, 1^+]` holds every limit
+//! of closed, open and half-open boxes, and a cell split at `x` becomes
+//! `[lo, x^-]` and `[x^+, hi]`.
+//!
+//! Exact mode (2D): once a cell's kinked terms only have oblique kinks (the
+//! segment lines `ell = 0`; axis kinks at endpoint coordinates are removed
+//! by splitting there), `F` is piecewise `linear - w1 w2` on the
+//! arrangement of those lines and the cell facets. The quadratic part
+//! `-w1 w2` (`w_k = r_k - c_k`) is negative semidefinite only on subspaces
+//! whose image in `(w1, w2)` is at most one-dimensional, so a maximum of
+//! `|F|` in the relative interior of a face of dimension `>= 2` can be
+//! moved along a direction where `F` is constant to a lower face: the max
+//! is attained at a vertex or at the critical point of `F` along an edge.
+//! We enumerate every line through `m - 1` planes and evaluate `F` at its
+//! ends in the cell, at its crossings with the other planes and at the
+//! critical point of each quadratic piece: the cell's exact maximum.
+
+use super::CurveBounds;
+use crate::{DiscrepancyError, Polyline};
+use ldc_core::sum::DdSum;
+use ldc_core::Par;
+use std::cmp::Ordering;
+use std::collections::BinaryHeap;
+
+/// A point of the extended line: `x^+` (`plus`) or `x^-`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(super) struct Ext {
+    x: f64,
+    plus: bool,
+}
+
+/// Exact float equality: the geometry needs exact ties (a segment lying in a
+/// face, an endpoint on a split line), not a tolerance.
+#[allow(clippy::float_cmp)]
+fn same(a: f64, b: f64) -> bool {
+    a == b
+}
+
+/// Whether a step at `p` (a segment in the hyperplane `z_k = p`) counts at `z`.
+fn incl(p: f64, z: Ext) -> bool {
+    p < z.x || (same(p, z.x) && z.plus)
+}
+
+#[derive(Clone, Copy, Debug)]
+struct Iv {
+    lo: Ext,
+    hi: Ext,
+}
+
+impl Iv {
+    fn width(&self) -> f64 {
+        self.hi.x - self.lo.x
+    }
+}
+
+/// The problem: segments, parameter layout, measure.
+pub(super) struct Model<'a> {
+    curve: &'a Polyline,
+    d: usize,
+    m: usize,
+    extreme: bool,
+    ncorner: usize,
+    inv_l: f64,
+    dir: Vec<f64>,
+}
+
+enum Class {
+    Zero,
+    /// `S = c + a.1 z[a.0] + b.1 z[b.0]` (`usize::MAX`: no term).
+    Linear {
+        c: f64,
+        a: (usize, f64),
+        b: (usize, f64),
+    },
+    Kinked {
+        oblique: bool,
+    },
+}
+
+const NONE: usize = usize::MAX;
+
+/// A cell: parameter intervals, the affine model of the linear terms
+/// (normalised by `1/L`, signed), the kinked terms.
+#[derive(Clone, Debug)]
+pub(super) struct Cell {
+    iv: Vec<Iv>,
+    c0: DdSum,
+    g: Vec<f64>,
+    kinked: Vec<u32>,
+    upper: f64,
+    id: u64,
+}
+
+impl PartialEq for Cell {
+    fn eq(&self, o: &Self) -> bool {
+        self.cmp(o).is_eq()
+    }
+}
+impl Eq for Cell {}
+impl PartialOrd for Cell {
+    fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
+        Some(self.cmp(o))
+    }
+}
+impl Ord for Cell {
+    fn cmp(&self, o: &Self) -> Ordering {
+        self.upper
+            .total_cmp(&o.upper)
+            .then_with(|| o.id.cmp(&self.id))
+    }
+}
+
+impl<'a> Model<'a> {
+    pub(super) fn new(curve: &'a Polyline, extreme: bool) -> Self {
+        let d = curve.d();
+        let n = curve.segments();
+        let mut dir = Vec::with_capacity(n * d);
+        for s in 0..n {
+            let (p, q) = (curve.start(s), curve.end(s));
+            dir.extend(p.iter().zip(q).map(|(a, b)| b - a));
+        }
+        Model {
+            curve,
+            d,
+            m: if extreme { 2 * d } else { d },
+            extreme,
+            ncorner: if extreme { 1 << d } else { 1 },
+            inv_l: 1.0 / curve.length(),
+            dir,
+        }
+    }
+
+    fn terms(&self) -> usize {
+        self.curve.segments() * self.ncorner
+    }
+
+    #[inline]
+    fn param(&self, k: usize, corner: usize) -> usize {
+        if self.extreme {
+            2 * k + ((corner >> k) & 1)
+        } else {
+            k
+        }
+    }
+
+    #[inline]
+    fn sign(&self, corner: usize) -> f64 {
+        if self.extreme && (self.d - corner.count_ones() as usize) % 2 == 1 {
+            -1.0
+        } else {
+            1.0
+        }
+    }
+
+    #[inline]
+    fn split_term(&self, t: u32) -> (usize, usize) {
+        let t = t as usize;
+        (t / self.ncorner, t % self.ncorner)
+    }
+
+    /// `vol` at a parameter point: `prod z_k` (star), `prod (z_2k+1 - z_2k)`.
+    fn vol(&self, z: &[f64]) -> f64 {
+        if self.extreme {
+            (0..self.d).map(|k| z[2 * k + 1] - z[2 * k]).product()
+        } else {
+            z.iter().product()
+        }
+    }
+
+    /// Signed, normalised value `+-S(corner)/L` of a term at a parameter point.
+    fn term_value(&self, t: u32, z: &[Ext]) -> f64 {
+        let (s, corner) = self.split_term(t);
+        let p = self.curve.start(s);
+        let dir = &self.dir[s * self.d..(s + 1) * self.d];
+        let (mut thi, mut tlo) = (1.0f64, 0.0f64);
+        for k in 0..self.d {
+            let zk = z[self.param(k, corner)];
+            if dir[k] > 0.0 {
+                thi = thi.min((zk.x - p[k]) / dir[k]);
+            } else if dir[k] < 0.0 {
+                tlo = tlo.max((zk.x - p[k]) / dir[k]);
+            } else if !incl(p[k], zk) {
+                return 0.0;
+            }
+        }
+        self.sign(corner) * self.inv_l * self.curve.segment_length(s) * (thi - tlo).max(0.0)
+    }
+
+    fn classify(&self, t: u32, iv: &[Iv]) -> Class {
+        let (s, corner) = self.split_term(t);
+        let p = self.curve.start(s);
+        let q = self.curve.end(s);
+        let dir = &self.dir[s * self.d..(s + 1) * self.d];
+        // t_hi: candidate with the smallest range maximum, the smallest and
+        // second smallest range minima
+        let (mut hmax, mut harg) = (1.0f64, NONE);
+        let (mut hmin1, mut hmin1_arg, mut hmin2) = (1.0f64, NONE, f64::INFINITY);
+        let (mut lmin, mut larg) = (0.0f64, NONE);
+        let (mut lmax1, mut lmax1_arg, mut lmax2) = (0.0f64, NONE, f64::NEG_INFINITY);
+        let mut oblique = true;
+        let mut step_kink = false;
+        for k in 0..self.d {
+            let j = self.param(k, corner);
+            let (lo, hi) = (iv[j].lo, iv[j].hi);
+            let dk = dir[k];
+            if dk == 0.0 {
+                if !incl(p[k], hi) {
+                    return Class::Zero;
+                }
+                if !incl(p[k], lo) {
+                    step_kink = true;
+                }
+                continue;
+            }
+            if (lo.x < p[k] && p[k] < hi.x) || (lo.x < q[k] && q[k] < hi.x) {
+                oblique = false;
+            }
+            let a = (lo.x - p[k]) / dk;
+            let b = (hi.x - p[k]) / dk;
+            if dk > 0.0 {
+                // range [a, b]
+                if b <= hmax {
+                    hmax = b;
+                    harg = k;
+                }
+                if a < hmin1 {
+                    hmin2 = hmin1;
+                    hmin1 = a;
+                    hmin1_arg = k;
+                } else if a < hmin2 {
+                    hmin2 = a;
+                }
+            } else {
+                // range [b, a]
+                if b >= lmin {
+                    lmin = b;
+                    larg = k;
+                }
+                if a > lmax1 {
+                    lmax2 = lmax1;
+                    lmax1 = a;
+                    lmax1_arg = k;
+                } else if a > lmax2 {
+                    lmax2 = a;
+                }
+            }
+        }
+        // t_hi ranges over [hmin1, hmax], t_lo over [lmin, lmax1]
+        if hmax <= lmin {
+            return Class::Zero;
+        }
+        if step_kink {
+            return Class::Kinked { oblique: false };
+        }
+        let h_other = if hmin1_arg == harg { hmin2 } else { hmin1 };
+        let l_other = if lmax1_arg == larg { lmax2 } else { lmax1 };
+        let h_unique = h_other >= hmax;
+        let l_unique = l_other <= lmin;
+        if !(h_unique && l_unique && hmin1 >= lmax1) {
+            return Class::Kinked { oblique };
+        }
+        let w = self.sign(corner) * self.inv_l * self.curve.segment_length(s);
+        let mut c = w;
+        let mut a = (NONE, 0.0);
+        let mut b = (NONE, 0.0);
+        if harg != NONE {
+            let dk = dir[harg];
+            c = -w * p[harg] / dk;
+            a = (self.param(harg, corner), w / dk);
+        }
+        if larg != NONE {
+            let dk = dir[larg];
+            c += w * p[larg] / dk;
+            b = (self.param(larg, corner), -w / dk);
+        }
+        Class::Linear { c, a, b }
+    }
+
+    fn lin(&self, cell: &Cell, z: &[f64]) -> f64 {
+        cell.c0.value().to_f64() + cell.g.iter().zip(z).map(|(g, z)| g * z).sum::<f64>()
+    }
+
+    /// `F` at a parameter point of the cell (every coordinate in its interval).
+    fn f_at(&self, cell: &Cell, z: &[Ext], zx: &[f64]) -> f64 {
+        let k: f64 = cell.kinked.iter().map(|&t| self.term_value(t, z)).sum();
+        self.lin(cell, zx) + k - self.vol(zx)
+    }
+
+    /// Refine a cell from its parent's model. Returns the best attained `|F|`
+    /// and whether the cell was solved exactly (then `upper` is that value).
+    fn eval(&self, cell: &mut Cell, exact: bool) -> (f64, bool) {
+        let m = self.m;
+        let parent = std::mem::take(&mut cell.kinked);
+        let mut keep = Vec::with_capacity(parent.len());
+        let (mut kmin, mut kmax) = (0.0f64, 0.0f64);
+        let mut oblique = true;
+        let lo: Vec<Ext> = cell.iv.iter().map(|v| v.lo).collect();
+        let hi: Vec<Ext> = cell.iv.iter().map(|v| v.hi).collect();
+        for t in parent {
+            match self.classify(t, &cell.iv) {
+                Class::Zero => {}
+                Class::Linear { c, a, b } => {
+                    cell.c0.add(c);
+                    if a.0 != NONE {
+                        cell.g[a.0] += a.1;
+                    }
+                    if b.0 != NONE {
+                        cell.g[b.0] += b.1;
+                    }
+                }
+                Class::Kinked { oblique: ob } => {
+                    oblique &= ob;
+                    let (x, y) = (self.term_value(t, &lo), self.term_value(t, &hi));
+                    kmin += x.min(y);
+                    kmax += x.max(y);
+                    keep.push(t);
+                }
+            }
+        }
+        cell.kinked = keep;
+        let tiny = cell.iv.iter().all(|v| v.width() < 1e-12);
+        if exact && oblique && (cell.kinked.len() <= EXACT_TERMS || tiny) {
+            let v = self.solve_cell(cell);
+            cell.upper = v;
+            return (v, true);
+        }
+        if m <= 12 {
+            let (mut best, mut worst) = ((f64::NEG_INFINITY, 0usize), (f64::INFINITY, 0usize));
+            let mut zx = vec![0.0; m];
+            for v in 0..(1usize << m) {
+                for (i, z) in zx.iter_mut().enumerate() {
+                    *z = if (v >> i) & 1 == 1 {
+                        cell.iv[i].hi.x
+                    } else {
+                        cell.iv[i].lo.x
+                    };
+                }
+                let f = self.lin(cell, &zx) - self.vol(&zx);
+                if f > best.0 {
+                    best = (f, v);
+                }
+                if f < worst.0 {
+                    worst = (f, v);
+                }
+            }
+            cell.upper = (best.0 + kmax).max(-(worst.0 + kmin));
+            let mut attained = 0.0f64;
+            for v in [best.1, worst.1] {
+                let z: Vec<Ext> = (0..m)
+                    .map(|i| if (v >> i) & 1 == 1 { hi[i] } else { lo[i] })
+                    .collect();
+                let zx: Vec<f64> = z.iter().map(|e| e.x).collect();
+                attained = attained.max(self.f_at(cell, &z, &zx).abs());
+            }
+            (attained, false)
+        } else {
+            // interval arithmetic for many parameters
+            let c0 = cell.c0.value().to_f64();
+            let (mut lmax, mut lmin) = (c0, c0);
+            for (g, v) in cell.g.iter().zip(&cell.iv) {
+                let (a, b) = (g * v.lo.x, g * v.hi.x);
+                lmax += a.max(b);
+                lmin += a.min(b);
+            }
+            let (mut vlo, mut vhi) = (1.0f64, 1.0f64);
+            for k in 0..self.d {
+                let (a, b) = if self.extreme {
+                    (
+                        cell.iv[2 * k + 1].lo.x - cell.iv[2 * k].hi.x,
+                        cell.iv[2 * k + 1].hi.x - cell.iv[2 * k].lo.x,
+                    )
+                } else {
+                    (cell.iv[k].lo.x, cell.iv[k].hi.x)
+                };
+                let c = [vlo * a, vlo * b, vhi * a, vhi * b];
+                vlo = c.iter().copied().fold(f64::INFINITY, f64::min);
+                vhi = c.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+            }
+            cell.upper = (lmax - vlo + kmax).max(vhi - lmin - kmin);
+            let mut attained = 0.0f64;
+            for z in [&lo, &hi] {
+                let zx: Vec<f64> = z.iter().map(|e| e.x).collect();
+                attained = attained.max(self.f_at(cell, z, &zx).abs());
+            }
+            (attained, false)
+        }
+    }
+
+    /// Split a cell: at a step lying in its boundary, else along its widest
+    /// interval at the kink coordinate nearest the middle (if it is in the
+    /// middle half), else in the middle. `None` if the cell is a point.
+    fn split(&self, cell: &Cell) -> Option<(Cell, Cell)> {
+        let m = self.m;
+        let mut at: Option<(usize, f64)> = None;
+        let (mut j, mut wj) = (0usize, -1.0f64);
+        for i in 0..m {
+            if cell.iv[i].width() > wj {
+                wj = cell.iv[i].width();
+                j = i;
+            }
+        }
+        let mid = 0.5 * (cell.iv[j].lo.x + cell.iv[j].hi.x);
+        let mut best_c = (f64::INFINITY, mid);
+        'terms: for &t in &cell.kinked {
+            let (s, corner) = self.split_term(t);
+            let (p, q) = (self.curve.start(s), self.curve.end(s));
+            let dir = &self.dir[s * self.d..(s + 1) * self.d];
+            for k in 0..self.d {
+                let i = self.param(k, corner);
+                let v = cell.iv[i];
+                if dir[k] == 0.0 {
+                    if incl(p[k], v.hi) && !incl(p[k], v.lo) {
+                        if same(p[k], v.lo.x) || same(p[k], v.hi.x) {
+                            at = Some((i, p[k]));
+                            break 'terms;
+                        }
+                        if i == j && (p[k] - mid).abs() < best_c.0 {
+                            best_c = ((p[k] - mid).abs(), p[k]);
+                        }
+                    }
+                } else if i == j {
+                    for x in [p[k], q[k]] {
+                        if v.lo.x < x && x < v.hi.x && (x - mid).abs() < best_c.0 {
+                            best_c = ((x - mid).abs(), x);
+                        }
+                    }
+                }
+            }
+        }
+        let (i, x) = match at {
+            Some(a) => a,
+            None => {
+                if wj <= 0.0 {
+                    return None;
+                }
+                let x = if best_c.0 <= 0.25 * wj { best_c.1 } else { mid };
+                if !(cell.iv[j].lo.x < x && x < cell.iv[j].hi.x) {
+                    return None;
+                }
+                (j, x)
+            }
+        };
+        let mut a = cell.clone();
+        let mut b = cell.clone();
+        a.iv[i].hi = Ext { x, plus: false };
+        b.iv[i].lo = Ext { x, plus: true };
+        Some((a, b))
+    }
+
+    /// Exact maximum of `|F|` over a cell whose kinked terms only have
+    /// oblique kinks (d = 2; module docs).
+    fn solve_cell(&self, cell: &Cell) -> f64 {
+        let m = self.m;
+        // hyperplanes a.z = b
+        let mut planes: Vec<(Vec<f64>, f64)> = Vec::new();
+        for i in 0..m {
+            let mut a = vec![0.0; m];
+            a[i] = 1.0;
+            planes.push((a.clone(), cell.iv[i].lo.x));
+            if cell.iv[i].width() > 0.0 {
+                planes.push((a, cell.iv[i].hi.x));
+            }
+        }
+        for &t in &cell.kinked {
+            let (s, corner) = self.split_term(t);
+            let p = self.curve.start(s);
+            let dir = &self.dir[s * self.d..(s + 1) * self.d];
+            for k in 0..self.d {
+                for l in (k + 1)..self.d {
+                    if dir[k] == 0.0 || dir[l] == 0.0 {
+                        continue;
+                    }
+                    // (z_k - p_k) d_l - (z_l - p_l) d_k = 0
+                    let mut a = vec![0.0; m];
+                    a[self.param(k, corner)] += dir[l];
+                    a[self.param(l, corner)] -= dir[k];
+                    planes.push((a, p[k] * dir[l] - p[l] * dir[k]));
+                }
+            }
+        }
+        let ext_at = |zx: &[f64]| -> Vec<Ext> {
+            zx.iter()
+                .zip(&cell.iv)
+                .map(|(&x, v)| {
+                    let plus = if x >= v.hi.x {
+                        v.hi.plus
+                    } else if x <= v.lo.x {
+                        v.lo.plus
+                    } else {
+                        true
+                    };
+                    Ext { x, plus }
+                })
+                .collect()
+        };
+        let clamp = |z: &mut [f64]| {
+            for (x, v) in z.iter_mut().zip(&cell.iv) {
+                *x = x.clamp(v.lo.x, v.hi.x);
+            }
+        };
+        let eval = |z: &mut Vec<f64>| -> f64 {
+            clamp(z);
+            let e = ext_at(z);
+            self.f_at(cell, &e, z)
+        };
+        let mut best = 0.0f64;
+        // the cell's vertices (covers cells without any line, e.g. points)
+        {
+            let mut zx = vec![0.0; m];
+            for v in 0..(1usize << m) {
+                for (i, z) in zx.iter_mut().enumerate() {
+                    *z = if (v >> i) & 1 == 1 {
+                        cell.iv[i].hi.x
+                    } else {
+                        cell.iv[i].lo.x
+                    };
+                }
+                best = best.max(eval(&mut zx).abs());
+            }
+        }
+        let r = m - 1;
+        let np = planes.len();
+        if np < r {
+            return best;
+        }
+        let mut comb: Vec<usize> = (0..r).collect();
+        let center: Vec<f64> = cell.iv.iter().map(|v| 0.5 * (v.lo.x + v.hi.x)).collect();
+        let scale: f64 = cell.iv.iter().map(|v| v.width()).fold(0.0, f64::max);
+        loop {
+            if let Some((z0, dir)) = line_through(&planes, &comb, &center, m) {
+                best = best.max(self.along_line(cell, &planes, &z0, &dir, scale, &eval));
+            }
+            // next combination
+            let mut i = r;
+            loop {
+                if i == 0 {
+                    return best;
+                }
+                i -= 1;
+                if comb[i] < np - r + i {
+                    comb[i] += 1;
+                    for k in (i + 1)..r {
+                        comb[k] = comb[k - 1] + 1;
+                    }
+                    break;
+                }
+            }
+        }
+    }
+
+    fn along_line(
+        &self,
+        cell: &Cell,
+        planes: &[(Vec<f64>, f64)],
+        z0: &[f64],
+        dir: &[f64],
+        scale: f64,
+        eval: &dyn Fn(&mut Vec<f64>) -> f64,
+    ) -> f64 {
+        let m = self.m;
+        let (mut t0, mut t1) = (f64::NEG_INFINITY, f64::INFINITY);
+        let tol = 1e-12 * scale.max(1e-300);
+        for i in 0..m {
+            let (lo, hi) = (cell.iv[i].lo.x, cell.iv[i].hi.x);
+            if dir[i].abs() <= 1e-14 {
+                if z0[i] < lo - tol || z0[i] > hi + tol {
+                    return 0.0;
+                }
+            } else {
+                let (a, b) = ((lo - z0[i]) / dir[i], (hi - z0[i]) / dir[i]);
+                t0 = t0.max(a.min(b));
+                t1 = t1.min(a.max(b));
+            }
+        }
+        if !(t0 <= t1) || !t0.is_finite() || !t1.is_finite() {
+            return 0.0;
+        }
+        let mut ts = vec![t0, t1];
+        for (a, b) in planes {
+            let ad: f64 = a.iter().zip(dir).map(|(x, y)| x * y).sum();
+            if ad.abs() > 1e-14 {
+                let t = (b - a.iter().zip(z0).map(|(x, y)| x * y).sum::<f64>()) / ad;
+                if t > t0 && t < t1 {
+                    ts.push(t);
+                }
+            }
+        }
+        ts.sort_by(f64::total_cmp);
+        ts.dedup();
+        // quadratic coefficient of F along the line: -prod w_k(dir)
+        let gamma = -self.vol(dir);
+        let point = |t: f64| -> Vec<f64> { z0.iter().zip(dir).map(|(z, d)| z + t * d).collect() };
+        let mut best = 0.0f64;
+        let mut fs = Vec::with_capacity(ts.len());
+        for &t in &ts {
+            let f = eval(&mut point(t));
+            best = best.max(f.abs());
+            fs.push(f);
+        }
+        if gamma != 0.0 {
+            for w in 0..ts.len().saturating_sub(1) {
+                let (ta, tb) = (ts[w], ts[w + 1]);
+                if tb <= ta {
+                    continue;
+                }
+                let beta = (fs[w + 1] - fs[w]) / (tb - ta) - gamma * (ta + tb);
+                let tc = -beta / (2.0 * gamma);
+                if tc > ta && tc < tb {
+                    best = best.max(eval(&mut point(tc)).abs());
+                }
+            }
+        }
+        best
+    }
+}
+
+/// Kinked terms up to which an oblique-only cell is solved exactly.
+const EXACT_TERMS: usize = 8;
+
+/// The line through `m - 1` planes (`None` if they are dependent): a point
+/// (the one nearest `center` along the direction) and the direction.
+fn line_through(
+    planes: &[(Vec<f64>, f64)],
+    comb: &[usize],
+    center: &[f64],
+    m: usize,
+) -> Option<(Vec<f64>, Vec<f64>)> {
+    let r = comb.len();
+    // direction: cofactors of the r x m matrix
+    let mut dir = vec![0.0; m];
+    for (i, di) in dir.iter_mut().enumerate() {
+        let mut mat: Vec<Vec<f64>> = comb
+            .iter()
+            .map(|&c| {
+                planes[c]
+                    .0
+                    .iter()
+                    .enumerate()
+                    .filter(|&(k, _)| k != i)
+                    .map(|(_, &v)| v)
+                    .collect()
+            })
+            .collect();
+        let det = det(&mut mat, r);
+        *di = if i % 2 == 0 { det } else { -det };
+    }
+    let norm = dir.iter().map(|x| x * x).sum::<f64>().sqrt();
+    if norm <= 1e-12 {
+        return None;
+    }
+    for x in dir.iter_mut() {
+        *x /= norm;
+    }
+    let mut mat: Vec<Vec<f64>> = comb
+        .iter()
+        .map(|&c| {
+            let mut row = planes[c].0.clone();
+            row.push(planes[c].1);
+            row
+        })
+        .collect();
+    let mut last = dir.clone();
+    last.push(dir.iter().zip(center).map(|(a, b)| a * b).sum());
+    mat.push(last);
+    let z0 = solve(&mut mat, m)?;
+    Some((z0, dir))
+}
+
+/// Determinant by Gaussian elimination with partial pivoting.
+fn det(a: &mut [Vec<f64>], n: usize) -> f64 {
+    let mut det = 1.0;
+    for c in 0..n {
+        let p = (c..n)
+            .max_by(|&x, &y| a[x][c].abs().total_cmp(&a[y][c].abs()))
+            .unwrap_or(c);
+        if a[p][c] == 0.0 {
+            return 0.0;
+        }
+        if p != c {
+            a.swap(p, c);
+            det = -det;
+        }
+        det *= a[c][c];
+        for rrow in (c + 1)..n {
+            let f = a[rrow][c] / a[c][c];
+            for k in c..n {
+                let v = a[c][k];
+                a[rrow][k] -= f * v;
+            }
+        }
+    }
+    det
+}
+
+/// Solve the augmented `n x (n+1)` system.
+fn solve(a: &mut [Vec<f64>], n: usize) -> Option<Vec<f64>> {
+    for c in 0..n {
+        let p = (c..n).max_by(|&x, &y| a[x][c].abs().total_cmp(&a[y][c].abs()))?;
+        if a[p][c].abs() < 1e-300 {
+            return None;
+        }
+        a.swap(p, c);
+        for rrow in 0..n {
+            if rrow != c {
+                let f = a[rrow][c] / a[c][c];
+                for k in c..=n {
+                    let v = a[c][k];
+                    a[rrow][k] -= f * v;
+                }
+            }
+        }
+    }
+    Some((0..n).map(|i| a[i][n] / a[i][i]).collect())
+}
+
+/// Cells refined per batch (fixed, so results do not depend on the thread count).
+const BATCH: usize = 256;
+
+/// Best-first branch and bound: certified to `gap`, or exact (`exact`, 2D).
+pub(super) fn branch_and_bound(
+    model: &Model<'_>,
+    gap: f64,
+    exact: bool,
+    budget: usize,
+    par: Par,
+) -> Result<CurveBounds, DiscrepancyError> {
+    let m = model.m;
+    let root = Cell {
+        iv: vec![
+            Iv {
+                lo: Ext {
+                    x: 0.0,
+                    plus: false
+                },
+                hi: Ext { x: 1.0, plus: true },
+            };
+            m
+        ],
+        c0: DdSum::new(),
+        g: vec![0.0; m],
+        kinked: (0..model.terms() as u32).collect(),
+        upper: f64::INFINITY,
+        id: 0,
+    };
+    let thresh = if exact { EXACT_TOL } else { gap };
+    let run = || -> Result<CurveBounds, DiscrepancyError> {
+        let mut heap = BinaryHeap::new();
+        let mut lower = 0.0f64;
+        let mut evals = 0usize;
+        let mut settled = 0.0f64;
+        let mut next_id = 1u64;
+        let mut children = vec![root];
+        loop {
+            let evaluated: Vec<(Cell, f64, bool)> = if par.is_parallel() {
+                use rayon::prelude::*;
+                children
+                    .into_par_iter()
+                    .map(|mut c| {
+                        let (a, r) = model.eval(&mut c, exact);
+                        (c, a, r)
+                    })
+                    .collect()
+            } else {
+                children
+                    .into_iter()
+                    .map(|mut c| {
+                        let (a, r) = model.eval(&mut c, exact);
+                        (c, a, r)
+                    })
+                    .collect()
+            };
+            evals += evaluated.len();
+            for (_, a, _) in &evaluated {
+                lower = lower.max(*a);
+            }
+            for (mut c, _, resolved) in evaluated {
+                if resolved || c.upper <= lower + thresh {
+                    settled = settled.max(c.upper);
+                } else {
+                    c.id = next_id;
+                    next_id += 1;
+                    heap.push(c);
+                }
+            }
+            let top = heap.peek().map_or(lower, |c| c.upper);
+            let upper = top.max(lower).max(settled);
+            if heap.is_empty() || (!exact && upper - lower <= gap) {
+                if exact {
+                    // every cell was solved exactly or bounded by `lower` (up
+                    // to the rounding tolerance)
+                    let ok = upper <= lower + EXACT_TOL;
+                    return Ok(CurveBounds {
+                        lower,
+                        upper: if ok { lower } else { upper },
+                        exact: ok,
+                        evaluations: evals,
+                    });
+                }
+                return Ok(CurveBounds {
+                    lower,
+                    upper,
+                    exact: false,
+                    evaluations: evals,
+                });
+            }
+            if evals >= budget {
+                return Err(DiscrepancyError::BudgetExhausted {
+                    budget,
+                    lower,
+                    upper,
+                    gap_reached: upper - lower,
+                    gap: if exact { 0.0 } else { gap },
+                });
+            }
+            children = Vec::with_capacity(2 * BATCH);
+            let mut taken = 0;
+            while taken < BATCH {
+                match heap.pop() {
+                    Some(c) if c.upper > lower + thresh => {
+                        taken += 1;
+                        match model.split(&c) {
+                            Some((a, b)) => {
+                                children.push(a);
+                                children.push(b);
+                            }
+                            None => settled = settled.max(c.upper),
+                        }
+                    }
+                    Some(c) => settled = settled.max(c.upper),
+                    None => break,
+                }
+            }
+        }
+    };
+    par.install(run)?
+}
+
+/// Pruning tolerance of the exact mode (rounding of the cell bounds).
+const EXACT_TOL: f64 = 1e-14;

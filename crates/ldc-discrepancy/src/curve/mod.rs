@@ -1,0 +1,184 @@
+//! Star and extreme discrepancy of curves (paper eq. 8, MATH.md section 2):
+//! `D(C) = sup_R |l(R)/L - vol(R)|` over boxes `R = [0, r]` (star) or
+//! `R = [c, r]` (extreme), `l(R)` the length of the polyline inside `R`.
+//!
+//! * [`curve_star_exact_2d`]: exact star discrepancy in 2D. `l([0,a]x[0,b])`
+//!   is piecewise linear in `(a, b)`, with kinks on the vertical and
+//!   horizontal lines through the vertices and on the segments themselves;
+//!   `F = l/L - ab` has no interior extremum on a linear piece, so `sup |F|`
+//!   is attained at a vertex of that arrangement (including the one-sided
+//!   limits where an axis-parallel segment makes `l` jump: open and closed
+//!   boxes) or at the critical point of the quadratic `F` along a segment.
+//!   We sweep every vertical line, every horizontal line and every oblique
+//!   segment; `O(n^2 log n)`, parallel over lines.
+//! * [`curve_extreme_exact_2d`]: exact extreme discrepancy in 2D, by
+//!   branch and bound over `(c1, r1, c2, r2)` with cells solved exactly
+//!   once only oblique kinks remain (see `cells`).
+//! * [`curve_bounds`]: certified `[lower, upper]` in any `d`. Best-first
+//!   branch and bound over cells of box parameters; on every cell the
+//!   segments whose clipped length is linear there are folded into an
+//!   affine model (`F = affine - vol` is multilinear: its extremes are at
+//!   the cell's vertices, exactly), only the others ("kinked", bracketed by
+//!   monotonicity of `l`, the MATH.md section 2 bracketing) are passed down,
+//!   so the slack of a cell is the variation of a few segments, not of the
+//!   whole curve. Cells are refined in fixed-size batches evaluated in
+//!   parallel: the result does not depend on the thread count.
+
+mod cells;
+mod star2d;
+
+pub use star2d::curve_star_exact_2d;
+
+use crate::{DiscrepancyError, Polyline};
+use ldc_core::Par;
+use std::cmp::Ordering;
+
+/// Which boxes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum CurveMeasure {
+    /// Anchored boxes `[0, r]`.
+    Star,
+    /// Any axis-parallel box `[c, r]`.
+    Extreme,
+}
+
+/// Options of the certified computation.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CurveOptions {
+    /// Requested `upper - lower` (default `1e-4`).
+    pub gap: f64,
+    /// Largest number of cells evaluated (default `50_000_000`).
+    pub budget: usize,
+    /// Threads.
+    pub par: Par,
+}
+
+impl Default for CurveOptions {
+    fn default() -> Self {
+        CurveOptions {
+            gap: 1e-4,
+            budget: 50_000_000,
+            par: Par::Auto,
+        }
+    }
+}
+
+/// Result of a curve discrepancy computation.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CurveBounds {
+    /// Certified lower bound (attained by a box, or a limit of boxes).
+    pub lower: f64,
+    /// Certified upper bound.
+    pub upper: f64,
+    /// Whether the value is exact (`lower == upper`).
+    pub exact: bool,
+    /// Number of cells evaluated (0 for the exact 2D star sweep).
+    pub evaluations: usize,
+}
+
+/// Star or extreme discrepancy: exact in 2D (both measures), certified to
+/// `options.gap` otherwise.
+///
+/// ```
+/// use ldc_discrepancy::{curve_discrepancy, CurveMeasure, CurveOptions, Polyline, PointSet};
+/// let diag = Polyline::from_vertices(&PointSet::new(vec![0.0, 0.0, 1.0, 1.0], 2).unwrap()).unwrap();
+/// let d = curve_discrepancy(&diag, CurveMeasure::Star, CurveOptions::default()).unwrap();
+/// assert!(d.exact && (d.upper - 0.25).abs() < 1e-15);
+/// ```
+pub fn curve_discrepancy(
+    curve: &Polyline,
+    measure: CurveMeasure,
+    options: CurveOptions,
+) -> Result<CurveBounds, DiscrepancyError> {
+    if measure == CurveMeasure::Star && curve.d() == 2 {
+        let v = curve_star_exact_2d(curve, options.par)?;
+        return Ok(CurveBounds {
+            lower: v,
+            upper: v,
+            exact: true,
+            evaluations: 0,
+        });
+    }
+    if measure == CurveMeasure::Extreme && curve.d() == 2 {
+        return curve_extreme_exact_2d(curve, options);
+    }
+    curve_bounds(curve, measure, options)
+}
+
+/// Exact extreme discrepancy of a 2D polyline (branch and bound with
+/// exactly solved cells, module docs). `options.gap` is not used;
+/// `options.budget` bounds the number of cells (an error reports the
+/// bounds reached).
+///
+/// ```
+/// use ldc_discrepancy::curve::{curve_extreme_exact_2d, CurveOptions};
+/// use ldc_discrepancy::{PointSet, Polyline};
+/// // a horizontal segment at height 0.3: the thin box around it has l = L, vol -> 0
+/// let h = Polyline::from_vertices(&PointSet::new(vec![0.0, 0.3, 1.0, 0.3], 2).unwrap()).unwrap();
+/// let d = curve_extreme_exact_2d(&h, CurveOptions::default()).unwrap();
+/// assert!(d.exact && (d.upper - 1.0).abs() < 1e-14);
+/// ```
+pub fn curve_extreme_exact_2d(
+    curve: &Polyline,
+    options: CurveOptions,
+) -> Result<CurveBounds, DiscrepancyError> {
+    curve.check_nonempty()?;
+    if curve.d() != 2 {
+        return Err(DiscrepancyError::UnsupportedDimension {
+            what: "the exact curve extreme discrepancy",
+            d: curve.d(),
+            valid: "exact only in d = 2; use the certified bounds (curve_bounds) elsewhere",
+        });
+    }
+    let model = cells::Model::new(curve, true);
+    cells::branch_and_bound(&model, 0.0, true, options.budget, options.par)
+}
+
+/// Exact 2D values by the cell engine in exact mode, star or extreme (a
+/// second, independent algorithm for the star sweep; for tests).
+#[doc(hidden)]
+pub fn curve_exact_2d_cells(
+    curve: &Polyline,
+    measure: CurveMeasure,
+    options: CurveOptions,
+) -> Result<CurveBounds, DiscrepancyError> {
+    curve.check_nonempty()?;
+    if curve.d() != 2 {
+        return Err(DiscrepancyError::UnsupportedDimension {
+            what: "the exact cell engine",
+            d: curve.d(),
+            valid: "d = 2",
+        });
+    }
+    let model = cells::Model::new(curve, measure == CurveMeasure::Extreme);
+    cells::branch_and_bound(&model, 0.0, true, options.budget, options.par)
+}
+
+/// Certified bounds, any dimension (branch and bound, module docs).
+pub fn curve_bounds(
+    curve: &Polyline,
+    measure: CurveMeasure,
+    options: CurveOptions,
+) -> Result<CurveBounds, DiscrepancyError> {
+    curve.check_nonempty()?;
+    if !(options.gap > 0.0 && options.gap.is_finite()) {
+        return Err(DiscrepancyError::InvalidParameter {
+            name: "gap",
+            value: options.gap.to_string(),
+            valid: "a finite number > 0",
+        });
+    }
+    let model = cells::Model::new(curve, measure == CurveMeasure::Extreme);
+    cells::branch_and_bound(&model, options.gap, false, options.budget, options.par)
+}
+
+/// Exact equality of coordinates: the geometry here needs exact ties (a
+/// segment lying in a box face), not a tolerance.
+#[allow(clippy::float_cmp)]
+fn same(a: f64, b: f64) -> bool {
+    a == b
+}
+
+fn total_order(a: &f64, b: &f64) -> Ordering {
+    a.total_cmp(b)
+}
