@@ -300,6 +300,84 @@ impl<'a> Model<'a> {
         Class::Linear { c, a, b }
     }
 
+    /// Affine bounds of a kinked term without a step inside the cell:
+    /// `A = len/L (u_a - w_b)` with `a`, `b` the candidates winning at the
+    /// cell's centre. `g = t_hi - t_lo <= u_a - w_b`, so if `A >= 0` on the
+    /// cell then `S = len (g)^+ <= A`; and `A - len g` is convex
+    /// (`g` is concave) and separable, bounded on the cell by
+    /// `delta = len/L (max_a' (u_a^max - u_a'^min) + max_b' (w_b'^max - w_b^min))`,
+    /// so `A - delta <= S <= A`. Returns the signed affine part
+    /// `(c, (param, coef), (param, coef))`, `delta` and the sign.
+    #[allow(clippy::type_complexity)]
+    fn affine_bound(
+        &self,
+        t: u32,
+        iv: &[Iv],
+    ) -> Option<(f64, (usize, f64), (usize, f64), f64, f64)> {
+        let (s, corner) = self.split_term(t);
+        let p = self.curve.start(s);
+        let dir = &self.dir[s * self.d..(s + 1) * self.d];
+        // centre winners
+        let (mut hc, mut ha) = (1.0f64, NONE);
+        let (mut lc, mut la) = (0.0f64, NONE);
+        for k in 0..self.d {
+            let v = iv[self.param(k, corner)];
+            if dir[k] == 0.0 {
+                if !incl(p[k], v.lo) {
+                    return None; // a step inside: constant bracket
+                }
+                continue;
+            }
+            let u = (0.5 * (v.lo.x + v.hi.x) - p[k]) / dir[k];
+            if dir[k] > 0.0 && u < hc {
+                (hc, ha) = (u, k);
+            } else if dir[k] < 0.0 && u > lc {
+                (lc, la) = (u, k);
+            }
+        }
+        let range = |k: usize| -> (f64, f64) {
+            let v = iv[self.param(k, corner)];
+            let (a, b) = ((v.lo.x - p[k]) / dir[k], (v.hi.x - p[k]) / dir[k]);
+            (a.min(b), a.max(b))
+        };
+        let (amin, amax) = if ha == NONE { (1.0, 1.0) } else { range(ha) };
+        let (bmin, bmax) = if la == NONE { (0.0, 0.0) } else { range(la) };
+        // A at the lower corner: u_a at its minimum, w_b at its maximum
+        if amin - bmax < 0.0 {
+            return None;
+        }
+        let mut dh = 0.0f64;
+        let mut dl = 0.0f64;
+        if ha != NONE {
+            dh = dh.max(amax - 1.0);
+        }
+        if la != NONE {
+            dl = dl.max(-bmin);
+        }
+        for k in 0..self.d {
+            if dir[k] > 0.0 && k != ha {
+                dh = dh.max(amax - range(k).0);
+            } else if dir[k] < 0.0 && k != la {
+                dl = dl.max(range(k).1 - bmin);
+            }
+        }
+        let sign = self.sign(corner);
+        let wabs = self.inv_l * self.curve.segment_length(s);
+        let w = sign * wabs;
+        let mut c = w;
+        let mut a = (NONE, 0.0);
+        let mut b = (NONE, 0.0);
+        if ha != NONE {
+            c = -w * p[ha] / dir[ha];
+            a = (self.param(ha, corner), w / dir[ha]);
+        }
+        if la != NONE {
+            c += w * p[la] / dir[la];
+            b = (self.param(la, corner), -w / dir[la]);
+        }
+        Some((c, a, b, wabs * (dh + dl), sign))
+    }
+
     fn lin(&self, cell: &Cell, z: &[f64]) -> f64 {
         cell.c0.value().to_f64() + cell.g.iter().zip(z).map(|(g, z)| g * z).sum::<f64>()
     }
@@ -312,12 +390,16 @@ impl<'a> Model<'a> {
 
     /// Refine a cell from its parent's model. Returns the best attained `|F|`
     /// and whether the cell was solved exactly (then `upper` is that value).
-    fn eval(&self, cell: &mut Cell, exact: bool) -> (f64, bool) {
+    fn eval(&self, cell: &mut Cell, exact: bool, lower: f64) -> (f64, bool) {
         let m = self.m;
         let parent = std::mem::take(&mut cell.kinked);
         let mut keep = Vec::with_capacity(parent.len());
         let (mut kmin, mut kmax) = (0.0f64, 0.0f64);
         let mut oblique = true;
+        // affine bounds of kinked terms: sum of +-A, one-sided slacks
+        let mut tc0 = 0.0f64;
+        let mut tg = vec![0.0f64; m];
+        let (mut slack_plus, mut slack_minus) = (0.0f64, 0.0f64);
         let lo: Vec<Ext> = cell.iv.iter().map(|v| v.lo).collect();
         let hi: Vec<Ext> = cell.iv.iter().map(|v| v.hi).collect();
         for t in parent {
@@ -334,20 +416,29 @@ impl<'a> Model<'a> {
                 }
                 Class::Kinked { oblique: ob } => {
                     oblique &= ob;
-                    let (x, y) = (self.term_value(t, &lo), self.term_value(t, &hi));
-                    kmin += x.min(y);
-                    kmax += x.max(y);
+                    if let Some((c, a, b, delta, sign)) = self.affine_bound(t, &cell.iv) {
+                        tc0 += c;
+                        if a.0 != NONE {
+                            tg[a.0] += a.1;
+                        }
+                        if b.0 != NONE {
+                            tg[b.0] += b.1;
+                        }
+                        if sign > 0.0 {
+                            slack_minus += delta;
+                        } else {
+                            slack_plus += delta;
+                        }
+                    } else {
+                        let (x, y) = (self.term_value(t, &lo), self.term_value(t, &hi));
+                        kmin += x.min(y);
+                        kmax += x.max(y);
+                    }
                     keep.push(t);
                 }
             }
         }
         cell.kinked = keep;
-        let tiny = cell.iv.iter().all(|v| v.width() < 1e-12);
-        if exact && oblique && (cell.kinked.len() <= EXACT_TERMS || tiny) {
-            let v = self.solve_cell(cell);
-            cell.upper = v;
-            return (v, true);
-        }
         if m <= 12 {
             let (mut best, mut worst) = ((f64::NEG_INFINITY, 0usize), (f64::INFINITY, 0usize));
             let mut zx = vec![0.0; m];
@@ -359,7 +450,9 @@ impl<'a> Model<'a> {
                         cell.iv[i].lo.x
                     };
                 }
-                let f = self.lin(cell, &zx) - self.vol(&zx);
+                let f = self.lin(cell, &zx) - self.vol(&zx)
+                    + tc0
+                    + tg.iter().zip(&zx).map(|(g, z)| g * z).sum::<f64>();
                 if f > best.0 {
                     best = (f, v);
                 }
@@ -367,7 +460,7 @@ impl<'a> Model<'a> {
                     worst = (f, v);
                 }
             }
-            cell.upper = (best.0 + kmax).max(-(worst.0 + kmin));
+            cell.upper = (best.0 + kmax + slack_plus).max(-(worst.0 + kmin) + slack_minus);
             let mut attained = 0.0f64;
             for v in [best.1, worst.1] {
                 let z: Vec<Ext> = (0..m)
@@ -376,12 +469,25 @@ impl<'a> Model<'a> {
                 let zx: Vec<f64> = z.iter().map(|e| e.x).collect();
                 attained = attained.max(self.f_at(cell, &z, &zx).abs());
             }
+            // solve exactly only cells that can still beat the best value
+            // (`lower` is the snapshot at the start of the batch)
+            let tiny = cell.iv.iter().all(|v| v.width() < 1e-12);
+            if exact
+                && oblique
+                && (cell.kinked.len() <= EXACT_TERMS || tiny)
+                && cell.upper > lower + EXACT_TOL
+            {
+                let v = self.solve_cell(cell).max(attained);
+                cell.upper = v;
+                return (v, true);
+            }
             (attained, false)
         } else {
             // interval arithmetic for many parameters
-            let c0 = cell.c0.value().to_f64();
+            let c0 = cell.c0.value().to_f64() + tc0;
             let (mut lmax, mut lmin) = (c0, c0);
-            for (g, v) in cell.g.iter().zip(&cell.iv) {
+            let gs: Vec<f64> = cell.g.iter().zip(&tg).map(|(a, b)| a + b).collect();
+            for (g, v) in gs.iter().zip(&cell.iv) {
                 let (a, b) = (g * v.lo.x, g * v.hi.x);
                 lmax += a.max(b);
                 lmin += a.min(b);
@@ -400,7 +506,7 @@ impl<'a> Model<'a> {
                 vlo = c.iter().copied().fold(f64::INFINITY, f64::min);
                 vhi = c.iter().copied().fold(f64::NEG_INFINITY, f64::max);
             }
-            cell.upper = (lmax - vlo + kmax).max(vhi - lmin - kmin);
+            cell.upper = (lmax - vlo + kmax + slack_plus).max(vhi - lmin - kmin + slack_minus);
             let mut attained = 0.0f64;
             for z in [&lo, &hi] {
                 let zx: Vec<f64> = z.iter().map(|e| e.x).collect();
@@ -472,15 +578,16 @@ impl<'a> Model<'a> {
     }
 
     /// Exact maximum of `|F|` over a cell whose kinked terms only have
-    /// oblique kinks (d = 2; module docs).
+    /// oblique kinks (d = 2, so at most 4 parameters; module docs).
     fn solve_cell(&self, cell: &Cell) -> f64 {
         let m = self.m;
+        debug_assert!(m <= MAXM);
         // hyperplanes a.z = b
-        let mut planes: Vec<(Vec<f64>, f64)> = Vec::new();
+        let mut planes: Vec<([f64; MAXM], f64)> = Vec::with_capacity(2 * m + cell.kinked.len());
         for i in 0..m {
-            let mut a = vec![0.0; m];
+            let mut a = [0.0; MAXM];
             a[i] = 1.0;
-            planes.push((a.clone(), cell.iv[i].lo.x));
+            planes.push((a, cell.iv[i].lo.x));
             if cell.iv[i].width() > 0.0 {
                 planes.push((a, cell.iv[i].hi.x));
             }
@@ -495,64 +602,45 @@ impl<'a> Model<'a> {
                         continue;
                     }
                     // (z_k - p_k) d_l - (z_l - p_l) d_k = 0
-                    let mut a = vec![0.0; m];
+                    let mut a = [0.0; MAXM];
                     a[self.param(k, corner)] += dir[l];
                     a[self.param(l, corner)] -= dir[k];
                     planes.push((a, p[k] * dir[l] - p[l] * dir[k]));
                 }
             }
         }
-        let ext_at = |zx: &[f64]| -> Vec<Ext> {
-            zx.iter()
-                .zip(&cell.iv)
-                .map(|(&x, v)| {
-                    let plus = if x >= v.hi.x {
-                        v.hi.plus
-                    } else if x <= v.lo.x {
-                        v.lo.plus
-                    } else {
-                        true
-                    };
-                    Ext { x, plus }
-                })
-                .collect()
-        };
-        let clamp = |z: &mut [f64]| {
-            for (x, v) in z.iter_mut().zip(&cell.iv) {
-                *x = x.clamp(v.lo.x, v.hi.x);
-            }
-        };
-        let eval = |z: &mut Vec<f64>| -> f64 {
-            clamp(z);
-            let e = ext_at(z);
-            self.f_at(cell, &e, z)
-        };
         let mut best = 0.0f64;
         // the cell's vertices (covers cells without any line, e.g. points)
-        {
-            let mut zx = vec![0.0; m];
-            for v in 0..(1usize << m) {
-                for (i, z) in zx.iter_mut().enumerate() {
-                    *z = if (v >> i) & 1 == 1 {
-                        cell.iv[i].hi.x
-                    } else {
-                        cell.iv[i].lo.x
-                    };
-                }
-                best = best.max(eval(&mut zx).abs());
+        let mut zx = [0.0; MAXM];
+        for v in 0..(1usize << m) {
+            for (i, z) in zx[..m].iter_mut().enumerate() {
+                *z = if (v >> i) & 1 == 1 {
+                    cell.iv[i].hi.x
+                } else {
+                    cell.iv[i].lo.x
+                };
             }
+            best = best.max(self.f_in_cell(cell, &zx).abs());
         }
         let r = m - 1;
         let np = planes.len();
         if np < r {
             return best;
         }
-        let mut comb: Vec<usize> = (0..r).collect();
-        let center: Vec<f64> = cell.iv.iter().map(|v| 0.5 * (v.lo.x + v.hi.x)).collect();
+        let mut comb = [0usize; MAXM];
+        for (i, c) in comb[..r].iter_mut().enumerate() {
+            *c = i;
+        }
+        let mut center = [0.0; MAXM];
+        for (c, v) in center.iter_mut().zip(&cell.iv) {
+            *c = 0.5 * (v.lo.x + v.hi.x);
+        }
         let scale: f64 = cell.iv.iter().map(|v| v.width()).fold(0.0, f64::max);
+        let mut ts: Vec<f64> = Vec::with_capacity(np + 2);
+        let mut fs: Vec<f64> = Vec::with_capacity(np + 2);
         loop {
-            if let Some((z0, dir)) = line_through(&planes, &comb, &center, m) {
-                best = best.max(self.along_line(cell, &planes, &z0, &dir, scale, &eval));
+            if let Some((z0, dir)) = line_through(&planes, &comb[..r], &center, m) {
+                best = best.max(self.along_line(cell, &planes, &z0, &dir, scale, &mut ts, &mut fs));
             }
             // next combination
             let mut i = r;
@@ -572,14 +660,37 @@ impl<'a> Model<'a> {
         }
     }
 
+    /// `F` at a point of the cell (clamped into it; steps decided by the cell).
+    fn f_in_cell(&self, cell: &Cell, z: &[f64; MAXM]) -> f64 {
+        let m = self.m;
+        let mut zx = [0.0; MAXM];
+        let mut e = [Ext { x: 0.0, plus: true }; MAXM];
+        for i in 0..m {
+            let v = cell.iv[i];
+            let x = z[i].clamp(v.lo.x, v.hi.x);
+            let plus = if x >= v.hi.x {
+                v.hi.plus
+            } else if x <= v.lo.x {
+                v.lo.plus
+            } else {
+                true
+            };
+            zx[i] = x;
+            e[i] = Ext { x, plus };
+        }
+        self.f_at(cell, &e[..m], &zx[..m])
+    }
+
+    #[allow(clippy::too_many_arguments)]
     fn along_line(
         &self,
         cell: &Cell,
-        planes: &[(Vec<f64>, f64)],
-        z0: &[f64],
-        dir: &[f64],
+        planes: &[([f64; MAXM], f64)],
+        z0: &[f64; MAXM],
+        dir: &[f64; MAXM],
         scale: f64,
-        eval: &dyn Fn(&mut Vec<f64>) -> f64,
+        ts: &mut Vec<f64>,
+        fs: &mut Vec<f64>,
     ) -> f64 {
         let m = self.m;
         let (mut t0, mut t1) = (f64::NEG_INFINITY, f64::INFINITY);
@@ -599,11 +710,14 @@ impl<'a> Model<'a> {
         if !(t0 <= t1) || !t0.is_finite() || !t1.is_finite() {
             return 0.0;
         }
-        let mut ts = vec![t0, t1];
+        ts.clear();
+        fs.clear();
+        ts.push(t0);
+        ts.push(t1);
         for (a, b) in planes {
-            let ad: f64 = a.iter().zip(dir).map(|(x, y)| x * y).sum();
+            let ad: f64 = (0..m).map(|i| a[i] * dir[i]).sum();
             if ad.abs() > 1e-14 {
-                let t = (b - a.iter().zip(z0).map(|(x, y)| x * y).sum::<f64>()) / ad;
+                let t = (b - (0..m).map(|i| a[i] * z0[i]).sum::<f64>()) / ad;
                 if t > t0 && t < t1 {
                     ts.push(t);
                 }
@@ -612,12 +726,17 @@ impl<'a> Model<'a> {
         ts.sort_by(f64::total_cmp);
         ts.dedup();
         // quadratic coefficient of F along the line: -prod w_k(dir)
-        let gamma = -self.vol(dir);
-        let point = |t: f64| -> Vec<f64> { z0.iter().zip(dir).map(|(z, d)| z + t * d).collect() };
+        let gamma = -self.vol(&dir[..m]);
+        let point = |t: f64| -> [f64; MAXM] {
+            let mut z = [0.0; MAXM];
+            for i in 0..m {
+                z[i] = z0[i] + t * dir[i];
+            }
+            z
+        };
         let mut best = 0.0f64;
-        let mut fs = Vec::with_capacity(ts.len());
-        for &t in &ts {
-            let f = eval(&mut point(t));
+        for &t in ts.iter() {
+            let f = self.f_in_cell(cell, &point(t));
             best = best.max(f.abs());
             fs.push(f);
         }
@@ -630,7 +749,7 @@ impl<'a> Model<'a> {
                 let beta = (fs[w + 1] - fs[w]) / (tb - ta) - gamma * (ta + tb);
                 let tc = -beta / (2.0 * gamma);
                 if tc > ta && tc < tb {
-                    best = best.max(eval(&mut point(tc)).abs());
+                    best = best.max(self.f_in_cell(cell, &point(tc)).abs());
                 }
             }
         }
@@ -638,65 +757,66 @@ impl<'a> Model<'a> {
     }
 }
 
+/// Most parameters of the exact mode (2D extreme).
+const MAXM: usize = 4;
+
 /// Kinked terms up to which an oblique-only cell is solved exactly.
 const EXACT_TERMS: usize = 8;
 
 /// The line through `m - 1` planes (`None` if they are dependent): a point
-/// (the one nearest `center` along the direction) and the direction.
+/// (the one nearest `center` along the direction) and the unit direction.
 fn line_through(
-    planes: &[(Vec<f64>, f64)],
+    planes: &[([f64; MAXM], f64)],
     comb: &[usize],
-    center: &[f64],
+    center: &[f64; MAXM],
     m: usize,
-) -> Option<(Vec<f64>, Vec<f64>)> {
+) -> Option<([f64; MAXM], [f64; MAXM])> {
     let r = comb.len();
     // direction: cofactors of the r x m matrix
-    let mut dir = vec![0.0; m];
-    for (i, di) in dir.iter_mut().enumerate() {
-        let mut mat: Vec<Vec<f64>> = comb
-            .iter()
-            .map(|&c| {
-                planes[c]
-                    .0
-                    .iter()
-                    .enumerate()
-                    .filter(|&(k, _)| k != i)
-                    .map(|(_, &v)| v)
-                    .collect()
-            })
-            .collect();
+    let mut dir = [0.0; MAXM];
+    for i in 0..m {
+        let mut mat = [[0.0; MAXM + 1]; MAXM];
+        for (row, &c) in comb.iter().enumerate() {
+            let mut col = 0;
+            for k in 0..m {
+                if k != i {
+                    mat[row][col] = planes[c].0[k];
+                    col += 1;
+                }
+            }
+        }
         let det = det(&mut mat, r);
-        *di = if i % 2 == 0 { det } else { -det };
+        dir[i] = if i % 2 == 0 { det } else { -det };
     }
-    let norm = dir.iter().map(|x| x * x).sum::<f64>().sqrt();
+    let norm = dir[..m].iter().map(|x| x * x).sum::<f64>().sqrt();
     if norm <= 1e-12 {
         return None;
     }
-    for x in dir.iter_mut() {
+    for x in dir[..m].iter_mut() {
         *x /= norm;
     }
-    let mut mat: Vec<Vec<f64>> = comb
-        .iter()
-        .map(|&c| {
-            let mut row = planes[c].0.clone();
-            row.push(planes[c].1);
-            row
-        })
-        .collect();
-    let mut last = dir.clone();
-    last.push(dir.iter().zip(center).map(|(a, b)| a * b).sum());
-    mat.push(last);
+    let mut mat = [[0.0; MAXM + 1]; MAXM];
+    for (row, &c) in comb.iter().enumerate() {
+        mat[row][..m].copy_from_slice(&planes[c].0[..m]);
+        mat[row][m] = planes[c].1;
+    }
+    mat[r][..m].copy_from_slice(&dir[..m]);
+    mat[r][m] = (0..m).map(|i| dir[i] * center[i]).sum();
     let z0 = solve(&mut mat, m)?;
     Some((z0, dir))
 }
 
-/// Determinant by Gaussian elimination with partial pivoting.
-fn det(a: &mut [Vec<f64>], n: usize) -> f64 {
+/// Determinant of the leading `n x n` block by Gaussian elimination with
+/// partial pivoting.
+fn det(a: &mut [[f64; MAXM + 1]; MAXM], n: usize) -> f64 {
     let mut det = 1.0;
     for c in 0..n {
-        let p = (c..n)
-            .max_by(|&x, &y| a[x][c].abs().total_cmp(&a[y][c].abs()))
-            .unwrap_or(c);
+        let mut p = c;
+        for x in c..n {
+            if a[x][c].abs() > a[p][c].abs() {
+                p = x;
+            }
+        }
         if a[p][c] == 0.0 {
             return 0.0;
         }
@@ -716,10 +836,15 @@ fn det(a: &mut [Vec<f64>], n: usize) -> f64 {
     det
 }
 
-/// Solve the augmented `n x (n+1)` system.
-fn solve(a: &mut [Vec<f64>], n: usize) -> Option<Vec<f64>> {
+/// Solve the augmented `n x (n+1)` system in place.
+fn solve(a: &mut [[f64; MAXM + 1]; MAXM], n: usize) -> Option<[f64; MAXM]> {
     for c in 0..n {
-        let p = (c..n).max_by(|&x, &y| a[x][c].abs().total_cmp(&a[y][c].abs()))?;
+        let mut p = c;
+        for x in c..n {
+            if a[x][c].abs() > a[p][c].abs() {
+                p = x;
+            }
+        }
         if a[p][c].abs() < 1e-300 {
             return None;
         }
@@ -734,7 +859,11 @@ fn solve(a: &mut [Vec<f64>], n: usize) -> Option<Vec<f64>> {
             }
         }
     }
-    Some((0..n).map(|i| a[i][n] / a[i][i]).collect())
+    let mut z = [0.0; MAXM];
+    for i in 0..n {
+        z[i] = a[i][n] / a[i][i];
+    }
+    Some(z)
 }
 
 /// Cells refined per batch (fixed, so results do not depend on the thread count).
@@ -780,7 +909,7 @@ pub(super) fn branch_and_bound(
                 children
                     .into_par_iter()
                     .map(|mut c| {
-                        let (a, r) = model.eval(&mut c, exact);
+                        let (a, r) = model.eval(&mut c, exact, lower);
                         (c, a, r)
                     })
                     .collect()
@@ -788,7 +917,7 @@ pub(super) fn branch_and_bound(
                 children
                     .into_iter()
                     .map(|mut c| {
-                        let (a, r) = model.eval(&mut c, exact);
+                        let (a, r) = model.eval(&mut c, exact, lower);
                         (c, a, r)
                     })
                     .collect()
