@@ -7,6 +7,7 @@
 )]
 
 mod cli_curve;
+mod cli_discrepancy_curve;
 mod cli_fairness;
 mod coverage;
 mod fair_spaces;

@@ -4,24 +4,12 @@
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 use ldc_core::Par;
-use ldc_cube::{CubeCurve, Direction};
-use ldc_discrepancy::curve::curve_bounds;
-use ldc_discrepancy::{
-    curve_star_exact_2d, l2_discrepancy, CurveMeasure, CurveOptions, L2Kind, PointSet, Polyline,
-};
+use ldc_discrepancy::{l2_discrepancy, L2Kind, PointSet};
 use std::time::Duration;
 
 /// The first `n` unscrambled Halton points (scipy's `Halton(d, scramble=False)`).
 fn halton(n: usize, d: usize) -> PointSet {
     PointSet::from_rows(&ldc_discrepancy::sequences::halton(n, d)).unwrap()
-}
-
-fn polyline<const D: usize>(c: &CubeCurve<D>, length: f64) -> Polyline {
-    let mut p = Polyline::new(D).unwrap();
-    for (i, s) in c.polyline(length).unwrap().enumerate() {
-        p.push(s.a.as_slice(), s.b.as_slice(), i).unwrap();
-    }
-    p
 }
 
 fn l2_family(c: &mut Criterion) {
@@ -69,41 +57,5 @@ fn l2star_2d_million(c: &mut Criterion) {
     g.finish();
 }
 
-fn curves(c: &mut Criterion) {
-    let mut g = c.benchmark_group("curve_star");
-    g.sample_size(10).measurement_time(Duration::from_secs(5));
-    let c2 = CubeCurve::<2>::class_a(Direction::golden()).unwrap();
-    let p2 = polyline(&c2, 1000.0);
-    eprintln!("2D curve L = 1000: {} segments", p2.segments());
-    for (tn, par) in [("seq", Par::Seq), ("2threads", Par::threads_n(2))] {
-        g.bench_function(format!("exact_2d_L1000_{tn}"), |b| {
-            b.iter(|| curve_star_exact_2d(&p2, par).unwrap())
-        });
-    }
-    let c3 = CubeCurve::<3>::class_a(Direction::golden()).unwrap();
-    for (length, gap) in [(100.0, 1e-3)] {
-        let p3 = polyline(&c3, length);
-        let opts = |par| CurveOptions {
-            gap,
-            budget: 200_000_000,
-            par,
-        };
-        let r = curve_bounds(&p3, CurveMeasure::Star, opts(Par::threads_n(2))).unwrap();
-        eprintln!(
-            "3D curve L = {length}: {} segments, bounds [{}, {}], {} evaluations",
-            p3.segments(),
-            r.lower,
-            r.upper,
-            r.evaluations
-        );
-        for (tn, par) in [("seq", Par::Seq), ("2threads", Par::threads_n(2))] {
-            g.bench_function(format!("certified_3d_L{length}_gap{gap:e}_{tn}"), |b| {
-                b.iter(|| curve_bounds(&p3, CurveMeasure::Star, opts(par)).unwrap())
-            });
-        }
-    }
-    g.finish();
-}
-
-criterion_group!(benches, l2_family, l2star_2d_million, curves);
+criterion_group!(benches, l2_family, l2star_2d_million);
 criterion_main!(benches);

@@ -8,9 +8,10 @@
 
 use ldc_core::Par;
 use ldc_cube::{CubeCurve, Direction};
-use ldc_discrepancy::curve::curve_bounds;
+use ldc_discrepancy::curve::{curve_bounds, curve_exact_2d_cells};
 use ldc_discrepancy::{
-    curve_discrepancy, curve_star_exact_2d, CurveMeasure, CurveOptions, PointSet, Polyline,
+    curve_discrepancy, curve_extreme_exact_2d, curve_star_exact_2d, CurveMeasure, CurveOptions,
+    PointSet, Polyline,
 };
 use proptest::prelude::*;
 
@@ -89,6 +90,131 @@ fn golden_curve_reference_magnitude() {
     assert!(b.lower <= e + 1e-13 && e <= b.upper + 1e-13, "{b:?} {e}");
 }
 
+/// Brute-force lower bound of the extreme discrepancy: |F| over closed boxes
+/// with corners on a uniform grid (independent of the cell engine).
+fn grid_lower_extreme_2d(c: &Polyline, m: usize) -> f64 {
+    let g = |i: usize| i as f64 / m as f64;
+    let mut best = 0.0f64;
+    for c1 in 0..=m {
+        for r1 in c1..=m {
+            for c2 in 0..=m {
+                for r2 in c2..=m {
+                    let (lo, hi) = ([g(c1), g(c2)], [g(r1), g(r2)]);
+                    let l: f64 = (0..c.segments())
+                        .map(|s| ldc_core::geom::segment_box_length(c.start(s), c.end(s), &lo, &hi))
+                        .sum();
+                    let v = (hi[0] - lo[0]) * (hi[1] - lo[1]);
+                    best = best.max((l / c.length() - v).abs());
+                }
+            }
+        }
+    }
+    best
+}
+
+/// Brute-force lower bound of the 3D star discrepancy on a grid of closed boxes.
+fn grid_lower_star_3d(c: &Polyline, m: usize) -> f64 {
+    let mut best = 0.0f64;
+    for i in 0..=m {
+        for j in 0..=m {
+            for k in 0..=m {
+                let r = [
+                    i as f64 / m as f64,
+                    j as f64 / m as f64,
+                    k as f64 / m as f64,
+                ];
+                let l: f64 = (0..c.segments())
+                    .map(|s| {
+                        ldc_core::geom::segment_box_length(c.start(s), c.end(s), &[0.0; 3], &r)
+                    })
+                    .sum();
+                best = best.max((l / c.length() - r[0] * r[1] * r[2]).abs());
+            }
+        }
+    }
+    best
+}
+
+/// The polyline with axis `k` reflected (`x_k -> 1 - x_k`).
+fn reflect(v: &[f64], d: usize, k: usize) -> Vec<f64> {
+    v.iter()
+        .enumerate()
+        .map(|(i, &x)| if i % d == k { 1.0 - x } else { x })
+        .collect()
+}
+
+#[test]
+fn extreme_analytic_cases() {
+    // the diagonal (t, t): F([c1,r1]x[c2,r2]) = |[c1,r1] cap [c2,r2]| - w1 w2 <=
+    // min(w1, w2) - w1 w2 <= w - w^2 <= 1/4 (the square [c, c + 1/2]^2), and
+    // -F <= w1 w2 - overlap <= x (1 - x) <= 1/4 (the box [0, 1/2) x (1/2, 1]):
+    // the extreme discrepancy of the diagonal is 1/4, and so is the
+    // anti-diagonal's (a reflection).
+    for v in [[0.0, 0.0, 1.0, 1.0], [0.0, 1.0, 1.0, 0.0]] {
+        let c = poly(&v, 2);
+        let e = curve_extreme_exact_2d(&c, opts(1e-4, Par::Seq)).unwrap();
+        assert!(e.exact && (e.upper - 0.25).abs() < 1e-14, "{e:?}");
+    }
+    // a horizontal or vertical segment (full or partial): the thin box around
+    // it has l = L and volume -> 0, so D = 1 (open and closed boxes matter)
+    for v in [
+        [0.0, 0.3, 1.0, 0.3],
+        [0.2, 0.0, 0.2, 0.7],
+        [0.1, 1.0, 0.6, 1.0],
+        [0.0, 0.0, 0.0, 1.0],
+    ] {
+        let c = poly(&v, 2);
+        let e = curve_extreme_exact_2d(&c, opts(1e-4, Par::Seq)).unwrap();
+        assert!(e.exact && (e.upper - 1.0).abs() < 1e-14, "{v:?}: {e:?}");
+    }
+    // the star cell engine reproduces the analytic star cases
+    let h = poly(&[0.0, 0.3, 1.0, 0.3], 2);
+    let s = curve_exact_2d_cells(&h, CurveMeasure::Star, opts(1e-4, Par::Seq)).unwrap();
+    assert!(s.exact && (s.upper - 0.7).abs() < 1e-14, "{s:?}");
+    // 3D extreme of the diagonal is at least its star value 2/(3 sqrt 3)
+    let c3 = poly(&[0.0, 0.0, 0.0, 1.0, 1.0, 1.0], 3);
+    let b = curve_bounds(&c3, CurveMeasure::Extreme, opts(1e-3, Par::threads_n(2))).unwrap();
+    assert!(
+        b.upper >= 2.0 / (3.0 * 3f64.sqrt()) - 1e-12 && b.upper - b.lower <= 1e-3,
+        "{b:?}"
+    );
+}
+
+#[test]
+fn golden_curve_extreme_exact() {
+    let cc = CubeCurve::<2>::class_a(Direction::golden()).unwrap();
+    let mut p = Polyline::new(2).unwrap();
+    for (i, s) in cc.polyline(6.0).unwrap().enumerate() {
+        p.push(s.a.as_slice(), s.b.as_slice(), i).unwrap();
+    }
+    let e = curve_extreme_exact_2d(&p, opts(1e-4, Par::threads_n(2))).unwrap();
+    assert!(e.exact);
+    let b = curve_bounds(&p, CurveMeasure::Extreme, opts(1e-3, Par::Seq)).unwrap();
+    assert!(
+        b.lower <= e.upper + 1e-13 && e.upper <= b.upper + 1e-13,
+        "{b:?} {e:?}"
+    );
+    let g = grid_lower_extreme_2d(&p, 24);
+    assert!(g <= e.upper + 1e-13, "grid {g} exact {e:?}");
+    assert!(e.upper >= curve_star_exact_2d(&p, Par::Seq).unwrap() - 1e-13);
+    let s = Par::Seq;
+    assert_eq!(e, curve_extreme_exact_2d(&p, opts(1e-4, s)).unwrap());
+}
+
+#[test]
+fn certified_3d_above_brute_force() {
+    let cc = CubeCurve::<3>::class_a(Direction::golden()).unwrap();
+    let mut p = Polyline::new(3).unwrap();
+    for (i, s) in cc.polyline(10.0).unwrap().enumerate() {
+        p.push(s.a.as_slice(), s.b.as_slice(), i).unwrap();
+    }
+    let b = curve_bounds(&p, CurveMeasure::Star, opts(1e-4, Par::threads_n(2))).unwrap();
+    let g = grid_lower_star_3d(&p, 40);
+    assert!(b.lower <= b.upper && b.upper - b.lower <= 1e-4);
+    assert!(g <= b.upper + 1e-13, "grid {g} {b:?}");
+    assert!(b.lower >= g - 2e-2, "grid {g} {b:?}");
+}
+
 fn arb_vertices(d: usize) -> impl Strategy<Value = Vec<f64>> {
     proptest::collection::vec(0.0f64..=1.0, (3 * d)..(7 * d)).prop_map(move |mut v| {
         let n = v.len() / d * d;
@@ -134,15 +260,48 @@ proptest! {
     }
 
     #[test]
-    fn extreme_at_least_star(v in arb_vertices(2)) {
+    fn star_cells_match_sweep(v in arb_vertices(2)) {
+        // two independent exact algorithms: the sweep and the exact cell engine
         let c = Polyline::from_vertices(&PointSet::new(v, 2).unwrap());
+        prop_assume!(c.is_ok());
+        let c = c.unwrap();
+        let e = curve_star_exact_2d(&c, Par::Seq).unwrap();
+        let x = curve_exact_2d_cells(&c, CurveMeasure::Star, opts(1e-4, Par::Seq)).unwrap();
+        prop_assert!(x.exact);
+        prop_assert!((x.upper - e).abs() < 1e-12, "cells {:?} sweep {}", x, e);
+    }
+
+    #[test]
+    fn certified_3d_above_grid(v in arb_vertices(3)) {
+        let c = Polyline::from_vertices(&PointSet::new(v, 3).unwrap());
+        prop_assume!(c.is_ok());
+        let c = c.unwrap();
+        let b = curve_bounds(&c, CurveMeasure::Star, opts(1e-3, Par::Seq)).unwrap();
+        prop_assert!(grid_lower_star_3d(&c, 12) <= b.upper + 1e-12);
+    }
+
+    #[test]
+    fn extreme_at_least_star(v in arb_vertices(2)) {
+        let c = Polyline::from_vertices(&PointSet::new(v.clone(), 2).unwrap());
         prop_assume!(c.is_ok());
         let c = c.unwrap();
         let e = curve_star_exact_2d(&c, Par::Seq).unwrap();
         let x = curve_discrepancy(&c, CurveMeasure::Extreme, opts(1e-2, Par::threads_n(2))).unwrap();
         prop_assert!(x.lower <= x.upper && x.upper - x.lower <= 1e-2);
         // every anchored box is a box
+        prop_assert!(x.exact);
         prop_assert!(x.upper >= e - 1e-12);
         prop_assert!(x.upper <= 1.0 + 1e-12);
+        // brute force never exceeds the exact value
+        prop_assert!(grid_lower_extreme_2d(&c, 8) <= x.upper + 1e-12);
+        // the certified bounds bracket it
+        let b = curve_bounds(&c, CurveMeasure::Extreme, opts(1e-2, Par::Seq)).unwrap();
+        prop_assert!(b.lower <= x.upper + 1e-12 && x.upper <= b.upper + 1e-12, "{:?} {:?}", b, x);
+        // the extreme discrepancy does not change under reflections of an axis
+        for k in 0..2 {
+            let r = Polyline::from_vertices(&PointSet::new(reflect(&v, 2, k), 2).unwrap()).unwrap();
+            let y = curve_extreme_exact_2d(&r, opts(1e-2, Par::Seq)).unwrap();
+            prop_assert!((y.upper - x.upper).abs() < 1e-12, "axis {}: {:?} vs {:?}", k, y, x);
+        }
     }
 }

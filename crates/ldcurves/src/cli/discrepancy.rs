@@ -101,7 +101,7 @@ pub struct DiscrepancyArgs {
     /// The discrepancy to compute.
     #[arg(long, value_enum)]
     pub measure: Measure,
-    /// Requested gap `upper - lower` of certified bounds (curves other than 2D star).
+    /// Requested gap `upper - lower` of certified bounds (curves in d >= 3; 2D curves are exact).
     #[arg(long, default_value_t = 1e-4)]
     pub gap: f64,
     /// Threads (1 = sequential; default: all cores).
@@ -561,8 +561,20 @@ mod tests {
             field(&o, "lower").parse().unwrap(),
             field(&o, "upper").parse().unwrap(),
         );
-        assert!(lo <= hi && hi - lo <= 0.01);
-        assert_eq!(field(&o, "exact"), "false");
+        // 2D curves: the extreme discrepancy is exact too
+        assert_eq!(field(&o, "exact"), "true");
+        assert!((hi - lo).abs() <= 0.0);
+        let want = ldc_discrepancy::curve_extreme_exact_2d(
+            &{
+                let mut p = ldc_discrepancy::Polyline::new(2).unwrap();
+                p.push(&[0.0, 0.0], &[1.0, 1.0], 0).unwrap();
+                p.push(&[0.0, 0.3], &[1.0, 0.3], 2).unwrap();
+                p
+            },
+            ldc_discrepancy::CurveOptions::default(),
+        )
+        .unwrap();
+        assert!((hi - want.upper).abs() < 1e-15, "{hi} vs {want:?}");
     }
 
     #[test]
