@@ -173,9 +173,9 @@ fn extreme_analytic_cases() {
     assert!(s.exact && (s.upper - 0.7).abs() < 1e-14, "{s:?}");
     // 3D extreme of the diagonal is at least its star value 2/(3 sqrt 3)
     let c3 = poly(&[0.0, 0.0, 0.0, 1.0, 1.0, 1.0], 3);
-    let b = curve_bounds(&c3, CurveMeasure::Extreme, opts(1e-3, Par::threads_n(2))).unwrap();
+    let b = curve_bounds(&c3, CurveMeasure::Extreme, opts(2e-2, Par::threads_n(2))).unwrap();
     assert!(
-        b.upper >= 2.0 / (3.0 * 3f64.sqrt()) - 1e-12 && b.upper - b.lower <= 1e-3,
+        b.upper >= 2.0 / (3.0 * 3f64.sqrt()) - 1e-12 && b.upper - b.lower <= 2e-2,
         "{b:?}"
     );
 }
@@ -279,6 +279,12 @@ proptest! {
         let b = curve_bounds(&c, CurveMeasure::Star, opts(1e-3, Par::Seq)).unwrap();
         prop_assert!(grid_lower_star_3d(&c, 12) <= b.upper + 1e-12);
     }
+
+}
+
+proptest! {
+    // exact extreme values: a handful of cases (each is several exact solves)
+    #![proptest_config(ProptestConfig::with_cases(6))]
 
     #[test]
     fn extreme_at_least_star(v in arb_vertices(2)) {

@@ -522,13 +522,34 @@ impl<'a> Model<'a> {
     fn split(&self, cell: &Cell) -> Option<(Cell, Cell)> {
         let m = self.m;
         let mut at: Option<(usize, f64)> = None;
-        let (mut j, mut wj) = (0usize, -1.0f64);
-        for i in 0..m {
-            if cell.iv[i].width() > wj {
-                wj = cell.iv[i].width();
+        // the parameter with the largest slack: width times (volume slope 1 +
+        // the slopes |len / (L d_k)| of the kinked terms using it), plus jumps
+        let mut score: Vec<f64> = cell.iv.iter().map(|v| v.width()).collect();
+        for &t in &cell.kinked {
+            let (s, corner) = self.split_term(t);
+            let p = self.curve.start(s);
+            let dir = &self.dir[s * self.d..(s + 1) * self.d];
+            let w = self.inv_l * self.curve.segment_length(s);
+            for k in 0..self.d {
+                let i = self.param(k, corner);
+                let v = cell.iv[i];
+                if dir[k] == 0.0 {
+                    if incl(p[k], v.hi) && !incl(p[k], v.lo) {
+                        score[i] += w;
+                    }
+                } else {
+                    score[i] += v.width() * (w / dir[k]).abs();
+                }
+            }
+        }
+        let (mut j, mut sj) = (0usize, -1.0f64);
+        for (i, &sc) in score.iter().enumerate() {
+            if sc > sj && cell.iv[i].width() > 0.0 {
+                sj = sc;
                 j = i;
             }
         }
+        let wj = cell.iv[j].width();
         let mid = 0.5 * (cell.iv[j].lo.x + cell.iv[j].hi.x);
         let mut best_c = (f64::INFINITY, mid);
         'terms: for &t in &cell.kinked {
@@ -544,8 +565,8 @@ impl<'a> Model<'a> {
                             at = Some((i, p[k]));
                             break 'terms;
                         }
-                        if i == j && (p[k] - mid).abs() < best_c.0 {
-                            best_c = ((p[k] - mid).abs(), p[k]);
+                        if i == j {
+                            best_c = (0.0, p[k]); // a jump: always split there
                         }
                     }
                 } else if i == j {
@@ -765,6 +786,7 @@ const EXACT_TERMS: usize = 8;
 
 /// The line through `m - 1` planes (`None` if they are dependent): a point
 /// (the one nearest `center` along the direction) and the unit direction.
+#[allow(clippy::needless_range_loop)]
 fn line_through(
     planes: &[([f64; MAXM], f64)],
     comb: &[usize],
@@ -808,6 +830,7 @@ fn line_through(
 
 /// Determinant of the leading `n x n` block by Gaussian elimination with
 /// partial pivoting.
+#[allow(clippy::needless_range_loop)]
 fn det(a: &mut [[f64; MAXM + 1]; MAXM], n: usize) -> f64 {
     let mut det = 1.0;
     for c in 0..n {
@@ -837,6 +860,7 @@ fn det(a: &mut [[f64; MAXM + 1]; MAXM], n: usize) -> f64 {
 }
 
 /// Solve the augmented `n x (n+1)` system in place.
+#[allow(clippy::needless_range_loop)]
 fn solve(a: &mut [[f64; MAXM + 1]; MAXM], n: usize) -> Option<[f64; MAXM]> {
     for c in 0..n {
         let mut p = c;
