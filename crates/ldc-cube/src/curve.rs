@@ -210,9 +210,16 @@ impl<const D: usize> CubeCurve<D> {
 
     #[inline(always)]
     fn axis_position(&self, i: usize, s: f64) -> f64 {
+        self.axis_position_rule(i, s, self.rules[i])
+    }
+
+    /// [`CubeCurve::axis_position`] with the rule of the axis given (a
+    /// constant in loops specialised for one rule).
+    #[inline(always)]
+    fn axis_position_rule(&self, i: usize, s: f64, rule: Boundary) -> f64 {
         let (p, e) = two_prod(s, self.u[i].hi);
         let r = e + s * self.u[i].lo + self.start[i];
-        fold(p, r, self.rules[i])
+        fold(p, r, rule)
     }
 
     /// Unfolded coordinate `y_i(s) = x0_i + s u_i` as a double-double.
@@ -307,10 +314,11 @@ impl<const D: usize> CubeCurve<D> {
                 valid: "the number of samples must be below 2^50",
             });
         }
+        let count = n_max as u64 + 1;
         Ok(Samples {
-            curve: self,
+            stepper: SampleStepper::new(self, ds, 0, count as usize)?,
             ds,
-            count: n_max as u64 + 1,
+            count,
             next: 0,
             buf: Vec::new(),
             pos: 0,
@@ -377,13 +385,13 @@ fn check_step(ds: f64) -> Result<(), CubeError> {
 
 /// Block length of the sample loop (indices per exactly computed phase).
 pub const SAMPLE_BLOCK: usize = 1 << SAMPLE_BITS;
-const SAMPLE_BITS: u32 = 10;
+const SAMPLE_BITS: u32 = 6;
 const WRAP: u8 = 0;
 const REFLECT: u8 = 1;
 const MIXED: u8 = 2;
-/// Smallest block of the fast (small-step) loop.
-const MIN_FAST_BITS: u32 = 6;
 const PAR_CHUNK: usize = 1 << 16;
+/// Samples the [`Samples`] iterator computes at a time.
+const ITER_BUFFER: usize = 1024;
 /// Largest sample index supported by the fast sample loop.
 pub const MAX_STEPS: u64 = 1 << 50;
 
@@ -403,18 +411,13 @@ struct SampleStepper<'a, const D: usize> {
     curve: &'a CubeCurve<D>,
     /// Step per index, `ds u_i` in double-double.
     c: [Dd; D],
-    /// Leading part of `c_i.hi` with `53 - SAMPLE_BITS` bits (so `j * ch` is exact).
-    ch: [f64; D],
-    /// `c_i - ch_i`, rounded to f64.
-    cl: [f64; D],
-    /// Block length (a power of two, at most [`SAMPLE_BLOCK`]); depends only on the step.
-    block: usize,
-    /// Whether `|j c| <= 2` inside a block (the fast loop).
-    small: bool,
+    /// `j c` reduced to `[0, period)` for `j < SAMPLE_BLOCK`, as an exact leading
+    /// part and a rounded tail.
+    tab_hi: Vec<[f64; D]>,
+    tab_lo: Vec<[f64; D]>,
     /// The rule when every axis has the same one.
     uniform: Option<Boundary>,
-    /// Unfolded period per axis (1 wrap, 2 reflect), its inverse, and 1.0 for reflecting axes.
-    per: [f64; D],
+    /// Inverse of the unfolded period per axis (1 wrap, 2 reflect), and 1.0 for reflecting axes.
     inv_per: [f64; D],
     reflect: [f64; D],
 }
@@ -437,8 +440,6 @@ impl<'a, const D: usize> SampleStepper<'a, D> {
             let c = curve.u[i].scale(ds);
             c.add_f64(-per * (c.hi / per).round())
         });
-        let ch: [f64; D] = std::array::from_fn(|i| split_bits::<SAMPLE_BITS>(c[i].hi).0);
-        let cl: [f64; D] = std::array::from_fn(|i| (c[i].hi - ch[i]) + c[i].lo);
         // The reduced step keeps every digit only while ds u_i is far below
         // 2^53; the check comes first in `check_step` order of importance.
         if ds >= 1e9 {
@@ -449,20 +450,25 @@ impl<'a, const D: usize> SampleStepper<'a, D> {
             });
         }
         let per: [f64; D] = std::array::from_fn(|i| curve.rules[i].period());
-        // Small steps: choose the block so that |j c| <= 2 inside it; then the
-        // whole periods of j c need not be removed (the sum stays of order 1).
-        let cmax = c.iter().map(|v| v.hi.abs()).fold(0.0, f64::max);
-        let mut block_bits = SAMPLE_BITS;
-        while block_bits > MIN_FAST_BITS && cmax * f64::from(1u32 << block_bits) > 2.0 {
-            block_bits -= 1;
-        }
-        let small = cmax * f64::from(1u32 << block_bits) <= 2.0;
-        if !small {
-            block_bits = SAMPLE_BITS;
+        // Blocks of SAMPLE_BLOCK samples, with `j c mod period` tabulated. `j ch` is
+        // exact (ch has 53 - SAMPLE_BITS bits and j < SAMPLE_BLOCK = 2^SAMPLE_BITS), and so is
+        // removing whole periods from it: the sum with the block phase stays
+        // below two periods and rounds once, on a number of order 1.
+        let mut tab_hi = Vec::with_capacity(SAMPLE_BLOCK);
+        let mut tab_lo = Vec::with_capacity(SAMPLE_BLOCK);
+        let ch: [f64; D] = std::array::from_fn(|i| split_bits::<SAMPLE_BITS>(c[i].hi).0);
+        let cl: [f64; D] = std::array::from_fn(|i| (c[i].hi - ch[i]) + c[i].lo);
+        for j in 0..SAMPLE_BLOCK {
+            let jf = j as f64;
+            tab_hi.push(std::array::from_fn(|i| {
+                let t = jf * ch[i];
+                t - per[i] * floor_small(t / per[i])
+            }));
+            tab_lo.push(std::array::from_fn(|i| jf * cl[i]));
         }
         Ok(SampleStepper {
-            block: 1usize << block_bits,
-            small,
+            tab_hi,
+            tab_lo,
             uniform: if curve.rules.iter().all(|r| *r == curve.rules[0]) {
                 Some(curve.rules[0])
             } else {
@@ -470,9 +476,6 @@ impl<'a, const D: usize> SampleStepper<'a, D> {
             },
             curve,
             c,
-            ch,
-            cl,
-            per,
             inv_per: std::array::from_fn(|i| 1.0 / per[i]),
             reflect: std::array::from_fn(|i| {
                 f64::from(u8::from(curve.rules[i] == Boundary::Reflect))
@@ -482,7 +485,7 @@ impl<'a, const D: usize> SampleStepper<'a, D> {
 
     /// Phase at block base index `b`: `x0 + b c` reduced modulo the period,
     /// as `(hi, lo)` with `hi` in `[0, period)`.
-    #[inline]
+    #[inline(always)]
     fn phase(&self, b: u64) -> ([f64; D], [f64; D]) {
         let bf = b as f64; // exact: b < 2^50
         let mut hi = [0.0; D];
@@ -499,82 +502,67 @@ impl<'a, const D: usize> SampleStepper<'a, D> {
         (hi, lo)
     }
 
-    /// The small-step loop (`|j ch| <= 2`: no period removal needed before
-    /// the sum); `MODE` is [`WRAP`], [`REFLECT`] or [`MIXED`].
+    /// Folds the unfolded coordinate `y` of axis `i` (with `y / period` in
+    /// `[-2, 3)`) into `[0, 1]`; `MODE` is [`WRAP`], [`REFLECT`] or [`MIXED`].
     #[inline(always)]
-    fn small_loop<const MODE: u8>(
+    fn fold_small<const MODE: u8>(&self, i: usize, y: f64) -> f64 {
+        // z in (0, 1] (z = 1 only where 0 is meant too); wrap keeps z,
+        // reflect takes the tent 1 - |1 - 2z|.
+        let z = y * self.inv_per[i];
+        let z = z - round_down_half(z);
+        match MODE {
+            WRAP => {
+                if z < 1.0 {
+                    z
+                } else {
+                    0.0
+                }
+            }
+            REFLECT => 1.0 - (1.0 - 2.0 * z).abs(),
+            _ => {
+                let tent = 1.0 - (1.0 - 2.0 * z).abs();
+                let w = if z < 1.0 { z } else { 0.0 };
+                w + self.reflect[i] * (tent - w)
+            }
+        }
+    }
+
+    /// The sample loop of one block: `j c mod period` from the table, so
+    /// the sum with the phase stays below two periods.
+    #[inline(always)]
+    fn table_loop<const MODE: u8>(
         &self,
         ph: &[f64; D],
         pl: &[f64; D],
-        mut jf: f64,
+        j0: usize,
         dst: &mut [SVector<f64, D>],
     ) {
-        for x in dst.iter_mut() {
+        let hi = &self.tab_hi[j0..j0 + dst.len()];
+        let lo = &self.tab_lo[j0..j0 + dst.len()];
+        for ((x, th), tl) in dst.iter_mut().zip(hi).zip(lo) {
             for i in 0..D {
-                let y = (ph[i] + jf * self.ch[i]) + (jf * self.cl[i] + pl[i]);
-                let z = y * self.inv_per[i];
-                let z = z - round_down_half(z);
-                x[i] = match MODE {
-                    WRAP => {
-                        if z < 1.0 {
-                            z
-                        } else {
-                            0.0
-                        }
-                    }
-                    REFLECT => 1.0 - (1.0 - 2.0 * z).abs(),
-                    _ => {
-                        let tent = 1.0 - (1.0 - 2.0 * z).abs();
-                        let w = if z < 1.0 { z } else { 0.0 };
-                        w + self.reflect[i] * (tent - w)
-                    }
-                };
+                let y = (ph[i] + th[i]) + (tl[i] + pl[i]);
+                x[i] = self.fold_small::<MODE>(i, y);
             }
-            jf += 1.0;
         }
     }
 
     fn fill(&self, first: u64, out: &mut [SVector<f64, D>]) {
-        let block = self.block as u64;
+        let block = SAMPLE_BLOCK as u64;
         let mut idx = first;
         let mut done = 0usize;
         while done < out.len() {
             let base = idx - idx % block;
             let j0 = (idx - base) as usize;
-            let take = (self.block - j0).min(out.len() - done);
+            let take = (SAMPLE_BLOCK - j0).min(out.len() - done);
             let (ph, pl) = self.phase(base);
             let dst = &mut out[done..done + take];
-            let mut jf = j0 as f64;
-            if self.small {
-                // One loop per rule pattern, so that uniform classes (A, C) do
-                // not pay for the blend between the two folds.
-                match self.uniform {
-                    Some(Boundary::Wrap) => self.small_loop::<WRAP>(&ph, &pl, jf, dst),
-                    Some(Boundary::Reflect) => self.small_loop::<REFLECT>(&ph, &pl, jf, dst),
-                    None => self.small_loop::<MIXED>(&ph, &pl, jf, dst),
-                }
-                done += take;
-                idx += take as u64;
-                continue;
-            }
-            for x in dst.iter_mut() {
-                for i in 0..D {
-                    // j * ch is exact; removing whole periods is exact too
-                    // (either representative at an integer is fine), so the
-                    // only rounding happens on numbers of order 1.
-                    let t = jf * self.ch[i];
-                    let t = t - self.per[i] * round_down_half(t * self.inv_per[i]);
-                    let y = (ph[i] + t) + (jf * self.cl[i] + pl[i]);
-                    // Fold by the period into z in [0, 1] (z = 1 only where 0
-                    // is meant too), then map to the rule: wrap keeps z,
-                    // reflect takes the tent 1 - |1 - 2z|.
-                    let z = y * self.inv_per[i];
-                    let z = z - round_down_half(z);
-                    let tent = 1.0 - (1.0 - 2.0 * z).abs();
-                    let w = if z < 1.0 { z } else { 0.0 }; // a wrapped 1.0 is 0.0
-                    x[i] = w + self.reflect[i] * (tent - w);
-                }
-                jf += 1.0;
+            // One loop per rule pattern, so that uniform classes (A, C) do
+            // not pay for the blend between the two folds.
+            match self.uniform {
+                Some(Boundary::Wrap) => self.table_loop::<WRAP>(&ph, &pl, j0, dst),
+                Some(Boundary::Reflect) => self.table_loop::<REFLECT>(&ph, &pl, j0, dst),
+                None => self.table_loop::<MIXED>(&ph, &pl, j0, dst),
             }
             done += take;
             idx += take as u64;
@@ -584,7 +572,7 @@ impl<'a, const D: usize> SampleStepper<'a, D> {
 
 /// Iterator of `(s, x)` at equal arc-length steps; see [`CubeCurve::samples`].
 pub struct Samples<'a, const D: usize> {
-    curve: &'a CubeCurve<D>,
+    stepper: SampleStepper<'a, D>,
     ds: f64,
     count: u64,
     next: u64,
@@ -604,16 +592,13 @@ impl<const D: usize> Iterator for Samples<'_, D> {
 
     fn next(&mut self) -> Option<Self::Item> {
         if self.pos == self.buf.len() {
-            let remaining = self.count - self.next + self.pos as u64;
             let base = self.next;
             if base >= self.count {
                 return None;
             }
-            let _ = remaining;
-            let take = (self.count - base).min(SAMPLE_BLOCK as u64) as usize;
+            let take = (self.count - base).min(ITER_BUFFER as u64) as usize;
             self.buf.resize(take, SVector::zeros());
-            let stepper = SampleStepper::new(self.curve, self.ds, base, take).ok()?;
-            stepper.fill(base, &mut self.buf);
+            self.stepper.fill(base, &mut self.buf);
             self.pos = 0;
         }
         let n = self.next;
@@ -676,6 +661,8 @@ pub struct Polyline<'a, const D: usize> {
     /// Arc length of that crossing.
     next_s: [f64; D],
     done: bool,
+    /// [`WRAP`] or [`REFLECT`] when every axis has that rule, else [`MIXED`].
+    mode: u8,
 }
 
 impl<'a, const D: usize> Polyline<'a, D> {
@@ -724,6 +711,11 @@ impl<'a, const D: usize> Polyline<'a, D> {
             k,
             next_s: [0.0; D],
             done: false,
+            mode: match curve.rules {
+                r if r.iter().all(|&b| b == Boundary::Wrap) => WRAP,
+                r if r.iter().all(|&b| b == Boundary::Reflect) => REFLECT,
+                _ => MIXED,
+            },
         };
         for i in 0..D {
             pl.next_s[i] = pl.event_s(i);
@@ -742,7 +734,32 @@ impl<'a, const D: usize> Polyline<'a, D> {
 impl<const D: usize> Iterator for Polyline<'_, D> {
     type Item = Segment<D>;
 
+    #[inline]
     fn next(&mut self) -> Option<Segment<D>> {
+        // One loop per rule pattern, so that classes A and C do not test
+        // the rule of every axis.
+        match self.mode {
+            WRAP => self.step::<WRAP>(),
+            REFLECT => self.step::<REFLECT>(),
+            _ => self.step::<MIXED>(),
+        }
+    }
+}
+
+/// The rule of an axis in a loop specialised by `MODE`.
+#[inline(always)]
+fn rule_in<const MODE: u8>(rule: Boundary) -> Boundary {
+    match MODE {
+        WRAP => Boundary::Wrap,
+        REFLECT => Boundary::Reflect,
+        _ => rule,
+    }
+}
+
+impl<const D: usize> Polyline<'_, D> {
+    /// The next segment, from the event counters and the closed form.
+    #[inline(always)]
+    fn step<const MODE: u8>(&mut self) -> Option<Segment<D>> {
         if self.done {
             return None;
         }
@@ -756,7 +773,7 @@ impl<const D: usize> Iterator for Polyline<'_, D> {
         let at_end = s_ev >= self.length - tol;
         if at_end && s_ev > self.length + tol {
             self.done = true;
-            let b = self.point_at(self.length);
+            let b = self.point_at::<MODE>(self.length);
             return Some(Segment {
                 s0: self.s,
                 s1: self.length,
@@ -768,7 +785,7 @@ impl<const D: usize> Iterator for Polyline<'_, D> {
         let mut entry = SVector::<f64, D>::zeros();
         let ds = s_ev - self.s;
         for i in 0..D {
-            let rule = self.curve.rules[i];
+            let rule = rule_in::<MODE>(self.curve.rules[i]);
             if self.next_s[i] - s_ev <= tol {
                 // This axis is on its wall.
                 let (out, inn) = match rule {
@@ -790,7 +807,8 @@ impl<const D: usize> Iterator for Polyline<'_, D> {
                     self.wall[i] = 1.0 - self.wall[i];
                 }
             } else {
-                let v = self.wrap_consistent(i, self.curve.axis_position(i, s_ev), ds);
+                let q = self.curve.axis_position_rule(i, s_ev, rule);
+                let v = self.wrap_consistent(i, q, ds, rule);
                 exit[i] = v;
                 entry[i] = v;
             }
@@ -816,8 +834,8 @@ impl<const D: usize> Polyline<'_, D> {
     /// Keep a wrapping axis on the side the segment moves towards: near a
     /// wall the closed form may already have wrapped by an ulp.
     #[inline(always)]
-    fn wrap_consistent(&self, i: usize, q: f64, ds: f64) -> f64 {
-        if self.curve.rules[i] == Boundary::Wrap {
+    fn wrap_consistent(&self, i: usize, q: f64, ds: f64, rule: Boundary) -> f64 {
+        if rule == Boundary::Wrap {
             let predicted = self.p[i] + ds * self.u[i];
             if q - predicted > 0.5 {
                 return 0.0;
@@ -829,8 +847,12 @@ impl<const D: usize> Polyline<'_, D> {
     }
 
     /// Closed-form position at `s` on the current segment.
-    fn point_at(&self, s: f64) -> SVector<f64, D> {
+    #[inline(always)]
+    fn point_at<const MODE: u8>(&self, s: f64) -> SVector<f64, D> {
         let ds = s - self.s;
-        SVector::from_fn(|i, _| self.wrap_consistent(i, self.curve.axis_position(i, s), ds))
+        SVector::from_fn(|i, _| {
+            let rule = rule_in::<MODE>(self.curve.rules[i]);
+            self.wrap_consistent(i, self.curve.axis_position_rule(i, s, rule), ds, rule)
+        })
     }
 }

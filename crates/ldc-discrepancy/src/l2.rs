@@ -217,65 +217,207 @@ fn diagonal_term(p: &[f64], kind: L2Kind) -> Dd {
 /// depend on the thread count).
 const ROW_BLOCK: usize = 32;
 
+/// Partners per register block of the double sum (two AVX2 vectors).
+const LANES: usize = 8;
+/// Partner blocks per cache chunk (512 points: the chunk's columns stay in L2).
+const CHUNK_BLOCKS: usize = 64;
+/// Blocks per flush of the plain lane sums into the compensated row sum
+/// (every lane then holds at most 8 positive terms: a few ulp).
+const FLUSH_BLOCKS: usize = 8;
+
+/// One coordinate's factor `q_k(x_i, x_j)` of the double sum (MATH.md
+/// section 2, scipy's definitions), from precomputed per-point parts: the
+/// row point contributes `(r0, r1)`, the partner `(c0, c1)`.
+trait PairFactor {
+    /// Rows that share each block of partner loads (register pressure decides).
+    const GROUP: usize;
+    /// `(r0, r1, c0, c1)` of a coordinate `x`.
+    fn prep(x: f64) -> [f64; 4];
+    /// The factor.
+    fn f<const FMA: bool>(r0: f64, r1: f64, c0: f64, c1: f64) -> f64;
+    /// The factor of coordinate 0, where the points are sorted so that the
+    /// partner's coordinate is at least the row's (no absolute value needed).
+    fn first<const FMA: bool>(r0: f64, r1: f64, c0: f64, c1: f64) -> f64;
+}
+
+/// `a b + c`: one fused multiply-add where that is fast (`FMA`, the
+/// `run_fma` path of [`ldc_core::simd::dispatch`]), else a product and a sum
+/// (`f64::mul_add` without hardware FMA is a slow library call).
+#[inline(always)]
+fn madd<const FMA: bool>(a: f64, b: f64, c: f64) -> f64 {
+    if FMA {
+        a.mul_add(b, c)
+    } else {
+        a * b + c
+    }
+}
+
+/// L2-star: `1 - max(x_i, x_j) = min(1 - x_i, 1 - x_j)`.
+struct StarF;
+impl PairFactor for StarF {
+    const GROUP: usize = 4;
+    fn prep(x: f64) -> [f64; 4] {
+        [1.0 - x, 0.0, 1.0 - x, 0.0]
+    }
+    #[inline(always)]
+    fn f<const FMA: bool>(r0: f64, _r1: f64, c0: f64, _c1: f64) -> f64 {
+        if r0 < c0 {
+            r0
+        } else {
+            c0
+        }
+    }
+    #[inline(always)]
+    fn first<const FMA: bool>(_r0: f64, _r1: f64, c0: f64, _c1: f64) -> f64 {
+        c0 // 1 - x_j <= 1 - x_i
+    }
+}
+
+/// Centered: `1 + a_i/2 + a_j/2 - |x_i - x_j|/2`, `a = |x - 1/2|`.
+struct CenteredF;
+impl PairFactor for CenteredF {
+    const GROUP: usize = 2;
+    fn prep(x: f64) -> [f64; 4] {
+        let a = (x - 0.5).abs();
+        [0.5 * x, 1.0 + 0.5 * a, 0.5 * x, 0.5 * a]
+    }
+    #[inline(always)]
+    fn f<const FMA: bool>(r0: f64, r1: f64, c0: f64, c1: f64) -> f64 {
+        (r1 + c1) - (r0 - c0).abs()
+    }
+    #[inline(always)]
+    fn first<const FMA: bool>(r0: f64, r1: f64, c0: f64, c1: f64) -> f64 {
+        (r1 + c1) - (c0 - r0)
+    }
+}
+
+/// Wrap-around: `3/2 - u (1 - u)`, `u = |x_i - x_j|`.
+struct WrapF;
+impl PairFactor for WrapF {
+    const GROUP: usize = 2;
+    fn prep(x: f64) -> [f64; 4] {
+        [x, 0.0, x, 0.0]
+    }
+    #[inline(always)]
+    fn f<const FMA: bool>(r0: f64, _r1: f64, c0: f64, _c1: f64) -> f64 {
+        let t = r0 - c0;
+        madd::<FMA>(t, t, 1.5 - t.abs())
+    }
+    #[inline(always)]
+    fn first<const FMA: bool>(r0: f64, _r1: f64, c0: f64, _c1: f64) -> f64 {
+        let u = c0 - r0;
+        madd::<FMA>(u, u, 1.5 - u)
+    }
+}
+
+/// Mixture: `15/8 - a_i/4 - a_j/4 - 3u/4 + u^2/2`.
+struct MixtureF;
+impl PairFactor for MixtureF {
+    const GROUP: usize = 2;
+    fn prep(x: f64) -> [f64; 4] {
+        let a = (x - 0.5).abs();
+        [x, 15.0 / 8.0 - 0.25 * a, x, -0.25 * a]
+    }
+    #[inline(always)]
+    fn f<const FMA: bool>(r0: f64, r1: f64, c0: f64, c1: f64) -> f64 {
+        let u = (r0 - c0).abs();
+        madd::<FMA>(u, madd::<FMA>(0.5, u, -0.75), r1 + c1)
+    }
+    #[inline(always)]
+    fn first<const FMA: bool>(r0: f64, r1: f64, c0: f64, c1: f64) -> f64 {
+        let u = c0 - r0;
+        madd::<FMA>(u, madd::<FMA>(0.5, u, -0.75), r1 + c1)
+    }
+}
+
+/// Precomputed operands of the double sum: row parts row-major, partner
+/// parts in blocks of [`LANES`] points (`[(b d + k) LANES + l]` holds
+/// coordinate `k` of point `b LANES + l`; the last block is padded).
+struct Operands {
+    n: usize,
+    d: usize,
+    r0: Vec<f64>,
+    r1: Vec<f64>,
+    c0: Vec<f64>,
+    c1: Vec<f64>,
+}
+
+impl Operands {
+    /// `order` lists the points by their coordinate 0 (ascending).
+    fn new<P: PairFactor>(points: &PointSet, order: &[usize]) -> Self {
+        let (n, d) = (points.n(), points.d());
+        let nb = n.div_ceil(LANES);
+        let mut o = Operands {
+            n,
+            d,
+            r0: Vec::with_capacity(n * d),
+            r1: Vec::with_capacity(n * d),
+            c0: vec![0.0; nb * d * LANES],
+            c1: vec![0.0; nb * d * LANES],
+        };
+        for (j, p) in order.iter().map(|&i| points.point(i)).enumerate() {
+            for (k, &x) in p.iter().enumerate() {
+                let [r0, r1, c0, c1] = P::prep(x);
+                o.r0.push(r0);
+                o.r1.push(r1);
+                let at = ((j / LANES) * d + k) * LANES + j % LANES;
+                o.c0[at] = c0;
+                o.c1[at] = c1;
+            }
+        }
+        o
+    }
+}
+
 /// `sum_{i,j} q(x_i, x_j)` = diagonal + 2 * upper triangle.
 fn double_sum(points: &PointSet, kind: L2Kind, parallel: bool) -> Dd {
+    match kind {
+        L2Kind::L2Star => double_sum_with::<StarF>(points, kind, parallel),
+        L2Kind::Centered => double_sum_with::<CenteredF>(points, kind, parallel),
+        L2Kind::WrapAround => double_sum_with::<WrapF>(points, kind, parallel),
+        L2Kind::Mixture => double_sum_with::<MixtureF>(points, kind, parallel),
+    }
+}
+
+fn double_sum_with<P: PairFactor>(points: &PointSet, kind: L2Kind, parallel: bool) -> Dd {
     let n = points.n();
-    let d = points.d();
-    // Column-major copies and per-point precomputed parts.
-    let cols: Vec<Vec<f64>> = (0..d).map(|k| points.column(k)).collect();
-    // u = first operand (depends on i), v = second (depends on j).
-    let (us, vs): (Vec<Vec<f64>>, Vec<Vec<f64>>) = cols
+    // Sorted by coordinate 0 (ties by index): the coordinate-0 factor of a
+    // pair then needs no absolute value.
+    let mut keyed: Vec<u128> = points
         .iter()
-        .map(|c| {
-            let a: Vec<f64> = c.iter().map(|&x| (x - 0.5).abs()).collect();
-            match kind {
-                L2Kind::L2Star => {
-                    let u: Vec<f64> = c.iter().map(|&x| 1.0 - x).collect();
-                    (u.clone(), u)
-                }
-                L2Kind::Centered => (
-                    a.iter().map(|&a| 1.0 + 0.5 * a).collect(),
-                    a.iter().map(|&a| 0.5 * a).collect(),
-                ),
-                L2Kind::WrapAround => (vec![], vec![]),
-                L2Kind::Mixture => (
-                    a.iter().map(|&a| 15.0 / 8.0 - 0.25 * a).collect(),
-                    a.iter().map(|&a| -0.25 * a).collect(),
-                ),
-            }
-        })
-        .unzip();
-    let row = |i: usize, _buf: &mut Vec<f64>| -> Dd {
-        ldc_core::simd::dispatch(Row {
-            cols: &cols,
-            us: &us,
-            vs: &vs,
-            kind,
-            i,
-        })
-        .scale(2.0)
-            + diagonal_term(points.point(i), kind)
-    };
-    // Pair row i with row n-1-i so that every block has the same work.
+        .enumerate()
+        .map(|(i, p)| (u128::from(key(p[0])) << 64) | i as u128)
+        .collect();
+    sort_keys(&mut keyed, parallel);
+    let order: Vec<usize> = keyed.iter().map(|&k| (k as u64) as usize).collect();
+    let ops = Operands::new::<P>(points, &order);
+    // Unit u: top rows [u RB, (u+1) RB) and their mirrors n-1-i, so that
+    // every unit has the same work. The units are fixed (independent of the
+    // thread count) and reduced in index order.
     let half = n.div_ceil(2);
-    let blocks = half.div_ceil(ROW_BLOCK);
-    let block = |b: usize| -> Dd {
-        let mut buf = Vec::with_capacity(n);
+    let units = half.div_ceil(ROW_BLOCK);
+    let unit = |u: usize| -> Dd {
+        let top = (u * ROW_BLOCK, ((u + 1) * ROW_BLOCK).min(half));
+        // Mirrors of the top rows, ascending, without the self-mirrored middle row.
+        let bottom = ((n - top.1).max(top.1), n - top.0);
+        let sums = ldc_core::simd::dispatch(Unit::<P> {
+            ops: &ops,
+            ranges: [top, bottom],
+            _p: std::marker::PhantomData,
+        });
         let mut s = DdSum::new();
-        for i in b * ROW_BLOCK..((b + 1) * ROW_BLOCK).min(half) {
-            s.add_dd(row(i, &mut buf));
-            let j = n - 1 - i;
-            if j != i {
-                s.add_dd(row(j, &mut buf));
+        for (r, (a, b)) in [top, bottom].into_iter().enumerate() {
+            for (t, i) in (a..b).enumerate() {
+                s.add_dd(sums[r][t].scale(2.0) + diagonal_term(points.point(order[i]), kind));
             }
         }
         s.value()
     };
     let parts: Vec<Dd> = if parallel {
         use rayon::prelude::*;
-        (0..blocks).into_par_iter().map(block).collect()
+        (0..units).into_par_iter().map(unit).collect()
     } else {
-        (0..blocks).map(block).collect()
+        (0..units).map(unit).collect()
     };
     let mut total = DdSum::new();
     for p in parts {
@@ -284,74 +426,145 @@ fn double_sum(points: &PointSet, kind: L2Kind, parallel: bool) -> Dd {
     total.value()
 }
 
-/// The upper-triangle part of row `i` of the double sum.
-struct Row<'a> {
-    cols: &'a [Vec<f64>],
-    us: &'a [Vec<f64>],
-    vs: &'a [Vec<f64>],
-    kind: L2Kind,
-    i: usize,
+/// The upper-triangle row sums `sum_{j > i} q(x_i, x_j)` of two row ranges.
+struct Unit<'a, P> {
+    ops: &'a Operands,
+    ranges: [(usize, usize); 2],
+    _p: std::marker::PhantomData<P>,
 }
 
-impl ldc_core::simd::Kernel for Row<'_> {
-    type Output = Dd;
+/// Running state of one row: plain lane sums and their compensated total.
+#[derive(Clone, Copy, Default)]
+struct RowState {
+    lanes: [f64; LANES],
+    acc: Compensated,
+}
+
+impl<P: PairFactor> ldc_core::simd::Kernel for Unit<'_, P> {
+    type Output = [Vec<Dd>; 2];
     #[inline(always)]
-    fn run(self) -> Dd {
-        let Row {
-            cols,
-            us,
-            vs,
-            kind,
-            i,
-        } = self;
-        let n = cols[0].len();
-        let d = cols.len();
-        // Tiles of TILE partners j > i: the products stay in L1 (registers),
-        // each tile is summed in plain f64 in 8 lanes of at most 8 terms
-        // (all terms positive: a few ulp), and the tile sums are accumulated
-        // with error-free two-sums.
-        const TILE: usize = 64;
-        let mut acc = Compensated::default();
-        let mut j0 = i + 1;
-        while j0 < n {
-            let len = TILE.min(n - j0);
-            let mut t = [1.0f64; TILE];
-            let t = &mut t[..len];
-            for k in 0..d {
-                let xi = cols[k][i];
-                let xs = &cols[k][j0..j0 + len];
-                match kind {
-                    L2Kind::L2Star => {
-                        let ui = us[k][i];
-                        for (b, &uj) in t.iter_mut().zip(&vs[k][j0..j0 + len]) {
-                            *b *= if ui < uj { ui } else { uj };
-                        }
+    fn run(self) -> [Vec<Dd>; 2] {
+        self.sums::<false>()
+    }
+    #[inline(always)]
+    fn run_fma(self) -> [Vec<Dd>; 2] {
+        self.sums::<true>()
+    }
+}
+
+impl<P: PairFactor> Unit<'_, P> {
+    #[inline(always)]
+    fn sums<const FMA: bool>(self) -> [Vec<Dd>; 2] {
+        let ops = self.ops;
+        let nb = ops.n.div_ceil(LANES);
+        let mut states: [Vec<RowState>; 2] = self
+            .ranges
+            .map(|(a, b)| vec![RowState::default(); b.saturating_sub(a)]);
+        let first_block = self.ranges[0].0.min(self.ranges[1].0) / LANES;
+        // Chunks of partners, so that their operands stay in cache while
+        // every row of the unit passes over them.
+        let mut cs = first_block;
+        while cs < nb {
+            let ce = (cs + CHUNK_BLOCKS).min(nb);
+            for (r, &(a, b)) in self.ranges.iter().enumerate() {
+                let st = &mut states[r];
+                let mut i = a;
+                if P::GROUP == 4 {
+                    while i + 4 <= b {
+                        group::<P, 4, FMA>(ops, i, cs, ce, &mut st[i - a..i - a + 4]);
+                        i += 4;
                     }
-                    L2Kind::Centered => {
-                        let ui = us[k][i];
-                        for ((b, &vj), &xj) in t.iter_mut().zip(&vs[k][j0..j0 + len]).zip(xs) {
-                            *b *= (ui + vj) - 0.5 * (xi - xj).abs();
-                        }
-                    }
-                    L2Kind::WrapAround => {
-                        for (b, &xj) in t.iter_mut().zip(xs) {
-                            let u = (xi - xj).abs();
-                            *b *= 1.5 - u * (1.0 - u);
-                        }
-                    }
-                    L2Kind::Mixture => {
-                        let ui = us[k][i];
-                        for ((b, &vj), &xj) in t.iter_mut().zip(&vs[k][j0..j0 + len]).zip(xs) {
-                            let u = (xi - xj).abs();
-                            *b *= (ui + vj) + u * (0.5 * u - 0.75);
-                        }
+                }
+                while i + 2 <= b {
+                    group::<P, 2, FMA>(ops, i, cs, ce, &mut st[i - a..i - a + 2]);
+                    i += 2;
+                }
+                while i < b {
+                    group::<P, 1, FMA>(ops, i, cs, ce, &mut st[i - a..i - a + 1]);
+                    i += 1;
+                }
+            }
+            cs = ce;
+        }
+        states.map(|s| s.iter().map(|r| r.acc.value()).collect())
+    }
+}
+
+/// Rows `i..i + G` against partner blocks `[cs, ce)` (only partners `j > row`
+/// count; blocks before a row's first partner are skipped or masked).
+#[inline(always)]
+fn group<P: PairFactor, const G: usize, const FMA: bool>(
+    ops: &Operands,
+    i: usize,
+    cs: usize,
+    ce: usize,
+    st: &mut [RowState],
+) {
+    let (n, d) = (ops.n, ops.d);
+    let nb = n.div_ceil(LANES);
+    let b0 = cs.max((i + 1) / LANES);
+    if b0 >= ce || st.len() != G {
+        return;
+    }
+    let rows0: [&[f64]; G] = std::array::from_fn(|g| &ops.r0[(i + g) * d..(i + g + 1) * d]);
+    let rows1: [&[f64]; G] = std::array::from_fn(|g| &ops.r1[(i + g) * d..(i + g + 1) * d]);
+    let mut lanes: [[f64; LANES]; G] = std::array::from_fn(|g| st[g].lanes);
+    let mut acc: [Compensated; G] = std::array::from_fn(|g| st[g].acc);
+    let w = d * LANES;
+    for b in b0..ce {
+        let blk0 = &ops.c0[b * w..(b + 1) * w];
+        let blk1 = &ops.c1[b * w..(b + 1) * w];
+        let (Some(x0), Some(v0)) = (blk0.first_chunk::<LANES>(), blk1.first_chunk::<LANES>())
+        else {
+            continue;
+        };
+        // (No closures here: they would not be compiled for the wide
+        // instruction set.)
+        let mut p = [[0.0f64; LANES]; G];
+        for g in 0..G {
+            let (a, c) = (rows0[g][0], rows1[g][0]);
+            for l in 0..LANES {
+                p[g][l] = P::first::<FMA>(a, c, x0[l], v0[l]);
+            }
+        }
+        let rest = blk0.chunks_exact(LANES).zip(blk1.chunks_exact(LANES));
+        for (k, (x, v)) in rest.enumerate().skip(1) {
+            let (Ok(x), Ok(v)) = (<&[f64; LANES]>::try_from(x), <&[f64; LANES]>::try_from(v))
+            else {
+                continue;
+            };
+            for g in 0..G {
+                let (a, c) = (rows0[g][k], rows1[g][k]);
+                for l in 0..LANES {
+                    p[g][l] *= P::f::<FMA>(a, c, x[l], v[l]);
+                }
+            }
+        }
+        let j0 = b * LANES;
+        for g in 0..G {
+            if j0 <= i + g || j0 + LANES > n {
+                for (l, t) in p[g].iter_mut().enumerate() {
+                    if j0 + l <= i + g || j0 + l >= n {
+                        *t = 0.0;
                     }
                 }
             }
-            acc.add(tile_sum(t));
-            j0 += len;
+            for l in 0..LANES {
+                lanes[g][l] += p[g][l];
+            }
         }
-        acc.value()
+        if (b + 1) % FLUSH_BLOCKS == 0 || b + 1 == nb {
+            for g in 0..G {
+                acc[g].add(tile_sum(&lanes[g]));
+                lanes[g] = [0.0; LANES];
+            }
+        }
+    }
+    for g in 0..G {
+        st[g] = RowState {
+            lanes: lanes[g],
+            acc: acc[g],
+        };
     }
 }
 
@@ -375,7 +588,7 @@ fn tile_sum(t: &[f64]) -> f64 {
 }
 
 /// Neumaier-style running sum with an error-free two-sum per term.
-#[derive(Default)]
+#[derive(Clone, Copy, Default)]
 struct Compensated {
     s: f64,
     c: f64,
@@ -396,10 +609,30 @@ impl Compensated {
 /// Fixed-point scale for the exact sweeps: `2^100`.
 const FIX_BITS: i32 = 100;
 
-/// `x * 2^100` truncated to an integer (exact for `x >= 2^-47`, error below
-/// `2^-100` otherwise).
+/// `x * 2^100` truncated toward zero (exact for `|x| >= 2^-47`, error below
+/// `2^-100` otherwise), for `|x| <= 1`, by integer operations on the bits
+/// (a float-to-`i128` cast is a slow library call).
 fn to_fix(x: f64) -> i128 {
-    (x * 2f64.powi(FIX_BITS)) as i128
+    let b = x.to_bits();
+    let e = ((b >> 52) & 0x7ff) as i32;
+    if e == 0 {
+        return 0; // zero or subnormal (below 2^-1022)
+    }
+    let m = ((b & ((1u64 << 52) - 1)) | (1u64 << 52)) as i128;
+    // |x| = m 2^(e - 1075), so |x| 2^100 = m 2^(e - 975).
+    let s = e - (1075 - FIX_BITS);
+    let q = if s >= 0 {
+        m << s
+    } else if s > -64 {
+        m >> -s
+    } else {
+        0
+    };
+    if b >> 63 == 0 {
+        q
+    } else {
+        -q
+    }
 }
 
 /// A fixed-point integer (scale `2^100`) as a double-double.
@@ -430,6 +663,10 @@ impl<const K: usize> Fenwick<K> {
             i += i & i.wrapping_neg();
         }
     }
+    /// Back to all zeros.
+    fn clear(&mut self) {
+        self.t.fill([0; K]);
+    }
     /// Sum over ranks `0..=rank`.
     fn prefix(&self, rank: usize) -> [i128; K] {
         let mut s = [0; K];
@@ -444,16 +681,70 @@ impl<const K: usize> Fenwick<K> {
     }
 }
 
-/// Ranks of `v` among its sorted distinct values.
-fn ranks(v: &[f64]) -> (Vec<usize>, usize) {
-    let mut sorted = v.to_vec();
-    sorted.sort_by(f64::total_cmp);
-    sorted.dedup();
-    let r = v
+/// Order key of a coordinate in `[0, 1]`: the bits of a non-negative double
+/// order like its value (`-0` is mapped to `+0`).
+fn key(x: f64) -> u64 {
+    (x + 0.0).to_bits()
+}
+
+/// Sorts `v` (in parallel if asked; unstable is fine: the keys are distinct
+/// or identical).
+fn sort_keys(v: &mut [u128], parallel: bool) {
+    if parallel {
+        use rayon::prelude::*;
+        v.par_sort_unstable();
+    } else {
+        v.sort_unstable();
+    }
+}
+
+/// For the values `v`: each one's slot in sorted order (distinct slots,
+/// ties in index order) and the last slot of its tie group. (Slots are
+/// `u32`: fine below 2^32 points, i.e. 64 GiB of 2D coordinates.)
+fn slots(v: &[f64], parallel: bool) -> (Vec<u32>, Vec<u32>) {
+    let mut kv: Vec<u128> = v
         .iter()
-        .map(|x| sorted.partition_point(|y| y < x))
+        .enumerate()
+        .map(|(i, &x)| (u128::from(key(x)) << 64) | i as u128)
         .collect();
-    (r, sorted.len())
+    sort_keys(&mut kv, parallel);
+    let n = v.len();
+    let (mut slot, mut last) = (vec![0u32; n], vec![0u32; n]);
+    let mut a = 0;
+    while a < n {
+        let k = kv[a] >> 64;
+        let mut b = a + 1;
+        while b < n && kv[b] >> 64 == k {
+            b += 1;
+        }
+        for (t, &e) in kv.iter().enumerate().take(b).skip(a) {
+            let i = (e as u64) as usize;
+            slot[i] = t as u32;
+            last[i] = (b - 1) as u32;
+        }
+        a = b;
+    }
+    (slot, last)
+}
+
+/// Ranks of `v` among its sorted distinct values, and their number.
+fn ranks(v: &[f64], parallel: bool) -> (Vec<usize>, usize) {
+    let (slot, last) = slots(v, parallel);
+    // Walk the slots in order: a new rank starts after every group end.
+    let n = v.len();
+    let mut at_slot = vec![0usize; n];
+    for (i, &s) in slot.iter().enumerate() {
+        at_slot[s as usize] = i;
+    }
+    let mut dense = vec![0usize; n];
+    let mut r = 0;
+    for (s, &i) in at_slot.iter().enumerate() {
+        dense[i] = r;
+        if last[i] as usize == s {
+            r += 1;
+        }
+    }
+    (dense, r)
 }
 
 /// Indices sorted lexicographically by the coordinates (a total order, so
@@ -478,38 +769,268 @@ fn lex_order(points: &PointSet, parallel: bool) -> Vec<usize> {
 }
 
 /// L2-star in 2D: single sum and full double sum `sum_ij (1 - max x)(1 - max y)`
-/// by a sweep in `x` with a Fenwick tree over `y` ranks (`O(n log n)`).
+/// by a sweep in `x` with a Fenwick tree over `y` slots (`O(n log n)`).
 ///
 /// For `j` before `i` in `x` order, `1 - max(x_i, x_j) = 1 - x_i` and
 /// `sum_j (1 - max(y_i, y_j)) = (1 - y_i) #{y_j <= y_i} + sum_{y_j > y_i} (1 - y_j)`;
-/// the counts and the sums of `y_j` are exact fixed-point integers.
+/// the counts and the sums of `y_j` are exact fixed-point integers, and so is
+/// the whole inner sum (plus the diagonal term's `1 - y_i`).
 fn l2star_sweep_2d(points: &PointSet, parallel: bool) -> (Dd, Dd) {
-    let order = lex_order(points, parallel);
-    let ys = points.column(1);
-    let (ry, m) = ranks(&ys);
-    let mut fw = Fenwick::<2>::new(m);
-    let (mut tot_c, mut tot_y) = (0i128, 0i128);
+    // Lexicographic (x, y) order: the keys carry both coordinates.
+    let mut xy: Vec<u128> = points
+        .iter()
+        .map(|p| (u128::from(key(p[0])) << 64) | u128::from(key(p[1])))
+        .collect();
+    sort_keys(&mut xy, parallel);
+    let ys: Vec<f64> = xy.iter().map(|&k| f64::from_bits(k as u64)).collect();
+    let (slot, last) = slots(&ys, parallel);
+    let fy: Vec<i128> = ys.iter().map(|&y| to_fix(y)).collect();
+    let acc = dominance_sums(&slot, &last, &fy, SLOT_BLOCK);
     let one = 1i128 << FIX_BITS;
+    let (mut tot_c, mut tot_y) = (0i128, 0i128);
     let mut pairs = DdSum::new();
-    for &i in &order {
-        let p = points.point(i);
-        let [c_le, y_le] = fw.prefix(ry[i]);
+    for (pos, &k) in xy.iter().enumerate() {
+        let x = f64::from_bits((k >> 64) as u64);
+        let [c_le, y_le] = acc[pos];
         let (c_gt, y_gt) = (tot_c - c_le, tot_y - y_le);
-        // (1 - y_i) c_le + (c_gt - sum y_gt)
-        let inner = (Dd::ONE - Dd::from(p[1])).scale(c_le as f64) + from_fix(c_gt * one - y_gt);
-        pairs.add_dd(((Dd::ONE - Dd::from(p[0])) * inner).scale(2.0));
-        pairs.add_dd(diagonal_term(p, L2Kind::L2Star));
-        let v = [1, to_fix(p[1])];
-        fw.add(ry[i], &v, 1);
+        // 2 sum_{j before i} (1 - max(y_i, y_j)) + (1 - y_i), times 2^100.
+        let inner = 2 * ((one - fy[pos]) * c_le + c_gt * one - y_gt) + (one - fy[pos]);
+        pairs.add_dd((Dd::ONE - Dd::from(x)) * from_fix(inner));
         tot_c += 1;
-        tot_y += v[1];
+        tot_y += fy[pos];
     }
     (single_sum(points, L2Kind::L2Star), pairs.value())
+}
+
+/// Slots per cache block of [`dominance_sums`] (its Fenwick tree, 256 KiB, stays in L2).
+const SLOT_BLOCK: usize = 8192;
+
+/// For every position `i`: the number of earlier positions `j < i` with
+/// `slot[j] <= last[i]` and the sum of their `fy[j]` (exact integers).
+///
+/// The same as one Fenwick sweep over all slots, but cache-blocked: a coarse
+/// tree over blocks of [`SLOT_BLOCK`] slots handles whole blocks, and each
+/// block's partial prefix is a second sweep over just the positions that
+/// touch it (events bucketed by a stable counting sort).
+fn dominance_sums(slot: &[u32], last: &[u32], fy: &[i128], block: usize) -> Vec<[i128; 2]> {
+    let n = slot.len();
+    let blocks = n.div_ceil(block).max(1);
+    let blk = |s: u32| s as usize / block;
+    // Whole blocks below the query's block, in position order.
+    let mut acc = vec![[0i128; 2]; n];
+    let mut coarse = Fenwick::<2>::new(blocks);
+    for i in 0..n {
+        let b = blk(last[i]);
+        if b > 0 {
+            acc[i] = coarse.prefix(b - 1);
+        }
+        coarse.add(blk(slot[i]), &[1, fy[i]], 1);
+    }
+    // Bucket queries (by the block of `last`) and insertions (by the block
+    // of `slot`); a stable counting sort keeps positions ascending.
+    let bucket = |key: &dyn Fn(usize) -> usize| -> (Vec<usize>, Vec<u32>) {
+        let mut start = vec![0usize; blocks + 1];
+        for i in 0..n {
+            start[key(i) + 1] += 1;
+        }
+        for b in 0..blocks {
+            start[b + 1] += start[b];
+        }
+        let mut fill = start.clone();
+        let mut out = vec![0u32; n];
+        for i in 0..n {
+            let b = key(i);
+            out[fill[b]] = i as u32;
+            fill[b] += 1;
+        }
+        (start, out)
+    };
+    let (qs, qv) = bucket(&|i| blk(last[i]));
+    let (is, iv) = bucket(&|i| blk(slot[i]));
+    let mut fine = Fenwick::<2>::new(block.min(n));
+    for b in 0..blocks {
+        let base = b * block;
+        let (queries, inserts) = (&qv[qs[b]..qs[b + 1]], &iv[is[b]..is[b + 1]]);
+        let mut t = 0;
+        for &q in queries {
+            // Insert everything strictly before the query's position.
+            while t < inserts.len() && inserts[t] < q {
+                let j = inserts[t] as usize;
+                fine.add(slot[j] as usize - base, &[1, fy[j]], 1);
+                t += 1;
+            }
+            let q = q as usize;
+            let [c, y] = fine.prefix(last[q] as usize - base);
+            acc[q][0] += c;
+            acc[q][1] += y;
+        }
+        fine.clear();
+    }
+    acc
 }
 
 /// Per-point accumulators of the 3D divide and conquer (fixed point, scale 2^100):
 /// `[#Q1, sum_Q2 (1 - z_j), sum_Q3 (1 - y_j), sum_Q4 (1 - y_j)(1 - z_j)]`.
 type Acc3 = [i128; 4];
+
+/// State of the 3D divide and conquer: positions in `x` order, their `y`
+/// slots (`sy`, distinct) and tie-group ends (`ly`), `z` ranks, the values
+/// `[1, y, z, y z]` in fixed point, the accumulators, two Fenwick trees over
+/// `z` ranks, and the positions of each finished range sorted by `y`.
+struct Cdq3 {
+    sy: Vec<u32>,
+    ly: Vec<u32>,
+    sz: Vec<u32>,
+    lz: Vec<u32>,
+    rz: Vec<usize>,
+    vals: Vec<Acc3>,
+    acc: Vec<Acc3>,
+    fw: StampedFenwick,
+    sorted: Vec<u32>,
+    zsorted: Vec<u32>,
+    zle: Vec<Acc3>,
+    tmp: Vec<u32>,
+}
+
+/// A Fenwick tree over `[i128; 4]` that is emptied in `O(1)` by a new stamp
+/// (stale nodes read as zero).
+struct StampedFenwick {
+    t: Vec<Acc3>,
+    stamp: Vec<u32>,
+    cur: u32,
+}
+
+impl StampedFenwick {
+    fn new(n: usize) -> Self {
+        StampedFenwick {
+            t: vec![[0; 4]; n + 1],
+            stamp: vec![0; n + 1],
+            cur: 0,
+        }
+    }
+    fn clear(&mut self) {
+        self.cur += 1;
+    }
+    #[allow(clippy::needless_range_loop)]
+    fn add(&mut self, rank: usize, v: &Acc3) {
+        let mut i = rank + 1;
+        while i < self.t.len() {
+            if self.stamp[i] != self.cur {
+                self.stamp[i] = self.cur;
+                self.t[i] = [0; 4];
+            }
+            for k in 0..4 {
+                self.t[i][k] += v[k];
+            }
+            i += i & i.wrapping_neg();
+        }
+    }
+    #[allow(clippy::needless_range_loop)]
+    fn prefix(&self, rank: usize) -> Acc3 {
+        let mut s = [0; 4];
+        let mut i = rank + 1;
+        while i > 0 {
+            if self.stamp[i] == self.cur {
+                for k in 0..4 {
+                    s[k] += self.t[i][k];
+                }
+            }
+            i -= i & i.wrapping_neg();
+        }
+        s
+    }
+}
+
+impl Cdq3 {
+    /// Adds the cross pairs of `[lo, hi)` to the accumulators (recursively:
+    /// depth `log2 n`) and leaves `sorted[lo..hi]` ordered by `y` (merge sort;
+    /// the integer sums do not depend on the processing order).
+    fn rec(&mut self, lo: usize, hi: usize) {
+        if hi - lo < 2 {
+            if hi > lo {
+                self.sorted[lo] = lo as u32;
+                self.zsorted[lo] = lo as u32;
+            }
+            return;
+        }
+        let mid = (lo + hi) / 2;
+        self.rec(lo, mid);
+        self.rec(mid, hi);
+        self.cross(lo, mid, hi);
+        merge_by(&mut self.sorted, &mut self.tmp, &self.sy, lo, mid, hi);
+        merge_by(&mut self.zsorted, &mut self.tmp, &self.sz, lo, mid, hi);
+    }
+
+    /// Pairs `j` in `[lo, mid)`, `i` in `[mid, hi)` (`j` before `i` in `x`).
+    #[allow(clippy::needless_range_loop)]
+    fn cross(&mut self, lo: usize, mid: usize, hi: usize) {
+        let one = 1i128 << FIX_BITS;
+        // z <= z_i over the whole left half: merge by z.
+        let mut all = [0i128; 4];
+        let mut li = lo;
+        for t in mid..hi {
+            let i = self.zsorted[t] as usize;
+            while li < mid && self.sz[self.zsorted[li] as usize] <= self.lz[i] {
+                let j = self.zsorted[li] as usize;
+                for k in 0..4 {
+                    all[k] += self.vals[j][k];
+                }
+                li += 1;
+            }
+            self.zle[i] = all;
+        }
+        for t in li..mid {
+            let j = self.zsorted[t] as usize;
+            for k in 0..4 {
+                all[k] += self.vals[j][k];
+            }
+        }
+        self.fw.clear();
+        let mut ins = [0i128; 4];
+        let mut li = lo;
+        for t in mid..hi {
+            let i = self.sorted[t] as usize;
+            while li < mid && self.sy[self.sorted[li] as usize] <= self.ly[i] {
+                let j = self.sorted[li] as usize;
+                self.fw.add(self.rz[j], &self.vals[j]);
+                for k in 0..4 {
+                    ins[k] += self.vals[j][k];
+                }
+                li += 1;
+            }
+            let q1 = self.fw.prefix(self.rz[i]); // y<=, z<=
+            let zle = self.zle[i]; // any y, z<=
+            let mut q2 = [0i128; 4]; // y<=, z>
+            let mut q3 = [0i128; 4]; // y>, z<=
+            let mut q4 = [0i128; 4]; // y>, z>
+            for k in 0..4 {
+                q2[k] = ins[k] - q1[k];
+                q3[k] = zle[k] - q1[k];
+                q4[k] = all[k] - ins[k] - zle[k] + q1[k];
+            }
+            let a = &mut self.acc[i];
+            a[0] += q1[0];
+            a[1] += q2[0] * one - q2[2];
+            a[2] += q3[0] * one - q3[1];
+            a[3] += q4[0] * one - q4[1] - q4[2] + q4[3];
+        }
+    }
+}
+
+/// Merges the sorted runs `idx[lo..mid]` and `idx[mid..hi]` by `key`.
+fn merge_by(idx: &mut [u32], tmp: &mut [u32], key: &[u32], lo: usize, mid: usize, hi: usize) {
+    let (mut a, mut b) = (lo, mid);
+    for t in tmp.iter_mut().take(hi).skip(lo) {
+        if b >= hi || (a < mid && key[idx[a] as usize] < key[idx[b] as usize]) {
+            *t = idx[a];
+            a += 1;
+        } else {
+            *t = idx[b];
+            b += 1;
+        }
+    }
+    idx[lo..hi].copy_from_slice(&tmp[lo..hi]);
+}
 
 /// L2-star in 3D by divide and conquer over the `x` order (CDQ) with a
 /// sweep in `y` and a Fenwick tree over `z` ranks: `O(n log^2 n)`.
@@ -522,7 +1043,7 @@ fn l2star_cdq_3d(points: &PointSet, parallel: bool) -> (Dd, Dd) {
     let n = order.len();
     let ys: Vec<f64> = order.iter().map(|&i| points.point(i)[1]).collect();
     let zs: Vec<f64> = order.iter().map(|&i| points.point(i)[2]).collect();
-    let (rz, m) = ranks(&zs);
+    let (rz, m) = ranks(&zs, parallel);
     let fy: Vec<i128> = ys.iter().map(|&y| to_fix(y)).collect();
     let fz: Vec<i128> = zs.iter().map(|&z| to_fix(z)).collect();
     let fyz: Vec<i128> = ys
@@ -533,63 +1054,24 @@ fn l2star_cdq_3d(points: &PointSet, parallel: bool) -> (Dd, Dd) {
             to_fix(p.hi) + to_fix(p.lo)
         })
         .collect();
-    let mut acc: Vec<Acc3> = vec![[0; 4]; n];
-    let mut fw = Fenwick::<4>::new(m);
-    let mut fw_all = Fenwick::<4>::new(m);
-    // Recursion on index ranges, iteratively (explicit stack) to avoid deep recursion.
-    let mut stack = vec![(0usize, n)];
-    let one = 1i128 << FIX_BITS;
-    while let Some((lo, hi)) = stack.pop() {
-        if hi - lo < 2 {
-            continue;
-        }
-        let mid = (lo + hi) / 2;
-        stack.push((lo, mid));
-        stack.push((mid, hi));
-        // Cross pairs: j in [lo, mid), i in [mid, hi).
-        let mut left: Vec<usize> = (lo..mid).collect();
-        let mut right: Vec<usize> = (mid..hi).collect();
-        left.sort_by(|&a, &b| ys[a].total_cmp(&ys[b]));
-        right.sort_by(|&a, &b| ys[a].total_cmp(&ys[b]));
-        let val = |j: usize| [1i128, fy[j], fz[j], fyz[j]];
-        let mut all = [0i128; 4];
-        for &j in &left {
-            fw_all.add(rz[j], &val(j), 1);
-            let v = val(j);
-            for k in 0..4 {
-                all[k] += v[k];
-            }
-        }
-        let mut ins = [0i128; 4];
-        let mut li = 0;
-        for &i in &right {
-            while li < left.len() && ys[left[li]] <= ys[i] {
-                let j = left[li];
-                fw.add(rz[j], &val(j), 1);
-                let v = val(j);
-                for k in 0..4 {
-                    ins[k] += v[k];
-                }
-                li += 1;
-            }
-            let q1 = fw.prefix(rz[i]); // y<=, z<=
-            let zle = fw_all.prefix(rz[i]); // any y, z<=
-            let q2: Vec<i128> = (0..4).map(|k| ins[k] - q1[k]).collect(); // y<=, z>
-            let q3: Vec<i128> = (0..4).map(|k| zle[k] - q1[k]).collect(); // y>, z<=
-            let q4: Vec<i128> = (0..4).map(|k| all[k] - ins[k] - zle[k] + q1[k]).collect();
-            let a = &mut acc[i];
-            a[0] += q1[0];
-            a[1] += q2[0] * one - q2[2];
-            a[2] += q3[0] * one - q3[1];
-            a[3] += q4[0] * one - q4[1] - q4[2] + q4[3];
-        }
-        for &j in &left[..li] {
-            fw.add(rz[j], &val(j), -1);
-        }
-        for &j in &left {
-            fw_all.add(rz[j], &val(j), -1);
-        }
-    }
+    let (sy, ly) = slots(&ys, parallel);
+    let (sz, lz) = slots(&zs, parallel);
+    let mut cdq = Cdq3 {
+        sy,
+        ly,
+        sz,
+        lz,
+        rz,
+        vals: (0..n).map(|j| [1i128, fy[j], fz[j], fyz[j]]).collect(),
+        acc: vec![[0; 4]; n],
+        fw: StampedFenwick::new(m),
+        sorted: vec![0; n],
+        zsorted: vec![0; n],
+        zle: vec![[0; 4]; n],
+        tmp: vec![0; n],
+    };
+    cdq.rec(0, n);
+    let acc = cdq.acc;
     let mut pairs = DdSum::new();
     for (pos, &i) in order.iter().enumerate() {
         let p = points.point(i);
@@ -702,6 +1184,79 @@ mod tests {
             let f = l2_discrepancy_with(&p, L2Kind::L2Star, Par::Seq, L2Method::Auto).unwrap();
             let s = l2_discrepancy_with(&p, L2Kind::L2Star, Par::Seq, L2Method::DoubleSum).unwrap();
             assert_relative_eq!(f.squared(), s.squared(), max_relative = 1e-13);
+        }
+    }
+
+    #[test]
+    fn sweep_2d_over_several_slot_blocks_matches_double_sum() {
+        let mut p = lcg_points(SLOT_BLOCK + 900, 2, 5).into_data();
+        for i in 0..400 {
+            p[2 * i + 1] = (i % 5) as f64 / 4.0; // tie groups of y
+        }
+        let p = PointSet::new(p, 2).unwrap();
+        let f = l2_discrepancy_with(&p, L2Kind::L2Star, Par::Seq, L2Method::Auto).unwrap();
+        let s = l2_discrepancy_with(&p, L2Kind::L2Star, Par::Seq, L2Method::DoubleSum).unwrap();
+        assert_relative_eq!(f.squared(), s.squared(), max_relative = 1e-12);
+    }
+
+    fn both_paths<P: PairFactor>(p: &PointSet) {
+        let order: Vec<usize> = (0..p.n()).collect();
+        let mut sorted = order.clone();
+        sorted.sort_by(|&a, &b| p.point(a)[0].total_cmp(&p.point(b)[0]));
+        let ops = Operands::new::<P>(p, &sorted);
+        let n = p.n();
+        let unit = || Unit::<P> {
+            ops: &ops,
+            ranges: [(0, n / 2), (n / 2, n)],
+            _p: std::marker::PhantomData,
+        };
+        let (a, b) = (unit().sums::<false>(), unit().sums::<true>());
+        for r in 0..2 {
+            for (x, y) in a[r].iter().zip(&b[r]) {
+                assert_relative_eq!(x.to_f64(), y.to_f64(), max_relative = 1e-13);
+            }
+        }
+    }
+
+    #[test]
+    fn fused_and_plain_kernels_agree() {
+        let p = lcg_points(150, 3, 9);
+        both_paths::<StarF>(&p);
+        both_paths::<CenteredF>(&p);
+        both_paths::<WrapF>(&p);
+        both_paths::<MixtureF>(&p);
+    }
+
+    #[test]
+    fn blocked_dominance_sums_match_brute_force() {
+        // Many ties (values on a grid of 7), so tie groups cross block ends.
+        let ys: Vec<f64> = (0..200u64)
+            .map(|i| ((i * 2654435761) % 7) as f64 / 7.0)
+            .collect();
+        let (slot, last) = slots(&ys, false);
+        let fy: Vec<i128> = ys.iter().map(|&y| to_fix(y)).collect();
+        for block in [1, 3, 4, 64, 1000] {
+            let acc = dominance_sums(&slot, &last, &fy, block);
+            for i in 0..ys.len() {
+                let (mut c, mut s) = (0i128, 0i128);
+                for j in 0..i {
+                    if ys[j] <= ys[i] {
+                        c += 1;
+                        s += fy[j];
+                    }
+                }
+                assert_eq!(acc[i], [c, s], "block {block}, position {i}");
+            }
+        }
+    }
+
+    #[test]
+    fn fixed_point_matches_float_scaling() {
+        for x in [
+            0.0, -0.0, 1.0, 0.5, 0.1, 1e-10, 1e-20, 3e-31, 1e-300, 0.999999, -1.0, -0.3, -1e-17,
+            -3e-31,
+        ] {
+            assert_eq!(to_fix(x), (x * 2f64.powi(FIX_BITS)) as i128, "{x}");
         }
     }
 
