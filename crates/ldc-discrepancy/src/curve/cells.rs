@@ -309,6 +309,7 @@ impl<'a> Model<'a> {
     /// so `A - delta <= S <= A`. Returns the signed affine part
     /// `(c, (param, coef), (param, coef))`, `delta` and the sign.
     #[allow(clippy::type_complexity)]
+    #[allow(clippy::needless_range_loop)]
     fn affine_bound(
         &self,
         t: u32,
@@ -520,7 +521,6 @@ impl<'a> Model<'a> {
     /// interval at the kink coordinate nearest the middle (if it is in the
     /// middle half), else in the middle. `None` if the cell is a point.
     fn split(&self, cell: &Cell) -> Option<(Cell, Cell)> {
-        let m = self.m;
         let mut at: Option<(usize, f64)> = None;
         // the parameter with the largest slack: width times (volume slope 1 +
         // the slopes |len / (L d_k)| of the kinked terms using it), plus jumps
@@ -728,7 +728,7 @@ impl<'a> Model<'a> {
                 t1 = t1.min(a.max(b));
             }
         }
-        if !(t0 <= t1) || !t0.is_finite() || !t1.is_finite() {
+        if t0 > t1 || !t0.is_finite() || !t1.is_finite() {
             return 0.0;
         }
         ts.clear();
