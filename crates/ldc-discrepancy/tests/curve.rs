@@ -283,8 +283,9 @@ proptest! {
 }
 
 proptest! {
-    // exact extreme values: a handful of cases (each is several exact solves)
-    #![proptest_config(ProptestConfig::with_cases(6))]
+    // exact extreme values: a handful of cases (each is several exact solves;
+    // about 10 s per case at the test profile's opt-level)
+    #![proptest_config(ProptestConfig::with_cases(3))]
 
     #[test]
     fn extreme_at_least_star(v in arb_vertices(2)) {

@@ -257,12 +257,15 @@ impl Dem<'_> {
             self.cell(rem.len(), &bufs[0], lower, upper, local, scratch);
             return;
         }
-        if cdim + 1 == d {
-            if let Some(t) = self.deadline {
-                if self.expired.load(Ordering::Relaxed) || Instant::now() > t {
-                    self.expired.store(true, Ordering::Relaxed);
-                    return;
-                }
+        if let Some(t) = self.deadline {
+            // Once expired, unwind at once (every level, every thread); the
+            // clock itself is read once per innermost level.
+            if self.expired.load(Ordering::Relaxed) {
+                return;
+            }
+            if cdim + 1 == d && Instant::now() > t {
+                self.expired.store(true, Ordering::Relaxed);
+                return;
             }
         }
         let (this, rest) = bufs.split_at_mut(1);

@@ -243,11 +243,16 @@ fn errors_name_what_is_valid() {
 #[test]
 fn exact_budget_stops() {
     let p = halton(3000, 5);
+    let t0 = std::time::Instant::now();
     let r = star_exact(&p, Par::Seq, Some(Duration::from_millis(50)));
     assert!(matches!(
         r,
         Err(DiscrepancyError::TimeBudgetExceeded { .. })
     ));
+    // The budget is honoured promptly (the whole run takes minutes): once
+    // the clock runs out every level of the recursion unwinds.
+    let took = t0.elapsed();
+    assert!(took < Duration::from_secs(5), "50 ms budget took {took:?}");
 }
 
 proptest! {
