@@ -12,7 +12,11 @@
 //!   totals, reduced in a fixed order: bitwise identical for every thread
 //!   count;
 //! * for L2-star in `d = 2, 3` use an `O(n log^(d-1) n)` sweep (Fenwick tree
-//!   over fixed-point integers, exact) instead of the `O(n^2 d)` double sum.
+//!   over fixed-point integers, exact) instead of the `O(n^2 d)` double sum;
+//! * for the centered, wrap-around and mixture discrepancies in `d = 2` use
+//!   an `O(n log n)` sweep over polynomial moments (the pair factors are
+//!   polynomials in `|x_i - x_j|` and `|x - 1/2|`), fixed-point moments in a
+//!   Fenwick tree and double-double coefficients.
 
 use crate::{DiscrepancyError, PointSet};
 use ldc_core::sum::DdSum;
@@ -51,7 +55,8 @@ impl L2Kind {
 /// Algorithm choice for [`l2_discrepancy_with`].
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum L2Method {
-    /// The fast sweep where one exists (L2-star in `d = 2, 3`), else the double sum.
+    /// The fast sweep where one exists (L2-star in `d = 2, 3`; centered,
+    /// wrap-around and mixture in `d = 2`), else the double sum.
     #[default]
     Auto,
     /// Always the `O(n^2 d)` double sum.
@@ -115,10 +120,19 @@ pub fn l2_discrepancy_with(
     method: L2Method,
 ) -> Result<L2Discrepancy, DiscrepancyError> {
     let d = points.d();
-    let fast = method == L2Method::Auto && kind == L2Kind::L2Star && (d == 2 || d == 3);
+    let auto = method == L2Method::Auto;
+    let fast = auto && kind == L2Kind::L2Star && (d == 2 || d == 3);
+    let sweep = auto && kind != L2Kind::L2Star && d == 2;
     let squared_dd = par.install(|| {
         let parallel = par.is_parallel();
-        if fast {
+        if sweep {
+            let pairs = match kind {
+                L2Kind::Centered => poly_sweep_2d::<CenteredS, 3, 9>(points, kind, parallel),
+                L2Kind::Mixture => poly_sweep_2d::<MixtureS, 4, 16>(points, kind, parallel),
+                _ => poly_sweep_2d::<WrapS, 3, 9>(points, kind, parallel),
+            };
+            combine(kind, points, single_sum(points, kind), pairs)
+        } else if fast {
             let (single, pairs) = if d == 2 {
                 l2star_sweep_2d(points, parallel)
             } else {
@@ -785,7 +799,8 @@ fn l2star_sweep_2d(points: &PointSet, parallel: bool) -> (Dd, Dd) {
     let ys: Vec<f64> = xy.iter().map(|&k| f64::from_bits(k as u64)).collect();
     let (slot, last) = slots(&ys, parallel);
     let fy: Vec<i128> = ys.iter().map(|&y| to_fix(y)).collect();
-    let acc = dominance_sums(&slot, &last, &fy, SLOT_BLOCK);
+    let vals: Vec<[i128; 2]> = fy.iter().map(|&f| [1, f]).collect();
+    let acc = dominance_sums(&slot, &last, &vals, SLOT_BLOCK);
     let one = 1i128 << FIX_BITS;
     let (mut tot_c, mut tot_y) = (0i128, 0i128);
     let mut pairs = DdSum::new();
@@ -805,26 +820,31 @@ fn l2star_sweep_2d(points: &PointSet, parallel: bool) -> (Dd, Dd) {
 /// Slots per cache block of [`dominance_sums`] (its Fenwick tree, 256 KiB, stays in L2).
 const SLOT_BLOCK: usize = 8192;
 
-/// For every position `i`: the number of earlier positions `j < i` with
-/// `slot[j] <= last[i]` and the sum of their `fy[j]` (exact integers).
+/// For every position `i`: the sum of `vals[j]` over the earlier positions
+/// `j < i` with `slot[j] <= last[i]` (exact integers).
 ///
 /// The same as one Fenwick sweep over all slots, but cache-blocked: a coarse
 /// tree over blocks of [`SLOT_BLOCK`] slots handles whole blocks, and each
 /// block's partial prefix is a second sweep over just the positions that
 /// touch it (events bucketed by a stable counting sort).
-fn dominance_sums(slot: &[u32], last: &[u32], fy: &[i128], block: usize) -> Vec<[i128; 2]> {
+fn dominance_sums<const K: usize>(
+    slot: &[u32],
+    last: &[u32],
+    vals: &[[i128; K]],
+    block: usize,
+) -> Vec<[i128; K]> {
     let n = slot.len();
     let blocks = n.div_ceil(block).max(1);
     let blk = |s: u32| s as usize / block;
     // Whole blocks below the query's block, in position order.
-    let mut acc = vec![[0i128; 2]; n];
-    let mut coarse = Fenwick::<2>::new(blocks);
+    let mut acc = vec![[0i128; K]; n];
+    let mut coarse = Fenwick::<K>::new(blocks);
     for i in 0..n {
         let b = blk(last[i]);
         if b > 0 {
             acc[i] = coarse.prefix(b - 1);
         }
-        coarse.add(blk(slot[i]), &[1, fy[i]], 1);
+        coarse.add(blk(slot[i]), &vals[i], 1);
     }
     // Bucket queries (by the block of `last`) and insertions (by the block
     // of `slot`); a stable counting sort keeps positions ascending.
@@ -847,7 +867,7 @@ fn dominance_sums(slot: &[u32], last: &[u32], fy: &[i128], block: usize) -> Vec<
     };
     let (qs, qv) = bucket(&|i| blk(last[i]));
     let (is, iv) = bucket(&|i| blk(slot[i]));
-    let mut fine = Fenwick::<2>::new(block.min(n));
+    let mut fine = Fenwick::<K>::new(block.min(n));
     for b in 0..blocks {
         let base = b * block;
         let (queries, inserts) = (&qv[qs[b]..qs[b + 1]], &iv[is[b]..is[b + 1]]);
@@ -856,17 +876,153 @@ fn dominance_sums(slot: &[u32], last: &[u32], fy: &[i128], block: usize) -> Vec<
             // Insert everything strictly before the query's position.
             while t < inserts.len() && inserts[t] < q {
                 let j = inserts[t] as usize;
-                fine.add(slot[j] as usize - base, &[1, fy[j]], 1);
+                fine.add(slot[j] as usize - base, &vals[j], 1);
                 t += 1;
             }
             let q = q as usize;
-            let [c, y] = fine.prefix(last[q] as usize - base);
-            acc[q][0] += c;
-            acc[q][1] += y;
+            let p = fine.prefix(last[q] as usize - base);
+            for (a, v) in acc[q].iter_mut().zip(p) {
+                *a += v;
+            }
         }
         fine.clear();
     }
     acc
+}
+
+/// One coordinate's pair factor of the centered, wrap-around or mixture
+/// discrepancy (MATH.md section 2, scipy's definitions) as a polynomial in
+/// a basis `e_p` of the partner's coordinate `x'`:
+/// `q(x, x') = sum_p A_p(x, s) e_p(x')` wherever `|x - x'| = s (x - x')`,
+/// `s = +1` or `-1`. (At `x = x'` both signs give the same polynomial value.)
+trait SweepFactor<const M: usize> {
+    /// The basis `e_p(x)`, each in `[0, 1]` and exact in double-double.
+    fn basis(x: f64) -> [Dd; M];
+    /// The coefficients `A_p(x, s)`.
+    fn coeffs(x: f64, s: f64) -> [Dd; M];
+}
+
+/// Wrap-around: `3/2 - s (x - x') + (x - x')^2` in the basis `1, x', x'^2`.
+struct WrapS;
+impl SweepFactor<3> for WrapS {
+    fn basis(x: f64) -> [Dd; 3] {
+        [Dd::ONE, Dd::from(x), Dd::mul_f64(x, x)]
+    }
+    fn coeffs(x: f64, s: f64) -> [Dd; 3] {
+        [
+            Dd::from(1.5) - Dd::from(s * x) + Dd::mul_f64(x, x),
+            Dd::from(s) - Dd::from(2.0 * x),
+            Dd::ONE,
+        ]
+    }
+}
+
+/// Centered: `1 + a/2 + a'/2 - s (x - x')/2` in the basis `1, a', x'`
+/// (`a = |x - 1/2|`).
+struct CenteredS;
+impl SweepFactor<3> for CenteredS {
+    fn basis(x: f64) -> [Dd; 3] {
+        [Dd::ONE, dist_half(x), Dd::from(x)]
+    }
+    fn coeffs(x: f64, s: f64) -> [Dd; 3] {
+        [
+            Dd::ONE + dist_half(x).scale(0.5) - Dd::from(0.5 * s * x),
+            Dd::from(0.5),
+            Dd::from(0.5 * s),
+        ]
+    }
+}
+
+/// Mixture: `15/8 - a/4 - a'/4 - 3 s (x - x')/4 + (x - x')^2/2` in the
+/// basis `1, a', x', x'^2`.
+struct MixtureS;
+impl SweepFactor<4> for MixtureS {
+    fn basis(x: f64) -> [Dd; 4] {
+        [Dd::ONE, dist_half(x), Dd::from(x), Dd::mul_f64(x, x)]
+    }
+    fn coeffs(x: f64, s: f64) -> [Dd; 4] {
+        [
+            Dd::from(15.0 / 8.0) - dist_half(x).scale(0.25) - Dd::mul_f64(0.75 * s, x)
+                + Dd::mul_f64(x, x).scale(0.5),
+            Dd::from(-0.25),
+            Dd::from(0.75 * s) - Dd::from(x),
+            Dd::from(0.5),
+        ]
+    }
+}
+
+/// A double-double in `[-1, 1]` as a fixed-point integer (scale `2^100`;
+/// error below `2^-99`).
+fn dd_fix(v: Dd) -> i128 {
+    to_fix(v.hi) + to_fix(v.lo)
+}
+
+/// The full double sum `sum_ij q(x_i, x_j)` of the centered, wrap-around or
+/// mixture discrepancy in 2D (`K = M^2` moments) by a sweep in `x` with a
+/// Fenwick tree over `y` slots (`O(n M^2 log n)`).
+///
+/// For `j` before `i` in `x` order `|x_i - x_j| = x_i - x_j`, and
+/// `|y_i - y_j| = y_i - y_j` exactly when `y_j <= y_i` (ties either way), so
+/// `sum_{j before i} q = sum_pq A_p(x_i, +1) [B_q(y_i, +1) M^<=_pq + B_q(y_i, -1) M^>_pq]`
+/// with the moments `M_pq = sum_j e_p(x_j) e_q(y_j)` over the `j` before `i`
+/// with `y_j <= y_i` (`M^<=`, from the tree) and the others (`M^>`, total
+/// minus that). The moments are fixed-point integers (exact sums of values
+/// rounded to `2^-100`), the coefficients double-double; the cancellation
+/// between the expanded terms costs a few bits of the ~100.
+fn poly_sweep_2d<F: SweepFactor<M>, const M: usize, const K: usize>(
+    points: &PointSet,
+    kind: L2Kind,
+    parallel: bool,
+) -> Dd {
+    debug_assert_eq!(K, M * M);
+    let mut xy: Vec<u128> = points
+        .iter()
+        .map(|p| (u128::from(key(p[0])) << 64) | u128::from(key(p[1])))
+        .collect();
+    sort_keys(&mut xy, parallel);
+    let xs: Vec<f64> = xy
+        .iter()
+        .map(|&k| f64::from_bits((k >> 64) as u64))
+        .collect();
+    let ys: Vec<f64> = xy.iter().map(|&k| f64::from_bits(k as u64)).collect();
+    let (slot, last) = slots(&ys, parallel);
+    let vals: Vec<[i128; K]> = xs
+        .iter()
+        .zip(&ys)
+        .map(|(&x, &y)| {
+            let (bx, by) = (F::basis(x), F::basis(y));
+            let mut v = [0i128; K];
+            for (p, &ex) in bx.iter().enumerate() {
+                for (q, &ey) in by.iter().enumerate() {
+                    v[p * M + q] = dd_fix(ex * ey);
+                }
+            }
+            v
+        })
+        .collect();
+    // Same tree footprint as the L2-star sweep's.
+    let acc = dominance_sums(&slot, &last, &vals, (SLOT_BLOCK * 2 / K).max(64));
+    let mut tot = [0i128; K];
+    let mut pairs = DdSum::new();
+    for (pos, (&x, &y)) in xs.iter().zip(&ys).enumerate() {
+        let a = F::coeffs(x, 1.0);
+        let (bp, bm) = (F::coeffs(y, 1.0), F::coeffs(y, -1.0));
+        let mut inner = Dd::ZERO;
+        for (p, &ap) in a.iter().enumerate() {
+            let mut u = Dd::ZERO;
+            for q in 0..M {
+                let le = acc[pos][p * M + q];
+                let gt = tot[p * M + q] - le;
+                u += bp[q] * from_fix(le) + bm[q] * from_fix(gt);
+            }
+            inner += ap * u;
+        }
+        pairs.add_dd(inner.scale(2.0) + diagonal_term(&[x, y], kind));
+        for (t, v) in tot.iter_mut().zip(&vals[pos]) {
+            *t += v;
+        }
+    }
+    pairs.value()
 }
 
 /// Per-point accumulators of the 3D divide and conquer (fixed point, scale 2^100):
@@ -1199,6 +1355,77 @@ mod tests {
         assert_relative_eq!(f.squared(), s.squared(), max_relative = 1e-12);
     }
 
+    /// A 2D set with tie groups in `x` and in `y`, duplicate points and
+    /// coordinates 0, 1/2 and 1.
+    fn tied_2d(n: usize, seed: u64) -> PointSet {
+        let mut p = lcg_points(n, 2, seed).into_data();
+        for i in 0..n / 5 {
+            p[2 * (3 * i % n) + 1] = (i % 9) as f64 / 8.0; // y on a grid
+        }
+        for i in 0..n / 7 {
+            p[2 * (5 * i % n)] = (i % 5) as f64 / 4.0; // x on a grid
+        }
+        for i in 0..n / 11 {
+            let (a, b) = (7 * i % n, (7 * i + 1) % n);
+            let src = [p[2 * a], p[2 * a + 1]];
+            p[2 * b..2 * b + 2].copy_from_slice(&src); // duplicates
+        }
+        p[0] = 0.0;
+        p[1] = 1.0;
+        p[2] = 1.0;
+        p[3] = 0.5;
+        PointSet::new(p, 2).unwrap()
+    }
+
+    #[test]
+    fn poly_sweeps_match_double_sum() {
+        // 2000 points: several blocks of the moment trees (1820 and 1024 slots).
+        for (n, seed) in [(1, 1), (2, 2), (13, 3), (300, 4), (2000, 5)] {
+            let p = if n < 5 {
+                lcg_points(n, 2, seed)
+            } else {
+                tied_2d(n, seed)
+            };
+            for kind in [L2Kind::Centered, L2Kind::WrapAround, L2Kind::Mixture] {
+                let fast = match kind {
+                    L2Kind::Centered => poly_sweep_2d::<CenteredS, 3, 9>(&p, kind, false),
+                    L2Kind::Mixture => poly_sweep_2d::<MixtureS, 4, 16>(&p, kind, false),
+                    _ => poly_sweep_2d::<WrapS, 3, 9>(&p, kind, false),
+                };
+                let slow = double_sum(&p, kind, false);
+                let rel = ((fast - slow) / slow).abs().to_f64();
+                assert!(rel < 1e-15, "{kind:?} n {n}: double sum rel {rel:e}");
+                let f = l2_discrepancy_with(&p, kind, Par::Seq, L2Method::Auto).unwrap();
+                let s = l2_discrepancy_with(&p, kind, Par::Seq, L2Method::DoubleSum).unwrap();
+                assert_relative_eq!(f.squared(), s.squared(), max_relative = 1e-12);
+            }
+        }
+    }
+
+    #[test]
+    fn poly_sweep_factors_expand_the_pair_factors() {
+        // sum_p A_p(x, s) e_p(x') against the closed forms, both signs.
+        fn check<F: SweepFactor<M>, const M: usize>(q: impl Fn(f64, f64) -> f64) {
+            for (x, y) in [(0.3, 0.1), (0.9, 0.2), (0.5, 0.5), (0.0, 1.0), (0.7, 0.7)] {
+                for (a, b) in [(x, y), (y, x)] {
+                    let s = if a >= b { 1.0 } else { -1.0 };
+                    let v: Dd = F::coeffs(a, s)
+                        .iter()
+                        .zip(F::basis(b))
+                        .fold(Dd::ZERO, |acc, (&c, e)| acc + c * e);
+                    assert_relative_eq!(v.to_f64(), q(a, b), max_relative = 1e-15);
+                }
+            }
+        }
+        let h = |x: f64| (x - 0.5).abs();
+        check::<WrapS, 3>(|x, y| 1.5 - (x - y).abs() + (x - y) * (x - y));
+        check::<CenteredS, 3>(|x, y| 1.0 + 0.5 * h(x) + 0.5 * h(y) - 0.5 * (x - y).abs());
+        check::<MixtureS, 4>(|x, y| {
+            let t = (x - y).abs();
+            15.0 / 8.0 - 0.25 * h(x) - 0.25 * h(y) - 0.75 * t + 0.5 * t * t
+        });
+    }
+
     fn both_paths<P: PairFactor>(p: &PointSet) {
         let order: Vec<usize> = (0..p.n()).collect();
         let mut sorted = order.clone();
@@ -1236,7 +1463,8 @@ mod tests {
         let (slot, last) = slots(&ys, false);
         let fy: Vec<i128> = ys.iter().map(|&y| to_fix(y)).collect();
         for block in [1, 3, 4, 64, 1000] {
-            let acc = dominance_sums(&slot, &last, &fy, block);
+            let vals: Vec<[i128; 2]> = fy.iter().map(|&f| [1, f]).collect();
+            let acc = dominance_sums(&slot, &last, &vals, block);
             for i in 0..ys.len() {
                 let (mut c, mut s) = (0i128, 0i128);
                 for j in 0..i {
@@ -1262,14 +1490,15 @@ mod tests {
 
     #[test]
     fn thread_count_invariant() {
-        let p = lcg_points(3000, 3, 11);
-        for kind in KINDS {
-            for method in [L2Method::Auto, L2Method::DoubleSum] {
-                let a = l2_discrepancy_with(&p, kind, Par::Seq, method).unwrap();
-                let b = l2_discrepancy_with(&p, kind, Par::threads_n(2), method).unwrap();
-                let c = l2_discrepancy_with(&p, kind, Par::threads_n(3), method).unwrap();
-                assert_eq!(a.squared_dd, b.squared_dd);
-                assert_eq!(a.squared_dd, c.squared_dd);
+        for p in [lcg_points(3000, 3, 11), tied_2d(3000, 12)] {
+            for kind in KINDS {
+                for method in [L2Method::Auto, L2Method::DoubleSum] {
+                    let a = l2_discrepancy_with(&p, kind, Par::Seq, method).unwrap();
+                    let b = l2_discrepancy_with(&p, kind, Par::threads_n(2), method).unwrap();
+                    let c = l2_discrepancy_with(&p, kind, Par::threads_n(3), method).unwrap();
+                    assert_eq!(a.squared_dd, b.squared_dd);
+                    assert_eq!(a.squared_dd, c.squared_dd);
+                }
             }
         }
     }
