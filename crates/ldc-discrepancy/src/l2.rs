@@ -127,9 +127,9 @@ pub fn l2_discrepancy_with(
         let parallel = par.is_parallel();
         if sweep {
             let pairs = match kind {
-                L2Kind::Centered => poly_sweep_2d::<CenteredS, 3, 9>(points, kind, parallel),
-                L2Kind::Mixture => poly_sweep_2d::<MixtureS, 4, 16>(points, kind, parallel),
-                _ => poly_sweep_2d::<WrapS, 3, 9>(points, kind, parallel),
+                L2Kind::Centered => poly_sweep_2d::<CenteredS, 3, 9, 6>(points, kind, parallel),
+                L2Kind::Mixture => poly_sweep_2d::<MixtureS, 4, 16, 8>(points, kind, parallel),
+                _ => poly_sweep_2d::<WrapS, 3, 9, 6>(points, kind, parallel),
             };
             combine(kind, points, single_sum(points, kind), pairs)
         } else if fast {
@@ -649,11 +649,24 @@ fn to_fix(x: f64) -> i128 {
     }
 }
 
-/// A fixed-point integer (scale `2^100`) as a double-double.
+/// A fixed-point integer (scale `2^100`, `|q| < 2^126`) as a double-double
+/// (about 106 bits), from three exact pieces converted by hardware
+/// instructions (an `i128`-to-float cast is a slow library call).
 fn from_fix(q: i128) -> Dd {
-    let hi = q as f64;
-    let lo = (q - hi as i128) as f64;
-    Dd::new(hi, lo).scale(2f64.powi(-FIX_BITS))
+    const P32: f64 = 4294967296.0;
+    const P64: f64 = P32 * P32;
+    let h = (q >> 64) as i64;
+    let l = q as u64;
+    let hf = h as f64;
+    // `h - hf` exactly: `|h| < 2^62`, so `hf as i64` does not saturate, and
+    // the rounding error is at most 2^9.
+    let hr = h.wrapping_sub(hf as i64);
+    // Exact: below 2^43.
+    let mid = hr as f64 * P32 + ((l >> 32) as i64) as f64;
+    let low = ((l & 0xffff_ffff) as i64) as f64;
+    Dd::new(hf * P64, mid * P32)
+        .add_f64(low)
+        .scale(2f64.powi(-FIX_BITS))
 }
 
 /// Integer Fenwick tree over ranks, `K` values per node.
@@ -900,11 +913,14 @@ trait SweepFactor<const M: usize> {
     fn basis(x: f64) -> [Dd; M];
     /// The coefficients `A_p(x, s)`.
     fn coeffs(x: f64, s: f64) -> [Dd; M];
+    /// `c` of the only sign-dependent term, `-c s (x - x')`.
+    const SLOPE: f64;
 }
 
 /// Wrap-around: `3/2 - s (x - x') + (x - x')^2` in the basis `1, x', x'^2`.
 struct WrapS;
 impl SweepFactor<3> for WrapS {
+    const SLOPE: f64 = 1.0;
     fn basis(x: f64) -> [Dd; 3] {
         [Dd::ONE, Dd::from(x), Dd::mul_f64(x, x)]
     }
@@ -921,6 +937,7 @@ impl SweepFactor<3> for WrapS {
 /// (`a = |x - 1/2|`).
 struct CenteredS;
 impl SweepFactor<3> for CenteredS {
+    const SLOPE: f64 = 0.5;
     fn basis(x: f64) -> [Dd; 3] {
         [Dd::ONE, dist_half(x), Dd::from(x)]
     }
@@ -937,6 +954,7 @@ impl SweepFactor<3> for CenteredS {
 /// basis `1, a', x', x'^2`.
 struct MixtureS;
 impl SweepFactor<4> for MixtureS {
+    const SLOPE: f64 = 0.75;
     fn basis(x: f64) -> [Dd; 4] {
         [Dd::ONE, dist_half(x), Dd::from(x), Dd::mul_f64(x, x)]
     }
@@ -958,23 +976,25 @@ fn dd_fix(v: Dd) -> i128 {
 }
 
 /// The full double sum `sum_ij q(x_i, x_j)` of the centered, wrap-around or
-/// mixture discrepancy in 2D (`K = M^2` moments) by a sweep in `x` with a
-/// Fenwick tree over `y` slots (`O(n M^2 log n)`).
+/// mixture discrepancy in 2D by a sweep in `x` with a Fenwick tree over `y`
+/// slots (`O(n M log n)`; `K = M^2`, `L = 2 M`).
 ///
-/// For `j` before `i` in `x` order `|x_i - x_j| = x_i - x_j`, and
-/// `|y_i - y_j| = y_i - y_j` exactly when `y_j <= y_i` (ties either way), so
-/// `sum_{j before i} q = sum_pq A_p(x_i, +1) [B_q(y_i, +1) M^<=_pq + B_q(y_i, -1) M^>_pq]`
-/// with the moments `M_pq = sum_j e_p(x_j) e_q(y_j)` over the `j` before `i`
-/// with `y_j <= y_i` (`M^<=`, from the tree) and the others (`M^>`, total
-/// minus that). The moments are fixed-point integers (exact sums of values
-/// rounded to `2^-100`), the coefficients double-double; the cancellation
-/// between the expanded terms costs a few bits of the ~100.
-fn poly_sweep_2d<F: SweepFactor<M>, const M: usize, const K: usize>(
+/// For `j` before `i` in `x` order `|x_i - x_j| = x_i - x_j`; the `y` factor
+/// with `s = -1` is right for `y_j >= y_i`, and for `y_j <= y_i` (ties
+/// either way) the `s = +1` factor is that minus `2 c (y_i - y_j)`. So
+/// `sum_{j before i} q = sum_pq A_p(x_i, +1) B_q(y_i, -1) T_pq
+///  - 2 c sum_p A_p(x_i, +1) (y_i P_p - Q_p)`
+/// with `T_pq = sum e_p(x_j) e_q(y_j)` over all `j` before `i` (a running
+/// total) and `P_p = sum e_p(x_j)`, `Q_p = sum e_p(x_j) y_j` over those with
+/// `y_j <= y_i` (from the tree). The moments are fixed-point integers (exact
+/// sums of values rounded to `2^-100`), the coefficients double-double; the
+/// cancellation between the expanded terms costs a few bits of the ~100.
+fn poly_sweep_2d<F: SweepFactor<M>, const M: usize, const K: usize, const L: usize>(
     points: &PointSet,
     kind: L2Kind,
     parallel: bool,
 ) -> Dd {
-    debug_assert_eq!(K, M * M);
+    debug_assert!(K == M * M && L == 2 * M);
     let mut xy: Vec<u128> = points
         .iter()
         .map(|p| (u128::from(key(p[0])) << 64) | u128::from(key(p[1])))
@@ -986,40 +1006,42 @@ fn poly_sweep_2d<F: SweepFactor<M>, const M: usize, const K: usize>(
         .collect();
     let ys: Vec<f64> = xy.iter().map(|&k| f64::from_bits(k as u64)).collect();
     let (slot, last) = slots(&ys, parallel);
-    let vals: Vec<[i128; K]> = xs
+    let bases: Vec<[Dd; M]> = xs.iter().map(|&x| F::basis(x)).collect();
+    let tree_vals: Vec<[i128; L]> = bases
         .iter()
         .zip(&ys)
-        .map(|(&x, &y)| {
-            let (bx, by) = (F::basis(x), F::basis(y));
-            let mut v = [0i128; K];
-            for (p, &ex) in bx.iter().enumerate() {
-                for (q, &ey) in by.iter().enumerate() {
-                    v[p * M + q] = dd_fix(ex * ey);
-                }
+        .map(|(bx, &y)| {
+            let mut v = [0i128; L];
+            for (p, &e) in bx.iter().enumerate() {
+                v[p] = dd_fix(e);
+                v[M + p] = dd_fix(e * Dd::from(y));
             }
             v
         })
         .collect();
     // Same tree footprint as the L2-star sweep's.
-    let acc = dominance_sums(&slot, &last, &vals, (SLOT_BLOCK * 2 / K).max(64));
+    let acc = dominance_sums(&slot, &last, &tree_vals, (SLOT_BLOCK * 2 / L).max(64));
     let mut tot = [0i128; K];
     let mut pairs = DdSum::new();
     for (pos, (&x, &y)) in xs.iter().zip(&ys).enumerate() {
         let a = F::coeffs(x, 1.0);
-        let (bp, bm) = (F::coeffs(y, 1.0), F::coeffs(y, -1.0));
+        let b = F::coeffs(y, -1.0);
         let mut inner = Dd::ZERO;
         for (p, &ap) in a.iter().enumerate() {
             let mut u = Dd::ZERO;
-            for q in 0..M {
-                let le = acc[pos][p * M + q];
-                let gt = tot[p * M + q] - le;
-                u += bp[q] * from_fix(le) + bm[q] * from_fix(gt);
+            for (q, &bq) in b.iter().enumerate() {
+                u += bq * from_fix(tot[p * M + q]);
             }
+            let (pp, qp) = (from_fix(acc[pos][p]), from_fix(acc[pos][M + p]));
+            u -= (pp * Dd::from(y) - qp).scale(2.0 * F::SLOPE);
             inner += ap * u;
         }
         pairs.add_dd(inner.scale(2.0) + diagonal_term(&[x, y], kind));
-        for (t, v) in tot.iter_mut().zip(&vals[pos]) {
-            *t += v;
+        let by = F::basis(y);
+        for (p, &ex) in bases[pos].iter().enumerate() {
+            for (q, &ey) in by.iter().enumerate() {
+                tot[p * M + q] += dd_fix(ex * ey);
+            }
         }
     }
     pairs.value()
@@ -1379,8 +1401,8 @@ mod tests {
 
     #[test]
     fn poly_sweeps_match_double_sum() {
-        // 2000 points: several blocks of the moment trees (1820 and 1024 slots).
-        for (n, seed) in [(1, 1), (2, 2), (13, 3), (300, 4), (2000, 5)] {
+        // 3000 points: several blocks of the moment trees (2730 and 2048 slots).
+        for (n, seed) in [(1, 1), (2, 2), (13, 3), (300, 4), (3000, 5)] {
             let p = if n < 5 {
                 lcg_points(n, 2, seed)
             } else {
@@ -1388,9 +1410,9 @@ mod tests {
             };
             for kind in [L2Kind::Centered, L2Kind::WrapAround, L2Kind::Mixture] {
                 let fast = match kind {
-                    L2Kind::Centered => poly_sweep_2d::<CenteredS, 3, 9>(&p, kind, false),
-                    L2Kind::Mixture => poly_sweep_2d::<MixtureS, 4, 16>(&p, kind, false),
-                    _ => poly_sweep_2d::<WrapS, 3, 9>(&p, kind, false),
+                    L2Kind::Centered => poly_sweep_2d::<CenteredS, 3, 9, 6>(&p, kind, false),
+                    L2Kind::Mixture => poly_sweep_2d::<MixtureS, 4, 16, 8>(&p, kind, false),
+                    _ => poly_sweep_2d::<WrapS, 3, 9, 6>(&p, kind, false),
                 };
                 let slow = double_sum(&p, kind, false);
                 let rel = ((fast - slow) / slow).abs().to_f64();
@@ -1414,6 +1436,14 @@ mod tests {
                         .zip(F::basis(b))
                         .fold(Dd::ZERO, |acc, (&c, e)| acc + c * e);
                     assert_relative_eq!(v.to_f64(), q(a, b), max_relative = 1e-15);
+                    // The sign enters only through -c s (a - b).
+                    let w: Dd = F::coeffs(a, 1.0)
+                        .iter()
+                        .zip(F::coeffs(a, -1.0))
+                        .zip(F::basis(b))
+                        .fold(Dd::ZERO, |acc, ((&c, d), e)| acc + (c - d) * e);
+                    let want = -2.0 * F::SLOPE * (a - b);
+                    assert!((w.to_f64() - want).abs() < 1e-15, "{a} {b}");
                 }
             }
         }
@@ -1476,6 +1506,33 @@ mod tests {
                 assert_eq!(acc[i], [c, s], "block {block}, position {i}");
             }
         }
+    }
+
+    #[test]
+    fn from_fix_matches_the_i128_cast() {
+        let mut s = 12345u64;
+        for k in 0..2000 {
+            s = s
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            // magnitudes from 2^0 to 2^125, both signs
+            let q =
+                ((u128::from(s) << 64 | u128::from(s.rotate_left(17))) >> (k % 125 + 3)) as i128;
+            for q in [q, -q] {
+                let hi = q as f64;
+                let lo = (q - hi as i128) as f64;
+                let want = Dd::new(hi, lo).scale(2f64.powi(-FIX_BITS));
+                let got = from_fix(q);
+                let err = (got - want).abs().to_f64();
+                assert!(
+                    err <= want.abs().to_f64() * 1e-31,
+                    "{q}: {got:?} vs {want:?}"
+                );
+            }
+        }
+        assert_eq!(from_fix(0), Dd::ZERO);
+        assert_eq!(from_fix(1i128 << 100), Dd::ONE);
+        assert_eq!(from_fix(-(3i128 << 99)), Dd::from(-1.5));
     }
 
     #[test]
