@@ -664,9 +664,11 @@ fn from_fix(q: i128) -> Dd {
     // Exact: below 2^43.
     let mid = hr as f64 * P32 + ((l >> 32) as i64) as f64;
     let low = ((l & 0xffff_ffff) as i64) as f64;
-    Dd::new(hf * P64, mid * P32)
-        .add_f64(low)
-        .scale(2f64.powi(-FIX_BITS))
+    // Scaling by 2^-100 is exact, so it is folded into the pieces.
+    const S64: f64 = 1.0 / (1u128 << (FIX_BITS - 64)) as f64;
+    const S32: f64 = 1.0 / (1u128 << (FIX_BITS - 32)) as f64;
+    const S0: f64 = S32 / P32;
+    Dd::new(hf * S64, mid * S32).add_f64(low * S0)
 }
 
 /// Integer Fenwick tree over ranks, `K` values per node.
