@@ -654,7 +654,6 @@ fn to_fix(x: f64) -> i128 {
 /// instructions (an `i128`-to-float cast is a slow library call).
 fn from_fix(q: i128) -> Dd {
     const P32: f64 = 4294967296.0;
-    const P64: f64 = P32 * P32;
     let h = (q >> 64) as i64;
     let l = q as u64;
     let hf = h as f64;
@@ -984,8 +983,12 @@ fn dd_fix(v: Dd) -> i128 {
 /// For `j` before `i` in `x` order `|x_i - x_j| = x_i - x_j`; the `y` factor
 /// with `s = -1` is right for `y_j >= y_i`, and for `y_j <= y_i` (ties
 /// either way) the `s = +1` factor is that minus `2 c (y_i - y_j)`. So
-/// `sum_{j before i} q = sum_pq A_p(x_i, +1) B_q(y_i, -1) T_pq
-///  - 2 c sum_p A_p(x_i, +1) (y_i P_p - Q_p)`
+///
+/// ```text
+/// sum_{j before i} q = sum_pq A_p(x_i, +1) B_q(y_i, -1) T_pq
+///                      - 2 c sum_p A_p(x_i, +1) (y_i P_p - Q_p)
+/// ```
+///
 /// with `T_pq = sum e_p(x_j) e_q(y_j)` over all `j` before `i` (a running
 /// total) and `P_p = sum e_p(x_j)`, `Q_p = sum e_p(x_j) y_j` over those with
 /// `y_j <= y_i` (from the tree). The moments are fixed-point integers (exact
