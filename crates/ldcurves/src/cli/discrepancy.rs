@@ -20,7 +20,7 @@
 
 use super::CliError;
 use ldc_core::Par;
-use ldc_discrepancy::star::{star_discrepancy_set, StarError, StarMethod, StarOptions, StarReport};
+use ldc_discrepancy::star::{star_discrepancy_set, StarMethod, StarOptions, StarReport};
 use ldc_discrepancy::{
     curve_discrepancy, ergodic_points, ergodic_polyline, l2_discrepancy, CurveMeasure,
     CurveOptions, DiscrepancyError, ErgodicParams, L2Kind, PointSet, Polyline,
@@ -101,7 +101,7 @@ pub struct DiscrepancyArgs {
     /// The discrepancy to compute.
     #[arg(long, value_enum)]
     pub measure: Measure,
-    /// Requested gap `upper - lower` of certified bounds (curves other than 2D star).
+    /// Requested gap `upper - lower` of certified bounds (curves in d >= 3; 2D curves are exact).
     #[arg(long, default_value_t = 1e-4)]
     pub gap: f64,
     /// Threads (1 = sequential; default: all cores).
@@ -273,11 +273,11 @@ fn star_points(p: &PointSet, par: Par, args: &DiscrepancyArgs) -> Result<StarRep
         seed: args.seed,
     };
     star_discrepancy_set(p, &opts).map_err(|e| match e {
-        StarError::BudgetExceeded { .. } => CliError::failure(format!(
+        DiscrepancyError::TimeBudgetExceeded { .. } => CliError::failure(format!(
             "{e} (raise --budget, or use --method bounds or auto)"
         )),
-        StarError::Par(_) | StarError::Internal(_) => CliError::failure(e.to_string()),
-        _ => CliError::usage(e.to_string()),
+        DiscrepancyError::Internal(_) => CliError::failure(e.to_string()),
+        e => lib_err(e),
     })
 }
 
@@ -561,8 +561,20 @@ mod tests {
             field(&o, "lower").parse().unwrap(),
             field(&o, "upper").parse().unwrap(),
         );
-        assert!(lo <= hi && hi - lo <= 0.01);
-        assert_eq!(field(&o, "exact"), "false");
+        // 2D curves: the extreme discrepancy is exact too
+        assert_eq!(field(&o, "exact"), "true");
+        assert!((hi - lo).abs() <= 0.0);
+        let want = ldc_discrepancy::curve_extreme_exact_2d(
+            &{
+                let mut p = ldc_discrepancy::Polyline::new(2).unwrap();
+                p.push(&[0.0, 0.0], &[1.0, 1.0], 0).unwrap();
+                p.push(&[0.0, 0.3], &[1.0, 0.3], 2).unwrap();
+                p
+            },
+            ldc_discrepancy::CurveOptions::default(),
+        )
+        .unwrap();
+        assert!((hi - want.upper).abs() < 1e-15, "{hi} vs {want:?}");
     }
 
     #[test]
