@@ -112,7 +112,14 @@ pub fn l2_discrepancy(
     l2_discrepancy_with(points, kind, par, L2Method::Auto)
 }
 
+/// Largest point count (exclusive) of the exact fixed-point sweeps.
+const MAX_SWEEP_POINTS: usize = 1 << 26;
+
 /// [`l2_discrepancy`] with an explicit algorithm.
+///
+/// Errors with [`DiscrepancyError::InvalidParameter`] when a sweep
+/// (`L2Method::Auto` in 2D, and for L2-star in 3D) would get `2^26` points
+/// or more.
 pub fn l2_discrepancy_with(
     points: &PointSet,
     kind: L2Kind,
@@ -123,6 +130,15 @@ pub fn l2_discrepancy_with(
     let auto = method == L2Method::Auto;
     let fast = auto && kind == L2Kind::L2Star && (d == 2 || d == 3);
     let sweep = auto && kind != L2Kind::L2Star && d == 2;
+    // The sweeps sum fixed-point integers (scale 2^100) in i128: exact up to
+    // 2^26 points. (The O(n^2 d) double sum would need days there.)
+    if (fast || sweep) && points.n() >= MAX_SWEEP_POINTS {
+        return Err(DiscrepancyError::InvalidParameter {
+            name: "number of points",
+            value: points.n().to_string(),
+            valid: "below 2^26 (67108864) for the exact 2D/3D sweeps",
+        });
+    }
     let squared_dd = par.install(|| {
         let parallel = par.is_parallel();
         if sweep {
