@@ -282,33 +282,65 @@ proptest! {
 
 }
 
-proptest! {
-    // exact extreme values: a handful of cases (each is several exact solves;
-    // about 10 s per case at the test profile's opt-level)
-    #![proptest_config(ProptestConfig::with_cases(3))]
+/// Seeds of the exact extreme cases.
+const EXTREME_SEEDS: [u64; 8] = [1, 2, 3, 4, 5, 6, 7, 8];
 
-    #[test]
-    fn extreme_at_least_star(v in arb_vertices(2)) {
-        let c = Polyline::from_vertices(&PointSet::new(v.clone(), 2).unwrap());
-        prop_assume!(c.is_ok());
-        let c = c.unwrap();
+/// Vertices like [`arb_vertices`] from a fixed seed (the exact extreme
+/// solve can take minutes on unlucky nearly axis-parallel inputs, so the
+/// cases here are fixed rather than drawn anew on every run).
+fn seeded_vertices(seed: u64, d: usize) -> Vec<f64> {
+    let mut s = seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1;
+    let mut next = || {
+        s ^= s << 13;
+        s ^= s >> 7;
+        s ^= s << 17;
+        (s >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let n = (3 + (next() * 4.0) as usize) * d;
+    let mut v: Vec<f64> = (0..n).map(|_| next()).collect();
+    for x in v.iter_mut().step_by(3) {
+        *x = (*x * 4.0).round() / 4.0;
+    }
+    v
+}
+
+#[test]
+fn extreme_at_least_star() {
+    for seed in EXTREME_SEEDS {
+        let v = seeded_vertices(seed, 2);
+        let Ok(c) = Polyline::from_vertices(&PointSet::new(v.clone(), 2).unwrap()) else {
+            continue;
+        };
         let e = curve_star_exact_2d(&c, Par::Seq).unwrap();
-        let x = curve_discrepancy(&c, CurveMeasure::Extreme, opts(1e-2, Par::threads_n(2))).unwrap();
-        prop_assert!(x.lower <= x.upper && x.upper - x.lower <= 1e-2);
+        let x =
+            curve_discrepancy(&c, CurveMeasure::Extreme, opts(1e-2, Par::threads_n(2))).unwrap();
+        assert!(
+            x.lower <= x.upper && x.upper - x.lower <= 1e-2,
+            "seed {seed}"
+        );
         // every anchored box is a box
-        prop_assert!(x.exact);
-        prop_assert!(x.upper >= e - 1e-12);
-        prop_assert!(x.upper <= 1.0 + 1e-12);
+        assert!(x.exact, "seed {seed}");
+        assert!(x.upper >= e - 1e-12, "seed {seed}");
+        assert!(x.upper <= 1.0 + 1e-12, "seed {seed}");
         // brute force never exceeds the exact value
-        prop_assert!(grid_lower_extreme_2d(&c, 8) <= x.upper + 1e-12);
+        assert!(
+            grid_lower_extreme_2d(&c, 8) <= x.upper + 1e-12,
+            "seed {seed}"
+        );
         // the certified bounds bracket it
         let b = curve_bounds(&c, CurveMeasure::Extreme, opts(1e-2, Par::Seq)).unwrap();
-        prop_assert!(b.lower <= x.upper + 1e-12 && x.upper <= b.upper + 1e-12, "{:?} {:?}", b, x);
+        assert!(
+            b.lower <= x.upper + 1e-12 && x.upper <= b.upper + 1e-12,
+            "seed {seed}: {b:?} {x:?}"
+        );
         // the extreme discrepancy does not change under reflections of an axis
         for k in 0..2 {
             let r = Polyline::from_vertices(&PointSet::new(reflect(&v, 2, k), 2).unwrap()).unwrap();
             let y = curve_extreme_exact_2d(&r, opts(1e-2, Par::Seq)).unwrap();
-            prop_assert!((y.upper - x.upper).abs() < 1e-12, "axis {}: {:?} vs {:?}", k, y, x);
+            assert!(
+                (y.upper - x.upper).abs() < 1e-12,
+                "seed {seed} axis {k}: {y:?} vs {x:?}"
+            );
         }
     }
 }
