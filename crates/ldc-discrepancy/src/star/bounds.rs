@@ -30,7 +30,7 @@
 //! against the lower bound of its batch. Batches, tasks and merges do not
 //! depend on the thread count, so neither does the result.
 
-use super::exact::make_box;
+use super::exact::{make_box, programme, Rows};
 use super::heuristic::{self, HeuristicOptions};
 use super::input::{volume, Pts};
 use super::BoxKind;
@@ -143,8 +143,8 @@ struct Scratch {
     /// How many of axis `i`'s points the best entry takes.
     take_small: Vec<u32>,
     take_big: Vec<u32>,
-    small2: Vec<f64>,
-    big2: Vec<f64>,
+    /// Rows of the bound-only programme ([`programme`]).
+    rows: Rows,
 }
 
 /// The programme's bound of a cell.
@@ -383,71 +383,19 @@ impl Ctx<'_> {
                 multi += 1;
             }
         }
-        let mut total = 0;
         for v in s.above.iter_mut() {
             v.sort_unstable_by(f64::total_cmp);
-            total += v.len();
         }
-        // rolling rows (no choices kept: vectorises); small2/big2 reuse the
-        // choice buffers' allocation through separate vectors
-        let (small, big) = (&mut s.small, &mut s.big);
-        let (small2, big2) = (&mut s.small2, &mut s.big2);
-        for v in [&mut *small, &mut *small2] {
-            v.clear();
-            v.resize(total + 1, f64::INFINITY);
-        }
-        for v in [&mut *big, &mut *big2] {
-            v.clear();
-            v.resize(total + 1, f64::NEG_INFINITY);
-        }
-        let c0 = &s.above[0];
-        small[0] = c.a[0];
-        for (j, &x) in c0.iter().enumerate() {
-            small[j + 1] = x;
-            big[j] = x;
-        }
-        big[c0.len()] = c.b[0];
-        let mut maxp = c0.len();
-        for i in 1..d {
-            let ci = &s.above[i];
-            for j in 0..=maxp + ci.len() {
-                small2[j] = f64::INFINITY;
-                big2[j] = f64::NEG_INFINITY;
-            }
-            let ai = c.a[i];
-            for j in 0..=maxp {
-                small2[j] = small[j] * ai;
-            }
-            let (bp, sp) = (&big[..=maxp], &small[..=maxp]);
-            for (t, &x) in ci.iter().enumerate() {
-                for (o, &v) in big2[t..=t + maxp].iter_mut().zip(bp) {
-                    *o = o.max(v * x);
-                }
-                for (o, &v) in small2[t + 1..=t + 1 + maxp].iter_mut().zip(sp) {
-                    *o = o.min(v * x);
-                }
-            }
-            let (add, bi) = (ci.len(), c.b[i]);
-            for q in 0..=maxp {
-                let v = big[q] * bi;
-                if v > big2[q + add] {
-                    big2[q + add] = v;
-                }
-            }
-            maxp += add;
-            std::mem::swap(small, small2);
-            std::mem::swap(big, big2);
-        }
+        let maxp = programme(&s.above, &c.a, &c.b, &mut s.rows);
         let open_ok = c.a.iter().all(|&x| x < 1.0);
-        let last = 0;
         let mut best = (f64::NEG_INFINITY, (BoxKind::Closed, 0));
         for j in 0..=maxp {
-            let closed = (c.base + multi + j) as f64 / nf - s.small[last + j];
+            let closed = (c.base + multi + j) as f64 / nf - s.rows.small[j];
             if closed > best.0 {
                 best = (closed, (BoxKind::Closed, j));
             }
             if open_ok {
-                let open = s.big[last + j] - (c.base + j) as f64 / nf;
+                let open = s.rows.big[j] - (c.base + j) as f64 / nf;
                 if open > best.0 {
                     best = (open, (BoxKind::Open, j));
                 }

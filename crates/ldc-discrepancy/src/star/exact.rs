@@ -144,10 +144,84 @@ struct Local {
 #[derive(Default)]
 struct CellScratch {
     coords: Vec<Vec<f64>>,
-    small: Vec<f64>,
-    big: Vec<f64>,
+    rows: Rows,
+}
+
+/// The rows of [`programme`]: after it, `small[j]` is the smallest volume of
+/// a corner in the cell holding `j` more points in the closed box, `big[j]`
+/// the biggest volume holding `j` more points in the open box.
+#[derive(Default)]
+pub(crate) struct Rows {
+    pub(crate) small: Vec<f64>,
+    pub(crate) big: Vec<f64>,
     small2: Vec<f64>,
     big2: Vec<f64>,
+}
+
+/// DEM's cell programme in rolling rows (no choices kept, so it
+/// vectorises): over the cell `[lower, upper]` whose inner points lie above
+/// `lower` on one axis only, `coords[k]` holding their sorted coordinates on
+/// axis `k`. Fills `rows` for counts `0..=total` and returns `total`.
+pub(crate) fn programme(
+    coords: &[Vec<f64>],
+    lower: &[f64],
+    upper: &[f64],
+    rows: &mut Rows,
+) -> usize {
+    let d = coords.len();
+    let total: usize = coords.iter().map(Vec::len).sum();
+    let Rows {
+        small,
+        big,
+        small2,
+        big2,
+    } = rows;
+    for v in [&mut *small, &mut *small2] {
+        v.clear();
+        v.resize(total + 1, f64::INFINITY);
+    }
+    for v in [&mut *big, &mut *big2] {
+        v.clear();
+        v.resize(total + 1, f64::NEG_INFINITY);
+    }
+    let c0 = &coords[0];
+    small[0] = lower[0];
+    for (j, &c) in c0.iter().enumerate() {
+        small[j + 1] = c;
+        big[j] = c;
+    }
+    big[c0.len()] = upper[0];
+    let mut maxp = c0.len();
+    for i in 1..d {
+        let ci = &coords[i];
+        for j in 0..=maxp + ci.len() {
+            small2[j] = f64::INFINITY;
+            big2[j] = f64::NEG_INFINITY;
+        }
+        for j in 0..=maxp {
+            small2[j] = small[j] * lower[i];
+        }
+        let (bigp, smallp) = (&big[..=maxp], &small[..=maxp]);
+        for (j, &c) in ci.iter().enumerate() {
+            for (o, &b) in big2[j..=j + maxp].iter_mut().zip(bigp) {
+                *o = o.max(b * c);
+            }
+            for (o, &v) in small2[j + 1..=j + 1 + maxp].iter_mut().zip(smallp) {
+                *o = o.min(v * c);
+            }
+        }
+        let add = ci.len();
+        for k in 0..=maxp {
+            let b = big[k] * upper[i];
+            if b > big2[k + add] {
+                big2[k + add] = b;
+            }
+        }
+        maxp += add;
+        std::mem::swap(small, small2);
+        std::mem::swap(big, big2);
+    }
+    maxp
 }
 
 struct Dem<'a> {
@@ -343,56 +417,8 @@ impl Dem<'_> {
         for c in s.coords.iter_mut() {
             c.sort_unstable_by(f64::total_cmp);
         }
-        let total: usize = s.coords.iter().map(Vec::len).sum();
-        // small[j]: smallest volume over axes 0..=i of a corner holding j
-        // more points in the closed box; big[j]: biggest volume holding j
-        // more points in the open box.
-        let (small, big, small2, big2) = (&mut s.small, &mut s.big, &mut s.small2, &mut s.big2);
-        for v in [&mut *small, &mut *small2] {
-            v.clear();
-            v.resize(total + 1, f64::INFINITY);
-        }
-        for v in [&mut *big, &mut *big2] {
-            v.clear();
-            v.resize(total + 1, f64::NEG_INFINITY);
-        }
-        let c0 = &s.coords[0];
-        small[0] = lower[0];
-        for (j, &c) in c0.iter().enumerate() {
-            small[j + 1] = c;
-            big[j] = c;
-        }
-        big[c0.len()] = upper[0];
-        let mut maxp = c0.len();
-        for i in 1..d {
-            let ci = &s.coords[i];
-            for j in 0..=maxp + ci.len() {
-                small2[j] = f64::INFINITY;
-                big2[j] = f64::NEG_INFINITY;
-            }
-            for j in 0..=maxp {
-                small2[j] = small[j] * lower[i];
-            }
-            let (bigp, smallp) = (&big[..=maxp], &small[..=maxp]);
-            for (j, &c) in ci.iter().enumerate() {
-                for (o, &b) in big2[j..=j + maxp].iter_mut().zip(bigp) {
-                    *o = o.max(b * c);
-                }
-                for (o, &v) in small2[j + 1..=j + 1 + maxp].iter_mut().zip(smallp) {
-                    *o = o.min(v * c);
-                }
-            }
-            let add = ci.len();
-            for k in 0..=maxp {
-                let b = big[k] * upper[i];
-                if b > big2[k + add] {
-                    big2[k + add] = b;
-                }
-            }
-            maxp += add;
-            std::mem::swap(small, small2);
-            std::mem::swap(big, big2);
-        }
+        let maxp = programme(&s.coords, lower, upper, &mut s.rows);
+        let (small, big) = (&s.rows.small, &s.rows.big);
         let mut best = f64::NEG_INFINITY;
         for j in 0..=maxp {
             let cnt = (rem + j) as f64 / nf;
