@@ -393,6 +393,9 @@ impl<'a> Model<'a> {
     /// and whether the cell was solved exactly (then `upper` is that value).
     fn eval(&self, cell: &mut Cell, exact: bool, lower: f64) -> (f64, bool) {
         let m = self.m;
+        if m <= MAXV {
+            return self.eval_vertices(cell, exact, lower);
+        }
         let parent = std::mem::take(&mut cell.kinked);
         let mut keep = Vec::with_capacity(parent.len());
         let (mut kmin, mut kmax) = (0.0f64, 0.0f64);
@@ -515,6 +518,196 @@ impl<'a> Model<'a> {
             }
             (attained, false)
         }
+    }
+
+    /// Vertex bounds of one kinked term on a cell (module docs, "vertex
+    /// bounds"): adds the signed exact values `+-S/L` at the cell's
+    /// vertices to `ex`, and signed values of multilinear functions bounding
+    /// the term from above and below on the whole cell to `up` and `lo`.
+    #[allow(clippy::needless_range_loop)]
+    fn kinked_vertices(
+        &self,
+        t: u32,
+        iv: &[Iv],
+        up: &mut [f64],
+        lo: &mut [f64],
+        ex: &mut [f64],
+        scratch: &mut Scratch,
+    ) {
+        let (s, corner) = self.split_term(t);
+        let p = self.curve.start(s);
+        let dir = &self.dir[s * self.d..(s + 1) * self.d];
+        let nv = 1usize << self.m;
+        let sign = self.sign(corner);
+        let w = self.inv_l * self.curve.segment_length(s);
+        // candidates: (bit of the vertex index, value at lo, value at hi)
+        let mut hc = [(0usize, 0.0f64, 0.0f64); MAXV];
+        let mut lc = [(0usize, 0.0f64, 0.0f64); MAXV];
+        let (mut nh, mut nl) = (0usize, 0usize);
+        // vertices where a step fails: a mask on the bit of its parameter
+        let mut step_fail_lo = 0usize;
+        for k in 0..self.d {
+            let j = self.param(k, corner);
+            let v = iv[j];
+            let dk = dir[k];
+            if dk == 0.0 {
+                // the term is not zero, so the step holds at `hi`
+                if !incl(p[k], v.lo) {
+                    step_fail_lo |= 1 << j;
+                }
+                continue;
+            }
+            let c = (j, (v.lo.x - p[k]) / dk, (v.hi.x - p[k]) / dk);
+            if dk > 0.0 {
+                hc[nh] = c;
+                nh += 1;
+            } else {
+                lc[nl] = c;
+                nl += 1;
+            }
+        }
+        let cand = |c: &(usize, f64, f64), v: usize| if (v >> c.0) & 1 == 1 { c.2 } else { c.1 };
+        // g = t_hi - t_lo (concave) and the exact values at the vertices
+        let Scratch { g, f, ub, lb } = scratch;
+        let mut gmin = f64::INFINITY;
+        for v in 0..nv {
+            let mut th = 1.0f64;
+            for c in &hc[..nh] {
+                th = th.min(cand(c, v));
+            }
+            let mut tl = 0.0f64;
+            for c in &lc[..nl] {
+                tl = tl.max(cand(c, v));
+            }
+            g[v] = w * (th - tl);
+            gmin = gmin.min(g[v]);
+            // a failing step at `lo` fails at the vertices taking `lo` there
+            let ok = (!v) & step_fail_lo == 0;
+            f[v] = if ok { g[v].max(0.0) } else { 0.0 };
+        }
+        // upper: the constant S(hi) (monotonicity), or max(P, 0) for an
+        // affine P = w (u_a - w_b) >= g (one candidate of each side, or the
+        // constants 1 and 0): max(P, 0) is convex, below the multilinear
+        // interpolant of its vertex values. Take the least vertex sum.
+        let fhi = f[nv - 1];
+        let mut best = fhi * nv as f64;
+        let mut best_pair: Option<(usize, usize)> = None;
+        for a in 0..=nh {
+            for b in 0..=nl {
+                let mut sum = 0.0;
+                for v in 0..nv {
+                    let ua = if a < nh { cand(&hc[a], v) } else { 1.0 };
+                    let wb = if b < nl { cand(&lc[b], v) } else { 0.0 };
+                    sum += (w * (ua - wb)).max(0.0);
+                }
+                if sum < best {
+                    best = sum;
+                    best_pair = Some((a, b));
+                }
+            }
+        }
+        match best_pair {
+            None => ub[..nv].fill(fhi),
+            Some((a, b)) => {
+                for v in 0..nv {
+                    let ua = if a < nh { cand(&hc[a], v) } else { 1.0 };
+                    let wb = if b < nl { cand(&lc[b], v) } else { 0.0 };
+                    // at least the exact value (rounding of the two forms)
+                    ub[v] = (w * (ua - wb)).max(0.0).max(f[v]);
+                }
+            }
+        }
+        // lower: exact vertex values when the term is concave on the cell
+        // (no failing step, g >= 0 at every vertex hence everywhere); else
+        // the multilinear interpolant of g (g concave, S >= g) or the
+        // constant S(lo), whichever has the larger vertex sum.
+        if step_fail_lo == 0 && gmin >= 0.0 {
+            lb[..nv].copy_from_slice(&f[..nv]);
+        } else {
+            let flo = f[0];
+            let gsum: f64 = g[..nv].iter().sum();
+            if step_fail_lo == 0 && gsum > flo * nv as f64 {
+                for v in 0..nv {
+                    lb[v] = g[v].min(f[v]);
+                }
+            } else {
+                lb[..nv].fill(flo);
+            }
+        }
+        let (uu, ll) = if sign > 0.0 { (&*ub, &*lb) } else { (&*lb, &*ub) };
+        for v in 0..nv {
+            up[v] += sign * uu[v];
+            lo[v] += sign * ll[v];
+            ex[v] += sign * f[v];
+        }
+    }
+
+    /// [`Self::eval`] with vertex bounds of the kinked terms (`m <= MAXV`).
+    fn eval_vertices(&self, cell: &mut Cell, exact: bool, lower: f64) -> (f64, bool) {
+        let m = self.m;
+        let nv = 1usize << m;
+        let parent = std::mem::take(&mut cell.kinked);
+        let mut keep = Vec::with_capacity(parent.len());
+        let mut oblique = true;
+        let mut up = [0.0f64; 1 << MAXV];
+        let mut lo = [0.0f64; 1 << MAXV];
+        let mut ex = [0.0f64; 1 << MAXV];
+        let mut scratch = Scratch {
+            g: [0.0; 1 << MAXV],
+            f: [0.0; 1 << MAXV],
+            ub: [0.0; 1 << MAXV],
+            lb: [0.0; 1 << MAXV],
+        };
+        for t in parent {
+            match self.classify(t, &cell.iv) {
+                Class::Zero => {}
+                Class::Linear { c, a, b } => {
+                    cell.c0.add(c);
+                    if a.0 != NONE {
+                        cell.g[a.0] += a.1;
+                    }
+                    if b.0 != NONE {
+                        cell.g[b.0] += b.1;
+                    }
+                }
+                Class::Kinked { oblique: ob } => {
+                    oblique &= ob;
+                    self.kinked_vertices(t, &cell.iv, &mut up, &mut lo, &mut ex, &mut scratch);
+                    keep.push(t);
+                }
+            }
+        }
+        cell.kinked = keep;
+        let c0 = cell.c0.value().to_f64();
+        let mut zx = [0.0f64; MAXV];
+        let (mut umax, mut lmin) = (f64::NEG_INFINITY, f64::INFINITY);
+        let mut attained = 0.0f64;
+        for v in 0..nv {
+            for (i, z) in zx[..m].iter_mut().enumerate() {
+                *z = if (v >> i) & 1 == 1 {
+                    cell.iv[i].hi.x
+                } else {
+                    cell.iv[i].lo.x
+                };
+            }
+            let base = c0 + cell.g.iter().zip(&zx[..m]).map(|(g, z)| g * z).sum::<f64>()
+                - self.vol(&zx[..m]);
+            umax = umax.max(base + up[v]);
+            lmin = lmin.min(base + lo[v]);
+            attained = attained.max((base + ex[v]).abs());
+        }
+        cell.upper = umax.max(-lmin).max(attained);
+        let tiny = cell.iv.iter().all(|v| v.width() < 1e-12);
+        if exact
+            && oblique
+            && (cell.kinked.len() <= EXACT_TERMS || tiny)
+            && cell.upper > lower + EXACT_TOL
+        {
+            let v = self.solve_cell(cell).max(attained);
+            cell.upper = v;
+            return (v, true);
+        }
+        (attained, false)
     }
 
     /// Split a cell: at a step lying in its boundary, else along its widest
@@ -777,6 +970,17 @@ impl<'a> Model<'a> {
         best
     }
 }
+
+/// Per-vertex work arrays of [`Model::kinked_vertices`].
+struct Scratch {
+    g: [f64; 1 << MAXV],
+    f: [f64; 1 << MAXV],
+    ub: [f64; 1 << MAXV],
+    lb: [f64; 1 << MAXV],
+}
+
+/// Most parameters of the vertex bounds (`2^MAXV` vertices per cell).
+const MAXV: usize = 6;
 
 /// Most parameters of the exact mode (2D extreme).
 const MAXM: usize = 4;
