@@ -210,7 +210,12 @@ impl<'a> Model<'a> {
         self.sign(corner) * self.inv_l * self.curve.segment_length(s) * (thi - tlo).max(0.0)
     }
 
-    fn classify(&self, t: u32, iv: &[Iv]) -> Class {
+    /// Classify a term on a cell; when `out.record`, also leave its
+    /// candidates there (for [`Self::kinked_vertices`]).
+    fn classify(&self, t: u32, iv: &[Iv], out: &mut Cands) -> Class {
+        out.nh = 0;
+        out.nl = 0;
+        out.step_fail_lo = 0;
         let (s, corner) = self.split_term(t);
         let p = self.curve.start(s);
         let q = self.curve.end(s);
@@ -233,6 +238,7 @@ impl<'a> Model<'a> {
                 }
                 if !incl(p[k], lo) {
                     step_kink = true;
+                    out.step_fail_lo |= 1 << (j & 63);
                 }
                 continue;
             }
@@ -241,6 +247,15 @@ impl<'a> Model<'a> {
             }
             let a = (lo.x - p[k]) / dk;
             let b = (hi.x - p[k]) / dk;
+            if out.record {
+                if dk > 0.0 {
+                    out.hc[out.nh] = (j, a, b);
+                    out.nh += 1;
+                } else {
+                    out.lc[out.nl] = (j, a, b);
+                    out.nl += 1;
+                }
+            }
             if dk > 0.0 {
                 // range [a, b]
                 if b <= hmax {
@@ -393,8 +408,14 @@ impl<'a> Model<'a> {
     /// and whether the cell was solved exactly (then `upper` is that value).
     fn eval(&self, cell: &mut Cell, exact: bool, lower: f64) -> (f64, bool) {
         let m = self.m;
-        if m <= MAXV {
-            return self.eval_vertices(cell, exact, lower);
+        match m {
+            1 => return self.eval_vertices::<2>(cell, exact, lower),
+            2 => return self.eval_vertices::<4>(cell, exact, lower),
+            3 => return self.eval_vertices::<8>(cell, exact, lower),
+            4 => return self.eval_vertices::<16>(cell, exact, lower),
+            5 => return self.eval_vertices::<32>(cell, exact, lower),
+            6 => return self.eval_vertices::<64>(cell, exact, lower),
+            _ => {}
         }
         let parent = std::mem::take(&mut cell.kinked);
         let mut keep = Vec::with_capacity(parent.len());
@@ -406,8 +427,16 @@ impl<'a> Model<'a> {
         let (mut slack_plus, mut slack_minus) = (0.0f64, 0.0f64);
         let lo: Vec<Ext> = cell.iv.iter().map(|v| v.lo).collect();
         let hi: Vec<Ext> = cell.iv.iter().map(|v| v.hi).collect();
+        let mut cands = Cands {
+            record: false,
+            hc: [(0, 0.0, 0.0); MAXV],
+            lc: [(0, 0.0, 0.0); MAXV],
+            nh: 0,
+            nl: 0,
+            step_fail_lo: 0,
+        };
         for t in parent {
-            match self.classify(t, &cell.iv) {
+            match self.classify(t, &cell.iv, &mut cands) {
                 Class::Zero => {}
                 Class::Linear { c, a, b } => {
                     cell.c0.add(c);
@@ -525,50 +554,28 @@ impl<'a> Model<'a> {
     /// vertices to `ex`, and signed values of multilinear functions bounding
     /// the term from above and below on the whole cell to `up` and `lo`.
     #[allow(clippy::needless_range_loop)]
-    fn kinked_vertices(
+    fn kinked_vertices<const NV: usize>(
         &self,
         t: u32,
-        iv: &[Iv],
-        up: &mut [f64],
-        lo: &mut [f64],
-        ex: &mut [f64],
-        scratch: &mut Scratch,
+        cands: &Cands,
+        up: &mut [f64; NV],
+        lo: &mut [f64; NV],
+        ex: &mut [f64; NV],
     ) {
         let (s, corner) = self.split_term(t);
-        let p = self.curve.start(s);
-        let dir = &self.dir[s * self.d..(s + 1) * self.d];
-        let nv = 1usize << self.m;
+        let nv = NV;
         let sign = self.sign(corner);
         let w = self.inv_l * self.curve.segment_length(s);
-        // candidates: (bit of the vertex index, value at lo, value at hi)
-        let mut hc = [(0usize, 0.0f64, 0.0f64); MAXV];
-        let mut lc = [(0usize, 0.0f64, 0.0f64); MAXV];
-        let (mut nh, mut nl) = (0usize, 0usize);
+        let (hc, nh) = (&cands.hc, cands.nh);
+        let (lc, nl) = (&cands.lc, cands.nl);
         // vertices where a step fails: a mask on the bit of its parameter
-        let mut step_fail_lo = 0usize;
-        for k in 0..self.d {
-            let j = self.param(k, corner);
-            let v = iv[j];
-            let dk = dir[k];
-            if dk == 0.0 {
-                // the term is not zero, so the step holds at `hi`
-                if !incl(p[k], v.lo) {
-                    step_fail_lo |= 1 << j;
-                }
-                continue;
-            }
-            let c = (j, (v.lo.x - p[k]) / dk, (v.hi.x - p[k]) / dk);
-            if dk > 0.0 {
-                hc[nh] = c;
-                nh += 1;
-            } else {
-                lc[nl] = c;
-                nl += 1;
-            }
-        }
+        let step_fail_lo = cands.step_fail_lo;
         let cand = |c: &(usize, f64, f64), v: usize| if (v >> c.0) & 1 == 1 { c.2 } else { c.1 };
         // g = t_hi - t_lo (concave) and the exact values at the vertices
-        let Scratch { g, f, ub, lb } = scratch;
+        let mut g = [0.0f64; NV];
+        let mut f = [0.0f64; NV];
+        let mut ub = [0.0f64; NV];
+        let mut lb = [0.0f64; NV];
         let mut gmin = f64::INFINITY;
         for v in 0..nv {
             let mut th = 1.0f64;
@@ -592,14 +599,17 @@ impl<'a> Model<'a> {
         let fhi = f[nv - 1];
         let mut best = fhi * nv as f64;
         let mut best_pair: Option<(usize, usize)> = None;
+        // P depends on at most two parameters (distinct: one candidate per
+        // axis), so its vertex sum has at most four distinct values
+        let q = nv as f64 * 0.25;
         for a in 0..=nh {
+            let (ua0, ua1) = if a < nh { (hc[a].1, hc[a].2) } else { (1.0, 1.0) };
             for b in 0..=nl {
-                let mut sum = 0.0;
-                for v in 0..nv {
-                    let ua = if a < nh { cand(&hc[a], v) } else { 1.0 };
-                    let wb = if b < nl { cand(&lc[b], v) } else { 0.0 };
-                    sum += (w * (ua - wb)).max(0.0);
-                }
+                let (wb0, wb1) = if b < nl { (lc[b].1, lc[b].2) } else { (0.0, 0.0) };
+                let sum = q * ((w * (ua0 - wb0)).max(0.0)
+                    + (w * (ua0 - wb1)).max(0.0)
+                    + (w * (ua1 - wb0)).max(0.0)
+                    + (w * (ua1 - wb1)).max(0.0));
                 if sum < best {
                     best = sum;
                     best_pair = Some((a, b));
@@ -634,7 +644,7 @@ impl<'a> Model<'a> {
                 lb[..nv].fill(flo);
             }
         }
-        let (uu, ll) = if sign > 0.0 { (&*ub, &*lb) } else { (&*lb, &*ub) };
+        let (uu, ll) = if sign > 0.0 { (&ub, &lb) } else { (&lb, &ub) };
         for v in 0..nv {
             up[v] += sign * uu[v];
             lo[v] += sign * ll[v];
@@ -643,23 +653,30 @@ impl<'a> Model<'a> {
     }
 
     /// [`Self::eval`] with vertex bounds of the kinked terms (`m <= MAXV`).
-    fn eval_vertices(&self, cell: &mut Cell, exact: bool, lower: f64) -> (f64, bool) {
+    fn eval_vertices<const NV: usize>(
+        &self,
+        cell: &mut Cell,
+        exact: bool,
+        lower: f64,
+    ) -> (f64, bool) {
         let m = self.m;
-        let nv = 1usize << m;
+        let nv = NV;
         let parent = std::mem::take(&mut cell.kinked);
         let mut keep = Vec::with_capacity(parent.len());
         let mut oblique = true;
-        let mut up = [0.0f64; 1 << MAXV];
-        let mut lo = [0.0f64; 1 << MAXV];
-        let mut ex = [0.0f64; 1 << MAXV];
-        let mut scratch = Scratch {
-            g: [0.0; 1 << MAXV],
-            f: [0.0; 1 << MAXV],
-            ub: [0.0; 1 << MAXV],
-            lb: [0.0; 1 << MAXV],
+        let mut up = [0.0f64; NV];
+        let mut lo = [0.0f64; NV];
+        let mut ex = [0.0f64; NV];
+        let mut cands = Cands {
+            record: true,
+            hc: [(0, 0.0, 0.0); MAXV],
+            lc: [(0, 0.0, 0.0); MAXV],
+            nh: 0,
+            nl: 0,
+            step_fail_lo: 0,
         };
         for t in parent {
-            match self.classify(t, &cell.iv) {
+            match self.classify(t, &cell.iv, &mut cands) {
                 Class::Zero => {}
                 Class::Linear { c, a, b } => {
                     cell.c0.add(c);
@@ -672,7 +689,7 @@ impl<'a> Model<'a> {
                 }
                 Class::Kinked { oblique: ob } => {
                     oblique &= ob;
-                    self.kinked_vertices(t, &cell.iv, &mut up, &mut lo, &mut ex, &mut scratch);
+                    self.kinked_vertices(t, &cands, &mut up, &mut lo, &mut ex);
                     keep.push(t);
                 }
             }
@@ -713,7 +730,7 @@ impl<'a> Model<'a> {
     /// Split a cell: at a step lying in its boundary, else along its widest
     /// interval at the kink coordinate nearest the middle (if it is in the
     /// middle half), else in the middle. `None` if the cell is a point.
-    fn split(&self, cell: &Cell) -> Option<(Cell, Cell)> {
+    fn split(&self, cell: Cell) -> Option<(Cell, Cell)> {
         let mut at: Option<(usize, f64)> = None;
         // the parameter with the largest slack: width times (volume slope 1 +
         // the slopes |len / (L d_k)| of the kinked terms using it), plus jumps
@@ -784,8 +801,8 @@ impl<'a> Model<'a> {
                 (j, x)
             }
         };
-        let mut a = cell.clone();
         let mut b = cell.clone();
+        let mut a = cell;
         a.iv[i].hi = Ext { x, plus: false };
         b.iv[i].lo = Ext { x, plus: true };
         Some((a, b))
@@ -971,12 +988,16 @@ impl<'a> Model<'a> {
     }
 }
 
-/// Per-vertex work arrays of [`Model::kinked_vertices`].
-struct Scratch {
-    g: [f64; 1 << MAXV],
-    f: [f64; 1 << MAXV],
-    ub: [f64; 1 << MAXV],
-    lb: [f64; 1 << MAXV],
+/// The candidates of a term on a cell, `(parameter, value at lo, value at
+/// hi)` of `(z_k - p_k)/d_k` for `t_hi` (`d_k > 0`) and `t_lo` (`d_k < 0`),
+/// and the parameters whose step fails at the cell's low end (a bit mask).
+struct Cands {
+    record: bool,
+    hc: [(usize, f64, f64); MAXV],
+    lc: [(usize, f64, f64); MAXV],
+    nh: usize,
+    nl: usize,
+    step_fail_lo: usize,
 }
 
 /// Most parameters of the vertex bounds (`2^MAXV` vertices per cell).
@@ -1130,26 +1151,12 @@ pub(super) fn branch_and_bound(
         let mut evals = 0usize;
         let mut settled = 0.0f64;
         let mut next_id = 1u64;
-        let mut children = vec![root];
+        // the root, then the children of the popped parents, split and
+        // evaluated in parallel (in a fixed order: thread-count invariant)
+        let mut root = root;
+        let (a, r) = model.eval(&mut root, exact, lower);
+        let mut evaluated = vec![(root, a, r)];
         loop {
-            let evaluated: Vec<(Cell, f64, bool)> = if par.is_parallel() {
-                use rayon::prelude::*;
-                children
-                    .into_par_iter()
-                    .map(|mut c| {
-                        let (a, r) = model.eval(&mut c, exact, lower);
-                        (c, a, r)
-                    })
-                    .collect()
-            } else {
-                children
-                    .into_iter()
-                    .map(|mut c| {
-                        let (a, r) = model.eval(&mut c, exact, lower);
-                        (c, a, r)
-                    })
-                    .collect()
-            };
             evals += evaluated.len();
             for (_, a, _) in &evaluated {
                 lower = lower.max(*a);
@@ -1193,22 +1200,32 @@ pub(super) fn branch_and_bound(
                     gap: if exact { 0.0 } else { gap },
                 });
             }
-            children = Vec::with_capacity(2 * BATCH);
-            let mut taken = 0;
-            while taken < BATCH {
+            let mut parents = Vec::with_capacity(BATCH);
+            while parents.len() < BATCH {
                 match heap.pop() {
-                    Some(c) if c.upper > lower + thresh => {
-                        taken += 1;
-                        match model.split(&c) {
-                            Some((a, b)) => {
-                                children.push(a);
-                                children.push(b);
-                            }
-                            None => settled = settled.max(c.upper),
-                        }
-                    }
+                    Some(c) if c.upper > lower + thresh => parents.push(c),
                     Some(c) => settled = settled.max(c.upper),
                     None => break,
+                }
+            }
+            let expand = |c: Cell| -> Result<[(Cell, f64, bool); 2], f64> {
+                let upper = c.upper;
+                let (mut a, mut b) = model.split(c).ok_or(upper)?;
+                let (fa, ra) = model.eval(&mut a, exact, lower);
+                let (fb, rb) = model.eval(&mut b, exact, lower);
+                Ok([(a, fa, ra), (b, fb, rb)])
+            };
+            let expanded: Vec<Result<[(Cell, f64, bool); 2], f64>> = if par.is_parallel() {
+                use rayon::prelude::*;
+                parents.into_par_iter().map(expand).collect()
+            } else {
+                parents.into_iter().map(expand).collect()
+            };
+            evaluated = Vec::with_capacity(2 * expanded.len());
+            for e in expanded {
+                match e {
+                    Ok(pair) => evaluated.extend(pair),
+                    Err(upper) => settled = settled.max(upper),
                 }
             }
         }
