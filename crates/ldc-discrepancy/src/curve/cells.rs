@@ -60,6 +60,26 @@ fn same(a: f64, b: f64) -> bool {
     a == b
 }
 
+/// `min` without NaN handling (one instruction; the operands are numbers).
+#[inline(always)]
+fn fmin(a: f64, b: f64) -> f64 {
+    if a < b {
+        a
+    } else {
+        b
+    }
+}
+
+/// `max` without NaN handling.
+#[inline(always)]
+fn fmax(a: f64, b: f64) -> f64 {
+    if a > b {
+        a
+    } else {
+        b
+    }
+}
+
 /// Whether a step at `p` (a segment in the hyperplane `z_k = p`) counts at `z`.
 fn incl(p: f64, z: Ext) -> bool {
     p < z.x || (same(p, z.x) && z.plus)
@@ -580,17 +600,17 @@ impl<'a> Model<'a> {
         for v in 0..nv {
             let mut th = 1.0f64;
             for c in &hc[..nh] {
-                th = th.min(cand(c, v));
+                th = fmin(th, cand(c, v));
             }
             let mut tl = 0.0f64;
             for c in &lc[..nl] {
-                tl = tl.max(cand(c, v));
+                tl = fmax(tl, cand(c, v));
             }
             g[v] = w * (th - tl);
-            gmin = gmin.min(g[v]);
+            gmin = fmin(gmin, g[v]);
             // a failing step at `lo` fails at the vertices taking `lo` there
             let ok = (!v) & step_fail_lo == 0;
-            f[v] = if ok { g[v].max(0.0) } else { 0.0 };
+            f[v] = if ok { fmax(g[v], 0.0) } else { 0.0 };
         }
         // upper: the constant S(hi) (monotonicity), or max(P, 0) for an
         // affine P = w (u_a - w_b) >= g (one candidate of each side, or the
@@ -606,10 +626,10 @@ impl<'a> Model<'a> {
             let (ua0, ua1) = if a < nh { (hc[a].1, hc[a].2) } else { (1.0, 1.0) };
             for b in 0..=nl {
                 let (wb0, wb1) = if b < nl { (lc[b].1, lc[b].2) } else { (0.0, 0.0) };
-                let sum = q * ((w * (ua0 - wb0)).max(0.0)
-                    + (w * (ua0 - wb1)).max(0.0)
-                    + (w * (ua1 - wb0)).max(0.0)
-                    + (w * (ua1 - wb1)).max(0.0));
+                let sum = q * (fmax(w * (ua0 - wb0), 0.0)
+                    + fmax(w * (ua0 - wb1), 0.0)
+                    + fmax(w * (ua1 - wb0), 0.0)
+                    + fmax(w * (ua1 - wb1), 0.0));
                 if sum < best {
                     best = sum;
                     best_pair = Some((a, b));
@@ -623,7 +643,7 @@ impl<'a> Model<'a> {
                     let ua = if a < nh { cand(&hc[a], v) } else { 1.0 };
                     let wb = if b < nl { cand(&lc[b], v) } else { 0.0 };
                     // at least the exact value (rounding of the two forms)
-                    ub[v] = (w * (ua - wb)).max(0.0).max(f[v]);
+                    ub[v] = fmax(fmax(w * (ua - wb), 0.0), f[v]);
                 }
             }
         }
@@ -638,7 +658,7 @@ impl<'a> Model<'a> {
             let gsum: f64 = g[..nv].iter().sum();
             if step_fail_lo == 0 && gsum > flo * nv as f64 {
                 for v in 0..nv {
-                    lb[v] = g[v].min(f[v]);
+                    lb[v] = fmin(g[v], f[v]);
                 }
             } else {
                 lb[..nv].fill(flo);
