@@ -20,6 +20,29 @@
 //! `S`: this gives a proven upper bound whose slack is the variation of the
 //! kinked terms only, and the value at the best vertex is attained.
 //!
+//! Vertex bounds (`m <= 6`, so at most 64 vertices): `g = t_hi - t_lo` is
+//! a min of affine functions minus a max of affine functions, so concave,
+//! and a term is `len/L g^+` (times its steps). A multilinear function is
+//! fixed by its vertex values and its extremes over the cell are at
+//! vertices, so per kinked term we add to per-vertex sums the values of
+//! multilinear `U >= S/L >= W` valid on the whole cell:
+//! * exact `F` at every vertex (attained);
+//! * `W`: the exact vertex values when `g >= 0` at every vertex (then
+//!   everywhere, `S/L = len/L g` concave, above the multilinear
+//!   interpolant of its vertex values by Jensen for the product weights);
+//!   else the interpolant of `g` (`S/L >= g`) or the constant `S(lo)`;
+//! * `U`: `max(P, 0)` for an affine `P = len/L (u_a - w_b) >= g` (one
+//!   candidate of each side, or the constants 1 and 0; convex, so below
+//!   its vertex interpolant), the one of least vertex sum, or the constant
+//!   `S(hi)` (monotonicity).
+//!
+//! With the sign of the term, the plus side takes `U` or `W` and the minus
+//! side the other: `sup F <= max_v (lin - vol + sum +-U|W)(v)` and likewise
+//! for `-F`. For the star discrepancy the lower side is then exact on
+//! concave terms (before, it carried the slack of an affine bound), which
+//! cuts the cells of the 1402-segment 3D case from 432k to 70k. Larger `m`
+//! keeps the affine bound and interval arithmetic.
+//!
 //! Parameter intervals live on the extended line where every `x` has two
 //! copies `x^- < x^+` (`S(x^+)` counts the segments lying in the face
 //! `z_k = x`, `S(x^-)` does not): the domain `[0^-, 1^+]` holds every limit
@@ -623,13 +646,22 @@ impl<'a> Model<'a> {
         // axis), so its vertex sum has at most four distinct values
         let q = nv as f64 * 0.25;
         for a in 0..=nh {
-            let (ua0, ua1) = if a < nh { (hc[a].1, hc[a].2) } else { (1.0, 1.0) };
+            let (ua0, ua1) = if a < nh {
+                (hc[a].1, hc[a].2)
+            } else {
+                (1.0, 1.0)
+            };
             for b in 0..=nl {
-                let (wb0, wb1) = if b < nl { (lc[b].1, lc[b].2) } else { (0.0, 0.0) };
-                let sum = q * (fmax(w * (ua0 - wb0), 0.0)
-                    + fmax(w * (ua0 - wb1), 0.0)
-                    + fmax(w * (ua1 - wb0), 0.0)
-                    + fmax(w * (ua1 - wb1), 0.0));
+                let (wb0, wb1) = if b < nl {
+                    (lc[b].1, lc[b].2)
+                } else {
+                    (0.0, 0.0)
+                };
+                let sum = q
+                    * (fmax(w * (ua0 - wb0), 0.0)
+                        + fmax(w * (ua0 - wb1), 0.0)
+                        + fmax(w * (ua1 - wb0), 0.0)
+                        + fmax(w * (ua1 - wb1), 0.0));
                 if sum < best {
                     best = sum;
                     best_pair = Some((a, b));
@@ -1135,6 +1167,10 @@ fn solve(a: &mut [[f64; MAXM + 1]; MAXM], n: usize) -> Option<[f64; MAXM]> {
     Some(z)
 }
 
+/// Two evaluated children `(cell, attained, solved)`, or the upper bound
+/// of a parent that cannot be split.
+type Expanded = Result<[(Cell, f64, bool); 2], f64>;
+
 /// Cells refined per batch (fixed, so results do not depend on the thread count).
 const BATCH: usize = 256;
 
@@ -1228,14 +1264,14 @@ pub(super) fn branch_and_bound(
                     None => break,
                 }
             }
-            let expand = |c: Cell| -> Result<[(Cell, f64, bool); 2], f64> {
+            let expand = |c: Cell| -> Expanded {
                 let upper = c.upper;
                 let (mut a, mut b) = model.split(c).ok_or(upper)?;
                 let (fa, ra) = model.eval(&mut a, exact, lower);
                 let (fb, rb) = model.eval(&mut b, exact, lower);
                 Ok([(a, fa, ra), (b, fb, rb)])
             };
-            let expanded: Vec<Result<[(Cell, f64, bool); 2], f64>> = if par.is_parallel() {
+            let expanded: Vec<Expanded> = if par.is_parallel() {
                 use rayon::prelude::*;
                 parents.into_par_iter().map(expand).collect()
             } else {
@@ -1255,3 +1291,189 @@ pub(super) fn branch_and_bound(
 
 /// Pruning tolerance of the exact mode (rounding of the cell bounds).
 const EXACT_TOL: f64 = 1e-14;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::PointSet;
+
+    /// A small deterministic generator (tests only).
+    struct Lcg(u64);
+    impl Lcg {
+        fn next(&mut self) -> f64 {
+            self.0 = self
+                .0
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (self.0 >> 11) as f64 / (1u64 << 53) as f64
+        }
+    }
+
+    fn curve(rng: &mut Lcg, d: usize, n: usize, axis_parallel: bool) -> Polyline {
+        let mut v = Vec::new();
+        for i in 0..n * d {
+            // some coordinates repeated: axis-parallel segments (steps)
+            if axis_parallel && i >= d && rng.next() < 0.3 {
+                let x = v[i - d];
+                v.push(x);
+            } else {
+                v.push(rng.next());
+            }
+        }
+        Polyline::from_vertices(&PointSet::new(v, d).unwrap()).unwrap()
+    }
+
+    fn random_cell(rng: &mut Lcg, model: &Model<'_>) -> Vec<Iv> {
+        (0..model.m)
+            .map(|_| {
+                let (a, b) = (rng.next(), rng.next());
+                let (a, b) = (a.min(b), a.max(b));
+                // sometimes a thin cell
+                let b = if rng.next() < 0.3 {
+                    a + 0.05 * (b - a)
+                } else {
+                    b
+                };
+                Iv {
+                    lo: Ext { x: a, plus: true },
+                    hi: Ext { x: b, plus: true },
+                }
+            })
+            .collect()
+    }
+
+    fn ml(vals: &[f64], iv: &[Iv], z: &[f64]) -> f64 {
+        let m = iv.len();
+        let mut out = 0.0;
+        for (v, val) in vals.iter().enumerate().take(1 << m) {
+            let mut wgt = 1.0;
+            for i in 0..m {
+                let s = (z[i] - iv[i].lo.x) / iv[i].width();
+                wgt *= if (v >> i) & 1 == 1 { s } else { 1.0 - s };
+            }
+            out += wgt * val;
+        }
+        out
+    }
+
+    /// Every kinked term's multilinear bounds contain the term at random
+    /// points of random cells, and its vertex values are the exact ones.
+    fn term_bounds_contain<const NV: usize>(d: usize, extreme: bool, seed: u64) {
+        let mut rng = Lcg(seed);
+        let c = curve(&mut rng, d, 12, true);
+        let model = Model::new(&c, extreme);
+        assert_eq!(1 << model.m, NV);
+        let mut checked = 0;
+        for _ in 0..300 {
+            let iv = random_cell(&mut rng, &model);
+            for t in 0..model.terms() as u32 {
+                let mut cands = Cands {
+                    record: true,
+                    hc: [(0, 0.0, 0.0); MAXV],
+                    lc: [(0, 0.0, 0.0); MAXV],
+                    nh: 0,
+                    nl: 0,
+                    step_fail_lo: 0,
+                };
+                if !matches!(model.classify(t, &iv, &mut cands), Class::Kinked { .. }) {
+                    continue;
+                }
+                let (mut up, mut lo, mut ex) = ([0.0; NV], [0.0; NV], [0.0; NV]);
+                model.kinked_vertices::<NV>(t, &cands, &mut up, &mut lo, &mut ex);
+                for v in 0..NV {
+                    let z: Vec<Ext> = (0..model.m)
+                        .map(|i| {
+                            if (v >> i) & 1 == 1 {
+                                iv[i].hi
+                            } else {
+                                iv[i].lo
+                            }
+                        })
+                        .collect();
+                    let f = model.term_value(t, &z);
+                    assert!((ex[v] - f).abs() <= 1e-15, "vertex {v}: {} vs {f}", ex[v]);
+                    assert!(up[v] >= f - 1e-15 && lo[v] <= f + 1e-15);
+                }
+                for _ in 0..20 {
+                    let zx: Vec<f64> = iv.iter().map(|v| v.lo.x + rng.next() * v.width()).collect();
+                    let z: Vec<Ext> = zx.iter().map(|&x| Ext { x, plus: true }).collect();
+                    let f = model.term_value(t, &z);
+                    let (u, l) = (ml(&up, &iv, &zx), ml(&lo, &iv, &zx));
+                    assert!(
+                        u >= f - 1e-14,
+                        "term {t}: upper {u} < {f} on {iv:?} at {zx:?}"
+                    );
+                    assert!(
+                        l <= f + 1e-14,
+                        "term {t}: lower {l} > {f} on {iv:?} at {zx:?}"
+                    );
+                }
+                checked += 1;
+            }
+        }
+        assert!(checked > 100, "only {checked} kinked terms checked");
+    }
+
+    #[test]
+    fn kinked_bounds_contain_the_term() {
+        term_bounds_contain::<8>(3, false, 1);
+        term_bounds_contain::<8>(3, false, 2);
+        term_bounds_contain::<4>(2, false, 3);
+        term_bounds_contain::<16>(2, true, 4);
+        term_bounds_contain::<64>(3, true, 5);
+    }
+
+    /// A cell's bound is above `|F|` at random points of the cell (brute
+    /// force over every segment), and its attained value is `|F|` at a
+    /// vertex.
+    #[test]
+    fn cell_bound_contains_brute_force() {
+        for (d, extreme, seed) in [(3, false, 7u64), (2, true, 8), (3, true, 9)] {
+            let mut rng = Lcg(seed);
+            let c = curve(&mut rng, d, 10, true);
+            let model = Model::new(&c, extreme);
+            let all: Vec<u32> = (0..model.terms() as u32).collect();
+            let f_brute = |z: &[Ext]| -> f64 {
+                let zx: Vec<f64> = z.iter().map(|e| e.x).collect();
+                all.iter().map(|&t| model.term_value(t, z)).sum::<f64>() - model.vol(&zx)
+            };
+            for _ in 0..200 {
+                let iv = random_cell(&mut rng, &model);
+                let mut cell = Cell {
+                    iv: iv.clone(),
+                    c0: DdSum::new(),
+                    g: vec![0.0; model.m],
+                    kinked: all.clone(),
+                    upper: f64::INFINITY,
+                    id: 0,
+                };
+                let (attained, _) = model.eval(&mut cell, false, 0.0);
+                let mut vmax = 0.0f64;
+                for v in 0..(1usize << model.m) {
+                    let z: Vec<Ext> = (0..model.m)
+                        .map(|i| {
+                            if (v >> i) & 1 == 1 {
+                                iv[i].hi
+                            } else {
+                                iv[i].lo
+                            }
+                        })
+                        .collect();
+                    vmax = vmax.max(f_brute(&z).abs());
+                }
+                assert!((attained - vmax).abs() <= 1e-13, "{attained} vs {vmax}");
+                for _ in 0..50 {
+                    let z: Vec<Ext> = iv
+                        .iter()
+                        .map(|v| Ext {
+                            x: v.lo.x + rng.next() * v.width(),
+                            plus: true,
+                        })
+                        .collect();
+                    let f = f_brute(&z).abs();
+                    assert!(cell.upper >= f - 1e-13, "bound {} < |F| {f}", cell.upper);
+                }
+            }
+        }
+    }
+}
