@@ -344,3 +344,43 @@ fn extreme_at_least_star() {
         }
     }
 }
+
+/// Seeded polylines in the style of [`seeded_vertices`], with extra
+/// degeneracies: segments in the faces `x = 0` / `y = 1`, a repeated vertex
+/// and a jump (two segments not joined).
+fn degenerate_polyline(seed: u64) -> Option<Polyline> {
+    let v = seeded_vertices(seed, 2);
+    let mut p = Polyline::new(2).unwrap();
+    let n = v.len() / 2;
+    for i in 1..n {
+        p.push(&v[2 * i - 2..2 * i], &v[2 * i..2 * i + 2], i - 1).unwrap();
+    }
+    match seed % 4 {
+        0 => p.push(&[0.0, 0.2], &[0.0, 0.9], n).unwrap(),
+        1 => p.push(&[0.1, 1.0], &[0.7, 1.0], n).unwrap(),
+        2 => {
+            // a repeated vertex (zero-length segment, dropped) and a jump
+            p.push(&[0.5, 0.5], &[0.5, 0.5], n).unwrap();
+            p.push(&[0.3, 0.6], &[0.9, 0.1], n + 1).unwrap();
+        }
+        _ => {}
+    }
+    p.check_nonempty().ok().map(|_| p)
+}
+
+#[test]
+fn extreme_direct_matches_cells() {
+    for seed in 1..=24u64 {
+        let Some(c) = degenerate_polyline(seed) else {
+            continue;
+        };
+        let t = std::time::Instant::now();
+        let e = curve_extreme_exact_2d(&c, opts(1e-4, Par::Seq)).unwrap();
+        let te = t.elapsed();
+        let t = std::time::Instant::now();
+        let x = curve_exact_2d_cells(&c, CurveMeasure::Extreme, opts(1e-4, Par::Seq)).unwrap();
+        eprintln!("seed {seed}: n {} direct {} ({:?}, {} work) cells {} ({:?})", c.segments(), e.upper, te, e.evaluations, x.upper, t.elapsed());
+        assert!(e.exact && x.exact);
+        assert!((e.upper - x.upper).abs() < 1e-12, "seed {seed}: direct {e:?} cells {x:?}");
+    }
+}

@@ -25,6 +25,7 @@
 //!   parallel: the result does not depend on the thread count.
 
 mod cells;
+mod extreme2d;
 mod star2d;
 
 pub use star2d::curve_star_exact_2d;
@@ -130,8 +131,7 @@ pub fn curve_extreme_exact_2d(
             valid: "exact only in d = 2; use the certified bounds (curve_bounds) elsewhere",
         });
     }
-    let model = cells::Model::new(curve, true);
-    cells::branch_and_bound(&model, 0.0, true, options.budget, options.par)
+    extreme2d::extreme_exact_2d(curve, options.budget, options.par)
 }
 
 /// Exact 2D values by the cell engine in exact mode, star or extreme (a

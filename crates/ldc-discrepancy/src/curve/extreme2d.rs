@@ -1,0 +1,740 @@
+//! Exact extreme (any box) discrepancy of a 2D polyline, paper eq. 8:
+//! `D = sup over boxes B = [c1, r1] x [c2, r2] of |l(B)/L - vol(B)|`, boxes
+//! open, closed or half-open.
+//!
+//! # Mathematics
+//!
+//! *Strips.* For a fixed horizontal strip `c2 <= y <= r2` let `G(x)` be the
+//! length of the curve inside the strip and left of `x`. Then
+//! `l(B) = G(r1) - G(c1)` and `F = l/L - vol = phi(r1) - phi(c1)` with
+//! `phi(x) = G(x)/L - h x`, `h = r2 - c2`. `G` is piecewise linear in `x`
+//! (breakpoints: clipped segment ends; steps: vertical segments), so the best
+//! `(c1, r1)` of a strip is a max-difference (and min-difference) scan over
+//! the breakpoints of `phi`, `O(k log k)` ([`scan`]).
+//!
+//! *Extended coordinates and cells.* Every coordinate lives on the extended
+//! line where a value `v` has two copies `v^- < v^+` (the convention of
+//! `cells.rs`): a segment lying in the line `x = v` is in `[c1, r1]` iff
+//! `c1 < v < r1` there, so `[0^-, 1^+]` holds every closed, open and
+//! half-open box and every limit of boxes. Cut each axis at the vertex
+//! coordinates (with 0 and 1): the cells are the open intervals between
+//! consecutive cuts (whose closures end at `lo^+` and `hi^-`, the limits
+//! from inside) and the two points `0^-`, `1^+`; their closures cover the
+//! extended line. A box is a choice of one cell for each of the four
+//! parameters `(c1, r1, c2, r2)`.
+//!
+//! *Bounds.* `l` is monotone under inclusion of boxes (MATH.md section 2,
+//! the bracketing), so over all strips with `c2` in a range of cells and `r2`
+//! in another, `F <= scan(outer strip, h_min)` and
+//! `-F <= -scan(inner strip, h_max)`: a proven bound of a whole family of
+//! strips with one scan, and the scan at one strip of the family is an
+//! attained value. A best-first branch and bound over pairs of cell ranges
+//! (first for `(c2, r2)`, then on the transposed curve for `(c1, r1)`)
+//! leaves the few cell pairs whose bound exceeds the best attained value.
+//!
+//! *Exact cells.* A surviving 4D cell (a `(c1, r1)` cell pair times a
+//! `(c2, r2)` cell pair) is solved exactly. By inclusion-exclusion
+//! `l = sum over corners of +-S(corner)` with `S(a, b) = l([0, a] x [0, b])`
+//! (MATH.md section 2: piecewise linear, kinks on the vertex lines and on the
+//! segments). Inside a cell no vertex line passes, so a corner's `S` is affine
+//! except for the segments crossing the corner's 2D cell (each adds one
+//! oblique kink plane); `F = affine - w1 w2` on every piece of that
+//! arrangement. The quadratic part is a saddle on any face whose image in
+//! `(w1, w2)` is two-dimensional and constant along some direction otherwise,
+//! so the maximum of `|F|` over the cell is at a vertex of the arrangement or
+//! at the critical point of `F` on an edge (the argument of `cells.rs`). We
+//! enumerate every line through three of the planes (cell facets and kinks),
+//! its breakpoints with the other planes, and the critical point of the
+//! quadratic on every piece.
+//!
+//! Some maxima genuinely need the edges with two or three sliding corners
+//! (for example a `V` whose two arms carry the top corners of the best box,
+//! or the largest box avoiding a closed diamond), which a scan over fixed
+//! strips alone would miss; the exact cells catch them.
+//!
+//! Every value reported is `|F|` of an actual (extended) box; pruning uses a
+//! rounding tolerance of [`TOL`]. The batches of the branch and bound have a
+//! fixed size, so the result does not depend on the thread count.
+
+use super::{same, CurveBounds};
+use crate::{DiscrepancyError, Polyline};
+use ldc_core::geom::clip_interval;
+use ldc_core::sum::DdSum;
+use ldc_core::Par;
+use std::cmp::Ordering;
+use std::collections::BinaryHeap;
+
+/// Pruning tolerance (rounding of the bounds).
+const TOL: f64 = 1e-13;
+/// Nodes evaluated per parallel batch (fixed: results independent of threads).
+const BATCH: usize = 64;
+
+/// A point of the extended line: `x^+` (`plus`) or `x^-`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct E {
+    x: f64,
+    plus: bool,
+}
+
+impl E {
+    fn le(self, o: E) -> bool {
+        self.x < o.x || (same(self.x, o.x) && (!self.plus || o.plus))
+    }
+}
+
+/// Whether a segment lying in the line `coordinate = v` is inside `[c, r]`.
+fn incl(v: f64, c: E, r: E) -> bool {
+    (c.x < v || (same(c.x, v) && !c.plus)) && (v < r.x || (same(v, r.x) && r.plus))
+}
+
+/// A closed cell of the extended line.
+#[derive(Clone, Copy, Debug)]
+struct Cell {
+    lo: E,
+    hi: E,
+}
+
+fn cells_of(cuts: &[f64]) -> Vec<Cell> {
+    let mut v = vec![Cell {
+        lo: E { x: 0.0, plus: false },
+        hi: E { x: 0.0, plus: false },
+    }];
+    for w in cuts.windows(2) {
+        v.push(Cell {
+            lo: E { x: w[0], plus: true },
+            hi: E { x: w[1], plus: false },
+        });
+    }
+    v.push(Cell {
+        lo: E { x: 1.0, plus: true },
+        hi: E { x: 1.0, plus: true },
+    });
+    v
+}
+
+fn cuts(curve: &Polyline, axis: usize) -> Vec<f64> {
+    let n = curve.segments();
+    let mut v: Vec<f64> = (0..n)
+        .flat_map(|s| [curve.start(s)[axis], curve.end(s)[axis]])
+        .chain([0.0, 1.0])
+        .collect();
+    v.sort_by(f64::total_cmp);
+    v.dedup_by(|a, b| same(*a, *b));
+    v
+}
+
+/// Length of segment `s` inside the extended box `[lo, hi]`.
+fn seg_box(curve: &Polyline, s: usize, lo: [E; 2], hi: [E; 2]) -> f64 {
+    let (p, q) = (curve.start(s), curve.end(s));
+    for k in 0..2 {
+        if same(p[k], q[k]) && !incl(p[k], lo[k], hi[k]) {
+            return 0.0;
+        }
+    }
+    if lo[0].x > hi[0].x || lo[1].x > hi[1].x {
+        return 0.0;
+    }
+    match clip_interval(p, q, &[lo[0].x, lo[1].x], &[hi[0].x, hi[1].x]) {
+        Some((t0, t1)) => (t1 - t0) * curve.segment_length(s),
+        None => 0.0,
+    }
+}
+
+fn box_len(curve: &Polyline, lo: [E; 2], hi: [E; 2]) -> f64 {
+    let mut acc = DdSum::new();
+    for s in 0..curve.segments() {
+        acc.add(seg_box(curve, s, lo, hi));
+    }
+    acc.value().to_f64()
+}
+
+/// Scan of the strip `c2 <= y <= r2` (extended; `None`: the empty strip):
+/// `(max, min)` over `c1 <= r1` (extended) of `(G(r1) - G(c1))/L - h (r1 - c1)`.
+fn scan(curve: &Polyline, strip: Option<(E, E)>, h: f64, ev: &mut Vec<(f64, f64, f64)>) -> (f64, f64) {
+    let ltot = curve.length();
+    ev.clear();
+    if let Some((c2, r2)) = strip {
+        for s in 0..curve.segments() {
+            let (p, q) = (curve.start(s), curve.end(s));
+            if same(p[1], q[1]) {
+                if incl(p[1], c2, r2) {
+                    let (a, b) = (p[0].min(q[0]), p[0].max(q[0]));
+                    let sl = curve.segment_length(s) / (b - a);
+                    ev.push((a, sl, 0.0));
+                    ev.push((b, -sl, 0.0));
+                }
+                continue;
+            }
+            if c2.x > r2.x {
+                continue;
+            }
+            let Some((t0, t1)) = clip_interval(p, q, &[0.0, c2.x], &[1.0, r2.x]) else {
+                continue;
+            };
+            let len = (t1 - t0) * curve.segment_length(s);
+            if len <= 0.0 {
+                continue;
+            }
+            let (x0, x1) = (p[0] + t0 * (q[0] - p[0]), p[0] + t1 * (q[0] - p[0]));
+            let (a, b) = (x0.min(x1), x0.max(x1));
+            if b > a {
+                let sl = len / (b - a);
+                ev.push((a, sl, 0.0));
+                ev.push((b, -sl, 0.0));
+            } else {
+                ev.push((a, 0.0, len));
+            }
+        }
+    }
+    ev.push((0.0, 0.0, 0.0));
+    ev.push((1.0, 0.0, 0.0));
+    ev.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let (mut best_max, mut best_min) = (0.0f64, 0.0f64);
+    let (mut lo_phi, mut hi_phi) = (f64::INFINITY, f64::NEG_INFINITY);
+    let mut g = DdSum::new();
+    let (mut slope, mut x) = (0.0f64, 0.0f64);
+    let mut i = 0;
+    while i < ev.len() {
+        let at = ev[i].0;
+        g.add(slope * (at - x));
+        x = at;
+        // x^-: before the steps at x
+        let mut visit = |gv: f64| {
+            let phi = gv / ltot - h * x;
+            lo_phi = lo_phi.min(phi);
+            hi_phi = hi_phi.max(phi);
+            best_max = best_max.max(phi - lo_phi);
+            best_min = best_min.min(phi - hi_phi);
+        };
+        visit(g.value().to_f64());
+        while i < ev.len() && same(ev[i].0, at) {
+            slope += ev[i].1;
+            g.add(ev[i].2);
+            i += 1;
+        }
+        visit(g.value().to_f64());
+    }
+    (best_max, best_min)
+}
+
+/// A node of the strip branch and bound: `c2` in cells `a0..=a1`, `r2` in
+/// `b0..=b1`.
+#[derive(Clone, Copy, Debug)]
+struct Node {
+    a: (usize, usize),
+    b: (usize, usize),
+    upper: f64,
+    id: u64,
+}
+
+impl PartialEq for Node {
+    fn eq(&self, o: &Self) -> bool {
+        self.cmp(o).is_eq()
+    }
+}
+impl Eq for Node {}
+impl PartialOrd for Node {
+    fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
+        Some(self.cmp(o))
+    }
+}
+impl Ord for Node {
+    fn cmp(&self, o: &Self) -> Ordering {
+        self.upper
+            .total_cmp(&o.upper)
+            .then_with(|| o.id.cmp(&self.id))
+    }
+}
+
+struct Work {
+    used: usize,
+    budget: usize,
+}
+
+impl Work {
+    fn spend(&mut self, k: usize, lower: f64, upper: f64) -> Result<(), DiscrepancyError> {
+        self.used += k;
+        if self.used > self.budget {
+            return Err(DiscrepancyError::BudgetExhausted {
+                budget: self.budget,
+                lower,
+                upper,
+                gap_reached: upper - lower,
+                gap: 0.0,
+            });
+        }
+        Ok(())
+    }
+}
+
+fn par_map<T: Send, R: Send>(parallel: bool, v: Vec<T>, f: impl Fn(T) -> R + Sync + Send) -> Vec<R> {
+    if parallel {
+        use rayon::prelude::*;
+        v.into_par_iter().map(f).collect()
+    } else {
+        v.into_iter().map(f).collect()
+    }
+}
+
+/// Evaluate a node: (upper bound, attained value).
+fn eval_node(curve: &Polyline, cells: &[Cell], a: (usize, usize), b: (usize, usize)) -> (f64, f64) {
+    let mut ev = Vec::with_capacity(2 * curve.segments() + 2);
+    let (ca0, ca1, cb0, cb1) = (cells[a.0], cells[a.1], cells[b.0], cells[b.1]);
+    let h_min = (cb0.lo.x - ca1.hi.x).max(0.0);
+    let h_max = cb1.hi.x - ca0.lo.x;
+    let (out_max, _) = scan(curve, Some((ca0.lo, cb1.hi)), h_min, &mut ev);
+    let inner = if ca1.hi.le(cb0.lo) {
+        Some((ca1.hi, cb0.lo))
+    } else {
+        None
+    };
+    let (_, in_min) = scan(curve, inner, h_max, &mut ev);
+    let upper = out_max.max(-in_min).min(1.0);
+    // attained: the outermost strip of the node, exactly
+    let (m, n) = scan(curve, Some((ca0.lo, cb1.hi)), h_max, &mut ev);
+    (upper, m.max(-n))
+}
+
+/// Branch and bound over `(c2, r2)` cell pairs; returns the surviving
+/// elementary pairs `(a, b, upper)` and raises `lower`.
+fn strip_bnb(
+    curve: &Polyline,
+    parallel: bool,
+    lower: &mut f64,
+    work: &mut Work,
+) -> Result<Vec<(usize, usize, f64)>, DiscrepancyError> {
+    let cells = cells_of(&cuts(curve, 1));
+    let m = cells.len() - 1;
+    let mut heap = BinaryHeap::new();
+    let mut id = 0u64;
+    let (u, v) = eval_node(curve, &cells, (0, m), (0, m));
+    work.spend(1, *lower, 1.0)?;
+    *lower = lower.max(v);
+    heap.push(Node {
+        a: (0, m),
+        b: (0, m),
+        upper: u,
+        id,
+    });
+    let mut leaves = Vec::new();
+    loop {
+        let mut batch = Vec::new();
+        while batch.len() < BATCH {
+            let Some(nd) = heap.pop() else { break };
+            if nd.upper <= *lower + TOL {
+                heap.clear();
+                break;
+            }
+            if nd.a.0 == nd.a.1 && nd.b.0 == nd.b.1 {
+                leaves.push((nd.a.0, nd.b.0, nd.upper));
+                continue;
+            }
+            // split the wider range
+            let (wa, wb) = (nd.a.1 - nd.a.0, nd.b.1 - nd.b.0);
+            let halves = |r: (usize, usize)| {
+                let mid = (r.0 + r.1) / 2;
+                [(r.0, mid), (mid + 1, r.1)]
+            };
+            let kids: Vec<_> = if wa >= wb {
+                halves(nd.a).iter().map(|&a| (a, nd.b)).collect()
+            } else {
+                halves(nd.b).iter().map(|&b| (nd.a, b)).collect()
+            };
+            for (a, b) in kids {
+                if a.0 <= b.1 {
+                    batch.push((a, (b.0.max(a.0), b.1)));
+                }
+            }
+        }
+        if batch.is_empty() {
+            break;
+        }
+        let top = heap.peek().map_or(0.0, |n| n.upper);
+        work.spend(batch.len(), *lower, top.max(1.0))?;
+        let res = par_map(parallel, batch, |(a, b)| {
+            let (u, v) = eval_node(curve, &cells, a, b);
+            (a, b, u, v)
+        });
+        for (a, b, u, v) in res {
+            *lower = lower.max(v);
+            id += 1;
+            heap.push(Node { a, b, upper: u, id });
+        }
+    }
+    leaves.retain(|l| l.2 > *lower + TOL);
+    Ok(leaves)
+}
+
+/// A plane `n . z = c` of the 4D parameter space `z = (c1, r1, c2, r2)`.
+#[derive(Clone, Copy, Debug)]
+struct Plane {
+    n: [f64; 4],
+    c: f64,
+}
+
+/// Corners of a box: (x parameter, y parameter, sign in the inclusion-exclusion).
+const CORNERS: [(usize, usize, f64); 4] = [(1, 3, 1.0), (0, 3, -1.0), (1, 2, -1.0), (0, 2, 1.0)];
+
+/// The exact solver of one 4D cell (module docs).
+struct Cell4<'a> {
+    curve: &'a Polyline,
+    iv: [Cell; 4],
+    /// Per corner: affine part `(alpha, beta, gamma)` and the kinked segments.
+    aff: [(f64, f64, f64); 4],
+    kinked: [Vec<usize>; 4],
+}
+
+const ORIGIN: E = E {
+    x: 0.0,
+    plus: false,
+};
+
+impl<'a> Cell4<'a> {
+    fn new(curve: &'a Polyline, iv: [Cell; 4]) -> Self {
+        let mut aff = [(0.0, 0.0, 0.0); 4];
+        let mut kinked: [Vec<usize>; 4] = Default::default();
+        for (ci, &(i, j, _)) in CORNERS.iter().enumerate() {
+            let (ca, cb) = (iv[i], iv[j]);
+            let open = !same(ca.lo.x, ca.hi.x) && !same(cb.lo.x, cb.hi.x);
+            let mut nk = Vec::with_capacity(curve.segments());
+            for s in 0..curve.segments() {
+                if open && crosses(curve, s, ca, cb) {
+                    kinked[ci].push(s);
+                } else {
+                    nk.push(s);
+                }
+            }
+            let sum = |a: E, b: E| {
+                let mut acc = DdSum::new();
+                for &s in &nk {
+                    acc.add(seg_box(curve, s, [ORIGIN; 2], [a, b]));
+                }
+                acc.value().to_f64()
+            };
+            let s00 = sum(ca.lo, cb.lo);
+            let beta = if same(ca.lo.x, ca.hi.x) {
+                0.0
+            } else {
+                (sum(ca.hi, cb.lo) - s00) / (ca.hi.x - ca.lo.x)
+            };
+            let gamma = if same(cb.lo.x, cb.hi.x) {
+                0.0
+            } else {
+                (sum(ca.lo, cb.hi) - s00) / (cb.hi.x - cb.lo.x)
+            };
+            aff[ci] = (s00 - beta * ca.lo.x - gamma * cb.lo.x, beta, gamma);
+        }
+        Cell4 {
+            curve,
+            iv,
+            aff,
+            kinked,
+        }
+    }
+
+    fn kinks(&self) -> usize {
+        self.kinked.iter().map(Vec::len).sum()
+    }
+
+    /// Extended coordinate of a value clamped into parameter `k`'s cell.
+    fn ext(&self, k: usize, z: f64) -> E {
+        let c = self.iv[k];
+        if z <= c.lo.x {
+            c.lo
+        } else if z >= c.hi.x {
+            c.hi
+        } else {
+            E { x: z, plus: true }
+        }
+    }
+
+    /// `|F|` of the inclusion-exclusion at a point (clamped into the cell).
+    fn value(&self, z: [f64; 4]) -> f64 {
+        let e: [E; 4] = std::array::from_fn(|k| self.ext(k, z[k]));
+        let mut l = DdSum::new();
+        for (ci, &(i, j, sg)) in CORNERS.iter().enumerate() {
+            let (al, be, ga) = self.aff[ci];
+            let mut s = DdSum::new();
+            s.add(al);
+            s.add(be * e[i].x);
+            s.add(ga * e[j].x);
+            for &k in &self.kinked[ci] {
+                s.add(seg_box(self.curve, k, [ORIGIN; 2], [e[i], e[j]]));
+            }
+            l.add(sg * s.value().to_f64());
+        }
+        let f = l.value().to_f64() / self.curve.length() - (e[1].x - e[0].x) * (e[3].x - e[2].x);
+        f.abs()
+    }
+
+    fn planes(&self) -> Vec<Plane> {
+        let mut v = Vec::new();
+        for k in 0..4 {
+            let mut n = [0.0; 4];
+            n[k] = 1.0;
+            v.push(Plane { n, c: self.iv[k].lo.x });
+            if !same(self.iv[k].lo.x, self.iv[k].hi.x) {
+                v.push(Plane { n, c: self.iv[k].hi.x });
+            }
+        }
+        for (ci, &(i, j, _)) in CORNERS.iter().enumerate() {
+            for &s in &self.kinked[ci] {
+                let (p, q) = (self.curve.start(s), self.curve.end(s));
+                let (dx, dy) = (q[0] - p[0], q[1] - p[1]);
+                let mut n = [0.0; 4];
+                n[i] = dy;
+                n[j] = -dx;
+                v.push(Plane {
+                    n,
+                    c: p[0] * dy - p[1] * dx,
+                });
+            }
+        }
+        v
+    }
+
+    /// Exact maximum of `|F|` over the cell.
+    fn solve(&self) -> f64 {
+        let pl = self.planes();
+        let mut best = 0.0f64;
+        let mut ts: Vec<f64> = Vec::new();
+        for a in 0..pl.len() {
+            for b in a + 1..pl.len() {
+                for c in b + 1..pl.len() {
+                    let Some((p, d)) = line3(&pl[a], &pl[b], &pl[c]) else {
+                        continue;
+                    };
+                    let Some((t0, t1)) = self.clip(&p, &d) else {
+                        continue;
+                    };
+                    ts.clear();
+                    ts.push(t0);
+                    ts.push(t1);
+                    for o in &pl {
+                        let nd: f64 = (0..4).map(|k| o.n[k] * d[k]).sum();
+                        let nn: f64 = o.n.iter().map(|x| x * x).sum::<f64>().sqrt();
+                        if nd.abs() > 1e-12 * nn {
+                            let np: f64 = (0..4).map(|k| o.n[k] * p[k]).sum();
+                            let t = (o.c - np) / nd;
+                            if t > t0 && t < t1 {
+                                ts.push(t);
+                            }
+                        }
+                    }
+                    ts.sort_by(f64::total_cmp);
+                    ts.dedup_by(|x, y| same(*x, *y));
+                    let at = |t: f64| std::array::from_fn(|k| p[k] + t * d[k]);
+                    let fsigned = |t: f64| self.signed(at(t));
+                    let mut fa = fsigned(ts[0]);
+                    best = best.max(fa.abs());
+                    for w in ts.windows(2) {
+                        let (ta, tb) = (w[0], w[1]);
+                        let tm = 0.5 * (ta + tb);
+                        let (fm, fb) = (fsigned(tm), fsigned(tb));
+                        best = best.max(fm.abs()).max(fb.abs());
+                        let curv = fa - 2.0 * fm + fb;
+                        if curv.abs() > 0.0 {
+                            // vertex of the parabola through the three points
+                            let ts_ = tm - 0.25 * (tb - ta) * (fb - fa) / curv;
+                            if ts_ > ta && ts_ < tb {
+                                best = best.max(self.value(at(ts_)));
+                            }
+                        }
+                        fa = fb;
+                    }
+                }
+            }
+        }
+        best
+    }
+
+    fn signed(&self, z: [f64; 4]) -> f64 {
+        // |F| loses the sign needed by the parabola fit: recompute signed
+        let e: [E; 4] = std::array::from_fn(|k| self.ext(k, z[k]));
+        let mut l = DdSum::new();
+        for (ci, &(i, j, sg)) in CORNERS.iter().enumerate() {
+            let (al, be, ga) = self.aff[ci];
+            let mut s = DdSum::new();
+            s.add(al);
+            s.add(be * e[i].x);
+            s.add(ga * e[j].x);
+            for &k in &self.kinked[ci] {
+                s.add(seg_box(self.curve, k, [ORIGIN; 2], [e[i], e[j]]));
+            }
+            l.add(sg * s.value().to_f64());
+        }
+        l.value().to_f64() / self.curve.length() - (e[1].x - e[0].x) * (e[3].x - e[2].x)
+    }
+
+    /// Parameter range of the line `p + t d` inside the cell.
+    fn clip(&self, p: &[f64; 4], d: &[f64; 4]) -> Option<(f64, f64)> {
+        let (mut t0, mut t1) = (f64::NEG_INFINITY, f64::INFINITY);
+        let dn = d.iter().map(|x| x * x).sum::<f64>().sqrt();
+        for k in 0..4 {
+            let (lo, hi) = (self.iv[k].lo.x, self.iv[k].hi.x);
+            if d[k].abs() <= 1e-14 * dn {
+                if p[k] < lo - 1e-12 || p[k] > hi + 1e-12 {
+                    return None;
+                }
+            } else {
+                let (mut a, mut b) = ((lo - p[k]) / d[k], (hi - p[k]) / d[k]);
+                if a > b {
+                    std::mem::swap(&mut a, &mut b);
+                }
+                t0 = t0.max(a);
+                t1 = t1.min(b);
+            }
+        }
+        if t0 > t1 || !t0.is_finite() || !t1.is_finite() {
+            return None;
+        }
+        Some((t0, t1))
+    }
+}
+
+/// Whether oblique segment `s` passes through the open 2D cell `ca x cb`.
+fn crosses(curve: &Polyline, s: usize, ca: Cell, cb: Cell) -> bool {
+    let (p, q) = (curve.start(s), curve.end(s));
+    let (dx, dy) = (q[0] - p[0], q[1] - p[1]);
+    if same(dx, 0.0) || same(dy, 0.0) {
+        return false;
+    }
+    let cover = |u: f64, v: f64, c: Cell| u.min(v) <= c.lo.x && u.max(v) >= c.hi.x;
+    if !cover(p[0], q[0], ca) || !cover(p[1], q[1], cb) {
+        return false;
+    }
+    let side = |x: f64, y: f64| (x - p[0]) * dy - (y - p[1]) * dx;
+    let v = [
+        side(ca.lo.x, cb.lo.x),
+        side(ca.hi.x, cb.lo.x),
+        side(ca.lo.x, cb.hi.x),
+        side(ca.hi.x, cb.hi.x),
+    ];
+    v.iter().any(|&x| x > 0.0) && v.iter().any(|&x| x < 0.0)
+}
+
+fn det3(m: [[f64; 3]; 3]) -> f64 {
+    m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
+        + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])
+}
+
+/// The line through three planes (`None` unless they are independent):
+/// a point and a direction.
+fn line3(a: &Plane, b: &Plane, c: &Plane) -> Option<([f64; 4], [f64; 4])> {
+    let rows = [a.n, b.n, c.n];
+    let minor = |skip: usize| {
+        let cols: Vec<usize> = (0..4).filter(|&k| k != skip).collect();
+        det3(std::array::from_fn(|r| std::array::from_fn(|cc| rows[r][cols[cc]])))
+    };
+    let mut d = [0.0; 4];
+    for (k, dk) in d.iter_mut().enumerate() {
+        let s = if k % 2 == 0 { 1.0 } else { -1.0 };
+        *dk = s * minor(k);
+    }
+    let scale: f64 = rows
+        .iter()
+        .map(|r| r.iter().map(|x| x * x).sum::<f64>().sqrt())
+        .product();
+    let dn = d.iter().map(|x| x * x).sum::<f64>().sqrt();
+    if dn.is_nan() || dn <= 1e-12 * scale {
+        return None;
+    }
+    // a point: solve with the coordinate of largest |d| set to 0
+    let skip = (0..4)
+        .max_by(|&i, &j| d[i].abs().total_cmp(&d[j].abs()))
+        .unwrap_or(0);
+    let cols: Vec<usize> = (0..4).filter(|&k| k != skip).collect();
+    let m: [[f64; 3]; 3] = std::array::from_fn(|r| std::array::from_fn(|cc| rows[r][cols[cc]]));
+    let rhs = [a.c, b.c, c.c];
+    let dm = det3(m);
+    let mut p = [0.0; 4];
+    for (cc, &col) in cols.iter().enumerate() {
+        let mut mm = m;
+        for r in 0..3 {
+            mm[r][cc] = rhs[r];
+        }
+        p[col] = det3(mm) / dm;
+    }
+    let dd: [f64; 4] = std::array::from_fn(|k| d[k] / dn);
+    Some((p, dd))
+}
+
+/// 4D bracket of a cell: an upper bound of `|F|` over it.
+fn bracket(curve: &Polyline, iv: &[Cell; 4]) -> f64 {
+    let ltot = curve.length();
+    let (c1, r1, c2, r2) = (iv[0], iv[1], iv[2], iv[3]);
+    let l_out = box_len(curve, [c1.lo, c2.lo], [r1.hi, r2.hi]);
+    let v_out = (r1.hi.x - c1.lo.x) * (r2.hi.x - c2.lo.x);
+    let (l_in, v_in) = if c1.hi.le(r1.lo) && c2.hi.le(r2.lo) {
+        (
+            box_len(curve, [c1.hi, c2.hi], [r1.lo, r2.lo]),
+            (r1.lo.x - c1.hi.x) * (r2.lo.x - c2.hi.x),
+        )
+    } else {
+        (0.0, 0.0)
+    };
+    (l_out / ltot - v_in).max(v_out - l_in / ltot).min(1.0)
+}
+
+/// Exact extreme discrepancy of a 2D polyline (module docs).
+pub(super) fn extreme_exact_2d(
+    curve: &Polyline,
+    budget: usize,
+    par: Par,
+) -> Result<CurveBounds, DiscrepancyError> {
+    let parallel = par.is_parallel();
+    par.install(|| run(curve, budget, parallel))?
+}
+
+fn run(curve: &Polyline, budget: usize, parallel: bool) -> Result<CurveBounds, DiscrepancyError> {
+    let mut work = Work { used: 0, budget };
+    let mut lower = 0.0f64;
+    let swapped = curve.swap_axes(0, 1);
+    let ys = strip_bnb(curve, parallel, &mut lower, &mut work)?;
+    let xs = strip_bnb(&swapped, parallel, &mut lower, &mut work)?;
+    let (cx, cy) = (cells_of(&cuts(curve, 0)), cells_of(&cuts(curve, 1)));
+    let mut pairs: Vec<(f64, usize, usize)> = Vec::new();
+    for (iy, y) in ys.iter().enumerate() {
+        for (ix, x) in xs.iter().enumerate() {
+            let u = x.2.min(y.2);
+            if u > lower + TOL {
+                pairs.push((u, ix, iy));
+            }
+        }
+    }
+    pairs.sort_by(|a, b| b.0.total_cmp(&a.0).then(a.1.cmp(&b.1)).then(a.2.cmp(&b.2)));
+    for chunk in pairs.chunks(BATCH) {
+        if chunk[0].0 <= lower + TOL {
+            break;
+        }
+        let kinks_cost = |c: &Cell4| {
+            let h = c.kinks() + 8;
+            h * h * h
+        };
+        let lo = lower;
+        let res = par_map(parallel, chunk.to_vec(), |(u, ix, iy)| {
+            if u <= lo + TOL {
+                return (0.0, 0);
+            }
+            let (x, y) = (xs[ix], ys[iy]);
+            let iv = [cx[x.0], cx[x.1], cy[y.0], cy[y.1]];
+            if bracket(curve, &iv) <= lo + TOL {
+                return (0.0, 1);
+            }
+            let c = Cell4::new(curve, iv);
+            (c.solve(), 1 + kinks_cost(&c))
+        });
+        let mut cost = 0;
+        for (v, w) in res {
+            lower = lower.max(v);
+            cost += w;
+        }
+        work.spend(cost, lower, chunk[0].0)?;
+    }
+    Ok(CurveBounds {
+        lower,
+        upper: lower,
+        exact: true,
+        evaluations: work.used,
+    })
+}
