@@ -151,6 +151,18 @@ fn box_len(curve: &Polyline, lo: [E; 2], hi: [E; 2]) -> f64 {
 /// Scan of the strip `c2 <= y <= r2` (extended; `None`: the empty strip):
 /// `(max, min)` over `c1 <= r1` (extended) of `(G(r1) - G(c1))/L - h (r1 - c1)`.
 fn scan(curve: &Polyline, strip: Option<(E, E)>, h: f64, ev: &mut Vec<(f64, f64, f64)>) -> (f64, f64) {
+    scan_rec(curve, strip, h, ev, None)
+}
+
+/// [`scan`], also recording the range `(min, max)` of `phi` on every cell of
+/// `rec.0` (the cuts of the x axis) into `rec.1`.
+fn scan_rec(
+    curve: &Polyline,
+    strip: Option<(E, E)>,
+    h: f64,
+    ev: &mut Vec<(f64, f64, f64)>,
+    mut rec: Option<(&[f64], &mut Vec<(f64, f64)>)>,
+) -> (f64, f64) {
     let ltot = curve.length();
     ev.clear();
     if let Some((c2, r2)) = strip {
@@ -188,6 +200,11 @@ fn scan(curve: &Polyline, strip: Option<(E, E)>, h: f64, ev: &mut Vec<(f64, f64,
     }
     ev.push((0.0, 0.0, 0.0));
     ev.push((1.0, 0.0, 0.0));
+    if let Some((cuts, r)) = rec.as_mut() {
+        ev.extend(cuts.iter().map(|&x| (x, 0.0, 0.0)));
+        r.clear();
+        r.resize(cuts.len() + 1, (f64::INFINITY, f64::NEG_INFINITY));
+    }
     ev.sort_by(|a, b| a.0.total_cmp(&b.0));
     let (mut best_max, mut best_min) = (0.0f64, 0.0f64);
     let (mut lo_phi, mut hi_phi) = (f64::INFINITY, f64::NEG_INFINITY);
@@ -198,9 +215,25 @@ fn scan(curve: &Polyline, strip: Option<(E, E)>, h: f64, ev: &mut Vec<(f64, f64,
         let at = ev[i].0;
         g.add(slope * (at - x));
         x = at;
+        // cells of x^- and x^+ (cell k = (cuts[k-1], cuts[k]), 0 = {0^-})
+        let cells_at = rec.as_ref().map(|(cuts, _)| {
+            let k = cuts.partition_point(|&c| c < x);
+            if k < cuts.len() && same(cuts[k], x) {
+                (k, k + 1)
+            } else {
+                (k, k)
+            }
+        });
+        let mut side = 0;
         // x^-: before the steps at x
         let mut visit = |gv: f64| {
             let phi = gv / ltot - h * x;
+            if let (Some((cm, cp)), Some((_, r))) = (cells_at, rec.as_mut()) {
+                let c = if side == 0 { cm } else { cp };
+                r[c].0 = r[c].0.min(phi);
+                r[c].1 = r[c].1.max(phi);
+            }
+            side += 1;
             lo_phi = lo_phi.min(phi);
             hi_phi = hi_phi.max(phi);
             best_max = best_max.max(phi - lo_phi);
@@ -365,6 +398,36 @@ fn strip_bnb(
     Ok(leaves)
 }
 
+/// Largest number of kinked terms of a cell solved exactly (more: split).
+const SOLVE_KINKS: usize = 2;
+
+/// A 4D cell of the best-first search.
+#[derive(Clone, Copy, Debug)]
+struct C4 {
+    iv: [Cell; 4],
+    upper: f64,
+    id: u64,
+}
+
+impl PartialEq for C4 {
+    fn eq(&self, o: &Self) -> bool {
+        self.cmp(o).is_eq()
+    }
+}
+impl Eq for C4 {}
+impl PartialOrd for C4 {
+    fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
+        Some(self.cmp(o))
+    }
+}
+impl Ord for C4 {
+    fn cmp(&self, o: &Self) -> Ordering {
+        self.upper
+            .total_cmp(&o.upper)
+            .then_with(|| o.id.cmp(&self.id))
+    }
+}
+
 /// A plane `n . z = c` of the 4D parameter space `z = (c1, r1, c2, r2)`.
 #[derive(Clone, Copy, Debug)]
 struct Plane {
@@ -465,6 +528,46 @@ impl<'a> Cell4<'a> {
         }
         let f = l.value().to_f64() / self.curve.length() - (e[1].x - e[0].x) * (e[3].x - e[2].x);
         f.abs()
+    }
+
+    /// Upper bound of `|F|` on the cell: the multilinear part (affine terms
+    /// and `-w1 w2`) at the 16 vertices, plus the kinked terms bracketed by
+    /// monotonicity of `S` (the slack is their variation only).
+    fn model_bound(&self) -> f64 {
+        let ltot = self.curve.length();
+        let (mut kmax, mut kmin) = (0.0f64, 0.0f64);
+        for (ci, &(i, j, sg)) in CORNERS.iter().enumerate() {
+            let (ci_, cj) = (self.iv[i], self.iv[j]);
+            for &s in &self.kinked[ci] {
+                let lo = seg_box(self.curve, s, [ORIGIN; 2], [ci_.lo, cj.lo]) / ltot;
+                let hi = seg_box(self.curve, s, [ORIGIN; 2], [ci_.hi, cj.hi]) / ltot;
+                let (a, b) = if sg > 0.0 { (lo, hi) } else { (-hi, -lo) };
+                kmin += a;
+                kmax += b;
+            }
+        }
+        let (mut mmax, mut mmin) = (f64::NEG_INFINITY, f64::INFINITY);
+        for v in 0..16 {
+            let z: [f64; 4] = std::array::from_fn(|k| {
+                if (v >> k) & 1 == 0 {
+                    self.iv[k].lo.x
+                } else {
+                    self.iv[k].hi.x
+                }
+            });
+            let e: [E; 4] = std::array::from_fn(|k| self.ext(k, z[k]));
+            let mut l = 0.0;
+            for (ci, &(i, j, sg)) in CORNERS.iter().enumerate() {
+                let (al, be, ga) = self.aff[ci];
+                l += sg * (al + be * e[i].x + ga * e[j].x);
+            }
+            let m = l / ltot - (e[1].x - e[0].x) * (e[3].x - e[2].x);
+            mmax = mmax.max(m);
+            mmin = mmin.min(m);
+        }
+        // rounding of the affine fit and the sums
+        let slack = 1e-14 * (1.0 + mmax.abs() + mmin.abs());
+        ((mmax + kmax).max(-(mmin + kmin)) + slack).min(1.0)
     }
 
     fn planes(&self) -> Vec<Plane> {
@@ -692,44 +795,125 @@ fn run(curve: &Polyline, budget: usize, parallel: bool) -> Result<CurveBounds, D
     let swapped = curve.swap_axes(0, 1);
     let ys = strip_bnb(curve, parallel, &mut lower, &mut work)?;
     let xs = strip_bnb(&swapped, parallel, &mut lower, &mut work)?;
-    let (cx, cy) = (cells_of(&cuts(curve, 0)), cells_of(&cuts(curve, 1)));
-    let mut pairs: Vec<(f64, usize, usize)> = Vec::new();
-    for (iy, y) in ys.iter().enumerate() {
-        for (ix, x) in xs.iter().enumerate() {
-            let u = x.2.min(y.2);
-            if u > lower + TOL {
-                pairs.push((u, ix, iy));
-            }
+    let (xcuts, ycuts) = (cuts(curve, 0), cuts(curve, 1));
+    let (cx, cy) = (cells_of(&xcuts), cells_of(&ycuts));
+    // x cell pairs that survive the transposed branch and bound
+    let mut xub = std::collections::HashMap::new();
+    for x in &xs {
+        if x.2 > lower + TOL {
+            xub.insert((x.0, x.1), x.2);
         }
     }
-    pairs.sort_by(|a, b| b.0.total_cmp(&a.0).then(a.1.cmp(&b.1)).then(a.2.cmp(&b.2)));
-    for chunk in pairs.chunks(BATCH) {
-        if chunk[0].0 <= lower + TOL {
+    let ys: Vec<_> = ys.into_iter().filter(|y| y.2 > lower + TOL).collect();
+    work.spend(ys.len(), lower, 1.0)?;
+    // for every surviving (c2, r2) cell pair: the x cell pairs whose bound
+    // (the strip scans, localised to the x cells) exceeds the best value
+    let lo0 = lower;
+    let per_y = par_map(parallel, ys.clone(), |(a, b, _)| {
+        let (ca, cb) = (cy[a], cy[b]);
+        let h_min = (cb.lo.x - ca.hi.x).max(0.0);
+        let h_max = cb.hi.x - ca.lo.x;
+        let mut ev = Vec::new();
+        let (mut out, mut inn) = (Vec::new(), Vec::new());
+        scan_rec(curve, Some((ca.lo, cb.hi)), h_min, &mut ev, Some((&xcuts, &mut out)));
+        let inner = if ca.hi.le(cb.lo) {
+            Some((ca.hi, cb.lo))
+        } else {
+            None
+        };
+        scan_rec(curve, inner, h_max, &mut ev, Some((&xcuts, &mut inn)));
+        let mut found = Vec::new();
+        for i in 0..out.len() {
+            for j in i..out.len() {
+                let u = (out[j].1 - out[i].0).max(inn[i].1 - inn[j].0);
+                if u > lo0 + TOL {
+                    if let Some(&ux) = xub.get(&(i, j)) {
+                        found.push((u.min(ux), i, j, a, b));
+                    }
+                }
+            }
+        }
+        found
+    });
+    let mut pairs: Vec<(f64, usize, usize, usize, usize)> = per_y.into_iter().flatten().collect();
+    if std::env::var_os("LDC_EXT_DEBUG").is_some() {
+        eprintln!("lower {lower} ys {} xs {} pairs {} work {}", ys.len(), xs.len(), pairs.len(), work.used);
+    }
+    pairs.sort_by(|p, q| q.0.total_cmp(&p.0).then_with(|| (p.1, p.2, p.3, p.4).cmp(&(q.1, q.2, q.3, q.4))));
+    // best-first over 4D cells: bracket, split the widest parameter at its
+    // midpoint (no vertex line inside, so the cells stay free of axis kinks)
+    // until few segments cross the corners' cells, then solve exactly
+    let mut heap: BinaryHeap<C4> = BinaryHeap::new();
+    let mut id = 0u64;
+    for (u, i, j, a, b) in pairs {
+        id += 1;
+        heap.push(C4 {
+            iv: [cx[i], cx[j], cy[a], cy[b]],
+            upper: u,
+            id,
+        });
+    }
+    loop {
+        let mut batch = Vec::new();
+        while batch.len() < BATCH {
+            match heap.pop() {
+                Some(c) if c.upper > lower + TOL => batch.push(c),
+                _ => {
+                    heap.clear();
+                    break;
+                }
+            }
+        }
+        if batch.is_empty() {
             break;
         }
-        let kinks_cost = |c: &Cell4| {
-            let h = c.kinks() + 8;
-            h * h * h
-        };
         let lo = lower;
-        let res = par_map(parallel, chunk.to_vec(), |(u, ix, iy)| {
-            if u <= lo + TOL {
-                return (0.0, 0);
+        let res = par_map(parallel, batch, |c| {
+            let cell = Cell4::new(curve, c.iv);
+            let k = cell.kinks();
+            let ub = cell.model_bound().min(c.upper);
+            if ub <= lo + TOL {
+                return (0.0, Vec::new(), 1);
             }
-            let (x, y) = (xs[ix], ys[iy]);
-            let iv = [cx[x.0], cx[x.1], cy[y.0], cy[y.1]];
-            if bracket(curve, &iv) <= lo + TOL {
-                return (0.0, 1);
+            let wide = (0..4).max_by(|&p, &q| {
+                let w = |k: usize| c.iv[k].hi.x - c.iv[k].lo.x;
+                w(p).total_cmp(&w(q))
+            });
+            let widest = wide.unwrap_or(0);
+            let width = c.iv[widest].hi.x - c.iv[widest].lo.x;
+            if k <= SOLVE_KINKS || width < 1e-9 {
+                let h = k + 8;
+                return (cell.solve(), Vec::new(), 1 + h * h * h);
             }
-            let c = Cell4::new(curve, iv);
-            (c.solve(), 1 + kinks_cost(&c))
+            let mid = 0.5 * (c.iv[widest].lo.x + c.iv[widest].hi.x);
+            let mut kids = Vec::new();
+            for half in [
+                Cell {
+                    lo: c.iv[widest].lo,
+                    hi: E { x: mid, plus: true },
+                },
+                Cell {
+                    lo: E { x: mid, plus: true },
+                    hi: c.iv[widest].hi,
+                },
+            ] {
+                let mut iv = c.iv;
+                iv[widest] = half;
+                kids.push((iv, ub));
+            }
+            (0.0, kids, 3)
         });
         let mut cost = 0;
-        for (v, w) in res {
+        for (v, kids, w) in res {
             lower = lower.max(v);
             cost += w;
+            for (iv, upper) in kids {
+                id += 1;
+                heap.push(C4 { iv, upper, id });
+            }
         }
-        work.spend(cost, lower, chunk[0].0)?;
+        let top = heap.peek().map_or(lower, |c| c.upper);
+        work.spend(cost, lower, top.max(lower))?;
     }
     Ok(CurveBounds {
         lower,
