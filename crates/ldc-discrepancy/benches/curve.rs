@@ -7,7 +7,7 @@
 use criterion::{criterion_group, criterion_main, Criterion};
 use ldc_core::Par;
 use ldc_cube::{CubeCurve, Direction};
-use ldc_discrepancy::curve::{curve_bounds, curve_extreme_exact_2d};
+use ldc_discrepancy::curve::{curve_bounds, curve_exact_2d_cells, curve_extreme_exact_2d};
 use ldc_discrepancy::{curve_star_exact_2d, CurveMeasure, CurveOptions, Polyline};
 use std::time::Duration;
 
@@ -73,22 +73,36 @@ fn star_3d(c: &mut Criterion) {
 }
 
 fn extreme_2d(c: &mut Criterion) {
+    // the direct algorithm (extreme2d) side by side with the cell engine
+    // (41 segments); larger curves (about 100 and 400 segments, direct only)
+    // with LDC_BENCH_LARGE=1
     let mut g = c.benchmark_group("curve_extreme_2d");
     g.sample_size(10).measurement_time(Duration::from_secs(5));
     let c2 = CubeCurve::<2>::class_a(Direction::golden()).unwrap();
-    for length in [10.0] {
+    let mut lengths = vec![30.0];
+    if std::env::var_os("LDC_BENCH_LARGE").is_some() {
+        lengths.extend([70.0, 285.0]);
+    }
+    for length in lengths {
         let p = polyline(&c2, length);
         let r = curve_extreme_exact_2d(&p, opts(1e-4, Par::threads_n(2))).unwrap();
         eprintln!(
-            "2D extreme L = {length}: {} segments, exact {} ({} cells)",
+            "2D extreme L = {length}: {} segments, exact {} (work {})",
             p.segments(),
             r.upper,
             r.evaluations
         );
         for (tn, par) in pars() {
-            g.bench_function(format!("exact_extreme_2d_L{length}_{tn}"), |b| {
+            g.bench_function(format!("direct_extreme_2d_L{length}_{tn}"), |b| {
                 b.iter(|| curve_extreme_exact_2d(&p, opts(1e-4, par)).unwrap())
             });
+            if length <= 30.0 {
+                g.bench_function(format!("cells_extreme_2d_L{length}_{tn}"), |b| {
+                    b.iter(|| {
+                        curve_exact_2d_cells(&p, CurveMeasure::Extreme, opts(1e-4, par)).unwrap()
+                    })
+                });
+            }
         }
     }
     g.finish();

@@ -353,7 +353,8 @@ fn degenerate_polyline(seed: u64) -> Option<Polyline> {
     let mut p = Polyline::new(2).unwrap();
     let n = v.len() / 2;
     for i in 1..n {
-        p.push(&v[2 * i - 2..2 * i], &v[2 * i..2 * i + 2], i - 1).unwrap();
+        p.push(&v[2 * i - 2..2 * i], &v[2 * i..2 * i + 2], i - 1)
+            .unwrap();
     }
     match seed % 4 {
         0 => p.push(&[0.0, 0.2], &[0.0, 0.9], n).unwrap(),
@@ -379,8 +380,81 @@ fn extreme_direct_matches_cells() {
         let te = t.elapsed();
         let t = std::time::Instant::now();
         let x = curve_exact_2d_cells(&c, CurveMeasure::Extreme, opts(1e-4, Par::Seq)).unwrap();
-        eprintln!("seed {seed}: n {} direct {} ({:?}, {} work) cells {} ({:?})", c.segments(), e.upper, te, e.evaluations, x.upper, t.elapsed());
+        eprintln!(
+            "seed {seed}: n {} direct {} ({:?}, {} work) cells {} ({:?})",
+            c.segments(),
+            e.upper,
+            te,
+            e.evaluations,
+            x.upper,
+            t.elapsed()
+        );
         assert!(e.exact && x.exact);
-        assert!((e.upper - x.upper).abs() < 1e-12, "seed {seed}: direct {e:?} cells {x:?}");
+        assert!(
+            (e.upper - x.upper).abs() < 1e-12,
+            "seed {seed}: direct {e:?} cells {x:?}"
+        );
+    }
+}
+
+#[test]
+fn extreme_direct_closed_forms() {
+    // V from (0, 1) to (0.5, 0) to (1, 1): the box [1/2 - t/2, 1/2 + t/2] x [0, t]
+    // (both top corners on the arms: an edge of the arrangement with two
+    // sliding corners) has l/L = t and width t, so F = t - t^2: at least 1/4;
+    // the cell engine is the reference.
+    let v = poly(&[0.0, 1.0, 0.5, 0.0, 1.0, 1.0], 2);
+    let e = curve_extreme_exact_2d(&v, opts(1e-4, Par::Seq)).unwrap();
+    let x = curve_exact_2d_cells(&v, CurveMeasure::Extreme, opts(1e-4, Par::Seq)).unwrap();
+    assert!(
+        e.upper >= 0.25 - 1e-14 && (e.upper - x.upper).abs() < 1e-12,
+        "{e:?} {x:?}"
+    );
+    // a closed diamond: the empty inscribed square [1/4, 3/4]^2 (four corners
+    // on the four sides, a degenerate 4-cycle) has -F = 1/4
+    let d = poly(&[0.5, 0.0, 1.0, 0.5, 0.5, 1.0, 0.0, 0.5, 0.5, 0.0], 2);
+    let e = curve_extreme_exact_2d(&d, opts(1e-4, Par::Seq)).unwrap();
+    let x = curve_exact_2d_cells(&d, CurveMeasure::Extreme, opts(1e-4, Par::Seq)).unwrap();
+    assert!(
+        e.upper >= 0.25 - 1e-14 && (e.upper - x.upper).abs() < 1e-12,
+        "{e:?} {x:?}"
+    );
+    // star <= extreme <= 4 star (inclusion-exclusion over the four corners)
+    for seed in [3u64, 9, 14] {
+        let Some(c) = degenerate_polyline(seed) else {
+            continue;
+        };
+        let s = curve_star_exact_2d(&c, Par::Seq).unwrap();
+        let e = curve_extreme_exact_2d(&c, opts(1e-4, Par::Seq)).unwrap();
+        assert!(
+            e.upper >= s - 1e-13 && e.upper <= 4.0 * s + 1e-13,
+            "seed {seed}"
+        );
+        assert!(
+            grid_lower_extreme_2d(&c, 10) <= e.upper + 1e-12,
+            "seed {seed}"
+        );
+        // thread count does not change the result
+        let p = curve_extreme_exact_2d(&c, opts(1e-4, Par::threads_n(2))).unwrap();
+        assert_eq!(e, p, "seed {seed}");
+    }
+}
+
+#[test]
+fn extreme_direct_budget_is_typed_error() {
+    let c = degenerate_polyline(16).unwrap();
+    let r = curve_extreme_exact_2d(
+        &c,
+        CurveOptions {
+            gap: 1e-4,
+            budget: 10,
+            par: Par::Seq,
+        },
+    );
+    match r {
+        Err(ldc_discrepancy::DiscrepancyError::BudgetExhausted { lower, upper, .. }) => {
+            assert!(lower <= upper);
+        }
+        other => panic!("expected a budget error, got {other:?}"),
     }
 }

@@ -96,13 +96,25 @@ struct Cell {
 
 fn cells_of(cuts: &[f64]) -> Vec<Cell> {
     let mut v = vec![Cell {
-        lo: E { x: 0.0, plus: false },
-        hi: E { x: 0.0, plus: false },
+        lo: E {
+            x: 0.0,
+            plus: false,
+        },
+        hi: E {
+            x: 0.0,
+            plus: false,
+        },
     }];
     for w in cuts.windows(2) {
         v.push(Cell {
-            lo: E { x: w[0], plus: true },
-            hi: E { x: w[1], plus: false },
+            lo: E {
+                x: w[0],
+                plus: true,
+            },
+            hi: E {
+                x: w[1],
+                plus: false,
+            },
         });
     }
     v.push(Cell {
@@ -150,9 +162,17 @@ fn box_len(curve: &Polyline, lo: [E; 2], hi: [E; 2]) -> f64 {
 
 /// Scan of the strip `c2 <= y <= r2` (extended; `None`: the empty strip):
 /// `(max, min)` over `c1 <= r1` (extended) of `(G(r1) - G(c1))/L - h (r1 - c1)`.
-fn scan(curve: &Polyline, strip: Option<(E, E)>, h: f64, ev: &mut Vec<(f64, f64, f64)>) -> (f64, f64) {
+fn scan(
+    curve: &Polyline,
+    strip: Option<(E, E)>,
+    h: f64,
+    ev: &mut Vec<(f64, f64, f64)>,
+) -> (f64, f64) {
     scan_rec(curve, strip, h, ev, None)
 }
+
+/// Cuts of the x axis and the per-cell `(min, max)` of `phi`.
+type Recorder<'a> = (&'a [f64], &'a mut Vec<(f64, f64)>);
 
 /// [`scan`], also recording the range `(min, max)` of `phi` on every cell of
 /// `rec.0` (the cuts of the x axis) into `rec.1`.
@@ -161,7 +181,7 @@ fn scan_rec(
     strip: Option<(E, E)>,
     h: f64,
     ev: &mut Vec<(f64, f64, f64)>,
-    mut rec: Option<(&[f64], &mut Vec<(f64, f64)>)>,
+    mut rec: Option<Recorder<'_>>,
 ) -> (f64, f64) {
     let ltot = curve.length();
     ev.clear();
@@ -300,7 +320,11 @@ impl Work {
     }
 }
 
-fn par_map<T: Send, R: Send>(parallel: bool, v: Vec<T>, f: impl Fn(T) -> R + Sync + Send) -> Vec<R> {
+fn par_map<T: Send, R: Send>(
+    parallel: bool,
+    v: Vec<T>,
+    f: impl Fn(T) -> R + Sync + Send,
+) -> Vec<R> {
     if parallel {
         use rayon::prelude::*;
         v.into_par_iter().map(f).collect()
@@ -399,7 +423,7 @@ fn strip_bnb(
 }
 
 /// Largest number of kinked terms of a cell solved exactly (more: split).
-const SOLVE_KINKS: usize = 2;
+const SOLVE_KINKS: usize = 3;
 
 /// A 4D cell of the best-first search.
 #[derive(Clone, Copy, Debug)]
@@ -575,9 +599,15 @@ impl<'a> Cell4<'a> {
         for k in 0..4 {
             let mut n = [0.0; 4];
             n[k] = 1.0;
-            v.push(Plane { n, c: self.iv[k].lo.x });
+            v.push(Plane {
+                n,
+                c: self.iv[k].lo.x,
+            });
             if !same(self.iv[k].lo.x, self.iv[k].hi.x) {
-                v.push(Plane { n, c: self.iv[k].hi.x });
+                v.push(Plane {
+                    n,
+                    c: self.iv[k].hi.x,
+                });
             }
         }
         for (ci, &(i, j, _)) in CORNERS.iter().enumerate() {
@@ -717,7 +747,8 @@ fn crosses(curve: &Polyline, s: usize, ca: Cell, cb: Cell) -> bool {
 }
 
 fn det3(m: [[f64; 3]; 3]) -> f64 {
-    m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
+    m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
+        - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
         + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])
 }
 
@@ -727,7 +758,9 @@ fn line3(a: &Plane, b: &Plane, c: &Plane) -> Option<([f64; 4], [f64; 4])> {
     let rows = [a.n, b.n, c.n];
     let minor = |skip: usize| {
         let cols: Vec<usize> = (0..4).filter(|&k| k != skip).collect();
-        det3(std::array::from_fn(|r| std::array::from_fn(|cc| rows[r][cols[cc]])))
+        det3(std::array::from_fn(|r| {
+            std::array::from_fn(|cc| rows[r][cols[cc]])
+        }))
     };
     let mut d = [0.0; 4];
     for (k, dk) in d.iter_mut().enumerate() {
@@ -815,7 +848,13 @@ fn run(curve: &Polyline, budget: usize, parallel: bool) -> Result<CurveBounds, D
         let h_max = cb.hi.x - ca.lo.x;
         let mut ev = Vec::new();
         let (mut out, mut inn) = (Vec::new(), Vec::new());
-        scan_rec(curve, Some((ca.lo, cb.hi)), h_min, &mut ev, Some((&xcuts, &mut out)));
+        scan_rec(
+            curve,
+            Some((ca.lo, cb.hi)),
+            h_min,
+            &mut ev,
+            Some((&xcuts, &mut out)),
+        );
         let inner = if ca.hi.le(cb.lo) {
             Some((ca.hi, cb.lo))
         } else {
@@ -836,10 +875,10 @@ fn run(curve: &Polyline, budget: usize, parallel: bool) -> Result<CurveBounds, D
         found
     });
     let mut pairs: Vec<(f64, usize, usize, usize, usize)> = per_y.into_iter().flatten().collect();
-    if std::env::var_os("LDC_EXT_DEBUG").is_some() {
-        eprintln!("lower {lower} ys {} xs {} pairs {} work {}", ys.len(), xs.len(), pairs.len(), work.used);
-    }
-    pairs.sort_by(|p, q| q.0.total_cmp(&p.0).then_with(|| (p.1, p.2, p.3, p.4).cmp(&(q.1, q.2, q.3, q.4))));
+    pairs.sort_by(|p, q| {
+        q.0.total_cmp(&p.0)
+            .then_with(|| (p.1, p.2, p.3, p.4).cmp(&(q.1, q.2, q.3, q.4)))
+    });
     // best-first over 4D cells: bracket, split the widest parameter at its
     // midpoint (no vertex line inside, so the cells stay free of axis kinks)
     // until few segments cross the corners' cells, then solve exactly
@@ -869,6 +908,10 @@ fn run(curve: &Polyline, budget: usize, parallel: bool) -> Result<CurveBounds, D
         }
         let lo = lower;
         let res = par_map(parallel, batch, |c| {
+            // the cheap bracket first (two clipped lengths), then the model
+            if bracket(curve, &c.iv) <= lo + TOL {
+                return (0.0, Vec::new(), 1);
+            }
             let cell = Cell4::new(curve, c.iv);
             let k = cell.kinks();
             let ub = cell.model_bound().min(c.upper);
@@ -881,7 +924,7 @@ fn run(curve: &Polyline, budget: usize, parallel: bool) -> Result<CurveBounds, D
             });
             let widest = wide.unwrap_or(0);
             let width = c.iv[widest].hi.x - c.iv[widest].lo.x;
-            if k <= SOLVE_KINKS || width < 1e-9 {
+            if k <= SOLVE_KINKS || (k <= 3 * SOLVE_KINKS && width < 1e-3) || width < 1e-6 {
                 let h = k + 8;
                 return (cell.solve(), Vec::new(), 1 + h * h * h);
             }

@@ -11,9 +11,10 @@
 //!   boxes) or at the critical point of the quadratic `F` along a segment.
 //!   We sweep every vertical line, every horizontal line and every oblique
 //!   segment; `O(n^2 log n)`, parallel over lines.
-//! * [`curve_extreme_exact_2d`]: exact extreme discrepancy in 2D, by
-//!   branch and bound over `(c1, r1, c2, r2)` with cells solved exactly
-//!   once only oblique kinks remain (see `cells`).
+//! * [`curve_extreme_exact_2d`]: exact extreme discrepancy in 2D, by the
+//!   direct algorithm of `extreme2d` (strip scans, a branch and bound over
+//!   strip pairs, exactly solved 4D cells); the cell engine (`cells`, exact
+//!   mode, [`curve_exact_2d_cells`]) is the independent cross-check.
 //! * [`curve_bounds`]: certified `[lower, upper]` in any `d`. Best-first
 //!   branch and bound over cells of box parameters; on every cell the
 //!   segments whose clipped length is linear there are folded into an
@@ -106,10 +107,12 @@ pub fn curve_discrepancy(
     curve_bounds(curve, measure, options)
 }
 
-/// Exact extreme discrepancy of a 2D polyline (branch and bound with
-/// exactly solved cells, module docs). `options.gap` is not used;
-/// `options.budget` bounds the number of cells (an error reports the
-/// bounds reached).
+/// Exact extreme discrepancy of a 2D polyline (paper eq. 8; the direct
+/// algorithm of the `extreme2d` module: strip scans, branch and bound over
+/// strip pairs, exactly solved 4D cells). `options.gap` is not used;
+/// `options.budget` bounds the work (scans, cells, line enumerations): an
+/// exhausted budget is [`DiscrepancyError::BudgetExhausted`] with the bounds
+/// reached.
 ///
 /// ```
 /// use ldc_discrepancy::curve::{curve_extreme_exact_2d, CurveOptions};
