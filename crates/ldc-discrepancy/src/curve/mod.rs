@@ -11,9 +11,10 @@
 //!   boxes) or at the critical point of the quadratic `F` along a segment.
 //!   We sweep every vertical line, every horizontal line and every oblique
 //!   segment; `O(n^2 log n)`, parallel over lines.
-//! * [`curve_extreme_exact_2d`]: exact extreme discrepancy in 2D, by
-//!   branch and bound over `(c1, r1, c2, r2)` with cells solved exactly
-//!   once only oblique kinks remain (see `cells`).
+//! * [`curve_extreme_exact_2d`]: exact extreme discrepancy in 2D, by the
+//!   direct algorithm of `extreme2d` (strip scans, a branch and bound over
+//!   strip pairs, exactly solved 4D cells); the cell engine (`cells`, exact
+//!   mode, [`curve_exact_2d_cells`]) is the independent cross-check.
 //! * [`curve_bounds`]: certified `[lower, upper]` in any `d`. Best-first
 //!   branch and bound over cells of box parameters; on every cell the
 //!   segments whose clipped length is linear there are folded into an
@@ -25,6 +26,7 @@
 //!   parallel: the result does not depend on the thread count.
 
 mod cells;
+mod extreme2d;
 mod star2d;
 
 pub use star2d::curve_star_exact_2d;
@@ -105,10 +107,12 @@ pub fn curve_discrepancy(
     curve_bounds(curve, measure, options)
 }
 
-/// Exact extreme discrepancy of a 2D polyline (branch and bound with
-/// exactly solved cells, module docs). `options.gap` is not used;
-/// `options.budget` bounds the number of cells (an error reports the
-/// bounds reached).
+/// Exact extreme discrepancy of a 2D polyline (paper eq. 8; the direct
+/// algorithm of the `extreme2d` module: strip scans, branch and bound over
+/// strip pairs, exactly solved 4D cells). `options.gap` is not used;
+/// `options.budget` bounds the work (scans, cells, line enumerations): an
+/// exhausted budget is [`DiscrepancyError::BudgetExhausted`] with the bounds
+/// reached.
 ///
 /// ```
 /// use ldc_discrepancy::curve::{curve_extreme_exact_2d, CurveOptions};
@@ -130,8 +134,7 @@ pub fn curve_extreme_exact_2d(
             valid: "exact only in d = 2; use the certified bounds (curve_bounds) elsewhere",
         });
     }
-    let model = cells::Model::new(curve, true);
-    cells::branch_and_bound(&model, 0.0, true, options.budget, options.par)
+    extreme2d::extreme_exact_2d(curve, options.budget, options.par)
 }
 
 /// Exact 2D values by the cell engine in exact mode, star or extreme (a
