@@ -28,6 +28,7 @@ fn opts(gap: f64, par: Par) -> CurveOptions {
         gap,
         budget: 200_000_000,
         par,
+        time_budget: None,
     }
 }
 

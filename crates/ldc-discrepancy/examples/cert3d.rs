@@ -23,6 +23,7 @@ fn main() {
             gap,
             budget: 500_000_000,
             par: Par::threads_n(2),
+            time_budget: None,
         },
     );
     println!(

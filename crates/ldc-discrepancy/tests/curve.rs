@@ -24,6 +24,7 @@ fn opts(gap: f64, par: Par) -> CurveOptions {
         gap,
         budget: 20_000_000,
         par,
+        time_budget: None,
     }
 }
 
@@ -449,6 +450,7 @@ fn extreme_direct_budget_is_typed_error() {
             gap: 1e-4,
             budget: 10,
             par: Par::Seq,
+            time_budget: None,
         },
     );
     match r {
@@ -457,4 +459,57 @@ fn extreme_direct_budget_is_typed_error() {
         }
         other => panic!("expected a budget error, got {other:?}"),
     }
+}
+
+#[test]
+fn time_budget_is_typed_error_with_bounds() {
+    // a long 3D curve (about 1400 segments) to a tiny gap: far more than a
+    // millisecond of work; the deadline is checked between batches
+    let c3 = CubeCurve::<3>::class_a(Direction::golden()).unwrap();
+    let polyline = |length: f64| {
+        let mut p = Polyline::new(3).unwrap();
+        for (i, s) in c3.polyline(length).unwrap().enumerate() {
+            p.push(s.a.as_slice(), s.b.as_slice(), i).unwrap();
+        }
+        p
+    };
+    let p = polyline(830.0);
+    let t = std::time::Instant::now();
+    let r = curve_bounds(
+        &p,
+        CurveMeasure::Star,
+        CurveOptions {
+            gap: 1e-9,
+            time_budget: Some(std::time::Duration::from_millis(1)),
+            par: Par::Seq,
+            ..CurveOptions::default()
+        },
+    );
+    match r {
+        Err(ldc_discrepancy::DiscrepancyError::TimeBudgetBounds {
+            lower,
+            upper,
+            seconds,
+            ..
+        }) => {
+            assert!(0.0 < lower && lower <= upper, "[{lower}, {upper}]");
+            assert!((seconds - 1e-3).abs() < 1e-12);
+        }
+        other => panic!("expected a time budget error, got {other:?}"),
+    }
+    // a generous deadline on the root alone is not an error, and no budget
+    // at all gives the same bounds as an unbounded run on a small case
+    let small = polyline(20.0);
+    let a = curve_bounds(&small, CurveMeasure::Star, opts(1e-3, Par::Seq)).unwrap();
+    let b = curve_bounds(
+        &small,
+        CurveMeasure::Star,
+        CurveOptions {
+            time_budget: Some(std::time::Duration::from_secs(3600)),
+            ..opts(1e-3, Par::Seq)
+        },
+    )
+    .unwrap();
+    assert_eq!(a, b);
+    assert!(t.elapsed().as_secs() < 60);
 }

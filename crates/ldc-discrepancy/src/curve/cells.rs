@@ -62,12 +62,13 @@
 //! ends in the cell, at its crossings with the other planes and at the
 //! critical point of each quadratic piece: the cell's exact maximum.
 
-use super::CurveBounds;
+use super::{CurveBounds, CurveOptions};
 use crate::{DiscrepancyError, Polyline};
 use ldc_core::sum::DdSum;
 use ldc_core::Par;
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
+use std::time::Instant;
 
 /// A point of the extended line: `x^+` (`plus`) or `x^-`.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -1179,9 +1180,11 @@ pub(super) fn branch_and_bound(
     model: &Model<'_>,
     gap: f64,
     exact: bool,
-    budget: usize,
-    par: Par,
+    options: &CurveOptions,
 ) -> Result<CurveBounds, DiscrepancyError> {
+    let (budget, par) = (options.budget, options.par);
+    // the deadline is checked between batches (a batch is milliseconds)
+    let deadline = options.time_budget.map(|t| (t, Instant::now() + t));
     let m = model.m;
     let root = Cell {
         iv: vec![
@@ -1255,6 +1258,17 @@ pub(super) fn branch_and_bound(
                     gap_reached: upper - lower,
                     gap: if exact { 0.0 } else { gap },
                 });
+            }
+            if let Some((t, end)) = deadline {
+                if Instant::now() >= end {
+                    return Err(DiscrepancyError::TimeBudgetBounds {
+                        seconds: t.as_secs_f64(),
+                        lower,
+                        upper,
+                        gap_reached: upper - lower,
+                        gap: if exact { 0.0 } else { gap },
+                    });
+                }
             }
             let mut parents = Vec::with_capacity(BATCH);
             while parents.len() < BATCH {

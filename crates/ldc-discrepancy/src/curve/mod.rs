@@ -34,6 +34,7 @@ pub use star2d::curve_star_exact_2d;
 use crate::{DiscrepancyError, Polyline};
 use ldc_core::Par;
 use std::cmp::Ordering;
+use std::time::Duration;
 
 /// Which boxes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -53,6 +54,15 @@ pub struct CurveOptions {
     pub budget: usize,
     /// Threads.
     pub par: Par,
+    /// Wall-clock budget (default `None`: only the cell budget). Honoured by
+    /// the cell branch and bound ([`curve_bounds`] in any `d`, and
+    /// [`curve_exact_2d_cells`]), checked between batches of cells: on
+    /// expiry the result is [`DiscrepancyError::TimeBudgetBounds`] with the
+    /// certified bounds reached. Not yet honoured by the exact 2D extreme
+    /// algorithm ([`curve_extreme_exact_2d`], bounded by `budget` only) nor
+    /// by the exact 2D star sweep (`O(n^2 log n)`, no budget needed): the
+    /// lead wires it into `extreme2d`.
+    pub time_budget: Option<Duration>,
 }
 
 impl Default for CurveOptions {
@@ -61,6 +71,7 @@ impl Default for CurveOptions {
             gap: 1e-4,
             budget: 50_000_000,
             par: Par::Auto,
+            time_budget: None,
         }
     }
 }
@@ -154,7 +165,7 @@ pub fn curve_exact_2d_cells(
         });
     }
     let model = cells::Model::new(curve, measure == CurveMeasure::Extreme);
-    cells::branch_and_bound(&model, 0.0, true, options.budget, options.par)
+    cells::branch_and_bound(&model, 0.0, true, &options)
 }
 
 /// Certified bounds, any dimension (branch and bound, module docs).
@@ -172,7 +183,7 @@ pub fn curve_bounds(
         });
     }
     let model = cells::Model::new(curve, measure == CurveMeasure::Extreme);
-    cells::branch_and_bound(&model, options.gap, false, options.budget, options.par)
+    cells::branch_and_bound(&model, options.gap, false, &options)
 }
 
 /// Exact equality of coordinates: the geometry here needs exact ties (a

@@ -17,6 +17,11 @@
 //! `corner`, `kind` open/closed, `count`, `volume`, `local`); `value` is then
 //! the exact value, or the certified lower bound (bounds) or the heuristic's
 //! lower bound (`upper` is `null`).
+//!
+//! `--budget SECONDS` also bounds the certified curve bounds of polylines
+//! (`--measure star|extreme` with `--as polyline`, outside the exact 2D
+//! cases): on expiry the message gives the certified bounds reached, exit
+//! status 1 (a computation that did not finish, as for the other budgets).
 
 use super::CliError;
 use ldc_core::Par;
@@ -119,8 +124,10 @@ pub struct DiscrepancyArgs {
     /// Algorithm of `--measure star` on points.
     #[arg(long, value_enum, default_value = "auto")]
     pub method: StarMethodArg,
-    /// Time budget in seconds of `--measure star` on points (auto: exact if
-    /// its estimated cost fits, else certified bounds within it).
+    /// Time budget in seconds: of `--measure star` on points (auto: exact if
+    /// its estimated cost fits, else certified bounds within it), and of the
+    /// certified bounds of polylines (`--measure star|extreme`; on expiry the
+    /// bounds reached are reported and the exit status is 1).
     #[arg(long, default_value_t = 60.0)]
     pub budget: f64,
     /// Seed of the heuristic lower bound (`--measure star`).
@@ -251,14 +258,20 @@ fn lib_err(e: DiscrepancyError) -> CliError {
     }
 }
 
-/// Star discrepancy of a point set (the `star` module).
-fn star_points(p: &PointSet, par: Par, args: &DiscrepancyArgs) -> Result<StarReport, CliError> {
+/// `--budget` as a duration (a usage error unless a number of seconds > 0).
+fn budget_secs(args: &DiscrepancyArgs) -> Result<Duration, CliError> {
     if !(args.budget.is_finite() && args.budget > 0.0 && args.budget < 1e9) {
         return Err(CliError::usage(format!(
             "--budget {}: must be a number of seconds > 0",
             args.budget
         )));
     }
+    Ok(Duration::from_secs_f64(args.budget))
+}
+
+/// Star discrepancy of a point set (the `star` module).
+fn star_points(p: &PointSet, par: Par, args: &DiscrepancyArgs) -> Result<StarReport, CliError> {
+    let budget = budget_secs(args)?;
     let method = match args.method {
         StarMethodArg::Exact => StarMethod::Exact,
         StarMethodArg::Bounds => StarMethod::Bounds,
@@ -268,7 +281,7 @@ fn star_points(p: &PointSet, par: Par, args: &DiscrepancyArgs) -> Result<StarRep
     let opts = StarOptions {
         method,
         gap: args.gap,
-        budget: Duration::from_secs_f64(args.budget),
+        budget,
         par,
         seed: args.seed,
     };
@@ -381,10 +394,16 @@ pub fn run(args: DiscrepancyArgs, out: &mut dyn Write) -> Result<(), CliError> {
                     CurveOptions {
                         gap: args.gap,
                         par,
+                        time_budget: Some(budget_secs(&args)?),
                         ..CurveOptions::default()
                     },
                 )
-                .map_err(lib_err)?;
+                .map_err(|e| match e {
+                    DiscrepancyError::TimeBudgetBounds { .. } => {
+                        CliError::failure(format!("{e} (raise --budget or --gap)"))
+                    }
+                    e => lib_err(e),
+                })?;
                 Report {
                     n,
                     d,
@@ -677,6 +696,55 @@ mod tests {
         assert_eq!(c, 0);
         assert_eq!(field(&o, "upper"), "null");
         let (c, o, e) = run(&["--input", &f, "--measure", "star", "--budget", "0"]);
+        assert!(c == 2 && o.is_empty() && e.contains("--budget"), "{e}");
+    }
+
+    #[test]
+    fn polyline_time_budget() {
+        // a long 3D polyline (1200 pseudo-random vertices) to a tiny gap
+        // under a 1 ms budget: the typed error, quickly, nothing on stdout
+        let mut csv = String::from("p1,p2,p3\n");
+        let mut x = 12345u64;
+        for _ in 0..1200 {
+            let mut row = vec![];
+            for _ in 0..3 {
+                x = x
+                    .wrapping_mul(6364136223846793005)
+                    .wrapping_add(1442695040888963407);
+                row.push(format!("{:?}", (x >> 11) as f64 / (1u64 << 53) as f64));
+            }
+            csv.push_str(&row.join(","));
+            csv.push('\n');
+        }
+        let f = file("long3d.csv", &csv);
+        let t = std::time::Instant::now();
+        for measure in ["star", "extreme"] {
+            let (c, o, e) = run(&[
+                "--input",
+                &f,
+                "--as",
+                "polyline",
+                "--measure",
+                measure,
+                "--gap",
+                "1e-9",
+                "--budget",
+                "0.001",
+            ]);
+            assert!(c == 1 && o.is_empty(), "{measure}: {c} {o} {e}");
+            assert!(e.contains("time budget") && e.contains("--budget"), "{e}");
+        }
+        assert!(t.elapsed().as_secs() < 60);
+        let (c, o, e) = run(&[
+            "--input",
+            &f,
+            "--as",
+            "polyline",
+            "--measure",
+            "star",
+            "--budget",
+            "0",
+        ]);
         assert!(c == 2 && o.is_empty() && e.contains("--budget"), "{e}");
     }
 }
