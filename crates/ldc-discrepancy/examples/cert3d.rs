@@ -10,6 +10,9 @@ fn main() {
         .map(|a| a.parse().unwrap())
         .collect();
     let (length, gap) = (args[0], args[1]);
+    // optional third argument: threads (1: sequential; default 2)
+    let threads = args.get(2).map_or(2, |&t| t as usize);
+    let par = if threads <= 1 { Par::Seq } else { Par::threads_n(threads) };
     let c3 = CubeCurve::<3>::class_a(Direction::golden()).unwrap();
     let mut p = Polyline::new(3).unwrap();
     for (i, s) in c3.polyline(length).unwrap().enumerate() {
@@ -22,7 +25,7 @@ fn main() {
         CurveOptions {
             gap,
             budget: 500_000_000,
-            par: Par::threads_n(2),
+            par,
             time_budget: None,
         },
     );

@@ -65,7 +65,6 @@
 use super::{CurveBounds, CurveOptions};
 use crate::{DiscrepancyError, Polyline};
 use ldc_core::sum::DdSum;
-use ldc_core::Par;
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 use std::time::Instant;
@@ -128,8 +127,11 @@ pub(super) struct Model<'a> {
     m: usize,
     extreme: bool,
     ncorner: usize,
-    inv_l: f64,
-    dir: Vec<f64>,
+    /// `log2(ncorner)`: terms are `segment << shift | corner`.
+    shift: u32,
+    /// Per segment, contiguous (one record per term read): `p`, `q`,
+    /// `q - p` (`d` values each) and `|pq| / L`.
+    rec: Vec<f64>,
 }
 
 enum Class {
@@ -182,10 +184,14 @@ impl<'a> Model<'a> {
     pub(super) fn new(curve: &'a Polyline, extreme: bool) -> Self {
         let d = curve.d();
         let n = curve.segments();
-        let mut dir = Vec::with_capacity(n * d);
+        let inv_l = 1.0 / curve.length();
+        let mut rec = Vec::with_capacity(n * (3 * d + 1));
         for s in 0..n {
             let (p, q) = (curve.start(s), curve.end(s));
-            dir.extend(p.iter().zip(q).map(|(a, b)| b - a));
+            rec.extend_from_slice(p);
+            rec.extend_from_slice(q);
+            rec.extend(p.iter().zip(q).map(|(a, b)| b - a));
+            rec.push(inv_l * curve.segment_length(s));
         }
         Model {
             curve,
@@ -193,9 +199,18 @@ impl<'a> Model<'a> {
             m: if extreme { 2 * d } else { d },
             extreme,
             ncorner: if extreme { 1 << d } else { 1 },
-            inv_l: 1.0 / curve.length(),
-            dir,
+            shift: if extreme { d as u32 } else { 0 },
+            rec,
         }
+    }
+
+    /// Segment `s`: `(p, q, q - p, |pq| / L)`.
+    #[inline(always)]
+    fn seg(&self, s: usize) -> (&[f64], &[f64], &[f64], f64) {
+        let d = self.d;
+        let st = 3 * d + 1;
+        let r = &self.rec[s * st..(s + 1) * st];
+        (&r[..d], &r[d..2 * d], &r[2 * d..3 * d], r[3 * d])
     }
 
     fn terms(&self) -> usize {
@@ -223,7 +238,7 @@ impl<'a> Model<'a> {
     #[inline]
     fn split_term(&self, t: u32) -> (usize, usize) {
         let t = t as usize;
-        (t / self.ncorner, t % self.ncorner)
+        (t >> self.shift, t & (self.ncorner - 1))
     }
 
     /// `vol` at a parameter point: `prod z_k` (star), `prod (z_2k+1 - z_2k)`.
@@ -238,8 +253,7 @@ impl<'a> Model<'a> {
     /// Signed, normalised value `+-S(corner)/L` of a term at a parameter point.
     fn term_value(&self, t: u32, z: &[Ext]) -> f64 {
         let (s, corner) = self.split_term(t);
-        let p = self.curve.start(s);
-        let dir = &self.dir[s * self.d..(s + 1) * self.d];
+        let (p, _, dir, wl) = self.seg(s);
         let (mut thi, mut tlo) = (1.0f64, 0.0f64);
         for k in 0..self.d {
             let zk = z[self.param(k, corner)];
@@ -251,19 +265,18 @@ impl<'a> Model<'a> {
                 return 0.0;
             }
         }
-        self.sign(corner) * self.inv_l * self.curve.segment_length(s) * (thi - tlo).max(0.0)
+        self.sign(corner) * wl * (thi - tlo).max(0.0)
     }
 
     /// Classify a term on a cell; when `out.record`, also leave its
     /// candidates there (for [`Self::kinked_vertices`]).
+    #[inline(always)]
     fn classify(&self, t: u32, iv: &[Iv], out: &mut Cands) -> Class {
         out.nh = 0;
         out.nl = 0;
         out.step_fail_lo = 0;
         let (s, corner) = self.split_term(t);
-        let p = self.curve.start(s);
-        let q = self.curve.end(s);
-        let dir = &self.dir[s * self.d..(s + 1) * self.d];
+        let (p, q, dir, wl) = self.seg(s);
         // t_hi: candidate with the smallest range maximum, the smallest and
         // second smallest range minima
         let (mut hmax, mut harg) = (1.0f64, NONE);
@@ -342,7 +355,7 @@ impl<'a> Model<'a> {
         if !(h_unique && l_unique && hmin1 >= lmax1) {
             return Class::Kinked { oblique };
         }
-        let w = self.sign(corner) * self.inv_l * self.curve.segment_length(s);
+        let w = self.sign(corner) * wl;
         let mut c = w;
         let mut a = (NONE, 0.0);
         let mut b = (NONE, 0.0);
@@ -375,8 +388,7 @@ impl<'a> Model<'a> {
         iv: &[Iv],
     ) -> Option<(f64, (usize, f64), (usize, f64), f64, f64)> {
         let (s, corner) = self.split_term(t);
-        let p = self.curve.start(s);
-        let dir = &self.dir[s * self.d..(s + 1) * self.d];
+        let (p, _, dir, wl) = self.seg(s);
         // centre winners
         let (mut hc, mut ha) = (1.0f64, NONE);
         let (mut lc, mut la) = (0.0f64, NONE);
@@ -422,7 +434,7 @@ impl<'a> Model<'a> {
             }
         }
         let sign = self.sign(corner);
-        let wabs = self.inv_l * self.curve.segment_length(s);
+        let wabs = wl;
         let w = sign * wabs;
         let mut c = w;
         let mut a = (NONE, 0.0);
@@ -609,7 +621,7 @@ impl<'a> Model<'a> {
         let (s, corner) = self.split_term(t);
         let nv = NV;
         let sign = self.sign(corner);
-        let w = self.inv_l * self.curve.segment_length(s);
+        let w = self.seg(s).3;
         let (hc, nh) = (&cands.hc, cands.nh);
         let (lc, nl) = (&cands.lc, cands.nl);
         // vertices where a step fails: a mask on the bit of its parameter
@@ -766,7 +778,8 @@ impl<'a> Model<'a> {
             lmin = lmin.min(base + lo[v]);
             attained = attained.max((base + ex[v]).abs());
         }
-        cell.upper = umax.max(-lmin).max(attained);
+        // the parent's bound holds on the child too
+        cell.upper = umax.max(-lmin).min(cell.upper).max(attained);
         let tiny = cell.iv.iter().all(|v| v.width() < 1e-12);
         if exact
             && oblique
@@ -790,9 +803,7 @@ impl<'a> Model<'a> {
         let mut score: Vec<f64> = cell.iv.iter().map(|v| v.width()).collect();
         for &t in &cell.kinked {
             let (s, corner) = self.split_term(t);
-            let p = self.curve.start(s);
-            let dir = &self.dir[s * self.d..(s + 1) * self.d];
-            let w = self.inv_l * self.curve.segment_length(s);
+            let (p, _, dir, w) = self.seg(s);
             for k in 0..self.d {
                 let i = self.param(k, corner);
                 let v = cell.iv[i];
@@ -817,8 +828,7 @@ impl<'a> Model<'a> {
         let mut best_c = (f64::INFINITY, mid);
         'terms: for &t in &cell.kinked {
             let (s, corner) = self.split_term(t);
-            let (p, q) = (self.curve.start(s), self.curve.end(s));
-            let dir = &self.dir[s * self.d..(s + 1) * self.d];
+            let (p, q, dir, _) = self.seg(s);
             for k in 0..self.d {
                 let i = self.param(k, corner);
                 let v = cell.iv[i];
@@ -878,8 +888,7 @@ impl<'a> Model<'a> {
         }
         for &t in &cell.kinked {
             let (s, corner) = self.split_term(t);
-            let p = self.curve.start(s);
-            let dir = &self.dir[s * self.d..(s + 1) * self.d];
+            let (p, _, dir, _) = self.seg(s);
             for k in 0..self.d {
                 for l in (k + 1)..self.d {
                     if dir[k] == 0.0 || dir[l] == 0.0 {
