@@ -626,23 +626,27 @@ impl<'a> Model<'a> {
         let (lc, nl) = (&cands.lc, cands.nl);
         // vertices where a step fails: a mask on the bit of its parameter
         let step_fail_lo = cands.step_fail_lo;
-        let cand = |c: &(usize, f64, f64), v: usize| if (v >> c.0) & 1 == 1 { c.2 } else { c.1 };
         // g = t_hi - t_lo (concave) and the exact values at the vertices
         let mut g = [0.0f64; NV];
         let mut f = [0.0f64; NV];
         let mut ub = [0.0f64; NV];
         let mut lb = [0.0f64; NV];
+        // candidates outer, vertices inner (branch-free selections)
+        let mut th = [1.0f64; NV];
+        for &(j, a, b) in &hc[..nh] {
+            for v in 0..nv {
+                th[v] = fmin(th[v], if (v >> j) & 1 == 1 { b } else { a });
+            }
+        }
+        let mut tl = [0.0f64; NV];
+        for &(j, a, b) in &lc[..nl] {
+            for v in 0..nv {
+                tl[v] = fmax(tl[v], if (v >> j) & 1 == 1 { b } else { a });
+            }
+        }
         let mut gmin = f64::INFINITY;
         for v in 0..nv {
-            let mut th = 1.0f64;
-            for c in &hc[..nh] {
-                th = fmin(th, cand(c, v));
-            }
-            let mut tl = 0.0f64;
-            for c in &lc[..nl] {
-                tl = fmax(tl, cand(c, v));
-            }
-            g[v] = w * (th - tl);
+            g[v] = w * (th[v] - tl[v]);
             gmin = fmin(gmin, g[v]);
             // a failing step at `lo` fails at the vertices taking `lo` there
             let ok = (!v) & step_fail_lo == 0;
@@ -684,9 +688,12 @@ impl<'a> Model<'a> {
         match best_pair {
             None => ub[..nv].fill(fhi),
             Some((a, b)) => {
+                // a parameter index beyond the cell's bits selects the constant
+                let (ja, ua0, ua1) = if a < nh { hc[a] } else { (0, 1.0, 1.0) };
+                let (jb, wb0, wb1) = if b < nl { lc[b] } else { (0, 0.0, 0.0) };
                 for v in 0..nv {
-                    let ua = if a < nh { cand(&hc[a], v) } else { 1.0 };
-                    let wb = if b < nl { cand(&lc[b], v) } else { 0.0 };
+                    let ua = if (v >> ja) & 1 == 1 { ua1 } else { ua0 };
+                    let wb = if (v >> jb) & 1 == 1 { wb1 } else { wb0 };
                     // at least the exact value (rounding of the two forms)
                     ub[v] = fmax(fmax(w * (ua - wb), 0.0), f[v]);
                 }
