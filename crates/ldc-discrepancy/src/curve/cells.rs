@@ -130,7 +130,7 @@ pub(super) struct Model<'a> {
     /// `log2(ncorner)`: terms are `segment << shift | corner`.
     shift: u32,
     /// Per segment, contiguous (one record per term read): `p`, `q`,
-    /// `q - p` (`d` values each) and `|pq| / L`.
+    /// `q - p`, `1 / (q - p)` (`d` values each) and `|pq| / L`.
     rec: Vec<f64>,
 }
 
@@ -185,12 +185,13 @@ impl<'a> Model<'a> {
         let d = curve.d();
         let n = curve.segments();
         let inv_l = 1.0 / curve.length();
-        let mut rec = Vec::with_capacity(n * (3 * d + 1));
+        let mut rec = Vec::with_capacity(n * (4 * d + 1));
         for s in 0..n {
             let (p, q) = (curve.start(s), curve.end(s));
             rec.extend_from_slice(p);
             rec.extend_from_slice(q);
             rec.extend(p.iter().zip(q).map(|(a, b)| b - a));
+            rec.extend(p.iter().zip(q).map(|(a, b)| 1.0 / (b - a)));
             rec.push(inv_l * curve.segment_length(s));
         }
         Model {
@@ -208,9 +209,18 @@ impl<'a> Model<'a> {
     #[inline(always)]
     fn seg(&self, s: usize) -> (&[f64], &[f64], &[f64], f64) {
         let d = self.d;
-        let st = 3 * d + 1;
+        let st = 4 * d + 1;
         let r = &self.rec[s * st..(s + 1) * st];
-        (&r[..d], &r[d..2 * d], &r[2 * d..3 * d], r[3 * d])
+        (&r[..d], &r[d..2 * d], &r[2 * d..3 * d], r[4 * d])
+    }
+
+    /// `1 / (q - p)` of segment `s` (infinite on axes with `q_k = p_k`, and
+    /// possibly where `|q_k - p_k|` is subnormal: callers divide there).
+    #[inline(always)]
+    fn inv_dir(&self, s: usize) -> &[f64] {
+        let d = self.d;
+        let st = 4 * d + 1;
+        &self.rec[s * st + 3 * d..s * st + 4 * d]
     }
 
     fn terms(&self) -> usize {
@@ -277,6 +287,7 @@ impl<'a> Model<'a> {
         out.step_fail_lo = 0;
         let (s, corner) = self.split_term(t);
         let (p, q, dir, wl) = self.seg(s);
+        let inv = self.inv_dir(s);
         // t_hi: candidate with the smallest range maximum, the smallest and
         // second smallest range minima
         let (mut hmax, mut harg) = (1.0f64, NONE);
@@ -299,11 +310,18 @@ impl<'a> Model<'a> {
                 }
                 continue;
             }
-            if (lo.x < p[k] && p[k] < hi.x) || (lo.x < q[k] && q[k] < hi.x) {
+            if out.need_oblique
+                && ((lo.x < p[k] && p[k] < hi.x) || (lo.x < q[k] && q[k] < hi.x))
+            {
                 oblique = false;
             }
-            let a = (lo.x - p[k]) / dk;
-            let b = (hi.x - p[k]) / dk;
+            // (z - p_k) / d_k, by the reciprocal (within an ulp or so of the
+            // quotient; every bound below carries rounding of this order)
+            let (a, b) = if inv[k].is_finite() {
+                ((lo.x - p[k]) * inv[k], (hi.x - p[k]) * inv[k])
+            } else {
+                ((lo.x - p[k]) / dk, (hi.x - p[k]) / dk)
+            };
             if out.record {
                 if dk > 0.0 {
                     out.hc[out.nh] = (j, a, b);
@@ -485,6 +503,7 @@ impl<'a> Model<'a> {
         let hi: Vec<Ext> = cell.iv.iter().map(|v| v.hi).collect();
         let mut cands = Cands {
             record: false,
+            need_oblique: exact,
             hc: [(0, 0.0, 0.0); MAXV],
             lc: [(0, 0.0, 0.0); MAXV],
             nh: 0,
@@ -741,6 +760,7 @@ impl<'a> Model<'a> {
         let mut ex = [0.0f64; NV];
         let mut cands = Cands {
             record: true,
+            need_oblique: exact,
             hc: [(0, 0.0, 0.0); MAXV],
             lc: [(0, 0.0, 0.0); MAXV],
             nh: 0,
@@ -1062,6 +1082,8 @@ impl<'a> Model<'a> {
 /// and the parameters whose step fails at the cell's low end (a bit mask).
 struct Cands {
     record: bool,
+    /// Whether the `oblique` flag is needed (exact mode).
+    need_oblique: bool,
     hc: [(usize, f64, f64); MAXV],
     lc: [(usize, f64, f64); MAXV],
     nh: usize,
@@ -1399,6 +1421,7 @@ mod tests {
             for t in 0..model.terms() as u32 {
                 let mut cands = Cands {
                     record: true,
+                    need_oblique: true,
                     hc: [(0, 0.0, 0.0); MAXV],
                     lc: [(0, 0.0, 0.0); MAXV],
                     nh: 0,
