@@ -1,7 +1,7 @@
 //! Benchmarks of the curve discrepancy (issue 5 goals: exact 2D star and
 //! certified 3D star to a gap of 1e-4 in under a second; exact 2D extreme).
-//! The large 3D case (L = 830, 1402 segments, 70k cells, about 2 s of CPU
-//! time) runs only with `LDC_BENCH_LARGE=1`.
+//! The large 3D case (L = 830, 1402 segments, 70k cells, about 1.5 s of CPU
+//! time: 0.8 s on 2 threads) runs only with `LDC_BENCH_LARGE=1`.
 #![allow(missing_docs, clippy::unwrap_used, clippy::expect_used)]
 
 use criterion::{criterion_group, criterion_main, Criterion};

@@ -12,7 +12,11 @@ fn main() {
     let (length, gap) = (args[0], args[1]);
     // optional third argument: threads (1: sequential; default 2)
     let threads = args.get(2).map_or(2, |&t| t as usize);
-    let par = if threads <= 1 { Par::Seq } else { Par::threads_n(threads) };
+    let par = if threads <= 1 {
+        Par::Seq
+    } else {
+        Par::threads_n(threads)
+    };
     let c3 = CubeCurve::<3>::class_a(Direction::golden()).unwrap();
     let mut p = Polyline::new(3).unwrap();
     for (i, s) in c3.polyline(length).unwrap().enumerate() {
@@ -26,7 +30,7 @@ fn main() {
             gap,
             budget: 500_000_000,
             par,
-            time_budget: None,
+            ..CurveOptions::default()
         },
     );
     println!(
