@@ -30,7 +30,7 @@
 //! against the lower bound of its batch. Batches, tasks and merges do not
 //! depend on the thread count, so neither does the result.
 
-use super::exact::{make_box, programme, Rows};
+use super::exact::{make_box, programme_sides, Rows};
 use super::heuristic::{self, HeuristicOptions};
 use super::input::{volume, Pts};
 use super::BoxKind;
@@ -97,6 +97,21 @@ pub fn star_bounds<P: AsRef<[f64]>>(
     run(&p, opts)
 }
 
+fn theta() -> f64 {
+    static T: std::sync::OnceLock<f64> = std::sync::OnceLock::new();
+    *T.get_or_init(|| std::env::var("STAR_THETA").ok().and_then(|s| s.parse().ok()).unwrap_or(2.0))
+}
+fn trace() -> bool {
+    static T: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
+    *T.get_or_init(|| std::env::var_os("STAR_TRACE").is_some())
+}
+use std::sync::atomic::{AtomicU64, Ordering as AO};
+static STAT_N: AtomicU64 = AtomicU64::new(0);
+static STAT_MULTI: AtomicU64 = AtomicU64::new(0);
+static STAT_PTS: AtomicU64 = AtomicU64::new(0);
+static STAT_OB: AtomicU64 = AtomicU64::new(0);
+static STAT_CLOSED: AtomicU64 = AtomicU64::new(0);
+
 /// The float after 1: the upper end of the root cell.
 const ONE_PLUS: f64 = 1.0 + f64::EPSILON;
 
@@ -143,8 +158,11 @@ struct Scratch {
     /// How many of axis `i`'s points the best entry takes.
     take_small: Vec<u32>,
     take_big: Vec<u32>,
+    /// Per axis: the one-axis points plus the multi points assigned to it.
+    assigned: Vec<Vec<f64>>,
     /// Rows of the bound-only programme ([`programme`]).
     rows: Rows,
+    rows2: Rows,
 }
 
 /// The programme's bound of a cell.
@@ -366,40 +384,94 @@ impl Ctx<'_> {
         for v in s.above.iter_mut() {
             v.clear();
         }
+        s.assigned.resize_with(d, Vec::new);
+        for v in s.assigned.iter_mut() {
+            v.clear();
+        }
         let mut multi = 0usize;
+        let mut extra = 0usize;
         for &i in &c.pts {
             let row = self.p.row(i as usize);
             let mut cnt = 0;
             let mut axis = 0;
+            // the axis whose constraint costs the closed box most volume:
+            // largest p_k / a_k (a_k = 0 first, then the largest p_k)
+            let mut hard = 0;
+            let mut hard_key = (false, f64::NEG_INFINITY);
             for k in 0..d {
                 if row[k] > c.a[k] {
                     cnt += 1;
                     axis = k;
+                    let key = if c.a[k] > 0.0 {
+                        (false, row[k] / c.a[k])
+                    } else {
+                        (true, row[k])
+                    };
+                    if key > hard_key {
+                        hard_key = key;
+                        hard = k;
+                    }
                 }
             }
             if cnt == 1 {
                 s.above[axis].push(row[axis]);
+                s.assigned[axis].push(row[axis]);
             } else {
                 multi += 1;
+                s.assigned[hard].push(row[hard]);
+                let mut pin = 1.0;
+                for k in 0..d {
+                    if row[k] > c.a[k] {
+                        pin *= (c.b[k] - row[k]) / (c.b[k] - c.a[k]);
+                    }
+                }
+                if pin > theta() {
+                    extra += cnt - 1;
+                    for k in 0..d {
+                        if row[k] > c.a[k] {
+                            s.above[k].push(row[k]);
+                        }
+                    }
+                }
+
             }
         }
         for v in s.above.iter_mut() {
             v.sort_unstable_by(f64::total_cmp);
         }
-        let maxp = programme(&s.above, &c.a, &c.b, &mut s.rows);
+        for v in s.assigned.iter_mut() {
+            v.sort_unstable_by(f64::total_cmp);
+        }
+        // closed boxes: a multi point counted in once its assigned axis
+        // passes it (a superset of the boxes that hold it), so the count is
+        // an overestimate and the bound stays valid
         let open_ok = c.a.iter().all(|&x| x < 1.0);
+        let maxc = programme_sides::<true, false>(&s.assigned, &c.a, &c.b, &mut s.rows2);
+        let maxp = if open_ok {
+            programme_sides::<false, true>(&s.above, &c.a, &c.b, &mut s.rows)
+        } else {
+            0
+        };
         let mut best = (f64::NEG_INFINITY, (BoxKind::Closed, 0));
-        for j in 0..=maxp {
-            let closed = (c.base + multi + j) as f64 / nf - s.rows.small[j];
+        for j in 0..=maxc {
+            let closed = (c.base + j) as f64 / nf - s.rows2.small[j];
             if closed > best.0 {
                 best = (closed, (BoxKind::Closed, j));
             }
-            if open_ok {
-                let open = s.rows.big[j] - (c.base + j) as f64 / nf;
+        }
+        if open_ok {
+            for j in 0..=maxp {
+                let open = s.rows.big[j] - (c.base + j) as f64 / nf + extra as f64 / nf;
                 if open > best.0 {
                     best = (open, (BoxKind::Open, j));
                 }
             }
+        }
+        if trace() {
+            STAT_N.fetch_add(1, AO::Relaxed);
+            STAT_MULTI.fetch_add(multi as u64, AO::Relaxed);
+            STAT_PTS.fetch_add(c.pts.len() as u64, AO::Relaxed);
+            STAT_CLOSED.fetch_add(u64::from(best.1 .0 == BoxKind::Closed), AO::Relaxed);
         }
         Refined {
             upper: best.0 + self.slack,
@@ -410,8 +482,11 @@ impl Ctx<'_> {
 
     /// The programme with its choices kept, over the one-axis points left
     /// in `s.above` by [`Ctx::refine`]: axis-major tables of width `total + 1`.
-    fn tables(&self, c: &Cell, s: &mut Scratch) -> usize {
+    fn tables(&self, c: &Cell, s: &mut Scratch, kind: BoxKind) -> usize {
         let d = self.p.d;
+        if kind == BoxKind::Closed {
+            std::mem::swap(&mut s.above, &mut s.assigned);
+        }
         let total: usize = s.above.iter().map(Vec::len).sum();
         let w = total + 1;
         for (t, init) in [
@@ -469,7 +544,7 @@ impl Ctx<'_> {
         s: &mut Scratch,
     ) {
         let d = self.p.d;
-        let w = self.tables(c, s);
+        let w = self.tables(c, s, kind);
         let mut r = vec![0.0; d];
         for i in (0..d).rev() {
             let ci = &s.above[i];
@@ -484,6 +559,9 @@ impl Ctx<'_> {
                 BoxKind::Open => c.b[i].min(1.0),
             };
             j -= t;
+        }
+        if kind == BoxKind::Closed {
+            std::mem::swap(&mut s.above, &mut s.assigned);
         }
         let inside = c
             .pts
@@ -684,6 +762,20 @@ pub(crate) fn run(p: &Pts, opts: &BoundsOptions) -> Result<StarBounds, Discrepan
                         break;
                     }
                     None => break,
+                }
+            }
+            if trace() {
+                static LAST: std::sync::Mutex<f64> = std::sync::Mutex::new(0.0);
+                let t = start.elapsed().as_secs_f64();
+                let mut l = LAST.lock().unwrap();
+                if t - *l > 1.0 {
+                    *l = t;
+                    eprintln!("t={t:.1} low={:.5} top={:.5} heap={} cells={cells} multi_avg={:.1} bnd_avg={:.1} closedwins={:.2} obwins={:.2}",
+                        low.value, batch.first().map_or(0.0, |c| c.upper), heap.len(),
+                        STAT_MULTI.load(AO::Relaxed) as f64 / STAT_N.load(AO::Relaxed).max(1) as f64,
+                        STAT_PTS.load(AO::Relaxed) as f64 / STAT_N.load(AO::Relaxed).max(1) as f64,
+                        STAT_CLOSED.load(AO::Relaxed) as f64 / STAT_N.load(AO::Relaxed).max(1) as f64,
+                        STAT_OB.load(AO::Relaxed) as f64 / STAT_N.load(AO::Relaxed).max(1) as f64);
                 }
             }
             let low0 = low.clone();

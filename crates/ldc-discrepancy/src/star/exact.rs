@@ -168,6 +168,17 @@ pub(crate) fn programme(
     upper: &[f64],
     rows: &mut Rows,
 ) -> usize {
+    programme_sides::<true, true>(coords, lower, upper, rows)
+}
+
+/// [`programme`] for the closed side (`rows.small`, when `SMALL`) and the
+/// open side (`rows.big`, when `BIG`) only; the other row is left unset.
+pub(crate) fn programme_sides<const SMALL: bool, const BIG: bool>(
+    coords: &[Vec<f64>],
+    lower: &[f64],
+    upper: &[f64],
+    rows: &mut Rows,
+) -> usize {
     let d = coords.len();
     let total: usize = coords.iter().map(Vec::len).sum();
     let Rows {
@@ -176,50 +187,69 @@ pub(crate) fn programme(
         small2,
         big2,
     } = rows;
-    for v in [&mut *small, &mut *small2] {
-        v.clear();
-        v.resize(total + 1, f64::INFINITY);
+    if SMALL {
+        for v in [&mut *small, &mut *small2] {
+            v.clear();
+            v.resize(total + 1, f64::INFINITY);
+        }
     }
-    for v in [&mut *big, &mut *big2] {
-        v.clear();
-        v.resize(total + 1, f64::NEG_INFINITY);
+    if BIG {
+        for v in [&mut *big, &mut *big2] {
+            v.clear();
+            v.resize(total + 1, f64::NEG_INFINITY);
+        }
     }
     let c0 = &coords[0];
-    small[0] = lower[0];
-    for (j, &c) in c0.iter().enumerate() {
-        small[j + 1] = c;
-        big[j] = c;
+    if SMALL {
+        small[0] = lower[0];
+        for (j, &c) in c0.iter().enumerate() {
+            small[j + 1] = c;
+        }
     }
-    big[c0.len()] = upper[0];
+    if BIG {
+        for (j, &c) in c0.iter().enumerate() {
+            big[j] = c;
+        }
+        big[c0.len()] = upper[0];
+    }
     let mut maxp = c0.len();
     for i in 1..d {
         let ci = &coords[i];
-        for j in 0..=maxp + ci.len() {
-            small2[j] = f64::INFINITY;
-            big2[j] = f64::NEG_INFINITY;
-        }
-        for j in 0..=maxp {
-            small2[j] = small[j] * lower[i];
-        }
-        let (bigp, smallp) = (&big[..=maxp], &small[..=maxp]);
-        for (j, &c) in ci.iter().enumerate() {
-            for (o, &b) in big2[j..=j + maxp].iter_mut().zip(bigp) {
-                *o = o.max(b * c);
+        if SMALL {
+            for j in maxp + 1..=maxp + ci.len() {
+                small2[j] = f64::INFINITY;
             }
-            for (o, &v) in small2[j + 1..=j + 1 + maxp].iter_mut().zip(smallp) {
-                *o = o.min(v * c);
+            for j in 0..=maxp {
+                small2[j] = small[j] * lower[i];
             }
-        }
-        let add = ci.len();
-        for k in 0..=maxp {
-            let b = big[k] * upper[i];
-            if b > big2[k + add] {
-                big2[k + add] = b;
+            let smallp = &small[..=maxp];
+            for (j, &c) in ci.iter().enumerate() {
+                for (o, &v) in small2[j + 1..=j + 1 + maxp].iter_mut().zip(smallp) {
+                    *o = o.min(v * c);
+                }
             }
+            std::mem::swap(small, small2);
         }
-        maxp += add;
-        std::mem::swap(small, small2);
-        std::mem::swap(big, big2);
+        if BIG {
+            for j in 0..=maxp + ci.len() {
+                big2[j] = f64::NEG_INFINITY;
+            }
+            let bigp = &big[..=maxp];
+            for (j, &c) in ci.iter().enumerate() {
+                for (o, &b) in big2[j..=j + maxp].iter_mut().zip(bigp) {
+                    *o = o.max(b * c);
+                }
+            }
+            let add = ci.len();
+            for k in 0..=maxp {
+                let b = big[k] * upper[i];
+                if b > big2[k + add] {
+                    big2[k + add] = b;
+                }
+            }
+            std::mem::swap(big, big2);
+        }
+        maxp += ci.len();
     }
     maxp
 }
