@@ -97,20 +97,11 @@ pub fn star_bounds<P: AsRef<[f64]>>(
     run(&p, opts)
 }
 
-fn theta() -> f64 {
-    static T: std::sync::OnceLock<f64> = std::sync::OnceLock::new();
-    *T.get_or_init(|| std::env::var("STAR_THETA").ok().and_then(|s| s.parse().ok()).unwrap_or(2.0))
-}
-fn trace() -> bool {
-    static T: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
-    *T.get_or_init(|| std::env::var_os("STAR_TRACE").is_some())
-}
-use std::sync::atomic::{AtomicU64, Ordering as AO};
-static STAT_N: AtomicU64 = AtomicU64::new(0);
-static STAT_MULTI: AtomicU64 = AtomicU64::new(0);
-static STAT_PTS: AtomicU64 = AtomicU64::new(0);
-static STAT_OB: AtomicU64 = AtomicU64::new(0);
-static STAT_CLOSED: AtomicU64 = AtomicU64::new(0);
+/// Share of a cell's corners above a multi point beyond which the open
+/// side counts it by copies (see [`Ctx::refine`]). Tuned on Halton sets:
+/// at d = 8, n = 1000 the cells needed for gap 0.01 are fewest near 0.15
+/// (0.1: +20 %, 0.25: +60 %; never: gap 0.01 not reached in minutes).
+const COPY_SHARE: f64 = 0.15;
 
 /// The float after 1: the upper end of the root cell.
 const ONE_PLUS: f64 = 1.0 + f64::EPSILON;
@@ -162,7 +153,6 @@ struct Scratch {
     assigned: Vec<Vec<f64>>,
     /// Rows of the bound-only programme ([`programme`]).
     rows: Rows,
-    rows2: Rows,
 }
 
 /// The programme's bound of a cell.
@@ -371,61 +361,70 @@ impl Ctx<'_> {
 
     /// A sharper bound by DEM's cell programme (Dobkin, Eppstein and
     /// Mitchell; Wahlstrom's `oydiscr_cell`): the boundary points above `a`
-    /// on one axis `k` only enter the box exactly when `r_k` passes their
-    /// coordinate, so for them the best corner is a dynamic programme over
-    /// the axes; the points above `a` on two or more axes are counted as
-    /// always in (closed boxes) or never in (open boxes), which keeps the
-    /// result an upper bound, exact when there are none.
+    /// on one axis `k` only ("one-axis" points) enter the box exactly when
+    /// `r_k` passes their coordinate, so for them the best corner is a
+    /// dynamic programme over the axes. A point above `a` on the axes `S`,
+    /// `|S| >= 2` (a "multi" point), couples the axes; it is replaced by
+    /// one-axis terms that bound its indicator from the safe side:
+    ///
+    /// * closed boxes, `[p in [0, r]] = prod_{k in S} [r_k >= p_k] <= [r_h >= p_h]`
+    ///   for any `h in S`: the point counts as a one-axis point on `h`, the
+    ///   axis where it lies deepest in the cell (largest
+    ///   `(p_h - a_h) / (b_h - a_h)`, the one a corner passes least often),
+    ///   so counts are overestimated;
+    /// * open boxes, `[p in [0, r)] >= max(0, sum_{k in S} [r_k > p_k] - (|S| - 1))`:
+    ///   a point likely inside (the share `prod_{k in S} (b_k - p_k) / (b_k - a_k)`
+    ///   of the cell's corners above it exceeds [`COPY_SHARE`]) enters as
+    ///   one-axis copies on each of its axes with `|S| - 1` subtracted from
+    ///   the count (exact when the corner is above it on all axes or all but
+    ///   one), any other counts as never in; counts are underestimated.
+    ///
+    /// Closed and open sides then run separate one-sided programmes; the
+    /// bound is exact when there is no multi point.
     #[allow(clippy::needless_range_loop)] // rows and corners indexed by axis
     fn refine(&self, c: &Cell, s: &mut Scratch) -> Refined {
         let d = self.p.d;
         let nf = self.nf;
-        s.above.resize_with(d, Vec::new);
-        for v in s.above.iter_mut() {
-            v.clear();
-        }
-        s.assigned.resize_with(d, Vec::new);
-        for v in s.assigned.iter_mut() {
-            v.clear();
+        for v in [&mut s.above, &mut s.assigned] {
+            v.resize_with(d, Vec::new);
+            for w in v.iter_mut() {
+                w.clear();
+            }
         }
         let mut multi = 0usize;
+        // copies subtracted from the open count
         let mut extra = 0usize;
+        let mut inside = 0usize;
         for &i in &c.pts {
             let row = self.p.row(i as usize);
             let mut cnt = 0;
             let mut axis = 0;
-            // the axis whose constraint costs the closed box most volume:
-            // largest p_k / a_k (a_k = 0 first, then the largest p_k)
-            let mut hard = 0;
-            let mut hard_key = (false, f64::NEG_INFINITY);
+            let mut deepest = f64::NEG_INFINITY;
+            let mut share = 1.0;
             for k in 0..d {
                 if row[k] > c.a[k] {
                     cnt += 1;
-                    axis = k;
-                    let key = if c.a[k] > 0.0 {
-                        (false, row[k] / c.a[k])
-                    } else {
-                        (true, row[k])
-                    };
-                    if key > hard_key {
-                        hard_key = key;
-                        hard = k;
+                    let w = c.b[k] - c.a[k];
+                    let depth = (row[k] - c.a[k]) / w;
+                    if depth > deepest {
+                        deepest = depth;
+                        axis = k;
                     }
+                    share *= (c.b[k] - row[k]) / w;
                 }
             }
+            if cnt == 0 {
+                // `p <= a` (not left in a boundary set by the search; kept
+                // safe): in every box of the cell, closed and open
+                inside += 1;
+                continue;
+            }
+            s.assigned[axis].push(row[axis]);
             if cnt == 1 {
                 s.above[axis].push(row[axis]);
-                s.assigned[axis].push(row[axis]);
             } else {
                 multi += 1;
-                s.assigned[hard].push(row[hard]);
-                let mut pin = 1.0;
-                for k in 0..d {
-                    if row[k] > c.a[k] {
-                        pin *= (c.b[k] - row[k]) / (c.b[k] - c.a[k]);
-                    }
-                }
-                if pin > theta() {
+                if share > COPY_SHARE {
                     extra += cnt - 1;
                     for k in 0..d {
                         if row[k] > c.a[k] {
@@ -433,60 +432,41 @@ impl Ctx<'_> {
                         }
                     }
                 }
-
             }
         }
-        for v in s.above.iter_mut() {
+        for v in s.above.iter_mut().chain(s.assigned.iter_mut()) {
             v.sort_unstable_by(f64::total_cmp);
         }
-        for v in s.assigned.iter_mut() {
-            v.sort_unstable_by(f64::total_cmp);
-        }
-        // closed boxes: a multi point counted in once its assigned axis
-        // passes it (a superset of the boxes that hold it), so the count is
-        // an overestimate and the bound stays valid
-        let open_ok = c.a.iter().all(|&x| x < 1.0);
-        let maxc = programme_sides::<true, false>(&s.assigned, &c.a, &c.b, &mut s.rows2);
-        let maxp = if open_ok {
-            programme_sides::<false, true>(&s.above, &c.a, &c.b, &mut s.rows)
-        } else {
-            0
-        };
         let mut best = (f64::NEG_INFINITY, (BoxKind::Closed, 0));
+        let maxc = programme_sides::<true, false>(&s.assigned, &c.a, &c.b, &mut s.rows);
         for j in 0..=maxc {
-            let closed = (c.base + j) as f64 / nf - s.rows2.small[j];
+            let closed = (c.base + inside + j) as f64 / nf - s.rows.small[j];
             if closed > best.0 {
                 best = (closed, (BoxKind::Closed, j));
             }
         }
-        if open_ok {
+        // no open corner in a cell with some a_k = 1 (see the module docs)
+        if c.a.iter().all(|&x| x < 1.0) {
+            let maxp = programme_sides::<false, true>(&s.above, &c.a, &c.b, &mut s.rows);
             for j in 0..=maxp {
-                let open = s.rows.big[j] - (c.base + j) as f64 / nf + extra as f64 / nf;
+                // count c.base + j - extra, an underestimate
+                let open = (s.rows.big[j] - (c.base + inside + j) as f64 / nf) + extra as f64 / nf;
                 if open > best.0 {
                     best = (open, (BoxKind::Open, j));
                 }
             }
         }
-        if trace() {
-            STAT_N.fetch_add(1, AO::Relaxed);
-            STAT_MULTI.fetch_add(multi as u64, AO::Relaxed);
-            STAT_PTS.fetch_add(c.pts.len() as u64, AO::Relaxed);
-            STAT_CLOSED.fetch_add(u64::from(best.1 .0 == BoxKind::Closed), AO::Relaxed);
-        }
         Refined {
             upper: best.0 + self.slack,
-            exact: multi == 0,
+            exact: multi == 0 && inside == 0,
             best: best.1,
         }
     }
 
     /// The programme with its choices kept, over the one-axis points left
     /// in `s.above` by [`Ctx::refine`]: axis-major tables of width `total + 1`.
-    fn tables(&self, c: &Cell, s: &mut Scratch, kind: BoxKind) -> usize {
+    fn tables(&self, c: &Cell, s: &mut Scratch) -> usize {
         let d = self.p.d;
-        if kind == BoxKind::Closed {
-            std::mem::swap(&mut s.above, &mut s.assigned);
-        }
         let total: usize = s.above.iter().map(Vec::len).sum();
         let w = total + 1;
         for (t, init) in [
@@ -544,7 +524,7 @@ impl Ctx<'_> {
         s: &mut Scratch,
     ) {
         let d = self.p.d;
-        let w = self.tables(c, s, kind);
+        let w = self.tables(c, s);
         let mut r = vec![0.0; d];
         for i in (0..d).rev() {
             let ci = &s.above[i];
@@ -559,9 +539,6 @@ impl Ctx<'_> {
                 BoxKind::Open => c.b[i].min(1.0),
             };
             j -= t;
-        }
-        if kind == BoxKind::Closed {
-            std::mem::swap(&mut s.above, &mut s.assigned);
         }
         let inside = c
             .pts
@@ -723,12 +700,15 @@ pub(crate) fn run(p: &Pts, opts: &BoundsOptions) -> Result<StarBounds, Discrepan
     };
     let a = vec![0.0; d];
     let b = vec![ONE_PLUS; d];
-    let pts: Vec<u32> = (0..p.n as u32).collect();
+    // C(0) holds the points at the origin; the others are the boundary set
+    let (at0, pts): (Vec<u32>, Vec<u32>) =
+        (0..p.n as u32).partition(|&i| p.row(i as usize).iter().all(|&x| x <= 0.0));
+    let base = at0.len();
     let root = Cell {
-        upper: ctx.upper(&a, &b, 0, pts.len()),
+        upper: ctx.upper(&a, &b, base, pts.len()),
         a,
         b,
-        base: 0,
+        base,
         pts,
     };
     let mut scratch = Scratch::default();
@@ -762,20 +742,6 @@ pub(crate) fn run(p: &Pts, opts: &BoundsOptions) -> Result<StarBounds, Discrepan
                         break;
                     }
                     None => break,
-                }
-            }
-            if trace() {
-                static LAST: std::sync::Mutex<f64> = std::sync::Mutex::new(0.0);
-                let t = start.elapsed().as_secs_f64();
-                let mut l = LAST.lock().unwrap();
-                if t - *l > 1.0 {
-                    *l = t;
-                    eprintln!("t={t:.1} low={:.5} top={:.5} heap={} cells={cells} multi_avg={:.1} bnd_avg={:.1} closedwins={:.2} obwins={:.2}",
-                        low.value, batch.first().map_or(0.0, |c| c.upper), heap.len(),
-                        STAT_MULTI.load(AO::Relaxed) as f64 / STAT_N.load(AO::Relaxed).max(1) as f64,
-                        STAT_PTS.load(AO::Relaxed) as f64 / STAT_N.load(AO::Relaxed).max(1) as f64,
-                        STAT_CLOSED.load(AO::Relaxed) as f64 / STAT_N.load(AO::Relaxed).max(1) as f64,
-                        STAT_OB.load(AO::Relaxed) as f64 / STAT_N.load(AO::Relaxed).max(1) as f64);
                 }
             }
             let low0 = low.clone();
@@ -827,4 +793,167 @@ pub(crate) fn run(p: &Pts, opts: &BoundsOptions) -> Result<StarBounds, Discrepan
         cells,
         attained,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::star::rng::Rng;
+
+    /// Brute force over the corners of a cell: closed `a <= r < b` with
+    /// `r_k` in `{a_k}` and the coordinates in `(a_k, b_k)`, open
+    /// `a < r <= b` with `r_k` in the coordinates in `(a_k, b_k]` and `b_k`
+    /// (the sup of each kind is attained there: counts only change at
+    /// coordinates).
+    fn brute_cell(p: &Pts, a: &[f64], b: &[f64]) -> f64 {
+        let d = p.d;
+        let nf = p.n as f64;
+        let mut best = f64::NEG_INFINITY;
+        for open in [false, true] {
+            if open && a.iter().any(|&x| x >= 1.0) {
+                continue;
+            }
+            let grids: Vec<Vec<f64>> = (0..d)
+                .map(|k| {
+                    let mut g: Vec<f64> = (0..p.n)
+                        .map(|i| p.c(i, k))
+                        .filter(|&x| x > a[k] && if open { x <= b[k] } else { x < b[k] })
+                        .collect();
+                    g.push(if open { b[k] } else { a[k] });
+                    g.sort_unstable_by(f64::total_cmp);
+                    g.dedup();
+                    g
+                })
+                .collect();
+            let mut idx = vec![0usize; d];
+            'corners: loop {
+                let r: Vec<f64> = (0..d).map(|k| grids[k][idx[k]]).collect();
+                let cnt = (0..p.n)
+                    .filter(|&i| {
+                        p.row(i)
+                            .iter()
+                            .zip(&r)
+                            .all(|(&x, &y)| if open { x < y } else { x <= y })
+                    })
+                    .count() as f64
+                    / nf;
+                let v = volume(&r);
+                best = best.max(if open { v - cnt } else { cnt - v });
+                for k in 0..d {
+                    idx[k] += 1;
+                    if idx[k] < grids[k].len() {
+                        continue 'corners;
+                    }
+                    idx[k] = 0;
+                }
+                break;
+            }
+        }
+        best
+    }
+
+    /// The cell `[a, b)` as the search builds it: `C(a)` and the boundary set.
+    fn make_cell(ctx: &Ctx<'_>, a: Vec<f64>, b: Vec<f64>) -> Cell {
+        let p = ctx.p;
+        let mut base = 0;
+        let mut pts = Vec::new();
+        for i in 0..p.n {
+            let row = p.row(i);
+            if row.iter().zip(&a).all(|(&x, &y)| x <= y) {
+                base += 1;
+            } else if row.iter().zip(&b).all(|(&x, &y)| x < y) {
+                pts.push(i as u32);
+            }
+        }
+        let upper = ctx.upper(&a, &b, base, pts.len());
+        Cell {
+            a,
+            b,
+            base,
+            pts,
+            upper,
+        }
+    }
+
+    /// The cell bounds (volume bound and programme bound) are at least the
+    /// brute-force maximum over the cell's corners, equal to it when the
+    /// programme calls itself exact; random cells on random small sets,
+    /// half of them with coordinates on a coarse grid (ties).
+    #[test]
+    fn cell_bounds_dominate_brute_force() {
+        let mut rng = Rng::new(7, 0);
+        let mut exact_seen = 0;
+        let mut multi_seen = 0;
+        for set in 0..40 {
+            let d = 2 + set % 3;
+            let n = 6 + rng.below(10);
+            let coarse = set % 2 == 1;
+            let rows: Vec<Vec<f64>> = (0..n)
+                .map(|_| {
+                    (0..d)
+                        .map(|_| {
+                            let u = rng.uniform();
+                            if coarse {
+                                (u * 5.0).floor() / 4.0
+                            } else {
+                                u
+                            }
+                        })
+                        .collect()
+                })
+                .collect();
+            let p = Pts::from_rows(&rows).unwrap();
+            let ctx = Ctx {
+                p: &p,
+                nf: n as f64,
+                gap: 0.01,
+                slack: 4.0 * (d as f64 + 1.0) * f64::EPSILON,
+            };
+            let grids: Vec<Vec<f64>> = (0..d)
+                .map(|k| {
+                    let mut g: Vec<f64> = (0..n).map(|i| p.c(i, k)).collect();
+                    g.extend([0.0, 1.0, ONE_PLUS]);
+                    g.sort_unstable_by(f64::total_cmp);
+                    g.dedup();
+                    g
+                })
+                .collect();
+            let mut s = Scratch::default();
+            for _ in 0..30 {
+                let (mut a, mut b) = (vec![0.0; d], vec![0.0; d]);
+                for k in 0..d {
+                    let g = &grids[k];
+                    let i = rng.below(g.len() - 1);
+                    let j = i + 1 + rng.below(g.len() - 1 - i);
+                    a[k] = g[i];
+                    b[k] = g[j];
+                }
+                let c = make_cell(&ctx, a, b);
+                let bf = brute_cell(&p, &c.a, &c.b);
+                assert!(c.upper >= bf, "volume bound {} < {bf}", c.upper);
+                let r = ctx.refine(&c, &mut s);
+                assert!(
+                    r.upper >= bf,
+                    "programme bound {} < {bf} ({:?}, {:?})",
+                    r.upper,
+                    c.a,
+                    c.b
+                );
+                if r.exact {
+                    exact_seen += 1;
+                    assert!(
+                        r.upper - ctx.slack <= bf + 1e-12,
+                        "exact {} > {bf}",
+                        r.upper
+                    );
+                } else {
+                    multi_seen += 1;
+                }
+            }
+        }
+        assert!(
+            exact_seen > 50 && multi_seen > 50,
+            "{exact_seen} {multi_seen}"
+        );
+    }
 }

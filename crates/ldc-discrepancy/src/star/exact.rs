@@ -216,9 +216,7 @@ pub(crate) fn programme_sides<const SMALL: bool, const BIG: bool>(
     for i in 1..d {
         let ci = &coords[i];
         if SMALL {
-            for j in maxp + 1..=maxp + ci.len() {
-                small2[j] = f64::INFINITY;
-            }
+            small2[maxp + 1..=maxp + ci.len()].fill(f64::INFINITY);
             for j in 0..=maxp {
                 small2[j] = small[j] * lower[i];
             }
@@ -231,9 +229,7 @@ pub(crate) fn programme_sides<const SMALL: bool, const BIG: bool>(
             std::mem::swap(small, small2);
         }
         if BIG {
-            for j in 0..=maxp + ci.len() {
-                big2[j] = f64::NEG_INFINITY;
-            }
+            big2[..=maxp + ci.len()].fill(f64::NEG_INFINITY);
             let bigp = &big[..=maxp];
             for (j, &c) in ci.iter().enumerate() {
                 for (o, &b) in big2[j..=j + maxp].iter_mut().zip(bigp) {
