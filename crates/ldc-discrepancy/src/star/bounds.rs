@@ -22,6 +22,16 @@
 //! (open at `b`, closed at `a`): it is solved exactly. Each cell carries
 //! `C(a)` and its boundary points only, so counting is `O(#boundary)`.
 //!
+//! The bound of a cell that must be split is sharpened by DEM's cell
+//! programme ([`Ctx::refine`]): boundary points above `a` on one axis are
+//! handled exactly; a point above `a` on several axes `S` is replaced by
+//! one-axis terms that bound its indicator from the safe side (closed boxes:
+//! counted once the corner passes it on its deepest axis of `S`; open
+//! boxes: counted by copies on each axis of `S` less `|S| - 1` when most
+//! corners of the cell lie above it, else never). At d = 8, n = 1000 these
+//! two relaxations cut the cells needed for gap 0.04 thirtyfold against
+//! "always in" / "never in".
+//!
 //! Every corner evaluated is an actual box, so the best of them is a
 //! certified lower bound (started from the heuristic's). A cell is split
 //! only while its upper bound exceeds `lower + gap`; cells are taken best
@@ -30,7 +40,7 @@
 //! against the lower bound of its batch. Batches, tasks and merges do not
 //! depend on the thread count, so neither does the result.
 
-use super::exact::{make_box, programme_sides, Rows};
+use super::exact::{make_box, programme_sides, Choices, Rows};
 use super::heuristic::{self, HeuristicOptions};
 use super::input::{volume, Pts};
 use super::BoxKind;
@@ -142,13 +152,6 @@ struct Scratch {
     /// Per axis: coordinates of the boundary points above `a` on that axis only.
     above: Vec<Vec<f64>>,
     corner: Vec<f64>,
-    /// Programme tables, axis-major: smallest / biggest product of the
-    /// corner coordinates of axes `0..=i` taking `j` one-axis points.
-    small: Vec<f64>,
-    big: Vec<f64>,
-    /// How many of axis `i`'s points the best entry takes.
-    take_small: Vec<u32>,
-    take_big: Vec<u32>,
     /// Per axis: the one-axis points plus the multi points assigned to it.
     assigned: Vec<Vec<f64>>,
     /// Rows of the bound-only programme ([`programme`]).
@@ -463,82 +466,15 @@ impl Ctx<'_> {
         }
     }
 
-    /// The programme with its choices kept, over the one-axis points left
-    /// in `s.above` by [`Ctx::refine`]: axis-major tables of width `total + 1`.
-    fn tables(&self, c: &Cell, s: &mut Scratch) -> usize {
-        let d = self.p.d;
-        let total: usize = s.above.iter().map(Vec::len).sum();
-        let w = total + 1;
-        for (t, init) in [
-            (&mut s.small, f64::INFINITY),
-            (&mut s.big, f64::NEG_INFINITY),
-        ] {
-            t.clear();
-            t.resize(d * w, init);
-        }
-        for t in [&mut s.take_small, &mut s.take_big] {
-            t.clear();
-            t.resize(d * w, 0);
-        }
-        let c0 = &s.above[0];
-        for j in 0..=c0.len() {
-            s.small[j] = if j == 0 { c.a[0] } else { c0[j - 1] };
-            s.big[j] = if j < c0.len() { c0[j] } else { c.b[0] };
-            s.take_small[j] = j as u32;
-            s.take_big[j] = j as u32;
-        }
-        let mut maxp = c0.len();
-        for i in 1..d {
-            let ci = &s.above[i];
-            let prev = (i - 1) * w;
-            for q in 0..=maxp {
-                let (ps, pb) = (s.small[prev + q], s.big[prev + q]);
-                for t in 0..=ci.len() {
-                    let rs = if t == 0 { c.a[i] } else { ci[t - 1] };
-                    let rb = if t < ci.len() { ci[t] } else { c.b[i] };
-                    let j = i * w + q + t;
-                    let v = ps * rs;
-                    if v < s.small[j] {
-                        s.small[j] = v;
-                        s.take_small[j] = t as u32;
-                    }
-                    let v = pb * rb;
-                    if v > s.big[j] {
-                        s.big[j] = v;
-                        s.take_big[j] = t as u32;
-                    }
-                }
-            }
-            maxp += ci.len();
-        }
-        w
-    }
-
     /// The corner of the programme's entry `(kind, j)` (after [`Ctx::refine`]
     /// on the same cell), offered to `low` with its true local discrepancy.
-    fn offer_refined(
-        &self,
-        c: &Cell,
-        (kind, mut j): (BoxKind, usize),
-        low: &mut Low,
-        s: &mut Scratch,
-    ) {
-        let d = self.p.d;
-        let w = self.tables(c, s);
-        let mut r = vec![0.0; d];
-        for i in (0..d).rev() {
-            let ci = &s.above[i];
-            let t = match kind {
-                BoxKind::Closed => s.take_small[i * w + j],
-                BoxKind::Open => s.take_big[i * w + j],
-            } as usize;
-            r[i] = match kind {
-                BoxKind::Closed if t == 0 => c.a[i],
-                BoxKind::Closed => ci[t - 1],
-                BoxKind::Open if t < ci.len() => ci[t],
-                BoxKind::Open => c.b[i].min(1.0),
-            };
-            j -= t;
+    fn offer_refined(&self, c: &Cell, (kind, j): (BoxKind, usize), low: &mut Low, s: &Scratch) {
+        // exact cells only: `s.above` holds every boundary point
+        let mut r = Choices::new(&s.above, &c.a, &c.b).corner(kind, j);
+        if kind == BoxKind::Open {
+            for x in r.iter_mut() {
+                *x = x.min(1.0);
+            }
         }
         let inside = c
             .pts

@@ -460,9 +460,8 @@ impl Dem<'_> {
         }
     }
 
-    #[allow(clippy::needless_range_loop)] // tables indexed by axis and by count
     /// Recover the corner attaining `target` in a cell (run rarely: only when
-    /// a thread's best improves). Same dynamic programme with choices kept.
+    /// a thread's best improves), by the programme with its choices kept.
     fn cell_box(
         &self,
         rem: usize,
@@ -471,9 +470,39 @@ impl Dem<'_> {
         coords: &[Vec<f64>],
         target: f64,
     ) -> (Vec<f64>, BoxKind) {
-        let d = self.p.d;
+        let t = Choices::new(coords, lower, upper);
+        let nf = self.nf;
+        let mut pick = None;
+        for j in 0..=t.total() {
+            let cnt = (rem + j) as f64 / nf;
+            if cnt - t.small(j) >= target {
+                pick = Some((j, BoxKind::Closed));
+                break;
+            }
+            if t.big(j) - cnt >= target {
+                pick = Some((j, BoxKind::Open));
+                break;
+            }
+        }
+        let (j, kind) = pick.unwrap_or((0, BoxKind::Closed));
+        (t.corner(kind, j), kind)
+    }
+}
+
+/// [`programme`] with its choices kept, to recover the corner of an entry:
+/// per axis and count, (value, coordinate chosen on the axis, count before it).
+pub(crate) struct Choices {
+    small: Vec<Vec<(f64, f64, usize)>>,
+    big: Vec<Vec<(f64, f64, usize)>>,
+    total: usize,
+}
+
+impl Choices {
+    /// The tables over the cell `[lower, upper]` (as for [`programme`]).
+    #[allow(clippy::needless_range_loop)] // tables indexed by axis and by count
+    pub(crate) fn new(coords: &[Vec<f64>], lower: &[f64], upper: &[f64]) -> Self {
+        let d = coords.len();
         let total: usize = coords.iter().map(Vec::len).sum();
-        // per axis, per count: (value, coordinate chosen, previous count)
         let mut small = vec![vec![(f64::INFINITY, 0.0, 0usize); total + 1]; d];
         let mut big = vec![vec![(f64::NEG_INFINITY, 0.0, 0usize); total + 1]; d];
         small[0][0] = (lower[0], lower[0], 0);
@@ -508,31 +537,37 @@ impl Dem<'_> {
             }
             maxp += add;
         }
-        let nf = self.nf;
-        let mut pick = None;
-        for j in 0..=maxp {
-            let cnt = (rem + j) as f64 / nf;
-            if cnt - small[d - 1][j].0 >= target {
-                pick = Some((j, BoxKind::Closed));
-                break;
-            }
-            if big[d - 1][j].0 - cnt >= target {
-                pick = Some((j, BoxKind::Open));
-                break;
-            }
-        }
-        let (mut j, kind) = pick.unwrap_or((0, BoxKind::Closed));
+        Choices { small, big, total }
+    }
+
+    /// Number of coordinates: entries run over `0..=total`.
+    pub(crate) fn total(&self) -> usize {
+        self.total
+    }
+
+    /// Smallest volume of a closed corner taking `j` points.
+    pub(crate) fn small(&self, j: usize) -> f64 {
+        self.small.last().map_or(f64::INFINITY, |t| t[j].0)
+    }
+
+    /// Biggest volume of an open corner taking `j` points.
+    pub(crate) fn big(&self, j: usize) -> f64 {
+        self.big.last().map_or(f64::NEG_INFINITY, |t| t[j].0)
+    }
+
+    /// The corner of entry `j` of the `kind` table.
+    pub(crate) fn corner(&self, kind: BoxKind, mut j: usize) -> Vec<f64> {
         let table = match kind {
-            BoxKind::Closed => &small,
-            BoxKind::Open => &big,
+            BoxKind::Closed => &self.small,
+            BoxKind::Open => &self.big,
         };
-        let mut corner = vec![0.0; d];
-        for i in (0..d).rev() {
+        let mut corner = vec![0.0; table.len()];
+        for i in (0..table.len()).rev() {
             let (_, c, prev) = table[i][j];
             corner[i] = c;
             j = prev;
         }
-        (corner, kind)
+        corner
     }
 }
 

@@ -11,8 +11,9 @@
 //!   by branch and bound over cells of upper corners in the spirit of
 //!   Thiemard: half-open cells carry `#[0, a]` and their boundary points,
 //!   each cell's bound is DEM's cell programme over the points that leave
-//!   `a` on one axis only (exact when no other boundary point is left), and
-//!   only cells whose bound exceeds `lower + gap` are split;
+//!   `a` on one axis only, the others replaced by one-axis terms that bound
+//!   them from the safe side (exact when no other boundary point is left),
+//!   and only cells whose bound exceeds `lower + gap` are split;
 //! * [`star_heuristic`]: a lower bound by threshold accepting on the
 //!   critical grid, with closed boxes snapped down to the points they hold
 //!   (Winker-Fang; Gnewuch-Wahlstrom-Winzen), seeded and reproducible.
