@@ -34,11 +34,12 @@ fn exact(c: &mut Criterion) {
 }
 
 /// Certified bounds on the first 1000 Halton points; with
-/// `STAR_BENCH_FULL=1` also d = 6 (gap 0.01) and d = 8 (gap 0.05).
+/// `STAR_BENCH_FULL=1` also d = 6 and d = 8 (the goal: gap 0.01 at
+/// d = 8 within a minute on two threads).
 fn bounds(c: &mut Criterion) {
     let full = std::env::var_os("STAR_BENCH_FULL").is_some();
     let cases: &[(usize, f64)] = if full {
-        &[(4, 0.01), (5, 0.01), (6, 0.01), (8, 0.05)]
+        &[(4, 0.01), (5, 0.01), (6, 0.01), (8, 0.01)]
     } else {
         &[(4, 0.01), (5, 0.01)]
     };

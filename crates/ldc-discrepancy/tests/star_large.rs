@@ -47,7 +47,7 @@ fn star_bounds_large() {
         .ok()
         .and_then(|s| s.parse().ok())
         .unwrap_or(0.01);
-    for (d, n) in env_list("STAR_BOUNDS", "8:1000") {
+    for (d, n) in env_list("STAR_BOUNDS", "4:1000,5:1000,6:1000,8:1000") {
         let p = halton(n, d);
         let t = Instant::now();
         let o = BoundsOptions {

@@ -154,6 +154,34 @@ fn bounds_bracket_exact() {
     }
 }
 
+/// Where most boundary points leave a cell's lower corner on several axes
+/// (d = 7, 8), so the relaxed multi-point terms carry the bound: tight
+/// gaps, two threads, against the exact value.
+#[test]
+fn bounds_bracket_exact_in_high_dimensions() {
+    for (n, d, gap) in [(36, 7, 0.002), (30, 8, 0.003)] {
+        let p = halton(n, d);
+        let e = star_exact(&p, Par::threads_n(2), None).unwrap().value;
+        let b = star_bounds(
+            &p,
+            &BoundsOptions {
+                gap,
+                par: Par::threads_n(2),
+                heuristic_iterations: 50,
+                ..BoundsOptions::default()
+            },
+        )
+        .unwrap();
+        assert!(b.gap_reached && b.upper - b.lower <= gap);
+        assert!(
+            b.lower <= e && e <= b.upper,
+            "d={d}: {} <= {e} <= {}",
+            b.lower,
+            b.upper
+        );
+    }
+}
+
 #[test]
 fn heuristic_is_reproducible_and_thread_invariant() {
     let p = halton(200, 4);
