@@ -20,6 +20,29 @@
 //! `S`: this gives a proven upper bound whose slack is the variation of the
 //! kinked terms only, and the value at the best vertex is attained.
 //!
+//! Vertex bounds (`m <= 6`, so at most 64 vertices): `g = t_hi - t_lo` is
+//! a min of affine functions minus a max of affine functions, so concave,
+//! and a term is `len/L g^+` (times its steps). A multilinear function is
+//! fixed by its vertex values and its extremes over the cell are at
+//! vertices, so per kinked term we add to per-vertex sums the values of
+//! multilinear `U >= S/L >= W` valid on the whole cell:
+//! * exact `F` at every vertex (attained);
+//! * `W`: the exact vertex values when `g >= 0` at every vertex (then
+//!   everywhere, `S/L = len/L g` concave, above the multilinear
+//!   interpolant of its vertex values by Jensen for the product weights);
+//!   else the interpolant of `g` (`S/L >= g`) or the constant `S(lo)`;
+//! * `U`: `max(P, 0)` for an affine `P = len/L (u_a - w_b) >= g` (one
+//!   candidate of each side, or the constants 1 and 0; convex, so below
+//!   its vertex interpolant), the one of least vertex sum, or the constant
+//!   `S(hi)` (monotonicity).
+//!
+//! With the sign of the term, the plus side takes `U` or `W` and the minus
+//! side the other: `sup F <= max_v (lin - vol + sum +-U|W)(v)` and likewise
+//! for `-F`. For the star discrepancy the lower side is then exact on
+//! concave terms (before, it carried the slack of an affine bound), which
+//! cuts the cells of the 1402-segment 3D case from 432k to 70k. Larger `m`
+//! keeps the affine bound and interval arithmetic.
+//!
 //! Parameter intervals live on the extended line where every `x` has two
 //! copies `x^- < x^+` (`S(x^+)` counts the segments lying in the face
 //! `z_k = x`, `S(x^-)` does not): the domain `[0^-, 1^+]` holds every limit
@@ -58,6 +81,26 @@ pub(super) struct Ext {
 #[allow(clippy::float_cmp)]
 fn same(a: f64, b: f64) -> bool {
     a == b
+}
+
+/// `min` without NaN handling (one instruction; the operands are numbers).
+#[inline(always)]
+fn fmin(a: f64, b: f64) -> f64 {
+    if a < b {
+        a
+    } else {
+        b
+    }
+}
+
+/// `max` without NaN handling.
+#[inline(always)]
+fn fmax(a: f64, b: f64) -> f64 {
+    if a > b {
+        a
+    } else {
+        b
+    }
 }
 
 /// Whether a step at `p` (a segment in the hyperplane `z_k = p`) counts at `z`.
@@ -210,7 +253,12 @@ impl<'a> Model<'a> {
         self.sign(corner) * self.inv_l * self.curve.segment_length(s) * (thi - tlo).max(0.0)
     }
 
-    fn classify(&self, t: u32, iv: &[Iv]) -> Class {
+    /// Classify a term on a cell; when `out.record`, also leave its
+    /// candidates there (for [`Self::kinked_vertices`]).
+    fn classify(&self, t: u32, iv: &[Iv], out: &mut Cands) -> Class {
+        out.nh = 0;
+        out.nl = 0;
+        out.step_fail_lo = 0;
         let (s, corner) = self.split_term(t);
         let p = self.curve.start(s);
         let q = self.curve.end(s);
@@ -233,6 +281,7 @@ impl<'a> Model<'a> {
                 }
                 if !incl(p[k], lo) {
                     step_kink = true;
+                    out.step_fail_lo |= 1 << (j & 63);
                 }
                 continue;
             }
@@ -241,6 +290,15 @@ impl<'a> Model<'a> {
             }
             let a = (lo.x - p[k]) / dk;
             let b = (hi.x - p[k]) / dk;
+            if out.record {
+                if dk > 0.0 {
+                    out.hc[out.nh] = (j, a, b);
+                    out.nh += 1;
+                } else {
+                    out.lc[out.nl] = (j, a, b);
+                    out.nl += 1;
+                }
+            }
             if dk > 0.0 {
                 // range [a, b]
                 if b <= hmax {
@@ -393,6 +451,15 @@ impl<'a> Model<'a> {
     /// and whether the cell was solved exactly (then `upper` is that value).
     fn eval(&self, cell: &mut Cell, exact: bool, lower: f64) -> (f64, bool) {
         let m = self.m;
+        match m {
+            1 => return self.eval_vertices::<2>(cell, exact, lower),
+            2 => return self.eval_vertices::<4>(cell, exact, lower),
+            3 => return self.eval_vertices::<8>(cell, exact, lower),
+            4 => return self.eval_vertices::<16>(cell, exact, lower),
+            5 => return self.eval_vertices::<32>(cell, exact, lower),
+            6 => return self.eval_vertices::<64>(cell, exact, lower),
+            _ => {}
+        }
         let parent = std::mem::take(&mut cell.kinked);
         let mut keep = Vec::with_capacity(parent.len());
         let (mut kmin, mut kmax) = (0.0f64, 0.0f64);
@@ -403,8 +470,16 @@ impl<'a> Model<'a> {
         let (mut slack_plus, mut slack_minus) = (0.0f64, 0.0f64);
         let lo: Vec<Ext> = cell.iv.iter().map(|v| v.lo).collect();
         let hi: Vec<Ext> = cell.iv.iter().map(|v| v.hi).collect();
+        let mut cands = Cands {
+            record: false,
+            hc: [(0, 0.0, 0.0); MAXV],
+            lc: [(0, 0.0, 0.0); MAXV],
+            nh: 0,
+            nl: 0,
+            step_fail_lo: 0,
+        };
         for t in parent {
-            match self.classify(t, &cell.iv) {
+            match self.classify(t, &cell.iv, &mut cands) {
                 Class::Zero => {}
                 Class::Linear { c, a, b } => {
                     cell.c0.add(c);
@@ -517,10 +592,197 @@ impl<'a> Model<'a> {
         }
     }
 
+    /// Vertex bounds of one kinked term on a cell (module docs, "vertex
+    /// bounds"): adds the signed exact values `+-S/L` at the cell's
+    /// vertices to `ex`, and signed values of multilinear functions bounding
+    /// the term from above and below on the whole cell to `up` and `lo`.
+    #[allow(clippy::needless_range_loop)]
+    fn kinked_vertices<const NV: usize>(
+        &self,
+        t: u32,
+        cands: &Cands,
+        up: &mut [f64; NV],
+        lo: &mut [f64; NV],
+        ex: &mut [f64; NV],
+    ) {
+        let (s, corner) = self.split_term(t);
+        let nv = NV;
+        let sign = self.sign(corner);
+        let w = self.inv_l * self.curve.segment_length(s);
+        let (hc, nh) = (&cands.hc, cands.nh);
+        let (lc, nl) = (&cands.lc, cands.nl);
+        // vertices where a step fails: a mask on the bit of its parameter
+        let step_fail_lo = cands.step_fail_lo;
+        let cand = |c: &(usize, f64, f64), v: usize| if (v >> c.0) & 1 == 1 { c.2 } else { c.1 };
+        // g = t_hi - t_lo (concave) and the exact values at the vertices
+        let mut g = [0.0f64; NV];
+        let mut f = [0.0f64; NV];
+        let mut ub = [0.0f64; NV];
+        let mut lb = [0.0f64; NV];
+        let mut gmin = f64::INFINITY;
+        for v in 0..nv {
+            let mut th = 1.0f64;
+            for c in &hc[..nh] {
+                th = fmin(th, cand(c, v));
+            }
+            let mut tl = 0.0f64;
+            for c in &lc[..nl] {
+                tl = fmax(tl, cand(c, v));
+            }
+            g[v] = w * (th - tl);
+            gmin = fmin(gmin, g[v]);
+            // a failing step at `lo` fails at the vertices taking `lo` there
+            let ok = (!v) & step_fail_lo == 0;
+            f[v] = if ok { fmax(g[v], 0.0) } else { 0.0 };
+        }
+        // upper: the constant S(hi) (monotonicity), or max(P, 0) for an
+        // affine P = w (u_a - w_b) >= g (one candidate of each side, or the
+        // constants 1 and 0): max(P, 0) is convex, below the multilinear
+        // interpolant of its vertex values. Take the least vertex sum.
+        let fhi = f[nv - 1];
+        let mut best = fhi * nv as f64;
+        let mut best_pair: Option<(usize, usize)> = None;
+        // P depends on at most two parameters (distinct: one candidate per
+        // axis), so its vertex sum has at most four distinct values
+        let q = nv as f64 * 0.25;
+        for a in 0..=nh {
+            let (ua0, ua1) = if a < nh {
+                (hc[a].1, hc[a].2)
+            } else {
+                (1.0, 1.0)
+            };
+            for b in 0..=nl {
+                let (wb0, wb1) = if b < nl {
+                    (lc[b].1, lc[b].2)
+                } else {
+                    (0.0, 0.0)
+                };
+                let sum = q
+                    * (fmax(w * (ua0 - wb0), 0.0)
+                        + fmax(w * (ua0 - wb1), 0.0)
+                        + fmax(w * (ua1 - wb0), 0.0)
+                        + fmax(w * (ua1 - wb1), 0.0));
+                if sum < best {
+                    best = sum;
+                    best_pair = Some((a, b));
+                }
+            }
+        }
+        match best_pair {
+            None => ub[..nv].fill(fhi),
+            Some((a, b)) => {
+                for v in 0..nv {
+                    let ua = if a < nh { cand(&hc[a], v) } else { 1.0 };
+                    let wb = if b < nl { cand(&lc[b], v) } else { 0.0 };
+                    // at least the exact value (rounding of the two forms)
+                    ub[v] = fmax(fmax(w * (ua - wb), 0.0), f[v]);
+                }
+            }
+        }
+        // lower: exact vertex values when the term is concave on the cell
+        // (no failing step, g >= 0 at every vertex hence everywhere); else
+        // the multilinear interpolant of g (g concave, S >= g) or the
+        // constant S(lo), whichever has the larger vertex sum.
+        if step_fail_lo == 0 && gmin >= 0.0 {
+            lb[..nv].copy_from_slice(&f[..nv]);
+        } else {
+            let flo = f[0];
+            let gsum: f64 = g[..nv].iter().sum();
+            if step_fail_lo == 0 && gsum > flo * nv as f64 {
+                for v in 0..nv {
+                    lb[v] = fmin(g[v], f[v]);
+                }
+            } else {
+                lb[..nv].fill(flo);
+            }
+        }
+        let (uu, ll) = if sign > 0.0 { (&ub, &lb) } else { (&lb, &ub) };
+        for v in 0..nv {
+            up[v] += sign * uu[v];
+            lo[v] += sign * ll[v];
+            ex[v] += sign * f[v];
+        }
+    }
+
+    /// [`Self::eval`] with vertex bounds of the kinked terms (`m <= MAXV`).
+    fn eval_vertices<const NV: usize>(
+        &self,
+        cell: &mut Cell,
+        exact: bool,
+        lower: f64,
+    ) -> (f64, bool) {
+        let m = self.m;
+        let nv = NV;
+        let parent = std::mem::take(&mut cell.kinked);
+        let mut keep = Vec::with_capacity(parent.len());
+        let mut oblique = true;
+        let mut up = [0.0f64; NV];
+        let mut lo = [0.0f64; NV];
+        let mut ex = [0.0f64; NV];
+        let mut cands = Cands {
+            record: true,
+            hc: [(0, 0.0, 0.0); MAXV],
+            lc: [(0, 0.0, 0.0); MAXV],
+            nh: 0,
+            nl: 0,
+            step_fail_lo: 0,
+        };
+        for t in parent {
+            match self.classify(t, &cell.iv, &mut cands) {
+                Class::Zero => {}
+                Class::Linear { c, a, b } => {
+                    cell.c0.add(c);
+                    if a.0 != NONE {
+                        cell.g[a.0] += a.1;
+                    }
+                    if b.0 != NONE {
+                        cell.g[b.0] += b.1;
+                    }
+                }
+                Class::Kinked { oblique: ob } => {
+                    oblique &= ob;
+                    self.kinked_vertices(t, &cands, &mut up, &mut lo, &mut ex);
+                    keep.push(t);
+                }
+            }
+        }
+        cell.kinked = keep;
+        let c0 = cell.c0.value().to_f64();
+        let mut zx = [0.0f64; MAXV];
+        let (mut umax, mut lmin) = (f64::NEG_INFINITY, f64::INFINITY);
+        let mut attained = 0.0f64;
+        for v in 0..nv {
+            for (i, z) in zx[..m].iter_mut().enumerate() {
+                *z = if (v >> i) & 1 == 1 {
+                    cell.iv[i].hi.x
+                } else {
+                    cell.iv[i].lo.x
+                };
+            }
+            let base = c0 + cell.g.iter().zip(&zx[..m]).map(|(g, z)| g * z).sum::<f64>()
+                - self.vol(&zx[..m]);
+            umax = umax.max(base + up[v]);
+            lmin = lmin.min(base + lo[v]);
+            attained = attained.max((base + ex[v]).abs());
+        }
+        cell.upper = umax.max(-lmin).max(attained);
+        let tiny = cell.iv.iter().all(|v| v.width() < 1e-12);
+        if exact
+            && oblique
+            && (cell.kinked.len() <= EXACT_TERMS || tiny)
+            && cell.upper > lower + EXACT_TOL
+        {
+            let v = self.solve_cell(cell).max(attained);
+            cell.upper = v;
+            return (v, true);
+        }
+        (attained, false)
+    }
+
     /// Split a cell: at a step lying in its boundary, else along its widest
     /// interval at the kink coordinate nearest the middle (if it is in the
     /// middle half), else in the middle. `None` if the cell is a point.
-    fn split(&self, cell: &Cell) -> Option<(Cell, Cell)> {
+    fn split(&self, cell: Cell) -> Option<(Cell, Cell)> {
         let mut at: Option<(usize, f64)> = None;
         // the parameter with the largest slack: width times (volume slope 1 +
         // the slopes |len / (L d_k)| of the kinked terms using it), plus jumps
@@ -591,8 +853,8 @@ impl<'a> Model<'a> {
                 (j, x)
             }
         };
-        let mut a = cell.clone();
         let mut b = cell.clone();
+        let mut a = cell;
         a.iv[i].hi = Ext { x, plus: false };
         b.iv[i].lo = Ext { x, plus: true };
         Some((a, b))
@@ -778,6 +1040,21 @@ impl<'a> Model<'a> {
     }
 }
 
+/// The candidates of a term on a cell, `(parameter, value at lo, value at
+/// hi)` of `(z_k - p_k)/d_k` for `t_hi` (`d_k > 0`) and `t_lo` (`d_k < 0`),
+/// and the parameters whose step fails at the cell's low end (a bit mask).
+struct Cands {
+    record: bool,
+    hc: [(usize, f64, f64); MAXV],
+    lc: [(usize, f64, f64); MAXV],
+    nh: usize,
+    nl: usize,
+    step_fail_lo: usize,
+}
+
+/// Most parameters of the vertex bounds (`2^MAXV` vertices per cell).
+const MAXV: usize = 6;
+
 /// Most parameters of the exact mode (2D extreme).
 const MAXM: usize = 4;
 
@@ -890,6 +1167,10 @@ fn solve(a: &mut [[f64; MAXM + 1]; MAXM], n: usize) -> Option<[f64; MAXM]> {
     Some(z)
 }
 
+/// Two evaluated children `(cell, attained, solved)`, or the upper bound
+/// of a parent that cannot be split.
+type Expanded = Result<[(Cell, f64, bool); 2], f64>;
+
 /// Cells refined per batch (fixed, so results do not depend on the thread count).
 const BATCH: usize = 256;
 
@@ -926,26 +1207,12 @@ pub(super) fn branch_and_bound(
         let mut evals = 0usize;
         let mut settled = 0.0f64;
         let mut next_id = 1u64;
-        let mut children = vec![root];
+        // the root, then the children of the popped parents, split and
+        // evaluated in parallel (in a fixed order: thread-count invariant)
+        let mut root = root;
+        let (a, r) = model.eval(&mut root, exact, lower);
+        let mut evaluated = vec![(root, a, r)];
         loop {
-            let evaluated: Vec<(Cell, f64, bool)> = if par.is_parallel() {
-                use rayon::prelude::*;
-                children
-                    .into_par_iter()
-                    .map(|mut c| {
-                        let (a, r) = model.eval(&mut c, exact, lower);
-                        (c, a, r)
-                    })
-                    .collect()
-            } else {
-                children
-                    .into_iter()
-                    .map(|mut c| {
-                        let (a, r) = model.eval(&mut c, exact, lower);
-                        (c, a, r)
-                    })
-                    .collect()
-            };
             evals += evaluated.len();
             for (_, a, _) in &evaluated {
                 lower = lower.max(*a);
@@ -989,22 +1256,32 @@ pub(super) fn branch_and_bound(
                     gap: if exact { 0.0 } else { gap },
                 });
             }
-            children = Vec::with_capacity(2 * BATCH);
-            let mut taken = 0;
-            while taken < BATCH {
+            let mut parents = Vec::with_capacity(BATCH);
+            while parents.len() < BATCH {
                 match heap.pop() {
-                    Some(c) if c.upper > lower + thresh => {
-                        taken += 1;
-                        match model.split(&c) {
-                            Some((a, b)) => {
-                                children.push(a);
-                                children.push(b);
-                            }
-                            None => settled = settled.max(c.upper),
-                        }
-                    }
+                    Some(c) if c.upper > lower + thresh => parents.push(c),
                     Some(c) => settled = settled.max(c.upper),
                     None => break,
+                }
+            }
+            let expand = |c: Cell| -> Expanded {
+                let upper = c.upper;
+                let (mut a, mut b) = model.split(c).ok_or(upper)?;
+                let (fa, ra) = model.eval(&mut a, exact, lower);
+                let (fb, rb) = model.eval(&mut b, exact, lower);
+                Ok([(a, fa, ra), (b, fb, rb)])
+            };
+            let expanded: Vec<Expanded> = if par.is_parallel() {
+                use rayon::prelude::*;
+                parents.into_par_iter().map(expand).collect()
+            } else {
+                parents.into_iter().map(expand).collect()
+            };
+            evaluated = Vec::with_capacity(2 * expanded.len());
+            for e in expanded {
+                match e {
+                    Ok(pair) => evaluated.extend(pair),
+                    Err(upper) => settled = settled.max(upper),
                 }
             }
         }
@@ -1014,3 +1291,189 @@ pub(super) fn branch_and_bound(
 
 /// Pruning tolerance of the exact mode (rounding of the cell bounds).
 const EXACT_TOL: f64 = 1e-14;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::PointSet;
+
+    /// A small deterministic generator (tests only).
+    struct Lcg(u64);
+    impl Lcg {
+        fn next(&mut self) -> f64 {
+            self.0 = self
+                .0
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (self.0 >> 11) as f64 / (1u64 << 53) as f64
+        }
+    }
+
+    fn curve(rng: &mut Lcg, d: usize, n: usize, axis_parallel: bool) -> Polyline {
+        let mut v = Vec::new();
+        for i in 0..n * d {
+            // some coordinates repeated: axis-parallel segments (steps)
+            if axis_parallel && i >= d && rng.next() < 0.3 {
+                let x = v[i - d];
+                v.push(x);
+            } else {
+                v.push(rng.next());
+            }
+        }
+        Polyline::from_vertices(&PointSet::new(v, d).unwrap()).unwrap()
+    }
+
+    fn random_cell(rng: &mut Lcg, model: &Model<'_>) -> Vec<Iv> {
+        (0..model.m)
+            .map(|_| {
+                let (a, b) = (rng.next(), rng.next());
+                let (a, b) = (a.min(b), a.max(b));
+                // sometimes a thin cell
+                let b = if rng.next() < 0.3 {
+                    a + 0.05 * (b - a)
+                } else {
+                    b
+                };
+                Iv {
+                    lo: Ext { x: a, plus: true },
+                    hi: Ext { x: b, plus: true },
+                }
+            })
+            .collect()
+    }
+
+    fn ml(vals: &[f64], iv: &[Iv], z: &[f64]) -> f64 {
+        let m = iv.len();
+        let mut out = 0.0;
+        for (v, val) in vals.iter().enumerate().take(1 << m) {
+            let mut wgt = 1.0;
+            for i in 0..m {
+                let s = (z[i] - iv[i].lo.x) / iv[i].width();
+                wgt *= if (v >> i) & 1 == 1 { s } else { 1.0 - s };
+            }
+            out += wgt * val;
+        }
+        out
+    }
+
+    /// Every kinked term's multilinear bounds contain the term at random
+    /// points of random cells, and its vertex values are the exact ones.
+    fn term_bounds_contain<const NV: usize>(d: usize, extreme: bool, seed: u64) {
+        let mut rng = Lcg(seed);
+        let c = curve(&mut rng, d, 12, true);
+        let model = Model::new(&c, extreme);
+        assert_eq!(1 << model.m, NV);
+        let mut checked = 0;
+        for _ in 0..300 {
+            let iv = random_cell(&mut rng, &model);
+            for t in 0..model.terms() as u32 {
+                let mut cands = Cands {
+                    record: true,
+                    hc: [(0, 0.0, 0.0); MAXV],
+                    lc: [(0, 0.0, 0.0); MAXV],
+                    nh: 0,
+                    nl: 0,
+                    step_fail_lo: 0,
+                };
+                if !matches!(model.classify(t, &iv, &mut cands), Class::Kinked { .. }) {
+                    continue;
+                }
+                let (mut up, mut lo, mut ex) = ([0.0; NV], [0.0; NV], [0.0; NV]);
+                model.kinked_vertices::<NV>(t, &cands, &mut up, &mut lo, &mut ex);
+                for v in 0..NV {
+                    let z: Vec<Ext> = (0..model.m)
+                        .map(|i| {
+                            if (v >> i) & 1 == 1 {
+                                iv[i].hi
+                            } else {
+                                iv[i].lo
+                            }
+                        })
+                        .collect();
+                    let f = model.term_value(t, &z);
+                    assert!((ex[v] - f).abs() <= 1e-15, "vertex {v}: {} vs {f}", ex[v]);
+                    assert!(up[v] >= f - 1e-15 && lo[v] <= f + 1e-15);
+                }
+                for _ in 0..20 {
+                    let zx: Vec<f64> = iv.iter().map(|v| v.lo.x + rng.next() * v.width()).collect();
+                    let z: Vec<Ext> = zx.iter().map(|&x| Ext { x, plus: true }).collect();
+                    let f = model.term_value(t, &z);
+                    let (u, l) = (ml(&up, &iv, &zx), ml(&lo, &iv, &zx));
+                    assert!(
+                        u >= f - 1e-14,
+                        "term {t}: upper {u} < {f} on {iv:?} at {zx:?}"
+                    );
+                    assert!(
+                        l <= f + 1e-14,
+                        "term {t}: lower {l} > {f} on {iv:?} at {zx:?}"
+                    );
+                }
+                checked += 1;
+            }
+        }
+        assert!(checked > 100, "only {checked} kinked terms checked");
+    }
+
+    #[test]
+    fn kinked_bounds_contain_the_term() {
+        term_bounds_contain::<8>(3, false, 1);
+        term_bounds_contain::<8>(3, false, 2);
+        term_bounds_contain::<4>(2, false, 3);
+        term_bounds_contain::<16>(2, true, 4);
+        term_bounds_contain::<64>(3, true, 5);
+    }
+
+    /// A cell's bound is above `|F|` at random points of the cell (brute
+    /// force over every segment), and its attained value is `|F|` at a
+    /// vertex.
+    #[test]
+    fn cell_bound_contains_brute_force() {
+        for (d, extreme, seed) in [(3, false, 7u64), (2, true, 8), (3, true, 9)] {
+            let mut rng = Lcg(seed);
+            let c = curve(&mut rng, d, 10, true);
+            let model = Model::new(&c, extreme);
+            let all: Vec<u32> = (0..model.terms() as u32).collect();
+            let f_brute = |z: &[Ext]| -> f64 {
+                let zx: Vec<f64> = z.iter().map(|e| e.x).collect();
+                all.iter().map(|&t| model.term_value(t, z)).sum::<f64>() - model.vol(&zx)
+            };
+            for _ in 0..200 {
+                let iv = random_cell(&mut rng, &model);
+                let mut cell = Cell {
+                    iv: iv.clone(),
+                    c0: DdSum::new(),
+                    g: vec![0.0; model.m],
+                    kinked: all.clone(),
+                    upper: f64::INFINITY,
+                    id: 0,
+                };
+                let (attained, _) = model.eval(&mut cell, false, 0.0);
+                let mut vmax = 0.0f64;
+                for v in 0..(1usize << model.m) {
+                    let z: Vec<Ext> = (0..model.m)
+                        .map(|i| {
+                            if (v >> i) & 1 == 1 {
+                                iv[i].hi
+                            } else {
+                                iv[i].lo
+                            }
+                        })
+                        .collect();
+                    vmax = vmax.max(f_brute(&z).abs());
+                }
+                assert!((attained - vmax).abs() <= 1e-13, "{attained} vs {vmax}");
+                for _ in 0..50 {
+                    let z: Vec<Ext> = iv
+                        .iter()
+                        .map(|v| Ext {
+                            x: v.lo.x + rng.next() * v.width(),
+                            plus: true,
+                        })
+                        .collect();
+                    let f = f_brute(&z).abs();
+                    assert!(cell.upper >= f - 1e-13, "bound {} < |F| {f}", cell.upper);
+                }
+            }
+        }
+    }
+}
