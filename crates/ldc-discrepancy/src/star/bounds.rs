@@ -22,6 +22,16 @@
 //! (open at `b`, closed at `a`): it is solved exactly. Each cell carries
 //! `C(a)` and its boundary points only, so counting is `O(#boundary)`.
 //!
+//! The bound of a cell that must be split is sharpened by DEM's cell
+//! programme ([`Ctx::refine`]): boundary points above `a` on one axis are
+//! handled exactly; a point above `a` on several axes `S` is replaced by
+//! one-axis terms that bound its indicator from the safe side (closed boxes:
+//! counted once the corner passes it on its deepest axis of `S`; open
+//! boxes: counted by copies on each axis of `S` less `|S| - 1` when most
+//! corners of the cell lie above it, else never). At d = 8, n = 1000 these
+//! two relaxations cut the cells needed for gap 0.04 thirtyfold against
+//! "always in" / "never in".
+//!
 //! Every corner evaluated is an actual box, so the best of them is a
 //! certified lower bound (started from the heuristic's). A cell is split
 //! only while its upper bound exceeds `lower + gap`; cells are taken best
@@ -30,7 +40,7 @@
 //! against the lower bound of its batch. Batches, tasks and merges do not
 //! depend on the thread count, so neither does the result.
 
-use super::exact::{make_box, programme, Rows};
+use super::exact::{make_box, programme_sides, Choices, Rows};
 use super::heuristic::{self, HeuristicOptions};
 use super::input::{volume, Pts};
 use super::BoxKind;
@@ -97,6 +107,12 @@ pub fn star_bounds<P: AsRef<[f64]>>(
     run(&p, opts)
 }
 
+/// Share of a cell's corners above a multi point beyond which the open
+/// side counts it by copies (see [`Ctx::refine`]). Tuned on Halton sets:
+/// at d = 8, n = 1000 the cells needed for gap 0.01 are fewest near 0.15
+/// (0.1: +20 %, 0.25: +60 %; never: gap 0.01 not reached in minutes).
+const COPY_SHARE: f64 = 0.15;
+
 /// The float after 1: the upper end of the root cell.
 const ONE_PLUS: f64 = 1.0 + f64::EPSILON;
 
@@ -136,13 +152,8 @@ struct Scratch {
     /// Per axis: coordinates of the boundary points above `a` on that axis only.
     above: Vec<Vec<f64>>,
     corner: Vec<f64>,
-    /// Programme tables, axis-major: smallest / biggest product of the
-    /// corner coordinates of axes `0..=i` taking `j` one-axis points.
-    small: Vec<f64>,
-    big: Vec<f64>,
-    /// How many of axis `i`'s points the best entry takes.
-    take_small: Vec<u32>,
-    take_big: Vec<u32>,
+    /// Per axis: the one-axis points plus the multi points assigned to it.
+    assigned: Vec<Vec<f64>>,
     /// Rows of the bound-only programme ([`programme`]).
     rows: Rows,
 }
@@ -353,49 +364,96 @@ impl Ctx<'_> {
 
     /// A sharper bound by DEM's cell programme (Dobkin, Eppstein and
     /// Mitchell; Wahlstrom's `oydiscr_cell`): the boundary points above `a`
-    /// on one axis `k` only enter the box exactly when `r_k` passes their
-    /// coordinate, so for them the best corner is a dynamic programme over
-    /// the axes; the points above `a` on two or more axes are counted as
-    /// always in (closed boxes) or never in (open boxes), which keeps the
-    /// result an upper bound, exact when there are none.
+    /// on one axis `k` only ("one-axis" points) enter the box exactly when
+    /// `r_k` passes their coordinate, so for them the best corner is a
+    /// dynamic programme over the axes. A point above `a` on the axes `S`,
+    /// `|S| >= 2` (a "multi" point), couples the axes; it is replaced by
+    /// one-axis terms that bound its indicator from the safe side:
+    ///
+    /// * closed boxes, `[p in [0, r]] = prod_{k in S} [r_k >= p_k] <= [r_h >= p_h]`
+    ///   for any `h in S`: the point counts as a one-axis point on `h`, the
+    ///   axis where it lies deepest in the cell (largest
+    ///   `(p_h - a_h) / (b_h - a_h)`, the one a corner passes least often),
+    ///   so counts are overestimated;
+    /// * open boxes, `[p in [0, r)] >= max(0, sum_{k in S} [r_k > p_k] - (|S| - 1))`:
+    ///   a point likely inside (the share `prod_{k in S} (b_k - p_k) / (b_k - a_k)`
+    ///   of the cell's corners above it exceeds [`COPY_SHARE`]) enters as
+    ///   one-axis copies on each of its axes with `|S| - 1` subtracted from
+    ///   the count (exact when the corner is above it on all axes or all but
+    ///   one), any other counts as never in; counts are underestimated.
+    ///
+    /// Closed and open sides then run separate one-sided programmes; the
+    /// bound is exact when there is no multi point.
     #[allow(clippy::needless_range_loop)] // rows and corners indexed by axis
     fn refine(&self, c: &Cell, s: &mut Scratch) -> Refined {
         let d = self.p.d;
         let nf = self.nf;
-        s.above.resize_with(d, Vec::new);
-        for v in s.above.iter_mut() {
-            v.clear();
+        for v in [&mut s.above, &mut s.assigned] {
+            v.resize_with(d, Vec::new);
+            for w in v.iter_mut() {
+                w.clear();
+            }
         }
         let mut multi = 0usize;
+        // copies subtracted from the open count
+        let mut extra = 0usize;
+        let mut inside = 0usize;
         for &i in &c.pts {
             let row = self.p.row(i as usize);
             let mut cnt = 0;
             let mut axis = 0;
+            let mut deepest = f64::NEG_INFINITY;
+            let mut share = 1.0;
             for k in 0..d {
                 if row[k] > c.a[k] {
                     cnt += 1;
-                    axis = k;
+                    let w = c.b[k] - c.a[k];
+                    let depth = (row[k] - c.a[k]) / w;
+                    if depth > deepest {
+                        deepest = depth;
+                        axis = k;
+                    }
+                    share *= (c.b[k] - row[k]) / w;
                 }
             }
+            if cnt == 0 {
+                // `p <= a` (not left in a boundary set by the search; kept
+                // safe): in every box of the cell, closed and open
+                inside += 1;
+                continue;
+            }
+            s.assigned[axis].push(row[axis]);
             if cnt == 1 {
                 s.above[axis].push(row[axis]);
             } else {
                 multi += 1;
+                if share > COPY_SHARE {
+                    extra += cnt - 1;
+                    for k in 0..d {
+                        if row[k] > c.a[k] {
+                            s.above[k].push(row[k]);
+                        }
+                    }
+                }
             }
         }
-        for v in s.above.iter_mut() {
+        for v in s.above.iter_mut().chain(s.assigned.iter_mut()) {
             v.sort_unstable_by(f64::total_cmp);
         }
-        let maxp = programme(&s.above, &c.a, &c.b, &mut s.rows);
-        let open_ok = c.a.iter().all(|&x| x < 1.0);
         let mut best = (f64::NEG_INFINITY, (BoxKind::Closed, 0));
-        for j in 0..=maxp {
-            let closed = (c.base + multi + j) as f64 / nf - s.rows.small[j];
+        let maxc = programme_sides::<true, false>(&s.assigned, &c.a, &c.b, &mut s.rows);
+        for j in 0..=maxc {
+            let closed = (c.base + inside + j) as f64 / nf - s.rows.small[j];
             if closed > best.0 {
                 best = (closed, (BoxKind::Closed, j));
             }
-            if open_ok {
-                let open = s.rows.big[j] - (c.base + j) as f64 / nf;
+        }
+        // no open corner in a cell with some a_k = 1 (see the module docs)
+        if c.a.iter().all(|&x| x < 1.0) {
+            let maxp = programme_sides::<false, true>(&s.above, &c.a, &c.b, &mut s.rows);
+            for j in 0..=maxp {
+                // count c.base + j - extra, an underestimate
+                let open = (s.rows.big[j] - (c.base + inside + j) as f64 / nf) + extra as f64 / nf;
                 if open > best.0 {
                     best = (open, (BoxKind::Open, j));
                 }
@@ -403,87 +461,20 @@ impl Ctx<'_> {
         }
         Refined {
             upper: best.0 + self.slack,
-            exact: multi == 0,
+            exact: multi == 0 && inside == 0,
             best: best.1,
         }
     }
 
-    /// The programme with its choices kept, over the one-axis points left
-    /// in `s.above` by [`Ctx::refine`]: axis-major tables of width `total + 1`.
-    fn tables(&self, c: &Cell, s: &mut Scratch) -> usize {
-        let d = self.p.d;
-        let total: usize = s.above.iter().map(Vec::len).sum();
-        let w = total + 1;
-        for (t, init) in [
-            (&mut s.small, f64::INFINITY),
-            (&mut s.big, f64::NEG_INFINITY),
-        ] {
-            t.clear();
-            t.resize(d * w, init);
-        }
-        for t in [&mut s.take_small, &mut s.take_big] {
-            t.clear();
-            t.resize(d * w, 0);
-        }
-        let c0 = &s.above[0];
-        for j in 0..=c0.len() {
-            s.small[j] = if j == 0 { c.a[0] } else { c0[j - 1] };
-            s.big[j] = if j < c0.len() { c0[j] } else { c.b[0] };
-            s.take_small[j] = j as u32;
-            s.take_big[j] = j as u32;
-        }
-        let mut maxp = c0.len();
-        for i in 1..d {
-            let ci = &s.above[i];
-            let prev = (i - 1) * w;
-            for q in 0..=maxp {
-                let (ps, pb) = (s.small[prev + q], s.big[prev + q]);
-                for t in 0..=ci.len() {
-                    let rs = if t == 0 { c.a[i] } else { ci[t - 1] };
-                    let rb = if t < ci.len() { ci[t] } else { c.b[i] };
-                    let j = i * w + q + t;
-                    let v = ps * rs;
-                    if v < s.small[j] {
-                        s.small[j] = v;
-                        s.take_small[j] = t as u32;
-                    }
-                    let v = pb * rb;
-                    if v > s.big[j] {
-                        s.big[j] = v;
-                        s.take_big[j] = t as u32;
-                    }
-                }
-            }
-            maxp += ci.len();
-        }
-        w
-    }
-
     /// The corner of the programme's entry `(kind, j)` (after [`Ctx::refine`]
     /// on the same cell), offered to `low` with its true local discrepancy.
-    fn offer_refined(
-        &self,
-        c: &Cell,
-        (kind, mut j): (BoxKind, usize),
-        low: &mut Low,
-        s: &mut Scratch,
-    ) {
-        let d = self.p.d;
-        let w = self.tables(c, s);
-        let mut r = vec![0.0; d];
-        for i in (0..d).rev() {
-            let ci = &s.above[i];
-            let t = match kind {
-                BoxKind::Closed => s.take_small[i * w + j],
-                BoxKind::Open => s.take_big[i * w + j],
-            } as usize;
-            r[i] = match kind {
-                BoxKind::Closed if t == 0 => c.a[i],
-                BoxKind::Closed => ci[t - 1],
-                BoxKind::Open if t < ci.len() => ci[t],
-                BoxKind::Open => c.b[i].min(1.0),
-            };
-            j -= t;
+    fn offer_refined(&self, c: &Cell, (kind, j): (BoxKind, usize), low: &mut Low, s: &Scratch) {
+        // exact cells only: `s.above` holds every boundary point
+        let mut r = Choices::new(&s.above, &c.a, &c.b).corner(kind, j);
+        if kind == BoxKind::Open {
+            for x in r.iter_mut() {
+                *x = x.min(1.0);
+            }
         }
         let inside = c
             .pts
@@ -645,12 +636,15 @@ pub(crate) fn run(p: &Pts, opts: &BoundsOptions) -> Result<StarBounds, Discrepan
     };
     let a = vec![0.0; d];
     let b = vec![ONE_PLUS; d];
-    let pts: Vec<u32> = (0..p.n as u32).collect();
+    // C(0) holds the points at the origin; the others are the boundary set
+    let (at0, pts): (Vec<u32>, Vec<u32>) =
+        (0..p.n as u32).partition(|&i| p.row(i as usize).iter().all(|&x| x <= 0.0));
+    let base = at0.len();
     let root = Cell {
-        upper: ctx.upper(&a, &b, 0, pts.len()),
+        upper: ctx.upper(&a, &b, base, pts.len()),
         a,
         b,
-        base: 0,
+        base,
         pts,
     };
     let mut scratch = Scratch::default();
@@ -735,4 +729,167 @@ pub(crate) fn run(p: &Pts, opts: &BoundsOptions) -> Result<StarBounds, Discrepan
         cells,
         attained,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::star::rng::Rng;
+
+    /// Brute force over the corners of a cell: closed `a <= r < b` with
+    /// `r_k` in `{a_k}` and the coordinates in `(a_k, b_k)`, open
+    /// `a < r <= b` with `r_k` in the coordinates in `(a_k, b_k]` and `b_k`
+    /// (the sup of each kind is attained there: counts only change at
+    /// coordinates).
+    fn brute_cell(p: &Pts, a: &[f64], b: &[f64]) -> f64 {
+        let d = p.d;
+        let nf = p.n as f64;
+        let mut best = f64::NEG_INFINITY;
+        for open in [false, true] {
+            if open && a.iter().any(|&x| x >= 1.0) {
+                continue;
+            }
+            let grids: Vec<Vec<f64>> = (0..d)
+                .map(|k| {
+                    let mut g: Vec<f64> = (0..p.n)
+                        .map(|i| p.c(i, k))
+                        .filter(|&x| x > a[k] && if open { x <= b[k] } else { x < b[k] })
+                        .collect();
+                    g.push(if open { b[k] } else { a[k] });
+                    g.sort_unstable_by(f64::total_cmp);
+                    g.dedup();
+                    g
+                })
+                .collect();
+            let mut idx = vec![0usize; d];
+            'corners: loop {
+                let r: Vec<f64> = (0..d).map(|k| grids[k][idx[k]]).collect();
+                let cnt = (0..p.n)
+                    .filter(|&i| {
+                        p.row(i)
+                            .iter()
+                            .zip(&r)
+                            .all(|(&x, &y)| if open { x < y } else { x <= y })
+                    })
+                    .count() as f64
+                    / nf;
+                let v = volume(&r);
+                best = best.max(if open { v - cnt } else { cnt - v });
+                for k in 0..d {
+                    idx[k] += 1;
+                    if idx[k] < grids[k].len() {
+                        continue 'corners;
+                    }
+                    idx[k] = 0;
+                }
+                break;
+            }
+        }
+        best
+    }
+
+    /// The cell `[a, b)` as the search builds it: `C(a)` and the boundary set.
+    fn make_cell(ctx: &Ctx<'_>, a: Vec<f64>, b: Vec<f64>) -> Cell {
+        let p = ctx.p;
+        let mut base = 0;
+        let mut pts = Vec::new();
+        for i in 0..p.n {
+            let row = p.row(i);
+            if row.iter().zip(&a).all(|(&x, &y)| x <= y) {
+                base += 1;
+            } else if row.iter().zip(&b).all(|(&x, &y)| x < y) {
+                pts.push(i as u32);
+            }
+        }
+        let upper = ctx.upper(&a, &b, base, pts.len());
+        Cell {
+            a,
+            b,
+            base,
+            pts,
+            upper,
+        }
+    }
+
+    /// The cell bounds (volume bound and programme bound) are at least the
+    /// brute-force maximum over the cell's corners, equal to it when the
+    /// programme calls itself exact; random cells on random small sets,
+    /// half of them with coordinates on a coarse grid (ties).
+    #[test]
+    fn cell_bounds_dominate_brute_force() {
+        let mut rng = Rng::new(7, 0);
+        let mut exact_seen = 0;
+        let mut multi_seen = 0;
+        for set in 0..40 {
+            let d = 2 + set % 3;
+            let n = 6 + rng.below(10);
+            let coarse = set % 2 == 1;
+            let rows: Vec<Vec<f64>> = (0..n)
+                .map(|_| {
+                    (0..d)
+                        .map(|_| {
+                            let u = rng.uniform();
+                            if coarse {
+                                (u * 5.0).floor() / 4.0
+                            } else {
+                                u
+                            }
+                        })
+                        .collect()
+                })
+                .collect();
+            let p = Pts::from_rows(&rows).unwrap();
+            let ctx = Ctx {
+                p: &p,
+                nf: n as f64,
+                gap: 0.01,
+                slack: 4.0 * (d as f64 + 1.0) * f64::EPSILON,
+            };
+            let grids: Vec<Vec<f64>> = (0..d)
+                .map(|k| {
+                    let mut g: Vec<f64> = (0..n).map(|i| p.c(i, k)).collect();
+                    g.extend([0.0, 1.0, ONE_PLUS]);
+                    g.sort_unstable_by(f64::total_cmp);
+                    g.dedup();
+                    g
+                })
+                .collect();
+            let mut s = Scratch::default();
+            for _ in 0..30 {
+                let (mut a, mut b) = (vec![0.0; d], vec![0.0; d]);
+                for k in 0..d {
+                    let g = &grids[k];
+                    let i = rng.below(g.len() - 1);
+                    let j = i + 1 + rng.below(g.len() - 1 - i);
+                    a[k] = g[i];
+                    b[k] = g[j];
+                }
+                let c = make_cell(&ctx, a, b);
+                let bf = brute_cell(&p, &c.a, &c.b);
+                assert!(c.upper >= bf, "volume bound {} < {bf}", c.upper);
+                let r = ctx.refine(&c, &mut s);
+                assert!(
+                    r.upper >= bf,
+                    "programme bound {} < {bf} ({:?}, {:?})",
+                    r.upper,
+                    c.a,
+                    c.b
+                );
+                if r.exact {
+                    exact_seen += 1;
+                    assert!(
+                        r.upper - ctx.slack <= bf + 1e-12,
+                        "exact {} > {bf}",
+                        r.upper
+                    );
+                } else {
+                    multi_seen += 1;
+                }
+            }
+        }
+        assert!(
+            exact_seen > 50 && multi_seen > 50,
+            "{exact_seen} {multi_seen}"
+        );
+    }
 }
