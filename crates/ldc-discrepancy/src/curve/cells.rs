@@ -310,9 +310,7 @@ impl<'a> Model<'a> {
                 }
                 continue;
             }
-            if out.need_oblique
-                && ((lo.x < p[k] && p[k] < hi.x) || (lo.x < q[k] && q[k] < hi.x))
-            {
+            if out.need_oblique && ((lo.x < p[k] && p[k] < hi.x) || (lo.x < q[k] && q[k] < hi.x)) {
                 oblique = false;
             }
             // (z - p_k) / d_k, by the reciprocal (within an ulp or so of the
