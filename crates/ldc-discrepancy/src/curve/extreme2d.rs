@@ -152,14 +152,6 @@ fn seg_box(curve: &Polyline, s: usize, lo: [E; 2], hi: [E; 2]) -> f64 {
     }
 }
 
-fn box_len(curve: &Polyline, lo: [E; 2], hi: [E; 2]) -> f64 {
-    let mut acc = DdSum::new();
-    for s in 0..curve.segments() {
-        acc.add(seg_box(curve, s, lo, hi));
-    }
-    acc.value().to_f64()
-}
-
 /// Scan of the strip `c2 <= y <= r2` (extended; `None`: the empty strip):
 /// `(max, min)` over `c1 <= r1` (extended) of `(G(r1) - G(c1))/L - h (r1 - c1)`.
 fn scan(
@@ -429,6 +421,8 @@ const SOLVE_KINKS: usize = 3;
 #[derive(Clone, Copy, Debug)]
 struct C4 {
     iv: [Cell; 4],
+    /// Indices of the grid cells holding the four parameters.
+    g: [usize; 4],
     upper: f64,
     id: u64,
 }
@@ -476,40 +470,88 @@ const ORIGIN: E = E {
     plus: false,
 };
 
+/// The corner function `S` on one cell of the vertex grid (a product of an
+/// x cell and a y cell): the segments crossing the open cell, and the affine
+/// sum of all others (computed once per grid cell, `O(n)`).
+struct Grid2 {
+    aff: (f64, f64, f64),
+    cross: Vec<usize>,
+}
+
+impl Grid2 {
+    fn new(curve: &Polyline, ca: Cell, cb: Cell) -> Self {
+        let open = !same(ca.lo.x, ca.hi.x) && !same(cb.lo.x, cb.hi.x);
+        let mut cross = Vec::new();
+        let mut nk = Vec::with_capacity(curve.segments());
+        for s in 0..curve.segments() {
+            if open && crosses(curve, s, ca, cb) {
+                cross.push(s);
+            } else {
+                nk.push(s);
+            }
+        }
+        let sum = |a: E, b: E| {
+            let mut acc = DdSum::new();
+            for &s in &nk {
+                acc.add(seg_box(curve, s, [ORIGIN; 2], [a, b]));
+            }
+            acc.value().to_f64()
+        };
+        Grid2 {
+            aff: fit(ca, cb, sum),
+            cross,
+        }
+    }
+}
+
+/// Affine fit `(alpha, beta, gamma)` of a function of the corner that is
+/// affine on the cell `ca x cb`, from its values at three vertices.
+fn fit(ca: Cell, cb: Cell, sum: impl Fn(E, E) -> f64) -> (f64, f64, f64) {
+    let s00 = sum(ca.lo, cb.lo);
+    let beta = if same(ca.lo.x, ca.hi.x) {
+        0.0
+    } else {
+        (sum(ca.hi, cb.lo) - s00) / (ca.hi.x - ca.lo.x)
+    };
+    let gamma = if same(cb.lo.x, cb.hi.x) {
+        0.0
+    } else {
+        (sum(ca.lo, cb.hi) - s00) / (cb.hi.x - cb.lo.x)
+    };
+    (s00 - beta * ca.lo.x - gamma * cb.lo.x, beta, gamma)
+}
+
 impl<'a> Cell4<'a> {
-    fn new(curve: &'a Polyline, iv: [Cell; 4]) -> Self {
+    /// The model of a cell inside the grid cells of `grid` (one per corner):
+    /// only the segments crossing a corner's grid cell are examined, those
+    /// not crossing the corner's own cell join the affine part.
+    fn new(curve: &'a Polyline, iv: [Cell; 4], grid: [&Grid2; 4]) -> Self {
         let mut aff = [(0.0, 0.0, 0.0); 4];
         let mut kinked: [Vec<usize>; 4] = Default::default();
         for (ci, &(i, j, _)) in CORNERS.iter().enumerate() {
             let (ca, cb) = (iv[i], iv[j]);
+            let g = grid[ci];
             let open = !same(ca.lo.x, ca.hi.x) && !same(cb.lo.x, cb.hi.x);
-            let mut nk = Vec::with_capacity(curve.segments());
-            for s in 0..curve.segments() {
+            let mut rest = Vec::new();
+            for &s in &g.cross {
                 if open && crosses(curve, s, ca, cb) {
                     kinked[ci].push(s);
                 } else {
-                    nk.push(s);
+                    rest.push(s);
                 }
             }
+            let (al, be, ga) = g.aff;
             let sum = |a: E, b: E| {
                 let mut acc = DdSum::new();
-                for &s in &nk {
+                acc.add(al);
+                acc.add(be * a.x);
+                acc.add(ga * b.x);
+                for &s in &rest {
                     acc.add(seg_box(curve, s, [ORIGIN; 2], [a, b]));
                 }
                 acc.value().to_f64()
             };
-            let s00 = sum(ca.lo, cb.lo);
-            let beta = if same(ca.lo.x, ca.hi.x) {
-                0.0
-            } else {
-                (sum(ca.hi, cb.lo) - s00) / (ca.hi.x - ca.lo.x)
-            };
-            let gamma = if same(cb.lo.x, cb.hi.x) {
-                0.0
-            } else {
-                (sum(ca.lo, cb.hi) - s00) / (cb.hi.x - cb.lo.x)
-            };
-            aff[ci] = (s00 - beta * ca.lo.x - gamma * cb.lo.x, beta, gamma);
+            aff[ci] = fit(ca, cb, sum);
         }
         Cell4 {
             curve,
@@ -517,6 +559,42 @@ impl<'a> Cell4<'a> {
             aff,
             kinked,
         }
+    }
+
+    /// Exact `l` of the (extended) box at a point of the cell's closure.
+    fn length_at(&self, e: [E; 4]) -> f64 {
+        let mut l = DdSum::new();
+        for (ci, &(i, j, sg)) in CORNERS.iter().enumerate() {
+            let (al, be, ga) = self.aff[ci];
+            let mut s = DdSum::new();
+            s.add(al);
+            s.add(be * e[i].x);
+            s.add(ga * e[j].x);
+            for &k in &self.kinked[ci] {
+                s.add(seg_box(self.curve, k, [ORIGIN; 2], [e[i], e[j]]));
+            }
+            l.add(sg * s.value().to_f64());
+        }
+        l.value().to_f64()
+    }
+
+    /// The bracket of the cell (monotonicity of `l` under inclusion): the
+    /// outer box's length against the inner box's volume and conversely.
+    fn bracket(&self) -> f64 {
+        let ltot = self.curve.length();
+        let [c1, r1, c2, r2] = self.iv;
+        let l_out = self.length_at([c1.lo, r1.hi, c2.lo, r2.hi]);
+        let v_out = (r1.hi.x - c1.lo.x) * (r2.hi.x - c2.lo.x);
+        let (l_in, v_in) = if c1.hi.le(r1.lo) && c2.hi.le(r2.lo) {
+            (
+                self.length_at([c1.hi, r1.lo, c2.hi, r2.lo]),
+                (r1.lo.x - c1.hi.x) * (r2.lo.x - c2.hi.x),
+            )
+        } else {
+            (0.0, 0.0)
+        };
+        let slack = 1e-14;
+        ((l_out / ltot - v_in).max(v_out - l_in / ltot) + slack).min(1.0)
     }
 
     fn kinks(&self) -> usize {
@@ -537,21 +615,7 @@ impl<'a> Cell4<'a> {
 
     /// `|F|` of the inclusion-exclusion at a point (clamped into the cell).
     fn value(&self, z: [f64; 4]) -> f64 {
-        let e: [E; 4] = std::array::from_fn(|k| self.ext(k, z[k]));
-        let mut l = DdSum::new();
-        for (ci, &(i, j, sg)) in CORNERS.iter().enumerate() {
-            let (al, be, ga) = self.aff[ci];
-            let mut s = DdSum::new();
-            s.add(al);
-            s.add(be * e[i].x);
-            s.add(ga * e[j].x);
-            for &k in &self.kinked[ci] {
-                s.add(seg_box(self.curve, k, [ORIGIN; 2], [e[i], e[j]]));
-            }
-            l.add(sg * s.value().to_f64());
-        }
-        let f = l.value().to_f64() / self.curve.length() - (e[1].x - e[0].x) * (e[3].x - e[2].x);
-        f.abs()
+        self.signed(z).abs()
     }
 
     /// Upper bound of `|F|` on the cell: the multilinear part (affine terms
@@ -682,21 +746,8 @@ impl<'a> Cell4<'a> {
     }
 
     fn signed(&self, z: [f64; 4]) -> f64 {
-        // |F| loses the sign needed by the parabola fit: recompute signed
         let e: [E; 4] = std::array::from_fn(|k| self.ext(k, z[k]));
-        let mut l = DdSum::new();
-        for (ci, &(i, j, sg)) in CORNERS.iter().enumerate() {
-            let (al, be, ga) = self.aff[ci];
-            let mut s = DdSum::new();
-            s.add(al);
-            s.add(be * e[i].x);
-            s.add(ga * e[j].x);
-            for &k in &self.kinked[ci] {
-                s.add(seg_box(self.curve, k, [ORIGIN; 2], [e[i], e[j]]));
-            }
-            l.add(sg * s.value().to_f64());
-        }
-        l.value().to_f64() / self.curve.length() - (e[1].x - e[0].x) * (e[3].x - e[2].x)
+        self.length_at(e) / self.curve.length() - (e[1].x - e[0].x) * (e[3].x - e[2].x)
     }
 
     /// Parameter range of the line `p + t d` inside the cell.
@@ -795,23 +846,6 @@ fn line3(a: &Plane, b: &Plane, c: &Plane) -> Option<([f64; 4], [f64; 4])> {
     Some((p, dd))
 }
 
-/// 4D bracket of a cell: an upper bound of `|F|` over it.
-fn bracket(curve: &Polyline, iv: &[Cell; 4]) -> f64 {
-    let ltot = curve.length();
-    let (c1, r1, c2, r2) = (iv[0], iv[1], iv[2], iv[3]);
-    let l_out = box_len(curve, [c1.lo, c2.lo], [r1.hi, r2.hi]);
-    let v_out = (r1.hi.x - c1.lo.x) * (r2.hi.x - c2.lo.x);
-    let (l_in, v_in) = if c1.hi.le(r1.lo) && c2.hi.le(r2.lo) {
-        (
-            box_len(curve, [c1.hi, c2.hi], [r1.lo, r2.lo]),
-            (r1.lo.x - c1.hi.x) * (r2.lo.x - c2.hi.x),
-        )
-    } else {
-        (0.0, 0.0)
-    };
-    (l_out / ltot - v_in).max(v_out - l_in / ltot).min(1.0)
-}
-
 /// Exact extreme discrepancy of a 2D polyline (module docs).
 pub(super) fn extreme_exact_2d(
     curve: &Polyline,
@@ -882,12 +916,27 @@ fn run(curve: &Polyline, budget: usize, parallel: bool) -> Result<CurveBounds, D
     // best-first over 4D cells: bracket, split the widest parameter at its
     // midpoint (no vertex line inside, so the cells stay free of axis kinks)
     // until few segments cross the corners' cells, then solve exactly
+    // the corner models of every grid cell a surviving pair touches
+    let mut keys: Vec<(usize, usize)> = pairs
+        .iter()
+        .flat_map(|&(_, i, j, a, b)| {
+            let g = [i, j, a, b];
+            CORNERS.map(|(p, q, _)| (g[p], g[q]))
+        })
+        .collect();
+    keys.sort_unstable();
+    keys.dedup();
+    work.spend(keys.len(), lower, 1.0)?;
+    let models = par_map(parallel, keys.clone(), |(i, a)| Grid2::new(curve, cx[i], cy[a]));
+    let grid: std::collections::HashMap<(usize, usize), Grid2> =
+        keys.into_iter().zip(models).collect();
     let mut heap: BinaryHeap<C4> = BinaryHeap::new();
     let mut id = 0u64;
     for (u, i, j, a, b) in pairs {
         id += 1;
         heap.push(C4 {
             iv: [cx[i], cx[j], cy[a], cy[b]],
+            g: [i, j, a, b],
             upper: u,
             id,
         });
@@ -908,11 +957,17 @@ fn run(curve: &Polyline, budget: usize, parallel: bool) -> Result<CurveBounds, D
         }
         let lo = lower;
         let res = par_map(parallel, batch, |c| {
-            // the cheap bracket first (two clipped lengths), then the model
-            if bracket(curve, &c.iv) <= lo + TOL {
+            let Some(models) = CORNERS
+                .map(|(p, q, _)| grid.get(&(c.g[p], c.g[q])))
+                .into_iter()
+                .collect::<Option<Vec<_>>>()
+            else {
+                return (0.0, Vec::new(), 1);
+            };
+            let cell = Cell4::new(curve, c.iv, [models[0], models[1], models[2], models[3]]);
+            if cell.bracket() <= lo + TOL {
                 return (0.0, Vec::new(), 1);
             }
-            let cell = Cell4::new(curve, c.iv);
             let k = cell.kinks();
             let ub = cell.model_bound().min(c.upper);
             if ub <= lo + TOL {
@@ -942,7 +997,7 @@ fn run(curve: &Polyline, budget: usize, parallel: bool) -> Result<CurveBounds, D
             ] {
                 let mut iv = c.iv;
                 iv[widest] = half;
-                kids.push((iv, ub));
+                kids.push((iv, c.g, ub));
             }
             (0.0, kids, 3)
         });
@@ -950,9 +1005,9 @@ fn run(curve: &Polyline, budget: usize, parallel: bool) -> Result<CurveBounds, D
         for (v, kids, w) in res {
             lower = lower.max(v);
             cost += w;
-            for (iv, upper) in kids {
+            for (iv, g, upper) in kids {
                 id += 1;
-                heap.push(C4 { iv, upper, id });
+                heap.push(C4 { iv, g, upper, id });
             }
         }
         let top = heap.peek().map_or(lower, |c| c.upper);
