@@ -152,30 +152,9 @@ fn seg_box(curve: &Polyline, s: usize, lo: [E; 2], hi: [E; 2]) -> f64 {
     }
 }
 
-/// Scan of the strip `c2 <= y <= r2` (extended; `None`: the empty strip):
-/// `(max, min)` over `c1 <= r1` (extended) of `(G(r1) - G(c1))/L - h (r1 - c1)`.
-fn scan(
-    curve: &Polyline,
-    strip: Option<(E, E)>,
-    h: f64,
-    ev: &mut Vec<(f64, f64, f64)>,
-) -> (f64, f64) {
-    scan_rec(curve, strip, h, ev, None)
-}
-
-/// Cuts of the x axis and the per-cell `(min, max)` of `phi`.
-type Recorder<'a> = (&'a [f64], &'a mut Vec<(f64, f64)>);
-
-/// [`scan`], also recording the range `(min, max)` of `phi` on every cell of
-/// `rec.0` (the cuts of the x axis) into `rec.1`.
-fn scan_rec(
-    curve: &Polyline,
-    strip: Option<(E, E)>,
-    h: f64,
-    ev: &mut Vec<(f64, f64, f64)>,
-    mut rec: Option<Recorder<'_>>,
-) -> (f64, f64) {
-    let ltot = curve.length();
+/// The breakpoints of `G` for the strip (`None`: empty): `(x, slope change,
+/// step)`, unsorted.
+fn strip_events(curve: &Polyline, strip: Option<(E, E)>, ev: &mut Vec<(f64, f64, f64)>) {
     ev.clear();
     if let Some((c2, r2)) = strip {
         for s in 0..curve.segments() {
@@ -210,6 +189,70 @@ fn scan_rec(
             }
         }
     }
+}
+
+/// A max tree over a slice, reporting every index of a suffix whose value
+/// exceeds a threshold in `O((k + 1) log n)`.
+struct MaxTree {
+    size: usize,
+    t: Vec<f64>,
+}
+
+impl MaxTree {
+    fn new(v: &[f64]) -> Self {
+        let size = v.len().next_power_of_two().max(1);
+        let mut t = vec![f64::NEG_INFINITY; 2 * size];
+        t[size..size + v.len()].copy_from_slice(v);
+        for k in (1..size).rev() {
+            t[k] = t[2 * k].max(t[2 * k + 1]);
+        }
+        MaxTree { size, t }
+    }
+
+    /// Push every index `>= from` with value `> thr` onto `out`, ascending.
+    fn report(&self, from: usize, thr: f64, out: &mut Vec<usize>) {
+        self.rec(1, 0, self.size, from, thr, out);
+    }
+
+    fn rec(&self, k: usize, lo: usize, hi: usize, from: usize, thr: f64, out: &mut Vec<usize>) {
+        if hi <= from || self.t[k] <= thr {
+            return;
+        }
+        if hi - lo == 1 {
+            out.push(lo);
+            return;
+        }
+        let mid = (lo + hi) / 2;
+        self.rec(2 * k, lo, mid, from, thr, out);
+        self.rec(2 * k + 1, mid, hi, from, thr, out);
+    }
+}
+
+/// Scan of the strip `c2 <= y <= r2` (extended; `None`: the empty strip):
+/// `(max, min)` over `c1 <= r1` (extended) of `(G(r1) - G(c1))/L - h (r1 - c1)`.
+fn scan(
+    curve: &Polyline,
+    strip: Option<(E, E)>,
+    h: f64,
+    ev: &mut Vec<(f64, f64, f64)>,
+) -> (f64, f64) {
+    scan_rec(curve, strip, h, ev, None)
+}
+
+/// Cuts of the x axis and the per-cell `(min, max)` of `phi`.
+type Recorder<'a> = (&'a [f64], &'a mut Vec<(f64, f64)>);
+
+/// [`scan`], also recording the range `(min, max)` of `phi` on every cell of
+/// `rec.0` (the cuts of the x axis) into `rec.1`.
+fn scan_rec(
+    curve: &Polyline,
+    strip: Option<(E, E)>,
+    h: f64,
+    ev: &mut Vec<(f64, f64, f64)>,
+    mut rec: Option<Recorder<'_>>,
+) -> (f64, f64) {
+    let ltot = curve.length();
+    strip_events(curve, strip, ev);
     ev.push((0.0, 0.0, 0.0));
     ev.push((1.0, 0.0, 0.0));
     if let Some((cuts, r)) = rec.as_mut() {
@@ -860,17 +903,19 @@ fn run(curve: &Polyline, budget: usize, parallel: bool) -> Result<CurveBounds, D
     let mut work = Work { used: 0, budget };
     let mut lower = 0.0f64;
     let swapped = curve.swap_axes(0, 1);
+    let t0 = std::time::Instant::now();
     let ys = strip_bnb(curve, parallel, &mut lower, &mut work)?;
     let xs = strip_bnb(&swapped, parallel, &mut lower, &mut work)?;
+    let t_strip = t0.elapsed().as_secs_f64();
     let (xcuts, ycuts) = (cuts(curve, 0), cuts(curve, 1));
     let (cx, cy) = (cells_of(&xcuts), cells_of(&ycuts));
     // x cell pairs that survive the transposed branch and bound
-    let mut xub = std::collections::HashMap::new();
+    let mx = cx.len();
+    let mut xub = vec![f64::NEG_INFINITY; mx * mx];
     for x in &xs {
-        if x.2 > lower + TOL {
-            xub.insert((x.0, x.1), x.2);
-        }
+        xub[x.0 * mx + x.1] = x.2;
     }
+
     let ys: Vec<_> = ys.into_iter().filter(|y| y.2 > lower + TOL).collect();
     work.spend(ys.len(), lower, 1.0)?;
     // for every surviving (c2, r2) cell pair: the x cell pairs whose bound
@@ -895,14 +940,26 @@ fn run(curve: &Polyline, budget: usize, parallel: bool) -> Result<CurveBounds, D
             None
         };
         scan_rec(curve, inner, h_max, &mut ev, Some((&xcuts, &mut inn)));
+        // output-sensitive: j >= i with out_max[j] > out_min[i] + lo or
+        // inn_min[j] < inn_max[i] - lo
+        let thr = lo0 + TOL;
+        let t_out = MaxTree::new(&out.iter().map(|r| r.1).collect::<Vec<_>>());
+        let t_in = MaxTree::new(&inn.iter().map(|r| -r.0).collect::<Vec<_>>());
         let mut found = Vec::new();
+        let (mut ja, mut jb) = (Vec::new(), Vec::new());
         for i in 0..out.len() {
-            for j in i..out.len() {
+            ja.clear();
+            jb.clear();
+            t_out.report(i, out[i].0 + thr, &mut ja);
+            t_in.report(i, thr - inn[i].1, &mut jb);
+            ja.extend_from_slice(&jb);
+            ja.sort_unstable();
+            ja.dedup();
+            for &j in &ja {
                 let u = (out[j].1 - out[i].0).max(inn[i].1 - inn[j].0);
-                if u > lo0 + TOL {
-                    if let Some(&ux) = xub.get(&(i, j)) {
-                        found.push((u.min(ux), i, j, a, b));
-                    }
+                let ux = xub[i * mx + j];
+                if u > thr && ux > thr {
+                    found.push((u.min(ux), i, j, a, b));
                 }
             }
         }
@@ -927,27 +984,45 @@ fn run(curve: &Polyline, budget: usize, parallel: bool) -> Result<CurveBounds, D
     keys.sort_unstable();
     keys.dedup();
     work.spend(keys.len(), lower, 1.0)?;
-    let models = par_map(parallel, keys.clone(), |(i, a)| Grid2::new(curve, cx[i], cy[a]));
-    let grid: std::collections::HashMap<(usize, usize), Grid2> =
-        keys.into_iter().zip(models).collect();
-    let mut heap: BinaryHeap<C4> = BinaryHeap::new();
-    let mut id = 0u64;
-    for (u, i, j, a, b) in pairs {
-        id += 1;
-        heap.push(C4 {
-            iv: [cx[i], cx[j], cy[a], cy[b]],
-            g: [i, j, a, b],
-            upper: u,
-            id,
-        });
+    if std::env::var_os("LDC_EXT2_STATS").is_some() {
+        eprintln!("ys {} xs {} pairs {} keys {} lower {lower} t_strip {t_strip} t_pairs {}", ys.len(), xs.len(), pairs.len(), keys.len(), t0.elapsed().as_secs_f64());
     }
+    let models = par_map(parallel, keys.clone(), |(i, a)| Grid2::new(curve, cx[i], cy[a]));
+    // dense index of the models: x cell * (y cells) + y cell
+    let my = cy.len();
+    let mut slot = vec![usize::MAX; cx.len() * my];
+    for (k, &(i, a)) in keys.iter().enumerate() {
+        slot[i * my + a] = k;
+    }
+    let model = |i: usize, a: usize| models.get(slot[i * my + a]);
+    let mut heap: BinaryHeap<C4> = BinaryHeap::new();
+    let mut ncells = 0usize;
+    // the pairs (sorted, best first) merged with the heap of split cells:
+    // pair k has id k + 1, split cells larger ids (ties: the pair first)
+    let mut next = 0usize;
+    let mut id = pairs.len() as u64;
     loop {
         let mut batch = Vec::new();
         while batch.len() < BATCH {
-            match heap.pop() {
+            let from_pairs = next < pairs.len()
+                && heap.peek().is_none_or(|c| pairs[next].0 >= c.upper);
+            let c = if from_pairs {
+                let (u, i, j, a, b) = pairs[next];
+                next += 1;
+                Some(C4 {
+                    iv: [cx[i], cx[j], cy[a], cy[b]],
+                    g: [i, j, a, b],
+                    upper: u,
+                    id: next as u64,
+                })
+            } else {
+                heap.pop()
+            };
+            match c {
                 Some(c) if c.upper > lower + TOL => batch.push(c),
                 _ => {
                     heap.clear();
+                    next = pairs.len();
                     break;
                 }
             }
@@ -957,14 +1032,21 @@ fn run(curve: &Polyline, budget: usize, parallel: bool) -> Result<CurveBounds, D
         }
         let lo = lower;
         let res = par_map(parallel, batch, |c| {
-            let Some(models) = CORNERS
-                .map(|(p, q, _)| grid.get(&(c.g[p], c.g[q])))
-                .into_iter()
-                .collect::<Option<Vec<_>>>()
-            else {
-                return (0.0, Vec::new(), 1);
-            };
-            let cell = Cell4::new(curve, c.iv, [models[0], models[1], models[2], models[3]]);
+            // every corner's grid cell has a model (the keys cover all pairs)
+            let own = CORNERS.map(|(p, q, _)| match model(c.g[p], c.g[q]) {
+                Some(_) => None,
+                None => Some(Grid2::new(curve, cx[c.g[p]], cy[c.g[q]])),
+            });
+            let ms: [&Grid2; 4] = std::array::from_fn(|k| {
+                let (p, q, _) = CORNERS[k];
+                match (&own[k], model(c.g[p], c.g[q])) {
+                    (Some(g), _) => g,
+                    (None, Some(g)) => g,
+                    // unreachable: `own[k]` is built exactly when the lookup fails
+                    (None, None) => &models[0],
+                }
+            });
+            let cell = Cell4::new(curve, c.iv, ms);
             if cell.bracket() <= lo + TOL {
                 return (0.0, Vec::new(), 1);
             }
@@ -1012,6 +1094,10 @@ fn run(curve: &Polyline, budget: usize, parallel: bool) -> Result<CurveBounds, D
         }
         let top = heap.peek().map_or(lower, |c| c.upper);
         work.spend(cost, lower, top.max(lower))?;
+        ncells += BATCH;
+    }
+    if std::env::var_os("LDC_EXT2_STATS").is_some() {
+        eprintln!("cells {ncells} t {}", t0.elapsed().as_secs_f64());
     }
     Ok(CurveBounds {
         lower,
