@@ -513,12 +513,62 @@ const ORIGIN: E = E {
     plus: false,
 };
 
+/// [`Cell4::model_bound`] from the affine parts and the sums `kmin, kmax`
+/// (divided by `L`) of the ranges of the kinked terms.
+fn multilinear_bound(
+    iv: &[Cell; 4],
+    aff: &[(f64, f64, f64); 4],
+    ltot: f64,
+    kmin: f64,
+    kmax: f64,
+) -> f64 {
+    let (mut mmax, mut mmin) = (f64::NEG_INFINITY, f64::INFINITY);
+    for v in 0..16 {
+        let z: [f64; 4] = std::array::from_fn(|k| {
+            if (v >> k) & 1 == 0 {
+                iv[k].lo.x
+            } else {
+                iv[k].hi.x
+            }
+        });
+        let mut l = 0.0;
+        for (ci, &(i, j, sg)) in CORNERS.iter().enumerate() {
+            let (al, be, ga) = aff[ci];
+            l += sg * (al + be * z[i] + ga * z[j]);
+        }
+        let m = l / ltot - (z[1] - z[0]) * (z[3] - z[2]);
+        mmax = mmax.max(m);
+        mmin = mmin.min(m);
+    }
+    // rounding of the affine fit and the sums
+    let slack = 1e-14 * (1.0 + mmax.abs() + mmin.abs());
+    ((mmax + kmax).max(-(mmin + kmin)) + slack).min(1.0)
+}
+
+/// [`Cell4::model_bound`] of an elementary cell pair (each parameter a whole
+/// grid cell) straight from the grid models, in `O(1)`.
+fn root_bound(iv: &[Cell; 4], grid: [&Grid2; 4], ltot: f64) -> f64 {
+    let (mut kmin, mut kmax) = (0.0f64, 0.0f64);
+    let mut aff = [(0.0, 0.0, 0.0); 4];
+    for (ci, &(_, _, sg)) in CORNERS.iter().enumerate() {
+        let (lo, hi) = (grid[ci].krange.0 / ltot, grid[ci].krange.1 / ltot);
+        let (a, b) = if sg > 0.0 { (lo, hi) } else { (-hi, -lo) };
+        kmin += a;
+        kmax += b;
+        aff[ci] = grid[ci].aff;
+    }
+    multilinear_bound(iv, &aff, ltot, kmin, kmax)
+}
+
 /// The corner function `S` on one cell of the vertex grid (a product of an
 /// x cell and a y cell): the segments crossing the open cell, and the affine
 /// sum of all others (computed once per grid cell, `O(n)`).
 struct Grid2 {
     aff: (f64, f64, f64),
     cross: Vec<usize>,
+    /// Sum over `cross` of the lengths in `[0, lo] x [0, lo]` and in
+    /// `[0, hi] x [0, hi]` (the range of their kinked terms).
+    krange: (f64, f64),
 }
 
 impl Grid2 {
@@ -540,9 +590,16 @@ impl Grid2 {
             }
             acc.value().to_f64()
         };
+        let krange = cross.iter().fold((0.0, 0.0), |(l, h), &s| {
+            (
+                l + seg_box(curve, s, [ORIGIN; 2], [ca.lo, cb.lo]),
+                h + seg_box(curve, s, [ORIGIN; 2], [ca.hi, cb.hi]),
+            )
+        });
         Grid2 {
             aff: fit(ca, cb, sum),
             cross,
+            krange,
         }
     }
 }
@@ -677,28 +734,7 @@ impl<'a> Cell4<'a> {
                 kmax += b;
             }
         }
-        let (mut mmax, mut mmin) = (f64::NEG_INFINITY, f64::INFINITY);
-        for v in 0..16 {
-            let z: [f64; 4] = std::array::from_fn(|k| {
-                if (v >> k) & 1 == 0 {
-                    self.iv[k].lo.x
-                } else {
-                    self.iv[k].hi.x
-                }
-            });
-            let e: [E; 4] = std::array::from_fn(|k| self.ext(k, z[k]));
-            let mut l = 0.0;
-            for (ci, &(i, j, sg)) in CORNERS.iter().enumerate() {
-                let (al, be, ga) = self.aff[ci];
-                l += sg * (al + be * e[i].x + ga * e[j].x);
-            }
-            let m = l / ltot - (e[1].x - e[0].x) * (e[3].x - e[2].x);
-            mmax = mmax.max(m);
-            mmin = mmin.min(m);
-        }
-        // rounding of the affine fit and the sums
-        let slack = 1e-14 * (1.0 + mmax.abs() + mmin.abs());
-        ((mmax + kmax).max(-(mmin + kmin)) + slack).min(1.0)
+        multilinear_bound(&self.iv, &self.aff, ltot, kmin, kmax)
     }
 
     fn planes(&self) -> Vec<Plane> {
@@ -1001,6 +1037,8 @@ fn run(curve: &Polyline, budget: usize, parallel: bool) -> Result<CurveBounds, D
     // pair k has id k + 1, split cells larger ids (ties: the pair first)
     let mut next = 0usize;
     let mut id = pairs.len() as u64;
+    let npairs = id;
+    let ltot = curve.length();
     loop {
         let mut batch = Vec::new();
         while batch.len() < BATCH {
@@ -1046,6 +1084,10 @@ fn run(curve: &Polyline, budget: usize, parallel: bool) -> Result<CurveBounds, D
                     (None, None) => &models[0],
                 }
             });
+            // a root (an elementary pair): its model bound in O(1) first
+            if c.id <= npairs && root_bound(&c.iv, ms, ltot).min(c.upper) <= lo + TOL {
+                return (0.0, Vec::new(), 1);
+            }
             let cell = Cell4::new(curve, c.iv, ms);
             if cell.bracket() <= lo + TOL {
                 return (0.0, Vec::new(), 1);
