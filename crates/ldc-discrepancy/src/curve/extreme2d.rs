@@ -604,6 +604,107 @@ impl Grid2 {
     }
 }
 
+/// `S(x, y) = l([0^-, x] x [0^-, y])` at the extended copies of the x cuts
+/// (index `2 k + plus`) for one extended `y`: one strip scan.
+fn s_row(curve: &Polyline, ey: E, xcuts: &[f64]) -> Vec<f64> {
+    let mut ev = Vec::with_capacity(2 * curve.segments());
+    strip_events(curve, Some((ORIGIN, ey)), &mut ev);
+    ev.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let mut row = Vec::with_capacity(2 * xcuts.len());
+    let mut g = DdSum::new();
+    let (mut slope, mut x, mut i) = (0.0f64, 0.0f64, 0usize);
+    for &c in xcuts {
+        while i < ev.len() && ev[i].0 < c && !same(ev[i].0, c) {
+            g.add(slope * (ev[i].0 - x));
+            x = ev[i].0;
+            slope += ev[i].1;
+            g.add(ev[i].2);
+            i += 1;
+        }
+        g.add(slope * (c - x));
+        x = c;
+        row.push(g.value().to_f64());
+        while i < ev.len() && same(ev[i].0, c) {
+            slope += ev[i].1;
+            g.add(ev[i].2);
+            i += 1;
+        }
+        row.push(g.value().to_f64());
+    }
+    row
+}
+
+/// Index of an extended cut value in [`s_row`].
+fn ext_index(cuts: &[f64], e: E) -> usize {
+    let k = cuts.partition_point(|&c| c < e.x && !same(c, e.x));
+    2 * k.min(cuts.len().saturating_sub(1)) + usize::from(e.plus)
+}
+
+/// The models ([`Grid2`]) of every grid cell in the row of y cell `cb`, in
+/// `O(n log n)` plus the crossings: `S` at the row's vertices from two strip
+/// scans, each segment tested only against the x cells its part inside the
+/// band spans.
+fn grid_row(curve: &Polyline, xcuts: &[f64], cx: &[Cell], cb: Cell) -> Vec<Grid2> {
+    let (lo_row, hi_row) = (s_row(curve, cb.lo, xcuts), s_row(curve, cb.hi, xcuts));
+    let mut cross: Vec<Vec<usize>> = vec![Vec::new(); cx.len()];
+    if !same(cb.lo.x, cb.hi.x) {
+        for s in 0..curve.segments() {
+            let (p, q) = (curve.start(s), curve.end(s));
+            let (dx, dy) = (q[0] - p[0], q[1] - p[1]);
+            if same(dx, 0.0) || same(dy, 0.0) {
+                continue;
+            }
+            if p[1].min(q[1]) > cb.lo.x || p[1].max(q[1]) < cb.hi.x {
+                continue;
+            }
+            let xa = p[0] + (cb.lo.x - p[1]) / dy * dx;
+            let xb = p[0] + (cb.hi.x - p[1]) / dy * dx;
+            let (xa, xb) = (xa.min(xb), xa.max(xb));
+            // cell i spans (xcuts[i - 1], xcuts[i]): a margin of one cell
+            let i0 = xcuts.partition_point(|&c| c < xa).saturating_sub(1);
+            let i1 = (xcuts.partition_point(|&c| c <= xb) + 2).min(cx.len());
+            for (i, cr) in cross.iter_mut().enumerate().take(i1).skip(i0) {
+                let ca = cx[i];
+                if !same(ca.lo.x, ca.hi.x) && crosses(curve, s, ca, cb) {
+                    cr.push(s);
+                }
+            }
+        }
+    }
+    cx.iter()
+        .zip(cross)
+        .map(|(&ca, cross)| {
+            let total = |a: E, b: E| {
+                let k = ext_index(xcuts, a);
+                if b == cb.lo {
+                    lo_row[k]
+                } else {
+                    hi_row[k]
+                }
+            };
+            let sum = |a: E, b: E| {
+                let mut acc = DdSum::new();
+                acc.add(total(a, b));
+                for &s in &cross {
+                    acc.add(-seg_box(curve, s, [ORIGIN; 2], [a, b]));
+                }
+                acc.value().to_f64()
+            };
+            let krange = cross.iter().fold((0.0, 0.0), |(l, h), &s| {
+                (
+                    l + seg_box(curve, s, [ORIGIN; 2], [ca.lo, cb.lo]),
+                    h + seg_box(curve, s, [ORIGIN; 2], [ca.hi, cb.hi]),
+                )
+            });
+            Grid2 {
+                aff: fit(ca, cb, sum),
+                cross,
+                krange,
+            }
+        })
+        .collect()
+}
+
 /// Affine fit `(alpha, beta, gamma)` of a function of the corner that is
 /// affine on the cell `ca x cb`, from its values at three vertices.
 fn fit(ca: Cell, cb: Cell, sum: impl Fn(E, E) -> f64) -> (f64, f64, f64) {
@@ -957,6 +1058,21 @@ fn run(curve: &Polyline, budget: usize, parallel: bool) -> Result<CurveBounds, D
     // for every surviving (c2, r2) cell pair: the x cell pairs whose bound
     // (the strip scans, localised to the x cells) exceeds the best value
     let lo0 = lower;
+    // the corner models of every grid cell in the rows the pairs touch
+    let mut need = vec![false; cy.len()];
+    for &(a, b, _) in &ys {
+        need[a] = true;
+        need[b] = true;
+    }
+    let row_ids: Vec<usize> = (0..cy.len()).filter(|&r| need[r]).collect();
+    work.spend(row_ids.len() * curve.segments(), lower, 1.0)?;
+    let built = par_map(parallel, row_ids.clone(), |r| grid_row(curve, &xcuts, &cx, cy[r]));
+    let mut rows: Vec<Option<Vec<Grid2>>> = (0..cy.len()).map(|_| None).collect();
+    for (r, g) in row_ids.into_iter().zip(built) {
+        rows[r] = Some(g);
+    }
+    let model = |i: usize, a: usize| rows[a].as_ref().and_then(|r| r.get(i));
+    let ltot = curve.length();
     let per_y = par_map(parallel, ys.clone(), |(a, b, _)| {
         let (ca, cb) = (cy[a], cy[b]);
         let h_min = (cb.lo.x - ca.hi.x).max(0.0);
@@ -995,7 +1111,20 @@ fn run(curve: &Polyline, budget: usize, parallel: bool) -> Result<CurveBounds, D
                 let u = (out[j].1 - out[i].0).max(inn[i].1 - inn[j].0);
                 let ux = xub[i * mx + j];
                 if u > thr && ux > thr {
-                    found.push((u.min(ux), i, j, a, b));
+                    // the O(1) model bound of the elementary pair
+                    let g = [i, j, a, b];
+                    let ms = CORNERS.map(|(p, q, _)| model(g[p], g[q]));
+                    let ub = match ms {
+                        [Some(m0), Some(m1), Some(m2), Some(m3)] => {
+                            let iv = [cx[i], cx[j], ca, cb];
+                            root_bound(&iv, [m0, m1, m2, m3], ltot)
+                        }
+                        _ => 1.0,
+                    };
+                    let ub = ub.min(u).min(ux);
+                    if ub > thr {
+                        found.push((ub, i, j, a, b));
+                    }
                 }
             }
         }
@@ -1006,31 +1135,12 @@ fn run(curve: &Polyline, budget: usize, parallel: bool) -> Result<CurveBounds, D
         q.0.total_cmp(&p.0)
             .then_with(|| (p.1, p.2, p.3, p.4).cmp(&(q.1, q.2, q.3, q.4)))
     });
+    if std::env::var_os("LDC_EXT2_STATS").is_some() {
+        eprintln!("ys {} xs {} pairs {} rows {} lower {lower} t_strip {t_strip} t_pairs {}", ys.len(), xs.len(), pairs.len(), rows.iter().flatten().count(), t0.elapsed().as_secs_f64());
+    }
     // best-first over 4D cells: bracket, split the widest parameter at its
     // midpoint (no vertex line inside, so the cells stay free of axis kinks)
     // until few segments cross the corners' cells, then solve exactly
-    // the corner models of every grid cell a surviving pair touches
-    let mut keys: Vec<(usize, usize)> = pairs
-        .iter()
-        .flat_map(|&(_, i, j, a, b)| {
-            let g = [i, j, a, b];
-            CORNERS.map(|(p, q, _)| (g[p], g[q]))
-        })
-        .collect();
-    keys.sort_unstable();
-    keys.dedup();
-    work.spend(keys.len(), lower, 1.0)?;
-    if std::env::var_os("LDC_EXT2_STATS").is_some() {
-        eprintln!("ys {} xs {} pairs {} keys {} lower {lower} t_strip {t_strip} t_pairs {}", ys.len(), xs.len(), pairs.len(), keys.len(), t0.elapsed().as_secs_f64());
-    }
-    let models = par_map(parallel, keys.clone(), |(i, a)| Grid2::new(curve, cx[i], cy[a]));
-    // dense index of the models: x cell * (y cells) + y cell
-    let my = cy.len();
-    let mut slot = vec![usize::MAX; cx.len() * my];
-    for (k, &(i, a)) in keys.iter().enumerate() {
-        slot[i * my + a] = k;
-    }
-    let model = |i: usize, a: usize| models.get(slot[i * my + a]);
     let mut heap: BinaryHeap<C4> = BinaryHeap::new();
     let mut ncells = 0usize;
     // the pairs (sorted, best first) merged with the heap of split cells:
@@ -1038,7 +1148,6 @@ fn run(curve: &Polyline, budget: usize, parallel: bool) -> Result<CurveBounds, D
     let mut next = 0usize;
     let mut id = pairs.len() as u64;
     let npairs = id;
-    let ltot = curve.length();
     loop {
         let mut batch = Vec::new();
         while batch.len() < BATCH {
@@ -1075,15 +1184,15 @@ fn run(curve: &Polyline, budget: usize, parallel: bool) -> Result<CurveBounds, D
                 Some(_) => None,
                 None => Some(Grid2::new(curve, cx[c.g[p]], cy[c.g[q]])),
             });
-            let ms: [&Grid2; 4] = std::array::from_fn(|k| {
+            let ms: [Option<&Grid2>; 4] = std::array::from_fn(|k| {
                 let (p, q, _) = CORNERS[k];
-                match (&own[k], model(c.g[p], c.g[q])) {
-                    (Some(g), _) => g,
-                    (None, Some(g)) => g,
-                    // unreachable: `own[k]` is built exactly when the lookup fails
-                    (None, None) => &models[0],
-                }
+                own[k].as_ref().or_else(|| model(c.g[p], c.g[q]))
             });
+            // (always all present: `own[k]` is built when the lookup fails)
+            let [Some(m0), Some(m1), Some(m2), Some(m3)] = ms else {
+                return (0.0, Vec::new(), 1);
+            };
+            let ms = [m0, m1, m2, m3];
             // a root (an elementary pair): its model bound in O(1) first
             if c.id <= npairs && root_bound(&c.iv, ms, ltot).min(c.upper) <= lo + TOL {
                 return (0.0, Vec::new(), 1);
