@@ -52,6 +52,17 @@
 //! or the largest box avoiding a closed diamond), which a scan over fixed
 //! strips alone would miss; the exact cells catch them.
 //!
+//! *Cost.* The 4D cells stay inside cells of the vertex grid, so each
+//! corner's function is modelled once per grid cell ([`Grid2`]: the affine
+//! sum of the segments not crossing the grid cell, and the few that cross);
+//! a row of the grid (one y cell, every x cell) costs two strip scans for
+//! `S` at its vertices plus the crossings ([`grid_row`]). A sub-cell's model
+//! then only re-examines the segments crossing its grid cells, and the model
+//! bound of an elementary pair is `O(1)` ([`root_bound`]). For a surviving
+//! `(c2, r2)` pair the x cell pairs passing the localised strip bounds are
+//! listed output-sensitively (max trees over the per-cell `phi` ranges,
+//! [`MaxTree`]) and kept only if their model bound exceeds the best value.
+//!
 //! Every value reported is `|F|` of an actual (extended) box; pruning uses a
 //! rounding tolerance of [`TOL`]. The batches of the branch and bound have a
 //! fixed size, so the result does not depend on the thread count.
@@ -1040,10 +1051,8 @@ fn run(curve: &Polyline, budget: usize, parallel: bool) -> Result<CurveBounds, D
     let mut work = Work { used: 0, budget };
     let mut lower = 0.0f64;
     let swapped = curve.swap_axes(0, 1);
-    let t0 = std::time::Instant::now();
     let ys = strip_bnb(curve, parallel, &mut lower, &mut work)?;
     let xs = strip_bnb(&swapped, parallel, &mut lower, &mut work)?;
-    let t_strip = t0.elapsed().as_secs_f64();
     let (xcuts, ycuts) = (cuts(curve, 0), cuts(curve, 1));
     let (cx, cy) = (cells_of(&xcuts), cells_of(&ycuts));
     // x cell pairs that survive the transposed branch and bound
@@ -1066,7 +1075,9 @@ fn run(curve: &Polyline, budget: usize, parallel: bool) -> Result<CurveBounds, D
     }
     let row_ids: Vec<usize> = (0..cy.len()).filter(|&r| need[r]).collect();
     work.spend(row_ids.len() * curve.segments(), lower, 1.0)?;
-    let built = par_map(parallel, row_ids.clone(), |r| grid_row(curve, &xcuts, &cx, cy[r]));
+    let built = par_map(parallel, row_ids.clone(), |r| {
+        grid_row(curve, &xcuts, &cx, cy[r])
+    });
     let mut rows: Vec<Option<Vec<Grid2>>> = (0..cy.len()).map(|_| None).collect();
     for (r, g) in row_ids.into_iter().zip(built) {
         rows[r] = Some(g);
@@ -1135,14 +1146,10 @@ fn run(curve: &Polyline, budget: usize, parallel: bool) -> Result<CurveBounds, D
         q.0.total_cmp(&p.0)
             .then_with(|| (p.1, p.2, p.3, p.4).cmp(&(q.1, q.2, q.3, q.4)))
     });
-    if std::env::var_os("LDC_EXT2_STATS").is_some() {
-        eprintln!("ys {} xs {} pairs {} rows {} lower {lower} t_strip {t_strip} t_pairs {}", ys.len(), xs.len(), pairs.len(), rows.iter().flatten().count(), t0.elapsed().as_secs_f64());
-    }
     // best-first over 4D cells: bracket, split the widest parameter at its
     // midpoint (no vertex line inside, so the cells stay free of axis kinks)
     // until few segments cross the corners' cells, then solve exactly
     let mut heap: BinaryHeap<C4> = BinaryHeap::new();
-    let mut ncells = 0usize;
     // the pairs (sorted, best first) merged with the heap of split cells:
     // pair k has id k + 1, split cells larger ids (ties: the pair first)
     let mut next = 0usize;
@@ -1151,8 +1158,8 @@ fn run(curve: &Polyline, budget: usize, parallel: bool) -> Result<CurveBounds, D
     loop {
         let mut batch = Vec::new();
         while batch.len() < BATCH {
-            let from_pairs = next < pairs.len()
-                && heap.peek().is_none_or(|c| pairs[next].0 >= c.upper);
+            let from_pairs =
+                next < pairs.len() && heap.peek().is_none_or(|c| pairs[next].0 >= c.upper);
             let c = if from_pairs {
                 let (u, i, j, a, b) = pairs[next];
                 next += 1;
@@ -1245,10 +1252,6 @@ fn run(curve: &Polyline, budget: usize, parallel: bool) -> Result<CurveBounds, D
         }
         let top = heap.peek().map_or(lower, |c| c.upper);
         work.spend(cost, lower, top.max(lower))?;
-        ncells += BATCH;
-    }
-    if std::env::var_os("LDC_EXT2_STATS").is_some() {
-        eprintln!("cells {ncells} t {}", t0.elapsed().as_secs_f64());
     }
     Ok(CurveBounds {
         lower,
