@@ -533,23 +533,29 @@ fn multilinear_bound(
     kmin: f64,
     kmax: f64,
 ) -> f64 {
+    // the affine parts summed to `k0 + c . z`, then the 16 vertices as
+    // 4 x-choices times 4 y-choices of `(k0 + c.z) / L - w1 w2`
+    let mut c = [0.0f64; 4];
+    let mut k0 = 0.0f64;
+    for (ci, &(i, j, sg)) in CORNERS.iter().enumerate() {
+        let (al, be, ga) = aff[ci];
+        k0 += sg * al;
+        c[i] += sg * be;
+        c[j] += sg * ga;
+    }
+    let side = |p: usize| {
+        let (l0, h0, l1, h1) = (iv[p].lo.x, iv[p].hi.x, iv[p + 1].lo.x, iv[p + 1].hi.x);
+        [(l0, l1), (h0, l1), (l0, h1), (h0, h1)]
+            .map(|(z0, z1)| (c[p] * z0 + c[p + 1] * z1, z1 - z0))
+    };
+    let (sx, sy) = (side(0), side(2));
     let (mut mmax, mut mmin) = (f64::NEG_INFINITY, f64::INFINITY);
-    for v in 0..16 {
-        let z: [f64; 4] = std::array::from_fn(|k| {
-            if (v >> k) & 1 == 0 {
-                iv[k].lo.x
-            } else {
-                iv[k].hi.x
-            }
-        });
-        let mut l = 0.0;
-        for (ci, &(i, j, sg)) in CORNERS.iter().enumerate() {
-            let (al, be, ga) = aff[ci];
-            l += sg * (al + be * z[i] + ga * z[j]);
+    for &(ax, w1) in &sx {
+        for &(ay, w2) in &sy {
+            let m = (k0 + ax + ay) / ltot - w1 * w2;
+            mmax = mmax.max(m);
+            mmin = mmin.min(m);
         }
-        let m = l / ltot - (z[1] - z[0]) * (z[3] - z[2]);
-        mmax = mmax.max(m);
-        mmin = mmin.min(m);
     }
     // rounding of the affine fit and the sums
     let slack = 1e-14 * (1.0 + mmax.abs() + mmin.abs());
