@@ -543,6 +543,11 @@ fn multilinear_bound(
         c[i] += sg * be;
         c[j] += sg * ga;
     }
+    vertex_bound(iv, k0, c, ltot, kmin, kmax)
+}
+
+/// The bound of [`multilinear_bound`] from the summed affine part `k0 + c . z`.
+fn vertex_bound(iv: &[Cell; 4], k0: f64, c: [f64; 4], ltot: f64, kmin: f64, kmax: f64) -> f64 {
     let side = |p: usize| {
         let (l0, h0, l1, h1) = (iv[p].lo.x, iv[p].hi.x, iv[p + 1].lo.x, iv[p + 1].hi.x);
         [(l0, l1), (h0, l1), (l0, h1), (h0, h1)]
@@ -560,6 +565,28 @@ fn multilinear_bound(
     // rounding of the affine fit and the sums
     let slack = 1e-14 * (1.0 + mmax.abs() + mmin.abs());
     ((mmax + kmax).max(-(mmin + kmin)) + slack).min(1.0)
+}
+
+/// The part of [`root_bound`] owed to the two corners of one x parameter
+/// (`c1` in cell `i`: `x = 0`; `r1` in cell `j`: `x = 1`) for a fixed y
+/// cell pair: `(k0, c_x, c2, c3, kmin, kmax)` (`kmin, kmax` divided by `L`).
+fn half_bound(x: usize, ya: &Grid2, yb: &Grid2, ltot: f64) -> [f64; 6] {
+    let mut h = [0.0f64; 6];
+    for &(i, j, sg) in &CORNERS {
+        if i != x {
+            continue;
+        }
+        let g = if j == 3 { yb } else { ya };
+        let (al, be, ga) = g.aff;
+        h[0] += sg * al;
+        h[1] += sg * be;
+        h[j] += sg * ga;
+        let (lo, hi) = (g.krange.0 / ltot, g.krange.1 / ltot);
+        let (a, b) = if sg > 0.0 { (lo, hi) } else { (-hi, -lo) };
+        h[4] += a;
+        h[5] += b;
+    }
+    h
 }
 
 /// [`Cell4::model_bound`] of an elementary cell pair (each parameter a whole
@@ -1114,6 +1141,17 @@ fn run(curve: &Polyline, budget: usize, parallel: bool) -> Result<CurveBounds, D
         let thr = lo0 + TOL;
         let t_out = MaxTree::new(&out.iter().map(|r| r.1).collect::<Vec<_>>());
         let t_in = MaxTree::new(&inn.iter().map(|r| -r.0).collect::<Vec<_>>());
+        // the O(1) model bounds of the elementary pairs, split into the
+        // parts of the corners of c1 (cell i) and of r1 (cell j)
+        let halves = |x: usize| -> Vec<Option<[f64; 6]>> {
+            (0..out.len())
+                .map(|i| match (model(i, a), model(i, b)) {
+                    (Some(ga), Some(gb)) => Some(half_bound(x, ga, gb, ltot)),
+                    _ => None,
+                })
+                .collect()
+        };
+        let (left, right) = (halves(0), halves(1));
         let mut found = Vec::new();
         let (mut ja, mut jb) = (Vec::new(), Vec::new());
         for i in 0..out.len() {
@@ -1121,20 +1159,18 @@ fn run(curve: &Polyline, budget: usize, parallel: bool) -> Result<CurveBounds, D
             jb.clear();
             t_out.report(i, out[i].0 + thr, &mut ja);
             t_in.report(i, thr - inn[i].1, &mut jb);
-            ja.extend_from_slice(&jb);
-            ja.sort_unstable();
-            ja.dedup();
-            for &j in &ja {
+            // each j once: those of the second list not already in the first
+            jb.retain(|&j| out[j].1 - out[i].0 <= thr);
+            for &j in ja.iter().chain(&jb) {
                 let u = (out[j].1 - out[i].0).max(inn[i].1 - inn[j].0);
                 let ux = xub[i * mx + j];
                 if u > thr && ux > thr {
-                    // the O(1) model bound of the elementary pair
-                    let g = [i, j, a, b];
-                    let ms = CORNERS.map(|(p, q, _)| model(g[p], g[q]));
-                    let ub = match ms {
-                        [Some(m0), Some(m1), Some(m2), Some(m3)] => {
+                    let ub = match (left[i], right[j]) {
+                        (Some(l), Some(r)) => {
                             let iv = [cx[i], cx[j], ca, cb];
-                            root_bound(&iv, [m0, m1, m2, m3], ltot)
+                            let c = [l[1], r[1], l[2] + r[2], l[3] + r[3]];
+                            let k0 = l[0] + r[0];
+                            vertex_bound(&iv, k0, c, ltot, l[4] + r[4], l[5] + r[5])
                         }
                         _ => 1.0,
                     };
