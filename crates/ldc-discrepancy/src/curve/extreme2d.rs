@@ -1247,12 +1247,10 @@ fn run(curve: &Polyline, budget: usize, parallel: bool) -> Result<CurveBounds, D
                 return (0.0, Vec::new(), 1);
             }
             let cell = Cell4::new(curve, c.iv, ms);
-            if cell.bracket() <= lo + TOL {
-                return (0.0, Vec::new(), 1);
-            }
+            // the model bound first (cheaper), then the bracket
             let k = cell.kinks();
             let ub = cell.model_bound().min(c.upper);
-            if ub <= lo + TOL {
+            if ub <= lo + TOL || cell.bracket() <= lo + TOL {
                 return (0.0, Vec::new(), 1);
             }
             let wide = (0..4).max_by(|&p, &q| {
