@@ -271,7 +271,7 @@ fn scan_rec(
         r.clear();
         r.resize(cuts.len() + 1, (f64::INFINITY, f64::NEG_INFINITY));
     }
-    ev.sort_by(|a, b| a.0.total_cmp(&b.0));
+    ev.sort_unstable_by(|a, b| a.0.total_cmp(&b.0));
     let (mut best_max, mut best_min) = (0.0f64, 0.0f64);
     let (mut lo_phi, mut hi_phi) = (f64::INFINITY, f64::NEG_INFINITY);
     let mut g = DdSum::new();
@@ -548,16 +548,18 @@ fn multilinear_bound(
 
 /// The bound of [`multilinear_bound`] from the summed affine part `k0 + c . z`.
 fn vertex_bound(iv: &[Cell; 4], k0: f64, c: [f64; 4], ltot: f64, kmin: f64, kmax: f64) -> f64 {
+    let inv = 1.0 / ltot;
+    let k0 = k0 * inv;
     let side = |p: usize| {
         let (l0, h0, l1, h1) = (iv[p].lo.x, iv[p].hi.x, iv[p + 1].lo.x, iv[p + 1].hi.x);
         [(l0, l1), (h0, l1), (l0, h1), (h0, h1)]
-            .map(|(z0, z1)| (c[p] * z0 + c[p + 1] * z1, z1 - z0))
+            .map(|(z0, z1)| ((c[p] * z0 + c[p + 1] * z1) * inv, z1 - z0))
     };
     let (sx, sy) = (side(0), side(2));
     let (mut mmax, mut mmin) = (f64::NEG_INFINITY, f64::INFINITY);
     for &(ax, w1) in &sx {
         for &(ay, w2) in &sy {
-            let m = (k0 + ax + ay) / ltot - w1 * w2;
+            let m = k0 + ax + ay - w1 * w2;
             mmax = mmax.max(m);
             mmin = mmin.min(m);
         }
@@ -653,7 +655,7 @@ impl Grid2 {
 fn s_row(curve: &Polyline, ey: E, xcuts: &[f64]) -> Vec<f64> {
     let mut ev = Vec::with_capacity(2 * curve.segments());
     strip_events(curve, Some((ORIGIN, ey)), &mut ev);
-    ev.sort_by(|a, b| a.0.total_cmp(&b.0));
+    ev.sort_unstable_by(|a, b| a.0.total_cmp(&b.0));
     let mut row = Vec::with_capacity(2 * xcuts.len());
     let mut g = DdSum::new();
     let (mut slope, mut x, mut i) = (0.0f64, 0.0f64, 0usize);
