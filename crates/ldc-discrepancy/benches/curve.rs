@@ -74,14 +74,14 @@ fn star_3d(c: &mut Criterion) {
 
 fn extreme_2d(c: &mut Criterion) {
     // the direct algorithm (extreme2d) side by side with the cell engine
-    // (41 segments); larger curves (about 100 and 400 segments, direct only)
-    // with LDC_BENCH_LARGE=1
+    // (41 segments); larger curves (96 and 201 segments, direct only) with
+    // LDC_BENCH_LARGE=1 (392 segments, L = 285, take about 30 s: not benched)
     let mut g = c.benchmark_group("curve_extreme_2d");
     g.sample_size(10).measurement_time(Duration::from_secs(5));
     let c2 = CubeCurve::<2>::class_a(Direction::golden()).unwrap();
     let mut lengths = vec![30.0];
     if std::env::var_os("LDC_BENCH_LARGE").is_some() {
-        lengths.extend([70.0, 285.0]);
+        lengths.extend([70.0, 146.0]);
     }
     for length in lengths {
         let p = polyline(&c2, length);
