@@ -1096,7 +1096,6 @@ fn run(curve: &Polyline, budget: usize, parallel: bool) -> Result<CurveBounds, D
     for x in &xs {
         xub[x.0 * mx + x.1] = x.2;
     }
-
     let ys: Vec<_> = ys.into_iter().filter(|y| y.2 > lower + TOL).collect();
     work.spend(ys.len(), lower, 1.0)?;
     // for every surviving (c2, r2) cell pair: the x cell pairs whose bound
