@@ -52,6 +52,17 @@
 //! or the largest box avoiding a closed diamond), which a scan over fixed
 //! strips alone would miss; the exact cells catch them.
 //!
+//! *Cost.* The 4D cells stay inside cells of the vertex grid, so each
+//! corner's function is modelled once per grid cell ([`Grid2`]: the affine
+//! sum of the segments not crossing the grid cell, and the few that cross);
+//! a row of the grid (one y cell, every x cell) costs two strip scans for
+//! `S` at its vertices plus the crossings ([`grid_row`]). A sub-cell's model
+//! then only re-examines the segments crossing its grid cells, and the model
+//! bound of an elementary pair is `O(1)` ([`root_bound`]). For a surviving
+//! `(c2, r2)` pair the x cell pairs passing the localised strip bounds are
+//! listed output-sensitively (max trees over the per-cell `phi` ranges,
+//! [`MaxTree`]) and kept only if their model bound exceeds the best value.
+//!
 //! Every value reported is `|F|` of an actual (extended) box; pruning uses a
 //! rounding tolerance of [`TOL`]. The batches of the branch and bound have a
 //! fixed size, so the result does not depend on the thread count.
@@ -152,38 +163,9 @@ fn seg_box(curve: &Polyline, s: usize, lo: [E; 2], hi: [E; 2]) -> f64 {
     }
 }
 
-fn box_len(curve: &Polyline, lo: [E; 2], hi: [E; 2]) -> f64 {
-    let mut acc = DdSum::new();
-    for s in 0..curve.segments() {
-        acc.add(seg_box(curve, s, lo, hi));
-    }
-    acc.value().to_f64()
-}
-
-/// Scan of the strip `c2 <= y <= r2` (extended; `None`: the empty strip):
-/// `(max, min)` over `c1 <= r1` (extended) of `(G(r1) - G(c1))/L - h (r1 - c1)`.
-fn scan(
-    curve: &Polyline,
-    strip: Option<(E, E)>,
-    h: f64,
-    ev: &mut Vec<(f64, f64, f64)>,
-) -> (f64, f64) {
-    scan_rec(curve, strip, h, ev, None)
-}
-
-/// Cuts of the x axis and the per-cell `(min, max)` of `phi`.
-type Recorder<'a> = (&'a [f64], &'a mut Vec<(f64, f64)>);
-
-/// [`scan`], also recording the range `(min, max)` of `phi` on every cell of
-/// `rec.0` (the cuts of the x axis) into `rec.1`.
-fn scan_rec(
-    curve: &Polyline,
-    strip: Option<(E, E)>,
-    h: f64,
-    ev: &mut Vec<(f64, f64, f64)>,
-    mut rec: Option<Recorder<'_>>,
-) -> (f64, f64) {
-    let ltot = curve.length();
+/// The breakpoints of `G` for the strip (`None`: empty): `(x, slope change,
+/// step)`, unsorted.
+fn strip_events(curve: &Polyline, strip: Option<(E, E)>, ev: &mut Vec<(f64, f64, f64)>) {
     ev.clear();
     if let Some((c2, r2)) = strip {
         for s in 0..curve.segments() {
@@ -218,6 +200,70 @@ fn scan_rec(
             }
         }
     }
+}
+
+/// A max tree over a slice, reporting every index of a suffix whose value
+/// exceeds a threshold in `O((k + 1) log n)`.
+struct MaxTree {
+    size: usize,
+    t: Vec<f64>,
+}
+
+impl MaxTree {
+    fn new(v: &[f64]) -> Self {
+        let size = v.len().next_power_of_two().max(1);
+        let mut t = vec![f64::NEG_INFINITY; 2 * size];
+        t[size..size + v.len()].copy_from_slice(v);
+        for k in (1..size).rev() {
+            t[k] = t[2 * k].max(t[2 * k + 1]);
+        }
+        MaxTree { size, t }
+    }
+
+    /// Push every index `>= from` with value `> thr` onto `out`, ascending.
+    fn report(&self, from: usize, thr: f64, out: &mut Vec<usize>) {
+        self.rec(1, 0, self.size, from, thr, out);
+    }
+
+    fn rec(&self, k: usize, lo: usize, hi: usize, from: usize, thr: f64, out: &mut Vec<usize>) {
+        if hi <= from || self.t[k] <= thr {
+            return;
+        }
+        if hi - lo == 1 {
+            out.push(lo);
+            return;
+        }
+        let mid = (lo + hi) / 2;
+        self.rec(2 * k, lo, mid, from, thr, out);
+        self.rec(2 * k + 1, mid, hi, from, thr, out);
+    }
+}
+
+/// Scan of the strip `c2 <= y <= r2` (extended; `None`: the empty strip):
+/// `(max, min)` over `c1 <= r1` (extended) of `(G(r1) - G(c1))/L - h (r1 - c1)`.
+fn scan(
+    curve: &Polyline,
+    strip: Option<(E, E)>,
+    h: f64,
+    ev: &mut Vec<(f64, f64, f64)>,
+) -> (f64, f64) {
+    scan_rec(curve, strip, h, ev, None)
+}
+
+/// Cuts of the x axis and the per-cell `(min, max)` of `phi`.
+type Recorder<'a> = (&'a [f64], &'a mut Vec<(f64, f64)>);
+
+/// [`scan`], also recording the range `(min, max)` of `phi` on every cell of
+/// `rec.0` (the cuts of the x axis) into `rec.1`.
+fn scan_rec(
+    curve: &Polyline,
+    strip: Option<(E, E)>,
+    h: f64,
+    ev: &mut Vec<(f64, f64, f64)>,
+    mut rec: Option<Recorder<'_>>,
+) -> (f64, f64) {
+    let ltot = curve.length();
+    strip_events(curve, strip, ev);
     ev.push((0.0, 0.0, 0.0));
     ev.push((1.0, 0.0, 0.0));
     if let Some((cuts, r)) = rec.as_mut() {
@@ -225,7 +271,7 @@ fn scan_rec(
         r.clear();
         r.resize(cuts.len() + 1, (f64::INFINITY, f64::NEG_INFINITY));
     }
-    ev.sort_by(|a, b| a.0.total_cmp(&b.0));
+    ev.sort_unstable_by(|a, b| a.0.total_cmp(&b.0));
     let (mut best_max, mut best_min) = (0.0f64, 0.0f64);
     let (mut lo_phi, mut hi_phi) = (f64::INFINITY, f64::NEG_INFINITY);
     let mut g = DdSum::new();
@@ -429,6 +475,8 @@ const SOLVE_KINKS: usize = 3;
 #[derive(Clone, Copy, Debug)]
 struct C4 {
     iv: [Cell; 4],
+    /// Indices of the grid cells holding the four parameters.
+    g: [usize; 4],
     upper: f64,
     id: u64,
 }
@@ -476,40 +524,281 @@ const ORIGIN: E = E {
     plus: false,
 };
 
+/// [`Cell4::model_bound`] from the affine parts and the sums `kmin, kmax`
+/// (divided by `L`) of the ranges of the kinked terms.
+fn multilinear_bound(
+    iv: &[Cell; 4],
+    aff: &[(f64, f64, f64); 4],
+    ltot: f64,
+    kmin: f64,
+    kmax: f64,
+) -> f64 {
+    // the affine parts summed to `k0 + c . z`, then the 16 vertices as
+    // 4 x-choices times 4 y-choices of `(k0 + c.z) / L - w1 w2`
+    let mut c = [0.0f64; 4];
+    let mut k0 = 0.0f64;
+    for (ci, &(i, j, sg)) in CORNERS.iter().enumerate() {
+        let (al, be, ga) = aff[ci];
+        k0 += sg * al;
+        c[i] += sg * be;
+        c[j] += sg * ga;
+    }
+    vertex_bound(iv, k0, c, ltot, kmin, kmax)
+}
+
+/// The bound of [`multilinear_bound`] from the summed affine part `k0 + c . z`.
+fn vertex_bound(iv: &[Cell; 4], k0: f64, c: [f64; 4], ltot: f64, kmin: f64, kmax: f64) -> f64 {
+    let inv = 1.0 / ltot;
+    let k0 = k0 * inv;
+    let side = |p: usize| {
+        let (l0, h0, l1, h1) = (iv[p].lo.x, iv[p].hi.x, iv[p + 1].lo.x, iv[p + 1].hi.x);
+        [(l0, l1), (h0, l1), (l0, h1), (h0, h1)]
+            .map(|(z0, z1)| ((c[p] * z0 + c[p + 1] * z1) * inv, z1 - z0))
+    };
+    let (sx, sy) = (side(0), side(2));
+    let (mut mmax, mut mmin) = (f64::NEG_INFINITY, f64::INFINITY);
+    for &(ax, w1) in &sx {
+        for &(ay, w2) in &sy {
+            let m = k0 + ax + ay - w1 * w2;
+            mmax = mmax.max(m);
+            mmin = mmin.min(m);
+        }
+    }
+    // rounding of the affine fit and the sums
+    let slack = 1e-14 * (1.0 + mmax.abs() + mmin.abs());
+    ((mmax + kmax).max(-(mmin + kmin)) + slack).min(1.0)
+}
+
+/// The part of [`root_bound`] owed to the two corners of one x parameter
+/// (`c1` in cell `i`: `x = 0`; `r1` in cell `j`: `x = 1`) for a fixed y
+/// cell pair: `(k0, c_x, c2, c3, kmin, kmax)` (`kmin, kmax` divided by `L`).
+fn half_bound(x: usize, ya: &Grid2, yb: &Grid2, ltot: f64) -> [f64; 6] {
+    let mut h = [0.0f64; 6];
+    for &(i, j, sg) in &CORNERS {
+        if i != x {
+            continue;
+        }
+        let g = if j == 3 { yb } else { ya };
+        let (al, be, ga) = g.aff;
+        h[0] += sg * al;
+        h[1] += sg * be;
+        h[j] += sg * ga;
+        let (lo, hi) = (g.krange.0 / ltot, g.krange.1 / ltot);
+        let (a, b) = if sg > 0.0 { (lo, hi) } else { (-hi, -lo) };
+        h[4] += a;
+        h[5] += b;
+    }
+    h
+}
+
+/// [`Cell4::model_bound`] of an elementary cell pair (each parameter a whole
+/// grid cell) straight from the grid models, in `O(1)`.
+fn root_bound(iv: &[Cell; 4], grid: [&Grid2; 4], ltot: f64) -> f64 {
+    let (mut kmin, mut kmax) = (0.0f64, 0.0f64);
+    let mut aff = [(0.0, 0.0, 0.0); 4];
+    for (ci, &(_, _, sg)) in CORNERS.iter().enumerate() {
+        let (lo, hi) = (grid[ci].krange.0 / ltot, grid[ci].krange.1 / ltot);
+        let (a, b) = if sg > 0.0 { (lo, hi) } else { (-hi, -lo) };
+        kmin += a;
+        kmax += b;
+        aff[ci] = grid[ci].aff;
+    }
+    multilinear_bound(iv, &aff, ltot, kmin, kmax)
+}
+
+/// The corner function `S` on one cell of the vertex grid (a product of an
+/// x cell and a y cell): the segments crossing the open cell, and the affine
+/// sum of all others (computed once per grid cell, `O(n)`).
+struct Grid2 {
+    aff: (f64, f64, f64),
+    cross: Vec<usize>,
+    /// Sum over `cross` of the lengths in `[0, lo] x [0, lo]` and in
+    /// `[0, hi] x [0, hi]` (the range of their kinked terms).
+    krange: (f64, f64),
+}
+
+impl Grid2 {
+    fn new(curve: &Polyline, ca: Cell, cb: Cell) -> Self {
+        let open = !same(ca.lo.x, ca.hi.x) && !same(cb.lo.x, cb.hi.x);
+        let mut cross = Vec::new();
+        let mut nk = Vec::with_capacity(curve.segments());
+        for s in 0..curve.segments() {
+            if open && crosses(curve, s, ca, cb) {
+                cross.push(s);
+            } else {
+                nk.push(s);
+            }
+        }
+        let sum = |a: E, b: E| {
+            let mut acc = DdSum::new();
+            for &s in &nk {
+                acc.add(seg_box(curve, s, [ORIGIN; 2], [a, b]));
+            }
+            acc.value().to_f64()
+        };
+        let krange = cross.iter().fold((0.0, 0.0), |(l, h), &s| {
+            (
+                l + seg_box(curve, s, [ORIGIN; 2], [ca.lo, cb.lo]),
+                h + seg_box(curve, s, [ORIGIN; 2], [ca.hi, cb.hi]),
+            )
+        });
+        Grid2 {
+            aff: fit(ca, cb, sum),
+            cross,
+            krange,
+        }
+    }
+}
+
+/// `S(x, y) = l([0^-, x] x [0^-, y])` at the extended copies of the x cuts
+/// (index `2 k + plus`) for one extended `y`: one strip scan.
+fn s_row(curve: &Polyline, ey: E, xcuts: &[f64]) -> Vec<f64> {
+    let mut ev = Vec::with_capacity(2 * curve.segments());
+    strip_events(curve, Some((ORIGIN, ey)), &mut ev);
+    ev.sort_unstable_by(|a, b| a.0.total_cmp(&b.0));
+    let mut row = Vec::with_capacity(2 * xcuts.len());
+    let mut g = DdSum::new();
+    let (mut slope, mut x, mut i) = (0.0f64, 0.0f64, 0usize);
+    for &c in xcuts {
+        while i < ev.len() && ev[i].0 < c && !same(ev[i].0, c) {
+            g.add(slope * (ev[i].0 - x));
+            x = ev[i].0;
+            slope += ev[i].1;
+            g.add(ev[i].2);
+            i += 1;
+        }
+        g.add(slope * (c - x));
+        x = c;
+        row.push(g.value().to_f64());
+        while i < ev.len() && same(ev[i].0, c) {
+            slope += ev[i].1;
+            g.add(ev[i].2);
+            i += 1;
+        }
+        row.push(g.value().to_f64());
+    }
+    row
+}
+
+/// Index of an extended cut value in [`s_row`].
+fn ext_index(cuts: &[f64], e: E) -> usize {
+    let k = cuts.partition_point(|&c| c < e.x && !same(c, e.x));
+    2 * k.min(cuts.len().saturating_sub(1)) + usize::from(e.plus)
+}
+
+/// The models ([`Grid2`]) of every grid cell in the row of y cell `cb`, in
+/// `O(n log n)` plus the crossings: `S` at the row's vertices from two strip
+/// scans, each segment tested only against the x cells its part inside the
+/// band spans.
+fn grid_row(curve: &Polyline, xcuts: &[f64], cx: &[Cell], cb: Cell) -> Vec<Grid2> {
+    let (lo_row, hi_row) = (s_row(curve, cb.lo, xcuts), s_row(curve, cb.hi, xcuts));
+    let mut cross: Vec<Vec<usize>> = vec![Vec::new(); cx.len()];
+    if !same(cb.lo.x, cb.hi.x) {
+        for s in 0..curve.segments() {
+            let (p, q) = (curve.start(s), curve.end(s));
+            let (dx, dy) = (q[0] - p[0], q[1] - p[1]);
+            if same(dx, 0.0) || same(dy, 0.0) {
+                continue;
+            }
+            if p[1].min(q[1]) > cb.lo.x || p[1].max(q[1]) < cb.hi.x {
+                continue;
+            }
+            let xa = p[0] + (cb.lo.x - p[1]) / dy * dx;
+            let xb = p[0] + (cb.hi.x - p[1]) / dy * dx;
+            let (xa, xb) = (xa.min(xb), xa.max(xb));
+            // cell i spans (xcuts[i - 1], xcuts[i]): a margin of one cell
+            let i0 = xcuts.partition_point(|&c| c < xa).saturating_sub(1);
+            let i1 = (xcuts.partition_point(|&c| c <= xb) + 2).min(cx.len());
+            for (i, cr) in cross.iter_mut().enumerate().take(i1).skip(i0) {
+                let ca = cx[i];
+                if !same(ca.lo.x, ca.hi.x) && crosses(curve, s, ca, cb) {
+                    cr.push(s);
+                }
+            }
+        }
+    }
+    cx.iter()
+        .zip(cross)
+        .map(|(&ca, cross)| {
+            let total = |a: E, b: E| {
+                let k = ext_index(xcuts, a);
+                if b == cb.lo {
+                    lo_row[k]
+                } else {
+                    hi_row[k]
+                }
+            };
+            let sum = |a: E, b: E| {
+                let mut acc = DdSum::new();
+                acc.add(total(a, b));
+                for &s in &cross {
+                    acc.add(-seg_box(curve, s, [ORIGIN; 2], [a, b]));
+                }
+                acc.value().to_f64()
+            };
+            let krange = cross.iter().fold((0.0, 0.0), |(l, h), &s| {
+                (
+                    l + seg_box(curve, s, [ORIGIN; 2], [ca.lo, cb.lo]),
+                    h + seg_box(curve, s, [ORIGIN; 2], [ca.hi, cb.hi]),
+                )
+            });
+            Grid2 {
+                aff: fit(ca, cb, sum),
+                cross,
+                krange,
+            }
+        })
+        .collect()
+}
+
+/// Affine fit `(alpha, beta, gamma)` of a function of the corner that is
+/// affine on the cell `ca x cb`, from its values at three vertices.
+fn fit(ca: Cell, cb: Cell, sum: impl Fn(E, E) -> f64) -> (f64, f64, f64) {
+    let s00 = sum(ca.lo, cb.lo);
+    let beta = if same(ca.lo.x, ca.hi.x) {
+        0.0
+    } else {
+        (sum(ca.hi, cb.lo) - s00) / (ca.hi.x - ca.lo.x)
+    };
+    let gamma = if same(cb.lo.x, cb.hi.x) {
+        0.0
+    } else {
+        (sum(ca.lo, cb.hi) - s00) / (cb.hi.x - cb.lo.x)
+    };
+    (s00 - beta * ca.lo.x - gamma * cb.lo.x, beta, gamma)
+}
+
 impl<'a> Cell4<'a> {
-    fn new(curve: &'a Polyline, iv: [Cell; 4]) -> Self {
+    /// The model of a cell inside the grid cells of `grid` (one per corner):
+    /// only the segments crossing a corner's grid cell are examined, those
+    /// not crossing the corner's own cell join the affine part.
+    fn new(curve: &'a Polyline, iv: [Cell; 4], grid: [&Grid2; 4]) -> Self {
         let mut aff = [(0.0, 0.0, 0.0); 4];
         let mut kinked: [Vec<usize>; 4] = Default::default();
         for (ci, &(i, j, _)) in CORNERS.iter().enumerate() {
             let (ca, cb) = (iv[i], iv[j]);
+            let g = grid[ci];
             let open = !same(ca.lo.x, ca.hi.x) && !same(cb.lo.x, cb.hi.x);
-            let mut nk = Vec::with_capacity(curve.segments());
-            for s in 0..curve.segments() {
+            let mut rest = Vec::new();
+            for &s in &g.cross {
                 if open && crosses(curve, s, ca, cb) {
                     kinked[ci].push(s);
                 } else {
-                    nk.push(s);
+                    rest.push(s);
                 }
             }
+            let (al, be, ga) = g.aff;
             let sum = |a: E, b: E| {
                 let mut acc = DdSum::new();
-                for &s in &nk {
+                acc.add(al);
+                acc.add(be * a.x);
+                acc.add(ga * b.x);
+                for &s in &rest {
                     acc.add(seg_box(curve, s, [ORIGIN; 2], [a, b]));
                 }
                 acc.value().to_f64()
             };
-            let s00 = sum(ca.lo, cb.lo);
-            let beta = if same(ca.lo.x, ca.hi.x) {
-                0.0
-            } else {
-                (sum(ca.hi, cb.lo) - s00) / (ca.hi.x - ca.lo.x)
-            };
-            let gamma = if same(cb.lo.x, cb.hi.x) {
-                0.0
-            } else {
-                (sum(ca.lo, cb.hi) - s00) / (cb.hi.x - cb.lo.x)
-            };
-            aff[ci] = (s00 - beta * ca.lo.x - gamma * cb.lo.x, beta, gamma);
+            aff[ci] = fit(ca, cb, sum);
         }
         Cell4 {
             curve,
@@ -517,6 +806,42 @@ impl<'a> Cell4<'a> {
             aff,
             kinked,
         }
+    }
+
+    /// Exact `l` of the (extended) box at a point of the cell's closure.
+    fn length_at(&self, e: [E; 4]) -> f64 {
+        let mut l = DdSum::new();
+        for (ci, &(i, j, sg)) in CORNERS.iter().enumerate() {
+            let (al, be, ga) = self.aff[ci];
+            let mut s = DdSum::new();
+            s.add(al);
+            s.add(be * e[i].x);
+            s.add(ga * e[j].x);
+            for &k in &self.kinked[ci] {
+                s.add(seg_box(self.curve, k, [ORIGIN; 2], [e[i], e[j]]));
+            }
+            l.add(sg * s.value().to_f64());
+        }
+        l.value().to_f64()
+    }
+
+    /// The bracket of the cell (monotonicity of `l` under inclusion): the
+    /// outer box's length against the inner box's volume and conversely.
+    fn bracket(&self) -> f64 {
+        let ltot = self.curve.length();
+        let [c1, r1, c2, r2] = self.iv;
+        let l_out = self.length_at([c1.lo, r1.hi, c2.lo, r2.hi]);
+        let v_out = (r1.hi.x - c1.lo.x) * (r2.hi.x - c2.lo.x);
+        let (l_in, v_in) = if c1.hi.le(r1.lo) && c2.hi.le(r2.lo) {
+            (
+                self.length_at([c1.hi, r1.lo, c2.hi, r2.lo]),
+                (r1.lo.x - c1.hi.x) * (r2.lo.x - c2.hi.x),
+            )
+        } else {
+            (0.0, 0.0)
+        };
+        let slack = 1e-14;
+        ((l_out / ltot - v_in).max(v_out - l_in / ltot) + slack).min(1.0)
     }
 
     fn kinks(&self) -> usize {
@@ -537,21 +862,7 @@ impl<'a> Cell4<'a> {
 
     /// `|F|` of the inclusion-exclusion at a point (clamped into the cell).
     fn value(&self, z: [f64; 4]) -> f64 {
-        let e: [E; 4] = std::array::from_fn(|k| self.ext(k, z[k]));
-        let mut l = DdSum::new();
-        for (ci, &(i, j, sg)) in CORNERS.iter().enumerate() {
-            let (al, be, ga) = self.aff[ci];
-            let mut s = DdSum::new();
-            s.add(al);
-            s.add(be * e[i].x);
-            s.add(ga * e[j].x);
-            for &k in &self.kinked[ci] {
-                s.add(seg_box(self.curve, k, [ORIGIN; 2], [e[i], e[j]]));
-            }
-            l.add(sg * s.value().to_f64());
-        }
-        let f = l.value().to_f64() / self.curve.length() - (e[1].x - e[0].x) * (e[3].x - e[2].x);
-        f.abs()
+        self.signed(z).abs()
     }
 
     /// Upper bound of `|F|` on the cell: the multilinear part (affine terms
@@ -570,28 +881,7 @@ impl<'a> Cell4<'a> {
                 kmax += b;
             }
         }
-        let (mut mmax, mut mmin) = (f64::NEG_INFINITY, f64::INFINITY);
-        for v in 0..16 {
-            let z: [f64; 4] = std::array::from_fn(|k| {
-                if (v >> k) & 1 == 0 {
-                    self.iv[k].lo.x
-                } else {
-                    self.iv[k].hi.x
-                }
-            });
-            let e: [E; 4] = std::array::from_fn(|k| self.ext(k, z[k]));
-            let mut l = 0.0;
-            for (ci, &(i, j, sg)) in CORNERS.iter().enumerate() {
-                let (al, be, ga) = self.aff[ci];
-                l += sg * (al + be * e[i].x + ga * e[j].x);
-            }
-            let m = l / ltot - (e[1].x - e[0].x) * (e[3].x - e[2].x);
-            mmax = mmax.max(m);
-            mmin = mmin.min(m);
-        }
-        // rounding of the affine fit and the sums
-        let slack = 1e-14 * (1.0 + mmax.abs() + mmin.abs());
-        ((mmax + kmax).max(-(mmin + kmin)) + slack).min(1.0)
+        multilinear_bound(&self.iv, &self.aff, ltot, kmin, kmax)
     }
 
     fn planes(&self) -> Vec<Plane> {
@@ -682,21 +972,8 @@ impl<'a> Cell4<'a> {
     }
 
     fn signed(&self, z: [f64; 4]) -> f64 {
-        // |F| loses the sign needed by the parabola fit: recompute signed
         let e: [E; 4] = std::array::from_fn(|k| self.ext(k, z[k]));
-        let mut l = DdSum::new();
-        for (ci, &(i, j, sg)) in CORNERS.iter().enumerate() {
-            let (al, be, ga) = self.aff[ci];
-            let mut s = DdSum::new();
-            s.add(al);
-            s.add(be * e[i].x);
-            s.add(ga * e[j].x);
-            for &k in &self.kinked[ci] {
-                s.add(seg_box(self.curve, k, [ORIGIN; 2], [e[i], e[j]]));
-            }
-            l.add(sg * s.value().to_f64());
-        }
-        l.value().to_f64() / self.curve.length() - (e[1].x - e[0].x) * (e[3].x - e[2].x)
+        self.length_at(e) / self.curve.length() - (e[1].x - e[0].x) * (e[3].x - e[2].x)
     }
 
     /// Parameter range of the line `p + t d` inside the cell.
@@ -795,23 +1072,6 @@ fn line3(a: &Plane, b: &Plane, c: &Plane) -> Option<([f64; 4], [f64; 4])> {
     Some((p, dd))
 }
 
-/// 4D bracket of a cell: an upper bound of `|F|` over it.
-fn bracket(curve: &Polyline, iv: &[Cell; 4]) -> f64 {
-    let ltot = curve.length();
-    let (c1, r1, c2, r2) = (iv[0], iv[1], iv[2], iv[3]);
-    let l_out = box_len(curve, [c1.lo, c2.lo], [r1.hi, r2.hi]);
-    let v_out = (r1.hi.x - c1.lo.x) * (r2.hi.x - c2.lo.x);
-    let (l_in, v_in) = if c1.hi.le(r1.lo) && c2.hi.le(r2.lo) {
-        (
-            box_len(curve, [c1.hi, c2.hi], [r1.lo, r2.lo]),
-            (r1.lo.x - c1.hi.x) * (r2.lo.x - c2.hi.x),
-        )
-    } else {
-        (0.0, 0.0)
-    };
-    (l_out / ltot - v_in).max(v_out - l_in / ltot).min(1.0)
-}
-
 /// Exact extreme discrepancy of a 2D polyline (module docs).
 pub(super) fn extreme_exact_2d(
     curve: &Polyline,
@@ -831,17 +1091,33 @@ fn run(curve: &Polyline, budget: usize, parallel: bool) -> Result<CurveBounds, D
     let (xcuts, ycuts) = (cuts(curve, 0), cuts(curve, 1));
     let (cx, cy) = (cells_of(&xcuts), cells_of(&ycuts));
     // x cell pairs that survive the transposed branch and bound
-    let mut xub = std::collections::HashMap::new();
+    let mx = cx.len();
+    let mut xub = vec![f64::NEG_INFINITY; mx * mx];
     for x in &xs {
-        if x.2 > lower + TOL {
-            xub.insert((x.0, x.1), x.2);
-        }
+        xub[x.0 * mx + x.1] = x.2;
     }
     let ys: Vec<_> = ys.into_iter().filter(|y| y.2 > lower + TOL).collect();
     work.spend(ys.len(), lower, 1.0)?;
     // for every surviving (c2, r2) cell pair: the x cell pairs whose bound
     // (the strip scans, localised to the x cells) exceeds the best value
     let lo0 = lower;
+    // the corner models of every grid cell in the rows the pairs touch
+    let mut need = vec![false; cy.len()];
+    for &(a, b, _) in &ys {
+        need[a] = true;
+        need[b] = true;
+    }
+    let row_ids: Vec<usize> = (0..cy.len()).filter(|&r| need[r]).collect();
+    work.spend(row_ids.len() * curve.segments(), lower, 1.0)?;
+    let built = par_map(parallel, row_ids.clone(), |r| {
+        grid_row(curve, &xcuts, &cx, cy[r])
+    });
+    let mut rows: Vec<Option<Vec<Grid2>>> = (0..cy.len()).map(|_| None).collect();
+    for (r, g) in row_ids.into_iter().zip(built) {
+        rows[r] = Some(g);
+    }
+    let model = |i: usize, a: usize| rows[a].as_ref().and_then(|r| r.get(i));
+    let ltot = curve.length();
     let per_y = par_map(parallel, ys.clone(), |(a, b, _)| {
         let (ca, cb) = (cy[a], cy[b]);
         let h_min = (cb.lo.x - ca.hi.x).max(0.0);
@@ -861,13 +1137,47 @@ fn run(curve: &Polyline, budget: usize, parallel: bool) -> Result<CurveBounds, D
             None
         };
         scan_rec(curve, inner, h_max, &mut ev, Some((&xcuts, &mut inn)));
+        // output-sensitive: j >= i with out_max[j] > out_min[i] + lo or
+        // inn_min[j] < inn_max[i] - lo
+        let thr = lo0 + TOL;
+        let t_out = MaxTree::new(&out.iter().map(|r| r.1).collect::<Vec<_>>());
+        let t_in = MaxTree::new(&inn.iter().map(|r| -r.0).collect::<Vec<_>>());
+        // the O(1) model bounds of the elementary pairs, split into the
+        // parts of the corners of c1 (cell i) and of r1 (cell j)
+        let halves = |x: usize| -> Vec<Option<[f64; 6]>> {
+            (0..out.len())
+                .map(|i| match (model(i, a), model(i, b)) {
+                    (Some(ga), Some(gb)) => Some(half_bound(x, ga, gb, ltot)),
+                    _ => None,
+                })
+                .collect()
+        };
+        let (left, right) = (halves(0), halves(1));
         let mut found = Vec::new();
+        let (mut ja, mut jb) = (Vec::new(), Vec::new());
         for i in 0..out.len() {
-            for j in i..out.len() {
+            ja.clear();
+            jb.clear();
+            t_out.report(i, out[i].0 + thr, &mut ja);
+            t_in.report(i, thr - inn[i].1, &mut jb);
+            // each j once: those of the second list not already in the first
+            jb.retain(|&j| out[j].1 - out[i].0 <= thr);
+            for &j in ja.iter().chain(&jb) {
                 let u = (out[j].1 - out[i].0).max(inn[i].1 - inn[j].0);
-                if u > lo0 + TOL {
-                    if let Some(&ux) = xub.get(&(i, j)) {
-                        found.push((u.min(ux), i, j, a, b));
+                let ux = xub[i * mx + j];
+                if u > thr && ux > thr {
+                    let ub = match (left[i], right[j]) {
+                        (Some(l), Some(r)) => {
+                            let iv = [cx[i], cx[j], ca, cb];
+                            let c = [l[1], r[1], l[2] + r[2], l[3] + r[3]];
+                            let k0 = l[0] + r[0];
+                            vertex_bound(&iv, k0, c, ltot, l[4] + r[4], l[5] + r[5])
+                        }
+                        _ => 1.0,
+                    };
+                    let ub = ub.min(u).min(ux);
+                    if ub > thr {
+                        found.push((ub, i, j, a, b));
                     }
                 }
             }
@@ -883,22 +1193,33 @@ fn run(curve: &Polyline, budget: usize, parallel: bool) -> Result<CurveBounds, D
     // midpoint (no vertex line inside, so the cells stay free of axis kinks)
     // until few segments cross the corners' cells, then solve exactly
     let mut heap: BinaryHeap<C4> = BinaryHeap::new();
-    let mut id = 0u64;
-    for (u, i, j, a, b) in pairs {
-        id += 1;
-        heap.push(C4 {
-            iv: [cx[i], cx[j], cy[a], cy[b]],
-            upper: u,
-            id,
-        });
-    }
+    // the pairs (sorted, best first) merged with the heap of split cells:
+    // pair k has id k + 1, split cells larger ids (ties: the pair first)
+    let mut next = 0usize;
+    let mut id = pairs.len() as u64;
+    let npairs = id;
     loop {
         let mut batch = Vec::new();
         while batch.len() < BATCH {
-            match heap.pop() {
+            let from_pairs =
+                next < pairs.len() && heap.peek().is_none_or(|c| pairs[next].0 >= c.upper);
+            let c = if from_pairs {
+                let (u, i, j, a, b) = pairs[next];
+                next += 1;
+                Some(C4 {
+                    iv: [cx[i], cx[j], cy[a], cy[b]],
+                    g: [i, j, a, b],
+                    upper: u,
+                    id: next as u64,
+                })
+            } else {
+                heap.pop()
+            };
+            match c {
                 Some(c) if c.upper > lower + TOL => batch.push(c),
                 _ => {
                     heap.clear();
+                    next = pairs.len();
                     break;
                 }
             }
@@ -908,14 +1229,29 @@ fn run(curve: &Polyline, budget: usize, parallel: bool) -> Result<CurveBounds, D
         }
         let lo = lower;
         let res = par_map(parallel, batch, |c| {
-            // the cheap bracket first (two clipped lengths), then the model
-            if bracket(curve, &c.iv) <= lo + TOL {
+            // every corner's grid cell has a model (the keys cover all pairs)
+            let own = CORNERS.map(|(p, q, _)| match model(c.g[p], c.g[q]) {
+                Some(_) => None,
+                None => Some(Grid2::new(curve, cx[c.g[p]], cy[c.g[q]])),
+            });
+            let ms: [Option<&Grid2>; 4] = std::array::from_fn(|k| {
+                let (p, q, _) = CORNERS[k];
+                own[k].as_ref().or_else(|| model(c.g[p], c.g[q]))
+            });
+            // (always all present: `own[k]` is built when the lookup fails)
+            let [Some(m0), Some(m1), Some(m2), Some(m3)] = ms else {
+                return (0.0, Vec::new(), 1);
+            };
+            let ms = [m0, m1, m2, m3];
+            // a root (an elementary pair): its model bound in O(1) first
+            if c.id <= npairs && root_bound(&c.iv, ms, ltot).min(c.upper) <= lo + TOL {
                 return (0.0, Vec::new(), 1);
             }
-            let cell = Cell4::new(curve, c.iv);
+            let cell = Cell4::new(curve, c.iv, ms);
+            // the model bound first (cheaper), then the bracket
             let k = cell.kinks();
             let ub = cell.model_bound().min(c.upper);
-            if ub <= lo + TOL {
+            if ub <= lo + TOL || cell.bracket() <= lo + TOL {
                 return (0.0, Vec::new(), 1);
             }
             let wide = (0..4).max_by(|&p, &q| {
@@ -942,7 +1278,7 @@ fn run(curve: &Polyline, budget: usize, parallel: bool) -> Result<CurveBounds, D
             ] {
                 let mut iv = c.iv;
                 iv[widest] = half;
-                kids.push((iv, ub));
+                kids.push((iv, c.g, ub));
             }
             (0.0, kids, 3)
         });
@@ -950,9 +1286,9 @@ fn run(curve: &Polyline, budget: usize, parallel: bool) -> Result<CurveBounds, D
         for (v, kids, w) in res {
             lower = lower.max(v);
             cost += w;
-            for (iv, upper) in kids {
+            for (iv, g, upper) in kids {
                 id += 1;
-                heap.push(C4 { iv, upper, id });
+                heap.push(C4 { iv, g, upper, id });
             }
         }
         let top = heap.peek().map_or(lower, |c| c.upper);
