@@ -62,12 +62,12 @@
 //! ends in the cell, at its crossings with the other planes and at the
 //! critical point of each quadratic piece: the cell's exact maximum.
 
-use super::CurveBounds;
+use super::{CurveBounds, CurveOptions};
 use crate::{DiscrepancyError, Polyline};
 use ldc_core::sum::DdSum;
-use ldc_core::Par;
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
+use std::time::Instant;
 
 /// A point of the extended line: `x^+` (`plus`) or `x^-`.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -127,8 +127,11 @@ pub(super) struct Model<'a> {
     m: usize,
     extreme: bool,
     ncorner: usize,
-    inv_l: f64,
-    dir: Vec<f64>,
+    /// `log2(ncorner)`: terms are `segment << shift | corner`.
+    shift: u32,
+    /// Per segment, contiguous (one record per term read): `p`, `q`,
+    /// `q - p`, `1 / (q - p)` (`d` values each) and `|pq| / L`.
+    rec: Vec<f64>,
 }
 
 enum Class {
@@ -181,10 +184,15 @@ impl<'a> Model<'a> {
     pub(super) fn new(curve: &'a Polyline, extreme: bool) -> Self {
         let d = curve.d();
         let n = curve.segments();
-        let mut dir = Vec::with_capacity(n * d);
+        let inv_l = 1.0 / curve.length();
+        let mut rec = Vec::with_capacity(n * (4 * d + 1));
         for s in 0..n {
             let (p, q) = (curve.start(s), curve.end(s));
-            dir.extend(p.iter().zip(q).map(|(a, b)| b - a));
+            rec.extend_from_slice(p);
+            rec.extend_from_slice(q);
+            rec.extend(p.iter().zip(q).map(|(a, b)| b - a));
+            rec.extend(p.iter().zip(q).map(|(a, b)| 1.0 / (b - a)));
+            rec.push(inv_l * curve.segment_length(s));
         }
         Model {
             curve,
@@ -192,9 +200,27 @@ impl<'a> Model<'a> {
             m: if extreme { 2 * d } else { d },
             extreme,
             ncorner: if extreme { 1 << d } else { 1 },
-            inv_l: 1.0 / curve.length(),
-            dir,
+            shift: if extreme { d as u32 } else { 0 },
+            rec,
         }
+    }
+
+    /// Segment `s`: `(p, q, q - p, |pq| / L)`.
+    #[inline(always)]
+    fn seg(&self, s: usize) -> (&[f64], &[f64], &[f64], f64) {
+        let d = self.d;
+        let st = 4 * d + 1;
+        let r = &self.rec[s * st..(s + 1) * st];
+        (&r[..d], &r[d..2 * d], &r[2 * d..3 * d], r[4 * d])
+    }
+
+    /// `1 / (q - p)` of segment `s` (infinite on axes with `q_k = p_k`, and
+    /// possibly where `|q_k - p_k|` is subnormal: callers divide there).
+    #[inline(always)]
+    fn inv_dir(&self, s: usize) -> &[f64] {
+        let d = self.d;
+        let st = 4 * d + 1;
+        &self.rec[s * st + 3 * d..s * st + 4 * d]
     }
 
     fn terms(&self) -> usize {
@@ -222,7 +248,7 @@ impl<'a> Model<'a> {
     #[inline]
     fn split_term(&self, t: u32) -> (usize, usize) {
         let t = t as usize;
-        (t / self.ncorner, t % self.ncorner)
+        (t >> self.shift, t & (self.ncorner - 1))
     }
 
     /// `vol` at a parameter point: `prod z_k` (star), `prod (z_2k+1 - z_2k)`.
@@ -237,8 +263,7 @@ impl<'a> Model<'a> {
     /// Signed, normalised value `+-S(corner)/L` of a term at a parameter point.
     fn term_value(&self, t: u32, z: &[Ext]) -> f64 {
         let (s, corner) = self.split_term(t);
-        let p = self.curve.start(s);
-        let dir = &self.dir[s * self.d..(s + 1) * self.d];
+        let (p, _, dir, wl) = self.seg(s);
         let (mut thi, mut tlo) = (1.0f64, 0.0f64);
         for k in 0..self.d {
             let zk = z[self.param(k, corner)];
@@ -250,19 +275,19 @@ impl<'a> Model<'a> {
                 return 0.0;
             }
         }
-        self.sign(corner) * self.inv_l * self.curve.segment_length(s) * (thi - tlo).max(0.0)
+        self.sign(corner) * wl * (thi - tlo).max(0.0)
     }
 
     /// Classify a term on a cell; when `out.record`, also leave its
     /// candidates there (for [`Self::kinked_vertices`]).
+    #[inline(always)]
     fn classify(&self, t: u32, iv: &[Iv], out: &mut Cands) -> Class {
         out.nh = 0;
         out.nl = 0;
         out.step_fail_lo = 0;
         let (s, corner) = self.split_term(t);
-        let p = self.curve.start(s);
-        let q = self.curve.end(s);
-        let dir = &self.dir[s * self.d..(s + 1) * self.d];
+        let (p, q, dir, wl) = self.seg(s);
+        let inv = self.inv_dir(s);
         // t_hi: candidate with the smallest range maximum, the smallest and
         // second smallest range minima
         let (mut hmax, mut harg) = (1.0f64, NONE);
@@ -285,11 +310,16 @@ impl<'a> Model<'a> {
                 }
                 continue;
             }
-            if (lo.x < p[k] && p[k] < hi.x) || (lo.x < q[k] && q[k] < hi.x) {
+            if out.need_oblique && ((lo.x < p[k] && p[k] < hi.x) || (lo.x < q[k] && q[k] < hi.x)) {
                 oblique = false;
             }
-            let a = (lo.x - p[k]) / dk;
-            let b = (hi.x - p[k]) / dk;
+            // (z - p_k) / d_k, by the reciprocal (within an ulp or so of the
+            // quotient; every bound below carries rounding of this order)
+            let (a, b) = if inv[k].is_finite() {
+                ((lo.x - p[k]) * inv[k], (hi.x - p[k]) * inv[k])
+            } else {
+                ((lo.x - p[k]) / dk, (hi.x - p[k]) / dk)
+            };
             if out.record {
                 if dk > 0.0 {
                     out.hc[out.nh] = (j, a, b);
@@ -341,7 +371,7 @@ impl<'a> Model<'a> {
         if !(h_unique && l_unique && hmin1 >= lmax1) {
             return Class::Kinked { oblique };
         }
-        let w = self.sign(corner) * self.inv_l * self.curve.segment_length(s);
+        let w = self.sign(corner) * wl;
         let mut c = w;
         let mut a = (NONE, 0.0);
         let mut b = (NONE, 0.0);
@@ -374,8 +404,7 @@ impl<'a> Model<'a> {
         iv: &[Iv],
     ) -> Option<(f64, (usize, f64), (usize, f64), f64, f64)> {
         let (s, corner) = self.split_term(t);
-        let p = self.curve.start(s);
-        let dir = &self.dir[s * self.d..(s + 1) * self.d];
+        let (p, _, dir, wl) = self.seg(s);
         // centre winners
         let (mut hc, mut ha) = (1.0f64, NONE);
         let (mut lc, mut la) = (0.0f64, NONE);
@@ -421,7 +450,7 @@ impl<'a> Model<'a> {
             }
         }
         let sign = self.sign(corner);
-        let wabs = self.inv_l * self.curve.segment_length(s);
+        let wabs = wl;
         let w = sign * wabs;
         let mut c = w;
         let mut a = (NONE, 0.0);
@@ -472,6 +501,7 @@ impl<'a> Model<'a> {
         let hi: Vec<Ext> = cell.iv.iter().map(|v| v.hi).collect();
         let mut cands = Cands {
             record: false,
+            need_oblique: exact,
             hc: [(0, 0.0, 0.0); MAXV],
             lc: [(0, 0.0, 0.0); MAXV],
             nh: 0,
@@ -608,28 +638,32 @@ impl<'a> Model<'a> {
         let (s, corner) = self.split_term(t);
         let nv = NV;
         let sign = self.sign(corner);
-        let w = self.inv_l * self.curve.segment_length(s);
+        let w = self.seg(s).3;
         let (hc, nh) = (&cands.hc, cands.nh);
         let (lc, nl) = (&cands.lc, cands.nl);
         // vertices where a step fails: a mask on the bit of its parameter
         let step_fail_lo = cands.step_fail_lo;
-        let cand = |c: &(usize, f64, f64), v: usize| if (v >> c.0) & 1 == 1 { c.2 } else { c.1 };
         // g = t_hi - t_lo (concave) and the exact values at the vertices
         let mut g = [0.0f64; NV];
         let mut f = [0.0f64; NV];
         let mut ub = [0.0f64; NV];
         let mut lb = [0.0f64; NV];
+        // candidates outer, vertices inner (branch-free selections)
+        let mut th = [1.0f64; NV];
+        for &(j, a, b) in &hc[..nh] {
+            for v in 0..nv {
+                th[v] = fmin(th[v], if (v >> j) & 1 == 1 { b } else { a });
+            }
+        }
+        let mut tl = [0.0f64; NV];
+        for &(j, a, b) in &lc[..nl] {
+            for v in 0..nv {
+                tl[v] = fmax(tl[v], if (v >> j) & 1 == 1 { b } else { a });
+            }
+        }
         let mut gmin = f64::INFINITY;
         for v in 0..nv {
-            let mut th = 1.0f64;
-            for c in &hc[..nh] {
-                th = fmin(th, cand(c, v));
-            }
-            let mut tl = 0.0f64;
-            for c in &lc[..nl] {
-                tl = fmax(tl, cand(c, v));
-            }
-            g[v] = w * (th - tl);
+            g[v] = w * (th[v] - tl[v]);
             gmin = fmin(gmin, g[v]);
             // a failing step at `lo` fails at the vertices taking `lo` there
             let ok = (!v) & step_fail_lo == 0;
@@ -671,9 +705,12 @@ impl<'a> Model<'a> {
         match best_pair {
             None => ub[..nv].fill(fhi),
             Some((a, b)) => {
+                // a parameter index beyond the cell's bits selects the constant
+                let (ja, ua0, ua1) = if a < nh { hc[a] } else { (0, 1.0, 1.0) };
+                let (jb, wb0, wb1) = if b < nl { lc[b] } else { (0, 0.0, 0.0) };
                 for v in 0..nv {
-                    let ua = if a < nh { cand(&hc[a], v) } else { 1.0 };
-                    let wb = if b < nl { cand(&lc[b], v) } else { 0.0 };
+                    let ua = if (v >> ja) & 1 == 1 { ua1 } else { ua0 };
+                    let wb = if (v >> jb) & 1 == 1 { wb1 } else { wb0 };
                     // at least the exact value (rounding of the two forms)
                     ub[v] = fmax(fmax(w * (ua - wb), 0.0), f[v]);
                 }
@@ -721,6 +758,7 @@ impl<'a> Model<'a> {
         let mut ex = [0.0f64; NV];
         let mut cands = Cands {
             record: true,
+            need_oblique: exact,
             hc: [(0, 0.0, 0.0); MAXV],
             lc: [(0, 0.0, 0.0); MAXV],
             nh: 0,
@@ -765,7 +803,8 @@ impl<'a> Model<'a> {
             lmin = lmin.min(base + lo[v]);
             attained = attained.max((base + ex[v]).abs());
         }
-        cell.upper = umax.max(-lmin).max(attained);
+        // the parent's bound holds on the child too
+        cell.upper = umax.max(-lmin).min(cell.upper).max(attained);
         let tiny = cell.iv.iter().all(|v| v.width() < 1e-12);
         if exact
             && oblique
@@ -789,9 +828,7 @@ impl<'a> Model<'a> {
         let mut score: Vec<f64> = cell.iv.iter().map(|v| v.width()).collect();
         for &t in &cell.kinked {
             let (s, corner) = self.split_term(t);
-            let p = self.curve.start(s);
-            let dir = &self.dir[s * self.d..(s + 1) * self.d];
-            let w = self.inv_l * self.curve.segment_length(s);
+            let (p, _, dir, w) = self.seg(s);
             for k in 0..self.d {
                 let i = self.param(k, corner);
                 let v = cell.iv[i];
@@ -816,8 +853,7 @@ impl<'a> Model<'a> {
         let mut best_c = (f64::INFINITY, mid);
         'terms: for &t in &cell.kinked {
             let (s, corner) = self.split_term(t);
-            let (p, q) = (self.curve.start(s), self.curve.end(s));
-            let dir = &self.dir[s * self.d..(s + 1) * self.d];
+            let (p, q, dir, _) = self.seg(s);
             for k in 0..self.d {
                 let i = self.param(k, corner);
                 let v = cell.iv[i];
@@ -877,8 +913,7 @@ impl<'a> Model<'a> {
         }
         for &t in &cell.kinked {
             let (s, corner) = self.split_term(t);
-            let p = self.curve.start(s);
-            let dir = &self.dir[s * self.d..(s + 1) * self.d];
+            let (p, _, dir, _) = self.seg(s);
             for k in 0..self.d {
                 for l in (k + 1)..self.d {
                     if dir[k] == 0.0 || dir[l] == 0.0 {
@@ -1045,6 +1080,8 @@ impl<'a> Model<'a> {
 /// and the parameters whose step fails at the cell's low end (a bit mask).
 struct Cands {
     record: bool,
+    /// Whether the `oblique` flag is needed (exact mode).
+    need_oblique: bool,
     hc: [(usize, f64, f64); MAXV],
     lc: [(usize, f64, f64); MAXV],
     nh: usize,
@@ -1179,9 +1216,11 @@ pub(super) fn branch_and_bound(
     model: &Model<'_>,
     gap: f64,
     exact: bool,
-    budget: usize,
-    par: Par,
+    options: &CurveOptions,
 ) -> Result<CurveBounds, DiscrepancyError> {
+    let (budget, par) = (options.budget, options.par);
+    // the deadline is checked between batches (a batch is milliseconds)
+    let deadline = options.time_budget.map(|t| (t, Instant::now() + t));
     let m = model.m;
     let root = Cell {
         iv: vec![
@@ -1255,6 +1294,17 @@ pub(super) fn branch_and_bound(
                     gap_reached: upper - lower,
                     gap: if exact { 0.0 } else { gap },
                 });
+            }
+            if let Some((t, end)) = deadline {
+                if Instant::now() >= end {
+                    return Err(DiscrepancyError::TimeBudgetBounds {
+                        seconds: t.as_secs_f64(),
+                        lower,
+                        upper,
+                        gap_reached: upper - lower,
+                        gap: if exact { 0.0 } else { gap },
+                    });
+                }
             }
             let mut parents = Vec::with_capacity(BATCH);
             while parents.len() < BATCH {
@@ -1369,6 +1419,7 @@ mod tests {
             for t in 0..model.terms() as u32 {
                 let mut cands = Cands {
                     record: true,
+                    need_oblique: true,
                     hc: [(0, 0.0, 0.0); MAXV],
                     lc: [(0, 0.0, 0.0); MAXV],
                     nh: 0,
