@@ -462,6 +462,73 @@ fn extreme_direct_budget_is_typed_error() {
 }
 
 #[test]
+fn star_2d_time_budget_is_typed_error() {
+    // an expired deadline skips the remaining sweeps; what was found is a
+    // lower bound of the exact value, and no budget gives the exact value
+    let c2 = CubeCurve::<2>::class_a(Direction::golden()).unwrap();
+    let mut c = Polyline::new(2).unwrap();
+    for (i, s) in c2.polyline(1000.0).unwrap().enumerate() {
+        c.push(s.a.as_slice(), s.b.as_slice(), i).unwrap();
+    }
+    let exact = curve_discrepancy(&c, CurveMeasure::Star, CurveOptions::default()).unwrap();
+    let r = curve_discrepancy(
+        &c,
+        CurveMeasure::Star,
+        CurveOptions {
+            time_budget: Some(std::time::Duration::from_nanos(1)),
+            par: Par::Seq,
+            ..CurveOptions::default()
+        },
+    );
+    match r {
+        Err(ldc_discrepancy::DiscrepancyError::TimeBudgetBounds { lower, upper, .. }) => {
+            assert!(
+                lower <= exact.lower && exact.upper <= upper,
+                "[{lower}, {upper}]"
+            );
+        }
+        other => panic!("expected a time budget error, got {other:?}"),
+    }
+}
+
+#[test]
+fn extreme_direct_time_budget_is_typed_error() {
+    // about 200 segments: seconds of work in the test profile, far more than
+    // the 1 ms allowed; the deadline is checked between batches of work
+    let c2 = CubeCurve::<2>::class_a(Direction::golden()).unwrap();
+    let mut c = Polyline::new(2).unwrap();
+    for (i, s) in c2.polyline(146.0).unwrap().enumerate() {
+        c.push(s.a.as_slice(), s.b.as_slice(), i).unwrap();
+    }
+    let t = std::time::Instant::now();
+    let r = curve_extreme_exact_2d(
+        &c,
+        CurveOptions {
+            time_budget: Some(std::time::Duration::from_millis(1)),
+            par: Par::Seq,
+            ..CurveOptions::default()
+        },
+    );
+    match r {
+        Err(ldc_discrepancy::DiscrepancyError::TimeBudgetBounds {
+            lower,
+            upper,
+            seconds,
+            ..
+        }) => {
+            assert!(0.0 <= lower && lower <= upper, "[{lower}, {upper}]");
+            assert!((seconds - 1e-3).abs() < 1e-12);
+        }
+        other => panic!("expected a time budget error, got {other:?}"),
+    }
+    assert!(
+        t.elapsed() < std::time::Duration::from_secs(5),
+        "the deadline was not honoured: {:?}",
+        t.elapsed()
+    );
+}
+
+#[test]
 fn time_budget_is_typed_error_with_bounds() {
     // a long 3D curve (about 1400 segments) to a tiny gap: far more than a
     // millisecond of work; the deadline is checked between batches

@@ -67,13 +67,13 @@
 //! rounding tolerance of [`TOL`]. The batches of the branch and bound have a
 //! fixed size, so the result does not depend on the thread count.
 
-use super::{same, CurveBounds};
+use super::{same, CurveBounds, CurveOptions};
 use crate::{DiscrepancyError, Polyline};
 use ldc_core::geom::clip_interval;
 use ldc_core::sum::DdSum;
-use ldc_core::Par;
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
+use std::time::{Duration, Instant};
 
 /// Pruning tolerance (rounding of the bounds).
 const TOL: f64 = 1e-13;
@@ -348,11 +348,26 @@ impl Ord for Node {
 struct Work {
     used: usize,
     budget: usize,
+    /// Start and length of the wall-clock budget, if any.
+    deadline: Option<(Instant, Duration)>,
 }
 
 impl Work {
+    /// Counts `k` units of work; past the work or time budget, the error
+    /// carries the bounds reached (`lower` attained, `upper` proven).
     fn spend(&mut self, k: usize, lower: f64, upper: f64) -> Result<(), DiscrepancyError> {
         self.used += k;
+        if let Some((start, limit)) = self.deadline {
+            if start.elapsed() > limit {
+                return Err(DiscrepancyError::TimeBudgetBounds {
+                    seconds: limit.as_secs_f64(),
+                    lower,
+                    upper,
+                    gap_reached: upper - lower,
+                    gap: 0.0,
+                });
+            }
+        }
         if self.used > self.budget {
             return Err(DiscrepancyError::BudgetExhausted {
                 budget: self.budget,
@@ -1075,15 +1090,18 @@ fn line3(a: &Plane, b: &Plane, c: &Plane) -> Option<([f64; 4], [f64; 4])> {
 /// Exact extreme discrepancy of a 2D polyline (module docs).
 pub(super) fn extreme_exact_2d(
     curve: &Polyline,
-    budget: usize,
-    par: Par,
+    options: &CurveOptions,
 ) -> Result<CurveBounds, DiscrepancyError> {
-    let parallel = par.is_parallel();
-    par.install(|| run(curve, budget, parallel))?
+    let parallel = options.par.is_parallel();
+    let work = Work {
+        used: 0,
+        budget: options.budget,
+        deadline: options.time_budget.map(|t| (Instant::now(), t)),
+    };
+    options.par.install(|| run(curve, work, parallel))?
 }
 
-fn run(curve: &Polyline, budget: usize, parallel: bool) -> Result<CurveBounds, DiscrepancyError> {
-    let mut work = Work { used: 0, budget };
+fn run(curve: &Polyline, mut work: Work, parallel: bool) -> Result<CurveBounds, DiscrepancyError> {
     let mut lower = 0.0f64;
     let swapped = curve.swap_axes(0, 1);
     let ys = strip_bnb(curve, parallel, &mut lower, &mut work)?;

@@ -56,12 +56,12 @@ pub struct CurveOptions {
     pub par: Par,
     /// Wall-clock budget (default `None`: only the cell budget). Honoured by
     /// the cell branch and bound ([`curve_bounds`] in any `d`, and
-    /// [`curve_exact_2d_cells`]), checked between batches of cells: on
+    /// [`curve_exact_2d_cells`]) and by the exact 2D extreme algorithm
+    /// ([`curve_extreme_exact_2d`]), checked between batches of work: on
     /// expiry the result is [`DiscrepancyError::TimeBudgetBounds`] with the
-    /// certified bounds reached. Not yet honoured by the exact 2D extreme
-    /// algorithm ([`curve_extreme_exact_2d`], bounded by `budget` only) nor
-    /// by the exact 2D star sweep (`O(n^2 log n)`, no budget needed): the
-    /// lead wires it into `extreme2d`.
+    /// certified bounds reached. [`curve_discrepancy`] also passes it to the
+    /// exact 2D star sweep (`O(n^2 log n)`, 0.4 s for 1400 segments), whose
+    /// error then carries the best value found and the trivial upper bound 1.
     pub time_budget: Option<Duration>,
 }
 
@@ -104,7 +104,7 @@ pub fn curve_discrepancy(
     options: CurveOptions,
 ) -> Result<CurveBounds, DiscrepancyError> {
     if measure == CurveMeasure::Star && curve.d() == 2 {
-        let v = curve_star_exact_2d(curve, options.par)?;
+        let v = star2d::star_exact_2d(curve, options.par, options.time_budget)?;
         return Ok(CurveBounds {
             lower: v,
             upper: v,
@@ -121,9 +121,10 @@ pub fn curve_discrepancy(
 /// Exact extreme discrepancy of a 2D polyline (paper eq. 8; the direct
 /// algorithm of the `extreme2d` module: strip scans, branch and bound over
 /// strip pairs, exactly solved 4D cells). `options.gap` is not used;
-/// `options.budget` bounds the work (scans, cells, line enumerations): an
-/// exhausted budget is [`DiscrepancyError::BudgetExhausted`] with the bounds
-/// reached.
+/// `options.budget` bounds the work (scans, cells, line enumerations) and
+/// `options.time_budget` the wall-clock time: an exhausted budget is
+/// [`DiscrepancyError::BudgetExhausted`] or
+/// [`DiscrepancyError::TimeBudgetBounds`] with the bounds reached.
 ///
 /// ```
 /// use ldc_discrepancy::curve::{curve_extreme_exact_2d, CurveOptions};
@@ -145,7 +146,7 @@ pub fn curve_extreme_exact_2d(
             valid: "exact only in d = 2; use the certified bounds (curve_bounds) elsewhere",
         });
     }
-    extreme2d::extreme_exact_2d(curve, options.budget, options.par)
+    extreme2d::extreme_exact_2d(curve, &options)
 }
 
 /// Exact 2D values by the cell engine in exact mode, star or extreme (a

@@ -6,6 +6,8 @@ use crate::{DiscrepancyError, Polyline};
 use ldc_core::geom::clip_interval;
 use ldc_core::sum::DdSum;
 use ldc_core::Par;
+use std::sync::atomic::{AtomicBool, Ordering as AtomicOrdering};
+use std::time::{Duration, Instant};
 
 /// Length of segment `s` inside the box `[lo, hi]`, closed or open (the open
 /// box excludes axis-parallel pieces lying in its boundary).
@@ -29,6 +31,18 @@ fn seg_len(curve: &Polyline, s: usize, lo: &[f64], hi: &[f64], open: bool) -> f6
 
 /// Exact star discrepancy of a 2D polyline (see the module docs).
 pub fn curve_star_exact_2d(curve: &Polyline, par: Par) -> Result<f64, DiscrepancyError> {
+    star_exact_2d(curve, par, None)
+}
+
+/// [`curve_star_exact_2d`] with an optional wall-clock budget, checked before
+/// each line or segment sweep: on expiry the result is
+/// [`DiscrepancyError::TimeBudgetBounds`] with the best attained value as
+/// the lower bound and the trivial upper bound 1.
+pub(super) fn star_exact_2d(
+    curve: &Polyline,
+    par: Par,
+    time_budget: Option<Duration>,
+) -> Result<f64, DiscrepancyError> {
     curve.check_nonempty()?;
     if curve.d() != 2 {
         return Err(DiscrepancyError::UnsupportedDimension {
@@ -38,21 +52,56 @@ pub fn curve_star_exact_2d(curve: &Polyline, par: Par) -> Result<f64, Discrepanc
         });
     }
     let swapped = curve.swap_axes(0, 1);
+    let clock = Clock {
+        deadline: time_budget.map(|t| Instant::now() + t),
+        expired: AtomicBool::new(false),
+    };
     let v = par.install(|| {
-        let a = line_sweeps(curve, par.is_parallel());
-        let b = line_sweeps(&swapped, par.is_parallel());
-        let c = segment_sweeps(curve, par.is_parallel());
+        let a = line_sweeps(curve, par.is_parallel(), &clock);
+        let b = line_sweeps(&swapped, par.is_parallel(), &clock);
+        let c = segment_sweeps(curve, par.is_parallel(), &clock);
         a.max(b).max(c)
     })?;
+    if clock.expired.load(AtomicOrdering::Relaxed) {
+        return Err(DiscrepancyError::TimeBudgetBounds {
+            seconds: time_budget.map_or(0.0, |t| t.as_secs_f64()),
+            lower: v,
+            upper: 1.0,
+            gap_reached: 1.0 - v,
+            gap: 0.0,
+        });
+    }
     Ok(v)
 }
 
-fn par_max(n: usize, parallel: bool, f: impl Fn(usize) -> f64 + Sync + Send) -> f64 {
+/// The deadline of a sweep; once it has passed, the remaining sweeps are
+/// skipped (every value found so far is attained, so their max stays a lower
+/// bound).
+struct Clock {
+    deadline: Option<Instant>,
+    expired: AtomicBool,
+}
+
+impl Clock {
+    fn out_of_time(&self) -> bool {
+        if self.expired.load(AtomicOrdering::Relaxed) {
+            return true;
+        }
+        let out = self.deadline.is_some_and(|d| Instant::now() > d);
+        if out {
+            self.expired.store(true, AtomicOrdering::Relaxed);
+        }
+        out
+    }
+}
+
+fn par_max(n: usize, parallel: bool, clock: &Clock, f: impl Fn(usize) -> f64 + Sync + Send) -> f64 {
+    let g = |i: usize| if clock.out_of_time() { 0.0 } else { f(i) };
     if parallel {
         use rayon::prelude::*;
-        (0..n).into_par_iter().map(f).reduce(|| 0.0, f64::max)
+        (0..n).into_par_iter().map(g).reduce(|| 0.0, f64::max)
     } else {
-        (0..n).map(f).fold(0.0, f64::max)
+        (0..n).map(g).fold(0.0, f64::max)
     }
 }
 
@@ -60,7 +109,7 @@ fn par_max(n: usize, parallel: bool, f: impl Fn(usize) -> f64 + Sync + Send) -> 
 /// fixed `a`, `l(a, b)` is piecewise linear in `b` with breakpoints where a
 /// clipped segment starts or stops; evaluate `|F|` at every breakpoint, for
 /// closed and open boxes in both variables.
-fn line_sweeps(curve: &Polyline, parallel: bool) -> f64 {
+fn line_sweeps(curve: &Polyline, parallel: bool, clock: &Clock) -> f64 {
     let n = curve.segments();
     let mut xs: Vec<f64> = (0..n)
         .flat_map(|s| [curve.start(s)[0], curve.end(s)[0]])
@@ -70,7 +119,7 @@ fn line_sweeps(curve: &Polyline, parallel: bool) -> f64 {
     xs.dedup();
     let has_vertical =
         |a: f64| (0..n).any(|s| same(curve.start(s)[0], a) && same(curve.end(s)[0], a));
-    par_max(xs.len(), parallel, |ia| {
+    par_max(xs.len(), parallel, clock, |ia| {
         let a = xs[ia];
         let mut best = sweep_b(curve, a, false);
         if has_vertical(a) {
@@ -161,10 +210,10 @@ fn sweep_b(curve: &Polyline, a: f64, open_a: bool) -> f64 {
 /// crosses the kink lines of every other segment at known `t`; between them
 /// `l` is linear and `F` quadratic. Evaluate `|F|` at every breakpoint and at
 /// the critical point of each quadratic piece.
-fn segment_sweeps(curve: &Polyline, parallel: bool) -> f64 {
+fn segment_sweeps(curve: &Polyline, parallel: bool, clock: &Clock) -> f64 {
     let n = curve.segments();
     let ltot = curve.length();
-    par_max(n, parallel, |s| {
+    par_max(n, parallel, clock, |s| {
         let (p, q) = (curve.start(s), curve.end(s));
         let (dx, dy) = (q[0] - p[0], q[1] - p[1]);
         if dx == 0.0 || dy == 0.0 {
