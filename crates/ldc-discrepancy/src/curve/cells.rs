@@ -65,7 +65,6 @@
 use super::{CurveBounds, CurveOptions};
 use crate::{DiscrepancyError, Polyline};
 use ldc_core::sum::DdSum;
-use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 use std::time::Instant;
 
@@ -161,24 +160,7 @@ pub(super) struct Cell {
     id: u64,
 }
 
-impl PartialEq for Cell {
-    fn eq(&self, o: &Self) -> bool {
-        self.cmp(o).is_eq()
-    }
-}
-impl Eq for Cell {}
-impl PartialOrd for Cell {
-    fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
-        Some(self.cmp(o))
-    }
-}
-impl Ord for Cell {
-    fn cmp(&self, o: &Self) -> Ordering {
-        self.upper
-            .total_cmp(&o.upper)
-            .then_with(|| o.id.cmp(&self.id))
-    }
-}
+crate::order::best_first_order!(Cell, |c| (c.upper, c.id));
 
 impl<'a> Model<'a> {
     pub(super) fn new(curve: &'a Polyline, extreme: bool) -> Self {

@@ -71,7 +71,6 @@ use super::{same, CurveBounds, CurveOptions};
 use crate::{DiscrepancyError, Polyline};
 use ldc_core::geom::clip_interval;
 use ldc_core::sum::DdSum;
-use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 use std::time::{Duration, Instant};
 
@@ -326,24 +325,7 @@ struct Node {
     id: u64,
 }
 
-impl PartialEq for Node {
-    fn eq(&self, o: &Self) -> bool {
-        self.cmp(o).is_eq()
-    }
-}
-impl Eq for Node {}
-impl PartialOrd for Node {
-    fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
-        Some(self.cmp(o))
-    }
-}
-impl Ord for Node {
-    fn cmp(&self, o: &Self) -> Ordering {
-        self.upper
-            .total_cmp(&o.upper)
-            .then_with(|| o.id.cmp(&self.id))
-    }
-}
+crate::order::best_first_order!(Node, |n| (n.upper, n.id));
 
 struct Work {
     used: usize,
@@ -496,24 +478,7 @@ struct C4 {
     id: u64,
 }
 
-impl PartialEq for C4 {
-    fn eq(&self, o: &Self) -> bool {
-        self.cmp(o).is_eq()
-    }
-}
-impl Eq for C4 {}
-impl PartialOrd for C4 {
-    fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
-        Some(self.cmp(o))
-    }
-}
-impl Ord for C4 {
-    fn cmp(&self, o: &Self) -> Ordering {
-        self.upper
-            .total_cmp(&o.upper)
-            .then_with(|| o.id.cmp(&self.id))
-    }
-}
+crate::order::best_first_order!(C4, |c| (c.upper, c.id));
 
 /// A plane `n . z = c` of the 4D parameter space `z = (c1, r1, c2, r2)`.
 #[derive(Clone, Copy, Debug)]

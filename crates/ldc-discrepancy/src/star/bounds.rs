@@ -48,7 +48,6 @@ use super::StarBox;
 use crate::DiscrepancyError;
 use ldc_core::Par;
 use rayon::prelude::*;
-use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 use std::time::{Duration, Instant};
 
@@ -573,25 +572,7 @@ struct Entry {
     seq: u64,
 }
 
-impl PartialEq for Entry {
-    fn eq(&self, o: &Self) -> bool {
-        self.cmp(o) == Ordering::Equal
-    }
-}
-impl Eq for Entry {}
-impl PartialOrd for Entry {
-    fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
-        Some(self.cmp(o))
-    }
-}
-impl Ord for Entry {
-    fn cmp(&self, o: &Self) -> Ordering {
-        self.cell
-            .upper
-            .total_cmp(&o.cell.upper)
-            .then_with(|| o.seq.cmp(&self.seq))
-    }
-}
+crate::order::best_first_order!(Entry, |e| (e.cell.upper, e.seq));
 
 /// Cells taken from the heap per batch (fixed: the result must not depend
 /// on the thread count).
