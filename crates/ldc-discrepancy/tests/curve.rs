@@ -19,6 +19,17 @@ fn poly(v: &[f64], d: usize) -> Polyline {
     Polyline::from_vertices(&PointSet::new(v.to_vec(), d).unwrap()).unwrap()
 }
 
+/// The class-A curve with the golden direction from the origin, length
+/// `length`, as a polyline (one segment per wall-to-wall piece).
+fn golden<const D: usize>(length: f64) -> Polyline {
+    let cc = CubeCurve::<D>::class_a(Direction::golden()).unwrap();
+    let mut p = Polyline::new(D).unwrap();
+    for (i, s) in cc.polyline(length).unwrap().enumerate() {
+        p.push(s.a.as_slice(), s.b.as_slice(), i).unwrap();
+    }
+    p
+}
+
 fn opts(gap: f64, par: Par) -> CurveOptions {
     CurveOptions {
         gap,
@@ -78,11 +89,7 @@ fn horizontal_segment_jumps() {
 fn golden_curve_reference_magnitude() {
     // MATH.md: class A, a = (1, (sqrt5-1)/2), from the origin, L = 10: 0.0460
     // (a lower bound from a 201 x 201 grid; the exact sup is at least that).
-    let cc = CubeCurve::<2>::class_a(Direction::golden()).unwrap();
-    let mut p = Polyline::new(2).unwrap();
-    for (i, s) in cc.polyline(10.0).unwrap().enumerate() {
-        p.push(s.a.as_slice(), s.b.as_slice(), i).unwrap();
-    }
+    let p = golden::<2>(10.0);
     let e = curve_star_exact_2d(&p, Par::threads_n(2)).unwrap();
     let g = grid_lower_2d(&p, 200);
     assert!((g - 0.0460).abs() < 5e-5, "grid {g}");
@@ -183,11 +190,7 @@ fn extreme_analytic_cases() {
 
 #[test]
 fn golden_curve_extreme_exact() {
-    let cc = CubeCurve::<2>::class_a(Direction::golden()).unwrap();
-    let mut p = Polyline::new(2).unwrap();
-    for (i, s) in cc.polyline(6.0).unwrap().enumerate() {
-        p.push(s.a.as_slice(), s.b.as_slice(), i).unwrap();
-    }
+    let p = golden::<2>(6.0);
     let e = curve_extreme_exact_2d(&p, opts(1e-4, Par::threads_n(2))).unwrap();
     assert!(e.exact);
     let b = curve_bounds(&p, CurveMeasure::Extreme, opts(1e-3, Par::Seq)).unwrap();
@@ -204,11 +207,7 @@ fn golden_curve_extreme_exact() {
 
 #[test]
 fn certified_3d_above_brute_force() {
-    let cc = CubeCurve::<3>::class_a(Direction::golden()).unwrap();
-    let mut p = Polyline::new(3).unwrap();
-    for (i, s) in cc.polyline(10.0).unwrap().enumerate() {
-        p.push(s.a.as_slice(), s.b.as_slice(), i).unwrap();
-    }
+    let p = golden::<3>(10.0);
     let b = curve_bounds(&p, CurveMeasure::Star, opts(1e-4, Par::threads_n(2))).unwrap();
     let g = grid_lower_star_3d(&p, 40);
     assert!(b.lower <= b.upper && b.upper - b.lower <= 1e-4);
@@ -465,11 +464,7 @@ fn extreme_direct_budget_is_typed_error() {
 fn star_2d_time_budget_is_typed_error() {
     // an expired deadline skips the remaining sweeps; what was found is a
     // lower bound of the exact value, and no budget gives the exact value
-    let c2 = CubeCurve::<2>::class_a(Direction::golden()).unwrap();
-    let mut c = Polyline::new(2).unwrap();
-    for (i, s) in c2.polyline(1000.0).unwrap().enumerate() {
-        c.push(s.a.as_slice(), s.b.as_slice(), i).unwrap();
-    }
+    let c = golden::<2>(1000.0);
     let exact = curve_discrepancy(&c, CurveMeasure::Star, CurveOptions::default()).unwrap();
     let r = curve_discrepancy(
         &c,
@@ -495,11 +490,7 @@ fn star_2d_time_budget_is_typed_error() {
 fn extreme_direct_time_budget_is_typed_error() {
     // about 200 segments: seconds of work in the test profile, far more than
     // the 1 ms allowed; the deadline is checked between batches of work
-    let c2 = CubeCurve::<2>::class_a(Direction::golden()).unwrap();
-    let mut c = Polyline::new(2).unwrap();
-    for (i, s) in c2.polyline(146.0).unwrap().enumerate() {
-        c.push(s.a.as_slice(), s.b.as_slice(), i).unwrap();
-    }
+    let c = golden::<2>(146.0);
     let t = std::time::Instant::now();
     let r = curve_extreme_exact_2d(
         &c,
@@ -532,14 +523,7 @@ fn extreme_direct_time_budget_is_typed_error() {
 fn time_budget_is_typed_error_with_bounds() {
     // a long 3D curve (about 1400 segments) to a tiny gap: far more than a
     // millisecond of work; the deadline is checked between batches
-    let c3 = CubeCurve::<3>::class_a(Direction::golden()).unwrap();
-    let polyline = |length: f64| {
-        let mut p = Polyline::new(3).unwrap();
-        for (i, s) in c3.polyline(length).unwrap().enumerate() {
-            p.push(s.a.as_slice(), s.b.as_slice(), i).unwrap();
-        }
-        p
-    };
+    let polyline = golden::<3>;
     let p = polyline(830.0);
     let t = std::time::Instant::now();
     let r = curve_bounds(

@@ -162,6 +162,20 @@ pub(super) struct Cell {
 
 crate::order::best_first_order!(Cell, |c| (c.upper, c.id));
 
+impl Cell {
+    /// Folds a term that is linear on the cell, `c + a.1 z_(a.0) + b.1
+    /// z_(b.0)` (`NONE` for an absent parameter), into the affine model.
+    fn fold_linear(&mut self, c: f64, a: (usize, f64), b: (usize, f64)) {
+        self.c0.add(c);
+        if a.0 != NONE {
+            self.g[a.0] += a.1;
+        }
+        if b.0 != NONE {
+            self.g[b.0] += b.1;
+        }
+    }
+}
+
 impl<'a> Model<'a> {
     pub(super) fn new(curve: &'a Polyline, extreme: bool) -> Self {
         let d = curve.d();
@@ -481,27 +495,11 @@ impl<'a> Model<'a> {
         let (mut slack_plus, mut slack_minus) = (0.0f64, 0.0f64);
         let lo: Vec<Ext> = cell.iv.iter().map(|v| v.lo).collect();
         let hi: Vec<Ext> = cell.iv.iter().map(|v| v.hi).collect();
-        let mut cands = Cands {
-            record: false,
-            need_oblique: exact,
-            hc: [(0, 0.0, 0.0); MAXV],
-            lc: [(0, 0.0, 0.0); MAXV],
-            nh: 0,
-            nl: 0,
-            step_fail_lo: 0,
-        };
+        let mut cands = Cands::new(false, exact);
         for t in parent {
             match self.classify(t, &cell.iv, &mut cands) {
                 Class::Zero => {}
-                Class::Linear { c, a, b } => {
-                    cell.c0.add(c);
-                    if a.0 != NONE {
-                        cell.g[a.0] += a.1;
-                    }
-                    if b.0 != NONE {
-                        cell.g[b.0] += b.1;
-                    }
-                }
+                Class::Linear { c, a, b } => cell.fold_linear(c, a, b),
                 Class::Kinked { oblique: ob } => {
                     oblique &= ob;
                     if let Some((c, a, b, delta, sign)) = self.affine_bound(t, &cell.iv) {
@@ -738,27 +736,11 @@ impl<'a> Model<'a> {
         let mut up = [0.0f64; NV];
         let mut lo = [0.0f64; NV];
         let mut ex = [0.0f64; NV];
-        let mut cands = Cands {
-            record: true,
-            need_oblique: exact,
-            hc: [(0, 0.0, 0.0); MAXV],
-            lc: [(0, 0.0, 0.0); MAXV],
-            nh: 0,
-            nl: 0,
-            step_fail_lo: 0,
-        };
+        let mut cands = Cands::new(true, exact);
         for t in parent {
             match self.classify(t, &cell.iv, &mut cands) {
                 Class::Zero => {}
-                Class::Linear { c, a, b } => {
-                    cell.c0.add(c);
-                    if a.0 != NONE {
-                        cell.g[a.0] += a.1;
-                    }
-                    if b.0 != NONE {
-                        cell.g[b.0] += b.1;
-                    }
-                }
+                Class::Linear { c, a, b } => cell.fold_linear(c, a, b),
                 Class::Kinked { oblique: ob } => {
                     oblique &= ob;
                     self.kinked_vertices(t, &cands, &mut up, &mut lo, &mut ex);
@@ -1069,6 +1051,22 @@ struct Cands {
     nh: usize,
     nl: usize,
     step_fail_lo: usize,
+}
+
+impl Cands {
+    /// Empty candidates; `record` keeps them for the vertex bounds,
+    /// `need_oblique` computes the `oblique` flag (exact mode).
+    fn new(record: bool, need_oblique: bool) -> Self {
+        Cands {
+            record,
+            need_oblique,
+            hc: [(0, 0.0, 0.0); MAXV],
+            lc: [(0, 0.0, 0.0); MAXV],
+            nh: 0,
+            nl: 0,
+            step_fail_lo: 0,
+        }
+    }
 }
 
 /// Most parameters of the vertex bounds (`2^MAXV` vertices per cell).
@@ -1399,15 +1397,7 @@ mod tests {
         for _ in 0..300 {
             let iv = random_cell(&mut rng, &model);
             for t in 0..model.terms() as u32 {
-                let mut cands = Cands {
-                    record: true,
-                    need_oblique: true,
-                    hc: [(0, 0.0, 0.0); MAXV],
-                    lc: [(0, 0.0, 0.0); MAXV],
-                    nh: 0,
-                    nl: 0,
-                    step_fail_lo: 0,
-                };
+                let mut cands = Cands::new(true, true);
                 if !matches!(model.classify(t, &iv, &mut cands), Class::Kinked { .. }) {
                     continue;
                 }

@@ -138,14 +138,11 @@ pub fn curve_extreme_exact_2d(
     curve: &Polyline,
     options: CurveOptions,
 ) -> Result<CurveBounds, DiscrepancyError> {
-    curve.check_nonempty()?;
-    if curve.d() != 2 {
-        return Err(DiscrepancyError::UnsupportedDimension {
-            what: "the exact curve extreme discrepancy",
-            d: curve.d(),
-            valid: "exact only in d = 2; use the certified bounds (curve_bounds) elsewhere",
-        });
-    }
+    check_2d(
+        curve,
+        "the exact curve extreme discrepancy",
+        "exact only in d = 2; use the certified bounds (curve_bounds) elsewhere",
+    )?;
     extreme2d::extreme_exact_2d(curve, &options)
 }
 
@@ -157,14 +154,7 @@ pub fn curve_exact_2d_cells(
     measure: CurveMeasure,
     options: CurveOptions,
 ) -> Result<CurveBounds, DiscrepancyError> {
-    curve.check_nonempty()?;
-    if curve.d() != 2 {
-        return Err(DiscrepancyError::UnsupportedDimension {
-            what: "the exact cell engine",
-            d: curve.d(),
-            valid: "d = 2",
-        });
-    }
+    check_2d(curve, "the exact cell engine", "d = 2")?;
     let model = cells::Model::new(curve, measure == CurveMeasure::Extreme);
     cells::branch_and_bound(&model, 0.0, true, &options)
 }
@@ -185,6 +175,24 @@ pub fn curve_bounds(
     }
     let model = cells::Model::new(curve, measure == CurveMeasure::Extreme);
     cells::branch_and_bound(&model, options.gap, false, &options)
+}
+
+/// The checks of the exact 2D algorithms: a non-empty polyline in `d = 2`
+/// (`what` and `valid` name the algorithm and the alternative in the error).
+fn check_2d(
+    curve: &Polyline,
+    what: &'static str,
+    valid: &'static str,
+) -> Result<(), DiscrepancyError> {
+    curve.check_nonempty()?;
+    if curve.d() != 2 {
+        return Err(DiscrepancyError::UnsupportedDimension {
+            what,
+            d: curve.d(),
+            valid,
+        });
+    }
+    Ok(())
 }
 
 /// Exact equality of coordinates: the geometry here needs exact ties (a

@@ -1,7 +1,7 @@
 //! Exact star discrepancy of 2D polylines by sweeps (module docs of
 //! [`crate::curve`]).
 
-use super::{same, total_order};
+use super::{check_2d, same, total_order};
 use crate::{DiscrepancyError, Polyline};
 use ldc_core::geom::clip_interval;
 use ldc_core::sum::DdSum;
@@ -43,14 +43,11 @@ pub(super) fn star_exact_2d(
     par: Par,
     time_budget: Option<Duration>,
 ) -> Result<f64, DiscrepancyError> {
-    curve.check_nonempty()?;
-    if curve.d() != 2 {
-        return Err(DiscrepancyError::UnsupportedDimension {
-            what: "the exact curve star discrepancy",
-            d: curve.d(),
-            valid: "exact only in d = 2; use the certified bounds (curve_bounds) elsewhere",
-        });
-    }
+    check_2d(
+        curve,
+        "the exact curve star discrepancy",
+        "exact only in d = 2; use the certified bounds (curve_bounds) elsewhere",
+    )?;
     let swapped = curve.swap_axes(0, 1);
     let clock = Clock {
         deadline: time_budget.map(|t| Instant::now() + t),
