@@ -1,1 +1,75 @@
-//! Cross-crate integration tests live in `integration/`.
+//! Cross-crate integration tests live in `integration/`; this library holds
+//! the helpers they share with `cargo xtask verify` (one implementation for
+//! both): seeded random boxes, the measured form of the paper's eq. 15,
+//! and independent checks of paths on floor plans ([`floor`]).
+
+pub mod floor;
+
+use ldcurves::core::geom::segment_box_length;
+use ldcurves::fairness::measure::Region;
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+
+/// `n` random boxes of `[0,1]^D`, each corner pair drawn uniformly (any
+/// box, as in the "extreme" discrepancy), reproducible from `seed`
+/// (`ChaCha8Rng`).
+pub fn random_boxes<const D: usize>(n: usize, seed: u64) -> Vec<Region<D>> {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    (0..n)
+        .filter_map(|_| {
+            let (mut lo, mut hi) = ([0.0; D], [0.0; D]);
+            for i in 0..D {
+                let (x, y): (f64, f64) = (rng.gen(), rng.gen());
+                lo[i] = x.min(y);
+                hi[i] = x.max(y);
+            }
+            Region::new(lo, hi).ok()
+        })
+        .collect()
+}
+
+/// Eq. 15 measured: the average length that the lines of slope `tan phi`
+/// through the unit square (a uniform family, entering through the bottom
+/// edge with weight `sin phi` and the left edge with weight `cos phi`) have
+/// in common with `[0,a] x [0,b]`, by the midpoint rule over `n` lines per
+/// edge. The paper shows it equals `ab` exactly.
+pub fn eq15_average_length(a: f64, b: f64, phi: f64, n: usize) -> f64 {
+    let (c, s) = (phi.cos(), phi.sin());
+    let lo = [0.0, 0.0];
+    let hi = [a, b];
+    let chord = |p: [f64; 2]| {
+        // From p in direction (c, s) to the exit of the unit square.
+        let tx = if c > 0.0 {
+            (1.0 - p[0]) / c
+        } else {
+            f64::INFINITY
+        };
+        let ty = if s > 0.0 {
+            (1.0 - p[1]) / s
+        } else {
+            f64::INFINITY
+        };
+        let t = tx.min(ty);
+        let q = [p[0] + t * c, p[1] + t * s];
+        segment_box_length(&p, &q, &lo, &hi)
+    };
+    let h = 1.0 / n as f64;
+    let mut bottom = 0.0;
+    let mut left = 0.0;
+    for k in 0..n {
+        let x = (k as f64 + 0.5) * h;
+        bottom += chord([x, 0.0]);
+        left += chord([0.0, x]);
+    }
+    (bottom * s + left * c) * h
+}
+
+/// The paper's closed forms (eqs. 11-13) for the case `b/a <= tan phi`,
+/// `b < 1 - tan phi`: `I1 sin phi + (I2 + I3) cos phi` (eq. 15).
+pub fn eq15_closed_form(a: f64, b: f64, phi: f64) -> f64 {
+    let (c, s) = (phi.cos(), phi.sin());
+    let i1 = a * b / s - b * b * c / (2.0 * s * s);
+    let i2 = b * b / (2.0 * s);
+    let i3 = 0.0;
+    i1 * s + (i2 + i3) * c
+}

@@ -1,6 +1,7 @@
 //! The cheap versions of `cargo xtask verify`'s unit-cube claims.
 
-use ldcurves::coverage::{random_boxes, worst_box_error};
+use ldc_tests::{eq15_average_length, eq15_closed_form, random_boxes};
+use ldcurves::boxes::worst_box_error;
 use ldcurves::cube::{best_rational_approximations, Class, CubeCurve, Direction, Segment};
 use ldcurves::prelude::Par;
 use nalgebra::SVector;
@@ -53,4 +54,41 @@ fn rational_approximation_closes_and_tracks_the_irrational_curve() {
     let e1 = worst_box_error(&segs(&rc, period), &boxes, Par::Seq);
     let e5 = worst_box_error(&segs(&rc, 5.0 * period), &boxes, Par::Seq);
     assert!(((e5 - e1) / e1).abs() < 1e-6);
+}
+
+// Eq. 15: lines of slope tan(phi) through the unit square have average
+// common length ab with [0,a] x [0,b] (midpoint rule over 2 x 20000 lines),
+// and the paper's closed forms (eqs. 11-13) give ab in their case.
+#[test]
+fn eq15_measured_equals_area() {
+    for &(a, b, phi) in &[
+        (0.5, 0.2, 0.5f64),
+        (0.3, 0.7, 1.1),
+        (0.9, 0.9, 0.2),
+        (0.2, 0.05, 0.4),
+    ] {
+        let m = eq15_average_length(a, b, phi, 20_000);
+        assert!(
+            (m - a * b).abs() < 1e-7,
+            "a={a} b={b} phi={phi}: {m} vs {}",
+            a * b
+        );
+    }
+    // The paper's case: b/a <= tan phi and b < 1 - tan phi.
+    let (a, b, phi) = (0.6f64, 0.2, 0.5f64);
+    assert!(b / a <= phi.tan() && b < 1.0 - phi.tan());
+    assert!((eq15_closed_form(a, b, phi) - a * b).abs() < 1e-15);
+}
+
+// The seeded boxes are reproducible, inside the unit square, and differ
+// between seeds.
+#[test]
+fn random_boxes_are_seeded() {
+    let a = random_boxes::<3>(50, 1);
+    assert_eq!(a, random_boxes::<3>(50, 1));
+    assert_ne!(a, random_boxes::<3>(50, 2));
+    assert_eq!(a.len(), 50);
+    let mean = a.iter().map(|b| b.lebesgue()).sum::<f64>() / 50.0;
+    // E[|x - y|]^3 = (1/3)^3 for independent uniform corners
+    assert!((mean - 1.0 / 27.0).abs() < 0.02, "{mean}");
 }

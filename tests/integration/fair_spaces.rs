@@ -14,39 +14,54 @@
 #![allow(clippy::float_cmp, clippy::panic)] // exact round-trip comparisons are intended in tests
 
 use ldcurves::fair::{FairCurve, RolledCurve};
-use ldcurves::metric::{Annulus, Arm2, BuiltIn, So3Zone, SphereZone, Torus};
+use ldcurves::fairness::measure::{compare, sample_fraction, Region, ShareOptions};
+use ldcurves::metric::{Annulus, Arm2, Embedding, Metric, So3Zone, SphereZone, Torus};
 use nalgebra::SVector;
 use std::f64::consts::PI;
 
 const TOL: f64 = 3e-3;
 const LEN_ARM: f64 = 6000.0;
 
-fn fraction<M: BuiltIn<D, E> + Clone, const D: usize, const E: usize>(
+fn curve<M: Metric<D> + Clone, const D: usize>(
     space: &M,
-    alpha: Option<SVector<f64, D>>,
+    alpha: SVector<f64, D>,
+    naive: bool,
+) -> FairCurve<M, D> {
+    FairCurve::builder(space.clone())
+        .direction(alpha)
+        .naive(naive)
+        .build()
+        .unwrap()
+}
+
+/// Length fraction of a region of the embedding, from samples at equal
+/// Riemannian steps `ds` (`ldc_fair::measure::sample_fraction`).
+fn fraction<M, const D: usize, const E: usize>(
+    space: &M,
+    alpha: SVector<f64, D>,
     naive: bool,
     length: f64,
     ds: f64,
     region: impl Fn(&SVector<f64, E>) -> bool,
-) -> f64 {
-    let c = FairCurve::<M, D, E>::new(space.clone(), alpha, None, naive).unwrap();
-    let n = (length / ds) as usize;
-    let mut inside = 0usize;
-    for i in 0..n {
-        let (_, x) = c.point((i as f64 + 0.5) * ds).unwrap();
-        inside += usize::from(region(&x));
-    }
-    inside as f64 / n as f64
+) -> f64
+where
+    M: Metric<D> + Embedding<D, E> + Clone,
+{
+    let c = curve(space, alpha, naive);
+    let samples = c.midpoint_samples((length / ds) as usize, ds).unwrap();
+    sample_fraction(samples.iter().map(|p| space.embed(p)), region).unwrap()
 }
 
-fn check<M: BuiltIn<D, E> + Clone, const D: usize, const E: usize>(
+fn check<M, const D: usize, const E: usize>(
     name: &str,
     space: M,
-    alpha: Option<SVector<f64, D>>,
+    alpha: SVector<f64, D>,
     length: f64,
     share: f64,
     region: impl Fn(&SVector<f64, E>) -> bool + Copy,
-) {
+) where
+    M: Metric<D> + Embedding<D, E> + Clone,
+{
     let fair = fraction(&space, alpha, false, length, 0.02, region);
     let naive = fraction(&space, alpha, true, length, 0.02, region);
     println!(
@@ -68,10 +83,11 @@ fn check<M: BuiltIn<D, E> + Clone, const D: usize, const E: usize>(
 fn torus_outer_half() {
     // Outer half x1^2 + x2^2 > a^2: share 1/2 + b / (pi a).
     let (a, b) = (2.0, 1.0);
+    let t = Torus::new(a, b).unwrap();
     check(
         "torus",
-        Torus::new(a, b).unwrap(),
-        None,
+        t,
+        t.default_direction(),
         1500.0,
         0.5 + b / (PI * a),
         |x| x[0] * x[0] + x[1] * x[1] > a * a,
@@ -86,7 +102,7 @@ fn annulus_inner_ring() {
         "annulus",
         Annulus::default(),
         // Irrational (a rational direction gives a closed curve that is not dense).
-        Some(SVector::from([5.0, (5f64.sqrt() - 1.0) / 2.0])),
+        SVector::from([5.0, (5f64.sqrt() - 1.0) / 2.0]),
         1500.0,
         1.25 / 3.0,
         |x| x[0].hypot(x[1]) < 1.5,
@@ -102,7 +118,7 @@ fn sphere_zone_cap() {
     check(
         "sphere-zone",
         SphereZone::default(),
-        Some(SVector::from([1.0, 6f64.sqrt()])),
+        SVector::from([1.0, 6f64.sqrt()]),
         1500.0,
         (c0 - cm) / (c0 - c1),
         move |x| x[2] > cm,
@@ -118,7 +134,7 @@ fn arm2_workspace_disc() {
     let (t0, t1) = arm.zone();
     let r2 = |t: f64| l1 * l1 + l2 * l2 + 2.0 * l1 * l2 * t.cos();
     let share = (1.0 - r2(t1)) / (r2(t0) - r2(t1));
-    check("arm2", arm, None, LEN_ARM, share, |x| {
+    check("arm2", arm, arm.default_direction(), LEN_ARM, share, |x| {
         x[0].hypot(x[1]) < 1.0
     });
 }
@@ -129,15 +145,25 @@ fn so3_zone_tilt_cap() {
     // R33 = cos(tilt).
     let (b0, b1) = (0.3_f64, 2.8_f64);
     let share = (b0.cos() - 1.0_f64.cos()) / (b0.cos() - b1.cos());
-    check("so3-zone", So3Zone::default(), None, 2000.0, share, |x| {
-        x[8] > 1.0_f64.cos()
-    });
+    let so3 = So3Zone::default();
+    check(
+        "so3-zone",
+        so3,
+        so3.default_direction(),
+        2000.0,
+        share,
+        |x| x[8] > 1.0_f64.cos(),
+    );
 }
 
 #[test]
 fn cube_surface_faces() {
     let g = (5.0_f64.sqrt() - 1.0) / 2.0;
-    let mut c = RolledCurve::new([1.0, g], [0.0, 0.0]).unwrap();
+    let mut c = RolledCurve::builder()
+        .direction([1.0, g])
+        .start([0.0, 0.0])
+        .build()
+        .unwrap();
     let (len, ds) = (3000.0, 0.02);
     let n = (len / ds) as usize;
     let mut faces = [0usize; 6];
@@ -147,7 +173,7 @@ fn cube_surface_faces() {
         faces[p.face] += 1;
         high += usize::from(p.point[0] > 0.8);
     }
-    // MATH.md: 0.1656 .. 0.1676 per face at length 3000.
+    // docs/MATH.md section 5.4: 0.1656 .. 0.1676 per face at length 3000.
     for f in faces {
         assert!((f as f64 / n as f64 - 1.0 / 6.0).abs() < TOL, "{faces:?}");
     }
@@ -160,7 +186,10 @@ fn cube_surface_faces() {
 #[test]
 fn samples_are_equally_spaced_in_riemannian_length() {
     for naive in [false, true] {
-        let c = FairCurve::<Torus, 2, 3>::new(Torus::default(), None, None, naive).unwrap();
+        let c = FairCurve::builder(Torus::default())
+            .naive(naive)
+            .build()
+            .unwrap();
         for r0 in [0.0, 37.0, 512.5] {
             let (p0, _) = c.point(r0).unwrap();
             let _ = p0;
@@ -180,7 +209,7 @@ fn samples_are_equally_spaced_in_riemannian_length() {
     }
 }
 
-fn cube_arc_of(c: &FairCurve<Torus, 2, 3>, r: f64) -> f64 {
+fn cube_arc_of(c: &FairCurve<Torus, 2>, r: f64) -> f64 {
     // Bisection on the monotone length function (independent of its inverse).
     let (mut lo, mut hi) = (0.0, 1.0);
     while c.length_at_cube_arc(hi) < r {
@@ -197,7 +226,76 @@ fn cube_arc_of(c: &FairCurve<Torus, 2, 3>, r: f64) -> f64 {
     0.5 * (lo + hi)
 }
 
-fn emb(c: &FairCurve<Torus, 2, 3>, s: f64) -> SVector<f64, 3> {
-    use ldcurves::metric::Embedding;
+fn emb(c: &FairCurve<Torus, 2>, s: f64) -> SVector<f64, 3> {
     c.space().embed(&c.params_at_cube_arc(s))
+}
+
+// Bands of the parameter box (and their halves) on every space with a
+// metric: shares by quadrature (`ldc_fair::measure`, checked against the
+// closed forms of the band shares), fractions of the fair curve's samples
+// within TOL, the naive curve's beyond it somewhere.
+#[test]
+fn parameter_bands_on_every_space() {
+    fn bands<M: Metric<D> + Clone, const D: usize>(
+        name: &str,
+        space: M,
+        alpha: SVector<f64, D>,
+        axis: usize,
+        cdf: impl Fn(f64) -> f64,
+    ) {
+        let other = if axis == 0 { 1 } else { 0 };
+        let mut regions = Region::<D>::bands(axis, 5).unwrap();
+        let half = Region::band(other, 0.0, 0.5).unwrap();
+        let halves: Vec<_> = regions.iter().filter_map(|r| r.intersect(&half)).collect();
+        regions.extend(halves);
+        let (l, ds) = (3000.0, 0.02);
+        let n = (l / ds) as usize;
+        let o = ShareOptions::default();
+        let fair = curve(&space, alpha, false).midpoint_samples(n, ds).unwrap();
+        let fair = compare(&space, &fair, &regions, &o).unwrap();
+        let naive = curve(&space, alpha, true).midpoint_samples(n, ds).unwrap();
+        let naive = compare(&space, &naive, &regions, &o).unwrap();
+        for k in 0..5 {
+            let want = cdf((k + 1) as f64 / 5.0) - cdf(k as f64 / 5.0);
+            assert!((fair.shares()[k] - want).abs() < 1e-10, "{name} band {k}");
+            assert!(
+                (fair.shares()[5 + k] - 0.5 * want).abs() < 1e-10,
+                "{name} half {k}"
+            );
+        }
+        let (wf, wn) = (fair.worst(), naive.worst());
+        println!(
+            "{name}: worst fair {:.1e} (region {}), naive {:.1e}",
+            wf.error, wf.index, wn.error
+        );
+        assert!(wf.error < TOL, "{name}: {wf:?}");
+        assert!(
+            wn.error > TOL,
+            "{name}: the naive curve should be unfair: {wn:?}"
+        );
+    }
+    let t = Torus::default();
+    bands("torus", t, t.default_direction(), 1, |p| {
+        p + 1.0 / (4.0 * PI) * (2.0 * PI * p).sin()
+    });
+    let an = Annulus::default();
+    bands(
+        "annulus",
+        an,
+        SVector::from([5.0, (5f64.sqrt() - 1.0) / 2.0]),
+        0,
+        |p| {
+            let r = an.radius(p);
+            (r * r - 1.0) / 3.0
+        },
+    );
+    let sz = SphereZone::default();
+    let (c0, c1) = ((PI * sz.v0()).cos(), (PI * sz.v1()).cos());
+    bands(
+        "sphere-zone",
+        sz,
+        SVector::from([1.0, 6f64.sqrt()]),
+        1,
+        |p| (c0 - sz.polar(p).cos()) / (c0 - c1),
+    );
 }

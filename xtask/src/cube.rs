@@ -1,7 +1,8 @@
 //! Claims of the unit-cube section (paper section 3, Theorems 1-4, eq. 15).
 
 use crate::report::Report;
-use ldcurves::coverage::{eq15_average_length, eq15_closed_form, random_boxes, worst_box_error};
+use ldc_tests::{eq15_average_length, eq15_closed_form, random_boxes};
+use ldcurves::boxes::worst_box_error;
 use ldcurves::cube::{best_rational_approximations, Class, CubeCurve, Direction, Segment};
 use ldcurves::prelude::Par;
 use nalgebra::SVector;

@@ -4,8 +4,9 @@
 
 use crate::plot::{loglog_panel, DrawResult, Figure, Series};
 use crate::report::Report;
-use ldcurves::coverage::{halton, sobol_2d, to_polyline};
+use ldcurves::boxes::to_polyline;
 use ldcurves::cube::{Class, CubeCurve, Direction};
+use ldcurves::discrepancy::sequences::{halton, sobol_2d};
 use ldcurves::discrepancy::{curve_star_exact_2d, star::star_exact};
 use ldcurves::prelude::Par;
 use nalgebra::SVector;
@@ -57,7 +58,7 @@ pub fn run(r: &mut Report, quick: bool, progress: &dyn Fn(&str)) -> Data {
     } else {
         vec![10.0, 31.6, 100.0, 316.0, 1000.0, 3162.0]
     };
-    // MATH.md section 2: class A, golden, lower bounds from a 201x201 grid.
+    // docs/MATH.md section 2.7: class A, golden, lower bounds from a 201x201 grid.
     let refs = [(10.0, 0.0460), (100.0, 0.00467), (1000.0, 0.000373)];
     let mut curves = Vec::new();
     for class in [Class::A, Class::B, Class::C] {
@@ -80,8 +81,8 @@ pub fn run(r: &mut Report, quick: bool, progress: &dyn Fn(&str)) -> Data {
                 txt.push(format!("L={l}: {d:.5} (grid bound {v})"));
             }
             r.claim(
-                "class A exact values agree with MATH.md's grid lower bounds (exact >= bound, within 25%)",
-                "MATH.md 2 (reference magnitudes)",
+                "class A exact values agree with the grid lower bounds of docs/MATH.md section 2.7 (exact >= bound, within 25%)",
+                "docs/MATH.md section 2.7 (reference magnitudes)",
                 txt.join("; "),
                 "bound <= D <= 1.25 bound".into(),
                 ok,

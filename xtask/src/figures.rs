@@ -1,7 +1,7 @@
 //! The paper's figures, drawn from the library's own output.
 
 use crate::plot::{pieces_panel, DrawResult, Figure, PALETTE};
-use ldcurves::coverage::eq15_average_length;
+use ldc_tests::eq15_average_length;
 use ldcurves::cube::{Class, CubeCurve, Direction};
 use plotters::coord::Shift;
 use plotters::prelude::*;

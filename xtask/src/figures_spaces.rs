@@ -5,167 +5,31 @@
 //!
 //! `cargo xtask figures-spaces [--quick] [--out DIR]` renders them alone.
 
-use crate::plot::{render, DrawResult, Figure, PALETTE};
+use crate::plot::{
+    circle, cube_edges, plane_panel, render, space_panel, DrawResult, Figure, Path2, Path3, GREY,
+    PALETTE,
+};
+use crate::spaces::{curve, fmt_dir, scatter_data, SpaceScatter, ANNULUS_ALPHA, SPHERE_ALPHA};
 use ldcurves::fair::{FairCurve, RolledCurve};
-use ldcurves::metric::{Annulus, Arm2, BuiltIn, So3Zone, SphereZone, Torus};
+use ldcurves::metric::{Annulus, Embedding, Metric, SphereZone, Torus};
 use nalgebra::SVector;
 use plotters::coord::Shift;
 use plotters::prelude::*;
-use std::f64::consts::PI;
 use std::path::{Path, PathBuf};
-
-const GREY: RGBColor = RGBColor(120, 120, 120);
-
-/// Golden ratio conjugate `(sqrt 5 - 1) / 2`.
-const G: f64 = 0.618_033_988_749_894_9;
-
-/// Annulus direction (radius, angle): mostly radial, so the naive curve is
-/// visibly unfair; irrational, so the curve is dense.
-const ANNULUS_ALPHA: [f64; 2] = [5.0, G];
-
-/// Sphere-zone direction (azimuth, polar): `(1, sqrt 6)`, steep in the
-/// polar angle so the naive curve is visibly unfair; irrational.
-const SPHERE_ALPHA: [f64; 2] = [1.0, 2.449_489_742_783_178];
-
-/// One polyline of a 2D panel.
-struct Path2 {
-    pts: Vec<(f64, f64)>,
-    color: RGBColor,
-    width: u32,
-    dashed: bool,
-    label: Option<String>,
-}
-
-impl Path2 {
-    fn new(pts: Vec<(f64, f64)>, color: RGBColor, width: u32) -> Self {
-        Path2 {
-            pts,
-            color,
-            width,
-            dashed: false,
-            label: None,
-        }
-    }
-    fn dashed(mut self) -> Self {
-        self.dashed = true;
-        self
-    }
-    fn label(mut self, l: impl Into<String>) -> Self {
-        self.label = Some(l.into());
-        self
-    }
-}
-
-/// A 2D chart of polylines with an optional legend.
-#[allow(clippy::too_many_arguments)]
-fn plane_panel<DB: DrawingBackend>(
-    area: &DrawingArea<DB, Shift>,
-    caption: &str,
-    xr: (f64, f64),
-    yr: (f64, f64),
-    xlabel: &str,
-    ylabel: &str,
-    paths: &[Path2],
-    legend: Option<SeriesLabelPosition>,
-) -> DrawResult<DB> {
-    let mut chart = crate::plot::plane_chart(area, caption, 18, xr, yr, xlabel, ylabel)?;
-    for p in paths {
-        let st = p.color.stroke_width(p.width);
-        let c = p.color;
-        let w = p.width;
-        let ann = if p.dashed {
-            chart.draw_series(DashedLineSeries::new(p.pts.iter().copied(), 6, 4, st))?
-        } else {
-            chart.draw_series(LineSeries::new(p.pts.iter().copied(), st))?
-        };
-        if let Some(l) = &p.label {
-            ann.label(l.as_str()).legend(move |(x, y)| {
-                PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(w.max(2)))
-            });
-        }
-    }
-    if let Some(pos) = legend {
-        chart
-            .configure_series_labels()
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .position(pos)
-            .draw()?;
-    }
-    Ok(())
-}
-
-/// One polyline of a 3D panel.
-type Path3 = (Vec<(f64, f64, f64)>, RGBColor, Option<String>);
-
-/// A 3D chart of coloured polylines (labelled ones go in the legend).
-/// Points and ranges are `(x, y, z)` with `z` drawn upwards (plotters draws
-/// its second coordinate upwards, so the last two are swapped here).
-fn space_panel<DB: DrawingBackend>(
-    area: &DrawingArea<DB, Shift>,
-    caption: &str,
-    ranges: [(f64, f64); 3],
-    paths: &[Path3],
-    view: (f64, f64),
-) -> DrawResult<DB> {
-    let [(x0, x1), (y0, y1), (z0, z1)] = ranges;
-    let mut chart = ChartBuilder::on(area)
-        .caption(caption, ("sans-serif", 18))
-        .margin(10)
-        .margin_top(25)
-        .build_cartesian_3d(x0..x1, z0..z1, y0..y1)?;
-    chart.with_projection(|mut p| {
-        p.yaw = view.0;
-        p.pitch = view.1;
-        p.scale = 0.75;
-        p.into_matrix()
-    });
-    chart
-        .configure_axes()
-        .light_grid_style(BLACK.mix(0.08))
-        .max_light_lines(3)
-        .draw()?;
-    let font = ("sans-serif", 18).into_font().color(&BLACK);
-    chart.draw_series([
-        Text::new("x", (x1 + 0.15 * (x1 - x0), z0, y0), font.clone()),
-        Text::new("y", (x0, z0, y1 + 0.15 * (y1 - y0)), font.clone()),
-        Text::new("z", (x0, z1 + 0.08 * (z1 - z0), y0), font),
-    ])?;
-    let mut any_label = false;
-    for (pts, color, label) in paths {
-        let c = *color;
-        let ann = chart.draw_series(LineSeries::new(
-            pts.iter().map(|p| (p.0, p.2, p.1)),
-            c.mix(0.85).stroke_width(2),
-        ))?;
-        if let Some(l) = label {
-            any_label = true;
-            ann.label(l.as_str()).legend(move |(x, y)| {
-                PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(3))
-            });
-        }
-    }
-    if any_label {
-        chart
-            .configure_series_labels()
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .position(SeriesLabelPosition::UpperLeft)
-            .draw()?;
-    }
-    Ok(())
-}
 
 /// Points of a fair (or naive) curve at Riemannian arc lengths `0, ds, ..`,
 /// up to `length`: original normalised parameters and the embedding.
 type Samples<const D: usize, const E: usize> = Vec<(SVector<f64, D>, SVector<f64, E>)>;
 
-fn samples<M: BuiltIn<D, E> + Clone, const D: usize, const E: usize>(
-    c: &FairCurve<M, D, E>,
+fn samples<M, const D: usize, const E: usize>(
+    c: &FairCurve<M, D>,
     length: f64,
     ds: f64,
     offset: f64,
-) -> Result<Samples<D, E>, String> {
+) -> Result<Samples<D, E>, String>
+where
+    M: Metric<D> + Embedding<D, E> + Clone,
+{
     let n = (length / ds) as usize;
     (0..n)
         .map(|i| {
@@ -173,20 +37,6 @@ fn samples<M: BuiltIn<D, E> + Clone, const D: usize, const E: usize>(
                 .map_err(|e| format!("sampling {}: {e}", c.space().describe()))
         })
         .collect()
-}
-
-fn curve<M: BuiltIn<D, E> + Clone, const D: usize, const E: usize>(
-    space: &M,
-    alpha: Option<[f64; D]>,
-    naive: bool,
-) -> Result<FairCurve<M, D, E>, String> {
-    FairCurve::new(space.clone(), alpha.map(SVector::from), None, naive)
-        .map_err(|e| format!("{}: {e}", space.describe()))
-}
-
-fn fmt_dir(a: &[f64]) -> String {
-    let parts: Vec<String> = a.iter().map(|x| format!("{x:.3}")).collect();
-    format!("({})", parts.join(", "))
 }
 
 // ---------------------------------------------------------------- fig 3
@@ -209,7 +59,11 @@ impl Fig3 {
         let dir = [1.0, g];
         let start = [0.3, 0.2];
         let n = dir[0].hypot(dir[1]);
-        let mut c = RolledCurve::new(dir, start).map_err(|e| e.to_string())?;
+        let mut c = RolledCurve::builder()
+            .direction(dir)
+            .start(start)
+            .build()
+            .map_err(|e| e.to_string())?;
         let ds = 0.005;
         let steps = (length / ds) as usize;
         let mut rolled = Vec::with_capacity(steps + 1);
@@ -347,18 +201,6 @@ impl Figure for Fig3 {
     }
 }
 
-fn cube_edges() -> Vec<Vec<(f64, f64, f64)>> {
-    let mut v = Vec::new();
-    for a in [0.0, 1.0] {
-        for b in [0.0, 1.0] {
-            v.push(vec![(0.0, a, b), (1.0, a, b)]);
-            v.push(vec![(a, 0.0, b), (a, 1.0, b)]);
-            v.push(vec![(a, b, 0.0), (a, b, 1.0)]);
-        }
-    }
-    v
-}
-
 // ---------------------------------------------------------------- fig 4
 
 /// Fig. 4: the annulus `1 <= r <= 2` (paper 5.2): the fair curve beside the
@@ -397,15 +239,6 @@ impl Fig4 {
             frac: (frac[0], frac[1]),
         })
     }
-}
-
-fn circle(r: f64) -> Vec<(f64, f64)> {
-    (0..=200)
-        .map(|k| {
-            let t = 2.0 * PI * k as f64 / 200.0;
-            (r * t.cos(), r * t.sin())
-        })
-        .collect()
 }
 
 impl Figure for Fig4 {
@@ -619,187 +452,6 @@ impl Figure for Fig6 {
         }
         Ok(())
     }
-}
-
-// ---------------------------------------------------------------- scatter
-
-/// Length fraction against area share of several regions on one space.
-#[derive(Debug, Clone)]
-pub struct SpaceScatter {
-    /// Space and direction.
-    pub name: String,
-    /// True area/volume share of each region.
-    pub share: Vec<f64>,
-    /// Length fraction of the fair curve in each region.
-    pub fair: Vec<f64>,
-    /// Length fraction of the naive curve (empty if there is none).
-    pub naive: Vec<f64>,
-}
-
-impl SpaceScatter {
-    fn worst(v: &[f64], share: &[f64]) -> f64 {
-        if v.is_empty() {
-            return f64::NAN;
-        }
-        v.iter()
-            .zip(share)
-            .map(|(f, s)| (f - s).abs())
-            .fold(0.0, f64::max)
-    }
-    /// Worst `|fraction - share|` of the fair curve.
-    pub fn worst_fair(&self) -> f64 {
-        Self::worst(&self.fair, &self.share)
-    }
-    /// Worst `|fraction - share|` of the naive curve (NaN if none).
-    pub fn worst_naive(&self) -> f64 {
-        Self::worst(&self.naive, &self.share)
-    }
-}
-
-/// Regions: `nb` bands along parameter `axis` (the reparametrised one), and
-/// each band intersected with `p[other] < 1/2`. `cdf(p)` is the area share
-/// of `{p[axis] < p}` in closed form; the volume element does not depend on
-/// `p[other]`, so the half-band's share is half the band's.
-#[allow(clippy::too_many_arguments)]
-fn band_scatter<M: BuiltIn<D, E> + Clone, const D: usize, const E: usize>(
-    name: &str,
-    space: &M,
-    alpha: Option<[f64; D]>,
-    axis: usize,
-    other: usize,
-    cdf: &dyn Fn(f64) -> f64,
-    nb: usize,
-    length: f64,
-) -> Result<SpaceScatter, String> {
-    let mut share = Vec::new();
-    for k in 0..nb {
-        share.push(cdf((k + 1) as f64 / nb as f64) - cdf(k as f64 / nb as f64));
-    }
-    for k in 0..nb {
-        share.push(0.5 * share[k]);
-    }
-    let mut fr = [Vec::new(), Vec::new()];
-    for (slot, naive) in [false, true].into_iter().enumerate() {
-        let c = curve(space, alpha, naive)?;
-        let xs = samples(&c, length, 0.02, 0.5)?;
-        let mut counts = vec![0usize; 2 * nb];
-        for (p, _) in &xs {
-            let b = ((p[axis] * nb as f64) as usize).min(nb - 1);
-            counts[b] += 1;
-            if p[other] < 0.5 {
-                counts[nb + b] += 1;
-            }
-        }
-        let n = xs.len().max(1) as f64;
-        fr[slot] = counts.iter().map(|&c| c as f64 / n).collect();
-    }
-    let a = alpha.map_or_else(|| space.default_direction(), SVector::from);
-    let [fair, naive] = fr;
-    Ok(SpaceScatter {
-        name: format!("{name}, a = {}", fmt_dir(a.as_slice())),
-        share,
-        fair,
-        naive,
-    })
-}
-
-/// The cube surface by rolling: each face (share 1/6), and the surface
-/// parts with `x > 0.8` (0.3), `y < 0.3` (2.2/6) and `0.2 < z < 0.5` (0.2).
-fn cube_scatter(length: f64) -> Result<SpaceScatter, String> {
-    let g = (5f64.sqrt() - 1.0) / 2.0;
-    let mut c = RolledCurve::new([1.0, g], [0.0, 0.0]).map_err(|e| e.to_string())?;
-    let ds = 0.02;
-    let n = (length / ds) as usize;
-    let mut counts = [0usize; 9];
-    for i in 0..n {
-        let p = c
-            .next_point((i as f64 + 0.5) * ds)
-            .map_err(|e| e.to_string())?;
-        counts[p.face] += 1;
-        counts[6] += usize::from(p.point[0] > 0.8);
-        counts[7] += usize::from(p.point[1] < 0.3);
-        counts[8] += usize::from(p.point[2] > 0.2 && p.point[2] < 0.5);
-    }
-    let mut share = vec![1.0 / 6.0; 6];
-    share.extend([1.8 / 6.0, 2.2 / 6.0, 1.2 / 6.0]);
-    Ok(SpaceScatter {
-        name: format!("cube surface (rolling), a = {}", fmt_dir(&[1.0, g])),
-        share,
-        fair: counts.iter().map(|&k| k as f64 / n.max(1) as f64).collect(),
-        naive: Vec::new(),
-    })
-}
-
-/// Length fractions against area shares on every space, fair and naive.
-pub fn scatter_data(quick: bool) -> Result<Vec<SpaceScatter>, String> {
-    let l = if quick { 600.0 } else { 3000.0 };
-    let (ta, tb) = (2.0, 1.0);
-    let torus = Torus::new(ta, tb).map_err(|e| e.to_string())?;
-    let sz = SphereZone::default();
-    let (c0, c1) = ((PI * sz.v0()).cos(), (PI * sz.v1()).cos());
-    let so3 = So3Zone::default();
-    let (b0, b1) = (so3.b0().cos(), so3.b1().cos());
-    let arm = Arm2::default();
-    let (t0, t1) = arm.zone();
-    let (e0, e1) = (t0.cos(), t1.cos());
-    let an = Annulus::default();
-    let (r0, r1) = (an.r0(), an.r1());
-    Ok(vec![
-        band_scatter(
-            "torus a=2, b=1",
-            &torus,
-            None,
-            1,
-            0,
-            &|p| p + tb / (2.0 * PI * ta) * (2.0 * PI * p).sin(),
-            6,
-            l,
-        )?,
-        band_scatter(
-            "annulus r in [1, 2]",
-            &an,
-            Some(ANNULUS_ALPHA),
-            0,
-            1,
-            &|p| {
-                let r = an.radius(p);
-                (r * r - r0 * r0) / (r1 * r1 - r0 * r0)
-            },
-            5,
-            l,
-        )?,
-        band_scatter(
-            "sphere zone [0.2 pi, 0.8 pi]",
-            &sz,
-            Some(SPHERE_ALPHA),
-            1,
-            0,
-            &|p| (c0 - sz.polar(p).cos()) / (c0 - c1),
-            5,
-            l,
-        )?,
-        band_scatter(
-            "so3 zone, tilt [0.3, 2.8]",
-            &so3,
-            None,
-            1,
-            0,
-            &|p| (b0 - so3.tilt(p).cos()) / (b0 - b1),
-            5,
-            l,
-        )?,
-        band_scatter(
-            "arm2, elbow [0.3, 2.8]",
-            &arm,
-            None,
-            1,
-            0,
-            &|p| (e0 - arm.elbow(p).cos()) / (e0 - e1),
-            5,
-            l,
-        )?,
-        cube_scatter(l * 3.0)?,
-    ])
 }
 
 /// The scatter of length fraction against area share, one panel per space.

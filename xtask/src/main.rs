@@ -5,7 +5,8 @@ mod cube;
 mod discrepancy;
 mod figures;
 mod figures_spaces;
-#[allow(dead_code)] // panels used by figures as the sections land
+mod floors;
+mod fuzz;
 mod plot;
 mod report;
 mod spaces;
@@ -16,8 +17,10 @@ fn main() {
     let code = match args.first().map(String::as_str) {
         Some("verify") => verify::main(&args[1..]),
         Some("figures-spaces") => figures_spaces::main(&args[1..]),
+        Some("fuzz") => fuzz::main(&args[1..]),
+        Some("floors") => floors::main(&args[1..]),
         _ => {
-            eprintln!("usage: cargo xtask verify [--quick] [--out DIR]");
+            eprintln!("usage: cargo xtask verify [--quick] [--out DIR] | cargo xtask floors [--quick] [--out DIR] | cargo xtask fuzz [--minutes N] [--seed S]");
             2
         }
     };

@@ -2,6 +2,7 @@
 
 use plotters::coord::Shift;
 use plotters::prelude::*;
+use std::f64::consts::PI;
 use std::path::{Path, PathBuf};
 
 /// Result of drawing on a backend.
@@ -177,29 +178,166 @@ pub fn loglog_panel<DB: DrawingBackend>(
     Ok(())
 }
 
-/// A 3D curve (list of polylines) in a box, seen from (yaw, pitch).
+/// Grey for reference lines.
+pub const GREY: RGBColor = RGBColor(120, 120, 120);
+
+/// One polyline of a 2D panel.
+pub struct Path2 {
+    pub pts: Vec<(f64, f64)>,
+    pub color: RGBColor,
+    pub width: u32,
+    pub dashed: bool,
+    pub label: Option<String>,
+}
+
+impl Path2 {
+    pub fn new(pts: Vec<(f64, f64)>, color: RGBColor, width: u32) -> Self {
+        Path2 {
+            pts,
+            color,
+            width,
+            dashed: false,
+            label: None,
+        }
+    }
+    pub fn dashed(mut self) -> Self {
+        self.dashed = true;
+        self
+    }
+    pub fn label(mut self, l: impl Into<String>) -> Self {
+        self.label = Some(l.into());
+        self
+    }
+}
+
+/// A 2D chart of polylines with an optional legend.
 #[allow(clippy::too_many_arguments)]
-pub fn curve3d_panel<DB: DrawingBackend>(
+pub fn plane_panel<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    caption: &str,
+    xr: (f64, f64),
+    yr: (f64, f64),
+    xlabel: &str,
+    ylabel: &str,
+    paths: &[Path2],
+    legend: Option<SeriesLabelPosition>,
+) -> DrawResult<DB> {
+    let mut chart = plane_chart(area, caption, 18, xr, yr, xlabel, ylabel)?;
+    for p in paths {
+        let st = p.color.stroke_width(p.width);
+        let c = p.color;
+        let w = p.width;
+        let ann = if p.dashed {
+            chart.draw_series(DashedLineSeries::new(p.pts.iter().copied(), 6, 4, st))?
+        } else {
+            chart.draw_series(LineSeries::new(p.pts.iter().copied(), st))?
+        };
+        if let Some(l) = &p.label {
+            ann.label(l.as_str()).legend(move |(x, y)| {
+                PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(w.max(2)))
+            });
+        }
+    }
+    if let Some(pos) = legend {
+        chart
+            .configure_series_labels()
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK)
+            .position(pos)
+            .draw()?;
+    }
+    Ok(())
+}
+
+/// The occupied cells of a floor map as rectangles in map coordinates
+/// (each row's runs merged), the frame of every floor panel.
+pub fn occupied_rects(map: &ldcurves::floor::FloorMap) -> Vec<[(f64, f64); 2]> {
+    let (nx, ny) = map.size();
+    let mut out = Vec::new();
+    for j in 0..ny {
+        let mut i = 0;
+        while i < nx {
+            if map.is_free(i, j) {
+                i += 1;
+                continue;
+            }
+            let start = i;
+            while i < nx && !map.is_free(i, j) {
+                i += 1;
+            }
+            let a = map.grid_point(start as f64, j as f64);
+            let b = map.grid_point(i as f64, j as f64 + 1.0);
+            out.push([(a[0], a[1]), (b[0], b[1])]);
+        }
+    }
+    out
+}
+
+/// A floor map (occupied cells grey, the map's edge a wall) with paths on
+/// it, in map coordinates, both axes at the same scale.
+pub fn floor_panel<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    caption: &str,
+    map: &ldcurves::floor::FloorMap,
+    paths: &[Path2],
+) -> DrawResult<DB> {
+    let (lo, hi) = map.bbox();
+    // margins that give both axes the same scale (the caption takes about
+    // 30 pixels)
+    let (w, h) = area.dim_in_pixel();
+    let (aw, ah) = (f64::from(w) - 20.0, f64::from(h) - 50.0);
+    let scale = (aw / (hi[0] - lo[0])).min(ah / (hi[1] - lo[1])).max(0.0);
+    let mx = 10 + ((aw - scale * (hi[0] - lo[0])) / 2.0).max(0.0) as u32;
+    let my = 10 + ((ah - scale * (hi[1] - lo[1])) / 2.0).max(0.0) as u32;
+    let mut chart = ChartBuilder::on(area)
+        .caption(caption, ("sans-serif", 18))
+        .margin_left(mx)
+        .margin_right(mx)
+        .margin_top(my)
+        .margin_bottom(my)
+        .build_cartesian_2d(lo[0]..hi[0], lo[1]..hi[1])?;
+    let wall = RGBColor(90, 90, 90);
+    chart.draw_series(
+        occupied_rects(map)
+            .into_iter()
+            .map(|r| Rectangle::new(r, wall.filled())),
+    )?;
+    for p in paths {
+        chart.draw_series(LineSeries::new(
+            p.pts.iter().copied(),
+            p.color.stroke_width(p.width),
+        ))?;
+    }
+    chart.draw_series(std::iter::once(Rectangle::new(
+        [(lo[0], lo[1]), (hi[0], hi[1])],
+        wall.stroke_width(2),
+    )))?;
+    Ok(())
+}
+
+/// One polyline of a 3D panel.
+pub type Path3 = (Vec<(f64, f64, f64)>, RGBColor, Option<String>);
+
+/// A 3D chart of coloured polylines (labelled ones go in the legend).
+/// Points and ranges are `(x, y, z)` with `z` drawn upwards (plotters draws
+/// its second coordinate upwards, so the last two are swapped here).
+pub fn space_panel<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     caption: &str,
     ranges: [(f64, f64); 3],
-    paths: &[Vec<(f64, f64, f64)>],
-    color: RGBColor,
-    yaw: f64,
-    pitch: f64,
+    paths: &[Path3],
+    view: (f64, f64),
 ) -> DrawResult<DB> {
+    let [(x0, x1), (y0, y1), (z0, z1)] = ranges;
     let mut chart = ChartBuilder::on(area)
-        .caption(caption, ("sans-serif", 20))
+        .caption(caption, ("sans-serif", 18))
         .margin(10)
-        .build_cartesian_3d(
-            ranges[0].0..ranges[0].1,
-            ranges[1].0..ranges[1].1,
-            ranges[2].0..ranges[2].1,
-        )?;
+        .margin_top(25)
+        .build_cartesian_3d(x0..x1, z0..z1, y0..y1)?;
     chart.with_projection(|mut p| {
-        p.yaw = yaw;
-        p.pitch = pitch;
-        p.scale = 0.85;
+        p.yaw = view.0;
+        p.pitch = view.1;
+        p.scale = 0.75;
         p.into_matrix()
     });
     chart
@@ -207,11 +345,56 @@ pub fn curve3d_panel<DB: DrawingBackend>(
         .light_grid_style(BLACK.mix(0.08))
         .max_light_lines(3)
         .draw()?;
-    for path in paths {
-        chart.draw_series(LineSeries::new(
-            path.iter().copied(),
-            color.mix(0.8).stroke_width(1),
+    let font = ("sans-serif", 18).into_font().color(&BLACK);
+    chart.draw_series([
+        Text::new("x", (x1 + 0.15 * (x1 - x0), z0, y0), font.clone()),
+        Text::new("y", (x0, z0, y1 + 0.15 * (y1 - y0)), font.clone()),
+        Text::new("z", (x0, z1 + 0.08 * (z1 - z0), y0), font),
+    ])?;
+    let mut any_label = false;
+    for (pts, color, label) in paths {
+        let c = *color;
+        let ann = chart.draw_series(LineSeries::new(
+            pts.iter().map(|p| (p.0, p.2, p.1)),
+            c.mix(0.85).stroke_width(2),
         ))?;
+        if let Some(l) = label {
+            any_label = true;
+            ann.label(l.as_str()).legend(move |(x, y)| {
+                PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(3))
+            });
+        }
+    }
+    if any_label {
+        chart
+            .configure_series_labels()
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK)
+            .position(SeriesLabelPosition::UpperLeft)
+            .draw()?;
     }
     Ok(())
+}
+
+/// The twelve edges of the unit cube.
+pub fn cube_edges() -> Vec<Vec<(f64, f64, f64)>> {
+    let mut v = Vec::new();
+    for a in [0.0, 1.0] {
+        for b in [0.0, 1.0] {
+            v.push(vec![(0.0, a, b), (1.0, a, b)]);
+            v.push(vec![(a, 0.0, b), (a, 1.0, b)]);
+            v.push(vec![(a, b, 0.0), (a, b, 1.0)]);
+        }
+    }
+    v
+}
+
+/// A circle of radius `r` as a closed polyline.
+pub fn circle(r: f64) -> Vec<(f64, f64)> {
+    (0..=200)
+        .map(|k| {
+            let t = 2.0 * PI * k as f64 / 200.0;
+            (r * t.cos(), r * t.sin())
+        })
+        .collect()
 }

@@ -10,7 +10,7 @@ pub struct Claim {
     pub section: String,
     /// The claim in words.
     pub claim: String,
-    /// Where the paper (or MATH.md) says it.
+    /// Where the paper (or docs/MATH.md) says it.
     pub source: String,
     /// The measured value, formatted.
     pub measured: String,

@@ -45,7 +45,7 @@ pub fn main(args: &[String]) -> i32 {
     let data = crate::discrepancy::run(&mut r, quick, &progress);
     progress("length fraction against area share, every space");
     r.section("Length fraction against area share, every space (figure data)");
-    let scatter = match crate::figures_spaces::scatter_data(quick) {
+    let scatter = match crate::spaces::scatter_data(quick) {
         Ok(data) => {
             for sp in &data {
                 let (wf, wn) = (sp.worst_fair(), sp.worst_naive());
@@ -57,14 +57,15 @@ pub fn main(args: &[String]) -> i32 {
                 };
                 r.claim(
                     &format!(
-                        "{}: worst |length fraction - share| over {} regions",
+                        "{}: worst |length fraction - share| over {} regions (shares by quadrature, within {:.0e} of their closed forms)",
                         sp.name,
-                        sp.share.len()
+                        sp.share.len(),
+                        sp.share_check.max(1e-16)
                     ),
                     "sections 4-5 (Q constant => length tracks area)",
                     format!("fair {wf:.1e}; {naive}"),
-                    format!("fair < {limit:.0e}"),
-                    wf < limit,
+                    format!("fair < {limit:.0e}; shares within 1e-9"),
+                    wf < limit && sp.share_check < 1e-9,
                 );
             }
             data
@@ -72,6 +73,14 @@ pub fn main(args: &[String]) -> i32 {
         Err(e) => {
             spinner.finish_and_clear();
             eprintln!("error: scatter data failed: {e}");
+            return 1;
+        }
+    };
+    let floors = match crate::floors::run(&mut r, quick, &progress) {
+        Ok(f) => f,
+        Err(e) => {
+            spinner.finish_and_clear();
+            eprintln!("error: floor plans failed: {e}");
             return 1;
         }
     };
@@ -106,6 +115,7 @@ pub fn main(args: &[String]) -> i32 {
     {
         figs.push((res, caption));
     }
+    figs.extend(crate::floors::render_all(&fig_dir, &floors));
     for (res, caption) in figs {
         match res {
             Ok(p) => r.figures.push(crate::report::FigureRef {
@@ -175,4 +185,5 @@ pub const README_FIGURES: &[&str] = &[
     "fig_discrepancy.png",
     "fig4_annulus.png",
     "fig5_torus.png",
+    "fig_floor_plans.png",
 ];

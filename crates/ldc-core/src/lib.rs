@@ -3,11 +3,15 @@
 //! This crate sits at the bottom of the workspace and changes slowly. It holds
 //! the pieces several concerns need and that must be written once:
 //!
+//! * [`Boundary`]: the per-axis boundary rule (wrap or reflect), shared by
+//!   unit-cube curves and metrics.
 //! * [`Par`]: explicit parallelism control (sequential, or rayon with `n`
 //!   threads), in the style of faer's `Par`.
 //! * [`Dd`]: double-double arithmetic (about 106 bits), used where plain
 //!   `f64` would lose digits: positions on very long curves, and the final
 //!   combination of discrepancy sums.
+//! * [`Budget`]: limits (time, work, cancellation) for every long
+//!   computation, and the [`Meter`] that checks them.
 //! * [`sum`]: compensated (Neumaier) and double-double accumulators with a
 //!   deterministic reduction order.
 //!
@@ -20,11 +24,15 @@
 //! ```
 #![warn(missing_docs)]
 
+mod boundary;
+mod budget;
 mod dd;
 mod par;
 pub mod simd;
 pub mod sum;
 
+pub use boundary::{Boundary, BoundaryParseError, BOUNDARY_NAMES};
+pub use budget::{Budget, BudgetError, Meter, Stop};
 pub use dd::{floor_fast, floor_small, round_down_half, split, split_bits, two_prod, two_sum, Dd};
 pub mod geom;
 pub use par::{Par, ParError};

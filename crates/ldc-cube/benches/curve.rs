@@ -1,7 +1,7 @@
 //! Throughput of the sample loop and the polyline iterator.
 #![allow(clippy::unwrap_used, missing_docs)] // a benchmark: failures should abort loudly
 //!
-//! Goals (issue 2): >= 200 M samples/s per core in 2D written into a caller
+//! Goals: >= 200 M samples/s per core in 2D written into a caller
 //! buffer; >= 50 M polyline segments/s per core in 2D.
 use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 use ldc_core::Par;

@@ -1,41 +1,12 @@
 //! The straight-line flow in the unit cube with a boundary rule per axis
-//! (paper section 3, classes A, B, C and Theorem 3; MATH.md section 1).
+//! (paper section 3, classes A, B, C and Theorem 3; docs/MATH.md section 1).
 
 use crate::{CubeError, Direction};
 use ldc_core::{
-    floor_fast, floor_small, round_down_half, split_bits, two_prod, two_sum, Dd, Par, ParError,
+    floor_fast, floor_small, round_down_half, split_bits, two_prod, two_sum, Boundary, Dd, Par,
+    ParError,
 };
 use nalgebra::SVector;
-
-/// What the flow does when it reaches a wall of one axis.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum Boundary {
-    /// Leave through one wall, re-enter through the opposite one
-    /// (`x_i = frac(y_i)`: the cube is a torus on this axis).
-    Wrap,
-    /// Bounce like a billiard ball (`x_i = tri(y_i) = 1 - |1 - (y_i mod 2)|`;
-    /// the unfolded period is 2).
-    Reflect,
-}
-
-impl Boundary {
-    /// Period of the unfolded coordinate: 1 for wrap, 2 for reflect.
-    pub fn period(self) -> f64 {
-        match self {
-            Boundary::Wrap => 1.0,
-            Boundary::Reflect => 2.0,
-        }
-    }
-
-    /// Parse `wrap` / `reflect` (also `w` / `r`).
-    pub fn parse(s: &str) -> Option<Self> {
-        match s.trim().to_ascii_lowercase().as_str() {
-            "wrap" | "w" | "periodic" => Some(Boundary::Wrap),
-            "reflect" | "r" | "mirror" => Some(Boundary::Reflect),
-            _ => None,
-        }
-    }
-}
 
 /// The paper's curve classes (Fig. 1, Theorems 1-3).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -97,8 +68,8 @@ fn fold(p: f64, r: f64, rule: Boundary) -> f64 {
 ///
 /// Positions are computed in closed form from `s` (never by accumulating
 /// steps), with the unit direction held in double-double so that the error
-/// stays at a few ulps of the coordinates even at `s = 1e9` (MATH.md
-/// section 1, "Exactness").
+/// stays at a few ulps of the coordinates even at `s = 1e9` (docs/MATH.md
+/// section 1.4, exact positions).
 ///
 /// ```
 /// use ldc_cube::{CubeCurve, Direction};

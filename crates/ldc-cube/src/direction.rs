@@ -1,5 +1,5 @@
 //! Directions of the straight-line flow: validated user directions and the
-//! built-in badly approximable families (MATH.md section 1).
+//! built-in badly approximable families (docs/MATH.md section 1.7).
 
 use crate::CubeError;
 use nalgebra::SVector;
@@ -10,7 +10,10 @@ fn nth_prime(n: usize) -> u64 {
     let mut p = 1u64;
     loop {
         p += 1;
-        if (2..).take_while(|q| q * q <= p).all(|q| p % q != 0) {
+        if (2..)
+            .take_while(|q| q * q <= p)
+            .all(|q| !p.is_multiple_of(q))
+        {
             if count == n {
                 return p;
             }

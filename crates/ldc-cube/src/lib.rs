@@ -31,8 +31,10 @@ mod error;
 mod rational;
 
 pub use curve::{
-    Boundary, Class, CubeCurve, Polyline, SampleError, Samples, Segment, MAX_STEPS, SAMPLE_BLOCK,
+    Class, CubeCurve, Polyline, SampleError, Samples, Segment, MAX_STEPS, SAMPLE_BLOCK,
 };
 pub use direction::{generalised_golden, Direction, DirectionFamily};
 pub use error::CubeError;
+/// The per-axis boundary rule, shared with the metrics (defined in `ldc-core`).
+pub use ldc_core::{Boundary, BoundaryParseError};
 pub use rational::{best_rational_approximations, RationalApprox, RationalDirection};

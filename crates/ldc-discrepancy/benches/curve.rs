@@ -1,4 +1,4 @@
-//! Benchmarks of the curve discrepancy (issue 5 goals: exact 2D star and
+//! Benchmarks of the curve discrepancy (goals: exact 2D star and
 //! certified 3D star to a gap of 1e-4 in under a second; exact 2D extreme).
 //! The large 3D case (L = 830, 1402 segments, 70k cells, about 1.5 s of CPU
 //! time: 0.8 s on 2 threads) runs only with `LDC_BENCH_LARGE=1`.

@@ -3,7 +3,7 @@
 //! Default sizes are small so `cargo bench` stays quick; the reference sizes
 //! (d=2 n=16384, d=3 n=4096, d=4 n=1000, d=5 n=1000, d=8 n=128) run with
 //! `STAR_BENCH_FULL=1`. Compare with Wahlstrom's DEM C code run on the same
-//! Halton files side by side (see the issue note).
+//! Halton files side by side.
 #![allow(missing_docs, clippy::unwrap_used)]
 
 use criterion::{criterion_group, criterion_main, Criterion};
@@ -34,7 +34,7 @@ fn exact(c: &mut Criterion) {
 }
 
 /// Certified bounds on the first 1000 Halton points; with
-/// `STAR_BENCH_FULL=1` also d = 6 and d = 8 (the issue's goal: gap 0.01 at
+/// `STAR_BENCH_FULL=1` also d = 6 and d = 8 (goal: gap 0.01 at
 /// d = 8 within a minute on two threads).
 fn bounds(c: &mut Criterion) {
     let full = std::env::var_os("STAR_BENCH_FULL").is_some();

@@ -1,4 +1,4 @@
-//! The ergodic metric of Mathew and Mezic (MATH.md section 2).
+//! The ergodic metric of Mathew and Mezic (docs/MATH.md section 2.3).
 //!
 //! On `[0,1]^d` with the cosine basis `f_k(x) = prod_i cos(k_i pi x_i) / h_k`
 //! (`h_k` normalises `f_k` to unit L2 norm: `1/h_k = sqrt(2)^#{i: k_i > 0}`),

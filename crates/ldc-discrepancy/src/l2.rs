@@ -1,6 +1,6 @@
 //! The L2 family of point-set discrepancies: Warnock's L2-star and
 //! Hickernell's centered, wrap-around and mixture discrepancies, with the
-//! definitions of `scipy.stats.qmc.discrepancy` (MATH.md section 2).
+//! definitions of `scipy.stats.qmc.discrepancy` (docs/MATH.md section 2.2).
 //!
 //! Every member is `C - (a/n) sum_i p(x_i) + (1/n^2) sum_ij q(x_i, x_j)`,
 //! a small number left after the three terms cancel. We therefore
@@ -182,7 +182,7 @@ fn dist_half(x: f64) -> Dd {
     Dd::new(s, e).abs()
 }
 
-/// The closed forms (MATH.md section 2, scipy's definitions):
+/// The closed forms (docs/MATH.md section 2.2, scipy's definitions):
 /// `T^2 = C - a/n S1 + S2 / n^2` where `S2` is the full double sum.
 fn combine(kind: L2Kind, points: &PointSet, single: Dd, pairs: Dd) -> Dd {
     let d = points.d();
@@ -255,8 +255,8 @@ const CHUNK_BLOCKS: usize = 64;
 /// (every lane then holds at most 8 positive terms: a few ulp).
 const FLUSH_BLOCKS: usize = 8;
 
-/// One coordinate's factor `q_k(x_i, x_j)` of the double sum (MATH.md
-/// section 2, scipy's definitions), from precomputed per-point parts: the
+/// One coordinate's factor `q_k(x_i, x_j)` of the double sum (docs/MATH.md
+/// section 2.2, scipy's definitions), from precomputed per-point parts: the
 /// row point contributes `(r0, r1)`, the partner `(c0, c1)`.
 trait PairFactor {
     /// Rows that share each block of partner loads (register pressure decides).
@@ -921,7 +921,7 @@ fn dominance_sums<const K: usize>(
 }
 
 /// One coordinate's pair factor of the centered, wrap-around or mixture
-/// discrepancy (MATH.md section 2, scipy's definitions) as a polynomial in
+/// discrepancy (docs/MATH.md section 2.2, scipy's definitions) as a polynomial in
 /// a basis `e_p` of the partner's coordinate `x'`:
 /// `q(x, x') = sum_p A_p(x, s) e_p(x')` wherever `|x - x'| = s (x - x')`,
 /// `s = +1` or `-1`. (At `x = x'` both signs give the same polynomial value.)

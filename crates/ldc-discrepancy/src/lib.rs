@@ -10,7 +10,7 @@
 //!   weights, for point sets and (exactly, per segment) for polylines.
 //! * [`curve`]: star and extreme discrepancy of polylines (paper eq. 8):
 //!   exact star discrepancy in 2D, certified `[lower, upper]` in any `d`.
-//! * `star` (issue 6): the L-infinity star discrepancy of point sets (eq. 1).
+//! * `star`: the L-infinity star discrepancy of point sets (eq. 1).
 //!
 //! Inputs are validated once: [`PointSet`] (row-major `n x d` in `[0,1]^d`)
 //! and [`Polyline`]; every error is a [`DiscrepancyError`]. Threads are

@@ -29,7 +29,7 @@ impl PointSet {
         if data.is_empty() {
             return Err(DiscrepancyError::Empty);
         }
-        if data.len() % d != 0 {
+        if !data.len().is_multiple_of(d) {
             return Err(DiscrepancyError::RaggedBuffer { len: data.len(), d });
         }
         for (k, &value) in data.iter().enumerate() {

@@ -63,7 +63,7 @@ fn diagonal_is_one_quarter() {
     assert!((e - 0.25).abs() < 1e-15);
     let b = curve_bounds(&c, CurveMeasure::Star, opts(1e-4, Par::Seq)).unwrap();
     assert!(b.lower <= 0.25 + 1e-15 && 0.25 <= b.upper + 1e-15 && b.upper - b.lower <= 1e-4);
-    // 3D diagonal: sup over r of |min(r) - r1 r2 r3| (attained at r = (1, 1, t)): t - t^3,
+    // 3D diagonal: sup over r of |min(r) - r1 r2 r3| (attained at r = (t, t, t)): t - t^3,
     // maximal at t = 1/sqrt3: 2/(3 sqrt3).
     let c3 = poly(&[0.0, 0.0, 0.0, 1.0, 1.0, 1.0], 3);
     let b = curve_bounds(&c3, CurveMeasure::Star, opts(1e-4, Par::threads_n(2))).unwrap();
@@ -87,7 +87,7 @@ fn horizontal_segment_jumps() {
 
 #[test]
 fn golden_curve_reference_magnitude() {
-    // MATH.md: class A, a = (1, (sqrt5-1)/2), from the origin, L = 10: 0.0460
+    // docs/MATH.md section 2.7: class A, a = (1, (sqrt5-1)/2), from the origin, L = 10: 0.0460
     // (a lower bound from a 201 x 201 grid; the exact sup is at least that).
     let p = golden::<2>(10.0);
     let e = curve_star_exact_2d(&p, Par::threads_n(2)).unwrap();

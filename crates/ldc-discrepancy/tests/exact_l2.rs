@@ -111,7 +111,7 @@ fn rel(a: f64, b: f64) -> f64 {
 }
 
 #[test]
-fn halton_2d_1000_exact_and_issue_references() {
+fn halton_2d_1000_exact_and_reference_values() {
     let (num, den, flat) = common::halton(1000, 2);
     let p = PointSet::new(flat, 2).unwrap();
     for kind in KINDS {
@@ -133,7 +133,7 @@ fn halton_2d_1000_exact_and_issue_references() {
             }
         }
     }
-    // Values quoted in the issue (scipy's definitions, exact arithmetic).
+    // Reference values of docs/MATH.md section 2.2 (scipy's definitions, exact arithmetic).
     let v = |k| l2_discrepancy(&p, k, Par::Seq).unwrap().scipy();
     assert!(rel(v(L2Kind::L2Star), 0.0016798845829882761) < 1e-10);
     assert!(rel(v(L2Kind::Centered), 6.469671968759158e-06) < 1e-10);

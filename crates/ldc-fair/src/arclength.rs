@@ -13,14 +13,14 @@
 use crate::cheb::ChebTable;
 use crate::solve::{cumulative_table_pub, invert_pub};
 use crate::FairError;
-use ldc_metric::Topology;
+use ldc_metric::Boundary;
 
 /// Arc length along a folded line (see the module docs).
 #[derive(Debug, Clone)]
 pub struct FoldedArc {
     tab: ChebTable,
     total: f64,
-    rule: Topology,
+    rule: Boundary,
     x0: f64,
     ak: f64,
 }
@@ -31,7 +31,7 @@ impl FoldedArc {
     /// component on it (non-zero).
     pub fn new<F: Fn(f64) -> f64>(
         rho: F,
-        rule: Topology,
+        rule: Boundary,
         x0: f64,
         ak: f64,
     ) -> Result<Self, FairError> {
@@ -68,11 +68,11 @@ impl FoldedArc {
     fn phi(&self, t: f64) -> f64 {
         let tt = self.total;
         match self.rule {
-            Topology::Periodic => {
+            Boundary::Wrap => {
                 let n = t.floor();
                 n * tt + self.tab.eval(t - n)
             }
-            Topology::Bounded => {
+            Boundary::Reflect => {
                 let n = (t / 2.0).floor();
                 let tau = t - 2.0 * n;
                 let part = if tau <= 1.0 {
@@ -88,11 +88,11 @@ impl FoldedArc {
     fn phi_inv(&self, v: f64) -> Result<f64, FairError> {
         let tt = self.total;
         Ok(match self.rule {
-            Topology::Periodic => {
+            Boundary::Wrap => {
                 let n = (v / tt).floor();
                 n + invert_pub(&self.tab, v - n * tt)?
             }
-            Topology::Bounded => {
+            Boundary::Reflect => {
                 let n = (v / (2.0 * tt)).floor();
                 let rem = v - 2.0 * n * tt;
                 let tau = if rem <= tt {

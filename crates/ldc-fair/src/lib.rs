@@ -5,11 +5,15 @@
 //! `Q = sqrt(a^T g a) / (sqrt(det g) |a_1 ... a_d|)` (paper eqs. 23, 27) is
 //! constant. For metrics that depend on one coordinate `u_k`, the
 //! reparametrisation `u_k = h(w)` with `h(0) = 0, h(1) = 1` that makes it
-//! constant solves a quadratic for `h'` (MATH.md section 4, Algorithm 1):
+//! constant solves a quadratic for `h'` (docs/MATH.md section 4, Algorithm 1):
 //! [`Reparam::solve`] finds `q` by quadrature of the inverse map, and
 //! [`Reparam::shoot`] by shooting the ODE (the paper's way); they agree to
 //! about 1e-13. Directions that are too steep along `u_k` have no solution:
 //! [`feasibility`] says so and gives the largest feasible ratio.
+//!
+//!
+//! [`measure`] checks the result for any metric: the volume share of a
+//! region against the length fraction of a curve in it.
 //!
 //! ```
 //! use ldc_fair::{Reparam, SolveOptions};
@@ -26,13 +30,21 @@
 pub mod arclength;
 pub mod cheb;
 mod error;
+pub mod measure;
 pub mod q;
 pub mod solve;
+pub mod spectral;
+pub mod transport;
 
 pub use arclength::FoldedArc;
 pub use error::FairError;
 pub use q::{check_direction, q_at, q_of_tensor, q_stats, QStats};
 pub use solve::{feasibility, Feasibility, Reparam, Shot, SolveOptions};
+pub use spectral::{Spectral, SpectralError, SpectralOptions};
+pub use transport::{
+    Density, DensityGrid, SpeedOptions, SpeedProfile, Transport, TransportError, TransportOptions,
+    VolumeDensity,
+};
 
 #[cfg(test)]
 mod tests;

@@ -1,6 +1,6 @@
 //! The reparametrisation for metrics that depend on one coordinate
-//! (MATH.md section 4; paper Remark 1, eqs. 28-31, 37-39), in any dimension,
-//! with cross terms, and the shear of MATH.md section 5 when the
+//! (docs/MATH.md section 4; paper Remark 1, eqs. 28-31, 37-39), in any dimension,
+//! with cross terms, and the shear of docs/MATH.md section 5.1 when the
 //! reparametrised axis reflects and has cross terms.
 //!
 //! With `u_k = h(w)` and, at `u_k = h`,
@@ -14,7 +14,8 @@
 use crate::cheb::ChebTable;
 use crate::q::{check_direction, q_of_tensor};
 use crate::FairError;
-use ldc_metric::{Dependence, Metric, Topology};
+use ldc_metric::metric::check_dependence;
+use ldc_metric::{Boundary, Dependence, Metric};
 use ldc_ode::{
     brent_with_values, gauss_kronrod, newton_safe, tanh_sinh, Event, Method, Options, QuadOptions,
     RootOptions, Solver,
@@ -247,7 +248,7 @@ pub struct Shot {
 #[derive(Debug, Clone)]
 pub struct Reparam<M, const D: usize> {
     red: Reduced<M, D>,
-    topology: [Topology; D],
+    boundaries: [Boundary; D],
     q: f64,
     q_min: f64,
     h_star: f64,
@@ -289,6 +290,7 @@ fn reduce<M: Metric<D> + Clone, const D: usize>(
     a: &SVector<f64, D>,
 ) -> Result<Reduced<M, D>, FairError> {
     check_direction(a)?;
+    check_dependence(metric)?;
     let k = match metric.dependence() {
         Dependence::One(k) if k < D => k,
         Dependence::Constant => D - 1,
@@ -318,7 +320,7 @@ fn reduce<M: Metric<D> + Clone, const D: usize>(
             }
         }
     }
-    red.shear = metric.topology()[k] == Topology::Bounded && cross > 1e-14 * scale;
+    red.shear = metric.boundaries()[k] == Boundary::Reflect && cross > 1e-14 * scale;
     Ok(red)
 }
 
@@ -390,7 +392,7 @@ fn w_total<M: Metric<D>, const D: usize>(
     Ok(s)
 }
 
-/// Feasibility of direction `a` for `metric` (MATH.md section 4).
+/// Feasibility of direction `a` for `metric` (docs/MATH.md section 4.4).
 pub fn feasibility<M: Metric<D> + Clone, const D: usize>(
     metric: &M,
     a: &SVector<f64, D>,
@@ -489,7 +491,7 @@ impl<M: Metric<D> + Clone, const D: usize> Reparam<M, D> {
             }
         }
         let mut r = Reparam {
-            topology: metric.topology(),
+            boundaries: metric.boundaries(),
             red,
             q,
             q_min,
@@ -538,11 +540,12 @@ impl<M: Metric<D> + Clone, const D: usize> Reparam<M, D> {
     pub fn metric(&self) -> &M {
         &self.red.metric
     }
-    /// Topology of the axes (of the original space; the shear keeps it).
-    pub fn topology(&self) -> [Topology; D] {
-        self.topology
+    /// Boundary rule of each axis (of the original space; the shear keeps
+    /// them).
+    pub fn boundaries(&self) -> [Boundary; D] {
+        self.boundaries
     }
-    /// Whether the shear of MATH.md section 5 is applied.
+    /// Whether the shear of docs/MATH.md section 5.1 is applied.
     pub fn sheared(&self) -> bool {
         self.red.shear
     }

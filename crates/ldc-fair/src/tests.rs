@@ -1,6 +1,6 @@
 use crate::*;
 use approx::assert_relative_eq;
-use ldc_metric::{Annulus, Arm2, Metric, So3Zone, SphereZone, Topology, Torus};
+use ldc_metric::{Annulus, Arm2, Boundary, Metric, So3Zone, SphereZone, Torus};
 use nalgebra::SVector;
 use std::f64::consts::PI;
 
@@ -198,7 +198,7 @@ fn q_statistics_of_the_naive_parametrisation() {
     assert_relative_eq!(st.max, qf(1.0), max_relative = 1e-12);
     assert_relative_eq!(st.min, qf(3.0), max_relative = 1e-12);
     assert_eq!(st.points, 65 * 65);
-    let e = ldc_metric::Euclidean::<2>::new([Topology::Periodic; 2]);
+    let e = ldc_metric::Euclidean::<2>::new([Boundary::Wrap; 2]);
     let st = q_stats(&e, &a, 8).unwrap();
     assert_relative_eq!(st.ratio, 1.0, max_relative = 1e-14);
     assert!(q_stats(&t, &SVector::from([1.0, 0.0]), 8).is_err());
@@ -215,13 +215,13 @@ fn q_statistics_of_the_naive_parametrisation() {
 fn folded_arc_length_is_exact() {
     // Smooth and periodic, so the brute-force Simpson sum has no jumps.
     let rho = |w: f64| 2.0 + (2.0 * PI * w).cos() + 0.3 * w * (1.0 - w);
-    for rule in [Topology::Periodic, Topology::Bounded] {
+    for rule in [Boundary::Wrap, Boundary::Reflect] {
         for (x0, ak) in [(0.2, 0.3), (0.7, -0.45)] {
             let arc = FoldedArc::new(rho, rule, x0, ak).unwrap();
             // Brute force: composite Simpson over many small steps.
             let fold = |t: f64| match rule {
-                Topology::Periodic => t - t.floor(),
-                Topology::Bounded => {
+                Boundary::Wrap => t - t.floor(),
+                Boundary::Reflect => {
                     let m = t.rem_euclid(2.0);
                     1.0 - (1.0 - m).abs()
                 }
@@ -250,5 +250,43 @@ fn folded_arc_length_is_exact() {
             }
         }
     }
-    assert!(FoldedArc::new(rho, Topology::Periodic, 0.2, 0.0).is_err());
+    assert!(FoldedArc::new(rho, Boundary::Wrap, 0.2, 0.0).is_err());
+}
+
+// The solve checks the declared dependence: a torus whose tensor also
+// varies along p1 (while declaring p2 only) is a typed error naming p1, and
+// a metric declared `Several` is told which constructions apply.
+#[test]
+fn declared_dependence_is_checked_before_solving() {
+    use ldc_metric::{Dependence, MetricError};
+    use nalgebra::SMatrix;
+    #[derive(Clone, Debug)]
+    struct Tilted(Dependence);
+    impl Metric<2> for Tilted {
+        fn tensor(&self, u: &SVector<f64, 2>) -> SMatrix<f64, 2, 2> {
+            Torus::default().tensor(u) * (1.0 + 0.1 * (2.0 * PI * u[0]).sin())
+        }
+        fn boundaries(&self) -> [Boundary; 2] {
+            [Boundary::Wrap; 2]
+        }
+        fn dependence(&self) -> Dependence {
+            self.0
+        }
+        fn describe(&self) -> String {
+            "tilted torus".into()
+        }
+    }
+    let a = SVector::from([1.0, golden()]);
+    let e = Reparam::solve(&Tilted(Dependence::One(1)), &a, &SolveOptions::default()).unwrap_err();
+    assert!(
+        matches!(
+            e,
+            FairError::Metric(MetricError::Dependence { axis: 0, .. })
+        ),
+        "{e}"
+    );
+    assert!(e.to_string().contains("axis p1"), "{e}");
+    let e = Reparam::solve(&Tilted(Dependence::Several), &a, &SolveOptions::default()).unwrap_err();
+    assert!(matches!(e, FairError::NotOneCoordinate { .. }), "{e}");
+    assert!(e.to_string().contains("section 7"), "{e}");
 }

@@ -2,7 +2,8 @@
 //! with the Jacobian from forward-mode automatic differentiation
 //! (`num-dual`: exact derivatives up to rounding, no step size to tune).
 
-use crate::metric::{Dependence, Metric, Topology};
+use crate::metric::{Dependence, Metric};
+use ldc_core::Boundary;
 use nalgebra::{SMatrix, SVector};
 use num_dual::{jacobian, DualNum};
 
@@ -38,29 +39,55 @@ pub trait Embedding<const D: usize, const M: usize> {
 pub trait Real: DualNum<Primitive = f64> + Copy + nalgebra::Scalar {}
 impl<T: DualNum<Primitive = f64> + Copy + nalgebra::Scalar> Real for T {}
 
-/// Something that knows the topology of its axes (used by [`Induced`]).
-pub trait Axes<const D: usize> {
-    /// Topology of each normalised axis.
-    fn axes(&self) -> [Topology; D];
-}
-
-/// The metric induced by an embedding into `R^M`, `g = J^T J`, with the
-/// dependence declared by the caller.
+/// The metric induced by an embedding into `R^M`, `g = J^T J`, on a
+/// parameter box with the given boundary rules.
+///
+/// The dependence is [`Dependence::Several`] unless declared with
+/// [`Induced::with_dependence`] (it is checked where it matters, see
+/// [`crate::metric::check_dependence`]).
+///
+/// ```
+/// use ldc_metric::{Boundary, Dependence, Embedding, Induced, Metric, Real};
+/// use nalgebra::SVector;
+/// // A cylinder of radius 2 and height 3: flat, so its metric is constant.
+/// struct Cylinder;
+/// impl Embedding<2, 3> for Cylinder {
+///     fn embed_generic<T: Real>(&self, u: &SVector<T, 2>) -> SVector<T, 3> {
+///         let th = u[0] * (2.0 * std::f64::consts::PI);
+///         SVector::from([th.cos() * 2.0, th.sin() * 2.0, u[1] * 3.0])
+///     }
+/// }
+/// let m = Induced::<_, 2, 3>::new(Cylinder, [Boundary::Wrap, Boundary::Reflect], "cylinder")
+///     .with_dependence(Dependence::Constant);
+/// let g = m.tensor(&SVector::from([0.3, 0.7]));
+/// assert!((g[(0, 0)] - 16.0 * std::f64::consts::PI.powi(2)).abs() < 1e-12);
+/// assert!((g[(1, 1)] - 9.0).abs() < 1e-12);
+/// assert!(ldc_metric::metric::check_dependence(&m).is_ok());
+/// ```
 #[derive(Debug, Clone)]
-pub struct Induced<E, const M: usize> {
+pub struct Induced<E, const D: usize, const M: usize> {
     embedding: E,
+    boundaries: [Boundary; D],
     name: String,
     dependence: Dependence,
 }
 
-impl<E, const M: usize> Induced<E, M> {
-    /// Wrap an embedding; `name` is used in messages.
-    pub fn new(embedding: E, name: impl Into<String>, dependence: Dependence) -> Self {
+impl<E, const D: usize, const M: usize> Induced<E, D, M> {
+    /// Wrap an embedding with the boundary rule of each axis; `name` is
+    /// used in messages.
+    pub fn new(embedding: E, boundaries: [Boundary; D], name: impl Into<String>) -> Self {
         Induced {
             embedding,
+            boundaries,
             name: name.into(),
-            dependence,
+            dependence: Dependence::Several,
         }
+    }
+
+    /// Declare which coordinates the induced metric depends on.
+    pub fn with_dependence(mut self, dependence: Dependence) -> Self {
+        self.dependence = dependence;
+        self
     }
 
     /// The embedding.
@@ -69,15 +96,18 @@ impl<E, const M: usize> Induced<E, M> {
     }
 }
 
-impl<const D: usize, const M: usize, E> Metric<D> for Induced<E, M>
-where
-    E: Embedding<D, M> + Axes<D>,
-{
+impl<const D: usize, const M: usize, E: Embedding<D, M>> Embedding<D, M> for Induced<E, D, M> {
+    fn embed_generic<T: Real>(&self, u: &SVector<T, D>) -> SVector<T, M> {
+        self.embedding.embed_generic(u)
+    }
+}
+
+impl<const D: usize, const M: usize, E: Embedding<D, M>> Metric<D> for Induced<E, D, M> {
     fn tensor(&self, u: &SVector<f64, D>) -> SMatrix<f64, D, D> {
         self.embedding.induced_tensor(u)
     }
-    fn topology(&self) -> [Topology; D] {
-        self.embedding.axes()
+    fn boundaries(&self) -> [Boundary; D] {
+        self.boundaries
     }
     fn dependence(&self) -> Dependence {
         self.dependence

@@ -79,6 +79,32 @@ pub enum MetricError {
         /// What is wrong.
         reason: String,
     },
+    /// The metric varies along an axis its declared dependence excludes.
+    #[error("{space}: the metric is declared to depend on {declared}, but it changes along axis p{} (relative change {change:.2e} > 1e-9 between {from:?} and {to:?}); declare the coordinates it depends on (Dependence::Several if more than one)", axis + 1)]
+    Dependence {
+        /// The space.
+        space: String,
+        /// The declared dependence.
+        declared: String,
+        /// 0-based axis along which the tensor changes.
+        axis: usize,
+        /// The base point.
+        from: Vec<f64>,
+        /// The moved point.
+        to: Vec<f64>,
+        /// Largest entry change relative to the largest entry at `from`.
+        change: f64,
+    },
+    /// A declared dependence axis does not exist.
+    #[error("{space}: the metric is declared to depend on axis p{} only, but the space has dimension {dim}", axis + 1)]
+    DependenceAxis {
+        /// The space.
+        space: String,
+        /// The declared 0-based axis.
+        axis: usize,
+        /// The dimension.
+        dim: usize,
+    },
     /// Bad direction or arc length for rolling.
     #[error("{reason}")]
     Direction {

@@ -2,7 +2,8 @@
 //!
 //! A space is the parameter box `[0,1]^D` (every built-in space is
 //! normalised so that a direction means the same thing everywhere) with a
-//! metric tensor `g(u)`, a topology per axis (periodic or bounded), and
+//! metric tensor `g(u)`, a boundary rule per axis ([`Boundary`]: wrap for a
+//! periodic axis, reflect for an interval), and
 //! optionally an embedding `f: [0,1]^D -> R^M` whose induced metric is
 //! `J^T J` (paper section 4, eqs. 23-27). The Jacobian comes from
 //! forward-mode automatic differentiation (`num-dual`), exact to rounding.
@@ -21,7 +22,9 @@
 //! ```
 //!
 //! Modules: [`metric`] (the trait and its checks), [`embed`] (embeddings,
-//! `J^T J`), [`spaces`] (the built-in spaces), [`spec`] (parsing and the
+//! `J^T J`), [`spaces`] (the built-in spaces, among them two whose metrics
+//! depend on several coordinates: the three-link arm [`Arm3`] and the
+//! periodic [`Terrain`]), [`spec`] (parsing and the
 //! catalogue), [`rolling`] (the cube surface by rolling, paper 5.1).
 #![warn(missing_docs)]
 
@@ -32,11 +35,15 @@ pub mod rolling;
 pub mod spaces;
 pub mod spec;
 
-pub use embed::{Axes, Embedding, Induced, Real};
+pub use embed::{Embedding, Induced, Real};
 pub use error::MetricError;
-pub use metric::{check_point, check_tensor, Dependence, Metric, Topology};
+pub use ldc_core::Boundary;
+pub use metric::{check_dependence, check_point, check_tensor, Dependence, Metric};
 pub use rolling::{roll, RolledPoint, Roller};
-pub use spaces::{Annulus, Arm2, BuiltIn, Euclidean, So3Zone, SphereZone, Torus};
+pub use spaces::{
+    planar_arm_kinetic_metric, Annulus, Arm2, Arm3, Arm3Links, Euclidean, So3Zone, SphereZone,
+    Terrain, Torus,
+};
 pub use spec::{ParamInfo, Space, SpaceInfo, CATALOGUE, MAX_CUBE_DIM};
 
 #[cfg(test)]

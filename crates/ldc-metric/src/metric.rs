@@ -1,26 +1,8 @@
-//! The metric trait, axis topologies and the checks every metric gets.
+//! The metric trait and the checks every metric gets.
 
 use crate::MetricError;
+use ldc_core::Boundary;
 use nalgebra::{SMatrix, SVector};
-
-/// How a normalised parameter axis closes up.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Topology {
-    /// The axis is an angle: `0` and `1` are the same point (a curve wraps).
-    Periodic,
-    /// The axis is an interval with walls at `0` and `1` (a curve reflects).
-    Bounded,
-}
-
-impl Topology {
-    /// `"wrap"` or `"reflect"`: the boundary rule a curve uses on this axis.
-    pub fn rule_name(self) -> &'static str {
-        match self {
-            Topology::Periodic => "wrap",
-            Topology::Bounded => "reflect",
-        }
-    }
-}
 
 /// Which coordinates the metric tensor depends on.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -28,10 +10,20 @@ pub enum Dependence {
     /// The tensor is the same everywhere (flat in these coordinates).
     Constant,
     /// The tensor depends on this one (0-based) coordinate only: the case
-    /// the one-coordinate reparametrisation solves exactly (MATH.md section 4).
+    /// the one-coordinate reparametrisation solves exactly (docs/MATH.md section 4).
     One(usize),
     /// The tensor depends on several coordinates.
     Several,
+}
+
+impl std::fmt::Display for Dependence {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Dependence::Constant => f.write_str("no coordinate (constant)"),
+            Dependence::One(k) => write!(f, "coordinate p{} only", k + 1),
+            Dependence::Several => f.write_str("several coordinates"),
+        }
+    }
 }
 
 /// A Riemannian metric on the normalised parameter box `[0,1]^D`.
@@ -42,10 +34,13 @@ pub trait Metric<const D: usize> {
     /// `[0,1]^D`. Not checked: see [`Metric::checked_tensor`].
     fn tensor(&self, u: &SVector<f64, D>) -> SMatrix<f64, D, D>;
 
-    /// The topology of each normalised axis.
-    fn topology(&self) -> [Topology; D];
+    /// How each normalised axis closes up: [`Boundary::Wrap`] for an angle
+    /// (periodic), [`Boundary::Reflect`] for an interval with walls. A curve
+    /// on the space uses the same rule on that axis.
+    fn boundaries(&self) -> [Boundary; D];
 
-    /// Which coordinates the tensor depends on.
+    /// Which coordinates the tensor depends on. Checked where it matters
+    /// (the fairness solve, the volume quadrature) by [`check_dependence`].
     fn dependence(&self) -> Dependence;
 
     /// A short name with parameters, e.g. `torus(a=2, b=1)`, for messages.
@@ -70,6 +65,73 @@ pub trait Metric<const D: usize> {
         check_tensor(u, &g)?;
         Ok(g)
     }
+}
+
+/// Relative tolerance of [`check_dependence`]: a tensor is taken to vary
+/// along an axis when an entry changes by more than this times the largest
+/// entry at the base point (well above rounding of closed forms and of
+/// `J^T J` by automatic differentiation, about `1e-15`; far below any real
+/// dependence).
+pub const DEPENDENCE_TOL: f64 = 1e-9;
+
+/// Check that the tensor depends on no coordinate other than the ones
+/// [`Metric::dependence`] declares (nothing to check for
+/// [`Dependence::Several`]).
+///
+/// From each of three deterministic base points (coordinates spread over
+/// `(0, 1)`, no two equal), every undeclared axis is moved to
+/// `0, 0.231, 0.618, 0.905, 1`; the tensor must stay within
+/// [`DEPENDENCE_TOL`] (relative). Every tensor is also checked (finite,
+/// symmetric, positive definite). A dependence this sampling misses would
+/// have to vanish at all fifteen points of each axis; the cost is
+/// `3 (1 + 5 (D - 1))` tensor evaluations.
+pub fn check_dependence<M: Metric<D> + ?Sized, const D: usize>(
+    metric: &M,
+) -> Result<(), MetricError> {
+    let declared = metric.dependence();
+    let free = |axis: usize| match declared {
+        Dependence::Constant => true,
+        Dependence::One(k) => axis != k,
+        Dependence::Several => false,
+    };
+    if let Dependence::One(k) = declared {
+        if k >= D {
+            return Err(MetricError::DependenceAxis {
+                space: metric.describe(),
+                axis: k,
+                dim: D,
+            });
+        }
+    }
+    if matches!(declared, Dependence::Several) {
+        return Ok(());
+    }
+    const BASES: [f64; 3] = [0.137, 0.512, 0.871];
+    const ALONG: [f64; 5] = [0.0, 0.231, 0.618, 0.905, 1.0];
+    for b in BASES {
+        let base = SVector::<f64, D>::from_fn(|i, _| (b + 0.293 * i as f64).fract());
+        let g0 = metric.checked_tensor(&base)?;
+        let scale = g0.amax();
+        for axis in (0..D).filter(|&a| free(a)) {
+            for t in ALONG {
+                let mut u = base;
+                u[axis] = t;
+                let g = metric.checked_tensor(&u)?;
+                let change = (g - g0).amax() / scale;
+                if change > DEPENDENCE_TOL {
+                    return Err(MetricError::Dependence {
+                        space: metric.describe(),
+                        declared: declared.to_string(),
+                        axis,
+                        from: base.iter().copied().collect(),
+                        to: u.iter().copied().collect(),
+                        change,
+                    });
+                }
+            }
+        }
+    }
+    Ok(())
 }
 
 /// Check that `u` lies in `[0,1]^D` and is finite.

@@ -1,4 +1,4 @@
-//! The surface of the unit cube by *rolling* (paper section 5.1, MATH.md 5).
+//! The surface of the unit cube by *rolling* (paper section 5.1, docs/MATH.md section 5.4).
 //!
 //! The cube `[0,1]^3` stands on the unit square `[0,1]^2 x {0}` of the
 //! plane. A straight line is drawn in the plane from a start point in that

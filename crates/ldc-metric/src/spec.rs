@@ -1,13 +1,14 @@
 //! Space specifications `NAME[:KEY=VALUE,...]` and the catalogue of
 //! built-in spaces (what `ldc spaces` prints).
 
-use crate::spaces::{Annulus, Arm2, So3Zone, SphereZone, Torus};
+use crate::spaces::{Annulus, Arm2, Arm3, So3Zone, SphereZone, Terrain, Torus};
 use crate::MetricError;
 use std::fmt;
 use std::str::FromStr;
 
-/// Largest cube dimension accepted by `cube:d=D`.
-pub const MAX_CUBE_DIM: usize = 8;
+/// Largest cube dimension accepted by `cube:d=D`: the one limit of the
+/// workspace (the command line dispatches cube curves up to it).
+pub const MAX_CUBE_DIM: usize = 16;
 
 /// One parameter of a built-in space.
 #[derive(Debug, Clone, Copy)]
@@ -37,6 +38,23 @@ pub struct SpaceInfo {
     pub embedding: &'static str,
     /// Boundary rule per axis and the reparametrised axis.
     pub boundary: &'static str,
+    /// The 0-based coordinates the metric depends on (empty: constant).
+    pub depends: &'static [usize],
+}
+
+impl SpaceInfo {
+    /// `depends` in words, e.g. `"p2"` or `"p2, p3"` or `"none (constant)"`.
+    pub fn depends_text(&self) -> String {
+        if self.depends.is_empty() {
+            "none (constant)".to_string()
+        } else {
+            self.depends
+                .iter()
+                .map(|k| format!("p{}", k + 1))
+                .collect::<Vec<_>>()
+                .join(", ")
+        }
+    }
 }
 
 /// Every built-in space.
@@ -44,11 +62,12 @@ pub const CATALOGUE: &[SpaceInfo] = &[
     SpaceInfo {
         name: "cube",
         dim: "d",
-        params: &[ParamInfo { name: "d", default: 2.0, meaning: "dimension, integer 1..=16 (`ldc fairness`: 1..=8)" }],
+        params: &[ParamInfo { name: "d", default: 2.0, meaning: "dimension, integer 1..=16" }],
         about: "the unit cube [0,1]^d with the Euclidean metric (paper section 3, Theorem 3)",
         parametrisation: "p_i = x_i",
         embedding: "x_i = p_i (m = d)",
         boundary: "one rule per axis, chosen by the curve's class (A: wrap, B: axis 2 reflects, C: reflect); no reparametrisation",
+        depends: &[],
     },
     SpaceInfo {
         name: "annulus",
@@ -61,6 +80,7 @@ pub const CATALOGUE: &[SpaceInfo] = &[
         parametrisation: "p1: radius r = r0 + (r1 - r0) p1; p2: angle 2 pi p2",
         embedding: "(r cos 2 pi p2, r sin 2 pi p2) in R^2",
         boundary: "p1 reflects (reparametrised), p2 wraps",
+        depends: &[0],
     },
     SpaceInfo {
         name: "torus",
@@ -73,6 +93,7 @@ pub const CATALOGUE: &[SpaceInfo] = &[
         parametrisation: "p1: angle 2 pi p1 around the main axis; p2: angle 2 pi p2 around the tube",
         embedding: "((a + b cos 2 pi p2) cos 2 pi p1, (a + b cos 2 pi p2) sin 2 pi p1, b sin 2 pi p2) in R^3",
         boundary: "both wrap; p2 reparametrised (h'(0) = h'(1), smooth across the seam)",
+        depends: &[1],
     },
     SpaceInfo {
         name: "sphere-zone",
@@ -85,6 +106,7 @@ pub const CATALOGUE: &[SpaceInfo] = &[
         parametrisation: "p1: azimuth 2 pi p1; p2: polar angle pi (v0 + (v1 - v0) p2)",
         embedding: "(sin th cos ph, sin th sin ph, cos th) in R^3",
         boundary: "p1 wraps, p2 reflects (reparametrised)",
+        depends: &[1],
     },
     SpaceInfo {
         name: "cube-surface",
@@ -94,6 +116,7 @@ pub const CATALOGUE: &[SpaceInfo] = &[
         parametrisation: "p1, p2: the point in the current face's own coordinates (the other two body coordinates in axis order)",
         embedding: "the point of [0,1]^3, plus a `face` column 0..5 (2*axis + side: 0 x=0, 1 x=1, 2 y=0, 3 y=1, 4 z=0, 5 z=1)",
         boundary: "none: the cube rolls over an edge whenever the line crosses a grid line; flat faces, no reparametrisation",
+        depends: &[],
     },
     SpaceInfo {
         name: "so3-zone",
@@ -102,10 +125,11 @@ pub const CATALOGUE: &[SpaceInfo] = &[
             ParamInfo { name: "b0", default: 0.3, meaning: "lower tilt (radians), 0 < b0 < b1" },
             ParamInfo { name: "b1", default: 2.8, meaning: "upper tilt (radians), b1 < pi" },
         ],
-        about: "rotations, ZYZ Euler angles, tilt in a zone; bi-invariant metric, Haar volume (MATH.md section 5)",
+        about: "rotations, ZYZ Euler angles, tilt in a zone; bi-invariant metric, Haar volume (docs/MATH.md section 5.3)",
         parametrisation: "p1: alpha = 2 pi p1; p2: beta = b0 + (b1 - b0) p2; p3: gamma = 2 pi p3",
         embedding: "the rotation matrix Rz(alpha) Ry(beta) Rz(gamma), row-major in R^9",
         boundary: "p1, p3 wrap; p2 reflects (reparametrised; its cross term is between the two periodic axes only)",
+        depends: &[1],
     },
     SpaceInfo {
         name: "arm2",
@@ -116,10 +140,38 @@ pub const CATALOGUE: &[SpaceInfo] = &[
             ParamInfo { name: "t0", default: 0.3, meaning: "lower elbow angle (radians), 0 < t0 < t1" },
             ParamInfo { name: "t1", default: 2.8, meaning: "upper elbow angle (radians), t1 < pi" },
         ],
-        about: "planar two-link arm, metric of end-effector motion J^T J, elbow zone (MATH.md section 5)",
+        about: "planar two-link arm, metric of end-effector motion J^T J, elbow zone (docs/MATH.md section 5.2)",
         parametrisation: "p1: shoulder angle 2 pi p1; p2: elbow angle t0 + (t1 - t0) p2",
         embedding: "end-effector position (l1 cos q1 + l2 cos(q1 + q2), l1 sin q1 + l2 sin(q1 + q2)) in R^2",
         boundary: "p1 wraps, p2 reflects (reparametrised, after the shear that removes the cross term)",
+        depends: &[1],
+    },
+    SpaceInfo {
+        name: "arm3",
+        dim: "3",
+        params: &[
+            ParamInfo { name: "l1", default: 1.0, meaning: "first link length, > 0" },
+            ParamInfo { name: "l2", default: 0.8, meaning: "second link length, > 0" },
+            ParamInfo { name: "l3", default: 0.6, meaning: "third link length, > 0" },
+            ParamInfo { name: "m1", default: 1.0, meaning: "mass at the end of link 1, > 0" },
+            ParamInfo { name: "m2", default: 0.7, meaning: "mass at the end of link 2, > 0" },
+            ParamInfo { name: "m3", default: 0.4, meaning: "mass at the end of link 3, > 0" },
+        ],
+        about: "planar three-link arm, revolute joints without limits (the torus T^3), kinetic-energy metric of point masses at the link ends (docs/MATH.md section 7.3)",
+        parametrisation: "p_i: joint angle q_i = 2 pi p_i (relative to the previous link)",
+        embedding: "end-effector position in R^2",
+        boundary: "all wrap; the metric depends on p2 and p3, so the one-coordinate reparametrisation does not apply (docs/MATH.md section 7)",
+        depends: &[1, 2],
+    },
+    SpaceInfo {
+        name: "terrain",
+        dim: "2",
+        params: &[ParamInfo { name: "amp", default: 0.05, meaning: "amplitude A >= 0 (largest slope |grad h| = 12.95 A)" }],
+        about: "periodic terrain z = h(x, y) = A (sin 2 pi x cos 2 pi y + 0.5 cos 2 pi (x + 2 y)) over the unit torus, metric I + grad h grad h^T (docs/MATH.md section 7.3)",
+        parametrisation: "p1 = x, p2 = y",
+        embedding: "(x, y, h(x, y)) in R^3",
+        boundary: "both wrap; the metric depends on p1 and p2, so the one-coordinate reparametrisation does not apply (docs/MATH.md section 7)",
+        depends: &[0, 1],
     },
 ];
 
@@ -143,6 +195,10 @@ pub enum Space {
     So3Zone(So3Zone),
     /// `arm2:l1=..,l2=..,t0=..,t1=..`.
     Arm2(Arm2),
+    /// `arm3:l1=..,l2=..,l3=..,m1=..,m2=..,m3=..`.
+    Arm3(Arm3),
+    /// `terrain:amp=..`.
+    Terrain(Terrain),
 }
 
 impl Space {
@@ -156,6 +212,8 @@ impl Space {
             Space::CubeSurface => "cube-surface",
             Space::So3Zone(_) => "so3-zone",
             Space::Arm2(_) => "arm2",
+            Space::Arm3(_) => "arm3",
+            Space::Terrain(_) => "terrain",
         };
         CATALOGUE
             .iter()
@@ -167,7 +225,7 @@ impl Space {
     pub fn dim(&self) -> usize {
         match self {
             Space::Cube { d } => *d,
-            Space::So3Zone(_) => 3,
+            Space::So3Zone(_) | Space::Arm3(_) => 3,
             _ => 2,
         }
     }
@@ -176,8 +234,8 @@ impl Space {
     pub fn embedding_dim(&self) -> usize {
         match self {
             Space::Cube { d } => *d,
-            Space::Annulus(_) | Space::Arm2(_) => 2,
-            Space::Torus(_) | Space::SphereZone(_) | Space::CubeSurface => 3,
+            Space::Annulus(_) | Space::Arm2(_) | Space::Arm3(_) => 2,
+            Space::Torus(_) | Space::SphereZone(_) | Space::CubeSurface | Space::Terrain(_) => 3,
             Space::So3Zone(_) => 9,
         }
     }
@@ -197,31 +255,42 @@ impl fmt::Display for Space {
                 let (t0, t1) = s.zone();
                 write!(f, "arm2:l1={l1},l2={l2},t0={t0},t1={t1}")
             }
+            Space::Arm3(s) => {
+                let ([l1, l2, l3], [m1, m2, m3]) = (s.lengths(), s.masses());
+                write!(f, "arm3:l1={l1},l2={l2},l3={l3},m1={m1},m2={m2},m3={m3}")
+            }
+            Space::Terrain(s) => write!(f, "terrain:amp={}", s.amp()),
         }
     }
+}
+
+/// The names of the catalogue, comma-separated (for messages).
+fn known_names() -> String {
+    CATALOGUE
+        .iter()
+        .map(|i| i.name)
+        .collect::<Vec<_>>()
+        .join(", ")
 }
 
 impl FromStr for Space {
     type Err = MetricError;
 
+    /// `NAME[:KEY=VALUE,...]` with the names and keys of [`CATALOGUE`], in
+    /// any case (`Torus`, `CUBE:D=3`); missing keys take their defaults.
     fn from_str(spec: &str) -> Result<Self, MetricError> {
         let spec = spec.trim();
         let (name, rest) = match spec.split_once(':') {
             Some((n, r)) => (n.trim(), Some(r)),
             None => (spec, None),
         };
-        let info =
-            CATALOGUE
-                .iter()
-                .find(|i| i.name == name)
-                .ok_or_else(|| MetricError::UnknownSpace {
-                    name: name.to_string(),
-                    known: CATALOGUE
-                        .iter()
-                        .map(|i| i.name)
-                        .collect::<Vec<_>>()
-                        .join(", "),
-                })?;
+        let info = CATALOGUE
+            .iter()
+            .find(|i| i.name.eq_ignore_ascii_case(name))
+            .ok_or_else(|| MetricError::UnknownSpace {
+                name: name.to_string(),
+                known: known_names(),
+            })?;
         let mut values: Vec<f64> = info.params.iter().map(|p| p.default).collect();
         let mut seen = vec![false; values.len()];
         if let Some(rest) = rest {
@@ -234,7 +303,7 @@ impl FromStr for Space {
                 let idx = info
                     .params
                     .iter()
-                    .position(|p| p.name == key)
+                    .position(|p| p.name.eq_ignore_ascii_case(key))
                     .ok_or_else(|| MetricError::UnknownParameter {
                         space: info.name,
                         name: key.to_string(),
@@ -251,13 +320,18 @@ impl FromStr for Space {
                 if seen[idx] {
                     return Err(MetricError::Spec {
                         spec: spec.to_string(),
-                        reason: format!("parameter `{key}` given twice"),
+                        reason: format!("parameter `{}` given twice", info.params[idx].name),
                     });
                 }
                 seen[idx] = true;
                 let v: f64 = val.trim().parse().map_err(|_| MetricError::Spec {
                     spec: spec.to_string(),
-                    reason: format!("`{}` is not a number (parameter `{key}`)", val.trim()),
+                    reason: format!(
+                        "`{}` is not a number (parameter `{}`: {})",
+                        val.trim(),
+                        info.params[idx].name,
+                        info.params[idx].meaning
+                    ),
                 })?;
                 values[idx] = v;
             }
@@ -281,7 +355,18 @@ impl FromStr for Space {
             "sphere-zone" => Space::SphereZone(SphereZone::new(values[0], values[1])?),
             "cube-surface" => Space::CubeSurface,
             "so3-zone" => Space::So3Zone(So3Zone::new(values[0], values[1])?),
-            _ => Space::Arm2(Arm2::new(values[0], values[1], values[2], values[3])?),
+            "arm2" => Space::Arm2(Arm2::new(values[0], values[1], values[2], values[3])?),
+            "arm3" => Space::Arm3(Arm3::new(
+                [values[0], values[1], values[2]],
+                [values[3], values[4], values[5]],
+            )?),
+            "terrain" => Space::Terrain(Terrain::new(values[0])?),
+            other => {
+                return Err(MetricError::UnknownSpace {
+                    name: other.to_string(),
+                    known: known_names(),
+                })
+            }
         })
     }
 }

@@ -2,7 +2,7 @@
 //! and events, scalar and vector root finding, quadrature, and shooting for
 //! boundary value problems.
 //!
-//! The fairness reparametrisation (paper eqs. 28, 37, 39; MATH.md section 4)
+//! The fairness reparametrisation (paper eqs. 28, 37, 39; docs/MATH.md section 4)
 //! is a boundary value problem `h' = F(h; q)`, `h(0) = 0`, `h(1) = 1`, solved
 //! by shooting on `q`; its inverse `w(h) = int dw/dh dh` is a quadrature with
 //! possibly singular end points. This crate supplies both, generic and
@@ -27,12 +27,15 @@
 //! * Roots: [`brent`] (one evaluation per iteration), [`expand_bracket`],
 //!   [`newton_safe`], options [`RootOptions`], result [`Root`].
 //! * Quadrature: [`gauss_kronrod`] (adaptive G7K15 with error estimate),
-//!   [`tanh_sinh`] (integrable end-point singularities), options
+//!   [`tanh_sinh`] (integrable end-point singularities), [`gauss_legendre`]
+//!   (nodes and weights of the n-point rule), options
 //!   [`QuadOptions`], result [`Integral`].
 //! * Systems of equations: [`newton`] (damped, optional Broyden updates,
 //!   faer LU), [`NewtonOptions`], [`fd_jacobian`].
 //! * Shooting: [`shoot_scalar`] (bracketed, Brent), [`shoot_newton`] (vector
-//!   unknowns), [`multiple_shooting`] (user node profile); Jacobians by
+//!   unknowns), [`multiple_shooting`] (user node profile), each taking a
+//!   problem ([`ScalarProblem`], [`VectorProblem`], [`MultiProblem`]) and
+//!   [`ShootOptions`] (`Default`, validated once); Jacobians by
 //!   [`Sensitivity::Ind`] (internal numerical differentiation along the
 //!   nominal step sequence) or [`Sensitivity::Variational`].
 //! * Errors: one typed [`Error`] enum.
@@ -76,7 +79,7 @@ pub use fixed::{
     fixed_steps, fixed_steps_variational, fixed_uniform, numeric_jacobian, rk4, FixedMethod,
 };
 pub use options::{Options, Tol};
-pub use quad::{gauss_kronrod, tanh_sinh, Integral, QuadOptions};
+pub use quad::{gauss_kronrod, gauss_legendre, tanh_sinh, Integral, QuadOptions};
 pub use real::Real;
 pub use rk::{
     solve, solve_dense, solve_grid, Crossing, DenseSolution, Event, EventFn, Method, Solution,
@@ -90,5 +93,6 @@ mod newton;
 mod shoot;
 pub use newton::{fd_jacobian, newton, NewtonOptions, NewtonResult};
 pub use shoot::{
-    multiple_shooting, shoot_newton, shoot_scalar, MultiShot, ScalarShot, Sensitivity, VectorShot,
+    multiple_shooting, shoot_newton, shoot_scalar, MultiProblem, MultiShot, ScalarProblem,
+    ScalarShot, Sensitivity, ShootOptions, VectorProblem, VectorShot,
 };

@@ -34,6 +34,26 @@ impl Default for NewtonOptions {
     }
 }
 
+impl NewtonOptions {
+    /// Validate: `ftol >= 0`, `xtol >= 0`, `max_iter >= 1`,
+    /// `min_damping` in `(0, 1]`.
+    pub fn check(&self) -> Result<()> {
+        let valid = self.ftol >= 0.0
+            && self.xtol >= 0.0
+            && self.max_iter > 0
+            && self.min_damping > 0.0
+            && self.min_damping <= 1.0;
+        if !valid {
+            return Err(Error::InvalidOption {
+                name: "NewtonOptions",
+                value: format!("{self:?}"),
+                valid: "ftol >= 0, xtol >= 0, max_iter >= 1, min_damping in (0, 1]",
+            });
+        }
+        Ok(())
+    }
+}
+
 /// Result of [`newton`].
 #[derive(Debug, Clone, PartialEq)]
 pub struct NewtonResult {
@@ -111,18 +131,7 @@ where
             "Newton needs at least one unknown".into(),
         ));
     }
-    let valid = opts.ftol >= 0.0
-        && opts.xtol >= 0.0
-        && opts.max_iter > 0
-        && opts.min_damping > 0.0
-        && opts.min_damping <= 1.0;
-    if !valid {
-        return Err(Error::InvalidOption {
-            name: "NewtonOptions",
-            value: format!("{opts:?}"),
-            valid: "ftol >= 0, xtol >= 0, max_iter >= 1, min_damping in (0, 1]",
-        });
-    }
+    opts.check()?;
     let mut x = x0.to_vec();
     let mut fx = vec![0.0; n];
     f(&x, &mut fx)?;

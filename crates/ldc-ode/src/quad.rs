@@ -1,6 +1,6 @@
 //! Quadrature: adaptive Gauss-Kronrod (G7K15) and tanh-sinh.
 //!
-//! The fairness inverse map (MATH.md section 4, `w(h) = int dw/dh dh`) is
+//! The fairness inverse map (docs/MATH.md sections 4.3-4.4, `w(h) = int dw/dh dh`) is
 //! integrated up to points where the ODE's right-hand side is singular;
 //! [`tanh_sinh`] handles integrable endpoint singularities, [`gauss_kronrod`]
 //! smooth integrands.
@@ -405,4 +405,113 @@ pub fn tanh_sinh<F: FnMut(f64, f64, f64) -> f64>(
         error: prev_diff,
         evals,
     })
+}
+
+/// The `n`-point Gauss-Legendre rule on `[-1, 1]`: nodes (increasing) and
+/// weights, exact for polynomials of degree `2n - 1`.
+///
+/// Nodes by Newton's method on the Legendre polynomial `P_n` (three-term
+/// recurrence) from Tricomi's initial guesses; weights
+/// `2 / ((1 - x^2) P_n'(x)^2)`. Accurate to a few ulps for `n <= 200`.
+///
+/// ```
+/// use ldc_ode::gauss_legendre;
+/// let (x, w) = gauss_legendre(3).unwrap();
+/// // nodes 0, +-sqrt(3/5); weights 8/9, 5/9
+/// assert!((x[2] - 0.6_f64.sqrt()).abs() < 1e-15 && (w[1] - 8.0 / 9.0).abs() < 1e-15);
+/// ```
+pub fn gauss_legendre(n: usize) -> Result<(Vec<f64>, Vec<f64>)> {
+    if n == 0 || n > 200 {
+        return Err(Error::InvalidOption {
+            name: "n",
+            value: n.to_string(),
+            valid: "1..=200 Gauss-Legendre nodes",
+        });
+    }
+    let nf = n as f64;
+    // P_n(x) and P_n'(x) by the recurrence.
+    let legendre = |x: f64| {
+        let (mut p0, mut p1) = (1.0, x);
+        for k in 2..=n {
+            let kf = k as f64;
+            let p2 = ((2.0 * kf - 1.0) * x * p1 - (kf - 1.0) * p0) / kf;
+            p0 = p1;
+            p1 = p2;
+        }
+        let p = if n == 1 { x } else { p1 };
+        let pm1 = if n == 1 { 1.0 } else { p0 };
+        (p, nf * (x * p - pm1) / (x * x - 1.0))
+    };
+    let mut x = vec![0.0; n];
+    let mut w = vec![0.0; n];
+    for i in 0..n.div_ceil(2) {
+        // Tricomi: the i-th largest root.
+        let theta = std::f64::consts::PI * (4.0 * i as f64 + 3.0) / (4.0 * nf + 2.0);
+        let mut r = (1.0 - (nf - 1.0) / (8.0 * nf * nf * nf)) * theta.cos();
+        let mut dp = 1.0;
+        for _ in 0..100 {
+            let (p, d) = legendre(r);
+            dp = d;
+            let step = p / d;
+            r -= step;
+            if step.abs() <= 1e-17 {
+                break;
+            }
+        }
+        let (_, d) = legendre(r);
+        dp = if d.is_finite() { d } else { dp };
+        let wi = 2.0 / ((1.0 - r * r) * dp * dp);
+        x[n - 1 - i] = r;
+        x[i] = -r;
+        w[n - 1 - i] = wi;
+        w[i] = wi;
+    }
+    if n % 2 == 1 {
+        // the middle node is exactly 0
+        x[n / 2] = 0.0;
+    }
+    Ok((x, w))
+}
+
+#[cfg(test)]
+mod gauss_legendre_tests {
+    use super::*;
+
+    // Exact for degree 2n - 1; for x^(2n) the error is the classical
+    // 2^(2n+1) (n!)^4 / ((2n+1) ((2n)!)^2) (so the test can fail); the
+    // 7-point rule equals the Gauss nodes embedded in QUADPACK's G7K15.
+    #[test]
+    fn exactness_and_known_nodes() {
+        for n in [1usize, 2, 5, 8, 16, 33] {
+            let (x, w) = gauss_legendre(n).unwrap();
+            for deg in 0..2 * n {
+                let s: f64 = x.iter().zip(&w).map(|(x, w)| w * x.powi(deg as i32)).sum();
+                let exact = if deg % 2 == 1 {
+                    0.0
+                } else {
+                    2.0 / (deg as f64 + 1.0)
+                };
+                assert!(
+                    (s - exact).abs() < 1e-14,
+                    "n {n} degree {deg}: {s} vs {exact}"
+                );
+            }
+            if n <= 8 {
+                let deg = 2 * n;
+                let s: f64 = x.iter().zip(&w).map(|(x, w)| w * x.powi(deg as i32)).sum();
+                let fact = |k: usize| (1..=k).map(|i| i as f64).product::<f64>();
+                let e = 2f64.powi(deg as i32 + 1) * fact(n).powi(4)
+                    / ((deg as f64 + 1.0) * fact(deg).powi(2));
+                let got = 2.0 / (deg as f64 + 1.0) - s;
+                assert!((got / e - 1.0).abs() < 1e-6, "n {n}: {got} vs {e}");
+            }
+            assert!(x.windows(2).all(|p| p[0] < p[1]));
+        }
+        let (x, w) = gauss_legendre(7).unwrap();
+        for j in 0..4 {
+            assert!((x[6 - j] - XGK[2 * j + 1]).abs() < 1e-15, "node {j}");
+            assert!((w[6 - j] - WG[j]).abs() < 1e-15, "weight {j}");
+        }
+        assert!(gauss_legendre(0).is_err() && gauss_legendre(201).is_err());
+    }
 }

@@ -191,7 +191,7 @@ pub fn brent_with_values<T: Real, F: FnMut(T) -> T>(
     })
 }
 
-fn check_opts<T: Real>(opts: &RootOptions<T>) -> Result<()> {
+pub(crate) fn check_opts<T: Real>(opts: &RootOptions<T>) -> Result<()> {
     if !(opts.xtol >= T::zero()) || !opts.xtol.is_finite() {
         return Err(Error::InvalidOption {
             name: "xtol",

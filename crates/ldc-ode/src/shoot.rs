@@ -8,7 +8,7 @@
 
 use crate::fixed::{fixed_steps, fixed_steps_variational};
 use crate::newton::{newton, NewtonOptions};
-use crate::roots::{brent, RootOptions};
+use crate::roots::{brent, check_opts, RootOptions};
 use crate::{Error, FixedMethod, Method, Options, Result, Solver, System};
 use faer::Mat;
 use nalgebra::{SMatrix, SVector};
@@ -24,6 +24,117 @@ pub enum Sensitivity {
     /// Variational equations of the discrete scheme along the nominal step
     /// sequence, with [`System::jacobian`] or a central-difference Jacobian.
     Variational,
+}
+
+/// Options of the shooting solvers, validated once per call
+/// ([`ShootOptions::check`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct ShootOptions {
+    /// IVP method (default [`Method::Dop853`]).
+    pub method: Method,
+    /// IVP options (default `Options::tol(1e-10, 1e-12)`).
+    pub ode: Options<f64>,
+    /// Root finder of [`shoot_scalar`] (default [`RootOptions::default`]).
+    pub root: RootOptions<f64>,
+    /// Newton of [`shoot_newton`] and [`multiple_shooting`] (default
+    /// [`NewtonOptions::default`]).
+    pub newton: NewtonOptions,
+    /// How shooting Jacobians are computed (default [`Sensitivity::Ind`]).
+    pub sensitivity: Sensitivity,
+}
+
+impl Default for ShootOptions {
+    fn default() -> Self {
+        ShootOptions {
+            method: Method::Dop853,
+            ode: Options::tol(1e-10, 1e-12),
+            root: RootOptions::default(),
+            newton: NewtonOptions::default(),
+            sensitivity: Sensitivity::Ind,
+        }
+    }
+}
+
+impl ShootOptions {
+    /// Default options with the IVP tolerances `rtol`, `atol`.
+    pub fn tol(rtol: f64, atol: f64) -> Self {
+        ShootOptions {
+            ode: Options::tol(rtol, atol),
+            ..Self::default()
+        }
+    }
+
+    /// Validate the root-finder and Newton options (the IVP options are
+    /// validated against the state dimension by the first IVP, before any
+    /// shooting).
+    pub fn check(&self) -> Result<()> {
+        check_opts(&self.root)?;
+        self.newton.check()
+    }
+}
+
+/// The interval `[t0, t1]` of a shooting problem: finite, non-empty.
+#[allow(clippy::float_cmp)] // an exactly empty interval
+fn check_span(t0: f64, t1: f64) -> Result<()> {
+    if !(t0.is_finite() && t1.is_finite()) || t0 == t1 {
+        return Err(Error::InvalidInput(format!(
+            "shooting interval [{t0}, {t1}] must be finite and non-empty"
+        )));
+    }
+    Ok(())
+}
+
+/// A scalar shooting problem for [`shoot_scalar`]: `y(t0) = init(s)` for
+/// the system `family(s)`, find `s` in `bracket` with
+/// `residual(y(t1)) = 0` (so `s` may enter the initial value, the
+/// equation, or both).
+#[derive(Debug, Clone, Copy)]
+pub struct ScalarProblem<Fam, I, R> {
+    /// The system for a value of the parameter.
+    pub family: Fam,
+    /// The initial state for a value of the parameter.
+    pub init: I,
+    /// The residual of the end state.
+    pub residual: R,
+    /// Start of the interval.
+    pub t0: f64,
+    /// End of the interval.
+    pub t1: f64,
+    /// A bracket of the parameter with a sign change of the residual.
+    pub bracket: (f64, f64),
+}
+
+/// A single-shooting problem with `M` unknowns for [`shoot_newton`]:
+/// `y(t0) = init(s)`, `residual(y(t1)) = 0`, Newton from `s0`.
+#[derive(Debug, Clone, Copy)]
+pub struct VectorProblem<'a, S, I, R, const M: usize> {
+    /// The system.
+    pub system: &'a S,
+    /// The initial state for the unknowns.
+    pub init: I,
+    /// The residual of the end state (`M` components).
+    pub residual: R,
+    /// Start of the interval.
+    pub t0: f64,
+    /// End of the interval.
+    pub t1: f64,
+    /// Starting guess of the unknowns.
+    pub s0: SVector<f64, M>,
+}
+
+/// A multiple-shooting problem for [`multiple_shooting`]: `y' = f(t, y)`,
+/// `bc(y(a), y(b)) = 0` on the nodes `a = t_0 < ... < t_m = b` (or
+/// decreasing), starting from the node profile `guess(t_k)`.
+#[derive(Debug, Clone, Copy)]
+pub struct MultiProblem<'a, S, G, B> {
+    /// The system.
+    pub system: &'a S,
+    /// The nodes, strictly monotone, at least two.
+    pub nodes: &'a [f64],
+    /// The user's idea of the solution at the nodes.
+    pub guess: G,
+    /// The `N` boundary conditions `bc(y(a), y(b)) = 0`.
+    pub bc: B,
 }
 
 /// Result of [`shoot_scalar`].
@@ -43,21 +154,30 @@ pub struct ScalarShot<const N: usize> {
     pub shots: usize,
 }
 
-/// Scalar single shooting on a bracket: finds `s` in `[a, b]` with
-/// `residual(y(t1; s)) = 0`, where `y(t0) = init(s)` and the system is
-/// `family(s)` (so `s` may enter the initial value, the equation, or both).
-/// Brent's method on the bracket; IVPs by `method` with `ode_opts`.
-#[allow(clippy::too_many_arguments)]
+/// Scalar single shooting on a bracket (see [`ScalarProblem`]): Brent's
+/// method on the bracket; IVPs by `opts.method` with `opts.ode`.
+///
+/// ```
+/// use ldc_ode::{shoot_scalar, ScalarProblem, ShootOptions};
+/// use nalgebra::SVector;
+/// // y'' = -y, y(0) = 0, y(1) = 1: y'(0) = 1 / sin 1.
+/// let p = ScalarProblem {
+///     family: |_s: f64| |_t: f64, y: &SVector<f64, 2>, dy: &mut SVector<f64, 2>| {
+///         dy[0] = y[1];
+///         dy[1] = -y[0];
+///     },
+///     init: |s: f64| SVector::from([0.0, s]),
+///     residual: |y: &SVector<f64, 2>| y[0] - 1.0,
+///     t0: 0.0,
+///     t1: 1.0,
+///     bracket: (0.0, 3.0),
+/// };
+/// let r = shoot_scalar(&p, &ShootOptions::tol(1e-12, 1e-12)).unwrap();
+/// assert!((r.s - 1.0 / 1f64.sin()).abs() < 1e-9);
+/// ```
 pub fn shoot_scalar<const N: usize, S, Fam, I, R>(
-    method: Method,
-    family: Fam,
-    init: I,
-    residual: R,
-    t0: f64,
-    t1: f64,
-    bracket: (f64, f64),
-    ode_opts: &Options<f64>,
-    root_opts: &RootOptions<f64>,
+    problem: &ScalarProblem<Fam, I, R>,
+    opts: &ShootOptions,
 ) -> Result<ScalarShot<N>>
 where
     S: System<f64, N>,
@@ -65,7 +185,19 @@ where
     I: Fn(f64) -> SVector<f64, N>,
     R: Fn(&SVector<f64, N>) -> f64,
 {
-    // validate once, so that a bad option is reported as such
+    opts.check()?;
+    let ScalarProblem {
+        family,
+        init,
+        residual,
+        t0,
+        t1,
+        bracket,
+    } = problem;
+    let (t0, t1, bracket) = (*t0, *t1, *bracket);
+    check_span(t0, t1)?;
+    let (method, ode_opts, root_opts) = (opts.method, &opts.ode, &opts.root);
+    // validate the IVP options once, so that a bad option is reported as such
     Solver::new(
         method,
         &family(bracket.0),
@@ -187,27 +319,32 @@ pub struct VectorShot<const N: usize, const M: usize> {
     pub rhs_evals: usize,
 }
 
-/// Single shooting with `M` unknowns by damped Newton: `y(t0) = init(s)`,
-/// `residual(y(t1)) = 0`. The Jacobian is `dR/dy1 * Phi * dinit/ds`, with
-/// `Phi` from [`Sensitivity`] and the two algebraic factors by forward differences.
-#[allow(clippy::too_many_arguments)]
+/// Single shooting with `M` unknowns by damped Newton (see
+/// [`VectorProblem`]). The Jacobian is `dR/dy1 * Phi * dinit/ds`, with
+/// `Phi` from `opts.sensitivity` and the two algebraic factors by forward
+/// differences.
 pub fn shoot_newton<const N: usize, const M: usize, S, I, R>(
-    method: Method,
-    sys: &S,
-    init: I,
-    residual: R,
-    t0: f64,
-    t1: f64,
-    s0: SVector<f64, M>,
-    ode_opts: &Options<f64>,
-    newton_opts: &NewtonOptions,
-    sens: Sensitivity,
+    problem: &VectorProblem<'_, S, I, R, M>,
+    opts: &ShootOptions,
 ) -> Result<VectorShot<N, M>>
 where
     S: System<f64, N>,
     I: Fn(&SVector<f64, M>) -> SVector<f64, N>,
     R: Fn(&SVector<f64, N>) -> SVector<f64, M>,
 {
+    opts.check()?;
+    let VectorProblem {
+        system: sys,
+        init,
+        residual,
+        t0,
+        t1,
+        s0,
+    } = problem;
+    let (sys, t0, t1, s0) = (*sys, *t0, *t1, *s0);
+    check_span(t0, t1)?;
+    let (method, ode_opts, newton_opts, sens) =
+        (opts.method, &opts.ode, &opts.newton, opts.sensitivity);
     Solver::new(method, sys, t0, init(&s0), t1, ode_opts)?;
     let evals = Cell::new(0usize);
     let f = |x: &[f64], r: &mut [f64]| -> Result<()> {
@@ -276,31 +413,32 @@ pub struct MultiShot<const N: usize> {
     pub rhs_evals: usize,
 }
 
-/// Multiple shooting for `y' = f(t, y)`, `bc(y(a), y(b)) = 0` (`N`
-/// conditions) on the nodes `a = t_0 < ... < t_m = b`, starting from the
-/// node profile `guess(t_k)` (the user's idea of the solution at the nodes).
+/// Multiple shooting (see [`MultiProblem`]).
 ///
 /// Unknowns are the states at `t_0..t_{m-1}`; equations are the continuity
 /// conditions `y(t_{k+1}; t_k, x_k) = x_{k+1}` and the boundary conditions.
-/// Solved by damped Newton with the block Jacobian from [`Sensitivity`]
+/// Solved by damped Newton with the block Jacobian from `opts.sensitivity`
 /// (assembled densely; faer LU). Unstable problems whose single-shooting IVP
 /// has a pole (Troesch) converge, because each segment is short.
-#[allow(clippy::too_many_arguments)]
 pub fn multiple_shooting<const N: usize, S, G, B>(
-    method: Method,
-    sys: &S,
-    nodes: &[f64],
-    guess: G,
-    bc: B,
-    ode_opts: &Options<f64>,
-    newton_opts: &NewtonOptions,
-    sens: Sensitivity,
+    problem: &MultiProblem<'_, S, G, B>,
+    opts: &ShootOptions,
 ) -> Result<MultiShot<N>>
 where
     S: System<f64, N>,
     G: Fn(f64) -> SVector<f64, N>,
     B: Fn(&SVector<f64, N>, &SVector<f64, N>) -> SVector<f64, N>,
 {
+    opts.check()?;
+    let MultiProblem {
+        system: sys,
+        nodes,
+        guess,
+        bc,
+    } = problem;
+    let (sys, nodes) = (*sys, *nodes);
+    let (method, ode_opts, newton_opts, sens) =
+        (opts.method, &opts.ode, &opts.newton, opts.sensitivity);
     if nodes.len() < 2 {
         return Err(Error::InvalidInput(format!(
             "multiple shooting needs at least 2 nodes, got {}",

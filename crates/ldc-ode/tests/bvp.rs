@@ -16,23 +16,24 @@ fn bratu(lambda: f64) -> impl Fn(f64, &V2, &mut V2) {
 }
 
 fn bratu_shoot(lambda: f64, bracket: (f64, f64)) -> ScalarShot<2> {
-    shoot_scalar(
-        Method::Dop853,
-        |_s| bratu(lambda),
-        |s| V2::from([0.0, s]),
-        |y1| y1[0],
-        0.0,
-        1.0,
+    let problem = ScalarProblem {
+        family: |_s| bratu(lambda),
+        init: |s| V2::from([0.0, s]),
+        residual: |y1: &V2| y1[0],
+        t0: 0.0,
+        t1: 1.0,
         bracket,
-        &Options::tol(1e-13, 1e-13),
-        &RootOptions::xtol(1e-14),
-    )
-    .unwrap()
+    };
+    let opts = ShootOptions {
+        root: RootOptions::xtol(1e-14),
+        ..ShootOptions::tol(1e-13, 1e-13)
+    };
+    shoot_scalar(&problem, &opts).unwrap()
 }
 
 #[test]
 fn bratu_both_branches() {
-    // references from the issue (closed form: y'(0) = theta tanh(theta/4),
+    // reference values (closed form: y'(0) = theta tanh(theta/4),
     // theta = sqrt(2 lambda) cosh(theta/4))
     for (lambda, lo, hi) in [
         (1.0, 0.549_352_728_775_270_8, 10.846_899_019_389_452),
@@ -73,19 +74,19 @@ fn bratu_both_branches() {
     }
     // same lower branch by vector Newton single shooting, both sensitivities
     for sens in [Sensitivity::Ind, Sensitivity::Variational] {
-        let r = shoot_newton(
-            Method::Dop853,
-            &bratu(1.0),
-            |s: &SVector<f64, 1>| V2::from([0.0, s[0]]),
-            |y1: &V2| SVector::<f64, 1>::from([y1[0]]),
-            0.0,
-            1.0,
-            SVector::<f64, 1>::from([1.0]),
-            &Options::tol(1e-13, 1e-13),
-            &NewtonOptions::default(),
-            sens,
-        )
-        .unwrap();
+        let problem = VectorProblem {
+            system: &bratu(1.0),
+            init: |s: &SVector<f64, 1>| V2::from([0.0, s[0]]),
+            residual: |y1: &V2| SVector::<f64, 1>::from([y1[0]]),
+            t0: 0.0,
+            t1: 1.0,
+            s0: SVector::<f64, 1>::from([1.0]),
+        };
+        let opts = ShootOptions {
+            sensitivity: sens,
+            ..ShootOptions::tol(1e-13, 1e-13)
+        };
+        let r = shoot_newton(&problem, &opts).unwrap();
         assert!((r.s[0] - 0.549_352_728_775_270_8).abs() < 1e-9, "{sens:?}");
         assert!(r.iterations <= 8);
     }
@@ -132,18 +133,55 @@ fn bratu_fold() {
         assert!(lambda_of(4.0 + ds) < lc, "lambda({}) >= lambda_c", 4.0 + ds);
     }
     // beyond the fold there is no solution: no sign change on the bracket of y'(0)
-    let r = shoot_scalar(
-        Method::Dop853,
-        |_s| bratu(3.6),
-        |s| V2::from([0.0, s]),
-        |y1| y1[0],
-        0.0,
-        1.0,
-        (0.0, 4.0),
-        &Options::tol(1e-12, 1e-12),
-        &RootOptions::default(),
-    );
+    let problem = ScalarProblem {
+        family: |_s| bratu(3.6),
+        init: |s| V2::from([0.0, s]),
+        residual: |y1: &V2| y1[0],
+        t0: 0.0,
+        t1: 1.0,
+        bracket: (0.0, 4.0),
+    };
+    let r = shoot_scalar(&problem, &ShootOptions::tol(1e-12, 1e-12));
     assert!(matches!(r, Err(Error::NoSignChange { .. })), "{r:?}");
+    // bad options and intervals are typed errors, reported before any shot
+    let bad_root = ShootOptions {
+        root: RootOptions {
+            max_iter: 0,
+            ..RootOptions::default()
+        },
+        ..ShootOptions::default()
+    };
+    assert!(matches!(
+        shoot_scalar(&problem, &bad_root),
+        Err(Error::InvalidOption {
+            name: "max_iter",
+            ..
+        })
+    ));
+    let bad_newton = ShootOptions {
+        newton: NewtonOptions {
+            min_damping: 0.0,
+            ..NewtonOptions::default()
+        },
+        ..ShootOptions::default()
+    };
+    assert!(matches!(
+        shoot_scalar(&problem, &bad_newton),
+        Err(Error::InvalidOption {
+            name: "NewtonOptions",
+            ..
+        })
+    ));
+    let bad_ode = ShootOptions::tol(-1.0, 1e-12);
+    assert!(matches!(
+        shoot_scalar(&problem, &bad_ode),
+        Err(Error::InvalidOption { .. })
+    ));
+    let empty = ScalarProblem { t1: 0.0, ..problem };
+    assert!(matches!(
+        shoot_scalar(&empty, &ShootOptions::default()),
+        Err(Error::InvalidInput(_))
+    ));
 }
 
 fn troesch(mu: f64) -> impl Fn(f64, &V2, &mut V2) {
@@ -156,19 +194,18 @@ fn troesch(mu: f64) -> impl Fn(f64, &V2, &mut V2) {
 #[test]
 fn troesch_multiple_shooting() {
     let mu = 5.0;
-    let opts = Options::tol(1e-12, 1e-12);
+    let opts = ShootOptions::tol(1e-12, 1e-12);
     // single shooting from y'(0) = 0.5 runs into the pole of the IVP
     let single = shoot_newton(
-        Method::Dop853,
-        &troesch(mu),
-        |s: &SVector<f64, 1>| V2::from([0.0, s[0]]),
-        |y1: &V2| SVector::<f64, 1>::from([y1[0] - 1.0]),
-        0.0,
-        1.0,
-        SVector::<f64, 1>::from([0.5]),
+        &VectorProblem {
+            system: &troesch(mu),
+            init: |s: &SVector<f64, 1>| V2::from([0.0, s[0]]),
+            residual: |y1: &V2| SVector::<f64, 1>::from([y1[0] - 1.0]),
+            t0: 0.0,
+            t1: 1.0,
+            s0: SVector::<f64, 1>::from([0.5]),
+        },
         &opts,
-        &NewtonOptions::default(),
-        Sensitivity::Ind,
     );
     assert!(single.is_err(), "{single:?}");
     // multiple shooting with a node profile converges from the same guesses:
@@ -181,20 +218,21 @@ fn troesch_multiple_shooting() {
         .collect();
     for s0 in [0.1, 0.5] {
         for sens in [Sensitivity::Ind, Sensitivity::Variational] {
-            let r = multiple_shooting(
-                Method::Dop853,
-                &troesch(mu),
-                &nodes,
-                |t| V2::from([t, s0]),
-                |ya: &V2, yb: &V2| V2::from([ya[0], yb[0] - 1.0]),
-                &opts,
-                &NewtonOptions {
+            let problem = MultiProblem {
+                system: &troesch(mu),
+                nodes: &nodes,
+                guess: |t| V2::from([t, s0]),
+                bc: |ya: &V2, yb: &V2| V2::from([ya[0], yb[0] - 1.0]),
+            };
+            let o = ShootOptions {
+                newton: NewtonOptions {
                     max_iter: 100,
                     ..NewtonOptions::default()
                 },
-                sens,
-            )
-            .unwrap();
+                sensitivity: sens,
+                ..opts.clone()
+            };
+            let r = multiple_shooting(&problem, &o).unwrap();
             assert!(
                 (r.states[0][1] - 0.045_750_461_406_3).abs() < 1e-9,
                 "s0 {s0} {sens:?}: {}",

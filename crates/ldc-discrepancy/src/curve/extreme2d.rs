@@ -23,7 +23,7 @@
 //! extended line. A box is a choice of one cell for each of the four
 //! parameters `(c1, r1, c2, r2)`.
 //!
-//! *Bounds.* `l` is monotone under inclusion of boxes (MATH.md section 2,
+//! *Bounds.* `l` is monotone under inclusion of boxes (docs/MATH.md section 2.5,
 //! the bracketing), so over all strips with `c2` in a range of cells and `r2`
 //! in another, `F <= scan(outer strip, h_min)` and
 //! `-F <= -scan(inner strip, h_max)`: a proven bound of a whole family of
@@ -35,7 +35,7 @@
 //! *Exact cells.* A surviving 4D cell (a `(c1, r1)` cell pair times a
 //! `(c2, r2)` cell pair) is solved exactly. By inclusion-exclusion
 //! `l = sum over corners of +-S(corner)` with `S(a, b) = l([0, a] x [0, b])`
-//! (MATH.md section 2: piecewise linear, kinks on the vertex lines and on the
+//! (docs/MATH.md section 2.6: piecewise linear, kinks on the vertex lines and on the
 //! segments). Inside a cell no vertex line passes, so a corner's `S` is affine
 //! except for the segments crossing the corner's 2D cell (each adds one
 //! oblique kink plane); `F = affine - w1 w2` on every piece of that

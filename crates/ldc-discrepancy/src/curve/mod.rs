@@ -1,4 +1,4 @@
-//! Star and extreme discrepancy of curves (paper eq. 8, MATH.md section 2):
+//! Star and extreme discrepancy of curves (paper eq. 8, docs/MATH.md sections 2.4-2.6):
 //! `D(C) = sup_R |l(R)/L - vol(R)|` over boxes `R = [0, r]` (star) or
 //! `R = [c, r]` (extreme), `l(R)` the length of the polyline inside `R`.
 //!
@@ -20,7 +20,7 @@
 //!   segments whose clipped length is linear there are folded into an
 //!   affine model (`F = affine - vol` is multilinear: its extremes are at
 //!   the cell's vertices, exactly), only the others ("kinked", bracketed by
-//!   monotonicity of `l`, the MATH.md section 2 bracketing) are passed down,
+//!   monotonicity of `l`, the docs/MATH.md section 2.5 bracketing) are passed down,
 //!   so the slack of a cell is the variation of a few segments, not of the
 //!   whole curve. Cells are refined in fixed-size batches evaluated in
 //!   parallel: the result does not depend on the thread count.

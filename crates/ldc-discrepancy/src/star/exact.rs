@@ -4,7 +4,7 @@
 //! The sup in paper eq. 1 is over anchored boxes. With `Gamma_k` the set of
 //! point coordinates on axis `k` (and `Gamma_k + {1}` for open boxes),
 //! `D* = max( max_{r in Gamma} (#[0,r]/n - vol r), max_{r in Gamma+1} (vol r - #[0,r)/n) )`
-//! (MATH.md section 2): the first term is the limit of open boxes shrinking
+//! (docs/MATH.md section 2.1): the first term is the limit of open boxes shrinking
 //! onto a closed one.
 
 use super::input::{counts, volume, Pts};

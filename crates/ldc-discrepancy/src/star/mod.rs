@@ -24,7 +24,7 @@
 //! The sup is over open boxes `[0, r)`; the excess of points is approached by
 //! open boxes shrinking onto closed ones, so the attaining box reported is
 //! either an open box (`vol - #/n` is the value) or a closed box
-//! (`#/n - vol` is the value), see MATH.md section 2.
+//! (`#/n - vol` is the value), see docs/MATH.md section 2.1.
 //!
 //! ```
 //! use ldc_discrepancy::star::{star_exact, BoxKind};

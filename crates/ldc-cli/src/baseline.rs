@@ -1,0 +1,198 @@
+//! `ldc baseline`: classical coverage paths to compare the low-discrepancy
+//! curves with (docs/MATH.md section 8), one `--pattern` each, in the
+//! curve contract of `ldc curve`: rows `s, p1, p2, x1, x2` at the path's
+//! vertices (`x` in map coordinates, `p` normalised to the domain's
+//! bounding box; on `--domain unit` both are the point of the unit
+//! square).
+//!
+//! * `boustrophedon`: free space cut into rectangles of free cells, each
+//!   swept by passes at most `2R` apart from wall to wall, the rectangles
+//!   visited nearest first and joined by shortest paths in free space
+//!   (docs/MATH.md section 9; every free point is within `R` of the path).
+//!   `--domain unit` is the unit square, a one-cell map.
+//!
+//! `--length L` keeps the first `L` of arc length (the last row
+//! interpolated on its segment); it may not exceed the plan's length.
+//! JSON output (`--format json`) adds the plan: `pattern`, `domain`,
+//! `radius`, `sweep`, `plan_length`, `join_length` (the part spent between
+//! rectangles), `rectangles`.
+
+use crate::args::{DomainArg, DomainArgs};
+use crate::curve::columns;
+use crate::floor::{load_map, map_json};
+use crate::output::{object, open_out, Format, RowWriter};
+use crate::CliError;
+use ldcurves::floor::{boustrophedon, CurvePoint, FloorMap, PlanError, PlanOptions, Sweep};
+use serde_json::json;
+use std::io::Write;
+use std::path::PathBuf;
+
+/// `--pattern` values.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum PatternArg {
+    /// Lawnmower passes `2R` apart over a rectangle decomposition of free space.
+    Boustrophedon,
+}
+
+impl PatternArg {
+    /// The name used on the command line and in the JSON output.
+    pub fn name(self) -> &'static str {
+        match self {
+            PatternArg::Boustrophedon => "boustrophedon",
+        }
+    }
+}
+
+/// `--sweep` values: the direction of the boustrophedon's passes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum SweepArg {
+    /// Rectangles by rows, each swept along its longer side (fewer turns).
+    Longest,
+    /// Passes along x.
+    Horizontal,
+    /// Passes along y.
+    Vertical,
+}
+
+impl SweepArg {
+    fn sweep(self) -> Sweep {
+        match self {
+            SweepArg::Longest => Sweep::Longest,
+            SweepArg::Horizontal => Sweep::Horizontal,
+            SweepArg::Vertical => Sweep::Vertical,
+        }
+    }
+
+    fn name(self) -> &'static str {
+        match self {
+            SweepArg::Longest => "longest",
+            SweepArg::Horizontal => "horizontal",
+            SweepArg::Vertical => "vertical",
+        }
+    }
+}
+
+/// Arguments of `ldc baseline`.
+#[derive(Debug, clap::Args)]
+pub struct BaselineArgs {
+    /// The coverage pattern.
+    #[arg(long, value_enum)]
+    pub pattern: PatternArg,
+    /// Where the path is planned.
+    #[command(flatten)]
+    pub domain: DomainArgs,
+    /// Sensor radius R (map units): every free point is within R of the path.
+    #[arg(long, value_name = "R")]
+    pub radius: Option<f64>,
+    /// Only the first L of arc length (default: the whole plan).
+    #[arg(long, value_name = "L")]
+    pub length: Option<f64>,
+    /// Direction of the boustrophedon's passes.
+    #[arg(long, value_enum, default_value = "longest")]
+    pub sweep: SweepArg,
+    /// Output format.
+    #[arg(long, value_enum, default_value = "csv")]
+    pub format: Format,
+    /// Write to this file instead of stdout.
+    #[arg(long, value_name = "FILE")]
+    pub out: Option<PathBuf>,
+}
+
+/// The domain as a map: a floor plan, or the unit square as one free cell.
+fn domain_map(d: &DomainArgs) -> Result<FloorMap, CliError> {
+    match &d.domain {
+        DomainArg::Grid(file) => load_map("--domain", file, d.cell),
+        DomainArg::Unit => {
+            if d.cell.size.is_some() {
+                return Err(CliError::usage(
+                    "--cell: the cell size belongs to a floor plan; use it with --domain grid:FILE",
+                ));
+            }
+            FloorMap::new([0.0, 0.0], 1.0, 1, 1, vec![true])
+                .map_err(|e| CliError::failure(format!("the unit square as a map: {e}")))
+        }
+    }
+}
+
+/// The points of a path up to arc length `length`, the last one
+/// interpolated on its segment.
+fn truncate(points: Vec<CurvePoint>, map: &FloorMap, length: f64) -> Vec<CurvePoint> {
+    let mut out = Vec::with_capacity(points.len());
+    for (k, &v) in points.iter().enumerate() {
+        if v.s <= length {
+            out.push(v);
+            continue;
+        }
+        if let Some(a) = k.checked_sub(1).map(|i| points[i]) {
+            let t = (length - a.s) / (v.s - a.s);
+            let x = [
+                a.x[0] + t * (v.x[0] - a.x[0]),
+                a.x[1] + t * (v.x[1] - a.x[1]),
+            ];
+            out.push(CurvePoint {
+                s: length,
+                p: map.normalise(x),
+                x,
+            });
+        }
+        break;
+    }
+    out
+}
+
+/// Run `ldc baseline`.
+pub fn run(args: BaselineArgs, stdout: &mut dyn Write) -> Result<(), CliError> {
+    let radius = args.radius.ok_or_else(|| {
+        CliError::usage(format!(
+            "--radius: the {} needs the sensor radius R (passes are at most 2R apart)",
+            args.pattern.name()
+        ))
+    })?;
+    if !(radius.is_finite() && radius > 0.0) {
+        return Err(CliError::usage(format!(
+            "--radius {radius}: the sensor radius must be a finite number > 0"
+        )));
+    }
+    let map = domain_map(&args.domain)?;
+    let plan = match args.pattern {
+        PatternArg::Boustrophedon => {
+            let o = PlanOptions {
+                radius,
+                sweep: args.sweep.sweep(),
+                ..PlanOptions::default()
+            };
+            boustrophedon(&map, &o).map_err(|e| match e {
+                PlanError::Budget { .. } => CliError::failure(format!("the plan: {e}")),
+                e => CliError::usage(format!("--radius {radius}: {e}")),
+            })?
+        }
+    };
+    let mut points: Vec<CurvePoint> = plan.curve_points(&map).collect();
+    if let Some(l) = args.length {
+        if !(l.is_finite() && l >= 0.0) || l > plan.length {
+            return Err(CliError::usage(format!(
+                "--length {l}: give a length from 0 to the plan's {} (or leave --length out for the whole plan)",
+                plan.length
+            )));
+        }
+        points = truncate(points, &map, l);
+    }
+    let meta = object([
+        ("pattern", json!(args.pattern.name())),
+        ("domain", json!(args.domain.domain.to_string())),
+        ("map", map_json(&map)),
+        ("radius", json!(radius)),
+        ("sweep", json!(args.sweep.name())),
+        ("plan_length", json!(plan.length)),
+        ("join_length", json!(plan.join_length)),
+        ("rectangles", json!(plan.cells.len())),
+        ("length", json!(args.length.unwrap_or(plan.length))),
+    ]);
+    let mut out = open_out(args.out.as_deref(), stdout)?;
+    let mut w = RowWriter::begin(&mut *out, args.format, &columns(2, 2), meta)?;
+    for v in &points {
+        w.row(&[v.s, v.p[0], v.p[1], v.x[0], v.x[1]])?;
+    }
+    w.finish()?;
+    Ok(())
+}

@@ -1,0 +1,183 @@
+//! `ldc curve`: samples at equal arc-length steps, or the exact polyline.
+//!
+//! CSV columns, in order: `s` (arc length from the start), `p1..pd` (the
+//! point in normalised parameters `[0,1]^d`), `x1..xm` (the point embedded;
+//! for the cube `m = d` and `x = p`). With `--polyline`, rows are the start,
+//! every wall event and the end; where a wrapping axis jumps, two rows with
+//! the same `s` (exit point, then re-entry point) mark a jump that no
+//! segment joins.
+//!
+//! Other spaces (`ldc spaces`): rows at equal steps of *Riemannian* arc
+//! length on the space, `p` the original normalised parameters (after the
+//! fair reparametrisation is undone), `x` the embedding; `--naive` skips the
+//! reparametrisation. The cube surface adds a `face` column after `x3` and
+//! its `p1, p2` are the point in that face's own coordinates.
+//!
+//! A floor plan (`--space grid:FILE`, see [`grid`]): the billiard in its
+//! free space, `x` in map coordinates and `p` normalised to the map's
+//! bounding box; `--polyline` gives the wall-to-wall segments.
+//!
+//! Everything (the space, the direction, the number of rows) is validated
+//! before the first row is written, so an error leaves stdout empty.
+
+mod cube;
+pub mod grid;
+mod space;
+
+use crate::args::{parse_space_arg, CellArg, DirectionArg, SpaceArg};
+use crate::output::Format;
+use crate::progress::Progress;
+use crate::CliError;
+use ldcurves::metric::Space;
+use std::io::Write;
+use std::path::PathBuf;
+
+/// Arguments of `ldc curve`.
+#[derive(Debug, clap::Args)]
+#[command(group(clap::ArgGroup::new("what").required(true).args(["step", "samples", "polyline"])))]
+pub struct CurveArgs {
+    /// The space, e.g. `cube:d=3` (see `ldc spaces`), or a floor plan
+    /// `grid:FILE` (a text grid, `.pgm` image or ROS map `.yaml`).
+    #[arg(long, default_value = "cube:d=2", value_parser = parse_space_arg)]
+    pub space: SpaceArg,
+    /// The cell size of a `grid:` map.
+    #[command(flatten)]
+    pub cell: CellArg,
+    /// Curve class in the cube: a (all axes wrap), b (axis 2 reflects), c (all reflect).
+    #[arg(long, value_enum, conflicts_with = "rules")]
+    pub class: Option<ClassArg>,
+    /// Boundary rule per axis, comma-separated: wrap or reflect (e.g. `wrap,reflect,wrap`).
+    #[arg(long)]
+    pub rules: Option<String>,
+    /// Direction, comma-separated, one non-zero component per dimension.
+    #[arg(long, conflicts_with = "direction", allow_hyphen_values = true)]
+    pub alpha: Option<String>,
+    /// Built-in direction family (default: golden).
+    #[arg(long, value_enum)]
+    pub direction: Option<DirectionArg>,
+    /// Start point in `[0,1]^d`, comma-separated (default: the origin); on a
+    /// `grid:` map in map coordinates (default: the centre of the free cell
+    /// nearest the lower-left corner).
+    #[arg(long, allow_hyphen_values = true)]
+    pub start: Option<String>,
+    /// Curve length (arc length).
+    #[arg(long)]
+    pub length: f64,
+    /// Rows at `s = 0, DS, 2 DS, ...` up to the length.
+    #[arg(long, value_name = "DS")]
+    pub step: Option<f64>,
+    /// N rows equally spaced in arc length, both ends included.
+    #[arg(long, value_name = "N")]
+    pub samples: Option<u64>,
+    /// The exact polyline: the start, every wall event, the end.
+    #[arg(long)]
+    pub polyline: bool,
+    /// No fairness reparametrisation (spaces other than the cube): the
+    /// cube curve drawn straight in the original parameters.
+    #[arg(long)]
+    pub naive: bool,
+    /// Output format.
+    #[arg(long, value_enum, default_value = "csv")]
+    pub format: Format,
+    /// Write to this file instead of stdout.
+    #[arg(long, value_name = "FILE")]
+    pub out: Option<PathBuf>,
+}
+
+/// `--class` values.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum ClassArg {
+    /// Every axis wraps.
+    A,
+    /// Axis 2 reflects, the others wrap.
+    B,
+    /// Every axis reflects.
+    C,
+}
+
+/// What rows to produce.
+#[derive(Clone, Copy, Debug)]
+pub enum Rows {
+    /// Equal arc-length steps.
+    Step(f64),
+    /// N equally spaced rows.
+    Samples(u64),
+    /// The exact polyline.
+    Polyline,
+}
+
+/// Most rows a sampled curve may have (the count is checked before any
+/// output is written).
+pub const MAX_ROWS: f64 = 1e12;
+
+impl CurveArgs {
+    /// The requested rows, validated.
+    pub fn rows(&self) -> Result<Rows, CliError> {
+        if !(self.length.is_finite() && self.length >= 0.0) {
+            return Err(CliError::usage(format!(
+                "--length: {} is not valid (a finite arc length >= 0)",
+                self.length
+            )));
+        }
+        if let Some(ds) = self.step {
+            if !(ds.is_finite() && ds > 0.0) {
+                return Err(CliError::usage(format!(
+                    "--step: {ds} is not valid (a finite arc-length step > 0)"
+                )));
+            }
+            if self.length / ds > MAX_ROWS {
+                return Err(CliError::usage(format!(
+                    "--step {ds} with --length {} gives more than {MAX_ROWS:e} rows (use a larger step or a shorter length)",
+                    self.length
+                )));
+            }
+            return Ok(Rows::Step(ds));
+        }
+        if let Some(n) = self.samples {
+            if n < 2 || n as f64 > MAX_ROWS {
+                return Err(CliError::usage(format!(
+                    "--samples: {n} is not valid (2 to {MAX_ROWS:e}: both ends are included)"
+                )));
+            }
+            return Ok(Rows::Samples(n));
+        }
+        Ok(Rows::Polyline)
+    }
+}
+
+/// Rows between two updates of the progress bar.
+const PROGRESS_EVERY: u64 = 1 << 16;
+
+/// Update `progress` now and then while writing row `k` at arc length `s`.
+#[inline]
+fn tick(progress: &Progress, k: u64, s: f64, length: f64) {
+    if k.is_multiple_of(PROGRESS_EVERY) {
+        progress.set_fraction(s / length);
+    }
+}
+
+/// Column names `s, p1..pd, x1..xm`.
+pub fn columns(d: usize, m: usize) -> Vec<String> {
+    let mut c = vec!["s".to_string()];
+    c.extend((1..=d).map(|i| format!("p{i}")));
+    c.extend((1..=m).map(|i| format!("x{i}")));
+    c
+}
+
+/// Run `ldc curve`.
+pub fn run(args: CurveArgs, show_progress: bool, out: &mut dyn Write) -> Result<(), CliError> {
+    let rows = args.rows()?;
+    if args.cell.size.is_some() && !matches!(args.space, SpaceArg::Grid(_)) {
+        return Err(CliError::usage(
+            "--cell: the cell size belongs to a floor plan; use it with --space grid:FILE",
+        ));
+    }
+    let progress = Progress::fraction(show_progress && args.length > 0.0, "writing the curve");
+    let r = match &args.space {
+        SpaceArg::Grid(file) => grid::run(&args, file, rows, &progress, out),
+        SpaceArg::Metric(Space::Cube { d }) => cube::run(&args, *d, rows, &progress, out),
+        SpaceArg::Metric(s) => space::run(&args, *s, rows, &progress, out),
+    };
+    progress.finish();
+    r
+}

@@ -1,0 +1,204 @@
+//! From the table read to the library call and its [`Report`]: points or a
+//! polyline, one function per family of measures.
+
+use super::report::{Report, Witness};
+use super::{DiscrepancyArgs, Form, Measure, StarMethodArg};
+use crate::input::Table;
+use crate::CliError;
+use ldcurves::core::{Meter, Par};
+use ldcurves::discrepancy::star::{star_discrepancy_set, StarMethod, StarOptions, StarReport};
+use ldcurves::discrepancy::{
+    curve_discrepancy, ergodic_points, ergodic_polyline, l2_discrepancy, CurveMeasure,
+    CurveOptions, DiscrepancyError, ErgodicParams, L2Kind, PointSet, Polyline,
+};
+use std::time::Duration;
+
+/// Default `--gap` of the star bounds on points.
+const STAR_GAP: f64 = 0.01;
+/// Default `--gap` of certified curve bounds.
+const CURVE_GAP: f64 = 1e-4;
+
+/// A library error as a command-line error, with the file position of the
+/// point or vertex it names.
+fn lib_err(t: &Table, e: DiscrepancyError) -> CliError {
+    match e {
+        DiscrepancyError::NonFinite { point, coord, .. }
+        | DiscrepancyError::OutsideCube { point, coord, .. } => {
+            CliError::usage(format!("{}: {e}", t.locate(point, coord)))
+        }
+        DiscrepancyError::Par(_) | DiscrepancyError::Internal(_) => {
+            CliError::failure(e.to_string())
+        }
+        _ => CliError::usage(format!("{}: {e}", t.source)),
+    }
+}
+
+/// The time left of the budget (the reading took the rest).
+fn remaining(meter: &Meter) -> Duration {
+    meter.remaining().unwrap_or(Duration::MAX)
+}
+
+/// The squared value in the form `--form` asks for: `(value, squared)`.
+fn form(args: &DiscrepancyArgs, squared: f64, scipy_squared: bool) -> (f64, bool) {
+    match args.form {
+        Form::Squared => (squared, true),
+        Form::Scipy if scipy_squared => (squared, true),
+        Form::Scipy | Form::Root => (squared.max(0.0).sqrt(), false),
+    }
+}
+
+/// Every measure of a point set.
+pub fn points(
+    args: &DiscrepancyArgs,
+    mut table: Table,
+    par: Par,
+    meter: &Meter,
+) -> Result<Report, CliError> {
+    // the coordinates move into the point set (no copy of a large input)
+    let data = std::mem::take(&mut table.data);
+    let t = &table;
+    let p = PointSet::new(data, t.d).map_err(|e| lib_err(t, e))?;
+    let (n, d) = (p.n(), p.d());
+    let l2 = |k: L2Kind| -> Result<Report, CliError> {
+        let v = l2_discrepancy(&p, k, par).map_err(|e| lib_err(t, e))?;
+        let (v, sq) = form(args, v.squared(), k.scipy_squared());
+        Ok(Report::exact(args.measure.name(), n, d, v, sq))
+    };
+    match args.measure {
+        Measure::L2Star => l2(L2Kind::L2Star),
+        Measure::Centered => l2(L2Kind::Centered),
+        Measure::WrapAround => l2(L2Kind::WrapAround),
+        Measure::Mixture => l2(L2Kind::Mixture),
+        Measure::Ergodic => {
+            let v = ergodic_points(&p, ErgodicParams { modes: args.modes }, par)
+                .map_err(|e| lib_err(t, e))?;
+            let (v, sq) = form(args, v, true);
+            Ok(Report::exact("ergodic", n, d, v, sq))
+        }
+        Measure::Star => star_points(args, t, &p, par, meter),
+        Measure::Extreme => Err(CliError::usage(
+            "--measure extreme is implemented for curves only; use --as polyline",
+        )),
+    }
+}
+
+fn star_points(
+    args: &DiscrepancyArgs,
+    t: &Table,
+    p: &PointSet,
+    par: Par,
+    meter: &Meter,
+) -> Result<Report, CliError> {
+    let method = match args.method {
+        StarMethodArg::Exact => StarMethod::Exact,
+        StarMethodArg::Bounds => StarMethod::Bounds,
+        StarMethodArg::Heuristic => StarMethod::Heuristic,
+        StarMethodArg::Auto => StarMethod::Auto,
+    };
+    let opts = StarOptions {
+        method,
+        gap: args.gap.unwrap_or(STAR_GAP),
+        budget: remaining(meter),
+        par,
+        seed: args.seed,
+    };
+    let (n, d) = (p.n(), p.d());
+    match star_discrepancy_set(p, &opts) {
+        Ok(r) => Ok(star_report(&r, (n, d))),
+        Err(DiscrepancyError::TimeBudgetExceeded { lower, .. }) => Ok(Report {
+            stopped: Some("time"),
+            method: Some(StarMethod::Exact.name()),
+            ..Report::bounds("star", (n, d), lower, Some(1.0), false)
+        }),
+        Err(e) => Err(lib_err(t, e)),
+    }
+}
+
+fn star_report(r: &StarReport, nd: (usize, usize)) -> Report {
+    let b = &r.attained;
+    Report {
+        method: Some(r.method.name()),
+        witness: Some(Witness {
+            corner: b.corner.clone(),
+            kind: b.kind.name(),
+            count: b.count,
+            volume: b.volume,
+            local: b.local,
+        }),
+        ..Report::bounds("star", nd, r.lower, r.upper, r.exact)
+    }
+}
+
+/// The polyline through the rows, jumps (equal `s`) left open.
+fn polyline_of(t: &Table) -> Result<Polyline, CliError> {
+    let d = t.d;
+    let mut c = Polyline::new(d).map_err(|e| lib_err(t, e))?;
+    for i in 1..t.n() {
+        if let Some(s) = &t.s {
+            if s[i].to_bits() == s[i - 1].to_bits() {
+                continue; // a jump
+            }
+        }
+        c.push(
+            &t.data[(i - 1) * d..i * d],
+            &t.data[i * d..(i + 1) * d],
+            i - 1,
+        )
+        .map_err(|e| lib_err(t, e))?;
+    }
+    c.check_nonempty().map_err(|e| {
+        CliError::usage(format!(
+            "{}: {e} ({} rows read; a polyline needs two distinct consecutive rows)",
+            t.source,
+            t.n()
+        ))
+    })?;
+    Ok(c)
+}
+
+/// Every measure of a polyline.
+pub fn polyline(
+    args: &DiscrepancyArgs,
+    t: &Table,
+    par: Par,
+    meter: &Meter,
+) -> Result<Report, CliError> {
+    let c = polyline_of(t)?;
+    let nd = (t.n(), t.d);
+    let with_segments = |r: Report| Report {
+        segments: Some(c.segments()),
+        ..r
+    };
+    let measure = match args.measure {
+        Measure::Star => CurveMeasure::Star,
+        Measure::Extreme => CurveMeasure::Extreme,
+        Measure::Ergodic => {
+            let v = ergodic_polyline(&c, ErgodicParams { modes: args.modes }, par)
+                .map_err(|e| lib_err(t, e))?;
+            let (v, sq) = form(args, v, true);
+            return Ok(with_segments(Report::exact("ergodic", nd.0, nd.1, v, sq)));
+        }
+        m => {
+            return Err(CliError::usage(format!(
+                "--measure {} is defined for point sets; use --as points (curves: star, extreme, ergodic)",
+                m.name()
+            )))
+        }
+    };
+    let opts = CurveOptions {
+        gap: args.gap.unwrap_or(CURVE_GAP),
+        par,
+        time_budget: Some(remaining(meter)),
+        ..CurveOptions::default()
+    };
+    let name = args.measure.name();
+    let r = match curve_discrepancy(&c, measure, opts) {
+        Ok(b) => Report::bounds(name, nd, b.lower, Some(b.upper), b.exact),
+        Err(DiscrepancyError::TimeBudgetBounds { lower, upper, .. }) => Report {
+            stopped: Some("time"),
+            ..Report::bounds(name, nd, lower, Some(upper), false)
+        },
+        Err(e) => return Err(lib_err(t, e)),
+    };
+    Ok(with_segments(r))
+}

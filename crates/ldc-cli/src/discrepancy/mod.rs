@@ -1,0 +1,195 @@
+//! `ldc discrepancy`: discrepancy of a point set or a polyline read from a
+//! file (the [`crate::input`] reader: CSV, TSV, whitespace or `.npy`, `-` for
+//! standard input).
+//!
+//! With `--as polyline`, consecutive rows are joined by segments, except
+//! where two consecutive rows have the same `s` (the `ldc curve --polyline`
+//! convention for a jump that no segment joins).
+//!
+//! Output (`--format json`): `{"measure", "n", "d", "value", "lower",
+//! "upper", "exact", "squared"}`; `n` is the number of data rows read (for
+//! a polyline, `segments` adds the number of segments); `lower == upper ==
+//! value` when exact; otherwise `value` is the midpoint of `[lower, upper]`
+//! (the lower bound where no upper bound is known: the heuristic).
+//!
+//! `--measure star` on points (the L-infinity star discrepancy, paper eq. 1)
+//! takes `--method exact|bounds|heuristic|auto` and adds `"method"` (the one
+//! that ran) and `"box"` (the attaining box: `corner`, `kind` open/closed,
+//! `count`, `volume`, `local`).
+//!
+//! `--domain grid:FILE` measures a path on a floor plan instead, relative
+//! to its free area (`--as polyline`, `--measure star|extreme`, the path in
+//! map coordinates; see [`domain`]).
+//!
+//! `--budget SECONDS` bounds the computation. Where bounds exist (star on
+//! points, star and extreme on polylines) an expired budget is not an
+//! error: the bounds reached are printed with `"exact": false` and
+//! `"stopped": "time"`, exit status 0, for points and polylines alike.
+
+mod dispatch;
+pub mod domain;
+mod report;
+
+use crate::args::{budget_arg, par_arg, DomainArg, DomainArgs};
+use crate::input::{read_table, HeaderArg};
+use crate::output::write_json;
+use crate::progress::Progress;
+use crate::CliError;
+use std::io::Write;
+use std::path::PathBuf;
+
+/// How to read the rows of the input.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum InputKind {
+    /// Each row is a point.
+    Points,
+    /// Rows are the vertices of a polyline.
+    Polyline,
+}
+
+/// Which discrepancy.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum Measure {
+    /// Star discrepancy (anchored boxes `[0, r]`).
+    Star,
+    /// Extreme discrepancy (any box), polylines.
+    Extreme,
+    /// Warnock's L2-star (points).
+    L2Star,
+    /// Centered L2 discrepancy (points).
+    Centered,
+    /// Wrap-around L2 discrepancy (points).
+    WrapAround,
+    /// Mixture L2 discrepancy (points).
+    Mixture,
+    /// Mathew-Mezic ergodic metric (points or polylines).
+    Ergodic,
+}
+
+impl Measure {
+    /// The name used on the command line and in the JSON output.
+    pub fn name(self) -> &'static str {
+        match self {
+            Measure::Star => "star",
+            Measure::Extreme => "extreme",
+            Measure::L2Star => "l2-star",
+            Measure::Centered => "centered",
+            Measure::WrapAround => "wrap-around",
+            Measure::Mixture => "mixture",
+            Measure::Ergodic => "ergodic",
+        }
+    }
+}
+
+/// Which form of an L2-type value to print.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum Form {
+    /// As `scipy.stats.qmc.discrepancy` returns it (CD, WD, MD squared; L2-star root); ergodic squared.
+    Scipy,
+    /// The square `D^2` (`Phi^2` for ergodic).
+    Squared,
+    /// The root `D` (`Phi` for ergodic).
+    Root,
+}
+
+/// Output format.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum Format {
+    /// One JSON object.
+    Json,
+}
+
+/// `--method` of `--measure star` on points.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum StarMethodArg {
+    /// Exact (DEM decomposition).
+    Exact,
+    /// Certified bracketing bounds to `--gap`.
+    Bounds,
+    /// Threshold-accepting lower bound.
+    Heuristic,
+    /// Exact when its estimated cost fits `--budget`, else bounds.
+    Auto,
+}
+
+/// Arguments of `ldc discrepancy`.
+#[derive(Debug, clap::Args)]
+pub struct DiscrepancyArgs {
+    /// Input file: CSV, TSV, whitespace-delimited text or `.npy`; `-` reads standard input.
+    #[arg(long)]
+    pub input: PathBuf,
+    /// Whether the first row of a text file is a header (auto: unless it is all numbers).
+    #[arg(long, value_enum, default_value = "auto")]
+    pub header: HeaderArg,
+    /// Read rows as points or as polyline vertices.
+    #[arg(long = "as", value_enum, default_value = "points")]
+    pub kind: InputKind,
+    /// The discrepancy to compute.
+    #[arg(long, value_enum)]
+    pub measure: Measure,
+    /// Requested gap `upper - lower` of certified bounds (star bounds on points, curves in d >= 3; 2D curves are exact).
+    #[arg(long)]
+    pub gap: Option<f64>,
+    /// Threads (1 = sequential; default: all cores).
+    #[arg(long)]
+    pub threads: Option<usize>,
+    /// Squared or root form of L2-type values and the ergodic metric.
+    #[arg(long, value_enum, default_value = "scipy")]
+    pub form: Form,
+    /// Modes per axis of the ergodic metric (`k_i in 0..modes`).
+    #[arg(long, default_value_t = 10)]
+    pub modes: usize,
+    /// Output format.
+    #[arg(long, value_enum, default_value = "json")]
+    pub format: Format,
+    /// Algorithm of `--measure star` on points.
+    #[arg(long, value_enum, default_value = "auto")]
+    pub method: StarMethodArg,
+    /// Time budget in seconds for the whole command, reading included
+    /// (default 60; `inf` for none). Star and extreme print the bounds
+    /// reached when it runs out (`"exact": false`, exit 0).
+    #[arg(long, default_value_t = 60.0)]
+    pub budget: f64,
+    /// Seed of the heuristic lower bound (`--measure star`).
+    #[arg(long, default_value_t = 0)]
+    pub seed: u64,
+    /// The domain: the unit cube, or a floor plan.
+    #[command(flatten)]
+    pub domain: DomainArgs,
+}
+
+/// Run `ldc discrepancy`.
+pub fn run(
+    args: DiscrepancyArgs,
+    show_progress: bool,
+    out: &mut dyn Write,
+) -> Result<(), CliError> {
+    if let Some(g) = args.gap {
+        if !(g > 0.0 && g.is_finite()) {
+            return Err(CliError::usage(format!(
+                "--gap {g}: must be a finite number > 0"
+            )));
+        }
+    }
+    let par = par_arg(args.threads)?;
+    let budget = budget_arg(args.budget)?;
+    if let DomainArg::Grid(file) = &args.domain.domain {
+        return domain::run(&args, file, par, &budget, show_progress, out);
+    }
+    if args.domain.cell.size.is_some() {
+        return Err(CliError::usage(
+            "--cell: the cell size belongs to a floor plan; use it with --domain grid:FILE",
+        ));
+    }
+    let meter = budget.start();
+    let progress = Progress::timer(show_progress, budget.time_limit(), args.measure.name());
+    let table = read_table(&args.input, args.header, &meter)?;
+    let report = match args.kind {
+        InputKind::Points => dispatch::points(&args, table, par, &meter)?,
+        InputKind::Polyline => dispatch::polyline(&args, &table, par, &meter)?,
+    };
+    progress.finish();
+    match args.format {
+        Format::Json => write_json(out, &report),
+    }
+}

@@ -1,0 +1,231 @@
+//! `ldc discrepancy` on point sets and polylines: values against the
+//! library and closed forms, errors with file positions, budgets.
+
+use crate::{field, run, temp};
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+
+/// `ldc discrepancy ARGS...`.
+fn disc(args: &[&str]) -> (i32, String, String) {
+    let mut all = vec!["discrepancy"];
+    all.extend_from_slice(args);
+    run(&all)
+}
+
+#[test]
+fn points_l2_and_ergodic() {
+    let f = temp("pts.csv", "label,x,y\na,0.5,0.5\n");
+    let (c, o, e) = disc(&["--input", &f, "--measure", "l2-star", "--form", "squared"]);
+    assert_eq!(c, 0, "{e}");
+    let v: f64 = field(&o, "value").parse().unwrap();
+    assert!((v - (1.0 / 9.0 - 0.5 * 0.5625 + 0.25)).abs() < 1e-15);
+    assert_eq!(field(&o, "squared"), "true");
+    assert_eq!(field(&o, "exact"), "true");
+    assert_eq!(field(&o, "d"), "2");
+    let (c, o, _) = disc(&["--input", &f, "--measure", "centered"]);
+    assert_eq!((c, field(&o, "squared")), (0, "true".to_string()));
+}
+
+#[test]
+fn polyline_with_jump_convention() {
+    // the diagonal in two pieces, then a jump (equal s) to a horizontal segment:
+    // s column present; p1, p2 used.
+    let f = temp(
+        "diag.csv",
+        "s,p1,p2\n0,0,0\n0.7,0.5,0.5\n1.4142135623730951,1,1\n",
+    );
+    let (c, o, e) = disc(&[
+        "--input",
+        &f,
+        "--as",
+        "polyline",
+        "--measure",
+        "star",
+        "--threads",
+        "2",
+    ]);
+    assert_eq!(c, 0, "{e}");
+    let v: f64 = field(&o, "value").parse().unwrap();
+    assert!((v - 0.25).abs() < 1e-15);
+    assert_eq!(
+        (field(&o, "n"), field(&o, "segments")),
+        ("3".into(), "2".into())
+    );
+    // a jump: rows 2 and 3 have equal s, so (1,1) -> (0, 0.3) is not joined
+    let g = temp("jump.csv", "s,p1,p2\n0,0,0\n1,1,1\n1,0,0.3\n2,1,0.3\n");
+    let (c, o, _) = disc(&["--input", &g, "--as", "polyline", "--measure", "ergodic"]);
+    assert_eq!(
+        (c, field(&o, "n"), field(&o, "segments")),
+        (0, "4".into(), "2".into())
+    );
+    let (c, o, _) = disc(&[
+        "--input",
+        &g,
+        "--as",
+        "polyline",
+        "--measure",
+        "extreme",
+        "--gap",
+        "0.01",
+    ]);
+    assert_eq!(c, 0);
+    let (lo, hi): (f64, f64) = (
+        field(&o, "lower").parse().unwrap(),
+        field(&o, "upper").parse().unwrap(),
+    );
+    // 2D curves: the extreme discrepancy is exact too
+    assert_eq!(field(&o, "exact"), "true");
+    assert!((hi - lo).abs() <= 0.0);
+    let want = ldcurves::discrepancy::curve_extreme_exact_2d(
+        &{
+            let mut p = ldcurves::discrepancy::Polyline::new(2).unwrap();
+            p.push(&[0.0, 0.0], &[1.0, 1.0], 0).unwrap();
+            p.push(&[0.0, 0.3], &[1.0, 0.3], 2).unwrap();
+            p
+        },
+        ldcurves::discrepancy::CurveOptions::default(),
+    )
+    .unwrap();
+    assert!((hi - want.upper).abs() < 1e-15, "{hi} vs {want:?}");
+}
+
+#[test]
+fn reads_ldc_curve_polyline_output() {
+    // class A wraps on both axes: the polyline output has jumps (equal s).
+    let dir = std::env::temp_dir().join(format!("ldc-disc-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let f = dir.join("curve.csv").display().to_string();
+    let args = [
+        "curve",
+        "--class",
+        "a",
+        "--length",
+        "10",
+        "--polyline",
+        "--out",
+        &f,
+    ];
+    let (c, _, e) = run(&args);
+    assert_eq!(c, 0, "{e}");
+    let (c, o, e) = disc(&["--input", &f, "--as", "polyline", "--measure", "star"]);
+    assert_eq!(c, 0, "{e}");
+    let v: f64 = field(&o, "value").parse().unwrap();
+    // the same curve built by the library (about 0.046 at L = 10, docs/MATH.md section 2.7)
+    let cc = ldcurves::cube::CubeCurve::<2>::class_a(ldcurves::cube::Direction::golden()).unwrap();
+    let mut p = ldcurves::discrepancy::Polyline::new(2).unwrap();
+    for (i, s) in cc.polyline(10.0).unwrap().enumerate() {
+        p.push(s.a.as_slice(), s.b.as_slice(), i).unwrap();
+    }
+    let want = ldcurves::discrepancy::curve_star_exact_2d(&p, ldcurves::core::Par::Seq).unwrap();
+    assert!((v - want).abs() < 1e-9, "{v} vs {want}");
+    assert!((v - 0.046).abs() < 0.002);
+}
+
+#[test]
+fn bad_input_names_file_line_column() {
+    let f = temp("bad.csv", "p1,p2\n0.1,0.2\n0.3,1.5\n");
+    let (c, o, e) = disc(&["--input", &f, "--measure", "mixture"]);
+    assert_eq!(c, 2);
+    assert!(o.is_empty());
+    assert!(e.contains("bad.csv:3:2") && e.contains("outside"), "{e}");
+    let f = temp("nan.csv", "p1,p2\nNaN,0.2\n");
+    let (c, _, e) = disc(&["--input", &f, "--measure", "mixture"]);
+    assert!(
+        c == 2 && e.contains("nan.csv:2:1") && e.contains("non-finite"),
+        "{e}"
+    );
+    let f = temp("ragged.csv", "p1,p2\n0.1,0.2\n0.3\n");
+    let (c, _, e) = disc(&["--input", &f, "--measure", "mixture"]);
+    assert!(c == 2 && e.contains("ragged.csv:3"), "{e}");
+    let f = temp("empty.csv", "");
+    let (c, _, e) = disc(&["--input", &f, "--measure", "mixture"]);
+    assert!(
+        c == 2 && e.contains("empty.csv") && e.contains("empty"),
+        "{e}"
+    );
+    let (c, o, e) = disc(&["--input", "/nonexistent/x.csv", "--measure", "mixture"]);
+    assert!(
+        c == 2 && o.is_empty() && e.contains("/nonexistent/x.csv"),
+        "{e}"
+    );
+}
+
+#[test]
+fn star_points_methods() {
+    // the single point (g, g): D* = g, attained by the open box [0,1) x [0,g)
+    let g = (5f64.sqrt() - 1.0) / 2.0;
+    let f = temp("star.csv", format!("p1,p2\n{g:?},{g:?}\n"));
+    let (c, o, e) = disc(&["--input", &f, "--measure", "star"]);
+    assert_eq!(c, 0, "{e}");
+    assert_eq!(field(&o, "method"), "exact");
+    assert_eq!(field(&o, "exact"), "true");
+    let v: f64 = field(&o, "value").parse().unwrap();
+    assert!((v - g).abs() < 1e-15);
+    assert_eq!(crate::json(&o)["box"]["kind"], "open");
+    let (c, o, e) = disc(&[
+        "--input",
+        &f,
+        "--measure",
+        "star",
+        "--method",
+        "bounds",
+        "--gap",
+        "0.01",
+    ]);
+    assert_eq!(c, 0, "{e}");
+    assert_eq!(field(&o, "method"), "bounds");
+    assert_eq!(field(&o, "exact"), "false");
+    let lo: f64 = field(&o, "lower").parse().unwrap();
+    let up: f64 = field(&o, "upper").parse().unwrap();
+    assert!(lo <= g && g <= up && up - lo <= 0.01);
+    let (c, o, _) = disc(&["--input", &f, "--measure", "star", "--method", "heuristic"]);
+    assert_eq!(c, 0);
+    assert_eq!(field(&o, "upper"), "null");
+    let (c, o, e) = disc(&["--input", &f, "--measure", "star", "--budget", "0"]);
+    assert!(c == 2 && o.is_empty() && e.contains("--budget"), "{e}");
+}
+
+#[test]
+fn polyline_time_budget() {
+    // a long 3D polyline (1200 seeded random vertices) to a tiny gap under a
+    // 1 ms budget: the bounds reached, not exact, exit 0, for both measures
+    let mut rng = ChaCha8Rng::seed_from_u64(12345);
+    let mut csv = String::from("p1,p2,p3\n");
+    for _ in 0..1200 {
+        let row: Vec<String> = (0..3).map(|_| format!("{:?}", rng.gen::<f64>())).collect();
+        csv.push_str(&row.join(","));
+        csv.push('\n');
+    }
+    let f = temp("long3d.csv", &csv);
+    for measure in ["star", "extreme"] {
+        let (c, o, e) = disc(&[
+            "--input",
+            &f,
+            "--as",
+            "polyline",
+            "--measure",
+            measure,
+            "--gap",
+            "1e-9",
+            "--budget",
+            "0.001",
+        ]);
+        assert_eq!(c, 0, "{measure}: {e}");
+        assert_eq!(field(&o, "exact"), "false");
+        assert_eq!(field(&o, "stopped"), "time");
+        let lo: f64 = field(&o, "lower").parse().unwrap();
+        let up: f64 = field(&o, "upper").parse().unwrap();
+        assert!((0.0..=1.0).contains(&lo) && lo <= up && up <= 1.0, "{o}");
+    }
+    let (c, o, e) = disc(&[
+        "--input",
+        &f,
+        "--as",
+        "polyline",
+        "--measure",
+        "star",
+        "--budget",
+        "0",
+    ]);
+    assert!(c == 2 && o.is_empty() && e.contains("--budget"), "{e}");
+}

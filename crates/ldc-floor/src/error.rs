@@ -1,0 +1,361 @@
+//! The typed errors of the crate, one enum per layer: maps, the billiard,
+//! measures on a map, coverage plans, the star-convex annulus.
+
+use std::fmt;
+use thiserror::Error;
+
+/// One connected component of free space (for [`MapError::Disconnected`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Component {
+    /// Number of free cells in the component.
+    pub cells: usize,
+    /// Column (from the left, 0-based) of one of its cells.
+    pub column: usize,
+    /// Row (from the bottom, 0-based) of the same cell.
+    pub row: usize,
+    /// Centre of that cell in map coordinates.
+    pub centre: [f64; 2],
+}
+
+impl fmt::Display for Component {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "{} cells, e.g. column {}, row {} (centre ({}, {}))",
+            self.cells, self.column, self.row, self.centre[0], self.centre[1]
+        )
+    }
+}
+
+/// How many components an error message lists (the error value holds all).
+const LISTED: usize = 8;
+
+fn list_components(c: &[Component]) -> String {
+    let mut s: Vec<String> = c.iter().take(LISTED).map(|c| c.to_string()).collect();
+    if c.len() > LISTED {
+        s.push(format!("and {} more", c.len() - LISTED));
+    }
+    s.join("; ")
+}
+
+/// What can go wrong reading or validating a floor map.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum MapError {
+    /// A file could not be read.
+    #[error("cannot read {path}: {message}")]
+    Io {
+        /// The path.
+        path: String,
+        /// The operating system's message.
+        message: String,
+    },
+    /// A text grid line has a different width from the first line.
+    #[error("text grid line {line} has {found} cells but line 1 has {expected}: every line must have the same width")]
+    Ragged {
+        /// 1-based line number.
+        line: usize,
+        /// Width of the first line.
+        expected: usize,
+        /// Width of this line.
+        found: usize,
+    },
+    /// A text grid holds a character other than `.` and `#`.
+    #[error("text grid line {line}, column {column}: unexpected character {found:?} (use '.' for a free cell and '#' for an occupied one)")]
+    Character {
+        /// 1-based line number.
+        line: usize,
+        /// 1-based column (in characters).
+        column: usize,
+        /// The character.
+        found: char,
+    },
+    /// The map has no cells at all.
+    #[error("the map is empty: at least one line (text) or one pixel (image) is needed")]
+    Empty,
+    /// The map is larger than the crate handles.
+    #[error("the map has {nx} x {ny} cells, more than the {max} cells supported")]
+    TooLarge {
+        /// Columns.
+        nx: usize,
+        /// Rows.
+        ny: usize,
+        /// Largest number of cells.
+        max: usize,
+    },
+    /// A numeric map parameter is out of range.
+    #[error("{name} = {value}: {valid}")]
+    Parameter {
+        /// The parameter.
+        name: &'static str,
+        /// The value given.
+        value: String,
+        /// What would be valid.
+        valid: &'static str,
+    },
+    /// The mask has the wrong number of values.
+    #[error("{nx} x {ny} cells need {} mask values, got {found}", nx * ny)]
+    MaskLength {
+        /// Columns.
+        nx: usize,
+        /// Rows.
+        ny: usize,
+        /// Values given.
+        found: usize,
+    },
+    /// No cell is free.
+    #[error("the map has no free cell: a billiard and a coverage plan need at least one")]
+    NoFreeCell,
+    /// Free space falls into several pieces.
+    #[error("free space is not connected through shared cell edges (cells touching only at a corner are not neighbours): {} components: {}; join them or mark the unwanted ones occupied", components.len(), list_components(components))]
+    Disconnected {
+        /// Every component, largest first.
+        components: Vec<Component>,
+    },
+    /// A malformed PGM file (header or ASCII raster).
+    #[error("PGM: {what}")]
+    Pgm {
+        /// What is wrong and what is expected.
+        what: String,
+    },
+    /// The PGM raster is shorter than its header says.
+    #[error(
+        "PGM raster: {width} x {height} pixels need {expected} values, the file holds {found}"
+    )]
+    PgmTruncated {
+        /// Image width.
+        width: usize,
+        /// Image height.
+        height: usize,
+        /// Values expected.
+        expected: usize,
+        /// Values found.
+        found: usize,
+    },
+    /// A PGM pixel exceeds the maximum value of the header.
+    #[error("PGM pixel {index} (row {row} from the top, column {column}) is {value}, above the maximum value {maxval} of the header")]
+    PgmValue {
+        /// 0-based pixel index in file order.
+        index: usize,
+        /// 0-based row from the top.
+        row: usize,
+        /// 0-based column.
+        column: usize,
+        /// The value.
+        value: u32,
+        /// The header's maximum value.
+        maxval: u32,
+    },
+    /// Data after the raster.
+    #[error("PGM: {extra} bytes after the raster; only single-image PGM files are read")]
+    PgmTrailing {
+        /// Number of extra bytes.
+        extra: usize,
+    },
+    /// A line of the map YAML could not be read.
+    #[error("map YAML line {line}: {what}")]
+    Yaml {
+        /// 1-based line number.
+        line: usize,
+        /// What is wrong and what is expected.
+        what: String,
+    },
+    /// A required YAML key is missing.
+    #[error("map YAML: the key `{key}` is missing (required: image, resolution, origin)")]
+    YamlMissing {
+        /// The key.
+        key: &'static str,
+    },
+    /// The map's origin is rotated.
+    #[error("map YAML line {line}: origin yaw {yaw} is not 0: rotated maps are not supported (rotate the image instead)")]
+    Yaw {
+        /// 1-based line number.
+        line: usize,
+        /// The yaw given.
+        yaw: f64,
+    },
+}
+
+/// What can go wrong setting up or running a billiard.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum BilliardError {
+    /// A direction component is not finite, or both are zero.
+    #[error("direction ({c}, {s}): both components must be finite and at least one non-zero")]
+    Direction {
+        /// x component.
+        c: f64,
+        /// y component.
+        s: f64,
+    },
+    /// The start point is not a finite point of the plane.
+    #[error("start ({x}, {y}): both coordinates must be finite")]
+    StartNotFinite {
+        /// x.
+        x: f64,
+        /// y.
+        y: f64,
+    },
+    /// The start point is outside free space or on a wall.
+    #[error("start ({x}, {y}) is {what}: start in the interior of free space (inside a free cell, or on an edge or corner shared only by free cells)")]
+    StartOutside {
+        /// x.
+        x: f64,
+        /// y.
+        y: f64,
+        /// `"outside the map"`, `"in an occupied cell"`, `"on a wall"`.
+        what: &'static str,
+    },
+    /// A length or step is not a finite positive number.
+    #[error("{name} = {value}: {valid}")]
+    Parameter {
+        /// The parameter.
+        name: &'static str,
+        /// The value.
+        value: f64,
+        /// What would be valid.
+        valid: &'static str,
+    },
+    /// Too many cells would be crossed.
+    #[error("the path would cross more than {max} cells; use a shorter length")]
+    TooLong {
+        /// Largest number of crossings.
+        max: u64,
+    },
+    /// The budget ran out.
+    #[error("budget exhausted ({stop}) after {crossings} cell crossings (arc length {reached} of {length})")]
+    Budget {
+        /// `time`, `work` or `cancelled`.
+        stop: &'static str,
+        /// Cell crossings done.
+        crossings: u64,
+        /// Arc length reached.
+        reached: f64,
+        /// Arc length requested.
+        length: f64,
+    },
+}
+
+/// What can go wrong measuring a path on a map.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum MeasureError {
+    /// Fewer than two vertices or zero total length.
+    #[error("the path has zero length: at least two distinct vertices are needed")]
+    ZeroLength,
+    /// A vertex is not finite.
+    #[error("path vertex {index} is ({x}, {y}): coordinates must be finite")]
+    NotFinite {
+        /// 0-based vertex.
+        index: usize,
+        /// x.
+        x: f64,
+        /// y.
+        y: f64,
+    },
+    /// A segment leaves free space.
+    #[error("path segment {index} (from vertex {index} to {}) leaves free space near ({x}, {y}): every segment must stay in the closed free region", index + 1)]
+    Outside {
+        /// 0-based segment.
+        index: usize,
+        /// x of a point outside.
+        x: f64,
+        /// y.
+        y: f64,
+    },
+    /// The exact computation would need too much memory.
+    #[error("{what}: {cells} cut cells, more than the {max} supported; use a shorter path")]
+    TooLarge {
+        /// Which computation.
+        what: &'static str,
+        /// Number of cells needed.
+        cells: usize,
+        /// Largest number.
+        max: usize,
+    },
+    /// A thread pool could not be built.
+    #[error("{0}")]
+    Par(String),
+}
+
+impl From<ldc_core::ParError> for MeasureError {
+    fn from(e: ldc_core::ParError) -> Self {
+        MeasureError::Par(e.to_string())
+    }
+}
+
+/// What can go wrong planning a coverage path.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum PlanError {
+    /// The sensor radius is not a finite positive number.
+    #[error("sensor radius {value}: a finite radius > 0 is needed")]
+    Radius {
+        /// The value.
+        value: f64,
+    },
+    /// The plan would have too many passes.
+    #[error("the plan needs {passes} passes, more than the {max} supported; use a larger radius")]
+    TooManyPasses {
+        /// Passes needed.
+        passes: u64,
+        /// Largest number.
+        max: u64,
+    },
+    /// The budget ran out.
+    #[error("budget exhausted ({stop}) after {cells} of {total} decomposition cells")]
+    Budget {
+        /// `time`, `work` or `cancelled`.
+        stop: &'static str,
+        /// Cells planned.
+        cells: usize,
+        /// Cells in the decomposition.
+        total: usize,
+    },
+}
+
+/// What can go wrong building the star-convex annulus.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum AnnulusError {
+    /// A coefficient is not finite.
+    #[error("{which} radius coefficient {index} is {value}: coefficients must be finite")]
+    NotFinite {
+        /// `"inner"` or `"outer"`.
+        which: &'static str,
+        /// Index in the order a0, a1, b1, a2, b2, ...
+        index: usize,
+        /// The value.
+        value: f64,
+    },
+    /// `R1 > 0` or `R1 < R2` fails somewhere.
+    #[error("{what} fails at th = {theta} (value {value}): the annulus needs 0 < R1(th) < R2(th) for every th")]
+    Radii {
+        /// The condition: `"R1(th) > 0"` or `"R2(th) - R1(th) > 0"`.
+        what: &'static str,
+        /// The angle where it fails.
+        theta: f64,
+        /// The value of the left side there.
+        value: f64,
+    },
+    /// The conditions hold on the check grid but could not be certified.
+    #[error("{what} holds on a grid of {points} angles, but its smallest value {margin} is below the bound {bound} of the variation between grid points: it cannot be certified (the radii come too close to the limit)")]
+    Uncertified {
+        /// Which condition.
+        what: &'static str,
+        /// Grid points used.
+        points: usize,
+        /// Smallest grid value.
+        margin: f64,
+        /// Variation bound between grid points.
+        bound: f64,
+    },
+    /// A map argument is outside the unit square.
+    #[error("{name} = {value}: {valid}")]
+    Parameter {
+        /// The argument.
+        name: &'static str,
+        /// The value.
+        value: f64,
+        /// What would be valid.
+        valid: &'static str,
+    },
+    /// The unit-square curve could not be built.
+    #[error(transparent)]
+    Cube(#[from] ldc_cube::CubeError),
+}

@@ -1,0 +1,68 @@
+//! # ldc-floor: billiards and coverage in floor plans
+//!
+//! Floor plans with obstacles (occupancy grids), the billiard that covers
+//! them uniformly, exact measures of how uniformly a path covers a plan,
+//! a boustrophedon baseline, and the time-fair curve on a star-convex
+//! annulus. The mathematics is in docs/MATH.md section 9 and, in detail,
+//! docs/floorplans.md.
+//!
+//! * [`map`]: [`FloorMap`], free and occupied square cells, read from text
+//!   grids, PGM images and ROS map_server YAML ([`FloorMap::load`]); free
+//!   space must be connected through cell edges.
+//! * [`billiard`]: [`Billiard`], unit speed, direction `(+-c, +-s)` (the
+//!   golden slope by default), exact reflections by a walk over the cells
+//!   on the unfolded square-tiled surface; the wall-to-wall polyline and
+//!   equal-arc-length samples as [`CurvePoint`]s `(s, p, x)`.
+//! * [`measure`]: per-cell length shares ([`cell_shares`]) and the exact
+//!   star and extreme discrepancy relative to free space
+//!   ([`domain_discrepancy`]), with the attaining box.
+//! * [`plan`]: a boustrophedon ([`boustrophedon`]) by rectangle
+//!   decomposition, covering every free point within the sensor radius.
+//! * [`annulus`]: [`StarAnnulus`], its area-preserving map and the
+//!   time-fair [`AnnulusCurve`].
+//!
+//! ```
+//! use ldc_floor::*;
+//! // A room with a pillar, from a text grid (first line = top row).
+//! let map = FloorMap::from_text("......\n..##..\n......\n", &TextOptions::default()).unwrap();
+//! // The billiard with the golden slope from the lower-left free cell.
+//! let b = Billiard::new(&map, &BilliardOptions::default()).unwrap();
+//! let path: Vec<[f64; 2]> = b.polyline(300.0).unwrap().map(|v| v.x).collect();
+//! // How fairly it shares its length among the 16 free cells ...
+//! let shares = cell_shares(&map, &path).unwrap();
+//! assert!(shares.worst_relative_error() < 0.5);
+//! // ... and its exact discrepancy relative to the room (boxes anchored at
+//! // the lower-left corner), with the box that attains it.
+//! let d = domain_discrepancy(&map, &path, CurveMeasure::Star, &DiscrepancyOptions::default())
+//!     .unwrap();
+//! assert!(d.bounds.exact && d.bounds.upper < 0.1);
+//! let f = local_discrepancy(&map, &path, &d.attained).unwrap();
+//! assert!((f.abs() - d.bounds.upper).abs() < 1e-12);
+//! // A boustrophedon for a sensor of radius 0.5 covers the room in one sweep.
+//! let plan = boustrophedon(&map, &PlanOptions { radius: 0.5, ..Default::default() }).unwrap();
+//! assert!(plan.length < 25.0);
+//! ```
+#![warn(missing_docs)]
+
+pub mod annulus;
+pub mod billiard;
+pub mod error;
+pub mod map;
+pub mod measure;
+pub mod plan;
+
+pub use annulus::{AnnulusCurve, AnnulusCurveOptions, Fourier, StarAnnulus};
+pub use billiard::{
+    Billiard, BilliardOptions, CurvePoint, PolylineIter, SampleIter, Trace, GOLDEN_SLOPE,
+    MAX_CROSSINGS,
+};
+pub use error::{AnnulusError, BilliardError, Component, MapError, MeasureError, PlanError};
+pub use map::{
+    office_map, FloorMap, Occupancy, OfficeOptions, PgmOptions, RosMap, TextOptions, ThresholdMode,
+    MAX_CELLS,
+};
+pub use measure::{
+    cell_shares, domain_discrepancy, local_discrepancy, segment_in_free, CellShare, CellShares,
+    CurveBounds, CurveMeasure, DiscrepancyOptions, DomainDiscrepancy, LocalBox, MAX_CUT_CELLS,
+};
+pub use plan::{boustrophedon, CellRect, Plan, PlanOptions, Sweep, MAX_PASSES};

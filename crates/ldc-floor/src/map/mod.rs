@@ -1,0 +1,247 @@
+//! Occupancy grids: the floor plans of docs/MATH.md section 9.
+//!
+//! A [`FloorMap`] is a grid of `nx x ny` square cells of side `h` (the
+//! *cell size*), each free or occupied. Map coordinates have x to the right
+//! and y up; cell `(i, j)` (column `i` from the left, row `j` from the
+//! bottom) is the square `[ox + i h, ox + (i+1) h] x [oy + j h, oy + (j+1) h]`
+//! with `(ox, oy)` the *origin*, the lower-left corner of the map. Free space
+//! `Omega` is the union of the closed free cells; it must be connected
+//! through shared edges (cells touching only at a corner are not
+//! neighbours), which every constructor checks.
+//!
+//! Readers: text grids ([`FloorMap::from_text`]), PGM images with or without
+//! a ROS map_server YAML ([`FloorMap::from_pgm`], [`FloorMap::from_ros_yaml`]),
+//! and [`FloorMap::load`], which picks the reader from the file name.
+
+mod components;
+mod office;
+mod pgm;
+mod ros;
+mod text;
+
+pub use office::{office_map, OfficeOptions};
+pub use pgm::{Occupancy, PgmOptions, ThresholdMode};
+pub use ros::RosMap;
+pub use text::TextOptions;
+
+use crate::error::MapError;
+use std::path::Path;
+
+/// Largest number of cells of a map (`2^28`, a 16384 x 16384 image).
+pub const MAX_CELLS: usize = 1 << 28;
+
+/// A floor plan: free and occupied square cells (module docs).
+#[derive(Clone, Debug, PartialEq)]
+pub struct FloorMap {
+    origin: [f64; 2],
+    cell: f64,
+    nx: usize,
+    ny: usize,
+    /// `free[j * nx + i]`, row 0 at the bottom.
+    free: Vec<bool>,
+    n_free: usize,
+}
+
+impl FloorMap {
+    /// A map from its free-cell mask, row-major from the bottom row
+    /// (`free[j * nx + i]`). Checks the sizes, that some cell is free and
+    /// that free space is connected.
+    ///
+    /// ```
+    /// use ldc_floor::FloorMap;
+    /// // Two rooms joined at a corner only: not connected.
+    /// let e = FloorMap::new([0.0, 0.0], 1.0, 2, 2, vec![true, false, false, true]);
+    /// assert!(e.unwrap_err().to_string().contains("2 components"));
+    /// let m = FloorMap::new([0.0, 0.0], 0.5, 2, 1, vec![true, true]).unwrap();
+    /// assert_eq!(m.free_cells(), 2);
+    /// assert_eq!(m.area(), 0.5);
+    /// ```
+    pub fn new(
+        origin: [f64; 2],
+        cell: f64,
+        nx: usize,
+        ny: usize,
+        free: Vec<bool>,
+    ) -> Result<Self, MapError> {
+        if !(cell.is_finite() && cell > 0.0) {
+            return Err(MapError::Parameter {
+                name: "cell size",
+                value: cell.to_string(),
+                valid: "a finite size > 0 is needed",
+            });
+        }
+        if !(origin[0].is_finite() && origin[1].is_finite()) {
+            return Err(MapError::Parameter {
+                name: "origin",
+                value: format!("({}, {})", origin[0], origin[1]),
+                valid: "finite coordinates are needed",
+            });
+        }
+        if nx == 0 || ny == 0 {
+            return Err(MapError::Empty);
+        }
+        if nx.checked_mul(ny).is_none_or(|n| n > MAX_CELLS) {
+            return Err(MapError::TooLarge {
+                nx,
+                ny,
+                max: MAX_CELLS,
+            });
+        }
+        if free.len() != nx * ny {
+            return Err(MapError::MaskLength {
+                nx,
+                ny,
+                found: free.len(),
+            });
+        }
+        let n_free = free.iter().filter(|&&f| f).count();
+        if n_free == 0 {
+            return Err(MapError::NoFreeCell);
+        }
+        let map = FloorMap {
+            origin,
+            cell,
+            nx,
+            ny,
+            free,
+            n_free,
+        };
+        let comps = components::components(&map);
+        if comps.len() > 1 {
+            return Err(MapError::Disconnected { components: comps });
+        }
+        Ok(map)
+    }
+
+    /// Read a map file, choosing the reader by the file name: `.yaml` or
+    /// `.yml` is a ROS map_server description (its `image` is a PGM file,
+    /// relative to the YAML's folder), `.pgm` an image with the ROS defaults
+    /// ([`PgmOptions::default`]), anything else a text grid with unit cells
+    /// ([`TextOptions::default`]).
+    pub fn load(path: &Path) -> Result<Self, MapError> {
+        let ext = path
+            .extension()
+            .and_then(|e| e.to_str())
+            .map(|e| e.to_ascii_lowercase());
+        match ext.as_deref() {
+            Some("yaml") | Some("yml") => {
+                let text = read_text(path)?;
+                let dir = path.parent().unwrap_or(Path::new("."));
+                FloorMap::from_ros_yaml(&text, dir)
+            }
+            Some("pgm") => FloorMap::from_pgm(&read_bytes(path)?, &PgmOptions::default()),
+            _ => FloorMap::from_text(&read_text(path)?, &TextOptions::default()),
+        }
+    }
+
+    /// Whether cell `(i, j)` is free (cells outside the map are not).
+    pub fn is_free(&self, i: usize, j: usize) -> bool {
+        i < self.nx && j < self.ny && self.free[j * self.nx + i]
+    }
+
+    /// [`FloorMap::is_free`] for signed indices (negative: outside).
+    pub fn is_free_at(&self, i: i64, j: i64) -> bool {
+        i >= 0 && j >= 0 && self.is_free(i as usize, j as usize)
+    }
+
+    /// `(nx, ny)`: columns and rows.
+    pub fn size(&self) -> (usize, usize) {
+        (self.nx, self.ny)
+    }
+
+    /// Cell side `h`.
+    pub fn cell(&self) -> f64 {
+        self.cell
+    }
+
+    /// Lower-left corner of the map.
+    pub fn origin(&self) -> [f64; 2] {
+        self.origin
+    }
+
+    /// Number of free cells.
+    pub fn free_cells(&self) -> usize {
+        self.n_free
+    }
+
+    /// Area of free space, `free cells * h^2`.
+    pub fn area(&self) -> f64 {
+        self.n_free as f64 * self.cell * self.cell
+    }
+
+    /// The free mask, row-major from the bottom row.
+    pub fn mask(&self) -> &[bool] {
+        &self.free
+    }
+
+    /// Bounding box `(lo, hi)` of the map.
+    pub fn bbox(&self) -> ([f64; 2], [f64; 2]) {
+        (self.origin, self.grid_point(self.nx as f64, self.ny as f64))
+    }
+
+    /// Map coordinates of the point `(u, v)` in cell units (`u = 0` is the
+    /// left edge of the map, `u = nx` the right edge).
+    pub fn grid_point(&self, u: f64, v: f64) -> [f64; 2] {
+        [
+            self.origin[0] + u * self.cell,
+            self.origin[1] + v * self.cell,
+        ]
+    }
+
+    /// Cell units `((x - ox)/h, (y - oy)/h)` of a map point.
+    pub fn to_cell_units(&self, p: [f64; 2]) -> [f64; 2] {
+        [
+            (p[0] - self.origin[0]) / self.cell,
+            (p[1] - self.origin[1]) / self.cell,
+        ]
+    }
+
+    /// Centre of cell `(i, j)` in map coordinates.
+    pub fn centre(&self, i: usize, j: usize) -> [f64; 2] {
+        self.grid_point(i as f64 + 0.5, j as f64 + 0.5)
+    }
+
+    /// `p` normalised to the bounding box: `(x - lo) / (hi - lo)` per axis.
+    pub fn normalise(&self, p: [f64; 2]) -> [f64; 2] {
+        [
+            (p[0] - self.origin[0]) / (self.nx as f64 * self.cell),
+            (p[1] - self.origin[1]) / (self.ny as f64 * self.cell),
+        ]
+    }
+
+    /// The free cell whose centre is nearest the lower-left corner of the
+    /// map (ties: the lower row, then the left column).
+    pub fn first_free_cell(&self) -> (usize, usize) {
+        let mut best = (u128::MAX, 0usize, 0usize);
+        for j in 0..self.ny {
+            for i in 0..self.nx {
+                if self.free[j * self.nx + i] {
+                    // squared distance of the centre in half-cells: (2i+1)^2 + (2j+1)^2
+                    let d = (2 * i as u128 + 1).pow(2) + (2 * j as u128 + 1).pow(2);
+                    if d < best.0 {
+                        best = (d, i, j);
+                    }
+                }
+            }
+        }
+        (best.1, best.2)
+    }
+}
+
+fn read_bytes(path: &Path) -> Result<Vec<u8>, MapError> {
+    std::fs::read(path).map_err(|e| MapError::Io {
+        path: path.display().to_string(),
+        message: e.to_string(),
+    })
+}
+
+fn read_text(path: &Path) -> Result<String, MapError> {
+    let b = read_bytes(path)?;
+    String::from_utf8(b).map_err(|e| MapError::Io {
+        path: path.display().to_string(),
+        message: format!("not UTF-8 text ({e})"),
+    })
+}
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,129 @@
+//! The input reader: random bytes, and random tables of awkward numbers.
+
+use crate::AWKWARD_NUMBERS;
+use ldc_cli::input::{read_bytes, HeaderArg};
+use ldcurves::core::Budget;
+use proptest::prelude::*;
+
+/// One input for the reader.
+#[derive(Clone, Debug)]
+pub struct ReaderCase {
+    /// The file's bytes.
+    pub bytes: Vec<u8>,
+    /// `--header`.
+    pub header: HeaderArg,
+}
+
+fn header_arg() -> impl Strategy<Value = HeaderArg> {
+    prop_oneof![
+        Just(HeaderArg::Auto),
+        Just(HeaderArg::Yes),
+        Just(HeaderArg::No)
+    ]
+}
+
+/// A table: rows of numbers (mostly well-formed, some awkward), a random
+/// delimiter, maybe a header, comments and blank lines.
+fn table_text() -> impl Strategy<Value = String> {
+    let value = prop_oneof![
+        8 => (0.0f64..=1.0).prop_map(|v| format!("{v:?}")),
+        2 => proptest::sample::select(AWKWARD_NUMBERS).prop_map(String::from),
+        1 => any::<f64>().prop_map(|v| format!("{v:e}")),
+    ];
+    let cols = 1usize..5;
+    (cols, 0usize..12, 0usize..4, any::<bool>(), any::<u8>()).prop_flat_map(
+        move |(d, n, delim, header, noise)| {
+            let row = proptest::collection::vec(value.clone(), d..=d + usize::from(noise % 7 == 0));
+            proptest::collection::vec(row, n..=n).prop_map(move |rows| {
+                let sep = [",", "\t", " ", " , "][delim];
+                let mut t = String::new();
+                if header {
+                    let names: Vec<String> = (1..=d).map(|k| format!("p{k}")).collect();
+                    t.push_str(&names.join(sep));
+                    t.push('\n');
+                }
+                for (i, r) in rows.iter().enumerate() {
+                    if noise % 5 == 1 && i == 1 {
+                        t.push_str("# a comment\n\n");
+                    }
+                    t.push_str(&r.join(sep));
+                    t.push('\n');
+                }
+                t
+            })
+        },
+    )
+}
+
+/// A well-formed table of numbers in `[0, 1]`, with or without a header.
+fn table_text_in_unit_cube() -> impl Strategy<Value = String> {
+    (1usize..4, 2usize..40, any::<bool>()).prop_flat_map(|(d, n, header)| {
+        proptest::collection::vec(proptest::collection::vec(0.0f64..=1.0, d..=d), n..=n).prop_map(
+            move |rows| {
+                let mut t = String::new();
+                if header {
+                    let names: Vec<String> = (1..=d).map(|k| format!("p{k}")).collect();
+                    t.push_str(&names.join(","));
+                    t.push('\n');
+                }
+                for r in rows {
+                    let r: Vec<String> = r.iter().map(|v| format!("{v:?}")).collect();
+                    t.push_str(&r.join(","));
+                    t.push('\n');
+                }
+                t
+            },
+        )
+    })
+}
+
+/// Random bytes, random text, or a random table.
+pub fn reader_case() -> impl Strategy<Value = ReaderCase> {
+    let bytes = prop_oneof![
+        1 => proptest::collection::vec(any::<u8>(), 0..200),
+        3 => table_text_in_unit_cube().prop_map(String::into_bytes),
+        1 => "[ -~\\n\\t]{0,200}".prop_map(String::into_bytes),
+        4 => table_text().prop_map(String::into_bytes),
+        1 => proptest::collection::vec(any::<u8>(), 0..120)
+            .prop_map(|mut b| { let mut v = b"\x93NUMPY\x01\x00".to_vec(); v.append(&mut b); v }),
+    ];
+    (bytes, header_arg()).prop_map(|(bytes, header)| ReaderCase { bytes, header })
+}
+
+/// Data lines of a text input: lines that are neither blank nor comments.
+fn data_lines(text: &str) -> usize {
+    text.lines()
+        .map(str::trim)
+        .filter(|l| !l.is_empty() && !l.starts_with('#'))
+        .count()
+}
+
+/// What must hold for every input: a table of finite values with a row per
+/// data line (less the header), or a usage error of one line.
+pub fn check_reader(bytes: &[u8], header: HeaderArg) -> Result<(), String> {
+    let meter = Budget::default().start();
+    match read_bytes(bytes.to_vec(), "fuzz.csv", header, &meter) {
+        Ok(t) => {
+            if t.d == 0 || t.data.len() % t.d != 0 || t.data.is_empty() {
+                return Err(format!("a table of {} values in d = {}", t.data.len(), t.d));
+            }
+            if let Some(v) = t.data.iter().find(|v| !v.is_finite()) {
+                return Err(format!("a non-finite value {v} was accepted"));
+            }
+            if !bytes.starts_with(b"\x93NUMPY") {
+                let text =
+                    std::str::from_utf8(bytes).map_err(|_| "non-UTF-8 accepted".to_string())?;
+                let lines = data_lines(text);
+                if t.n() != lines && t.n() + 1 != lines {
+                    return Err(format!("{} rows read from {lines} data lines", t.n()));
+                }
+            }
+            Ok(())
+        }
+        Err(e) if e.code == 2 && !e.message.is_empty() && !e.message.contains('\n') => Ok(()),
+        Err(e) => Err(format!(
+            "bad error: code {} message {:?}",
+            e.code, e.message
+        )),
+    }
+}

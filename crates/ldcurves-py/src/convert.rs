@@ -1,0 +1,54 @@
+//! From numpy arrays to the library's validated inputs, and errors to
+//! Python exceptions.
+
+use numpy::{PyReadonlyArray1, PyReadonlyArray2, PyUntypedArrayMethods};
+use pyo3::exceptions::PyValueError;
+use pyo3::prelude::*;
+
+/// A library error as `ValueError` with its message.
+pub fn value_error(e: impl std::fmt::Display) -> PyErr {
+    PyValueError::new_err(e.to_string())
+}
+
+/// The rows of an `n x d` float64 array, row-major (read in place when the
+/// array is C-contiguous; a Fortran-order or strided array is gathered row
+/// by row).
+pub fn rows(a: &PyReadonlyArray2<'_, f64>) -> PyResult<(Vec<f64>, usize)> {
+    let shape = a.shape();
+    let (n, d) = (shape[0], shape[1]);
+    if n == 0 || d == 0 {
+        return Err(PyValueError::new_err(format!(
+            "an array of shape ({n}, {d}): at least one point of at least one coordinate is needed"
+        )));
+    }
+    let data = match a.as_slice() {
+        Ok(s) if a.is_c_contiguous() => s.to_vec(),
+        _ => a.as_array().iter().copied().collect(),
+    };
+    Ok((data, d))
+}
+
+/// A 1-D float64 array as a vector.
+pub fn vector(a: &PyReadonlyArray1<'_, f64>) -> Vec<f64> {
+    a.as_array().iter().copied().collect()
+}
+
+/// `workers` as the library's thread choice (scipy's convention: `-1` means
+/// all cores).
+pub fn par(workers: i64) -> PyResult<ldcurves::core::Par> {
+    match workers {
+        -1 => Ok(ldcurves::core::Par::Auto),
+        n if n >= 1 && n <= 1024 => Ok(ldcurves::core::Par::threads_n(n as usize)),
+        n => Err(PyValueError::new_err(format!(
+            "workers = {n}: a number of threads from 1 to 1024, or -1 for all cores"
+        ))),
+    }
+}
+
+/// A time budget in seconds (`None`: no limit).
+pub fn budget(seconds: Option<f64>) -> PyResult<ldcurves::core::Budget> {
+    match seconds {
+        None => Ok(ldcurves::core::Budget::default()),
+        Some(s) => ldcurves::core::Budget::seconds(s).map_err(value_error),
+    }
+}

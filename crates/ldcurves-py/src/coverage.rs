@@ -1,0 +1,106 @@
+//! Coverage with a sensor footprint and the baseline patterns.
+
+use crate::convert::{budget, par, rows, value_error, vector};
+use crate::interrupt;
+use ldc_coverage::{
+    baseline as make_baseline, coverage as measure, BaselineOptions, CoverageOptions, Domain, Path,
+    Pattern,
+};
+use ldc_floor::FloorMap;
+use numpy::{IntoPyArray, PyArray1, PyArray2, PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2};
+use pyo3::exceptions::PyValueError;
+use pyo3::prelude::*;
+
+/// `"unit"` (the unit square) or `"grid:FILE"` (a floor plan: a text grid,
+/// a PGM image or a ROS map_server YAML).
+fn domain(spec: &str) -> PyResult<Domain> {
+    match spec.split_once(':') {
+        None if spec.eq_ignore_ascii_case("unit") => Ok(Domain::UnitSquare),
+        Some((kind, file)) if kind.eq_ignore_ascii_case("grid") => {
+            let map = FloorMap::load(std::path::Path::new(file)).map_err(value_error)?;
+            Ok(Domain::Floor(map))
+        }
+        _ => Err(PyValueError::new_err(format!(
+            "domain = {spec:?}: \"unit\" (the unit square) or \"grid:FILE\" (a floor plan)"
+        ))),
+    }
+}
+
+/// All coverage measures of a path `(s, points)`: the `ldc coverage` JSON
+/// report as a string (the Python layer decodes it).
+#[pyfunction]
+#[pyo3(signature = (s, points, radius, taus = None, length = None, modes = 10, domain_spec = "unit", time_budget = None, workers = 1))]
+#[allow(clippy::too_many_arguments)]
+fn coverage(
+    py: Python<'_>,
+    s: PyReadonlyArray1<'_, f64>,
+    points: PyReadonlyArray2<'_, f64>,
+    radius: f64,
+    taus: Option<Vec<f64>>,
+    length: Option<f64>,
+    modes: usize,
+    domain_spec: &str,
+    time_budget: Option<f64>,
+    workers: i64,
+) -> PyResult<String> {
+    let (xy, d) = rows(&points)?;
+    let path = Path::from_table(&vector(&s), &xy, d).map_err(value_error)?;
+    let dom = domain(domain_spec)?;
+    path.check_inside(&dom).map_err(value_error)?;
+    let opts = CoverageOptions {
+        radius,
+        taus: taus.unwrap_or_default(),
+        length,
+        modes,
+        par: par(workers)?,
+        ..CoverageOptions::default()
+    };
+    let b = budget(time_budget)?;
+    let report = interrupt::run(py, b, move |budget| {
+        measure(&path, &dom, &CoverageOptions { budget, ..opts })
+    })?
+    .map_err(value_error)?;
+    serde_json::to_string(&report).map_err(value_error)
+}
+
+/// A baseline pattern's path: `(s, points)`.
+#[pyfunction]
+#[pyo3(signature = (pattern, radius, length = f64::INFINITY, seed = 0, domain_spec = "unit"))]
+fn baseline<'py>(
+    py: Python<'py>,
+    pattern: &str,
+    radius: f64,
+    length: f64,
+    seed: u64,
+    domain_spec: &str,
+) -> PyResult<(Bound<'py, PyArray1<f64>>, Bound<'py, PyArray2<f64>>)> {
+    let p = Pattern::parse(pattern).ok_or_else(|| {
+        let names: Vec<&str> = Pattern::ALL.iter().map(|p| p.name()).collect();
+        PyValueError::new_err(format!(
+            "pattern = {pattern:?}: one of {}",
+            names.join(", ")
+        ))
+    })?;
+    let dom = domain(domain_spec)?;
+    let opts = BaselineOptions {
+        radius,
+        length,
+        seed,
+        ..BaselineOptions::default()
+    };
+    let path = interrupt::run(py, ldcurves::core::Budget::default(), move |budget| {
+        make_baseline(p, &BaselineOptions { budget, ..opts }, &dom)
+    })?
+    .map_err(value_error)?;
+    let n = path.rows();
+    let flat: Vec<f64> = path.points().iter().flatten().copied().collect();
+    let pts = PyArray1::from_vec(py, flat).reshape([n, 2])?;
+    Ok((path.s().to_vec().into_pyarray(py), pts))
+}
+
+/// Register the functions.
+pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(coverage, m)?)?;
+    m.add_function(wrap_pyfunction!(baseline, m)?)?;
+    Ok(())
+}

@@ -1,0 +1,56 @@
+//! Running a kernel without the GIL, interruptible by Ctrl-C.
+
+use ldcurves::core::Budget;
+use pyo3::exceptions::PyRuntimeError;
+use pyo3::prelude::*;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::{mpsc, Arc};
+use std::time::Duration;
+
+/// How often the calling thread checks for signals while a kernel runs.
+const POLL: Duration = Duration::from_millis(100);
+
+/// Run `kernel` on a worker thread with the GIL released; the calling
+/// thread waits and checks for signals every [`POLL`]. On a signal (Ctrl-C:
+/// `KeyboardInterrupt`) the budget's cancellation flag is raised, the kernel
+/// stops at its next check, and the signal's exception is returned.
+pub fn run<T, F>(py: Python<'_>, budget: Budget, kernel: F) -> PyResult<T>
+where
+    T: Send + 'static,
+    F: FnOnce(Budget) -> T + Send + 'static,
+{
+    let cancel = Arc::new(AtomicBool::new(false));
+    let budget = budget.with_cancel(cancel.clone());
+    let (tx, mut rx) = mpsc::channel();
+    let worker = std::thread::spawn(move || {
+        let r = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| kernel(budget)));
+        let _ = tx.send(r);
+    });
+    loop {
+        let (got, back) = py.detach(move || (rx.recv_timeout(POLL), rx));
+        rx = back;
+        match got {
+            Ok(Ok(v)) => {
+                let _ = worker.join();
+                return Ok(v);
+            }
+            Ok(Err(_)) | Err(mpsc::RecvTimeoutError::Disconnected) => {
+                let _ = worker.join();
+                return Err(PyRuntimeError::new_err(
+                    "internal error: a kernel panicked (a bug: please report it)",
+                ));
+            }
+            Err(mpsc::RecvTimeoutError::Timeout) => {
+                if let Err(e) = py.check_signals() {
+                    cancel.store(true, Ordering::Relaxed);
+                    // the kernel stops at its next budget check
+                    let _ = py.detach(move || {
+                        let _ = rx.recv();
+                        worker.join()
+                    });
+                    return Err(e);
+                }
+            }
+        }
+    }
+}

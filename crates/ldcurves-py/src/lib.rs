@@ -1,0 +1,29 @@
+//! Python bindings of ldcurves: the compiled module `ldcurves._ldcurves`,
+//! wrapped by the pure-Python package in `python/ldcurves` (type hints,
+//! docstrings, scipy-style signatures).
+//!
+//! Every long kernel runs with the GIL released on a worker thread while
+//! the calling thread checks for signals ([`interrupt::run`]): Ctrl-C raises
+//! `KeyboardInterrupt` within a fraction of a second and cancels the kernel
+//! through its budget. Errors of the library are `ValueError`s carrying the
+//! library's message (what was wrong and what would be valid).
+
+mod convert;
+mod coverage;
+mod curve;
+mod discrepancy;
+mod interrupt;
+mod spaces;
+
+use pyo3::prelude::*;
+
+/// The compiled part of the `ldcurves` package.
+#[pymodule]
+fn _ldcurves(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    m.add_class::<curve::CubeCurve>()?;
+    discrepancy::register(m)?;
+    spaces::register(m)?;
+    coverage::register(m)?;
+    Ok(())
+}
