@@ -37,6 +37,7 @@ pub mod curve;
 pub mod ergodic;
 mod error;
 pub mod l2;
+pub mod l2_update;
 mod order;
 mod points;
 mod polyline;
