@@ -20,11 +20,19 @@ with a message saying what was wrong and what would be valid.
 
 from ._api import (
     BASELINES,
+    Bounds,
     CubeCurve,
+    StarBox,
     baseline,
     coverage,
+    curve_discrepancy,
     discrepancy,
+    ergodic_metric,
+    fair_curve,
+    fairness,
     spaces,
+    star_discrepancy,
+    update_discrepancy,
 )
 from ._qmc import CurveSequence
 
@@ -34,10 +42,18 @@ __version__ = _ldcurves.__version__
 
 __all__ = [
     "BASELINES",
+    "Bounds",
     "CubeCurve",
     "CurveSequence",
+    "StarBox",
     "baseline",
     "coverage",
+    "curve_discrepancy",
     "discrepancy",
+    "ergodic_metric",
+    "fair_curve",
+    "fairness",
     "spaces",
+    "star_discrepancy",
+    "update_discrepancy",
 ]

@@ -4,6 +4,7 @@ and docstrings."""
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from typing import List, Optional, Sequence, Tuple, Union
 
 import numpy as np
@@ -39,9 +40,123 @@ def discrepancy(sample: ArrayLike, *, iterative: bool = False, method: str = "CD
     ``iterative=True`` computes the value as if the sample had ``n + 1``
     points, the starting value of :func:`update_discrepancy`.
     """
-    if iterative:
-        raise ValueError("iterative=True needs update support, not available in this build")
-    return _ldcurves.discrepancy(_points(sample), method, int(workers))
+    return _ldcurves.discrepancy(_points(sample), method, int(workers), bool(iterative))
+
+
+def update_discrepancy(x_new: ArrayLike, sample: ArrayLike, initial_disc: float, *, method: str = "CD") -> float:
+    """The discrepancy of ``sample`` plus the point ``x_new`` in ``O(n d)``,
+    as ``scipy.stats.qmc.update_discrepancy`` (which has ``"CD"`` only), for
+    every method of :func:`discrepancy`.
+
+    ``initial_disc`` is ``discrepancy(sample, iterative=True, method=method)``
+    (in scipy's form: L2-star as its root); the result equals
+    ``discrepancy(np.vstack([sample, x_new]), method=method)``.
+    """
+    return _ldcurves.update_discrepancy(_vector(x_new, "x_new"), _points(sample), float(initial_disc), method)
+
+
+@dataclass(frozen=True)
+class StarBox:
+    """An anchored box ``[0, corner)`` (``kind="open"``: its local
+    discrepancy is ``volume - count/n``) or ``[0, corner]`` (``"closed"``:
+    ``count/n - volume``)."""
+
+    corner: np.ndarray
+    kind: str
+    count: int
+    volume: float
+    local: float
+
+
+@dataclass(frozen=True)
+class Bounds:
+    """A discrepancy value or certified bounds on it: ``lower <= D <=
+    upper``; ``exact`` when they are the value itself (``lower == upper``).
+    ``box`` attains ``lower`` (point sets; ``None`` for curves and when an
+    exact run stopped at its budget); ``method`` is what ran."""
+
+    lower: float
+    upper: Optional[float]
+    exact: bool
+    box: Optional[StarBox] = None
+    method: Optional[str] = None
+
+    @property
+    def value(self) -> float:
+        """The best value known: exact, or the certified lower bound."""
+        return self.lower
+
+
+def star_discrepancy(
+    sample: ArrayLike,
+    *,
+    method: str = "auto",
+    gap: Optional[float] = None,
+    time_budget: Optional[float] = None,
+    workers: Optional[int] = None,
+    seed: int = 0,
+) -> Bounds:
+    """The L-infinity star discrepancy of a point set (paper eq. 1),
+    ``sup_r |#(P in [0, r)) / n - vol [0, r)|``.
+
+    ``method``: ``"exact"`` (closed form in 1D, Dobkin-Eppstein-Mitchell in
+    any ``d``), ``"bounds"`` (certified ``[lower, upper]`` with ``upper -
+    lower <= gap``, default 0.01), ``"heuristic"`` (a lower bound by
+    threshold accepting, ``upper=None``, seeded) or ``"auto"`` (exact when
+    its estimated cost fits ``time_budget``, else bounds). ``time_budget``
+    in seconds (``None``: no limit); when it expires the bounds reached are
+    returned with ``exact=False``. ``workers`` (``None``: all cores) never
+    changes an exact value.
+    """
+    method_ran, exact, lower, upper, bx = _ldcurves.star_discrepancy(
+        _points(sample),
+        str(method),
+        None if gap is None else float(gap),
+        None if time_budget is None else float(time_budget),
+        None if workers is None else int(workers),
+        int(seed),
+    )
+    box = None if bx is None else StarBox(np.array(bx[0]), bx[1], int(bx[2]), bx[3], bx[4])
+    return Bounds(lower, upper, exact, box, method_ran)
+
+
+def curve_discrepancy(
+    s: ArrayLike,
+    points: ArrayLike,
+    *,
+    measure: str = "star",
+    gap: float = 1e-4,
+    time_budget: Optional[float] = None,
+    workers: Optional[int] = None,
+) -> Bounds:
+    """Star (``"star"``, boxes ``[0, r]``) or extreme (``"extreme"``, any
+    axis-parallel box) discrepancy of a curve (paper eq. 8): the largest
+    difference between the share of the curve's length in a box and the
+    box's volume.
+
+    The curve is ``(s, points)`` in the curve contract of
+    :meth:`CubeCurve.polyline`: consecutive rows are joined by a segment, a
+    repeated ``s`` is a jump. Exact in 2D, certified to ``gap`` otherwise;
+    an expired ``time_budget`` (seconds) returns the bounds reached with
+    ``exact=False``.
+    """
+    exact, lower, upper = _ldcurves.curve_discrepancy(
+        _vector(s, "s"),
+        _points(points, "points"),
+        str(measure),
+        float(gap),
+        None if time_budget is None else float(time_budget),
+        None if workers is None else int(workers),
+    )
+    return Bounds(lower, upper, exact)
+
+
+def ergodic_metric(points: ArrayLike, *, polyline: bool = False, modes: int = 10, workers: int = 1) -> float:
+    """The ergodic metric ``Phi^2`` of Mathew and Mezic with the paper's
+    weights (``k_i in 0..modes`` per axis) of the rows of ``points`` as a
+    point set, or (``polyline=True``) of the polyline through them, exact
+    per segment."""
+    return _ldcurves.ergodic_metric(_points(points, "points"), bool(polyline), int(modes), int(workers))
 
 
 class CubeCurve:
@@ -126,6 +241,55 @@ def spaces() -> List[dict]:
     """The built-in spaces: name, dimension, parameters with their defaults,
     parametrisation, embedding and boundary rules."""
     return list(_ldcurves.spaces())
+
+
+def fairness(space: str, alpha: Optional[ArrayLike] = None, **options) -> dict:
+    """The fairness report of a space, as ``ldc fairness --format json``
+    (the same keys and values): ``space``, ``alpha``, ``axis``, ``q`` (Q of
+    the paper's eq. 27 after reparametrisation), ``q_min``, ``w_qmin``,
+    ``max_feasible_ratio``, ``sheared``, ``residual``, ``naive_q_ratio``,
+    ``naive_q_min``, ``naive_q_max`` and ``h`` (``[w, h(w)]`` rows).
+
+    ``space`` is a spec of :func:`spaces`, e.g. ``"torus:a=2,b=1"``;
+    ``alpha`` the direction (default: the space's). Options: ``grid``
+    (intervals of the ``h`` table, default 100).
+    """
+    import json
+
+    grid = options.pop("grid", 100)
+    if options:
+        raise ValueError(f"unknown option(s) {sorted(options)}: the only option is grid")
+    a = None if alpha is None else [float(v) for v in _vector(alpha, "alpha")]
+    return json.loads(_ldcurves.fairness(str(space), a, int(grid)))
+
+
+FAIRNESS = ("length", "naive")
+
+
+def fair_curve(
+    space: str,
+    *,
+    length: float,
+    step: float,
+    fairness: str = "length",
+    alpha: Optional[ArrayLike] = None,
+    embedded: bool = False,
+) -> Tuple[np.ndarray, np.ndarray]:
+    """The low-discrepancy curve of ``space`` at Riemannian arc lengths
+    ``s = 0, step, 2 step, ...`` up to ``length``: ``(s, points)``.
+
+    ``fairness="length"`` reparametrises it so that its length in any region
+    is proportional to the region's volume (docs/MATH.md section 3);
+    ``"naive"`` is the straight line in the parameters. ``points`` are the
+    normalised coordinates in ``[0, 1]^d``, or with ``embedded=True`` the
+    embedding (e.g. the torus in 3D). ``cube-surface`` is rolled, not
+    reparametrised (its faces are flat).
+    """
+    if fairness not in FAIRNESS:
+        raise ValueError(f"fairness = {fairness!r}: one of {', '.join(map(repr, FAIRNESS))}")
+    a = None if alpha is None else [float(v) for v in _vector(alpha, "alpha")]
+    s, u, x = _ldcurves.fair_curve(str(space), float(length), float(step), a, fairness == "naive")
+    return (s, x if embedded else u)
 
 
 def _domain(domain: str) -> str:

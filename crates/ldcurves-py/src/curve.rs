@@ -55,7 +55,7 @@ fn direction_of(d: usize, name: Option<&str>, values: Option<Vec<f64>>) -> PyRes
 }
 
 /// `(s, points)` arrays from rows collected by a walk.
-fn arrays<'py>(
+pub(crate) fn arrays<'py>(
     py: Python<'py>,
     s: Vec<f64>,
     x: Vec<f64>,

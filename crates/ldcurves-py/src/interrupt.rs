@@ -9,6 +9,8 @@ use std::time::Duration;
 
 /// How often the calling thread checks for signals while a kernel runs.
 const POLL: Duration = Duration::from_millis(100);
+/// How long an interrupted kernel may take to stop before it is detached.
+const GRACE: Duration = Duration::from_millis(500);
 
 /// Run `kernel` on a worker thread with the GIL released; the calling
 /// thread waits and checks for signals every [`POLL`]. On a signal (Ctrl-C:
@@ -43,10 +45,15 @@ where
             Err(mpsc::RecvTimeoutError::Timeout) => {
                 if let Err(e) = py.check_signals() {
                     cancel.store(true, Ordering::Relaxed);
-                    // the kernel stops at its next budget check
+                    // A kernel that takes the budget stops at its next check;
+                    // one bounded by a wall-clock duration only (the star and
+                    // curve discrepancies) is left to finish on its detached
+                    // thread, its result dropped: the caller gets the
+                    // exception within a second either way.
                     let _ = py.detach(move || {
-                        let _ = rx.recv();
-                        worker.join()
+                        if rx.recv_timeout(GRACE).is_ok() {
+                            let _ = worker.join();
+                        }
                     });
                     return Err(e);
                 }

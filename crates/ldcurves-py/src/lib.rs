@@ -11,9 +11,12 @@
 mod convert;
 mod coverage;
 mod curve;
+mod curve_measures;
 mod discrepancy;
+mod fairness;
 mod interrupt;
 mod spaces;
+mod star;
 
 use pyo3::prelude::*;
 
@@ -23,7 +26,10 @@ fn _ldcurves(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add_class::<curve::CubeCurve>()?;
     discrepancy::register(m)?;
+    star::register(m)?;
+    curve_measures::register(m)?;
     spaces::register(m)?;
+    fairness::register(m)?;
     coverage::register(m)?;
     Ok(())
 }

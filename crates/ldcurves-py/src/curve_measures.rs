@@ -1,0 +1,121 @@
+//! Measures of curves given as `(s, points)` in the curve CSV contract:
+//! consecutive rows are joined by a segment, a repeated `s` is a jump.
+
+use crate::convert::{par, rows, value_error, vector};
+use crate::interrupt;
+use crate::star::duration;
+use ldcurves::core::{Budget, Par};
+use ldcurves::discrepancy::{
+    curve_discrepancy as curve_disc, ergodic_points, ergodic_polyline, CurveMeasure, CurveOptions,
+    DiscrepancyError, ErgodicParams, PointSet, Polyline,
+};
+use numpy::{PyReadonlyArray1, PyReadonlyArray2};
+use pyo3::exceptions::PyValueError;
+use pyo3::prelude::*;
+
+/// The polyline through the rows of `data` (`d` per row), jumps (equal
+/// `s`) left open; `s` must have one finite, non-decreasing value per row.
+fn polyline_of(s: &[f64], data: &[f64], d: usize) -> PyResult<Polyline> {
+    let n = data.len() / d;
+    if s.len() != n {
+        return Err(PyValueError::new_err(format!(
+            "s has {} values and points {n} rows: one arc length per row is needed",
+            s.len()
+        )));
+    }
+    if let Some(i) = (0..n).find(|&i| !s[i].is_finite() || (i > 0 && s[i] < s[i - 1])) {
+        return Err(PyValueError::new_err(format!(
+            "s[{i}] = {}: arc lengths must be finite and non-decreasing (a repeated value is a jump)",
+            s[i]
+        )));
+    }
+    let mut c = Polyline::new(d).map_err(value_error)?;
+    for i in 1..n {
+        if s[i].to_bits() == s[i - 1].to_bits() {
+            continue; // a jump
+        }
+        c.push(&data[(i - 1) * d..i * d], &data[i * d..(i + 1) * d], i - 1)
+            .map_err(value_error)?;
+    }
+    c.check_nonempty().map_err(|e| {
+        PyValueError::new_err(format!(
+            "{e} ({n} rows; a curve needs two distinct consecutive rows)"
+        ))
+    })?;
+    Ok(c)
+}
+
+/// `(exact, lower, upper)` of the star (`"star"`) or extreme (`"extreme"`)
+/// discrepancy of a curve (paper eq. 8); an expired budget returns the
+/// bounds reached with `exact = False`.
+#[pyfunction]
+#[pyo3(signature = (s, points, measure = "star", gap = 1e-4, time_budget = None, workers = None))]
+fn curve_discrepancy(
+    py: Python<'_>,
+    s: PyReadonlyArray1<'_, f64>,
+    points: PyReadonlyArray2<'_, f64>,
+    measure: &str,
+    gap: f64,
+    time_budget: Option<f64>,
+    workers: Option<i64>,
+) -> PyResult<(bool, f64, f64)> {
+    let measure = match measure {
+        "star" => CurveMeasure::Star,
+        "extreme" => CurveMeasure::Extreme,
+        m => {
+            return Err(PyValueError::new_err(format!(
+                "measure = {m:?}: one of \"star\", \"extreme\""
+            )))
+        }
+    };
+    let (data, d) = rows(&points)?;
+    let c = polyline_of(&vector(&s), &data, d)?;
+    let opts = CurveOptions {
+        gap,
+        par: workers.map(par).transpose()?.unwrap_or(Par::Auto),
+        time_budget: time_budget.map(|t| duration(Some(t))).transpose()?,
+        ..CurveOptions::default()
+    };
+    let r = interrupt::run(py, Budget::default(), move |_budget| {
+        curve_disc(&c, measure, opts)
+    })?;
+    match r {
+        Ok(b) => Ok((b.exact, b.lower, b.upper)),
+        Err(DiscrepancyError::TimeBudgetBounds { lower, upper, .. }) => Ok((false, lower, upper)),
+        Err(e) => Err(value_error(e)),
+    }
+}
+
+/// The ergodic metric `Phi^2` (Mathew-Mezic, the paper's weights) of the
+/// rows as points, or of the polyline through them (exact per segment).
+#[pyfunction]
+#[pyo3(signature = (points, polyline = false, modes = 10, workers = 1))]
+fn ergodic_metric(
+    py: Python<'_>,
+    points: PyReadonlyArray2<'_, f64>,
+    polyline: bool,
+    modes: usize,
+    workers: i64,
+) -> PyResult<f64> {
+    let par = par(workers)?;
+    let (data, d) = rows(&points)?;
+    let p = PointSet::new(data, d).map_err(value_error)?;
+    let params = ErgodicParams { modes };
+    let c = if polyline {
+        Some(Polyline::from_vertices(&p).map_err(value_error)?)
+    } else {
+        None
+    };
+    let v = interrupt::run(py, Budget::default(), move |_budget| match c {
+        Some(c) => ergodic_polyline(&c, params, par),
+        None => ergodic_points(&p, params, par),
+    })?;
+    v.map_err(value_error)
+}
+
+/// Register the functions.
+pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(curve_discrepancy, m)?)?;
+    m.add_function(wrap_pyfunction!(ergodic_metric, m)?)?;
+    Ok(())
+}
