@@ -70,7 +70,7 @@ def test_workers_never_change_the_result():
     x = qmc.Halton(d=3, seed=2).random(400)
     one = ldcurves.star_discrepancy(x, method="exact", workers=1)
     two = ldcurves.star_discrepancy(x, method="exact", workers=2)
-    assert one.lower == two.lower and one.box == two.box or np.array_equal(one.box.corner, two.box.corner)
+    assert one.lower == two.lower and np.array_equal(one.box.corner, two.box.corner)
     b1 = ldcurves.star_discrepancy(x[:100], method="bounds", gap=1e-3, workers=1)
     b2 = ldcurves.star_discrepancy(x[:100], method="bounds", gap=1e-3, workers=2)
     assert (b1.lower, b1.upper) == (b2.lower, b2.upper)

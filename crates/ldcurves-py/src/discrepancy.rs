@@ -90,9 +90,23 @@ fn update_discrepancy(
     Ok(scipy_form(v.map_err(value_error)?))
 }
 
+/// Seconds of the kernel alone (after the conversion, on this thread):
+/// the reference of the call-overhead benchmark (python/bench).
+#[pyfunction]
+fn _kernel_seconds(sample: PyReadonlyArray2<'_, f64>, method: &str, workers: i64) -> PyResult<f64> {
+    let k = kind(method)?;
+    let par = par(workers)?;
+    let (data, d) = rows(&sample)?;
+    let p = PointSet::new(data, d).map_err(value_error)?;
+    let t = std::time::Instant::now();
+    l2_discrepancy(&p, k, par).map_err(value_error)?;
+    Ok(t.elapsed().as_secs_f64())
+}
+
 /// Register the functions.
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(discrepancy, m)?)?;
     m.add_function(wrap_pyfunction!(update_discrepancy, m)?)?;
+    m.add_function(wrap_pyfunction!(_kernel_seconds, m)?)?;
     Ok(())
 }

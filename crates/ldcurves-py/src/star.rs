@@ -33,11 +33,15 @@ fn method_of(name: &str) -> PyResult<StarMethod> {
     }
 }
 
+/// "No limit": 30 years (`Duration::MAX` would overflow the deadline
+/// `Instant::now() + budget`).
+const NO_LIMIT: Duration = Duration::from_secs(1_000_000_000);
+
 /// A wall-clock budget in seconds (`None`: no limit, as `ldc` without `--budget`).
 pub fn duration(seconds: Option<f64>) -> PyResult<Duration> {
     match seconds {
-        None => Ok(Duration::MAX),
-        Some(s) if s.is_finite() && s > 0.0 => Ok(Duration::from_secs_f64(s)),
+        None => Ok(NO_LIMIT),
+        Some(s) if s.is_finite() && s > 0.0 => Ok(Duration::from_secs_f64(s.min(1e9))),
         Some(s) => Err(PyValueError::new_err(format!(
             "time_budget = {s}: a finite number of seconds > 0, or None for no limit"
         ))),

@@ -1,0 +1,65 @@
+"""ldcurves against scipy.stats.qmc from Python (not run by CI).
+
+    python python/bench/bench_scipy.py [--quick]
+
+Prints, with the load average (the numbers mean little on a loaded machine):
+* the call overhead: ``ldcurves.discrepancy`` from Python against the same
+  kernel timed inside Rust (``_ldcurves._kernel_seconds``) at n = 16384;
+* the ratio to scipy single-threaded (``workers=1`` both) at n = 16384 for
+  d = 2, 5, 10 and every method;
+* L2-star in 2D at n = 10^6.
+"""
+
+import os
+import sys
+import time
+
+import numpy as np
+from scipy.stats import qmc
+
+import ldcurves
+from ldcurves import _ldcurves
+
+METHODS = ["CD", "WD", "MD", "L2-star"]
+
+
+def best_of(f, repeat):
+    best = float("inf")
+    for _ in range(repeat):
+        t = time.perf_counter()
+        f()
+        best = min(best, time.perf_counter() - t)
+    return best
+
+
+def main():
+    quick = "--quick" in sys.argv
+    n = 4096 if quick else 16384
+    print(f"load average at start: {os.getloadavg()}")
+    rng = np.random.default_rng(1)
+
+    print(f"\ncall overhead at n = {n} (best of 5; Python call vs the kernel timed in Rust)")
+    for d in (2, 5, 10):
+        x = rng.random((n, d))
+        for m in METHODS:
+            py = best_of(lambda: ldcurves.discrepancy(x, method=m), 5)
+            rust = min(_ldcurves._kernel_seconds(x, m, 1) for _ in range(5))
+            print(f"  d={d:2d} {m:8s} python {py * 1e3:9.3f} ms  kernel {rust * 1e3:9.3f} ms  overhead {100 * (py - rust) / rust:6.2f} %")
+
+    print(f"\nratio to scipy at n = {n}, workers = 1 (best of 3 for ldcurves, 1 run of scipy)")
+    for d in (2, 5, 10):
+        x = rng.random((n, d))
+        for m in METHODS:
+            ours = best_of(lambda: ldcurves.discrepancy(x, method=m, workers=1), 3)
+            theirs = best_of(lambda: qmc.discrepancy(x, method=m, workers=1), 1)
+            print(f"  d={d:2d} {m:8s} scipy {theirs:8.3f} s  ldcurves {ours * 1e3:9.3f} ms  ratio {theirs / ours:9.1f}x")
+
+    big = 100_000 if quick else 1_000_000
+    x = rng.random((big, 2))
+    t = best_of(lambda: ldcurves.discrepancy(x, method="L2-star"), 3)
+    print(f"\nL2-star 2D n = {big}: {t:.3f} s (best of 3, workers = 1)")
+    print(f"load average at end: {os.getloadavg()}")
+
+
+if __name__ == "__main__":
+    main()
