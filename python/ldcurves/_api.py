@@ -288,7 +288,7 @@ def fair_curve(
     if fairness not in FAIRNESS:
         raise ValueError(f"fairness = {fairness!r}: one of {', '.join(map(repr, FAIRNESS))}")
     a = None if alpha is None else [float(v) for v in _vector(alpha, "alpha")]
-    s, u, x = _ldcurves.fair_curve(str(space), float(length), float(step), a, fairness == "naive")
+    (s, u), x = _ldcurves.fair_curve(str(space), float(length), float(step), a, fairness == "naive")
     return (s, x if embedded else u)
 
 

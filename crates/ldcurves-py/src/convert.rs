@@ -1,9 +1,12 @@
 //! From numpy arrays to the library's validated inputs, and errors to
 //! Python exceptions.
 
-use numpy::{PyReadonlyArray1, PyReadonlyArray2, PyUntypedArrayMethods};
+use numpy::{PyArray1, PyArray2, PyReadonlyArray1, PyReadonlyArray2, PyUntypedArrayMethods};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
+
+/// A curve or path as numpy arrays: `(s, points)`.
+pub type Arrays<'py> = (Bound<'py, PyArray1<f64>>, Bound<'py, PyArray2<f64>>);
 
 /// A library error as `ValueError` with its message.
 pub fn value_error(e: impl std::fmt::Display) -> PyErr {
@@ -38,7 +41,7 @@ pub fn vector(a: &PyReadonlyArray1<'_, f64>) -> Vec<f64> {
 pub fn par(workers: i64) -> PyResult<ldcurves::core::Par> {
     match workers {
         -1 => Ok(ldcurves::core::Par::Auto),
-        n if n >= 1 && n <= 1024 => Ok(ldcurves::core::Par::threads_n(n as usize)),
+        n if (1..=1024).contains(&n) => Ok(ldcurves::core::Par::threads_n(n as usize)),
         n => Err(PyValueError::new_err(format!(
             "workers = {n}: a number of threads from 1 to 1024, or -1 for all cores"
         ))),

@@ -7,7 +7,7 @@ use ldc_coverage::{
     Pattern,
 };
 use ldc_floor::FloorMap;
-use numpy::{IntoPyArray, PyArray1, PyArray2, PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2};
+use numpy::{IntoPyArray, PyArray1, PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 
@@ -73,7 +73,7 @@ fn baseline<'py>(
     length: f64,
     seed: u64,
     domain_spec: &str,
-) -> PyResult<(Bound<'py, PyArray1<f64>>, Bound<'py, PyArray2<f64>>)> {
+) -> PyResult<crate::convert::Arrays<'py>> {
     let p = Pattern::parse(pattern).ok_or_else(|| {
         let names: Vec<&str> = Pattern::ALL.iter().map(|p| p.name()).collect();
         PyValueError::new_err(format!(

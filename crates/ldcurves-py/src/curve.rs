@@ -60,7 +60,7 @@ pub(crate) fn arrays<'py>(
     s: Vec<f64>,
     x: Vec<f64>,
     d: usize,
-) -> PyResult<(Bound<'py, PyArray1<f64>>, Bound<'py, PyArray2<f64>>)> {
+) -> PyResult<crate::convert::Arrays<'py>> {
     let n = s.len();
     let points = PyArray1::from_vec(py, x).reshape([n, d])?;
     Ok((s.into_pyarray(py), points))
@@ -127,7 +127,7 @@ impl CubeCurve {
         for (row, &si) in out.chunks_exact_mut(d).zip(&s) {
             self.curve.position_into(si, row);
         }
-        Ok(PyArray1::from_vec(py, out).reshape([s.len(), d])?)
+        PyArray1::from_vec(py, out).reshape([s.len(), d])
     }
 
     /// Samples at `s = 0, step, 2 step, ...` up to `length`: `(s, points)`.
@@ -136,7 +136,7 @@ impl CubeCurve {
         py: Python<'py>,
         length: f64,
         step: f64,
-    ) -> PyResult<(Bound<'py, PyArray1<f64>>, Bound<'py, PyArray2<f64>>)> {
+    ) -> PyResult<crate::convert::Arrays<'py>> {
         let d = self.curve.d();
         let (mut s, mut x) = (Vec::new(), Vec::new());
         let walk = py.detach(|| {
@@ -153,11 +153,7 @@ impl CubeCurve {
     /// The exact polyline up to `length`: `(s, points)` with the start,
     /// every wall event and the end; a wrap-around jump is two rows with
     /// the same `s`.
-    fn polyline<'py>(
-        &self,
-        py: Python<'py>,
-        length: f64,
-    ) -> PyResult<(Bound<'py, PyArray1<f64>>, Bound<'py, PyArray2<f64>>)> {
+    fn polyline<'py>(&self, py: Python<'py>, length: f64) -> PyResult<crate::convert::Arrays<'py>> {
         let d = self.curve.d();
         let (mut s, mut x) = (Vec::new(), Vec::new());
         let walk = py.detach(|| {
@@ -183,6 +179,6 @@ impl CubeCurve {
         let mut out = vec![0.0; count * d];
         py.detach(|| self.curve.fill_samples(step, first, &mut out))
             .map_err(value_error)?;
-        Ok(PyArray1::from_vec(py, out).reshape([count, d])?)
+        PyArray1::from_vec(py, out).reshape([count, d])
     }
 }

@@ -1,7 +1,7 @@
 //! The fairness report of a space (`ldc fairness --format json`) and its
 //! fair curve sampled at equal Riemannian arc length (`ldc curve --space`).
 
-use crate::convert::value_error;
+use crate::convert::{value_error, Arrays};
 use crate::curve::arrays;
 use crate::interrupt;
 use ldcurves::core::Budget;
@@ -207,10 +207,10 @@ fn rows_of(
 
 /// The fair (or, `naive`, the unreparametrised) curve of `space` at
 /// `s = 0, step, ...` up to `length` (Riemannian arc length): `(s, u, x)`
-/// arrays, `u` the normalised coordinates and `x` the embedding.
+/// arrays as `((s, u), x)`, `u` the normalised coordinates and `x` the
+/// embedding.
 #[pyfunction]
 #[pyo3(signature = (space, length, step, alpha = None, naive = false))]
-#[allow(clippy::type_complexity)]
 fn fair_curve<'py>(
     py: Python<'py>,
     space: &str,
@@ -218,11 +218,7 @@ fn fair_curve<'py>(
     step: f64,
     alpha: Option<Vec<f64>>,
     naive: bool,
-) -> PyResult<(
-    Bound<'py, PyArray1<f64>>,
-    Bound<'py, PyArray2<f64>>,
-    Bound<'py, PyArray2<f64>>,
-)> {
+) -> PyResult<(Arrays<'py>, Bound<'py, PyArray2<f64>>)> {
     let space = space_of(space)?;
     let s = lengths(length, step)?;
     let ((s, u, x), d, e) = interrupt::run(py, Budget::default(), move |_| {
@@ -231,7 +227,7 @@ fn fair_curve<'py>(
     let n = s.len();
     let (s, u) = arrays(py, s, u, d)?;
     let x = PyArray1::from_vec(py, x).reshape([n, e])?;
-    Ok((s, u, x))
+    Ok(((s, u), x))
 }
 
 /// Register the functions.

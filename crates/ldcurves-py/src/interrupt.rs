@@ -50,7 +50,7 @@ where
                     // curve discrepancies) is left to finish on its detached
                     // thread, its result dropped: the caller gets the
                     // exception within a second either way.
-                    let _ = py.detach(move || {
+                    py.detach(move || {
                         if rx.recv_timeout(GRACE).is_ok() {
                             let _ = worker.join();
                         }

@@ -3,7 +3,7 @@
 //! docstrings, scipy-style signatures).
 //!
 //! Every long kernel runs with the GIL released on a worker thread while
-//! the calling thread checks for signals ([`interrupt::run`]): Ctrl-C raises
+//! the calling thread checks for signals (`interrupt::run`): Ctrl-C raises
 //! `KeyboardInterrupt` within a fraction of a second and cancels the kernel
 //! through its budget. Errors of the library are `ValueError`s carrying the
 //! library's message (what was wrong and what would be valid).
