@@ -1,6 +1,6 @@
 """ldcurves against scipy.stats.qmc from Python (not run by CI).
 
-    python python/bench/bench_scipy.py [--quick]
+    python python/bench/bench_scipy.py [--quick] [--no-scipy]
 
 Prints, with the load average (the numbers mean little on a loaded machine):
 * the call overhead: ``ldcurves.discrepancy`` from Python against the same
@@ -46,6 +46,22 @@ def main():
             rust = min(_ldcurves._kernel_seconds(x, m, 1) for _ in range(5))
             print(f"  d={d:2d} {m:8s} python {py * 1e3:9.3f} ms  kernel {rust * 1e3:9.3f} ms  overhead {100 * (py - rust) / rust:6.2f} %")
 
+    if "--no-scipy" in sys.argv:
+        pass
+    else:
+        scipy_ratios(rng, n)
+
+    big = 100_000 if quick else 1_000_000
+    x = rng.random((big, 2))
+    t = best_of(lambda: ldcurves.discrepancy(x, method="L2-star"), 3)
+    c = time.process_time()
+    ldcurves.discrepancy(x, method="L2-star")
+    cpu = time.process_time() - c
+    print(f"\nL2-star 2D n = {big}: {t:.3f} s wall (best of 3, workers = 1), {cpu:.3f} s CPU")
+    print(f"load average at end: {os.getloadavg()}")
+
+
+def scipy_ratios(rng, n):
     print(f"\nratio to scipy at n = {n}, workers = 1 (best of 3 for ldcurves, 1 run of scipy)")
     for d in (2, 5, 10):
         x = rng.random((n, d))
@@ -53,12 +69,6 @@ def main():
             ours = best_of(lambda: ldcurves.discrepancy(x, method=m, workers=1), 3)
             theirs = best_of(lambda: qmc.discrepancy(x, method=m, workers=1), 1)
             print(f"  d={d:2d} {m:8s} scipy {theirs:8.3f} s  ldcurves {ours * 1e3:9.3f} ms  ratio {theirs / ours:9.1f}x")
-
-    big = 100_000 if quick else 1_000_000
-    x = rng.random((big, 2))
-    t = best_of(lambda: ldcurves.discrepancy(x, method="L2-star"), 3)
-    print(f"\nL2-star 2D n = {big}: {t:.3f} s (best of 3, workers = 1)")
-    print(f"load average at end: {os.getloadavg()}")
 
 
 if __name__ == "__main__":

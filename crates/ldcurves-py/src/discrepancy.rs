@@ -24,6 +24,19 @@ fn kind(method: &str) -> PyResult<L2Kind> {
 }
 
 /// `scipy.stats.qmc.discrepancy`: CD, WD, MD squared, L2-star its root.
+/// Estimated seconds of an L2 value on one core: the 2D sweeps (and the
+/// 3D L2-star one) `~1e-7 n log2 n`, the double sum `~0.3 ns` per pair
+/// and coordinate (measured on this workspace's benchmarks).
+fn l2_estimate(kind: L2Kind, n: usize, d: usize) -> f64 {
+    let nf = n as f64;
+    let sweep = d == 2 || (d == 3 && kind == L2Kind::L2Star);
+    if sweep {
+        1e-7 * nf * nf.max(2.0).log2()
+    } else {
+        0.3e-9 * nf * nf * d as f64
+    }
+}
+
 /// `iterative`: the value as if there were `n + 1` points (the starting
 /// value of [`update_discrepancy`]).
 #[pyfunction]
@@ -39,7 +52,8 @@ fn discrepancy(
     let par = par(workers)?;
     let (data, d) = rows(&sample)?;
     let p = PointSet::new(data, d).map_err(value_error)?;
-    let v = interrupt::run(py, Budget::default(), move |_budget| {
+    let estimate = l2_estimate(k, p.n(), d);
+    let v = interrupt::run_sized(py, estimate, Budget::default(), move |_budget| {
         if iterative {
             l2_iterative(&p, k, par)
         } else {
@@ -84,7 +98,8 @@ fn update_discrepancy(
     let x = vector(&x_new);
     let (data, d) = rows(&sample)?;
     let p = PointSet::new(data, d).map_err(value_error)?;
-    let v = interrupt::run(py, Budget::default(), move |_budget| {
+    let estimate = 1e-8 * (p.n() * d) as f64;
+    let v = interrupt::run_sized(py, estimate, Budget::default(), move |_budget| {
         l2_update(&x, &p, initial)
     })?;
     Ok(scipy_form(v.map_err(value_error)?))

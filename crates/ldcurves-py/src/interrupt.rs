@@ -12,10 +12,33 @@ const POLL: Duration = Duration::from_millis(100);
 /// How long an interrupted kernel may take to stop before it is detached.
 const GRACE: Duration = Duration::from_millis(500);
 
+/// Estimated seconds below which a kernel runs on the calling thread (GIL
+/// released, no signal checks: Ctrl-C is seen within a second anyway) and
+/// saves the hand-off to a worker thread, which costs milliseconds on a
+/// loaded machine.
+const INLINE: f64 = 0.25;
+
+/// [`run`], or inline (GIL released) when `estimate` (seconds) is below
+/// [`INLINE`].
+pub fn run_sized<T, F>(py: Python<'_>, estimate: f64, budget: Budget, kernel: F) -> PyResult<T>
+where
+    T: Send + 'static,
+    F: FnOnce(Budget) -> T + Send + 'static,
+{
+    if estimate < INLINE {
+        Ok(py.detach(move || kernel(budget)))
+    } else {
+        run(py, budget, kernel)
+    }
+}
+
 /// Run `kernel` on a worker thread with the GIL released; the calling
 /// thread waits and checks for signals every [`POLL`]. On a signal (Ctrl-C:
 /// `KeyboardInterrupt`) the budget's cancellation flag is raised, the kernel
-/// stops at its next check, and the signal's exception is returned.
+/// stops at its next check, and the signal's exception is returned. A
+/// kernel that does not check the budget (the L2 family, the star and curve
+/// discrepancies, bounded by their own durations) is waited for [`GRACE`],
+/// then detached: it finishes in the background and its result is dropped.
 pub fn run<T, F>(py: Python<'_>, budget: Budget, kernel: F) -> PyResult<T>
 where
     T: Send + 'static,
