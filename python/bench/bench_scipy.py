@@ -38,13 +38,23 @@ def main():
     print(f"load average at start: {os.getloadavg()}")
     rng = np.random.default_rng(1)
 
-    print(f"\ncall overhead at n = {n} (best of 5; Python call vs the kernel timed in Rust)")
+    print(f"\ncall overhead at n = {n} (best of 5, interleaved; wall: the Python call against the kernel")
+    print("timed inside Rust; CPU: process time of the call against that of the bare kernel call)")
     for d in (2, 5, 10):
         x = rng.random((n, d))
         for m in METHODS:
-            py = best_of(lambda: ldcurves.discrepancy(x, method=m), 5)
-            rust = min(_ldcurves._kernel_seconds(x, m, 1) for _ in range(5))
-            print(f"  d={d:2d} {m:8s} python {py * 1e3:9.3f} ms  kernel {rust * 1e3:9.3f} ms  overhead {100 * (py - rust) / rust:6.2f} %")
+            py = rust = py_cpu = rust_cpu = float("inf")
+            for _ in range(5):
+                t, c = time.perf_counter(), time.process_time()
+                ldcurves.discrepancy(x, method=m)
+                py, py_cpu = min(py, time.perf_counter() - t), min(py_cpu, time.process_time() - c)
+                c = time.process_time()
+                k = _ldcurves._kernel_seconds(x, m, 1)
+                rust, rust_cpu = min(rust, k), min(rust_cpu, time.process_time() - c)
+            print(
+                f"  d={d:2d} {m:8s} python {py * 1e3:9.3f} ms  kernel {rust * 1e3:9.3f} ms  "
+                f"overhead wall {100 * (py - rust) / rust:6.2f} %  CPU {100 * (py_cpu - rust_cpu) / rust_cpu:6.2f} %"
+            )
 
     if "--no-scipy" in sys.argv:
         pass
