@@ -3,7 +3,7 @@
 //! docstrings, scipy-style signatures).
 //!
 //! Every long kernel runs with the GIL released on a worker thread while
-//! the calling thread checks for signals ([`interrupt::run`]): Ctrl-C raises
+//! the calling thread checks for signals (`interrupt::run`): Ctrl-C raises
 //! `KeyboardInterrupt` within a fraction of a second and cancels the kernel
 //! through its budget. Errors of the library are `ValueError`s carrying the
 //! library's message (what was wrong and what would be valid).
@@ -11,9 +11,12 @@
 mod convert;
 mod coverage;
 mod curve;
+mod curve_measures;
 mod discrepancy;
+mod fairness;
 mod interrupt;
 mod spaces;
+mod star;
 
 use pyo3::prelude::*;
 
@@ -23,7 +26,10 @@ fn _ldcurves(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add_class::<curve::CubeCurve>()?;
     discrepancy::register(m)?;
+    star::register(m)?;
+    curve_measures::register(m)?;
     spaces::register(m)?;
+    fairness::register(m)?;
     coverage::register(m)?;
     Ok(())
 }
