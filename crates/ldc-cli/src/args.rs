@@ -134,6 +134,73 @@ impl From<DirectionArg> for DirectionFamily {
     }
 }
 
+/// `--fairness` values (docs/MATH.md section 7).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, clap::ValueEnum)]
+pub enum FairnessArg {
+    /// Length in a region proportional to its volume (rows at equal
+    /// Riemannian arc length).
+    #[default]
+    Length,
+    /// Time in a region proportional to its volume, by transport (rows at
+    /// equal time).
+    Time,
+}
+
+impl From<FairnessArg> for ldcurves::fair::Fairness {
+    fn from(a: FairnessArg) -> Self {
+        match a {
+            FairnessArg::Length => ldcurves::fair::Fairness::Length,
+            FairnessArg::Time => ldcurves::fair::Fairness::Time,
+        }
+    }
+}
+
+/// `--solver` values: the length-fair solver.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, clap::ValueEnum)]
+pub enum SolverArg {
+    /// One-coordinate for a metric that depends on one coordinate, spectral
+    /// for several.
+    #[default]
+    Auto,
+    /// The one-coordinate reparametrisation (docs/MATH.md section 4).
+    OneCoordinate,
+    /// The pseudo-spectral deformation (docs/MATH.md section 7.2).
+    Spectral,
+}
+
+impl From<SolverArg> for ldcurves::fair::Solver {
+    fn from(a: SolverArg) -> Self {
+        match a {
+            SolverArg::Auto => ldcurves::fair::Solver::Auto,
+            SolverArg::OneCoordinate => ldcurves::fair::Solver::OneCoordinate,
+            SolverArg::Spectral => ldcurves::fair::Solver::Spectral,
+        }
+    }
+}
+
+/// The CLI error of a failed fair-curve build: no certified length-fair
+/// curve is a computation failure (exit 1) that names `--fairness time`;
+/// the one-coordinate solver on a several-coordinate metric names
+/// `--solver`; a bad direction names `--alpha`.
+pub fn fair_curve_error(e: ldcurves::fair::FairCurveError) -> CliError {
+    use ldcurves::fair::FairCurveError as E;
+    match e {
+        E::NoLengthFair { space, reason } => CliError::failure(format!(
+            "{space}: no certified length-fair curve ({}); use --fairness time for a time-fair curve (transport, docs/MATH.md section 7.1, exact for any metric)",
+            reason.split("; time-fair").next().unwrap_or(&reason)
+        )),
+        e @ E::SeveralCoordinates { .. } => CliError::usage(format!("--solver: {e}")),
+        E::Fair(ldcurves::fairness::FairError::Transport(t)) => {
+            CliError::failure(format!("time-fair transport: {t}"))
+        }
+        E::Fair(ldcurves::fairness::FairError::Spectral(s)) => {
+            CliError::failure(format!("spectral solve: {s}"))
+        }
+        e @ E::Metric(_) => CliError::usage(format!("--start: {e}")),
+        e => CliError::usage(format!("--alpha: {e}")),
+    }
+}
+
 /// Parse a comma-separated list of finite numbers for argument `arg`,
 /// expecting `d` of them.
 pub fn parse_list(arg: &str, text: &str, d: usize) -> Result<Vec<f64>, CliError> {

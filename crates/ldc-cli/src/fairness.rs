@@ -1,14 +1,33 @@
 //! `ldc fairness`: Q of eq. 27 for a direction, its statistics over the
 //! naive parametrisation, the solved reparametrisation `h` and the
-//! feasibility limit, as JSON.
+//! feasibility limit, as JSON; every report says its `fairness`, `solver`
+//! and `axis`.
+//!
+//! * `--solver spectral` (or `auto` on a metric that depends on several
+//!   coordinates): the pseudo-spectral length-fair solve of docs/MATH.md
+//!   section 7.2 with its refinement checks: `q` in section 4's
+//!   normalisation, `residual` on the check grid, `grid` (points per axis
+//!   of the accepted solution), `check_grid`, `q_change`, `tail`, `min_j`.
+//!   No certified solution: exit 1, naming `--fairness time`.
+//! * `--fairness time`: the transport of docs/MATH.md section 7.1 and the
+//!   speed profile of the time-fair curve: `efficiency` (mean / max speed),
+//!   `mean_speed`, `max_speed`, `min_speed`, the tables' `cells` and
+//!   `residual` (interpolation error of the density).
 
-use crate::args::{direction_arg, parse_space, DirectionArg};
+use crate::args::{
+    direction_arg, fair_curve_error, parse_space, DirectionArg, FairnessArg, SolverArg,
+};
 use crate::output::write_json;
 use crate::CliError;
-use ldcurves::fairness::{feasibility, q_stats, FairError, Reparam, SolveOptions};
-use ldcurves::metric::{Boundary, Euclidean, Metric, Space, MAX_CUBE_DIM};
+use ldcurves::fair::{FairCurve, Fairness};
+use ldcurves::fairness::{
+    feasibility, q_stats, FairError, Reparam, SolveOptions, Spectral, SpectralError,
+    SpectralOptions,
+};
+use ldcurves::metric::{Boundary, Dependence, Euclidean, Metric, Space, MAX_CUBE_DIM};
 use nalgebra::SVector;
 use serde::Serialize;
+use serde_json::{json, Value};
 use std::io::Write;
 
 /// Arguments of `ldc fairness`.
@@ -27,6 +46,17 @@ pub struct FairnessArgs {
     /// Number of intervals of the `h` table (and of the grid of Q statistics per axis).
     #[arg(long, default_value_t = 100)]
     pub grid: usize,
+    /// Length-fair (default) or time-fair (transport, docs/MATH.md 7.1).
+    #[arg(long, value_enum, default_value = "length")]
+    pub fairness: FairnessArg,
+    /// The length-fair solver: auto (one-coordinate when the metric depends
+    /// on one coordinate, spectral otherwise), one-coordinate or spectral.
+    #[arg(long, value_enum, default_value = "auto")]
+    pub solver: SolverArg,
+    /// Points per axis of the first spectral grid (the accepted solution is
+    /// on twice this grid).
+    #[arg(long, default_value_t = 32)]
+    pub spectral_grid: usize,
     /// Output format.
     #[arg(long, value_enum, default_value = "json")]
     pub format: FairFormat,
@@ -72,7 +102,7 @@ pub fn run(args: FairnessArgs, out: &mut dyn Write) -> Result<(), CliError> {
     }
 }
 
-fn report<M: Metric<D> + Clone, const D: usize>(
+fn report<M: Metric<D> + Clone + Sync, const D: usize>(
     args: &FairnessArgs,
     metric: M,
     default: Option<SVector<f64, D>>,
@@ -82,6 +112,118 @@ fn report<M: Metric<D> + Clone, const D: usize>(
         .map(|d| *d.vector())
         .or(default)
         .unwrap_or_else(|| *ldcurves::cube::Direction::<D>::golden().vector());
+    let several = metric.dependence() == Dependence::Several;
+    let report = match (args.fairness, args.solver) {
+        (FairnessArg::Time, _) => time_report(&metric, &a)?,
+        (FairnessArg::Length, SolverArg::Spectral) => spectral_report(args, &metric, &a)?,
+        (FairnessArg::Length, SolverArg::Auto) if several => spectral_report(args, &metric, &a)?,
+        (FairnessArg::Length, _) => one_coordinate_report(args, &metric, &a)?,
+    };
+    write_json(out, &report)
+}
+
+/// Speed samples of the time-fair report's profile.
+const SPEED_SAMPLES: usize = 20_000;
+/// Time (cube arc length) of the time-fair report's profile.
+const SPEED_LENGTH: f64 = 200.0;
+
+/// The time-fair transport and the speed profile of its curve.
+fn time_report<M: Metric<D> + Clone + Sync, const D: usize>(
+    metric: &M,
+    a: &SVector<f64, D>,
+) -> Result<Value, CliError> {
+    let curve = FairCurve::builder(metric.clone())
+        .direction(*a)
+        .fairness(Fairness::Time)
+        .build()
+        .map_err(fair_curve_error)?;
+    let r = curve
+        .fairness_report(SPEED_LENGTH, SPEED_SAMPLES)
+        .map_err(|e| CliError::failure(format!("speed profile: {e}")))?;
+    let t = curve.transport();
+    Ok(json!({
+        "space": metric.describe(),
+        "alpha": a.as_slice(),
+        "fairness": "time",
+        "solver": r.solver,
+        "axis": Value::Null,
+        "transport_axes": t.map(|t| t.axes()),
+        "cells": r.grid,
+        "residual": r.residual,
+        "efficiency": r.speed.efficiency,
+        "mean_speed": r.speed.mean,
+        "max_speed": r.speed.max,
+        "min_speed": r.speed.min,
+        "speed_samples": r.speed.samples,
+        "speed_length": SPEED_LENGTH,
+    }))
+}
+
+/// The spectral length-fair solve with its refinement checks.
+fn spectral_report<M: Metric<D> + Clone + Sync, const D: usize>(
+    args: &FairnessArgs,
+    metric: &M,
+    a: &SVector<f64, D>,
+) -> Result<Value, CliError> {
+    if !(4..=1024).contains(&args.spectral_grid) {
+        return Err(CliError::usage(format!(
+            "--spectral-grid: {} is not valid (4 to 1024 points per axis)",
+            args.spectral_grid
+        )));
+    }
+    let opts = SpectralOptions {
+        grid: args.spectral_grid,
+        ..SpectralOptions::default()
+    };
+    let s = match Spectral::solve(metric, a, &opts) {
+        Ok(s) => s,
+        Err(FairError::Spectral(
+            e @ (SpectralError::Rejected { .. }
+            | SpectralError::Continuation { .. }
+            | SpectralError::NotPeriodic { .. }),
+        )) => {
+            return Err(fair_curve_error(
+                ldcurves::fair::FairCurveError::NoLengthFair {
+                    space: metric.describe(),
+                    reason: e.to_string(),
+                },
+            ))
+        }
+        Err(FairError::Direction { .. }) | Err(FairError::Infeasible { .. }) => {
+            return Err(CliError::usage(format!(
+                "--alpha: the direction is not valid for {}",
+                metric.describe()
+            )))
+        }
+        Err(e) => return Err(CliError::failure(format!("spectral solve: {e}"))),
+    };
+    let acc = s.acceptance();
+    Ok(json!({
+        "space": metric.describe(),
+        "alpha": a.as_slice(),
+        "fairness": "length",
+        "solver": "spectral",
+        "axis": s.axis(),
+        "q": s.q_section4(),
+        "q_spectral": s.q(),
+        "residual": acc.residual,
+        "grid": s.solution().grid(),
+        "check_grid": acc.check_grid,
+        "q_coarse": acc.q_coarse,
+        "q_change": acc.q_change,
+        "tail": acc.tail,
+        "min_j": acc.min_j,
+        "grid_axes": s.solution().axes(),
+    }))
+}
+
+/// The one-coordinate reparametrisation (docs/MATH.md section 4).
+fn one_coordinate_report<M: Metric<D> + Clone, const D: usize>(
+    args: &FairnessArgs,
+    metric: &M,
+    a: &SVector<f64, D>,
+) -> Result<Value, CliError> {
+    let a = *a;
     // Q-statistics grid: (n + 1)^D points, capped for D >= 3 and within
     // q_stats's limit of 5e7 points.
     let fit = (5e7_f64.powf(1.0 / D as f64).floor() as usize).saturating_sub(1);
@@ -93,12 +235,12 @@ fn report<M: Metric<D> + Clone, const D: usize>(
     .min(fit)
     .max(1);
     let stats =
-        q_stats(&metric, &a, n_stats).map_err(|e| CliError::usage(format!("--alpha: {e}")))?;
-    let feas = feasibility(&metric, &a).map_err(|e| match e {
-        FairError::NotOneCoordinate { .. } => CliError::usage(format!("--space: {e}")),
+        q_stats(metric, &a, n_stats).map_err(|e| CliError::usage(format!("--alpha: {e}")))?;
+    let feas = feasibility(metric, &a).map_err(|e| match e {
+        FairError::NotOneCoordinate { .. } => CliError::usage(format!("--solver: {e}")),
         e => CliError::usage(format!("--alpha: {e}")),
     })?;
-    let r = match Reparam::solve(&metric, &a, &SolveOptions::default()) {
+    let r = match Reparam::solve(metric, &a, &SolveOptions::default()) {
         Ok(r) => r,
         Err(e @ FairError::Infeasible { .. }) => {
             return Err(CliError::usage(format!("--alpha: {e}")))
@@ -114,6 +256,8 @@ fn report<M: Metric<D> + Clone, const D: usize>(
         .collect();
     let report = FairnessReport {
         space: metric.describe(),
+        fairness: "length",
+        solver: "one-coordinate",
         alpha: a.as_slice().to_vec(),
         axis: r.axis(),
         q: r.q(),
@@ -127,13 +271,15 @@ fn report<M: Metric<D> + Clone, const D: usize>(
         naive_q_max: stats.max,
         h,
     };
-    write_json(out, &report)
+    serde_json::to_value(&report).map_err(CliError::from)
 }
 
 /// What `ldc fairness --format json` prints.
 #[derive(Debug, Serialize)]
 struct FairnessReport {
     space: String,
+    fairness: &'static str,
+    solver: &'static str,
     alpha: Vec<f64>,
     axis: usize,
     q: f64,

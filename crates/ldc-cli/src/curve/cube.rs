@@ -68,7 +68,7 @@ pub fn run(
     Ok(())
 }
 
-fn rules_arg(args: &CurveArgs, d: usize) -> Result<Vec<Boundary>, CliError> {
+pub(super) fn rules_arg(args: &CurveArgs, d: usize) -> Result<Vec<Boundary>, CliError> {
     if let Some(r) = &args.rules {
         let parts: Vec<&str> = r.split(',').collect();
         if parts.len() != d {

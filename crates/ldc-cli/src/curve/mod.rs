@@ -17,14 +17,24 @@
 //! free space, `x` in map coordinates and `p` normalised to the map's
 //! bounding box; `--polyline` gives the wall-to-wall segments.
 //!
+//! `--fairness time` (docs/MATH.md section 7.1): the time-fair curve
+//! `u(t) = T(y(t))`, `T` the transport of the volume density (or of
+//! `--density FILE` on the cube), rows at equal *time*
+//! `t = 0, DT, 2 DT, ...` with columns `t, s, p1..pd, x1..xm` (`t` the
+//! time, `s` the Riemannian arc length so far). `--fairness length` (the
+//! default) on a metric that depends on several coordinates uses the
+//! spectral solver (section 7.2); when it certifies no solution the
+//! command fails (exit 1) and names `--fairness time`.
+//!
 //! Everything (the space, the direction, the number of rows) is validated
 //! before the first row is written, so an error leaves stdout empty.
 
 mod cube;
+pub mod density;
 pub mod grid;
 mod space;
 
-use crate::args::{parse_space_arg, CellArg, DirectionArg, SpaceArg};
+use crate::args::{parse_space_arg, CellArg, DirectionArg, FairnessArg, SolverArg, SpaceArg};
 use crate::output::Format;
 use crate::progress::Progress;
 use crate::CliError;
@@ -76,6 +86,18 @@ pub struct CurveArgs {
     /// cube curve drawn straight in the original parameters.
     #[arg(long)]
     pub naive: bool,
+    /// Length-fair (rows at equal Riemannian arc length, the default) or
+    /// time-fair (rows at equal time, by transport; docs/MATH.md 7.1).
+    #[arg(long, value_enum)]
+    pub fairness: Option<FairnessArg>,
+    /// The length-fair solver: auto, one-coordinate or spectral.
+    #[arg(long, value_enum, default_value = "auto")]
+    pub solver: SolverArg,
+    /// A target density on the cube (`--space cube:d=D`): CSV with header
+    /// `p1..pd,density`, the cell centres of a regular grid (any order),
+    /// piecewise constant; time-fair coverage of it.
+    #[arg(long, value_name = "FILE")]
+    pub density: Option<PathBuf>,
     /// Output format.
     #[arg(long, value_enum, default_value = "csv")]
     pub format: Format,
@@ -158,7 +180,15 @@ fn tick(progress: &Progress, k: u64, s: f64, length: f64) {
 
 /// Column names `s, p1..pd, x1..xm`.
 pub fn columns(d: usize, m: usize) -> Vec<String> {
-    let mut c = vec!["s".to_string()];
+    columns_from(vec!["s".to_string()], d, m)
+}
+
+/// Column names `t, s, p1..pd, x1..xm` of a time-fair curve.
+pub fn time_columns(d: usize, m: usize) -> Vec<String> {
+    columns_from(vec!["t".to_string(), "s".to_string()], d, m)
+}
+
+fn columns_from(mut c: Vec<String>, d: usize, m: usize) -> Vec<String> {
     c.extend((1..=d).map(|i| format!("p{i}")));
     c.extend((1..=m).map(|i| format!("x{i}")));
     c
@@ -172,9 +202,27 @@ pub fn run(args: CurveArgs, show_progress: bool, out: &mut dyn Write) -> Result<
             "--cell: the cell size belongs to a floor plan; use it with --space grid:FILE",
         ));
     }
+    let time_fair = args.fairness == Some(FairnessArg::Time) || args.density.is_some();
+    if args.density.is_some() && !matches!(args.space, SpaceArg::Metric(Space::Cube { .. })) {
+        return Err(CliError::usage(format!(
+            "--density: a target density is given on the cube (--space cube:d=D), not on {}",
+            args.space
+        )));
+    }
+    if args.density.is_some() && args.fairness == Some(FairnessArg::Length) {
+        return Err(CliError::usage(
+            "--density makes a time-fair curve: leave out --fairness length (or give --fairness time)",
+        ));
+    }
     let progress = Progress::fraction(show_progress && args.length > 0.0, "writing the curve");
     let r = match &args.space {
+        SpaceArg::Grid(_) if time_fair => Err(CliError::usage(
+            "--fairness time: a floor plan's billiard is already uniform in time (unit speed); leave it out for grid:FILE",
+        )),
         SpaceArg::Grid(file) => grid::run(&args, file, rows, &progress, out),
+        SpaceArg::Metric(Space::Cube { d }) if time_fair => {
+            space::cube_time(&args, *d, rows, &progress, out)
+        }
         SpaceArg::Metric(Space::Cube { d }) => cube::run(&args, *d, rows, &progress, out),
         SpaceArg::Metric(s) => space::run(&args, *s, rows, &progress, out),
     };

@@ -1,14 +1,15 @@
 //! `ldc curve` on the spaces other than the cube: fair (or `--naive`)
 //! curves sampled at equal Riemannian arc-length steps.
 
-use super::{columns, tick, CurveArgs, Rows, MAX_ROWS};
-use crate::args::{direction_arg, start_arg};
+use super::{columns, tick, time_columns, CurveArgs, Rows, MAX_ROWS};
+use crate::args::{direction_arg, fair_curve_error, start_arg};
 use crate::output::{object, open_out, RowWriter};
 use crate::progress::Progress;
 use crate::CliError;
 use ldcurves::cube::{Direction, DirectionFamily};
-use ldcurves::fair::{FairCurve, FairCurveError, RolledCurve};
-use ldcurves::metric::{Embedding, Metric, Space};
+use ldcurves::fair::{FairCurve, Fairness, RolledCurve};
+use ldcurves::fairness::transport::MAX_TRANSPORT_AXES;
+use ldcurves::metric::{Boundary, Embedding, Euclidean, Metric, Space};
 use nalgebra::SVector;
 use serde_json::json;
 use std::io::Write;
@@ -57,6 +58,9 @@ pub fn run(
         Space::Terrain(s) => {
             space_curve::<_, 2, 3>(args, s, s.default_direction(), rows, progress, out)
         }
+        Space::CubeSurface if args.fairness.is_some() => Err(CliError::usage(
+            "--fairness: the cube surface is flat on every face and drawn by rolling, so its curve is length- and time-fair at once; leave --fairness out",
+        )),
         Space::CubeSurface => surface_curve(args, rows, progress, out),
     }
 }
@@ -94,20 +98,23 @@ fn space_curve<M, const D: usize, const E: usize>(
     stdout: &mut dyn Write,
 ) -> Result<(), CliError>
 where
-    M: Metric<D> + Embedding<D, E> + Clone,
+    M: Metric<D> + Embedding<D, E> + Clone + Sync,
 {
     let alpha = direction_arg::<D>(args.alpha.as_deref(), args.direction)?
         .map_or(default_direction, |d| *d.vector());
+    let fairness: Fairness = args.fairness.unwrap_or_default().into();
     let mut builder = FairCurve::builder(space.clone())
         .direction(alpha)
-        .naive(args.naive);
+        .naive(args.naive)
+        .fairness(fairness)
+        .solver(args.solver.into());
     if let Some(start) = start_arg::<D>(args.start.as_deref())? {
         builder = builder.start(start);
     }
-    let curve = builder.build().map_err(|e| match e {
-        FairCurveError::SeveralCoordinates { .. } => CliError::usage(format!("--space: {e}")),
-        e => CliError::usage(format!("--alpha: {e}")),
-    })?;
+    if let Some(file) = &args.density {
+        builder = builder.density(super::density::read(file, D)?);
+    }
+    let curve = builder.build().map_err(fair_curve_error)?;
     let a = *curve.cube_curve().direction().vector();
     let rules: Vec<&str> = space.boundaries().iter().map(|t| t.name()).collect();
     let mut meta = object([
@@ -118,31 +125,81 @@ where
         ("alpha", json!(a.as_slice())),
         ("length", json!(args.length)),
         ("naive", json!(args.naive)),
+        ("fairness", json!(fairness.name())),
+        ("solver", json!(curve.solver_name())),
     ]);
     if let Some(r) = curve.reparam() {
         meta.insert("axis".into(), json!(r.axis()));
         meta.insert("q".into(), json!(r.q()));
     }
+    if let Some(s) = curve.spectral() {
+        meta.insert("axis".into(), json!(s.axis()));
+        meta.insert("q".into(), json!(s.q_section4()));
+    }
     // the last row is computed first: a failure leaves stdout empty
     curve
         .params(args.length)
-        .map_err(|e| CliError::failure(format!("sampling at s = {}: {e}", args.length)))?;
+        .map_err(|e| CliError::failure(format!("sampling at {}: {e}", args.length)))?;
+    let time = fairness == Fairness::Time;
+    let cols = if time {
+        time_columns(D, E)
+    } else {
+        columns(D, E)
+    };
     let lengths = row_lengths(rows, args.length)?;
     let mut out = open_out(args.out.as_deref(), stdout)?;
-    let mut w = RowWriter::begin(&mut *out, args.format, &columns(D, E), meta)?;
-    let mut row = vec![0.0; 1 + D + E];
-    for (k, r) in (0u64..).zip(lengths) {
+    let mut w = RowWriter::begin(&mut *out, args.format, &cols, meta)?;
+    let first = usize::from(time);
+    let mut row = vec![0.0; 1 + first + D + E];
+    for (k, sample) in (0u64..).zip(curve.samples_at(lengths)) {
+        let sample = sample.map_err(|e| CliError::failure(format!("sampling: {e}")))?;
+        let r = if time { sample.t } else { sample.s };
         tick(progress, k, r, args.length);
-        let (p, x): (SVector<f64, D>, SVector<f64, E>) = curve
-            .point(r)
-            .map_err(|e| CliError::failure(format!("sampling: {e}")))?;
-        row[0] = r;
-        row[1..=D].copy_from_slice(p.as_slice());
-        row[1 + D..].copy_from_slice(x.as_slice());
+        let x: SVector<f64, E> = space.embed(&sample.p);
+        if time {
+            row[0] = sample.t;
+        }
+        row[first] = sample.s;
+        row[first + 1..=first + D].copy_from_slice(sample.p.as_slice());
+        row[first + 1 + D..].copy_from_slice(x.as_slice());
         w.row(&row)?;
     }
     w.finish()?;
     Ok(())
+}
+
+/// `ldc curve --space cube:d=D --fairness time` or `--density FILE`: the
+/// transport of the uniform density (the identity) or of the target
+/// density, with the cube's boundary rules.
+pub fn cube_time(
+    args: &CurveArgs,
+    d: usize,
+    rows: Rows,
+    progress: &Progress,
+    out: &mut dyn Write,
+) -> Result<(), CliError> {
+    if matches!(rows, Rows::Polyline) {
+        return Err(CliError::usage(
+            "--polyline: a time-fair curve is not a polyline; use --step or --samples",
+        ));
+    }
+    let rules = super::cube::rules_arg(args, d)?;
+    macro_rules! dispatch {
+        ($($n:literal)*) => {
+            match d {
+                $($n => {
+                    let mut r = [Boundary::Wrap; $n];
+                    r.copy_from_slice(&rules);
+                    let default = *Direction::<$n>::golden().vector();
+                    space_curve::<_, $n, $n>(args, Euclidean::<$n>::new(r), default, rows, progress, out)
+                })*
+                _ => Err(CliError::usage(format!(
+                    "--space cube:d={d}: time-fair transport supports d = 1 to {MAX_TRANSPORT_AXES}"
+                ))),
+            }
+        };
+    }
+    dispatch!(1 2 3 4)
 }
 
 fn surface_curve(

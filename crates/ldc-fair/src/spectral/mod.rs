@@ -129,6 +129,8 @@ pub struct Discrete<const D: usize> {
     axis: usize,
     a: SVector<f64, D>,
     f: Vec<f64>,
+    /// Fourier coefficients of `f` (computed once, for evaluation).
+    coef: Vec<Complex64>,
     q: f64,
     residual: f64,
     steps: usize,
@@ -172,20 +174,39 @@ impl<const D: usize> Discrete<D> {
     /// `f(y)` by the trigonometric interpolant (cost: one term per grid
     /// point).
     pub fn f(&self, y: &SVector<f64, D>) -> f64 {
-        let c = self.grid.forward(&self.f);
+        self.f_grad(y).0
+    }
+
+    /// `f(y)` and its gradient `grad f(y)` (zero on the axes off the grid)
+    /// by the trigonometric interpolant, differentiated term by term.
+    pub fn f_grad(&self, y: &SVector<f64, D>) -> (f64, SVector<f64, D>) {
         let g = &self.grid;
-        let mut s = 0.0;
-        for (i, ci) in c.iter().enumerate() {
+        // e^{2 pi i xi y_j} per grid axis and FFT index.
+        let waves: Vec<Vec<Complex64>> = self
+            .axes
+            .iter()
+            .map(|&ax| {
+                (0..g.n)
+                    .map(|t| Complex64::from_polar(1.0, 2.0 * PI * g.freq(t).0 * y[ax]))
+                    .collect()
+            })
+            .collect();
+        let (mut s, mut grad) = (0.0, SVector::<f64, D>::zeros());
+        for (i, ci) in self.coef.iter().enumerate() {
             if g.is_nyquist(i) {
                 continue;
             }
-            let mut ph = 0.0;
-            for (j, &ax) in self.axes.iter().enumerate() {
-                ph += g.freq(g.digit(i, j)).0 * y[ax];
+            let mut e = *ci;
+            for (j, w) in waves.iter().enumerate() {
+                e *= w[g.digit(i, j)];
             }
-            s += (ci * Complex64::from_polar(1.0, 2.0 * PI * ph)).re;
+            s += e.re;
+            // d/dy_j of Re(c e^{i th}) = -Im(c e^{i th}) 2 pi xi_j
+            for (j, &ax) in self.axes.iter().enumerate() {
+                grad[ax] -= e.im * 2.0 * PI * g.freq(g.digit(i, j)).0;
+            }
         }
-        s
+        (s, grad)
     }
 
     /// `Phi(y) = y + e_k f(y)`, the deformed coordinate wrapped into `[0, 1)`.
@@ -341,6 +362,7 @@ pub fn discrete<M: Metric<D>, const D: usize>(
     let meter = opts.budget.start();
     let (st, out, steps) = continuation(&pb, &g, opts, &meter)?;
     Ok(Discrete {
+        coef: g.forward(&st.f),
         grid: g,
         axes,
         axis: k,
@@ -408,6 +430,7 @@ impl<const D: usize> Spectral<D> {
             }
         }
         let fine = Discrete {
+            coef: g2.forward(&st.f),
             grid: g2.clone(),
             axes: axes.clone(),
             axis: k,
@@ -420,7 +443,7 @@ impl<const D: usize> Spectral<D> {
         };
         let q_change = (fine.q - coarse.q).abs() / fine.q.abs();
         // Fourier tail beyond the coarse band.
-        let cf = g2.forward(&fine.f);
+        let cf = fine.coef.clone();
         let half = opts.grid / 2;
         let tail = cf
             .iter()
@@ -519,5 +542,41 @@ impl<const D: usize> Spectral<D> {
     /// The deformed axis.
     pub fn axis(&self) -> usize {
         self.solution.axis
+    }
+
+    /// `f(y)` and `grad f(y)`.
+    pub fn f_grad(&self, y: &SVector<f64, D>) -> (f64, SVector<f64, D>) {
+        self.solution.f_grad(y)
+    }
+
+    /// `DPhi(y) = I + e_k (grad f)^T`.
+    pub fn jacobian(&self, y: &SVector<f64, D>) -> SMatrix<f64, D, D> {
+        let (_, grad) = self.f_grad(y);
+        let mut j = SMatrix::<f64, D, D>::identity();
+        let k = self.solution.axis;
+        for i in 0..D {
+            j[(k, i)] += grad[i];
+        }
+        j
+    }
+
+    /// `y = Phi^{-1}(u)`: the deformed coordinate solves
+    /// `y_k + f(y) = u_k` (mod 1) with the others fixed, by Newton's method
+    /// (`J = 1 + d_k f > 0`, so the map is monotone in `y_k`).
+    pub fn inverse(&self, u: &SVector<f64, D>) -> SVector<f64, D> {
+        let k = self.solution.axis;
+        let mut y = *u;
+        for _ in 0..60 {
+            let (f, grad) = self.f_grad(&y);
+            let r = y[k] + f - u[k];
+            let r = r - r.round();
+            let step = r / (1.0 + grad[k]);
+            y[k] -= step;
+            if step.abs() < 1e-15 {
+                break;
+            }
+        }
+        y[k] -= y[k].floor();
+        y
     }
 }

@@ -1,0 +1,72 @@
+//! How a curve's cube coordinates `y` map to the space's parameters `u`:
+//! the identity (naive), the one-coordinate reparametrisation
+//! (docs/MATH.md sections 4, 5), the spectral length-fair deformation
+//! `u = y + e_k f(y)` (section 7.2) and the time-fair transport `u = T(y)`
+//! (section 7.1), each with its map, inverse and Jacobian.
+
+use ldc_fair::{Reparam, Spectral, Transport};
+use ldc_metric::Metric;
+use nalgebra::{SMatrix, SVector};
+
+/// The maps a [`super::FairCurve`] can use.
+#[derive(Debug, Clone)]
+pub(crate) enum CubeMap<M, const D: usize> {
+    /// `u = y`: the naive curve.
+    Identity,
+    /// `u_k = h(y_k)` and the shear (docs/MATH.md sections 4, 5).
+    OneCoordinate(Reparam<M, D>),
+    /// `u = y + e_k f(y)` (docs/MATH.md section 7.2).
+    Spectral(Spectral<D>),
+    /// `u = T(y)`, the Knothe-Rosenblatt map (docs/MATH.md section 7.1).
+    Transport(Transport<D>),
+}
+
+impl<M: Metric<D> + Clone, const D: usize> CubeMap<M, D> {
+    /// `u(y)`.
+    pub fn to_original(&self, y: &SVector<f64, D>) -> SVector<f64, D> {
+        match self {
+            CubeMap::Identity => *y,
+            CubeMap::OneCoordinate(r) => r.to_original(y),
+            CubeMap::Spectral(s) => s.phi(y),
+            CubeMap::Transport(t) => t.walker().map(y),
+        }
+    }
+
+    /// `y(u)`, the inverse (`u` in the box).
+    pub fn to_cube(&self, u: &SVector<f64, D>) -> SVector<f64, D> {
+        match self {
+            CubeMap::Identity => *u,
+            CubeMap::OneCoordinate(r) => r.from_original(u),
+            CubeMap::Spectral(s) => s.inverse(u),
+            // `u` was checked to lie in the box
+            CubeMap::Transport(t) => t.inverse(u).unwrap_or(*u),
+        }
+    }
+
+    /// `du/dy` at `y`.
+    pub fn jacobian(&self, y: &SVector<f64, D>) -> SMatrix<f64, D, D> {
+        match self {
+            CubeMap::Identity => SMatrix::identity(),
+            CubeMap::OneCoordinate(r) => r.jacobian(y),
+            CubeMap::Spectral(s) => s.jacobian(y),
+            CubeMap::Transport(t) => t
+                .jacobian(&y.map(|v| v.clamp(0.0, 1.0)))
+                .unwrap_or_else(|_| SMatrix::identity()),
+        }
+    }
+
+    /// Riemannian speed `|J(y) v|_g(u(y))` of a cube velocity `v` at `y`.
+    pub fn speed(&self, space: &M, y: &SVector<f64, D>, v: &SVector<f64, D>) -> f64 {
+        space.speed(&self.to_original(y), &(self.jacobian(y) * v))
+    }
+
+    /// The solver's name, as the fairness report gives it.
+    pub fn name(&self) -> &'static str {
+        match self {
+            CubeMap::Identity => "none",
+            CubeMap::OneCoordinate(_) => "one-coordinate",
+            CubeMap::Spectral(_) => "spectral",
+            CubeMap::Transport(_) => "transport",
+        }
+    }
+}
