@@ -54,9 +54,10 @@ pub struct FairnessArgs {
     #[arg(long, value_enum, default_value = "auto")]
     pub solver: SolverArg,
     /// Points per axis of the first spectral grid (the accepted solution is
-    /// on twice this grid).
-    #[arg(long, default_value_t = 32)]
-    pub spectral_grid: usize,
+    /// on twice this grid; default 64 for a metric that depends on one
+    /// coordinate, 32 for several).
+    #[arg(long, value_name = "N")]
+    pub spectral_grid: Option<usize>,
     /// Output format.
     #[arg(long, value_enum, default_value = "json")]
     pub format: FairFormat,
@@ -165,14 +166,17 @@ fn spectral_report<M: Metric<D> + Clone + Sync, const D: usize>(
     metric: &M,
     a: &SVector<f64, D>,
 ) -> Result<Value, CliError> {
-    if !(4..=1024).contains(&args.spectral_grid) {
+    let n = args.spectral_grid.unwrap_or(match metric.dependence() {
+        Dependence::Several => 32,
+        _ => 64,
+    });
+    if !(4..=1024).contains(&n) {
         return Err(CliError::usage(format!(
-            "--spectral-grid: {} is not valid (4 to 1024 points per axis)",
-            args.spectral_grid
+            "--spectral-grid: {n} is not valid (4 to 1024 points per axis)"
         )));
     }
     let opts = SpectralOptions {
-        grid: args.spectral_grid,
+        grid: n,
         ..SpectralOptions::default()
     };
     let s = match Spectral::solve(metric, a, &opts) {

@@ -102,7 +102,10 @@ where
 {
     let alpha = direction_arg::<D>(args.alpha.as_deref(), args.direction)?
         .map_or(default_direction, |d| *d.vector());
-    let fairness: Fairness = args.fairness.unwrap_or_default().into();
+    let fairness = match (args.fairness, &args.density) {
+        (_, Some(_)) => Fairness::Time,
+        (f, None) => f.unwrap_or_default().into(),
+    };
     let mut builder = FairCurve::builder(space.clone())
         .direction(alpha)
         .naive(args.naive)

@@ -96,17 +96,42 @@ fn spaces_lists_every_space() {
     assert_eq!(arm3["depends"], serde_json::json!(["p2", "p3"]), "{out}");
 }
 
-// The spaces whose metrics depend on several coordinates: a one-line usage
-// error that says why and what applies instead; names in any case.
+// The one-coordinate solver asked for on the spaces whose metrics depend on
+// several coordinates: a one-line usage error that says why and what
+// applies instead; names in any case.
 #[test]
 fn several_coordinates_are_a_typed_usage_error() {
     for args in [
-        &["curve", "--space", "arm3", "--length", "5", "--step", "1"][..],
         &[
-            "curve", "--space", "terrain", "--length", "5", "--step", "1",
+            "curve",
+            "--space",
+            "arm3",
+            "--length",
+            "5",
+            "--step",
+            "1",
+            "--solver",
+            "one-coordinate",
+        ][..],
+        &[
+            "curve",
+            "--space",
+            "terrain",
+            "--length",
+            "5",
+            "--step",
+            "1",
+            "--solver",
+            "one-coordinate",
         ],
-        &["fairness", "--space", "Terrain:amp=0.1"],
-        &["fairness", "--space", "arm3"],
+        &[
+            "fairness",
+            "--space",
+            "Terrain:amp=0.1",
+            "--solver",
+            "one-coordinate",
+        ],
+        &["fairness", "--space", "arm3", "--solver", "one-coordinate"],
     ] {
         let (code, out, err) = run(args);
         assert_eq!(code, 2, "{args:?}: {err}");

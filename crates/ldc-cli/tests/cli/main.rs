@@ -11,6 +11,7 @@
 mod curve;
 mod discrepancy;
 mod discrepancy_curve;
+mod fair_time;
 mod fairness;
 mod floor;
 mod input;

@@ -129,8 +129,12 @@ pub struct Discrete<const D: usize> {
     axis: usize,
     a: SVector<f64, D>,
     f: Vec<f64>,
-    /// Fourier coefficients of `f` (computed once, for evaluation).
+    /// Fourier coefficients of `f` (computed once).
     coef: Vec<Complex64>,
+    /// The terms of the interpolant that matter for evaluation: flat index
+    /// and coefficient, those below `1e-17 max |c|` dropped (they change `f`
+    /// by less than `1e-17 N^m max |c|`).
+    terms: Vec<(usize, Complex64)>,
     q: f64,
     residual: f64,
     steps: usize,
@@ -192,11 +196,8 @@ impl<const D: usize> Discrete<D> {
             })
             .collect();
         let (mut s, mut grad) = (0.0, SVector::<f64, D>::zeros());
-        for (i, ci) in self.coef.iter().enumerate() {
-            if g.is_nyquist(i) {
-                continue;
-            }
-            let mut e = *ci;
+        for &(i, ci) in &self.terms {
+            let mut e = ci;
             for (j, w) in waves.iter().enumerate() {
                 e *= w[g.digit(i, j)];
             }
@@ -221,6 +222,16 @@ impl<const D: usize> Discrete<D> {
     pub fn q_section4(&self) -> f64 {
         self.q / self.a.iter().map(|x| x.abs()).product::<f64>()
     }
+}
+
+/// The terms of `f`'s interpolant kept for evaluation (see `Discrete::terms`).
+fn terms(g: &Grid, coef: &[Complex64]) -> Vec<(usize, Complex64)> {
+    let big = coef.iter().fold(0.0_f64, |m, c| m.max(c.norm()));
+    coef.iter()
+        .enumerate()
+        .filter(|&(i, c)| !g.is_nyquist(i) && c.norm() > 1e-17 * big)
+        .map(|(i, &c)| (i, c))
+        .collect()
 }
 
 /// What the refinement checks of [`Spectral::solve`] measured.
@@ -361,8 +372,10 @@ pub fn discrete<M: Metric<D>, const D: usize>(
     let pb = problem(metric, a, &axes, k, &g);
     let meter = opts.budget.start();
     let (st, out, steps) = continuation(&pb, &g, opts, &meter)?;
+    let coef = g.forward(&st.f);
     Ok(Discrete {
-        coef: g.forward(&st.f),
+        terms: terms(&g, &coef),
+        coef,
         grid: g,
         axes,
         axis: k,
@@ -429,8 +442,10 @@ impl<const D: usize> Spectral<D> {
                 Err(e) => return Err(e),
             }
         }
+        let coef = g2.forward(&st.f);
         let fine = Discrete {
-            coef: g2.forward(&st.f),
+            terms: terms(&g2, &coef),
+            coef,
             grid: g2.clone(),
             axes: axes.clone(),
             axis: k,

@@ -57,7 +57,19 @@ impl<M: Metric<D> + Clone, const D: usize> CubeMap<M, D> {
 
     /// Riemannian speed `|J(y) v|_g(u(y))` of a cube velocity `v` at `y`.
     pub fn speed(&self, space: &M, y: &SVector<f64, D>, v: &SVector<f64, D>) -> f64 {
-        space.speed(&self.to_original(y), &(self.jacobian(y) * v))
+        match self {
+            // one evaluation of f and its gradient for both
+            CubeMap::Spectral(s) => {
+                let (f, grad) = s.f_grad(y);
+                let k = s.axis();
+                let (mut u, mut w) = (*y, *v);
+                let x = y[k] + f;
+                u[k] = x - x.floor();
+                w[k] += grad.dot(v);
+                space.speed(&u, &w)
+            }
+            _ => space.speed(&self.to_original(y), &(self.jacobian(y) * v)),
+        }
     }
 
     /// The solver's name, as the fairness report gives it.
