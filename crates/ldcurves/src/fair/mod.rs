@@ -581,6 +581,7 @@ impl<M: Metric<D> + Clone, const D: usize> FairCurve<M, D> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use ldc_fair::DensityGrid;
     use ldc_metric::{Arm3, Boundary, Terrain, Torus};
 
     // The rolled curve takes a direction and a start by name. Before the
@@ -702,11 +703,14 @@ mod tests {
         }
     }
 
-    // Metrics that depend on several coordinates are accepted as spaces but
-    // have no one-coordinate fair curve: a typed error that says so.
+    // Metrics that depend on several coordinates: the one-coordinate solver
+    // is a typed error; the naive curve and the time-fair curve exist.
     #[test]
     fn several_coordinates_are_a_typed_error() {
-        let e = FairCurve::builder(Arm3::default()).build().unwrap_err();
+        let e = FairCurve::builder(Arm3::default())
+            .solver(Solver::OneCoordinate)
+            .build()
+            .unwrap_err();
         assert!(
             matches!(e, FairCurveError::SeveralCoordinates { .. }),
             "{e}"
@@ -716,17 +720,72 @@ mod tests {
             msg.contains("arm3") && msg.contains("7.2") && msg.contains("7.1"),
             "{msg}"
         );
-        let e = FairCurve::builder(Terrain::default())
-            .naive(true)
-            .build()
-            .unwrap_err();
-        assert!(
-            matches!(e, FairCurveError::SeveralCoordinates { .. }),
-            "{e}"
-        );
-        // a flat terrain is constant: the curve exists
+        // a flat terrain is constant: the one-coordinate curve exists
         assert!(FairCurve::builder(Terrain::new(0.0).unwrap())
             .build()
             .is_ok());
+        // a density without time fairness is refused
+        let g = DensityGrid::new(vec![2, 1], vec![1.0, 2.0]).unwrap();
+        assert!(matches!(
+            FairCurve::builder(Torus::default()).density(g).build(),
+            Err(FairCurveError::Option { .. })
+        ));
+    }
+
+    // The naive curve on terrain has no folded table: its accumulated length
+    // is the integral of the speed (finite differences of the length), and
+    // samples at equal length are where the length says.
+    #[test]
+    fn accumulated_length_of_a_naive_terrain_curve() {
+        let c = FairCurve::builder(Terrain::new(0.2).unwrap())
+            .naive(true)
+            .build()
+            .unwrap();
+        assert_eq!(c.solver_name(), "none");
+        for s in [0.3, 5.1] {
+            let h = 1e-4;
+            let fd = (c.length_at_cube_arc(s + h) - c.length_at_cube_arc(s - h)) / (2.0 * h);
+            assert!((fd - c.speed_at_cube_arc(s)).abs() < 1e-6, "{s}");
+        }
+        let rows: Vec<Sample<2>> = c.samples(0.5, 3.0).unwrap().map(|r| r.unwrap()).collect();
+        assert_eq!(rows.len(), 7);
+        for r in &rows {
+            assert!((c.length_at_cube_arc(r.t) - r.s).abs() < 1e-10, "{r:?}");
+            assert!((c.params(r.s).unwrap() - r.p).norm() < 1e-9);
+        }
+    }
+
+    // Time-fair on terrain: rows at equal time, their length is accumulated,
+    // the map is the transport (density times det DT = 1) and the time
+    // shares of bands follow the area shares.
+    #[test]
+    fn time_fair_terrain() {
+        let ter = Terrain::new(0.08).unwrap();
+        let c = FairCurve::builder(ter)
+            .fairness(Fairness::Time)
+            .build()
+            .unwrap();
+        assert_eq!(
+            (c.fairness(), c.solver_name()),
+            (Fairness::Time, "transport")
+        );
+        let rows: Vec<Sample<2>> = c.samples(0.25, 2.0).unwrap().map(|r| r.unwrap()).collect();
+        for (k, r) in rows.iter().enumerate() {
+            assert_eq!(r.t, 0.25 * k as f64);
+            assert!((c.length_at_cube_arc(r.t) - r.s).abs() < 1e-10);
+        }
+        let t = c.transport().unwrap();
+        let y = SVector::from([0.3, 0.7]);
+        let u = t.map(&y).unwrap();
+        let rho = ter.volume_density(&u) / t.mass();
+        assert!((rho * t.det_jacobian(&y).unwrap() - 1.0).abs() < 1e-8);
+        let samples = c.midpoint_samples(40_000, 0.01).unwrap();
+        let bands = ldc_fair::measure::Region::bands(0, 3).unwrap();
+        let cmp = ldc_fair::measure::compare(&ter, &samples, &bands, &Default::default()).unwrap();
+        assert!(cmp.worst().error < 5e-3, "{:?}", cmp.worst());
+        let r = c.fairness_report(50.0, 5000).unwrap();
+        assert!(r.speed.efficiency > 0.5 && r.speed.efficiency <= 1.0);
+        assert!((r.speed.efficiency - r.speed.mean / r.speed.max).abs() < 1e-15);
+        assert_eq!(r.solver, "transport");
     }
 }
