@@ -22,7 +22,7 @@ use std::f64::consts::PI;
 const TOL: f64 = 3e-3;
 const LEN_ARM: f64 = 6000.0;
 
-fn curve<M: Metric<D> + Clone, const D: usize>(
+fn curve<M: Metric<D> + Clone + Sync, const D: usize>(
     space: &M,
     alpha: SVector<f64, D>,
     naive: bool,

@@ -9,6 +9,8 @@ mod floors;
 mod fuzz;
 mod plot;
 mod report;
+mod several;
+mod figures_several;
 mod spaces;
 mod verify;
 

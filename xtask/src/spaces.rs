@@ -22,7 +22,7 @@ fn fraction<M, const D: usize, const E: usize>(
     region: &dyn Fn(&SVector<f64, E>) -> bool,
 ) -> f64
 where
-    M: Metric<D> + Embedding<D, E> + Clone,
+    M: Metric<D> + Embedding<D, E> + Clone + Sync,
 {
     let c = FairCurve::builder(space.clone())
         .direction(a)
@@ -47,7 +47,7 @@ fn space<M, const D: usize, const E: usize>(
     region: &dyn Fn(&SVector<f64, E>) -> bool,
     length: f64,
 ) where
-    M: Metric<D> + Embedding<D, E> + Clone,
+    M: Metric<D> + Embedding<D, E> + Clone + Sync,
 {
     r.section(&format!(
         "Fair curves: {name} (paper sections 4-5, docs/MATH.md sections 4-5)"
@@ -245,7 +245,7 @@ pub(crate) const ANNULUS_ALPHA: [f64; 2] = [5.0, G];
 pub(crate) const SPHERE_ALPHA: [f64; 2] = [1.0, 2.449_489_742_783_178];
 
 /// The curve on `space` along `alpha` (default: the golden direction).
-pub(crate) fn curve<M: Metric<D> + Clone, const D: usize>(
+pub(crate) fn curve<M: Metric<D> + Clone + Sync, const D: usize>(
     space: &M,
     alpha: Option<[f64; D]>,
     naive: bool,
@@ -301,7 +301,7 @@ impl SpaceScatter {
 /// checks the quadrature (the volume element does not depend on `p[other]`,
 /// so the half-band's share is half the band's).
 #[allow(clippy::too_many_arguments)]
-fn band_scatter<M: Metric<D> + Clone, const D: usize>(
+fn band_scatter<M: Metric<D> + Clone + Sync, const D: usize>(
     name: &str,
     space: &M,
     alpha: Option<[f64; D]>,

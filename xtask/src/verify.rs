@@ -42,6 +42,9 @@ pub fn main(args: &[String]) -> i32 {
     crate::cube::run(&mut r, quick);
     progress("fair curves on spaces");
     crate::spaces::run(&mut r, quick);
+    progress("several coordinates: transport and spectral");
+    crate::several::run(&mut r, quick);
+    let arm = crate::several::arm_data(quick);
     let data = crate::discrepancy::run(&mut r, quick, &progress);
     progress("length fraction against area share, every space");
     r.section("Length fraction against area share, every space (figure data)");
@@ -116,6 +119,13 @@ pub fn main(args: &[String]) -> i32 {
         figs.push((res, caption));
     }
     figs.extend(crate::floors::render_all(&fig_dir, &floors));
+    match &arm {
+        Ok(a) => figs.push((
+            crate::plot::render(&crate::figures_several::FigArm(a), &fig_dir),
+            "The planar 3R arm's time-fair curve: Riemannian speed against time (left) and the curve in (q2, q3) (right)",
+        )),
+        Err(e) => figs.push((Err(e.clone()), "arm3 time-fair figure")),
+    }
     for (res, caption) in figs {
         match res {
             Ok(p) => r.figures.push(crate::report::FigureRef {
