@@ -45,7 +45,7 @@ fn fraction<M, const D: usize, const E: usize>(
     region: impl Fn(&SVector<f64, E>) -> bool,
 ) -> f64
 where
-    M: Metric<D> + Embedding<D, E> + Clone,
+    M: Metric<D> + Embedding<D, E> + Clone + Sync,
 {
     let c = curve(space, alpha, naive);
     let samples = c.midpoint_samples((length / ds) as usize, ds).unwrap();
@@ -60,7 +60,7 @@ fn check<M, const D: usize, const E: usize>(
     share: f64,
     region: impl Fn(&SVector<f64, E>) -> bool + Copy,
 ) where
-    M: Metric<D> + Embedding<D, E> + Clone,
+    M: Metric<D> + Embedding<D, E> + Clone + Sync,
 {
     let fair = fraction(&space, alpha, false, length, 0.02, region);
     let naive = fraction(&space, alpha, true, length, 0.02, region);
@@ -236,7 +236,7 @@ fn emb(c: &FairCurve<Torus, 2>, s: f64) -> SVector<f64, 3> {
 // within TOL, the naive curve's beyond it somewhere.
 #[test]
 fn parameter_bands_on_every_space() {
-    fn bands<M: Metric<D> + Clone, const D: usize>(
+    fn bands<M: Metric<D> + Clone + Sync, const D: usize>(
         name: &str,
         space: M,
         alpha: SVector<f64, D>,

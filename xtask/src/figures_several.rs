@@ -40,7 +40,10 @@ impl Figure for FigArm<'_> {
         let vmax = d.speed.iter().fold(0.0_f64, |m, p| m.max(p.1));
         plane_panel(
             &left,
-            &format!("arm3 time-fair: speed (efficiency mean/max = {:.3})", d.efficiency),
+            &format!(
+                "arm3 time-fair: speed (efficiency mean/max = {:.3})",
+                d.efficiency
+            ),
             (0.0, d.speed.last().map_or(1.0, |p| p.0)),
             (0.0, 1.1 * vmax),
             "time t",

@@ -4,13 +4,13 @@
 mod cube;
 mod discrepancy;
 mod figures;
+mod figures_several;
 mod figures_spaces;
 mod floors;
 mod fuzz;
 mod plot;
 mod report;
 mod several;
-mod figures_several;
 mod spaces;
 mod verify;
 

@@ -21,6 +21,7 @@ fn table(out: &str) -> (Vec<String>, Vec<Vec<f64>>) {
 /// masses `m_i` at the link ends, `x_i = sum_{j<=i} l_j e(q_1 + .. + q_j)`,
 /// `g = sum_i m_i J_i^T J_i` (the factor `(2 pi)^2` of the normalised
 /// coordinates cancels in shares). `q1` does not matter (rotation).
+#[allow(clippy::needless_range_loop)] // index notation of the mass matrix
 fn arm3_volume(q2: f64, q3: f64) -> f64 {
     let (l, m) = ([1.0, 0.8, 0.6], [1.0, 0.7, 0.4]);
     let th = [0.0, q2, q2 + q3];

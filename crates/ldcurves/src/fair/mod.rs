@@ -771,7 +771,7 @@ mod tests {
         );
         let rows: Vec<Sample<2>> = c.samples(0.25, 2.0).unwrap().map(|r| r.unwrap()).collect();
         for (k, r) in rows.iter().enumerate() {
-            assert_eq!(r.t, 0.25 * k as f64);
+            assert!((r.t - 0.25 * k as f64).abs() < 1e-15);
             assert!((c.length_at_cube_arc(r.t) - r.s).abs() < 1e-10);
         }
         let t = c.transport().unwrap();
