@@ -10,18 +10,33 @@
 //!   visited nearest first and joined by shortest paths in free space
 //!   (docs/MATH.md section 9; every free point is within `R` of the path).
 //!   `--domain unit` is the unit square, a one-cell map.
+//! * `spiral`: a square spiral inwards, rings `(1 + 1/sqrt 2) R` apart;
+//! * `hilbert`: the generalised Hilbert curve through cells at most
+//!   `sqrt 2 R` wide;
+//! * `random-walk`: straight runs of exponential length (mean 0.1), uniform
+//!   headings, reflecting at the walls, seeded by `--seed`;
+//! * `smc`: Spectral Multiscale Coverage (Mathew and Mezic 2011) at unit
+//!   speed, time step `R / 4`, 10 modes per axis.
+//!
+//! The last four are `ldc_coverage`'s baselines (docs/coverage.md, section
+//! Baselines, has their layout and why each planned one covers), on
+//! `--domain unit` only; the random walk and SMC never end and need
+//! `--length`.
 //!
 //! `--length L` keeps the first `L` of arc length (the last row
-//! interpolated on its segment); it may not exceed the plan's length.
-//! JSON output (`--format json`) adds the plan: `pattern`, `domain`,
-//! `radius`, `sweep`, `plan_length`, `join_length` (the part spent between
-//! rectangles), `rectangles`.
+//! interpolated on its segment); it may not exceed a planned pattern's
+//! length. JSON output (`--format json`) adds `pattern`, `domain`, `radius`,
+//! `length`; for the boustrophedon also the plan: `sweep`, `plan_length`,
+//! `join_length` (the part spent between rectangles), `rectangles`; for the
+//! random walk the `seed`.
 
 use crate::args::{DomainArg, DomainArgs};
+use crate::coverage::load_domain;
 use crate::curve::columns;
 use crate::floor::{load_map, map_json};
 use crate::output::{object, open_out, Format, RowWriter};
 use crate::CliError;
+use ldcurves::coverage::{baseline, BaselineError, BaselineOptions, Pattern};
 use ldcurves::floor::{boustrophedon, CurvePoint, FloorMap, PlanError, PlanOptions, Sweep};
 use serde_json::json;
 use std::io::Write;
@@ -32,14 +47,31 @@ use std::path::PathBuf;
 pub enum PatternArg {
     /// Lawnmower passes `2R` apart over a rectangle decomposition of free space.
     Boustrophedon,
+    /// A square spiral inwards (unit square).
+    Spiral,
+    /// A generalised Hilbert curve through cells at most `sqrt 2 R` wide (unit square).
+    Hilbert,
+    /// Exponential runs, uniform headings, reflecting (unit square; needs --length).
+    RandomWalk,
+    /// Spectral Multiscale Coverage (unit square; needs --length).
+    Smc,
 }
 
 impl PatternArg {
+    /// The library's pattern.
+    pub fn pattern(self) -> Pattern {
+        match self {
+            PatternArg::Boustrophedon => Pattern::Boustrophedon,
+            PatternArg::Spiral => Pattern::Spiral,
+            PatternArg::Hilbert => Pattern::Hilbert,
+            PatternArg::RandomWalk => Pattern::RandomWalk,
+            PatternArg::Smc => Pattern::Smc,
+        }
+    }
+
     /// The name used on the command line and in the JSON output.
     pub fn name(self) -> &'static str {
-        match self {
-            PatternArg::Boustrophedon => "boustrophedon",
-        }
+        self.pattern().name()
     }
 }
 
@@ -84,9 +116,13 @@ pub struct BaselineArgs {
     /// Sensor radius R (map units): every free point is within R of the path.
     #[arg(long, value_name = "R")]
     pub radius: Option<f64>,
-    /// Only the first L of arc length (default: the whole plan).
+    /// Only the first L of arc length (default: the whole plan; required
+    /// for the random walk and SMC).
     #[arg(long, value_name = "L")]
     pub length: Option<f64>,
+    /// Seed of the random walk.
+    #[arg(long, value_name = "S", default_value_t = 0)]
+    pub seed: u64,
     /// Direction of the boustrophedon's passes.
     #[arg(long, value_enum, default_value = "longest")]
     pub sweep: SweepArg,
@@ -140,11 +176,11 @@ fn truncate(points: Vec<CurvePoint>, map: &FloorMap, length: f64) -> Vec<CurvePo
     out
 }
 
-/// Run `ldc baseline`.
-pub fn run(args: BaselineArgs, stdout: &mut dyn Write) -> Result<(), CliError> {
+/// The radius of `--radius`, validated.
+fn radius_arg(args: &BaselineArgs) -> Result<f64, CliError> {
     let radius = args.radius.ok_or_else(|| {
         CliError::usage(format!(
-            "--radius: the {} needs the sensor radius R (passes are at most 2R apart)",
+            "--radius: the {} needs the sensor radius R it is planned for",
             args.pattern.name()
         ))
     })?;
@@ -153,20 +189,35 @@ pub fn run(args: BaselineArgs, stdout: &mut dyn Write) -> Result<(), CliError> {
             "--radius {radius}: the sensor radius must be a finite number > 0"
         )));
     }
+    Ok(radius)
+}
+
+/// Run `ldc baseline`.
+pub fn run(args: BaselineArgs, stdout: &mut dyn Write) -> Result<(), CliError> {
+    let radius = radius_arg(&args)?;
+    match args.pattern {
+        PatternArg::Boustrophedon => run_boustrophedon(&args, radius, stdout),
+        _ => run_pattern(&args, radius, stdout),
+    }
+}
+
+/// The boustrophedon: `ldc-floor`'s plan on the map (the unit square as a
+/// one-cell map).
+fn run_boustrophedon(
+    args: &BaselineArgs,
+    radius: f64,
+    stdout: &mut dyn Write,
+) -> Result<(), CliError> {
     let map = domain_map(&args.domain)?;
-    let plan = match args.pattern {
-        PatternArg::Boustrophedon => {
-            let o = PlanOptions {
-                radius,
-                sweep: args.sweep.sweep(),
-                ..PlanOptions::default()
-            };
-            boustrophedon(&map, &o).map_err(|e| match e {
-                PlanError::Budget { .. } => CliError::failure(format!("the plan: {e}")),
-                e => CliError::usage(format!("--radius {radius}: {e}")),
-            })?
-        }
+    let o = PlanOptions {
+        radius,
+        sweep: args.sweep.sweep(),
+        ..PlanOptions::default()
     };
+    let plan = boustrophedon(&map, &o).map_err(|e| match e {
+        PlanError::Budget { .. } => CliError::failure(format!("the plan: {e}")),
+        e => CliError::usage(format!("--radius {radius}: {e}")),
+    })?;
     let mut points: Vec<CurvePoint> = plan.curve_points(&map).collect();
     if let Some(l) = args.length {
         if !(l.is_finite() && l >= 0.0) || l > plan.length {
@@ -192,6 +243,63 @@ pub fn run(args: BaselineArgs, stdout: &mut dyn Write) -> Result<(), CliError> {
     let mut w = RowWriter::begin(&mut *out, args.format, &columns(2, 2), meta)?;
     for v in &points {
         w.row(&[v.s, v.p[0], v.p[1], v.x[0], v.x[1]])?;
+    }
+    w.finish()?;
+    Ok(())
+}
+
+/// The `--length` of a pattern: required for the ones without a natural
+/// end, `inf` (the natural end) otherwise.
+fn length_arg(args: &BaselineArgs) -> Result<f64, CliError> {
+    let p = args.pattern.pattern();
+    match args.length {
+        None if p.is_planned() => Ok(f64::INFINITY),
+        None => Err(CliError::usage(format!(
+            "--length: the {} has no natural end; give its arc length L",
+            p.name()
+        ))),
+        Some(l) if l.is_finite() && l > 0.0 => Ok(l),
+        Some(l) => Err(CliError::usage(format!(
+            "--length {l}: give a finite arc length > 0"
+        ))),
+    }
+}
+
+/// The patterns of `ldc_coverage::baseline` (unit square).
+fn run_pattern(args: &BaselineArgs, radius: f64, stdout: &mut dyn Write) -> Result<(), CliError> {
+    let domain = load_domain(&args.domain)?;
+    let length = length_arg(args)?;
+    let o = BaselineOptions {
+        radius,
+        length,
+        seed: args.seed,
+        ..BaselineOptions::default()
+    };
+    let path = baseline(args.pattern.pattern(), &o, &domain).map_err(|e| match e {
+        BaselineError::InvalidOption { name, .. } => CliError::usage(format!("--{name}: {e}")),
+        BaselineError::UnsupportedDomain { .. } => CliError::usage(format!("--domain: {e}")),
+        e => CliError::failure(e.to_string()),
+    })?;
+    if length.is_finite() && path.length() < length * (1.0 - 1e-12) {
+        return Err(CliError::usage(format!(
+            "--length {length}: give a length from 0 to the {}'s {} (or leave --length out for the whole pattern)",
+            args.pattern.name(),
+            path.length()
+        )));
+    }
+    let mut meta = object([
+        ("pattern", json!(args.pattern.name())),
+        ("domain", json!(args.domain.domain.to_string())),
+        ("radius", json!(radius)),
+        ("length", json!(path.length())),
+    ]);
+    if args.pattern == PatternArg::RandomWalk {
+        meta.insert("seed".into(), json!(args.seed));
+    }
+    let mut out = open_out(args.out.as_deref(), stdout)?;
+    let mut w = RowWriter::begin(&mut *out, args.format, &columns(2, 2), meta)?;
+    for (&s, p) in path.s().iter().zip(path.points()) {
+        w.row(&[s, p[0], p[1], p[0], p[1]])?;
     }
     w.finish()?;
     Ok(())

@@ -35,6 +35,7 @@ use std::io::Write;
 
 pub mod args;
 pub mod baseline;
+pub mod coverage;
 pub mod curve;
 pub mod discrepancy;
 mod error;
@@ -74,8 +75,10 @@ pub enum Command {
     Spaces(spaces::SpacesArgs),
     /// Length share of every free cell of a floor plan along a path.
     FloorShares(floor::shares::SharesArgs),
-    /// A classical coverage path (boustrophedon) to compare the curves with.
+    /// A classical coverage path (boustrophedon, spiral, Hilbert, random walk, SMC) to compare the curves with.
     Baseline(baseline::BaselineArgs),
+    /// How well a path covers the unit square or a floor plan with a sensor of radius R.
+    Coverage(coverage::CoverageArgs),
 }
 
 /// Run a parsed command line, writing results to `out`.
@@ -88,6 +91,7 @@ pub fn run(cli: Cli, out: &mut dyn Write) -> Result<(), CliError> {
         Command::Spaces(a) => spaces::run(a, out),
         Command::FloorShares(a) => floor::shares::run(a, out),
         Command::Baseline(a) => baseline::run(a, out),
+        Command::Coverage(a) => coverage::run(a, out),
     }
 }
 

@@ -8,6 +8,7 @@
     clippy::float_cmp
 )]
 
+mod coverage;
 mod curve;
 mod discrepancy;
 mod discrepancy_curve;
