@@ -22,9 +22,9 @@ use plotters::prelude::*;
 use std::path::{Path, PathBuf};
 
 /// The shipped plans.
-const MAPS: [&str; 3] = ["l-room", "pillars", "office"];
+pub const MAPS: [&str; 3] = ["l-room", "pillars", "office"];
 /// Sensor radius of the boustrophedon (cell units = map units here).
-const RADIUS: f64 = 1.0;
+pub const RADIUS: f64 = 1.0;
 /// Length of the billiard drawn in the figure.
 const FIG_LENGTH: f64 = 1500.0;
 /// Where the claims cite their mathematics.
@@ -77,7 +77,7 @@ impl Lengths {
     }
 }
 
-fn load(name: &str) -> Result<FloorMap, String> {
+pub fn load(name: &str) -> Result<FloorMap, String> {
     let path = Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("../docs/maps")
         .join(format!("{name}.txt"));
@@ -85,7 +85,7 @@ fn load(name: &str) -> Result<FloorMap, String> {
 }
 
 /// The golden billiard from the library's default start, its vertices.
-fn billiard(map: &FloorMap, length: f64) -> Result<Vec<[f64; 2]>, String> {
+pub fn billiard(map: &FloorMap, length: f64) -> Result<Vec<[f64; 2]>, String> {
     let b = Billiard::new(map, &BilliardOptions::default()).map_err(|e| e.to_string())?;
     Ok(b.polyline(length)
         .map_err(|e| e.to_string())?

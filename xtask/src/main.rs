@@ -1,6 +1,9 @@
 //! `cargo xtask verify`: see [`verify`].
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
+mod coverage;
+mod coverage_figs;
+mod coverage_floors;
 mod cube;
 mod discrepancy;
 mod figures;
@@ -19,8 +22,9 @@ fn main() {
         Some("figures-spaces") => figures_spaces::main(&args[1..]),
         Some("fuzz") => fuzz::main(&args[1..]),
         Some("floors") => floors::main(&args[1..]),
+        Some("coverage") => coverage::main(&args[1..]),
         _ => {
-            eprintln!("usage: cargo xtask verify [--quick] [--out DIR] | cargo xtask floors [--quick] [--out DIR] | cargo xtask fuzz [--minutes N] [--seed S]");
+            eprintln!("usage: cargo xtask verify [--quick] [--out DIR] | cargo xtask floors [--quick] [--out DIR] | cargo xtask coverage [--quick] [--out DIR] | cargo xtask fuzz [--minutes N] [--seed S]");
             2
         }
     };

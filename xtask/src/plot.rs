@@ -43,13 +43,15 @@ pub fn render<F: Figure>(fig: &F, dir: &Path) -> Result<PathBuf, String> {
 }
 
 /// Colours used across figures.
-pub const PALETTE: [RGBColor; 6] = [
+pub const PALETTE: [RGBColor; 8] = [
     RGBColor(31, 119, 180),
     RGBColor(214, 39, 40),
     RGBColor(44, 160, 44),
     RGBColor(148, 103, 189),
     RGBColor(255, 127, 14),
     RGBColor(23, 190, 207),
+    RGBColor(140, 86, 75),
+    RGBColor(120, 120, 120),
 ];
 
 /// A planar chart with `f64` axes.
@@ -174,6 +176,53 @@ pub fn loglog_panel<DB: DrawingBackend>(
         .background_style(WHITE.mix(0.85))
         .border_style(BLACK)
         .position(SeriesLabelPosition::UpperRight)
+        .draw()?;
+    Ok(())
+}
+
+/// A chart of several series on linear axes over `x` and `y` (points
+/// joined by lines, dashed ones as references), with legend at `legend`.
+pub fn lines_panel<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    labels: [&str; 3],
+    x: std::ops::Range<f64>,
+    y: std::ops::Range<f64>,
+    series: &[Series],
+    legend: SeriesLabelPosition,
+) -> DrawResult<DB> {
+    let [caption, xlabel, ylabel] = labels;
+    let mut chart = ChartBuilder::on(area)
+        .caption(caption, ("sans-serif", 20))
+        .margin(10)
+        .x_label_area_size(40)
+        .y_label_area_size(60)
+        .build_cartesian_2d(x, y)?;
+    chart
+        .configure_mesh()
+        .x_desc(xlabel)
+        .y_desc(ylabel)
+        .draw()?;
+    for (k, (name, pts, dashed)) in series.iter().enumerate() {
+        let c = PALETTE[k % PALETTE.len()];
+        let style = c.stroke_width(2);
+        let legend = move |(x, y): (i32, i32)| PathElement::new(vec![(x, y), (x + 20, y)], style);
+        if *dashed {
+            chart
+                .draw_series(DashedLineSeries::new(pts.clone(), 6, 4, style))?
+                .label(name.as_str())
+                .legend(legend);
+        } else {
+            chart
+                .draw_series(LineSeries::new(pts.clone(), style))?
+                .label(name.as_str())
+                .legend(legend);
+        }
+    }
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .position(legend)
         .draw()?;
     Ok(())
 }

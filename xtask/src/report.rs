@@ -36,6 +36,8 @@ pub struct Report {
     pub claims: Vec<Claim>,
     /// Figures in order.
     pub figures: Vec<FigureRef>,
+    /// Free-form Markdown tables `(title, text)`, after the claims.
+    pub tables: Vec<(String, String)>,
     section: String,
     started: Option<std::time::Instant>,
 }
@@ -105,6 +107,9 @@ impl Report {
                 cell(&c.threshold),
                 if c.pass { "pass" } else { "**FAIL**" }
             );
+        }
+        for (title, text) in &self.tables {
+            let _ = writeln!(s, "\n## {title}\n\n{text}");
         }
         if !self.figures.is_empty() {
             let _ = writeln!(s, "\n## Figures\n");
@@ -188,6 +193,9 @@ impl Report {
                 String::new()
             }
         );
+        for (title, text) in &self.tables {
+            let _ = writeln!(s, "<h2>{}</h2><pre>{}</pre>", esc(title), esc(text));
+        }
         if !self.figures.is_empty() {
             let _ = writeln!(s, "<h2>Figures</h2>");
             for fig in &self.figures {

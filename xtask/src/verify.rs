@@ -84,6 +84,14 @@ pub fn main(args: &[String]) -> i32 {
             return 1;
         }
     };
+    let cov = match crate::coverage::run(&mut r, quick, &progress) {
+        Ok(c) => c,
+        Err(e) => {
+            spinner.finish_and_clear();
+            eprintln!("error: coverage benchmark failed: {e}");
+            return 1;
+        }
+    };
     progress("figures");
     let t_fig = Instant::now();
     let fig_dir = out.join("figures");
@@ -116,6 +124,7 @@ pub fn main(args: &[String]) -> i32 {
         figs.push((res, caption));
     }
     figs.extend(crate::floors::render_all(&fig_dir, &floors));
+    figs.extend(crate::coverage_figs::render_all(&fig_dir, &cov.0, &cov.1));
     for (res, caption) in figs {
         match res {
             Ok(p) => r.figures.push(crate::report::FigureRef {
@@ -186,4 +195,6 @@ pub const README_FIGURES: &[&str] = &[
     "fig4_annulus.png",
     "fig5_torus.png",
     "fig_floor_plans.png",
+    "fig_coverage.png",
+    "fig_coverage_floors.png",
 ];
