@@ -163,7 +163,7 @@ pub fn measure(
     Ok((pts, rep))
 }
 
-/// `Phi^2` (docs/MATH.md section 2.3, 10 modes per axis) of the unit-square
+/// `Phi^2` with 10 modes per axis (docs/MATH.md section 2.3) of the unit-square
 /// path up to arc length `l` (its whole length if shorter).
 pub fn ergodic_at(path: &Path, l: f64) -> Result<f64, String> {
     let (s, p) = (path.s(), path.points());
