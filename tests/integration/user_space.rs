@@ -149,7 +149,7 @@ fn a_user_space_gets_the_whole_pipeline() {
     let d = curve_discrepancy(
         &to_polyline(&segs).unwrap(),
         CurveMeasure::Star,
-        CurveOptions {
+        &CurveOptions {
             par: Par::Seq,
             ..CurveOptions::default()
         },

@@ -7,7 +7,8 @@ use crate::report::Report;
 use ldcurves::boxes::to_polyline;
 use ldcurves::cube::{Class, CubeCurve, Direction};
 use ldcurves::discrepancy::sequences::{halton, sobol_2d};
-use ldcurves::discrepancy::{curve_star_exact_2d, star::star_exact};
+use ldcurves::discrepancy::star::{star_exact, StarOptions};
+use ldcurves::discrepancy::{curve_star_exact_2d, Budget, CurveOptions, PointSet};
 use ldcurves::prelude::Par;
 use nalgebra::SVector;
 use plotters::coord::Shift;
@@ -35,12 +36,30 @@ pub struct Data {
     pub points: Vec<(String, Vec<(f64, f64)>)>,
 }
 
+/// The exact star discrepancy of a point set (no budget).
+fn star_value(p: &PointSet) -> f64 {
+    let o = StarOptions {
+        budget: Budget::unlimited(),
+        par: Par::Auto,
+        ..StarOptions::default()
+    };
+    let b = star_exact(p, &o).expect("exact");
+    assert!(b.exact, "no budget: exact");
+    b.upper
+}
+
 fn curve_disc(class: Class, l: f64) -> f64 {
     let t = std::time::Instant::now();
     let c = CubeCurve::<2>::with_class(Direction::golden(), class).expect("valid");
     let segs: Vec<_> = c.polyline(l).expect("valid").collect();
     let p = to_polyline(&segs).expect("valid polyline");
-    let v = curve_star_exact_2d(&p, Par::Auto).expect("exact 2D");
+    let o = CurveOptions {
+        budget: Budget::unlimited(),
+        ..CurveOptions::default()
+    };
+    let b = curve_star_exact_2d(&p, &o).expect("exact 2D");
+    assert!(b.exact, "no budget: exact");
+    let v = b.upper;
     if std::env::var_os("LDC_VERIFY_TIMING").is_some() {
         eprintln!(
             "   curve star {class:?} L={l}: {:.2} s",
@@ -109,22 +128,15 @@ pub fn run(r: &mut Report, quick: bool, progress: &dyn Fn(&str)) -> Data {
         let t = std::time::Instant::now();
         derived.push((
             n as f64,
-            star_exact(&rows, Par::Auto, None).expect("exact").value,
+            star_value(&PointSet::from_rows(&rows).expect("samples in the square")),
         ));
         if std::env::var_os("LDC_VERIFY_TIMING").is_some() {
             eprintln!("   star exact n={n}: {:.2} s", t.elapsed().as_secs_f64());
         }
-        hal.push((
-            n as f64,
-            star_exact(&halton(n, 2), Par::Auto, None)
-                .expect("exact")
-                .value,
-        ));
+        hal.push((n as f64, star_value(&halton(n, 2).expect("n >= 1"))));
         sob.push((
             n as f64,
-            star_exact(&sobol_2d(n), Par::Auto, None)
-                .expect("exact")
-                .value,
+            star_value(&PointSet::from_rows(&sobol_2d(n)).expect("n >= 1")),
         ));
     }
     let k = loglog_slope(&derived);

@@ -194,6 +194,23 @@ impl Meter {
             .map(|d| d.saturating_duration_since(Instant::now()))
     }
 
+    /// A meter for a part of the work: the same cancellation and work
+    /// limit, and `fraction` (in `[0, 1]`) of the time left as its time
+    /// limit (no limit if this meter has none).
+    pub fn share(&self, fraction: f64) -> Meter {
+        let now = Instant::now();
+        let part = self
+            .remaining()
+            .map(|r| r.mul_f64(fraction.clamp(0.0, 1.0)));
+        Meter {
+            start: now,
+            deadline: part.and_then(|p| now.checked_add(p)),
+            time: part,
+            work: self.work,
+            cancel: self.cancel.clone(),
+        }
+    }
+
     /// The wall-clock limit this meter was started with.
     pub fn time_limit(&self) -> Option<Duration> {
         self.time
@@ -238,5 +255,10 @@ mod tests {
         flag.store(true, Ordering::Relaxed);
         assert_eq!(m.check(0), Some(Stop::Cancelled));
         assert_eq!(Stop::Cancelled.name(), "cancelled");
+        // A share of a meter keeps its cancellation; no limit stays none.
+        assert_eq!(m.share(0.5).check(0), Some(Stop::Cancelled));
+        assert!(Budget::default().start().share(0.25).remaining().is_none());
+        let part = Budget::time(Duration::from_secs(100)).start().share(0.25);
+        assert!(part.remaining().unwrap() <= Duration::from_secs(25));
     }
 }

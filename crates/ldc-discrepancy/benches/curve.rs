@@ -26,9 +26,8 @@ fn pars() -> [(&'static str, Par); 2] {
 fn opts(gap: f64, par: Par) -> CurveOptions {
     CurveOptions {
         gap,
-        budget: 200_000_000,
+        budget: ldc_discrepancy::Budget::work(200_000_000),
         par,
-        time_budget: None,
     }
 }
 
@@ -40,7 +39,7 @@ fn star_2d(c: &mut Criterion) {
     eprintln!("2D curve L = 1000: {} segments", p2.segments());
     for (tn, par) in pars() {
         g.bench_function(format!("exact_2d_L1000_{tn}"), |b| {
-            b.iter(|| curve_star_exact_2d(&p2, par).unwrap())
+            b.iter(|| curve_star_exact_2d(&p2, &opts(1e-4, par)).unwrap())
         });
     }
     g.finish();
@@ -56,17 +55,17 @@ fn star_3d(c: &mut Criterion) {
     }
     for (length, gap) in cases {
         let p3 = polyline(&c3, length);
-        let r = curve_bounds(&p3, CurveMeasure::Star, opts(gap, Par::threads_n(2))).unwrap();
+        let r = curve_bounds(&p3, CurveMeasure::Star, &opts(gap, Par::threads_n(2))).unwrap();
         eprintln!(
             "3D curve L = {length}: {} segments, bounds [{}, {}], {} cells",
             p3.segments(),
             r.lower,
             r.upper,
-            r.evaluations
+            r.work
         );
         for (tn, par) in pars() {
             g.bench_function(format!("certified_3d_L{length}_gap{gap:e}_{tn}"), |b| {
-                b.iter(|| curve_bounds(&p3, CurveMeasure::Star, opts(gap, par)).unwrap())
+                b.iter(|| curve_bounds(&p3, CurveMeasure::Star, &opts(gap, par)).unwrap())
             });
         }
     }
@@ -86,21 +85,21 @@ fn extreme_2d(c: &mut Criterion) {
     }
     for length in lengths {
         let p = polyline(&c2, length);
-        let r = curve_extreme_exact_2d(&p, opts(1e-4, Par::threads_n(2))).unwrap();
+        let r = curve_extreme_exact_2d(&p, &opts(1e-4, Par::threads_n(2))).unwrap();
         eprintln!(
             "2D extreme L = {length}: {} segments, exact {} (work {})",
             p.segments(),
             r.upper,
-            r.evaluations
+            r.work
         );
         for (tn, par) in pars() {
             g.bench_function(format!("direct_extreme_2d_L{length}_{tn}"), |b| {
-                b.iter(|| curve_extreme_exact_2d(&p, opts(1e-4, par)).unwrap())
+                b.iter(|| curve_extreme_exact_2d(&p, &opts(1e-4, par)).unwrap())
             });
             if length <= 30.0 {
                 g.bench_function(format!("cells_extreme_2d_L{length}_{tn}"), |b| {
                     b.iter(|| {
-                        curve_exact_2d_cells(&p, CurveMeasure::Extreme, opts(1e-4, par)).unwrap()
+                        curve_exact_2d_cells(&p, CurveMeasure::Extreme, &opts(1e-4, par)).unwrap()
                     })
                 });
             }

@@ -9,7 +9,7 @@ use std::time::Duration;
 
 /// The first `n` unscrambled Halton points (scipy's `Halton(d, scramble=False)`).
 fn halton(n: usize, d: usize) -> PointSet {
-    PointSet::from_rows(&ldc_discrepancy::sequences::halton(n, d)).unwrap()
+    ldc_discrepancy::sequences::halton(n, d).unwrap()
 }
 
 fn l2_family(c: &mut Criterion) {

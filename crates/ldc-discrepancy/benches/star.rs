@@ -9,7 +9,7 @@
 use criterion::{criterion_group, criterion_main, Criterion};
 use ldc_core::Par;
 use ldc_discrepancy::sequences::halton;
-use ldc_discrepancy::star::{star_bounds, star_exact, BoundsOptions};
+use ldc_discrepancy::star::{star_bounds, star_exact, StarOptions};
 use std::hint::black_box;
 use std::time::Duration;
 
@@ -23,10 +23,23 @@ fn exact(c: &mut Criterion) {
     let mut g = c.benchmark_group("star_exact");
     g.sample_size(10).measurement_time(Duration::from_secs(3));
     for &(d, n) in sizes {
-        let p = halton(n, d);
+        let p = halton(n, d).unwrap();
         for (name, par) in [("seq", Par::Seq), ("2threads", Par::threads_n(2))] {
             g.bench_function(format!("halton_d{d}_n{n}_{name}"), |b| {
-                b.iter(|| black_box(star_exact(&p, par, None).unwrap().value))
+                b.iter(|| {
+                    black_box(
+                        star_exact(
+                            &p,
+                            &StarOptions {
+                                par,
+                                budget: ldc_discrepancy::Budget::unlimited(),
+                                ..StarOptions::default()
+                            },
+                        )
+                        .unwrap()
+                        .lower,
+                    )
+                })
             });
         }
     }
@@ -46,16 +59,16 @@ fn bounds(c: &mut Criterion) {
     let mut g = c.benchmark_group("star_bounds");
     g.sample_size(10).measurement_time(Duration::from_secs(3));
     for &(d, gap) in cases {
-        let p = halton(1000, d);
+        let p = halton(1000, d).unwrap();
         g.bench_function(format!("halton_d{d}_n1000_gap{gap}_2threads"), |b| {
             b.iter(|| {
-                let o = BoundsOptions {
+                let o = StarOptions {
                     gap,
                     par: Par::threads_n(2),
-                    ..BoundsOptions::default()
+                    ..StarOptions::default()
                 };
                 let r = star_bounds(&p, &o).unwrap();
-                assert!(r.gap_reached);
+                assert!(r.stopped.is_none());
                 black_box(r.upper)
             })
         });

@@ -26,9 +26,9 @@ fn main() {
     let r = curve_bounds(
         &p,
         CurveMeasure::Star,
-        CurveOptions {
+        &CurveOptions {
             gap,
-            budget: 500_000_000,
+            budget: ldc_discrepancy::Budget::work(500_000_000),
             par,
             ..CurveOptions::default()
         },

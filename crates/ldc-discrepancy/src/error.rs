@@ -78,46 +78,6 @@ pub enum DiscrepancyError {
         /// What would be valid.
         valid: &'static str,
     },
-    /// A work budget ran out before the requested accuracy was reached.
-    #[error("budget of {budget} evaluations exhausted with bounds [{lower}, {upper}] (gap {gap_reached:e} > requested {gap:e}); raise the budget or the gap")]
-    BudgetExhausted {
-        /// The budget.
-        budget: usize,
-        /// Certified lower bound reached.
-        lower: f64,
-        /// Certified upper bound reached.
-        upper: f64,
-        /// `upper - lower`.
-        gap_reached: f64,
-        /// The requested gap.
-        gap: f64,
-    },
-    /// A wall-clock budget ran out before an exact value was found.
-    #[error("{what} stopped at the time budget of {seconds} s; the best value so far, {lower}, is a lower bound (raise the budget, or ask for certified bounds)")]
-    TimeBudgetExceeded {
-        /// The computation.
-        what: &'static str,
-        /// The budget in seconds.
-        seconds: f64,
-        /// The best value found before stopping (a lower bound).
-        lower: f64,
-    },
-    /// A wall-clock budget ran out before the requested accuracy of
-    /// certified bounds was reached (the curve branch and bound,
-    /// [`crate::CurveOptions::time_budget`]).
-    #[error("time budget of {seconds} s exhausted with bounds [{lower}, {upper}] (gap {gap_reached:e} > requested {gap:e}); raise the budget or the gap")]
-    TimeBudgetBounds {
-        /// The budget in seconds.
-        seconds: f64,
-        /// Certified lower bound reached.
-        lower: f64,
-        /// Certified upper bound reached.
-        upper: f64,
-        /// `upper - lower`.
-        gap_reached: f64,
-        /// The requested gap (0 for exact computations).
-        gap: f64,
-    },
     /// The thread pool could not be built.
     #[error(transparent)]
     Par(#[from] ParError),

@@ -13,8 +13,15 @@
 //! * `star`: the L-infinity star discrepancy of point sets (eq. 1).
 //!
 //! Inputs are validated once: [`PointSet`] (row-major `n x d` in `[0,1]^d`)
-//! and [`Polyline`]; every error is a [`DiscrepancyError`]. Threads are
-//! explicit ([`ldc_core::Par`]).
+//! and [`Polyline`]; every entry point takes one of them, and every error
+//! is a [`DiscrepancyError`]. Threads are explicit ([`ldc_core::Par`]).
+//!
+//! Every bounded measure (star of point sets, star and extreme of
+//! polylines) returns one [`Bounds`] (`lower`, `upper`, `exact`, the
+//! witness box where there is one) and takes its options ([`StarOptions`],
+//! [`CurveOptions`]) with one [`ldc_core::Budget`] (time, work,
+//! cancellation). An expired budget is not an error: the bounds reached
+//! come back with `exact = false` and `stopped` set.
 //!
 //! ```
 //! use ldc_core::Par;
@@ -25,7 +32,7 @@
 //! assert!(cd.squared() > 0.0 && cd.scipy() == cd.squared()); // scipy reports CD squared
 //! // A curve: the diagonal of the square has star discrepancy exactly 1/4.
 //! let diag = Polyline::from_vertices(&PointSet::new(vec![0.0, 0.0, 1.0, 1.0], 2).unwrap()).unwrap();
-//! let d = curve_discrepancy(&diag, CurveMeasure::Star, CurveOptions::default()).unwrap();
+//! let d = curve_discrepancy(&diag, CurveMeasure::Star, &CurveOptions::default()).unwrap();
 //! assert!(d.exact && (d.upper - 0.25).abs() < 1e-15);
 //! // Its ergodic metric (k_i in 0..9): the reference value.
 //! let phi2 = ergodic_polyline(&diag, ErgodicParams::default(), Par::Seq).unwrap();
@@ -33,6 +40,7 @@
 //! ```
 #![warn(missing_docs)]
 
+mod cost;
 pub mod curve;
 pub mod ergodic;
 mod error;
@@ -40,15 +48,20 @@ pub mod l2;
 mod order;
 mod points;
 mod polyline;
+mod result;
 pub mod sequences;
 pub mod star;
 
+pub use cost::{ergodic_cost_estimate, l2_cost_estimate, ErgodicInput};
 pub use curve::{
-    curve_bounds, curve_discrepancy, curve_extreme_exact_2d, curve_star_exact_2d, CurveBounds,
-    CurveMeasure, CurveOptions,
+    curve_bounds, curve_discrepancy, curve_extreme_exact_2d, curve_star_exact_2d, CurveMeasure,
+    CurveOptions,
 };
 pub use ergodic::{ergodic_points, ergodic_polyline, ErgodicParams};
 pub use error::DiscrepancyError;
 pub use l2::{l2_discrepancy, l2_discrepancy_with, L2Discrepancy, L2Kind, L2Method};
+pub use ldc_core::{Budget, Stop};
 pub use points::PointSet;
 pub use polyline::Polyline;
+pub use result::{Bounds, BoxKind, BoxWitness};
+pub use star::{star_discrepancy, StarMethod, StarOptions};

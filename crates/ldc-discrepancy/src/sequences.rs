@@ -1,8 +1,29 @@
 //! Reference low-discrepancy point sequences (for tests, benchmarks and
 //! comparisons): Halton and the 2D Sobol sequence, unscrambled, from the origin.
 
-/// Radical inverse of `i` in base `b` (van der Corput; exact in binary for base 2).
-pub fn radical_inverse(mut i: u64, b: u64) -> f64 {
+use crate::{DiscrepancyError, PointSet};
+
+/// Radical inverse of `i` in base `b >= 2` (van der Corput; exact in binary
+/// for base 2). A base below 2 is [`DiscrepancyError::InvalidParameter`].
+///
+/// ```
+/// use ldc_discrepancy::sequences::radical_inverse;
+/// assert_eq!(radical_inverse(3, 2).unwrap(), 0.75);
+/// assert!(radical_inverse(3, 1).is_err());
+/// ```
+pub fn radical_inverse(i: u64, b: u64) -> Result<f64, DiscrepancyError> {
+    if b < 2 {
+        return Err(DiscrepancyError::InvalidParameter {
+            name: "base",
+            value: b.to_string(),
+            valid: "an integer >= 2",
+        });
+    }
+    Ok(vdc(i, b))
+}
+
+/// [`radical_inverse`] for a base known to be `>= 2`.
+fn vdc(mut i: u64, b: u64) -> f64 {
     let inv = 1.0 / b as f64;
     let mut f = inv;
     let mut r = 0.0;
@@ -14,21 +35,40 @@ pub fn radical_inverse(mut i: u64, b: u64) -> f64 {
     r
 }
 
-/// The first twelve primes: the Halton bases.
-pub const HALTON_BASES: [u64; 12] = [2, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37];
+/// The first `d` primes (trial division: `d` is a dimension, small).
+pub fn primes(d: usize) -> Vec<u64> {
+    let mut p: Vec<u64> = Vec::with_capacity(d);
+    let mut c = 2u64;
+    while p.len() < d {
+        if p.iter().take_while(|&&q| q * q <= c).all(|&q| c % q != 0) {
+            p.push(c);
+        }
+        c += 1;
+    }
+    p
+}
 
-/// The first `n` points of the Halton sequence in `d` dimensions (bases 2,
-/// 3, 5, ...; `d` is capped at 12), starting with the origin (index 0), as
-/// rows; scipy's `Halton(d, scramble=False)`.
-pub fn halton(n: usize, d: usize) -> Vec<Vec<f64>> {
-    (0..n as u64)
-        .map(|i| {
-            HALTON_BASES[..d.min(12)]
-                .iter()
-                .map(|&b| radical_inverse(i, b))
-                .collect()
-        })
-        .collect()
+/// The first `n >= 1` points of the Halton sequence in any dimension
+/// `d >= 1` (bases: the first `d` primes 2, 3, 5, ...), starting with the
+/// origin (index 0); scipy's `Halton(d, scramble=False)`. `n = 0` is
+/// [`DiscrepancyError::Empty`], `d = 0` [`DiscrepancyError::ZeroDimension`].
+///
+/// ```
+/// use ldc_discrepancy::sequences::halton;
+/// let h = halton(4, 2).unwrap();
+/// assert_eq!(h.point(3), &[0.75, 1.0 / 9.0]);
+/// assert_eq!(halton(2, 20).unwrap().point(1)[19], 1.0 / 71.0); // the 20th prime
+/// ```
+pub fn halton(n: usize, d: usize) -> Result<PointSet, DiscrepancyError> {
+    if d == 0 {
+        return Err(DiscrepancyError::ZeroDimension);
+    }
+    let bases = primes(d);
+    let mut data = Vec::with_capacity(n.saturating_mul(d));
+    for i in 0..n as u64 {
+        data.extend(bases.iter().map(|&b| vdc(i, b)));
+    }
+    PointSet::new(data, d)
 }
 
 /// The first `n` points of the unscrambled 2D Sobol sequence (dimension 1:
@@ -55,7 +95,7 @@ pub fn sobol_2d(n: usize) -> Vec<Vec<f64>> {
                     x2 ^= v;
                 }
             }
-            vec![radical_inverse(i, 2), x2 as f64 * scale]
+            vec![vdc(i, 2), x2 as f64 * scale]
         })
         .collect()
 }
@@ -75,7 +115,43 @@ mod tests {
             assert_eq!(p[1], w);
         }
         assert_eq!(s[3][0], 0.75);
-        let h = halton(4, 2);
-        assert_eq!(h[3], vec![0.75, 1.0 / 9.0]);
+        let h = halton(4, 2).unwrap();
+        assert_eq!(h.point(3), &[0.75, 1.0 / 9.0]);
+    }
+
+    #[test]
+    fn bad_parameters_are_typed_errors() {
+        for b in [0, 1] {
+            assert!(matches!(
+                radical_inverse(5, b),
+                Err(DiscrepancyError::InvalidParameter { name: "base", .. })
+            ));
+        }
+        assert_eq!(radical_inverse(5, 2).unwrap(), 0.625);
+        assert!(matches!(halton(3, 0), Err(DiscrepancyError::ZeroDimension)));
+        assert!(matches!(halton(0, 3), Err(DiscrepancyError::Empty)));
+    }
+
+    #[test]
+    fn halton_in_every_dimension() {
+        // the bases are the primes: compare with a sieve of Eratosthenes
+        let n = 600;
+        let mut sieve = vec![true; n];
+        let mut want = Vec::new();
+        for k in 2..n {
+            if sieve[k] {
+                want.push(k as u64);
+                for m in (k * k..n).step_by(k) {
+                    sieve[m] = false;
+                }
+            }
+        }
+        let d = want.len();
+        assert_eq!(primes(d), want);
+        // point 1 of the sequence is (1/p_1, ..., 1/p_d), beyond the old cap of 12
+        let h = halton(2, d).unwrap();
+        for (x, p) in h.point(1).iter().zip(&want) {
+            assert_eq!(*x, 1.0 / *p as f64);
+        }
     }
 }

@@ -10,8 +10,8 @@ use ldc_core::Par;
 use ldc_cube::{CubeCurve, Direction};
 use ldc_discrepancy::curve::{curve_bounds, curve_exact_2d_cells};
 use ldc_discrepancy::{
-    curve_discrepancy, curve_extreme_exact_2d, curve_star_exact_2d, CurveMeasure, CurveOptions,
-    PointSet, Polyline,
+    curve_discrepancy, curve_extreme_exact_2d, curve_star_exact_2d, Bounds, Budget, CurveMeasure,
+    CurveOptions, PointSet, Polyline, Stop,
 };
 use proptest::prelude::*;
 
@@ -33,10 +33,16 @@ fn golden<const D: usize>(length: f64) -> Polyline {
 fn opts(gap: f64, par: Par) -> CurveOptions {
     CurveOptions {
         gap,
-        budget: 20_000_000,
+        budget: Budget::work(20_000_000),
         par,
-        time_budget: None,
     }
+}
+
+/// The exact 2D star discrepancy by the sweeps.
+fn star2d(c: &Polyline, par: Par) -> f64 {
+    let b = curve_star_exact_2d(c, &opts(1e-4, par)).unwrap();
+    assert!(b.exact && b.stopped.is_none(), "{b:?}");
+    b.lower
 }
 
 /// Brute-force lower bound: |F| on a uniform grid of corners (closed boxes),
@@ -59,14 +65,14 @@ fn grid_lower_2d(c: &Polyline, m: usize) -> f64 {
 #[test]
 fn diagonal_is_one_quarter() {
     let c = poly(&[0.0, 0.0, 1.0, 1.0], 2);
-    let e = curve_star_exact_2d(&c, Par::Seq).unwrap();
+    let e = star2d(&c, Par::Seq);
     assert!((e - 0.25).abs() < 1e-15);
-    let b = curve_bounds(&c, CurveMeasure::Star, opts(1e-4, Par::Seq)).unwrap();
+    let b = curve_bounds(&c, CurveMeasure::Star, &opts(1e-4, Par::Seq)).unwrap();
     assert!(b.lower <= 0.25 + 1e-15 && 0.25 <= b.upper + 1e-15 && b.upper - b.lower <= 1e-4);
     // 3D diagonal: sup over r of |min(r) - r1 r2 r3| (attained at r = (t, t, t)): t - t^3,
     // maximal at t = 1/sqrt3: 2/(3 sqrt3).
     let c3 = poly(&[0.0, 0.0, 0.0, 1.0, 1.0, 1.0], 3);
-    let b = curve_bounds(&c3, CurveMeasure::Star, opts(1e-4, Par::threads_n(2))).unwrap();
+    let b = curve_bounds(&c3, CurveMeasure::Star, &opts(1e-4, Par::threads_n(2))).unwrap();
     let v = 2.0 / (3.0 * 3f64.sqrt());
     assert!(b.lower <= v + 1e-12 && v <= b.upper + 1e-12, "{b:?}");
 }
@@ -75,12 +81,12 @@ fn diagonal_is_one_quarter() {
 fn horizontal_segment_jumps() {
     for c in [0.3, 0.5, 0.8] {
         let h = poly(&[0.0, c, 1.0, c], 2);
-        let e = curve_star_exact_2d(&h, Par::Seq).unwrap();
+        let e = star2d(&h, Par::Seq);
         let want = f64::max(c, 1.0 - c);
         assert!((e - want).abs() < 1e-14, "c = {c}: {e} vs {want}");
         let v = poly(&[c, 0.0, c, 1.0], 2);
-        assert!((curve_star_exact_2d(&v, Par::Seq).unwrap() - want).abs() < 1e-14);
-        let b = curve_bounds(&h, CurveMeasure::Star, opts(1e-3, Par::Seq)).unwrap();
+        assert!((star2d(&v, Par::Seq) - want).abs() < 1e-14);
+        let b = curve_bounds(&h, CurveMeasure::Star, &opts(1e-3, Par::Seq)).unwrap();
         assert!(b.lower <= want + 1e-14 && want <= b.upper + 1e-14);
     }
 }
@@ -90,11 +96,11 @@ fn golden_curve_reference_magnitude() {
     // docs/MATH.md section 2.7: class A, a = (1, (sqrt5-1)/2), from the origin, L = 10: 0.0460
     // (a lower bound from a 201 x 201 grid; the exact sup is at least that).
     let p = golden::<2>(10.0);
-    let e = curve_star_exact_2d(&p, Par::threads_n(2)).unwrap();
+    let e = star2d(&p, Par::threads_n(2));
     let g = grid_lower_2d(&p, 200);
     assert!((g - 0.0460).abs() < 5e-5, "grid {g}");
     assert!(e >= g - 1e-15 && e < g + 0.01, "exact {e} grid {g}");
-    let b = curve_bounds(&p, CurveMeasure::Star, opts(1e-4, Par::threads_n(2))).unwrap();
+    let b = curve_bounds(&p, CurveMeasure::Star, &opts(1e-4, Par::threads_n(2))).unwrap();
     assert!(b.lower <= e + 1e-13 && e <= b.upper + 1e-13, "{b:?} {e}");
 }
 
@@ -160,7 +166,7 @@ fn extreme_analytic_cases() {
     // anti-diagonal's (a reflection).
     for v in [[0.0, 0.0, 1.0, 1.0], [0.0, 1.0, 1.0, 0.0]] {
         let c = poly(&v, 2);
-        let e = curve_extreme_exact_2d(&c, opts(1e-4, Par::Seq)).unwrap();
+        let e = curve_extreme_exact_2d(&c, &opts(1e-4, Par::Seq)).unwrap();
         assert!(e.exact && (e.upper - 0.25).abs() < 1e-14, "{e:?}");
     }
     // a horizontal or vertical segment (full or partial): the thin box around
@@ -172,16 +178,16 @@ fn extreme_analytic_cases() {
         [0.0, 0.0, 0.0, 1.0],
     ] {
         let c = poly(&v, 2);
-        let e = curve_extreme_exact_2d(&c, opts(1e-4, Par::Seq)).unwrap();
+        let e = curve_extreme_exact_2d(&c, &opts(1e-4, Par::Seq)).unwrap();
         assert!(e.exact && (e.upper - 1.0).abs() < 1e-14, "{v:?}: {e:?}");
     }
     // the star cell engine reproduces the analytic star cases
     let h = poly(&[0.0, 0.3, 1.0, 0.3], 2);
-    let s = curve_exact_2d_cells(&h, CurveMeasure::Star, opts(1e-4, Par::Seq)).unwrap();
+    let s = curve_exact_2d_cells(&h, CurveMeasure::Star, &opts(1e-4, Par::Seq)).unwrap();
     assert!(s.exact && (s.upper - 0.7).abs() < 1e-14, "{s:?}");
     // 3D extreme of the diagonal is at least its star value 2/(3 sqrt 3)
     let c3 = poly(&[0.0, 0.0, 0.0, 1.0, 1.0, 1.0], 3);
-    let b = curve_bounds(&c3, CurveMeasure::Extreme, opts(2e-2, Par::threads_n(2))).unwrap();
+    let b = curve_bounds(&c3, CurveMeasure::Extreme, &opts(2e-2, Par::threads_n(2))).unwrap();
     assert!(
         b.upper >= 2.0 / (3.0 * 3f64.sqrt()) - 1e-12 && b.upper - b.lower <= 2e-2,
         "{b:?}"
@@ -191,24 +197,24 @@ fn extreme_analytic_cases() {
 #[test]
 fn golden_curve_extreme_exact() {
     let p = golden::<2>(6.0);
-    let e = curve_extreme_exact_2d(&p, opts(1e-4, Par::threads_n(2))).unwrap();
+    let e = curve_extreme_exact_2d(&p, &opts(1e-4, Par::threads_n(2))).unwrap();
     assert!(e.exact);
-    let b = curve_bounds(&p, CurveMeasure::Extreme, opts(1e-3, Par::Seq)).unwrap();
+    let b = curve_bounds(&p, CurveMeasure::Extreme, &opts(1e-3, Par::Seq)).unwrap();
     assert!(
         b.lower <= e.upper + 1e-13 && e.upper <= b.upper + 1e-13,
         "{b:?} {e:?}"
     );
     let g = grid_lower_extreme_2d(&p, 24);
     assert!(g <= e.upper + 1e-13, "grid {g} exact {e:?}");
-    assert!(e.upper >= curve_star_exact_2d(&p, Par::Seq).unwrap() - 1e-13);
+    assert!(e.upper >= star2d(&p, Par::Seq) - 1e-13);
     let s = Par::Seq;
-    assert_eq!(e, curve_extreme_exact_2d(&p, opts(1e-4, s)).unwrap());
+    assert_eq!(e, curve_extreme_exact_2d(&p, &opts(1e-4, s)).unwrap());
 }
 
 #[test]
 fn certified_3d_above_brute_force() {
     let p = golden::<3>(10.0);
-    let b = curve_bounds(&p, CurveMeasure::Star, opts(1e-4, Par::threads_n(2))).unwrap();
+    let b = curve_bounds(&p, CurveMeasure::Star, &opts(1e-4, Par::threads_n(2))).unwrap();
     let g = grid_lower_star_3d(&p, 40);
     assert!(b.lower <= b.upper && b.upper - b.lower <= 1e-4);
     assert!(g <= b.upper + 1e-13, "grid {g} {b:?}");
@@ -235,8 +241,8 @@ proptest! {
         let c = Polyline::from_vertices(&PointSet::new(v.clone(), 2).unwrap());
         prop_assume!(c.is_ok());
         let c = c.unwrap();
-        let e = curve_star_exact_2d(&c, Par::Seq).unwrap();
-        let b = curve_bounds(&c, CurveMeasure::Star, opts(1e-3, Par::Seq)).unwrap();
+        let e = star2d(&c, Par::Seq);
+        let b = curve_bounds(&c, CurveMeasure::Star, &opts(1e-3, Par::Seq)).unwrap();
         prop_assert!(b.lower <= b.upper);
         prop_assert!(b.upper - b.lower <= 1e-3);
         prop_assert!(b.lower <= e + 1e-12 && e <= b.upper + 1e-12, "{:?} exact {}", b, e);
@@ -244,7 +250,7 @@ proptest! {
         // reversing the polyline (order and direction of segments) changes nothing
         let rev: Vec<f64> = v.chunks(2).rev().flatten().copied().collect();
         let r = Polyline::from_vertices(&PointSet::new(rev, 2).unwrap()).unwrap();
-        let er = curve_star_exact_2d(&r, Par::threads_n(2)).unwrap();
+        let er = star2d(&r, Par::threads_n(2));
         prop_assert!((er - e).abs() < 1e-12);
     }
 
@@ -253,9 +259,9 @@ proptest! {
         let c = Polyline::from_vertices(&PointSet::new(v, 3).unwrap());
         prop_assume!(c.is_ok());
         let c = c.unwrap();
-        let a = curve_bounds(&c, CurveMeasure::Star, opts(2e-3, Par::Seq)).unwrap();
+        let a = curve_bounds(&c, CurveMeasure::Star, &opts(2e-3, Par::Seq)).unwrap();
         prop_assert!(a.lower <= a.upper && a.upper - a.lower <= 2e-3);
-        let b = curve_bounds(&c, CurveMeasure::Star, opts(2e-3, Par::threads_n(2))).unwrap();
+        let b = curve_bounds(&c, CurveMeasure::Star, &opts(2e-3, Par::threads_n(2))).unwrap();
         prop_assert_eq!(a, b);
     }
 
@@ -265,8 +271,8 @@ proptest! {
         let c = Polyline::from_vertices(&PointSet::new(v, 2).unwrap());
         prop_assume!(c.is_ok());
         let c = c.unwrap();
-        let e = curve_star_exact_2d(&c, Par::Seq).unwrap();
-        let x = curve_exact_2d_cells(&c, CurveMeasure::Star, opts(1e-4, Par::Seq)).unwrap();
+        let e = star2d(&c, Par::Seq);
+        let x = curve_exact_2d_cells(&c, CurveMeasure::Star, &opts(1e-4, Par::Seq)).unwrap();
         prop_assert!(x.exact);
         prop_assert!((x.upper - e).abs() < 1e-12, "cells {:?} sweep {}", x, e);
     }
@@ -276,7 +282,7 @@ proptest! {
         let c = Polyline::from_vertices(&PointSet::new(v, 3).unwrap());
         prop_assume!(c.is_ok());
         let c = c.unwrap();
-        let b = curve_bounds(&c, CurveMeasure::Star, opts(1e-3, Par::Seq)).unwrap();
+        let b = curve_bounds(&c, CurveMeasure::Star, &opts(1e-3, Par::Seq)).unwrap();
         prop_assert!(grid_lower_star_3d(&c, 12) <= b.upper + 1e-12);
     }
 
@@ -311,9 +317,9 @@ fn extreme_at_least_star() {
         let Ok(c) = Polyline::from_vertices(&PointSet::new(v.clone(), 2).unwrap()) else {
             continue;
         };
-        let e = curve_star_exact_2d(&c, Par::Seq).unwrap();
+        let e = star2d(&c, Par::Seq);
         let x =
-            curve_discrepancy(&c, CurveMeasure::Extreme, opts(1e-2, Par::threads_n(2))).unwrap();
+            curve_discrepancy(&c, CurveMeasure::Extreme, &opts(1e-2, Par::threads_n(2))).unwrap();
         assert!(
             x.lower <= x.upper && x.upper - x.lower <= 1e-2,
             "seed {seed}"
@@ -328,7 +334,7 @@ fn extreme_at_least_star() {
             "seed {seed}"
         );
         // the certified bounds bracket it
-        let b = curve_bounds(&c, CurveMeasure::Extreme, opts(1e-2, Par::Seq)).unwrap();
+        let b = curve_bounds(&c, CurveMeasure::Extreme, &opts(1e-2, Par::Seq)).unwrap();
         assert!(
             b.lower <= x.upper + 1e-12 && x.upper <= b.upper + 1e-12,
             "seed {seed}: {b:?} {x:?}"
@@ -336,7 +342,7 @@ fn extreme_at_least_star() {
         // the extreme discrepancy does not change under reflections of an axis
         for k in 0..2 {
             let r = Polyline::from_vertices(&PointSet::new(reflect(&v, 2, k), 2).unwrap()).unwrap();
-            let y = curve_extreme_exact_2d(&r, opts(1e-2, Par::Seq)).unwrap();
+            let y = curve_extreme_exact_2d(&r, &opts(1e-2, Par::Seq)).unwrap();
             assert!(
                 (y.upper - x.upper).abs() < 1e-12,
                 "seed {seed} axis {k}: {y:?} vs {x:?}"
@@ -376,16 +382,16 @@ fn extreme_direct_matches_cells() {
             continue;
         };
         let t = std::time::Instant::now();
-        let e = curve_extreme_exact_2d(&c, opts(1e-4, Par::Seq)).unwrap();
+        let e = curve_extreme_exact_2d(&c, &opts(1e-4, Par::Seq)).unwrap();
         let te = t.elapsed();
         let t = std::time::Instant::now();
-        let x = curve_exact_2d_cells(&c, CurveMeasure::Extreme, opts(1e-4, Par::Seq)).unwrap();
+        let x = curve_exact_2d_cells(&c, CurveMeasure::Extreme, &opts(1e-4, Par::Seq)).unwrap();
         eprintln!(
             "seed {seed}: n {} direct {} ({:?}, {} work) cells {} ({:?})",
             c.segments(),
             e.upper,
             te,
-            e.evaluations,
+            e.work,
             x.upper,
             t.elapsed()
         );
@@ -404,8 +410,8 @@ fn extreme_direct_closed_forms() {
     // sliding corners) has l/L = t and width t, so F = t - t^2: at least 1/4;
     // the cell engine is the reference.
     let v = poly(&[0.0, 1.0, 0.5, 0.0, 1.0, 1.0], 2);
-    let e = curve_extreme_exact_2d(&v, opts(1e-4, Par::Seq)).unwrap();
-    let x = curve_exact_2d_cells(&v, CurveMeasure::Extreme, opts(1e-4, Par::Seq)).unwrap();
+    let e = curve_extreme_exact_2d(&v, &opts(1e-4, Par::Seq)).unwrap();
+    let x = curve_exact_2d_cells(&v, CurveMeasure::Extreme, &opts(1e-4, Par::Seq)).unwrap();
     assert!(
         e.upper >= 0.25 - 1e-14 && (e.upper - x.upper).abs() < 1e-12,
         "{e:?} {x:?}"
@@ -413,8 +419,8 @@ fn extreme_direct_closed_forms() {
     // a closed diamond: the empty inscribed square [1/4, 3/4]^2 (four corners
     // on the four sides, a degenerate 4-cycle) has -F = 1/4
     let d = poly(&[0.5, 0.0, 1.0, 0.5, 0.5, 1.0, 0.0, 0.5, 0.5, 0.0], 2);
-    let e = curve_extreme_exact_2d(&d, opts(1e-4, Par::Seq)).unwrap();
-    let x = curve_exact_2d_cells(&d, CurveMeasure::Extreme, opts(1e-4, Par::Seq)).unwrap();
+    let e = curve_extreme_exact_2d(&d, &opts(1e-4, Par::Seq)).unwrap();
+    let x = curve_exact_2d_cells(&d, CurveMeasure::Extreme, &opts(1e-4, Par::Seq)).unwrap();
     assert!(
         e.upper >= 0.25 - 1e-14 && (e.upper - x.upper).abs() < 1e-12,
         "{e:?} {x:?}"
@@ -424,8 +430,8 @@ fn extreme_direct_closed_forms() {
         let Some(c) = degenerate_polyline(seed) else {
             continue;
         };
-        let s = curve_star_exact_2d(&c, Par::Seq).unwrap();
-        let e = curve_extreme_exact_2d(&c, opts(1e-4, Par::Seq)).unwrap();
+        let s = star2d(&c, Par::Seq);
+        let e = curve_extreme_exact_2d(&c, &opts(1e-4, Par::Seq)).unwrap();
         assert!(
             e.upper >= s - 1e-13 && e.upper <= 4.0 * s + 1e-13,
             "seed {seed}"
@@ -435,132 +441,114 @@ fn extreme_direct_closed_forms() {
             "seed {seed}"
         );
         // thread count does not change the result
-        let p = curve_extreme_exact_2d(&c, opts(1e-4, Par::threads_n(2))).unwrap();
+        let p = curve_extreme_exact_2d(&c, &opts(1e-4, Par::threads_n(2))).unwrap();
         assert_eq!(e, p, "seed {seed}");
     }
 }
 
-#[test]
-fn extreme_direct_budget_is_typed_error() {
-    let c = degenerate_polyline(16).unwrap();
-    let r = curve_extreme_exact_2d(
-        &c,
-        CurveOptions {
-            gap: 1e-4,
-            budget: 10,
-            par: Par::Seq,
-            time_budget: None,
-        },
+/// The one rule of an expired budget: the bounds reached, `exact` false,
+/// `stopped` set (never an error), for every curve algorithm.
+fn assert_stopped(b: &Bounds, stop: Stop) {
+    assert!(!b.exact && b.stopped == Some(stop), "{b:?}");
+    assert!(
+        0.0 <= b.lower && b.lower <= b.upper && b.upper <= 1.0,
+        "{b:?}"
     );
-    match r {
-        Err(ldc_discrepancy::DiscrepancyError::BudgetExhausted { lower, upper, .. }) => {
-            assert!(lower <= upper);
-        }
-        other => panic!("expected a budget error, got {other:?}"),
-    }
 }
 
 #[test]
-fn star_2d_time_budget_is_typed_error() {
+fn extreme_direct_work_budget_returns_bounds() {
+    let c = degenerate_polyline(16).unwrap();
+    let o = CurveOptions {
+        budget: Budget::work(10),
+        par: Par::Seq,
+        ..CurveOptions::default()
+    };
+    let r = curve_extreme_exact_2d(&c, &o).unwrap();
+    assert_stopped(&r, Stop::Work);
+    let exact = curve_extreme_exact_2d(&c, &opts(1e-4, Par::Seq)).unwrap();
+    assert!(r.lower <= exact.lower + 1e-14 && exact.upper <= r.upper + 1e-14);
+}
+
+#[test]
+fn star_2d_time_budget_returns_bounds() {
     // an expired deadline skips the remaining sweeps; what was found is a
     // lower bound of the exact value, and no budget gives the exact value
     let c = golden::<2>(1000.0);
-    let exact = curve_discrepancy(&c, CurveMeasure::Star, CurveOptions::default()).unwrap();
-    let r = curve_discrepancy(
-        &c,
-        CurveMeasure::Star,
-        CurveOptions {
-            time_budget: Some(std::time::Duration::from_nanos(1)),
-            par: Par::Seq,
-            ..CurveOptions::default()
-        },
-    );
-    match r {
-        Err(ldc_discrepancy::DiscrepancyError::TimeBudgetBounds { lower, upper, .. }) => {
-            assert!(
-                lower <= exact.lower && exact.upper <= upper,
-                "[{lower}, {upper}]"
-            );
-        }
-        other => panic!("expected a time budget error, got {other:?}"),
-    }
+    let exact = curve_discrepancy(&c, CurveMeasure::Star, &CurveOptions::default()).unwrap();
+    let o = CurveOptions {
+        budget: Budget::time(std::time::Duration::ZERO),
+        par: Par::Seq,
+        ..CurveOptions::default()
+    };
+    let r = curve_discrepancy(&c, CurveMeasure::Star, &o).unwrap();
+    assert_stopped(&r, Stop::Time);
+    assert!(r.lower <= exact.lower && exact.upper <= r.upper, "{r:?}");
 }
 
 #[test]
-fn extreme_direct_time_budget_is_typed_error() {
-    // about 200 segments: seconds of work in the test profile, far more than
-    // the 1 ms allowed; the deadline is checked between batches of work
+fn extreme_direct_time_budget_returns_bounds() {
+    // about 200 segments: seconds of work in the test profile; a zero time
+    // budget stops at the first check between batches of work
     let c = golden::<2>(146.0);
-    let t = std::time::Instant::now();
-    let r = curve_extreme_exact_2d(
-        &c,
-        CurveOptions {
-            time_budget: Some(std::time::Duration::from_millis(1)),
-            par: Par::Seq,
-            ..CurveOptions::default()
-        },
-    );
-    match r {
-        Err(ldc_discrepancy::DiscrepancyError::TimeBudgetBounds {
-            lower,
-            upper,
-            seconds,
-            ..
-        }) => {
-            assert!(0.0 <= lower && lower <= upper, "[{lower}, {upper}]");
-            assert!((seconds - 1e-3).abs() < 1e-12);
-        }
-        other => panic!("expected a time budget error, got {other:?}"),
-    }
-    assert!(
-        t.elapsed() < std::time::Duration::from_secs(5),
-        "the deadline was not honoured: {:?}",
-        t.elapsed()
-    );
+    let o = CurveOptions {
+        budget: Budget::time(std::time::Duration::ZERO),
+        par: Par::Seq,
+        ..CurveOptions::default()
+    };
+    let r = curve_extreme_exact_2d(&c, &o).unwrap();
+    assert_stopped(&r, Stop::Time);
+    let s = star2d(&c, Par::Seq);
+    // the star value is a lower bound of the extreme one
+    assert!(s <= r.upper + 1e-13, "{r:?} star {s}");
 }
 
 #[test]
-fn time_budget_is_typed_error_with_bounds() {
-    // a long 3D curve (about 1400 segments) to a tiny gap: far more than a
-    // millisecond of work; the deadline is checked between batches
+fn time_budget_returns_bounds_in_3d() {
+    // a long 3D curve (about 1400 segments) to a tiny gap, no time at all:
+    // the root's bounds come back; the deadline is checked between batches
     let polyline = golden::<3>;
     let p = polyline(830.0);
-    let t = std::time::Instant::now();
-    let r = curve_bounds(
+    let o = CurveOptions {
+        gap: 1e-9,
+        budget: Budget::time(std::time::Duration::ZERO),
+        par: Par::Seq,
+    };
+    let r = curve_bounds(&p, CurveMeasure::Star, &o).unwrap();
+    assert_stopped(&r, Stop::Time);
+    let w = curve_bounds(
         &p,
         CurveMeasure::Star,
-        CurveOptions {
-            gap: 1e-9,
-            time_budget: Some(std::time::Duration::from_millis(1)),
-            par: Par::Seq,
-            ..CurveOptions::default()
+        &CurveOptions {
+            budget: Budget::work(2000),
+            ..o.clone()
         },
-    );
-    match r {
-        Err(ldc_discrepancy::DiscrepancyError::TimeBudgetBounds {
-            lower,
-            upper,
-            seconds,
-            ..
-        }) => {
-            assert!(0.0 < lower && lower <= upper, "[{lower}, {upper}]");
-            assert!((seconds - 1e-3).abs() < 1e-12);
-        }
-        other => panic!("expected a time budget error, got {other:?}"),
-    }
-    // a generous deadline on the root alone is not an error, and no budget
-    // at all gives the same bounds as an unbounded run on a small case
+    )
+    .unwrap();
+    assert_stopped(&w, Stop::Work);
+    assert!(w.lower >= r.lower && w.upper <= r.upper, "{r:?} {w:?}");
+    // a generous deadline is not an error, and gives the same bounds as an
+    // unbounded run on a small case
     let small = polyline(20.0);
-    let a = curve_bounds(&small, CurveMeasure::Star, opts(1e-3, Par::Seq)).unwrap();
+    let a = curve_bounds(&small, CurveMeasure::Star, &opts(1e-3, Par::Seq)).unwrap();
     let b = curve_bounds(
         &small,
         CurveMeasure::Star,
-        CurveOptions {
-            time_budget: Some(std::time::Duration::from_secs(3600)),
+        &CurveOptions {
+            budget: Budget::time(std::time::Duration::from_secs(3600)),
             ..opts(1e-3, Par::Seq)
         },
     )
     .unwrap();
-    assert_eq!(a, b);
-    assert!(t.elapsed().as_secs() < 60);
+    assert_eq!((a.lower, a.upper, a.stopped), (b.lower, b.upper, b.stopped));
+    let u = curve_bounds(
+        &small,
+        CurveMeasure::Star,
+        &CurveOptions {
+            budget: Budget::time(std::time::Duration::MAX),
+            ..opts(1e-3, Par::Seq)
+        },
+    )
+    .unwrap();
+    assert_eq!(a, u);
 }

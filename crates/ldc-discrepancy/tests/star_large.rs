@@ -4,7 +4,8 @@
 
 use ldc_core::Par;
 use ldc_discrepancy::sequences::halton;
-use ldc_discrepancy::star::{star_bounds, star_exact, BoundsOptions};
+use ldc_discrepancy::star::{star_bounds, star_exact, StarOptions};
+use ldc_discrepancy::Budget;
 use std::time::Instant;
 
 fn env_list(name: &str, default: &str) -> Vec<(usize, usize)> {
@@ -23,16 +24,21 @@ fn env_list(name: &str, default: &str) -> Vec<(usize, usize)> {
 #[ignore]
 fn star_exact_large() {
     for (d, n) in env_list("STAR_EXACT", "2:16384,3:4096,4:1000") {
-        let p = halton(n, d);
+        let p = halton(n, d).unwrap();
         for par in [Par::Seq, Par::threads_n(2)] {
             let t = Instant::now();
-            let r = star_exact(&p, par, None).unwrap();
+            let o = StarOptions {
+                par,
+                budget: Budget::unlimited(),
+                ..StarOptions::default()
+            };
+            let r = star_exact(&p, &o).unwrap();
             println!(
                 "exact d={d} n={n} threads={} value={:.17} kind={} corner={:?} time={:.3}s",
                 par.threads(),
-                r.value,
-                r.attained.kind.name(),
-                r.attained.corner,
+                r.lower,
+                r.witness.as_ref().map_or("-", |w| w.kind.name()),
+                r.witness.as_ref().map(|w| &w.corner),
                 t.elapsed().as_secs_f64()
             );
         }
@@ -48,26 +54,26 @@ fn star_bounds_large() {
         .and_then(|s| s.parse().ok())
         .unwrap_or(0.01);
     for (d, n) in env_list("STAR_BOUNDS", "4:1000,5:1000,6:1000,8:1000") {
-        let p = halton(n, d);
+        let p = halton(n, d).unwrap();
         let t = Instant::now();
-        let o = BoundsOptions {
+        let o = StarOptions {
             gap,
-            budget: Some(std::time::Duration::from_secs(
+            budget: Budget::time(std::time::Duration::from_secs(
                 std::env::var("STAR_BUDGET")
                     .ok()
                     .and_then(|s| s.parse().ok())
                     .unwrap_or(120),
             )),
             par: Par::threads_n(2),
-            ..BoundsOptions::default()
+            ..StarOptions::default()
         };
         let b = star_bounds(&p, &o).unwrap();
         println!(
             "bounds d={d} n={n} gap={gap} lower={:.6} upper={:.6} reached={} cells={} time={:.3}s",
             b.lower,
             b.upper,
-            b.gap_reached,
-            b.cells,
+            b.stopped.is_none(),
+            b.work,
             t.elapsed().as_secs_f64()
         );
     }

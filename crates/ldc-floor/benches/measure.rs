@@ -27,7 +27,7 @@ fn measures(c: &mut Criterion) {
             v.len() - 1,
             s.bounds.upper,
             d.bounds.upper,
-            d.bounds.evaluations
+            d.bounds.work
         );
         g.bench_with_input(BenchmarkId::new("star", length), &v, |bch, v| {
             bch.iter(|| black_box(domain_discrepancy(&map, v, CurveMeasure::Star, &o).unwrap()))

@@ -62,7 +62,7 @@ pub use map::{
     MAX_CELLS,
 };
 pub use measure::{
-    cell_shares, domain_discrepancy, local_discrepancy, segment_in_free, CellShare, CellShares,
-    CurveBounds, CurveMeasure, DiscrepancyOptions, DomainDiscrepancy, LocalBox, MAX_CUT_CELLS,
+    cell_shares, domain_discrepancy, local_discrepancy, segment_in_free, Bounds, CellShare,
+    CellShares, CurveMeasure, DiscrepancyOptions, DomainDiscrepancy, LocalBox, MAX_CUT_CELLS,
 };
 pub use plan::{boustrophedon, CellRect, Plan, PlanOptions, Sweep, MAX_PASSES};

@@ -65,7 +65,15 @@ fn full_rectangle_agrees_with_ldc_discrepancy() {
         let v = billiard_path(&m, len, dir);
         let p = normalised(&m, &v);
         let star = disc(&m, &v, CurveMeasure::Star);
-        let want = curve_star_exact_2d(&p, Par::Seq).unwrap();
+        let want = curve_star_exact_2d(
+            &p,
+            &CurveOptions {
+                par: Par::Seq,
+                ..CurveOptions::default()
+            },
+        )
+        .unwrap()
+        .upper;
         assert!(star.bounds.exact);
         assert!(
             (star.bounds.upper - want).abs() < 1e-12,
@@ -73,7 +81,7 @@ fn full_rectangle_agrees_with_ldc_discrepancy() {
             star.bounds.upper
         );
         let ext = disc(&m, &v, CurveMeasure::Extreme);
-        let want = curve_extreme_exact_2d(&p, CurveOptions::default()).unwrap();
+        let want = curve_extreme_exact_2d(&p, &CurveOptions::default()).unwrap();
         assert!(ext.bounds.exact && want.exact);
         assert!(
             (ext.bounds.upper - want.upper).abs() < 1e-12,
@@ -116,14 +124,22 @@ fn square_map_agrees_with_ldc_discrepancy_for_any_polyline() {
         }
         let p = normalised(&m, &v);
         let star = disc(&m, &v, CurveMeasure::Star);
-        let want = curve_star_exact_2d(&p, Par::Seq).unwrap();
+        let want = curve_star_exact_2d(
+            &p,
+            &CurveOptions {
+                par: Par::Seq,
+                ..CurveOptions::default()
+            },
+        )
+        .unwrap()
+        .upper;
         assert!(
             (star.bounds.upper - want).abs() < 1e-12,
             "case {case} {v:?}: star {} vs {want}",
             star.bounds.upper
         );
         let ext = disc(&m, &v, CurveMeasure::Extreme);
-        let want = curve_extreme_exact_2d(&p, CurveOptions::default()).unwrap();
+        let want = curve_extreme_exact_2d(&p, &CurveOptions::default()).unwrap();
         assert!(
             (ext.bounds.upper - want.upper).abs() < 1e-12,
             "case {case} {v:?}: extreme {} vs {}",

@@ -1,15 +1,15 @@
 //! From the table read to the library call and its [`Report`]: points or a
 //! polyline, one function per family of measures.
 
-use super::report::{Report, Witness};
+use super::report::Report;
 use super::{DiscrepancyArgs, Form, Measure, StarMethodArg};
 use crate::input::Table;
 use crate::CliError;
 use ldcurves::core::{Meter, Par};
-use ldcurves::discrepancy::star::{star_discrepancy_set, StarMethod, StarOptions, StarReport};
 use ldcurves::discrepancy::{
-    curve_discrepancy, ergodic_points, ergodic_polyline, l2_discrepancy, CurveMeasure,
-    CurveOptions, DiscrepancyError, ErgodicParams, L2Kind, PointSet, Polyline,
+    curve_discrepancy, ergodic_cost_estimate, ergodic_points, ergodic_polyline, l2_cost_estimate,
+    l2_discrepancy, star_discrepancy, Budget, CurveMeasure, CurveOptions, DiscrepancyError,
+    ErgodicInput, ErgodicParams, L2Kind, PointSet, Polyline, StarMethod, StarOptions,
 };
 use std::time::Duration;
 
@@ -33,9 +33,38 @@ fn lib_err(t: &Table, e: DiscrepancyError) -> CliError {
     }
 }
 
-/// The time left of the budget (the reading took the rest).
-fn remaining(meter: &Meter) -> Duration {
-    meter.remaining().unwrap_or(Duration::MAX)
+/// The budget left (the reading took the rest of the time).
+fn remaining(meter: &Meter) -> Budget {
+    match meter.remaining() {
+        Some(t) => Budget::time(t),
+        None => Budget::unlimited(),
+    }
+}
+
+/// Refuse up front (exit 1, one line) a measure without bounds (the L2
+/// family, the ergodic metric) whose estimated cost exceeds the time left:
+/// it could not honour `--budget` and has nothing to return when stopped.
+fn fits_budget(
+    args: &DiscrepancyArgs,
+    estimate: Duration,
+    meter: &Meter,
+    par: Par,
+) -> Result<(), CliError> {
+    let Some(left) = meter.remaining() else {
+        return Ok(());
+    };
+    if estimate <= left {
+        return Ok(());
+    }
+    Err(CliError::failure(format!(
+        "--measure {}: estimated {:.3g} s on {} thread(s), more than the {:.3g} s left of --budget {}; \
+         raise --budget (inf: no limit) or --threads, or use fewer points",
+        args.measure.name(),
+        estimate.as_secs_f64(),
+        par.threads(),
+        left.as_secs_f64(),
+        args.budget,
+    )))
 }
 
 /// The squared value in the form `--form` asks for: `(value, squared)`.
@@ -60,6 +89,7 @@ pub fn points(
     let p = PointSet::new(data, t.d).map_err(|e| lib_err(t, e))?;
     let (n, d) = (p.n(), p.d());
     let l2 = |k: L2Kind| -> Result<Report, CliError> {
+        fits_budget(args, l2_cost_estimate(n, d, k, par), meter, par)?;
         let v = l2_discrepancy(&p, k, par).map_err(|e| lib_err(t, e))?;
         let (v, sq) = form(args, v.squared(), k.scipy_squared());
         Ok(Report::exact(args.measure.name(), n, d, v, sq))
@@ -70,8 +100,10 @@ pub fn points(
         Measure::WrapAround => l2(L2Kind::WrapAround),
         Measure::Mixture => l2(L2Kind::Mixture),
         Measure::Ergodic => {
-            let v = ergodic_points(&p, ErgodicParams { modes: args.modes }, par)
-                .map_err(|e| lib_err(t, e))?;
+            let params = ErgodicParams { modes: args.modes };
+            let est = ergodic_cost_estimate(n, d, params, ErgodicInput::Points, par);
+            fits_budget(args, est, meter, par)?;
+            let v = ergodic_points(&p, params, par).map_err(|e| lib_err(t, e))?;
             let (v, sq) = form(args, v, true);
             Ok(Report::exact("ergodic", n, d, v, sq))
         }
@@ -101,32 +133,10 @@ fn star_points(
         budget: remaining(meter),
         par,
         seed: args.seed,
+        ..StarOptions::default()
     };
-    let (n, d) = (p.n(), p.d());
-    match star_discrepancy_set(p, &opts) {
-        Ok(r) => Ok(star_report(&r, (n, d))),
-        Err(DiscrepancyError::TimeBudgetExceeded { lower, .. }) => Ok(Report {
-            stopped: Some("time"),
-            method: Some(StarMethod::Exact.name()),
-            ..Report::bounds("star", (n, d), lower, Some(1.0), false)
-        }),
-        Err(e) => Err(lib_err(t, e)),
-    }
-}
-
-fn star_report(r: &StarReport, nd: (usize, usize)) -> Report {
-    let b = &r.attained;
-    Report {
-        method: Some(r.method.name()),
-        witness: Some(Witness {
-            corner: b.corner.clone(),
-            kind: b.kind.name(),
-            count: b.count,
-            volume: b.volume,
-            local: b.local,
-        }),
-        ..Report::bounds("star", nd, r.lower, r.upper, r.exact)
-    }
+    let b = star_discrepancy(p, &opts).map_err(|e| lib_err(t, e))?;
+    Ok(Report::of_bounds("star", (p.n(), p.d()), &b))
 }
 
 /// The polyline through the rows, jumps (equal `s`) left open.
@@ -173,8 +183,10 @@ pub fn polyline(
         Measure::Star => CurveMeasure::Star,
         Measure::Extreme => CurveMeasure::Extreme,
         Measure::Ergodic => {
-            let v = ergodic_polyline(&c, ErgodicParams { modes: args.modes }, par)
-                .map_err(|e| lib_err(t, e))?;
+            let params = ErgodicParams { modes: args.modes };
+            let est = ergodic_cost_estimate(c.segments(), t.d, params, ErgodicInput::Polyline, par);
+            fits_budget(args, est, meter, par)?;
+            let v = ergodic_polyline(&c, params, par).map_err(|e| lib_err(t, e))?;
             let (v, sq) = form(args, v, true);
             return Ok(with_segments(Report::exact("ergodic", nd.0, nd.1, v, sq)));
         }
@@ -185,20 +197,16 @@ pub fn polyline(
             )))
         }
     };
+    // the time left bounds the work; no separate cell limit
     let opts = CurveOptions {
         gap: args.gap.unwrap_or(CURVE_GAP),
         par,
-        time_budget: Some(remaining(meter)),
-        ..CurveOptions::default()
+        budget: remaining(meter),
     };
-    let name = args.measure.name();
-    let r = match curve_discrepancy(&c, measure, opts) {
-        Ok(b) => Report::bounds(name, nd, b.lower, Some(b.upper), b.exact),
-        Err(DiscrepancyError::TimeBudgetBounds { lower, upper, .. }) => Report {
-            stopped: Some("time"),
-            ..Report::bounds(name, nd, lower, Some(upper), false)
-        },
-        Err(e) => return Err(lib_err(t, e)),
-    };
-    Ok(with_segments(r))
+    let b = curve_discrepancy(&c, measure, &opts).map_err(|e| lib_err(t, e))?;
+    Ok(with_segments(Report::of_bounds(
+        args.measure.name(),
+        nd,
+        &b,
+    )))
 }

@@ -10,7 +10,8 @@
 //! "upper", "exact", "squared"}`; `n` is the number of data rows read (for
 //! a polyline, `segments` adds the number of segments); `lower == upper ==
 //! value` when exact; otherwise `value` is the midpoint of `[lower, upper]`
-//! (the lower bound where no upper bound is known: the heuristic).
+//! (`0 <= lower <= upper <= 1`; the heuristic's upper bound is the trivial 1).
+//! Star and extreme add `"method"` (the algorithm that ran).
 //!
 //! `--measure star` on points (the L-infinity star discrepancy, paper eq. 1)
 //! takes `--method exact|bounds|heuristic|auto` and adds `"method"` (the one
@@ -24,7 +25,12 @@
 //! `--budget SECONDS` bounds the computation. Where bounds exist (star on
 //! points, star and extreme on polylines) an expired budget is not an
 //! error: the bounds reached are printed with `"exact": false` and
-//! `"stopped": "time"`, exit status 0, for points and polylines alike.
+//! `"stopped": "time"`, exit status 0, for points and polylines alike (one
+//! library rule, [`ldcurves::discrepancy::Bounds`]). The L2 family and the
+//! ergodic metric have no bounds to print: their cost is estimated first
+//! (`l2_cost_estimate`, `ergodic_cost_estimate`) and a run whose estimate
+//! exceeds the budget is refused up front (one line on stderr naming the
+//! estimate, `--budget` and `--threads`; exit 1, nothing on stdout).
 
 mod dispatch;
 pub mod domain;
@@ -147,7 +153,9 @@ pub struct DiscrepancyArgs {
     pub method: StarMethodArg,
     /// Time budget in seconds for the whole command, reading included
     /// (default 60; `inf` for none). Star and extreme print the bounds
-    /// reached when it runs out (`"exact": false`, exit 0).
+    /// reached when it runs out (`"exact": false`, exit 0); the L2 family
+    /// and ergodic are refused up front (exit 1) when their estimated cost
+    /// exceeds it.
     #[arg(long, default_value_t = 60.0)]
     pub budget: f64,
     /// Seed of the heuristic lower bound (`--measure star`).

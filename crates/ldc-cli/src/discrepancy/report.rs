@@ -1,5 +1,6 @@
 //! The JSON report of `ldc discrepancy`.
 
+use ldcurves::discrepancy::Bounds;
 use serde::Serialize;
 
 /// One result, as printed.
@@ -18,16 +19,17 @@ pub struct Report {
     pub value: f64,
     /// Certified lower bound.
     pub lower: f64,
-    /// Certified upper bound (`null` when none is known).
-    pub upper: Option<f64>,
+    /// Certified upper bound (the heuristic's is the trivial 1).
+    pub upper: f64,
     /// Whether `lower == upper` is the exact value.
     pub exact: bool,
     /// Whether L2-type values are squared.
     pub squared: bool,
-    /// Why the computation stopped before it finished (`"time"`), if it did.
+    /// Why the computation stopped before it finished (`"time"`, `"work"`,
+    /// `"cancelled"`), if it did.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub stopped: Option<&'static str>,
-    /// The star algorithm that ran (points).
+    /// The algorithm that ran (star, extreme).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub method: Option<&'static str>,
     /// The attaining box (star on points).
@@ -60,7 +62,7 @@ impl Report {
             segments: None,
             value,
             lower: value,
-            upper: Some(value),
+            upper: value,
             exact: true,
             squared,
             stopped: None,
@@ -69,23 +71,24 @@ impl Report {
         }
     }
 
-    /// Bounds (clamped to `[0, 1]`, where every discrepancy of this family
-    /// lies), exact or not as the computation says.
-    pub fn bounds(
-        measure: &'static str,
-        (n, d): (usize, usize),
-        lower: f64,
-        upper: Option<f64>,
-        exact: bool,
-    ) -> Self {
-        let lower = lower.clamp(0.0, 1.0);
-        let upper = upper.map(|u| u.clamp(lower, 1.0));
+    /// The bounds of a star or extreme computation (already clamped to
+    /// `[0, 1]` by the library), with the box attaining `lower` if known.
+    pub fn of_bounds(measure: &'static str, (n, d): (usize, usize), b: &Bounds) -> Self {
         Report {
-            value: upper.map_or(lower, |u| 0.5 * (lower + u)),
-            lower,
-            upper,
-            exact,
-            ..Report::exact(measure, n, d, lower, false)
+            value: b.value(),
+            lower: b.lower,
+            upper: b.upper,
+            exact: b.exact,
+            stopped: b.stopped.map(|s| s.name()),
+            method: Some(b.method),
+            witness: b.witness.as_ref().map(|w| Witness {
+                corner: w.corner.clone(),
+                kind: w.kind.name(),
+                count: w.count,
+                volume: w.volume,
+                local: w.local,
+            }),
+            ..Report::exact(measure, n, d, b.lower, false)
         }
     }
 }

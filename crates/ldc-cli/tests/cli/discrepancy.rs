@@ -83,7 +83,7 @@ fn polyline_with_jump_convention() {
             p.push(&[0.0, 0.3], &[1.0, 0.3], 2).unwrap();
             p
         },
-        ldcurves::discrepancy::CurveOptions::default(),
+        &ldcurves::discrepancy::CurveOptions::default(),
     )
     .unwrap();
     assert!((hi - want.upper).abs() < 1e-15, "{hi} vs {want:?}");
@@ -180,9 +180,99 @@ fn star_points_methods() {
     assert!(lo <= g && g <= up && up - lo <= 0.01);
     let (c, o, _) = disc(&["--input", &f, "--measure", "star", "--method", "heuristic"]);
     assert_eq!(c, 0);
-    assert_eq!(field(&o, "upper"), "null");
+    // the heuristic proves no upper bound but the trivial one
+    assert_eq!(crate::num(&o, "upper"), 1.0);
+    assert_eq!(field(&o, "exact"), "false");
     let (c, o, e) = disc(&["--input", &f, "--measure", "star", "--budget", "0"]);
     assert!(c == 2 && o.is_empty() && e.contains("--budget"), "{e}");
+}
+
+/// 1200 seeded random rows in the unit cube of dimension 3.
+fn random_rows_3d(name: &str) -> String {
+    let mut rng = ChaCha8Rng::seed_from_u64(12345);
+    let mut csv = String::from("p1,p2,p3\n");
+    for _ in 0..1200 {
+        let row: Vec<String> = (0..3).map(|_| format!("{:?}", rng.gen::<f64>())).collect();
+        csv.push_str(&row.join(","));
+        csv.push('\n');
+    }
+    temp(name, &csv)
+}
+
+#[test]
+fn expired_budget_has_one_shape_for_points_and_polylines() {
+    // the same rows as points (star bounds) and as a polyline (star, extreme),
+    // to a tiny gap under a 1 ms budget: the same answer shape, exit 0
+    let f = random_rows_3d("shape3d.csv");
+    let run = |kind: &str, measure: &str| {
+        let (c, o, e) = disc(&[
+            "--input",
+            &f,
+            "--as",
+            kind,
+            "--measure",
+            measure,
+            "--method",
+            "bounds",
+            "--gap",
+            "1e-9",
+            "--budget",
+            "0.001",
+        ]);
+        assert!(c == 0 && e.is_empty(), "{kind} {measure}: {c} {e}");
+        crate::json(&o)
+    };
+    let shape = |v: &serde_json::Value| {
+        let m = v.as_object().unwrap();
+        assert_eq!(m["exact"], false, "{v}");
+        assert_eq!(m["stopped"], "time", "{v}");
+        let (lo, up) = (m["lower"].as_f64().unwrap(), m["upper"].as_f64().unwrap());
+        assert!(0.0 <= lo && lo <= up && up <= 1.0, "{v}");
+        // the keys every bounded result has (points add "box", polylines "segments")
+        let mut keys: Vec<&String> = m
+            .keys()
+            .filter(|k| *k != "box" && *k != "segments")
+            .collect();
+        keys.sort();
+        keys.into_iter().cloned().collect::<Vec<_>>()
+    };
+    let points = shape(&run("points", "star"));
+    assert_eq!(points, shape(&run("polyline", "star")));
+    assert_eq!(points, shape(&run("polyline", "extreme")));
+    for k in ["lower", "upper", "exact", "stopped", "method", "value"] {
+        assert!(points.iter().any(|p| p == k), "{k} in {points:?}");
+    }
+}
+
+#[test]
+fn unbounded_measures_are_refused_up_front_when_over_budget() {
+    // the L2 family and ergodic have no bounds to return: an estimate over
+    // the budget is refused before any work, exit 1, one line, no stdout
+    let f = random_rows_3d("refuse3d.csv");
+    for measure in ["centered", "l2-star", "wrap-around", "mixture", "ergodic"] {
+        let (c, o, e) = disc(&["--input", &f, "--measure", measure, "--budget", "0.001"]);
+        assert_eq!(c, 1, "{measure}: {e}");
+        assert!(o.is_empty(), "{measure}: {o}");
+        assert_eq!(e.trim_end().lines().count(), 1, "{e}");
+        for word in ["estimated", "--budget", "--threads", measure] {
+            assert!(e.contains(word), "{measure}: {word} in {e}");
+        }
+        // a generous budget runs it
+        let (c, o, e) = disc(&["--input", &f, "--measure", measure, "--budget", "600"]);
+        assert_eq!(c, 0, "{measure}: {e}");
+        assert_eq!(field(&o, "exact"), "true");
+    }
+    let (c, o, e) = disc(&[
+        "--input",
+        &f,
+        "--as",
+        "polyline",
+        "--measure",
+        "ergodic",
+        "--budget",
+        "0.001",
+    ]);
+    assert!(c == 1 && o.is_empty() && e.contains("estimated"), "{c} {e}");
 }
 
 #[test]

@@ -17,8 +17,12 @@ fn extreme_and_star_of_a_2d_curve_are_exact() {
     for (i, s) in c.polyline(8.0).unwrap().enumerate() {
         p.push(s.a.as_slice(), s.b.as_slice(), i).unwrap();
     }
-    let star = curve_star_exact_2d(&p, Par::Seq).unwrap();
-    let ext = curve_extreme_exact_2d(&p, CurveOptions::default()).unwrap();
+    let o = CurveOptions {
+        par: Par::Seq,
+        ..CurveOptions::default()
+    };
+    let star = curve_star_exact_2d(&p, &o).unwrap().upper;
+    let ext = curve_extreme_exact_2d(&p, &o).unwrap();
     assert!(ext.exact && ext.upper >= star - 1e-15);
     for (measure, want) in [("star", star), ("extreme", ext.upper)] {
         let (code, out, err) = run(&[

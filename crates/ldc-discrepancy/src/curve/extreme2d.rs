@@ -67,12 +67,12 @@
 //! rounding tolerance of [`TOL`]. The batches of the branch and bound have a
 //! fixed size, so the result does not depend on the thread count.
 
-use super::{same, CurveBounds, CurveOptions};
-use crate::{DiscrepancyError, Polyline};
+use super::{same, CurveOptions};
+use crate::{Bounds, DiscrepancyError, Polyline};
 use ldc_core::geom::clip_interval;
 use ldc_core::sum::DdSum;
+use ldc_core::Meter;
 use std::collections::BinaryHeap;
-use std::time::{Duration, Instant};
 
 /// Pruning tolerance (rounding of the bounds).
 const TOL: f64 = 1e-13;
@@ -327,39 +327,28 @@ struct Node {
 
 crate::order::best_first_order!(Node, |n| (n.upper, n.id));
 
+/// The name of the algorithm in [`Bounds::method`].
+const NAME: &str = "strips";
+
 struct Work {
     used: usize,
-    budget: usize,
-    /// Start and length of the wall-clock budget, if any.
-    deadline: Option<(Instant, Duration)>,
+    meter: Meter,
 }
 
+/// The budget ran out: the bounds reached (`lower` attained, `upper` proven).
+struct Halt(Bounds);
+
 impl Work {
-    /// Counts `k` units of work; past the work or time budget, the error
-    /// carries the bounds reached (`lower` attained, `upper` proven).
-    fn spend(&mut self, k: usize, lower: f64, upper: f64) -> Result<(), DiscrepancyError> {
+    /// Counts `k` units of work; past the budget, [`Halt`] carries the
+    /// bounds reached.
+    fn spend(&mut self, k: usize, lower: f64, upper: f64) -> Result<(), Halt> {
         self.used += k;
-        if let Some((start, limit)) = self.deadline {
-            if start.elapsed() > limit {
-                return Err(DiscrepancyError::TimeBudgetBounds {
-                    seconds: limit.as_secs_f64(),
-                    lower,
-                    upper,
-                    gap_reached: upper - lower,
-                    gap: 0.0,
-                });
-            }
+        match self.meter.check(self.used as u64) {
+            None => Ok(()),
+            Some(stop) => Err(Halt(
+                Bounds::stopped(lower, upper, stop, NAME).with_work(self.used as u64),
+            )),
         }
-        if self.used > self.budget {
-            return Err(DiscrepancyError::BudgetExhausted {
-                budget: self.budget,
-                lower,
-                upper,
-                gap_reached: upper - lower,
-                gap: 0.0,
-            });
-        }
-        Ok(())
     }
 }
 
@@ -402,7 +391,7 @@ fn strip_bnb(
     parallel: bool,
     lower: &mut f64,
     work: &mut Work,
-) -> Result<Vec<(usize, usize, f64)>, DiscrepancyError> {
+) -> Result<Vec<(usize, usize, f64)>, Halt> {
     let cells = cells_of(&cuts(curve, 1));
     let m = cells.len() - 1;
     let mut heap = BinaryHeap::new();
@@ -1056,21 +1045,62 @@ fn line3(a: &Plane, b: &Plane, c: &Plane) -> Option<([f64; 4], [f64; 4])> {
 pub(super) fn extreme_exact_2d(
     curve: &Polyline,
     options: &CurveOptions,
-) -> Result<CurveBounds, DiscrepancyError> {
+) -> Result<Bounds, DiscrepancyError> {
     let parallel = options.par.is_parallel();
     let work = Work {
         used: 0,
-        budget: options.budget,
-        deadline: options.time_budget.map(|t| (Instant::now(), t)),
+        meter: options.budget.start(),
     };
-    options.par.install(|| run(curve, work, parallel))?
+    let r = options.par.install(|| run(curve, work, parallel))?;
+    Ok(r.unwrap_or_else(|Halt(b)| b))
 }
 
-fn run(curve: &Polyline, mut work: Work, parallel: bool) -> Result<CurveBounds, DiscrepancyError> {
+/// The phases of the algorithm (module docs): strips, candidate 4D cells,
+/// best-first search over them.
+fn run(curve: &Polyline, mut work: Work, parallel: bool) -> Result<Bounds, Halt> {
     let mut lower = 0.0f64;
+    let (ys, grid) = strips(curve, parallel, &mut lower, &mut work)?;
+    let pairs = candidate_cells(&grid, &ys, lower, parallel);
+    search_cells(&grid, &pairs, &mut lower, &mut work, parallel)?;
+    Ok(Bounds::exact(lower, NAME).with_work(work.used as u64))
+}
+
+/// A surviving elementary cell pair `(upper, i, j, a, b)`: x cells `i <= j`
+/// for `(c1, r1)`, y cells `a <= b` for `(c2, r2)`.
+type Pair = (f64, usize, usize, usize, usize);
+
+/// What the strip phase leaves: the cells on both axes, the bounds of the
+/// x cell pairs from the transposed strip search, and the corner models of
+/// the grid rows the surviving y pairs touch.
+struct Grid<'a> {
+    curve: &'a Polyline,
+    xcuts: Vec<f64>,
+    cx: Vec<Cell>,
+    cy: Vec<Cell>,
+    /// Upper bound of x cell pair `(i, j)` at `i * cx.len() + j`.
+    xub: Vec<f64>,
+    rows: Vec<Option<Vec<Grid2>>>,
+    ltot: f64,
+}
+
+impl Grid<'_> {
+    /// The corner model of grid cell (x cell `i`, y cell `a`), if built.
+    fn model(&self, i: usize, a: usize) -> Option<&Grid2> {
+        self.rows[a].as_ref().and_then(|r| r.get(i))
+    }
+}
+
+/// Phase 1: the strip branch and bound on both axes (raising `lower`), the
+/// surviving y cell pairs, and the grid rows they need.
+fn strips<'a>(
+    curve: &'a Polyline,
+    parallel: bool,
+    lower: &mut f64,
+    work: &mut Work,
+) -> Result<(Vec<(usize, usize, f64)>, Grid<'a>), Halt> {
     let swapped = curve.swap_axes(0, 1);
-    let ys = strip_bnb(curve, parallel, &mut lower, &mut work)?;
-    let xs = strip_bnb(&swapped, parallel, &mut lower, &mut work)?;
+    let ys = strip_bnb(curve, parallel, lower, work)?;
+    let xs = strip_bnb(&swapped, parallel, lower, work)?;
     let (xcuts, ycuts) = (cuts(curve, 0), cuts(curve, 1));
     let (cx, cy) = (cells_of(&xcuts), cells_of(&ycuts));
     // x cell pairs that survive the transposed branch and bound
@@ -1079,11 +1109,8 @@ fn run(curve: &Polyline, mut work: Work, parallel: bool) -> Result<CurveBounds, 
     for x in &xs {
         xub[x.0 * mx + x.1] = x.2;
     }
-    let ys: Vec<_> = ys.into_iter().filter(|y| y.2 > lower + TOL).collect();
-    work.spend(ys.len(), lower, 1.0)?;
-    // for every surviving (c2, r2) cell pair: the x cell pairs whose bound
-    // (the strip scans, localised to the x cells) exceeds the best value
-    let lo0 = lower;
+    let ys: Vec<_> = ys.into_iter().filter(|y| y.2 > *lower + TOL).collect();
+    work.spend(ys.len(), *lower, 1.0)?;
     // the corner models of every grid cell in the rows the pairs touch
     let mut need = vec![false; cy.len()];
     for &(a, b, _) in &ys {
@@ -1091,7 +1118,7 @@ fn run(curve: &Polyline, mut work: Work, parallel: bool) -> Result<CurveBounds, 
         need[b] = true;
     }
     let row_ids: Vec<usize> = (0..cy.len()).filter(|&r| need[r]).collect();
-    work.spend(row_ids.len() * curve.segments(), lower, 1.0)?;
+    work.spend(row_ids.len() * curve.segments(), *lower, 1.0)?;
     let built = par_map(parallel, row_ids.clone(), |r| {
         grid_row(curve, &xcuts, &cx, cy[r])
     });
@@ -1099,85 +1126,128 @@ fn run(curve: &Polyline, mut work: Work, parallel: bool) -> Result<CurveBounds, 
     for (r, g) in row_ids.into_iter().zip(built) {
         rows[r] = Some(g);
     }
-    let model = |i: usize, a: usize| rows[a].as_ref().and_then(|r| r.get(i));
     let ltot = curve.length();
-    let per_y = par_map(parallel, ys.clone(), |(a, b, _)| {
-        let (ca, cb) = (cy[a], cy[b]);
-        let h_min = (cb.lo.x - ca.hi.x).max(0.0);
-        let h_max = cb.hi.x - ca.lo.x;
-        let mut ev = Vec::new();
-        let (mut out, mut inn) = (Vec::new(), Vec::new());
-        scan_rec(
-            curve,
-            Some((ca.lo, cb.hi)),
-            h_min,
-            &mut ev,
-            Some((&xcuts, &mut out)),
-        );
-        let inner = if ca.hi.le(cb.lo) {
-            Some((ca.hi, cb.lo))
-        } else {
-            None
-        };
-        scan_rec(curve, inner, h_max, &mut ev, Some((&xcuts, &mut inn)));
-        // output-sensitive: j >= i with out_max[j] > out_min[i] + lo or
-        // inn_min[j] < inn_max[i] - lo
-        let thr = lo0 + TOL;
-        let t_out = MaxTree::new(&out.iter().map(|r| r.1).collect::<Vec<_>>());
-        let t_in = MaxTree::new(&inn.iter().map(|r| -r.0).collect::<Vec<_>>());
-        // the O(1) model bounds of the elementary pairs, split into the
-        // parts of the corners of c1 (cell i) and of r1 (cell j)
-        let halves = |x: usize| -> Vec<Option<[f64; 6]>> {
-            (0..out.len())
-                .map(|i| match (model(i, a), model(i, b)) {
-                    (Some(ga), Some(gb)) => Some(half_bound(x, ga, gb, ltot)),
-                    _ => None,
-                })
-                .collect()
-        };
-        let (left, right) = (halves(0), halves(1));
-        let mut found = Vec::new();
-        let (mut ja, mut jb) = (Vec::new(), Vec::new());
-        for i in 0..out.len() {
-            ja.clear();
-            jb.clear();
-            t_out.report(i, out[i].0 + thr, &mut ja);
-            t_in.report(i, thr - inn[i].1, &mut jb);
-            // each j once: those of the second list not already in the first
-            jb.retain(|&j| out[j].1 - out[i].0 <= thr);
-            for &j in ja.iter().chain(&jb) {
-                let u = (out[j].1 - out[i].0).max(inn[i].1 - inn[j].0);
-                let ux = xub[i * mx + j];
-                if u > thr && ux > thr {
-                    let ub = match (left[i], right[j]) {
-                        (Some(l), Some(r)) => {
-                            let iv = [cx[i], cx[j], ca, cb];
-                            let c = [l[1], r[1], l[2] + r[2], l[3] + r[3]];
-                            let k0 = l[0] + r[0];
-                            vertex_bound(&iv, k0, c, ltot, l[4] + r[4], l[5] + r[5])
-                        }
-                        _ => 1.0,
-                    };
-                    let ub = ub.min(u).min(ux);
-                    if ub > thr {
-                        found.push((ub, i, j, a, b));
-                    }
-                }
-            }
-        }
-        found
+    let grid = Grid {
+        curve,
+        xcuts,
+        cx,
+        cy,
+        xub,
+        rows,
+        ltot,
+    };
+    Ok((ys, grid))
+}
+
+/// Phase 2: for every surviving `(c2, r2)` cell pair, the x cell pairs whose
+/// bound (the strip scans, localised to the x cells) exceeds `lower`; best
+/// first, ties in index order.
+fn candidate_cells(
+    g: &Grid<'_>,
+    ys: &[(usize, usize, f64)],
+    lower: f64,
+    parallel: bool,
+) -> Vec<Pair> {
+    let per_y = par_map(parallel, ys.to_vec(), |(a, b, _)| {
+        pairs_of_strip(g, a, b, lower + TOL)
     });
-    let mut pairs: Vec<(f64, usize, usize, usize, usize)> = per_y.into_iter().flatten().collect();
+    let mut pairs: Vec<Pair> = per_y.into_iter().flatten().collect();
     pairs.sort_by(|p, q| {
         q.0.total_cmp(&p.0)
             .then_with(|| (p.1, p.2, p.3, p.4).cmp(&(q.1, q.2, q.3, q.4)))
     });
-    // best-first over 4D cells: bracket, split the widest parameter at its
-    // midpoint (no vertex line inside, so the cells stay free of axis kinks)
-    // until few segments cross the corners' cells, then solve exactly
+    pairs
+}
+
+/// The x cell pairs `(i, j)` of the y cell pair `(a, b)` whose bound exceeds
+/// `thr`, output-sensitive: `j >= i` with `out_max[j] > out_min[i] + thr` or
+/// `inn_min[j] < inn_max[i] - thr`.
+fn pairs_of_strip(g: &Grid<'_>, a: usize, b: usize, thr: f64) -> Vec<Pair> {
+    let (ca, cb) = (g.cy[a], g.cy[b]);
+    let (out, inn) = strip_scans(g, ca, cb);
+    let t_out = MaxTree::new(&out.iter().map(|r| r.1).collect::<Vec<_>>());
+    let t_in = MaxTree::new(&inn.iter().map(|r| -r.0).collect::<Vec<_>>());
+    // the O(1) model bounds of the elementary pairs, split into the
+    // parts of the corners of c1 (cell i) and of r1 (cell j)
+    let halves = |x: usize| -> Vec<Option<[f64; 6]>> {
+        (0..out.len())
+            .map(|i| match (g.model(i, a), g.model(i, b)) {
+                (Some(ga), Some(gb)) => Some(half_bound(x, ga, gb, g.ltot)),
+                _ => None,
+            })
+            .collect()
+    };
+    let (left, right) = (halves(0), halves(1));
+    let mx = g.cx.len();
+    let mut found = Vec::new();
+    let (mut ja, mut jb) = (Vec::new(), Vec::new());
+    for i in 0..out.len() {
+        ja.clear();
+        jb.clear();
+        t_out.report(i, out[i].0 + thr, &mut ja);
+        t_in.report(i, thr - inn[i].1, &mut jb);
+        // each j once: those of the second list not already in the first
+        jb.retain(|&j| out[j].1 - out[i].0 <= thr);
+        for &j in ja.iter().chain(&jb) {
+            let u = (out[j].1 - out[i].0).max(inn[i].1 - inn[j].0);
+            let ux = g.xub[i * mx + j];
+            if u <= thr || ux <= thr {
+                continue;
+            }
+            let ub = match (left[i], right[j]) {
+                (Some(l), Some(r)) => {
+                    let iv = [g.cx[i], g.cx[j], ca, cb];
+                    let c = [l[1], r[1], l[2] + r[2], l[3] + r[3]];
+                    vertex_bound(&iv, l[0] + r[0], c, g.ltot, l[4] + r[4], l[5] + r[5])
+                }
+                _ => 1.0,
+            };
+            let ub = ub.min(u).min(ux);
+            if ub > thr {
+                found.push((ub, i, j, a, b));
+            }
+        }
+    }
+    found
+}
+
+/// The outer and inner strip scans of the y cell pair `(ca, cb)`, localised
+/// to the x cells: per x cell, `(min, max)` of the outer strip's `F` and of
+/// the inner strip's.
+#[allow(clippy::type_complexity)]
+fn strip_scans(g: &Grid<'_>, ca: Cell, cb: Cell) -> (Vec<(f64, f64)>, Vec<(f64, f64)>) {
+    let h_min = (cb.lo.x - ca.hi.x).max(0.0);
+    let h_max = cb.hi.x - ca.lo.x;
+    let mut ev = Vec::new();
+    let (mut out, mut inn) = (Vec::new(), Vec::new());
+    let outer = Some((ca.lo, cb.hi));
+    scan_rec(g.curve, outer, h_min, &mut ev, Some((&g.xcuts, &mut out)));
+    let inner = if ca.hi.le(cb.lo) {
+        Some((ca.hi, cb.lo))
+    } else {
+        None
+    };
+    scan_rec(g.curve, inner, h_max, &mut ev, Some((&g.xcuts, &mut inn)));
+    (out, inn)
+}
+
+/// A 4D cell after its evaluation: the value attained (0 if none), the
+/// children to push, and the work it cost.
+type Expanded = (f64, Vec<([Cell; 4], [usize; 4], f64)>, usize);
+
+/// Phase 3: best-first over 4D cells: bracket, split the widest parameter
+/// at its midpoint (no vertex line inside, so the cells stay free of axis
+/// kinks) until few segments cross the corners' cells, then solve exactly.
+/// The pairs (sorted, best first) are merged with the heap of split cells:
+/// pair k has id k + 1, split cells larger ids (ties: the pair first).
+fn search_cells(
+    g: &Grid<'_>,
+    pairs: &[Pair],
+    lower: &mut f64,
+    work: &mut Work,
+    parallel: bool,
+) -> Result<(), Halt> {
     let mut heap: BinaryHeap<C4> = BinaryHeap::new();
-    // the pairs (sorted, best first) merged with the heap of split cells:
-    // pair k has id k + 1, split cells larger ids (ties: the pair first)
     let mut next = 0usize;
     let mut id = pairs.len() as u64;
     let npairs = id;
@@ -1190,7 +1260,7 @@ fn run(curve: &Polyline, mut work: Work, parallel: bool) -> Result<CurveBounds, 
                 let (u, i, j, a, b) = pairs[next];
                 next += 1;
                 Some(C4 {
-                    iv: [cx[i], cx[j], cy[a], cy[b]],
+                    iv: [g.cx[i], g.cx[j], g.cy[a], g.cy[b]],
                     g: [i, j, a, b],
                     upper: u,
                     id: next as u64,
@@ -1199,7 +1269,7 @@ fn run(curve: &Polyline, mut work: Work, parallel: bool) -> Result<CurveBounds, 
                 heap.pop()
             };
             match c {
-                Some(c) if c.upper > lower + TOL => batch.push(c),
+                Some(c) if c.upper > *lower + TOL => batch.push(c),
                 _ => {
                     heap.clear();
                     next = pairs.len();
@@ -1208,79 +1278,84 @@ fn run(curve: &Polyline, mut work: Work, parallel: bool) -> Result<CurveBounds, 
             }
         }
         if batch.is_empty() {
-            break;
+            return Ok(());
         }
-        let lo = lower;
-        let res = par_map(parallel, batch, |c| {
-            // every corner's grid cell has a model (the keys cover all pairs)
-            let own = CORNERS.map(|(p, q, _)| match model(c.g[p], c.g[q]) {
-                Some(_) => None,
-                None => Some(Grid2::new(curve, cx[c.g[p]], cy[c.g[q]])),
-            });
-            let ms: [Option<&Grid2>; 4] = std::array::from_fn(|k| {
-                let (p, q, _) = CORNERS[k];
-                own[k].as_ref().or_else(|| model(c.g[p], c.g[q]))
-            });
-            // (always all present: `own[k]` is built when the lookup fails)
-            let [Some(m0), Some(m1), Some(m2), Some(m3)] = ms else {
-                return (0.0, Vec::new(), 1);
-            };
-            let ms = [m0, m1, m2, m3];
-            // a root (an elementary pair): its model bound in O(1) first
-            if c.id <= npairs && root_bound(&c.iv, ms, ltot).min(c.upper) <= lo + TOL {
-                return (0.0, Vec::new(), 1);
-            }
-            let cell = Cell4::new(curve, c.iv, ms);
-            // the model bound first (cheaper), then the bracket
-            let k = cell.kinks();
-            let ub = cell.model_bound().min(c.upper);
-            if ub <= lo + TOL || cell.bracket() <= lo + TOL {
-                return (0.0, Vec::new(), 1);
-            }
-            let wide = (0..4).max_by(|&p, &q| {
-                let w = |k: usize| c.iv[k].hi.x - c.iv[k].lo.x;
-                w(p).total_cmp(&w(q))
-            });
-            let widest = wide.unwrap_or(0);
-            let width = c.iv[widest].hi.x - c.iv[widest].lo.x;
-            if k <= SOLVE_KINKS || (k <= 3 * SOLVE_KINKS && width < 1e-3) || width < 1e-6 {
-                let h = k + 8;
-                return (cell.solve(), Vec::new(), 1 + h * h * h);
-            }
-            let mid = 0.5 * (c.iv[widest].lo.x + c.iv[widest].hi.x);
-            let mut kids = Vec::new();
-            for half in [
-                Cell {
-                    lo: c.iv[widest].lo,
-                    hi: E { x: mid, plus: true },
-                },
-                Cell {
-                    lo: E { x: mid, plus: true },
-                    hi: c.iv[widest].hi,
-                },
-            ] {
-                let mut iv = c.iv;
-                iv[widest] = half;
-                kids.push((iv, c.g, ub));
-            }
-            (0.0, kids, 3)
-        });
+        let lo = *lower;
+        let res = par_map(parallel, batch, |c| expand(g, &c, lo, npairs));
         let mut cost = 0;
         for (v, kids, w) in res {
-            lower = lower.max(v);
+            *lower = lower.max(v);
             cost += w;
-            for (iv, g, upper) in kids {
+            for (iv, gi, upper) in kids {
                 id += 1;
-                heap.push(C4 { iv, g, upper, id });
+                heap.push(C4 {
+                    iv,
+                    g: gi,
+                    upper,
+                    id,
+                });
             }
         }
-        let top = heap.peek().map_or(lower, |c| c.upper);
-        work.spend(cost, lower, top.max(lower))?;
+        let top = heap.peek().map_or(*lower, |c| c.upper);
+        work.spend(cost, *lower, top.max(*lower))?;
     }
-    Ok(CurveBounds {
-        lower,
-        upper: lower,
-        exact: true,
-        evaluations: work.used,
-    })
+}
+
+/// Evaluate one 4D cell against the best value `lo`: pruned, solved
+/// exactly, or split in two along its widest parameter.
+fn expand(g: &Grid<'_>, c: &C4, lo: f64, npairs: u64) -> Expanded {
+    // every corner's grid cell has a model (the keys cover all pairs)
+    let own = CORNERS.map(|(p, q, _)| match g.model(c.g[p], c.g[q]) {
+        Some(_) => None,
+        None => Some(Grid2::new(g.curve, g.cx[c.g[p]], g.cy[c.g[q]])),
+    });
+    let ms: [Option<&Grid2>; 4] = std::array::from_fn(|k| {
+        let (p, q, _) = CORNERS[k];
+        own[k].as_ref().or_else(|| g.model(c.g[p], c.g[q]))
+    });
+    // (always all present: `own[k]` is built when the lookup fails)
+    let [Some(m0), Some(m1), Some(m2), Some(m3)] = ms else {
+        return (0.0, Vec::new(), 1);
+    };
+    let ms = [m0, m1, m2, m3];
+    // a root (an elementary pair): its model bound in O(1) first
+    if c.id <= npairs && root_bound(&c.iv, ms, g.ltot).min(c.upper) <= lo + TOL {
+        return (0.0, Vec::new(), 1);
+    }
+    let cell = Cell4::new(g.curve, c.iv, ms);
+    // the model bound first (cheaper), then the bracket
+    let k = cell.kinks();
+    let ub = cell.model_bound().min(c.upper);
+    if ub <= lo + TOL || cell.bracket() <= lo + TOL {
+        return (0.0, Vec::new(), 1);
+    }
+    let width = |k: usize| c.iv[k].hi.x - c.iv[k].lo.x;
+    let widest = (0..4)
+        .max_by(|&p, &q| width(p).total_cmp(&width(q)))
+        .unwrap_or(0);
+    let w = width(widest);
+    if k <= SOLVE_KINKS || (k <= 3 * SOLVE_KINKS && w < 1e-3) || w < 1e-6 {
+        let h = k + 8;
+        return (cell.solve(), Vec::new(), 1 + h * h * h);
+    }
+    let mid = 0.5 * (c.iv[widest].lo.x + c.iv[widest].hi.x);
+    let halves = [
+        Cell {
+            lo: c.iv[widest].lo,
+            hi: E { x: mid, plus: true },
+        },
+        Cell {
+            lo: E { x: mid, plus: true },
+            hi: c.iv[widest].hi,
+        },
+    ];
+    let kids = halves
+        .into_iter()
+        .map(|half| {
+            let mut iv = c.iv;
+            iv[widest] = half;
+            (iv, c.g, ub)
+        })
+        .collect();
+    (0.0, kids, 3)
 }

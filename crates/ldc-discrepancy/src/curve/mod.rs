@@ -25,16 +25,19 @@
 //!   whole curve. Cells are refined in fixed-size batches evaluated in
 //!   parallel: the result does not depend on the thread count.
 
+//!
+//! Every entry point takes a [`Polyline`] and a [`CurveOptions`] and
+//! returns [`Bounds`]; an expired [`Budget`] (time, or work counted in cells,
+//! strips and scans evaluated) returns the bounds reached with
+//! `exact = false` and `stopped` set, never an error.
+
 mod cells;
 mod extreme2d;
 mod star2d;
 
-pub use star2d::curve_star_exact_2d;
-
-use crate::{DiscrepancyError, Polyline};
-use ldc_core::Par;
+use crate::{Bounds, DiscrepancyError, Polyline};
+use ldc_core::{Budget, Par};
 use std::cmp::Ordering;
-use std::time::Duration;
 
 /// Which boxes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -45,48 +48,31 @@ pub enum CurveMeasure {
     Extreme,
 }
 
-/// Options of the certified computation.
-#[derive(Clone, Copy, Debug, PartialEq)]
+/// Options of every curve discrepancy entry point.
+#[derive(Clone, Debug)]
 pub struct CurveOptions {
-    /// Requested `upper - lower` (default `1e-4`).
+    /// Requested `upper - lower` of the certified bounds (default `1e-4`;
+    /// not used by the exact 2D algorithms).
     pub gap: f64,
-    /// Largest number of cells evaluated (default `50_000_000`).
-    pub budget: usize,
+    /// Budget (default: a work limit of `50_000_000` units, no time
+    /// limit). A unit is a cell evaluated (the cell engine), a strip pair,
+    /// 4D cell or segment scan (the exact 2D extreme algorithm); the exact
+    /// 2D star sweep (`O(n^2 log n)`, 0.4 s for 1400 segments) honours
+    /// only time and cancellation, checked between sweeps. Checked between
+    /// batches of work.
+    pub budget: Budget,
     /// Threads.
     pub par: Par,
-    /// Wall-clock budget (default `None`: only the cell budget). Honoured by
-    /// the cell branch and bound ([`curve_bounds`] in any `d`, and
-    /// [`curve_exact_2d_cells`]) and by the exact 2D extreme algorithm
-    /// ([`curve_extreme_exact_2d`]), checked between batches of work: on
-    /// expiry the result is [`DiscrepancyError::TimeBudgetBounds`] with the
-    /// certified bounds reached. [`curve_discrepancy`] also passes it to the
-    /// exact 2D star sweep (`O(n^2 log n)`, 0.4 s for 1400 segments), whose
-    /// error then carries the best value found and the trivial upper bound 1.
-    pub time_budget: Option<Duration>,
 }
 
 impl Default for CurveOptions {
     fn default() -> Self {
         CurveOptions {
             gap: 1e-4,
-            budget: 50_000_000,
+            budget: Budget::work(50_000_000),
             par: Par::Auto,
-            time_budget: None,
         }
     }
-}
-
-/// Result of a curve discrepancy computation.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct CurveBounds {
-    /// Certified lower bound (attained by a box, or a limit of boxes).
-    pub lower: f64,
-    /// Certified upper bound.
-    pub upper: f64,
-    /// Whether the value is exact (`lower == upper`).
-    pub exact: bool,
-    /// Number of cells evaluated (0 for the exact 2D star sweep).
-    pub evaluations: usize,
 }
 
 /// Star or extreme discrepancy: exact in 2D (both measures), certified to
@@ -95,55 +81,54 @@ pub struct CurveBounds {
 /// ```
 /// use ldc_discrepancy::{curve_discrepancy, CurveMeasure, CurveOptions, Polyline, PointSet};
 /// let diag = Polyline::from_vertices(&PointSet::new(vec![0.0, 0.0, 1.0, 1.0], 2).unwrap()).unwrap();
-/// let d = curve_discrepancy(&diag, CurveMeasure::Star, CurveOptions::default()).unwrap();
+/// let d = curve_discrepancy(&diag, CurveMeasure::Star, &CurveOptions::default()).unwrap();
 /// assert!(d.exact && (d.upper - 0.25).abs() < 1e-15);
 /// ```
 pub fn curve_discrepancy(
     curve: &Polyline,
     measure: CurveMeasure,
-    options: CurveOptions,
-) -> Result<CurveBounds, DiscrepancyError> {
-    if measure == CurveMeasure::Star && curve.d() == 2 {
-        let v = star2d::star_exact_2d(curve, options.par, options.time_budget)?;
-        return Ok(CurveBounds {
-            lower: v,
-            upper: v,
-            exact: true,
-            evaluations: 0,
-        });
+    options: &CurveOptions,
+) -> Result<Bounds, DiscrepancyError> {
+    match (measure, curve.d()) {
+        (CurveMeasure::Star, 2) => curve_star_exact_2d(curve, options),
+        (CurveMeasure::Extreme, 2) => curve_extreme_exact_2d(curve, options),
+        _ => curve_bounds(curve, measure, options),
     }
-    if measure == CurveMeasure::Extreme && curve.d() == 2 {
-        return curve_extreme_exact_2d(curve, options);
-    }
-    curve_bounds(curve, measure, options)
+}
+
+/// Exact star discrepancy of a 2D polyline by sweeps (module docs);
+/// `options.gap` is not used.
+pub fn curve_star_exact_2d(
+    curve: &Polyline,
+    options: &CurveOptions,
+) -> Result<Bounds, DiscrepancyError> {
+    star2d::star_exact_2d(curve, options.par, &options.budget.start())
 }
 
 /// Exact extreme discrepancy of a 2D polyline (paper eq. 8; the direct
 /// algorithm of the `extreme2d` module: strip scans, branch and bound over
 /// strip pairs, exactly solved 4D cells). `options.gap` is not used;
 /// `options.budget` bounds the work (scans, cells, line enumerations) and
-/// `options.time_budget` the wall-clock time: an exhausted budget is
-/// [`DiscrepancyError::BudgetExhausted`] or
-/// [`DiscrepancyError::TimeBudgetBounds`] with the bounds reached.
+/// the wall-clock time.
 ///
 /// ```
 /// use ldc_discrepancy::curve::{curve_extreme_exact_2d, CurveOptions};
 /// use ldc_discrepancy::{PointSet, Polyline};
 /// // a horizontal segment at height 0.3: the thin box around it has l = L, vol -> 0
 /// let h = Polyline::from_vertices(&PointSet::new(vec![0.0, 0.3, 1.0, 0.3], 2).unwrap()).unwrap();
-/// let d = curve_extreme_exact_2d(&h, CurveOptions::default()).unwrap();
+/// let d = curve_extreme_exact_2d(&h, &CurveOptions::default()).unwrap();
 /// assert!(d.exact && (d.upper - 1.0).abs() < 1e-14);
 /// ```
 pub fn curve_extreme_exact_2d(
     curve: &Polyline,
-    options: CurveOptions,
-) -> Result<CurveBounds, DiscrepancyError> {
+    options: &CurveOptions,
+) -> Result<Bounds, DiscrepancyError> {
     check_2d(
         curve,
         "the exact curve extreme discrepancy",
         "exact only in d = 2; use the certified bounds (curve_bounds) elsewhere",
     )?;
-    extreme2d::extreme_exact_2d(curve, &options)
+    extreme2d::extreme_exact_2d(curve, options)
 }
 
 /// Exact 2D values by the cell engine in exact mode, star or extreme (a
@@ -152,19 +137,19 @@ pub fn curve_extreme_exact_2d(
 pub fn curve_exact_2d_cells(
     curve: &Polyline,
     measure: CurveMeasure,
-    options: CurveOptions,
-) -> Result<CurveBounds, DiscrepancyError> {
+    options: &CurveOptions,
+) -> Result<Bounds, DiscrepancyError> {
     check_2d(curve, "the exact cell engine", "d = 2")?;
     let model = cells::Model::new(curve, measure == CurveMeasure::Extreme);
-    cells::branch_and_bound(&model, 0.0, true, &options)
+    cells::branch_and_bound(&model, 0.0, true, options)
 }
 
 /// Certified bounds, any dimension (branch and bound, module docs).
 pub fn curve_bounds(
     curve: &Polyline,
     measure: CurveMeasure,
-    options: CurveOptions,
-) -> Result<CurveBounds, DiscrepancyError> {
+    options: &CurveOptions,
+) -> Result<Bounds, DiscrepancyError> {
     curve.check_nonempty()?;
     if !(options.gap > 0.0 && options.gap.is_finite()) {
         return Err(DiscrepancyError::InvalidParameter {
@@ -174,7 +159,7 @@ pub fn curve_bounds(
         });
     }
     let model = cells::Model::new(curve, measure == CurveMeasure::Extreme);
-    cells::branch_and_bound(&model, options.gap, false, &options)
+    cells::branch_and_bound(&model, options.gap, false, options)
 }
 
 /// The checks of the exact 2D algorithms: a non-empty polyline in `d = 2`

@@ -2,12 +2,12 @@
 //! [`crate::curve`]).
 
 use super::{check_2d, same, total_order};
-use crate::{DiscrepancyError, Polyline};
+use crate::{Bounds, DiscrepancyError, Polyline};
 use ldc_core::geom::clip_interval;
 use ldc_core::sum::DdSum;
 use ldc_core::Par;
+use ldc_core::{Meter, Stop};
 use std::sync::atomic::{AtomicBool, Ordering as AtomicOrdering};
-use std::time::{Duration, Instant};
 
 /// Length of segment `s` inside the box `[lo, hi]`, closed or open (the open
 /// box excludes axis-parallel pieces lying in its boundary).
@@ -29,20 +29,15 @@ fn seg_len(curve: &Polyline, s: usize, lo: &[f64], hi: &[f64], open: bool) -> f6
     }
 }
 
-/// Exact star discrepancy of a 2D polyline (see the module docs).
-pub fn curve_star_exact_2d(curve: &Polyline, par: Par) -> Result<f64, DiscrepancyError> {
-    star_exact_2d(curve, par, None)
-}
-
-/// [`curve_star_exact_2d`] with an optional wall-clock budget, checked before
-/// each line or segment sweep: on expiry the result is
-/// [`DiscrepancyError::TimeBudgetBounds`] with the best attained value as
-/// the lower bound and the trivial upper bound 1.
+/// Exact star discrepancy of a 2D polyline (see the module docs), with
+/// `meter` checked before each line or segment sweep: once it stops, the
+/// best attained value is the lower bound and 1 the upper bound.
 pub(super) fn star_exact_2d(
     curve: &Polyline,
     par: Par,
-    time_budget: Option<Duration>,
-) -> Result<f64, DiscrepancyError> {
+    meter: &Meter,
+) -> Result<Bounds, DiscrepancyError> {
+    const NAME: &str = "sweep";
     check_2d(
         curve,
         "the exact curve star discrepancy",
@@ -50,7 +45,7 @@ pub(super) fn star_exact_2d(
     )?;
     let swapped = curve.swap_axes(0, 1);
     let clock = Clock {
-        deadline: time_budget.map(|t| Instant::now() + t),
+        meter,
         expired: AtomicBool::new(false),
     };
     let v = par.install(|| {
@@ -60,31 +55,26 @@ pub(super) fn star_exact_2d(
         a.max(b).max(c)
     })?;
     if clock.expired.load(AtomicOrdering::Relaxed) {
-        return Err(DiscrepancyError::TimeBudgetBounds {
-            seconds: time_budget.map_or(0.0, |t| t.as_secs_f64()),
-            lower: v,
-            upper: 1.0,
-            gap_reached: 1.0 - v,
-            gap: 0.0,
-        });
+        let stop = meter.interrupted().unwrap_or(Stop::Time);
+        return Ok(Bounds::stopped(v, 1.0, stop, NAME));
     }
-    Ok(v)
+    Ok(Bounds::exact(v, NAME))
 }
 
-/// The deadline of a sweep; once it has passed, the remaining sweeps are
+/// The budget of a sweep; once it has run out, the remaining sweeps are
 /// skipped (every value found so far is attained, so their max stays a lower
 /// bound).
-struct Clock {
-    deadline: Option<Instant>,
+struct Clock<'a> {
+    meter: &'a Meter,
     expired: AtomicBool,
 }
 
-impl Clock {
+impl Clock<'_> {
     fn out_of_time(&self) -> bool {
         if self.expired.load(AtomicOrdering::Relaxed) {
             return true;
         }
-        let out = self.deadline.is_some_and(|d| Instant::now() > d);
+        let out = self.meter.interrupted().is_some();
         if out {
             self.expired.store(true, AtomicOrdering::Relaxed);
         }
@@ -92,7 +82,12 @@ impl Clock {
     }
 }
 
-fn par_max(n: usize, parallel: bool, clock: &Clock, f: impl Fn(usize) -> f64 + Sync + Send) -> f64 {
+fn par_max(
+    n: usize,
+    parallel: bool,
+    clock: &Clock<'_>,
+    f: impl Fn(usize) -> f64 + Sync + Send,
+) -> f64 {
     let g = |i: usize| if clock.out_of_time() { 0.0 } else { f(i) };
     if parallel {
         use rayon::prelude::*;
@@ -106,7 +101,7 @@ fn par_max(n: usize, parallel: bool, clock: &Clock, f: impl Fn(usize) -> f64 + S
 /// fixed `a`, `l(a, b)` is piecewise linear in `b` with breakpoints where a
 /// clipped segment starts or stops; evaluate `|F|` at every breakpoint, for
 /// closed and open boxes in both variables.
-fn line_sweeps(curve: &Polyline, parallel: bool, clock: &Clock) -> f64 {
+fn line_sweeps(curve: &Polyline, parallel: bool, clock: &Clock<'_>) -> f64 {
     let n = curve.segments();
     let mut xs: Vec<f64> = (0..n)
         .flat_map(|s| [curve.start(s)[0], curve.end(s)[0]])
@@ -207,7 +202,7 @@ fn sweep_b(curve: &Polyline, a: f64, open_a: bool) -> f64 {
 /// crosses the kink lines of every other segment at known `t`; between them
 /// `l` is linear and `F` quadratic. Evaluate `|F|` at every breakpoint and at
 /// the critical point of each quadratic piece.
-fn segment_sweeps(curve: &Polyline, parallel: bool, clock: &Clock) -> f64 {
+fn segment_sweeps(curve: &Polyline, parallel: bool, clock: &Clock<'_>) -> f64 {
     let n = curve.segments();
     let ltot = curve.length();
     par_max(n, parallel, clock, |s| {

@@ -43,68 +43,11 @@
 use super::exact::{make_box, programme_sides, Choices, Rows};
 use super::heuristic::{self, HeuristicOptions};
 use super::input::{volume, Pts};
-use super::BoxKind;
-use super::StarBox;
-use crate::DiscrepancyError;
-use ldc_core::Par;
+use super::StarOptions;
+use crate::{Bounds, BoxKind, DiscrepancyError};
+use ldc_core::{Meter, Stop};
 use rayon::prelude::*;
 use std::collections::BinaryHeap;
-use std::time::{Duration, Instant};
-
-/// Options of [`star_bounds`].
-#[derive(Clone, Debug)]
-pub struct BoundsOptions {
-    /// Target `upper - lower` (default 0.01).
-    pub gap: f64,
-    /// Wall-clock budget (default none): when it runs out the bounds reached
-    /// are returned with [`StarBounds::gap_reached`] false.
-    pub budget: Option<Duration>,
-    /// Threads.
-    pub par: Par,
-    /// Seed of the heuristic that supplies the starting lower bound.
-    pub seed: u64,
-    /// Heuristic iterations per restart for the starting lower bound
-    /// (default 2000; 0 to skip).
-    pub heuristic_iterations: usize,
-}
-
-impl Default for BoundsOptions {
-    fn default() -> Self {
-        BoundsOptions {
-            gap: 0.01,
-            budget: None,
-            par: Par::Auto,
-            seed: 0,
-            heuristic_iterations: 2000,
-        }
-    }
-}
-
-/// Certified bounds on the star discrepancy.
-#[derive(Clone, Debug)]
-pub struct StarBounds {
-    /// A lower bound: the local discrepancy of [`StarBounds::attained`].
-    pub lower: f64,
-    /// An upper bound (rounded up by a few ulps for the floating-point
-    /// evaluation of volumes).
-    pub upper: f64,
-    /// Whether `upper - lower <= gap` was reached within the budget.
-    pub gap_reached: bool,
-    /// Cells evaluated.
-    pub cells: u64,
-    /// The box attaining `lower`.
-    pub attained: StarBox,
-}
-
-/// Certified `[lower, upper]` with `upper - lower <= opts.gap` (unless the
-/// budget runs out first; see [`StarBounds::gap_reached`]).
-pub fn star_bounds<P: AsRef<[f64]>>(
-    points: &[P],
-    opts: &BoundsOptions,
-) -> Result<StarBounds, DiscrepancyError> {
-    let p = Pts::from_rows(points)?;
-    run(&p, opts)
-}
 
 /// Share of a cell's corners above a multi point beyond which the open
 /// side counts it by copies (see [`Ctx::refine`]). Tuned on Halton sets:
@@ -578,31 +521,24 @@ crate::order::best_first_order!(Entry, |e| (e.cell.upper, e.seq));
 /// on the thread count).
 const BATCH: usize = 64;
 
-pub(crate) fn run(p: &Pts, opts: &BoundsOptions) -> Result<StarBounds, DiscrepancyError> {
-    if !(opts.gap.is_finite() && opts.gap > 0.0) {
-        return Err(DiscrepancyError::InvalidParameter {
-            name: "gap",
-            value: opts.gap.to_string(),
-            valid: "a finite number > 0 (e.g. 0.01)",
-        });
-    }
-    let start = Instant::now();
-    let deadline = opts.budget.map(|b| start + b);
+/// Certified bounds (module docs); `opts.gap` was checked by the caller.
+/// `meter` is checked between batches; a quarter of its time goes to the
+/// heuristic warm start.
+pub(crate) fn run(p: &Pts, opts: &StarOptions, meter: &Meter) -> Result<Bounds, DiscrepancyError> {
     let d = p.d;
     let mut low = Low {
         value: f64::NEG_INFINITY,
         corner: vec![1.0; d],
         kind: BoxKind::Open,
     };
-    if opts.heuristic_iterations > 0 {
+    if opts.warm_start > 0 {
         let h = HeuristicOptions {
             seed: opts.seed,
-            iterations: opts.heuristic_iterations,
+            iterations: opts.warm_start,
             restarts: 8,
-            budget: opts.budget.map(|b| b / 4),
             par: opts.par,
         };
-        let r = heuristic::run(p, &h)?;
+        let r = heuristic::run(p, &h, &meter.share(0.25))?;
         low = Low {
             value: r.value,
             corner: r.attained.corner,
@@ -638,13 +574,13 @@ pub(crate) fn run(p: &Pts, opts: &BoundsOptions) -> Result<StarBounds, Discrepan
         heap.push(Entry { cell: root, seq });
         let mut settled = f64::NEG_INFINITY;
         let mut cells = 1u64;
-        let mut expired = false;
+        let mut stop = None;
         while let Some(top) = heap.peek() {
             if top.cell.upper <= low.value + ctx.gap {
                 break;
             }
-            if deadline.is_some_and(|t| Instant::now() > t) {
-                expired = true;
+            stop = meter.check(cells);
+            if stop.is_some() {
                 break;
             }
             // expand one level while the heap is small (the lower bound
@@ -692,9 +628,9 @@ pub(crate) fn run(p: &Pts, opts: &BoundsOptions) -> Result<StarBounds, Discrepan
         if let Some(top) = heap.peek() {
             settled = settled.max(top.cell.upper);
         }
-        (low, settled, cells, expired)
+        (low, settled, cells, stop)
     };
-    let (low, settled, cells, expired) = if parallel {
+    let (low, settled, cells, stop): (Low, f64, u64, Option<Stop>) = if parallel {
         opts.par.install(search)?
     } else {
         search()
@@ -702,14 +638,11 @@ pub(crate) fn run(p: &Pts, opts: &BoundsOptions) -> Result<StarBounds, Discrepan
     let upper = settled;
     let attained = make_box(p, low.corner, low.kind);
     let lower = attained.local;
-    let upper = upper.max(lower);
-    Ok(StarBounds {
-        lower,
-        upper,
-        gap_reached: !expired && upper - lower <= opts.gap,
-        cells,
-        attained,
-    })
+    let b = match stop {
+        None => Bounds::new(lower, upper.max(lower), false, "bounds"),
+        Some(s) => Bounds::stopped(lower, upper.max(lower), s, "bounds"),
+    };
+    Ok(b.with_witness(attained).with_work(cells))
 }
 
 #[cfg(test)]
@@ -819,7 +752,7 @@ mod tests {
                         .collect()
                 })
                 .collect();
-            let p = Pts::from_rows(&rows).unwrap();
+            let p = Pts::from_set(&crate::PointSet::from_rows(&rows).unwrap()).unwrap();
             let ctx = Ctx {
                 p: &p,
                 nf: n as f64,

@@ -8,15 +8,15 @@
 //! onto a closed one.
 
 use super::input::{counts, volume, Pts};
-use super::{BoxKind, StarBox, StarResult};
-use crate::DiscrepancyError;
+use super::StarResult;
+use crate::{BoxKind, BoxWitness, DiscrepancyError};
 use ldc_core::Par;
+use ldc_core::{Meter, Stop};
 use rayon::prelude::*;
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
-use std::time::{Duration, Instant};
 
 /// The attaining box of a value, for an upper corner and a kind.
-pub(crate) fn make_box(p: &Pts, corner: Vec<f64>, kind: BoxKind) -> StarBox {
+pub(crate) fn make_box(p: &Pts, corner: Vec<f64>, kind: BoxKind) -> BoxWitness {
     let (open, closed) = counts(p, &corner);
     let volume = volume(&corner);
     let nf = p.n as f64;
@@ -24,7 +24,7 @@ pub(crate) fn make_box(p: &Pts, corner: Vec<f64>, kind: BoxKind) -> StarBox {
         BoxKind::Closed => (closed, closed as f64 / nf - volume),
         BoxKind::Open => (open, volume - open as f64 / nf),
     };
-    StarBox {
+    BoxWitness {
         corner,
         kind,
         count,
@@ -257,7 +257,7 @@ struct Dem<'a> {
     /// Best value found by any thread, as `f64` bits (values compared here
     /// are non-negative, whose bit patterns order like the values).
     best: &'a AtomicU64,
-    deadline: Option<Instant>,
+    meter: &'a Meter,
     expired: &'a AtomicBool,
 }
 
@@ -357,16 +357,14 @@ impl Dem<'_> {
             self.cell(rem.len(), &bufs[0], lower, upper, local, scratch);
             return;
         }
-        if let Some(t) = self.deadline {
-            // Once expired, unwind at once (every level, every thread); the
-            // clock itself is read once per innermost level.
-            if self.expired.load(Ordering::Relaxed) {
-                return;
-            }
-            if cdim + 1 == d && Instant::now() > t {
-                self.expired.store(true, Ordering::Relaxed);
-                return;
-            }
+        // Once expired, unwind at once (every level, every thread); the
+        // clock itself is read once per innermost level.
+        if self.expired.load(Ordering::Relaxed) {
+            return;
+        }
+        if cdim + 1 == d && self.meter.interrupted().is_some() {
+            self.expired.store(true, Ordering::Relaxed);
+            return;
         }
         let (this, rest) = bufs.split_at_mut(1);
         let forced = &mut this[0];
@@ -574,15 +572,14 @@ impl Choices {
 /// Exact star discrepancy by the DEM decomposition, `d >= 2`, parallel over
 /// the first-axis slabs. The value is the max over cells, each evaluated
 /// exactly, so it does not depend on the thread count; the attaining box is
-/// the first in slab order.
+/// the first in slab order. When `meter` stops it, the best value found
+/// (a lower bound) comes back with the reason.
 pub(crate) fn exact_dem(
     p: &Pts,
     par: Par,
-    budget: Option<Duration>,
+    meter: &Meter,
     warm: f64,
-) -> Result<StarResult, DiscrepancyError> {
-    let deadline = budget.map(|b| Instant::now() + b);
-    let budget_secs = budget.map_or(f64::INFINITY, |b| b.as_secs_f64());
+) -> Result<(StarResult, Option<Stop>), DiscrepancyError> {
     let d = p.d;
     let best = AtomicU64::new(warm.max(0.0).to_bits());
     let expired = AtomicBool::new(false);
@@ -591,7 +588,7 @@ pub(crate) fn exact_dem(
         nf: p.n as f64,
         threshold: (p.n as f64).sqrt(),
         best: &best,
-        deadline,
+        meter,
         expired: &expired,
     };
     let mut order: Vec<u32> = (0..p.n as u32).collect();
@@ -627,23 +624,28 @@ pub(crate) fn exact_dem(
     } else {
         slabs.iter().map(run).collect()
     };
-    if expired.load(Ordering::Relaxed) {
-        return Err(DiscrepancyError::TimeBudgetExceeded {
-            what: "exact star discrepancy",
-            seconds: budget_secs,
-            lower: dem.global(),
-        });
-    }
+    let stop = if expired.load(Ordering::Relaxed) {
+        Some(meter.interrupted().unwrap_or(Stop::Time))
+    } else {
+        None
+    };
     let mut win: Option<&Local> = None;
     for l in &locals {
         if l.value.is_finite() && win.is_none_or(|w| l.value > w.value) {
             win = Some(l);
         }
     }
-    let w = win.ok_or(DiscrepancyError::Internal("no cell evaluated"))?;
-    let b = make_box(p, w.corner.clone(), w.kind);
-    Ok(StarResult {
-        value: w.value,
-        attained: b,
-    })
+    let b = match (win, stop) {
+        (Some(w), _) => make_box(p, w.corner.clone(), w.kind),
+        // stopped before any cell: the open box [0, 1)^d is a lower bound
+        (None, Some(_)) => make_box(p, vec![1.0; d], BoxKind::Open),
+        (None, None) => return Err(DiscrepancyError::Internal("no cell evaluated")),
+    };
+    Ok((
+        StarResult {
+            value: b.local,
+            attained: b,
+        },
+        stop,
+    ))
 }

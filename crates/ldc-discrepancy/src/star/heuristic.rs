@@ -13,49 +13,26 @@
 use super::exact::make_box;
 use super::input::{volume, Pts};
 use super::rng::Rng;
-use super::{BoxKind, StarResult};
+use super::StarResult;
+use crate::BoxKind;
 use crate::DiscrepancyError;
+use ldc_core::Meter;
 use ldc_core::Par;
 use rayon::prelude::*;
-use std::time::{Duration, Instant};
 
-/// Options of [`star_heuristic`].
+/// Options of the heuristic (from [`super::StarOptions`]).
 #[derive(Clone, Debug)]
-pub struct HeuristicOptions {
+pub(crate) struct HeuristicOptions {
     /// Seed; equal seeds give equal results (unless the time budget cuts a
     /// run short).
     pub seed: u64,
-    /// Iterations per restart (default 4000).
+    /// Iterations per restart.
     pub iterations: usize,
-    /// Independent restarts (default 8), run in parallel; their number, not
-    /// the thread count, fixes the result.
+    /// Independent restarts, run in parallel; their number, not the thread
+    /// count, fixes the result.
     pub restarts: usize,
-    /// Wall-clock budget for the whole search (default none).
-    pub budget: Option<Duration>,
     /// Threads.
     pub par: Par,
-}
-
-impl Default for HeuristicOptions {
-    fn default() -> Self {
-        HeuristicOptions {
-            seed: 0,
-            iterations: 4000,
-            restarts: 8,
-            budget: None,
-            par: Par::Auto,
-        }
-    }
-}
-
-/// A lower bound on the star discrepancy by threshold accepting, with the
-/// box attaining it. Reproducible for a given seed and options.
-pub fn star_heuristic<P: AsRef<[f64]>>(
-    points: &[P],
-    opts: &HeuristicOptions,
-) -> Result<StarResult, DiscrepancyError> {
-    let p = Pts::from_rows(points)?;
-    run(&p, opts)
 }
 
 struct Search<'a> {
@@ -112,7 +89,7 @@ impl Search<'_> {
         }
     }
 
-    fn restart(&self, seed: u64, stream: u64, iters: usize, deadline: Option<Instant>) -> Scored {
+    fn restart(&self, seed: u64, stream: u64, iters: usize, meter: &Meter) -> Scored {
         let d = self.p.d;
         let mut rng = Rng::new(seed, stream);
         let mut r = vec![0.0; d];
@@ -155,12 +132,8 @@ impl Search<'_> {
             t0 += (v - cur).abs() / 8.0;
         }
         for it in 0..iters {
-            if it % 64 == 0 {
-                if let Some(t) = deadline {
-                    if Instant::now() > t {
-                        break;
-                    }
-                }
+            if it % 64 == 0 && meter.interrupted().is_some() {
+                break;
             }
             let frac = 1.0 - it as f64 / iters as f64;
             let k = ((k0 * frac).round() as usize).max(1);
@@ -199,7 +172,11 @@ impl Search<'_> {
     }
 }
 
-pub(crate) fn run(p: &Pts, opts: &HeuristicOptions) -> Result<StarResult, DiscrepancyError> {
+pub(crate) fn run(
+    p: &Pts,
+    opts: &HeuristicOptions,
+    meter: &Meter,
+) -> Result<StarResult, DiscrepancyError> {
     let grids: Vec<Vec<f64>> = (0..p.d)
         .map(|k| {
             let mut g: Vec<f64> = (0..p.n).map(|i| p.c(i, k)).collect();
@@ -214,10 +191,9 @@ pub(crate) fn run(p: &Pts, opts: &HeuristicOptions) -> Result<StarResult, Discre
         grids,
         nf: p.n as f64,
     };
-    let deadline = opts.budget.map(|b| Instant::now() + b);
     let restarts = opts.restarts.max(1);
     let iters = opts.iterations.max(1);
-    let go = |i: usize| s.restart(opts.seed, i as u64, iters, deadline);
+    let go = |i: usize| s.restart(opts.seed, i as u64, iters, meter);
     let results: Vec<Scored> = if opts.par.is_parallel() {
         opts.par
             .install(|| (0..restarts).into_par_iter().map(go).collect::<Vec<_>>())?

@@ -11,22 +11,19 @@ pub(crate) struct Pts {
 }
 
 impl Pts {
-    /// Validate rows of equal length with coordinates in `[0, 1]` (the
-    /// crate's [`PointSet`] rules), at most `u32::MAX` of them.
-    pub fn from_rows<P: AsRef<[f64]>>(points: &[P]) -> Result<Self, DiscrepancyError> {
-        if points.len() > u32::MAX as usize {
+    /// The validated [`PointSet`] (copied), at most `u32::MAX` points.
+    pub fn from_set(s: &PointSet) -> Result<Self, DiscrepancyError> {
+        if s.n() > u32::MAX as usize {
             return Err(DiscrepancyError::InvalidParameter {
                 name: "number of points",
-                value: points.len().to_string(),
+                value: s.n().to_string(),
                 valid: "at most 4294967295 points for the star discrepancy",
             });
         }
-        let s = PointSet::from_rows(points)?;
-        let (n, d) = (s.n(), s.d());
         Ok(Pts {
-            n,
-            d,
-            x: s.into_data(),
+            n: s.n(),
+            d: s.d(),
+            x: s.data().to_vec(),
         })
     }
 

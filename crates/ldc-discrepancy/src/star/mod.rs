@@ -26,13 +26,19 @@
 //! either an open box (`vol - #/n` is the value) or a closed box
 //! (`#/n - vol` is the value), see docs/MATH.md section 2.1.
 //!
+//! Every tool returns [`crate::Bounds`] (`exact` only for [`star_exact`]
+//! run to the end; the heuristic's upper bound is the trivial 1) with the
+//! box attaining `lower`; an expired [`ldc_core::Budget`] returns the
+//! bounds reached with `exact = false` and `stopped` set.
+//!
 //! ```
-//! use ldc_discrepancy::star::{star_exact, BoxKind};
-//! use ldc_core::Par;
+//! use ldc_discrepancy::star::{star_exact, StarOptions};
+//! use ldc_discrepancy::{BoxKind, PointSet};
 //! let g = (5f64.sqrt() - 1.0) / 2.0;
-//! let r = star_exact(&[[g, g]], Par::Seq, None).unwrap();
-//! assert!((r.value - g).abs() < 1e-15); // the open box [0, 1) x [0, g) is empty
-//! assert_eq!(r.attained.kind, BoxKind::Open);
+//! let p = PointSet::new(vec![g, g], 2).unwrap();
+//! let r = star_exact(&p, &StarOptions::default()).unwrap();
+//! assert!(r.exact && (r.lower - g).abs() < 1e-15); // the open box [0, 1) x [0, g) is empty
+//! assert_eq!(r.witness.unwrap().kind, BoxKind::Open);
 //! ```
 
 mod bounds;
@@ -41,96 +47,19 @@ mod heuristic;
 mod input;
 mod rng;
 
-pub use bounds::{star_bounds, BoundsOptions, StarBounds};
-pub use heuristic::{star_heuristic, HeuristicOptions};
-
-use crate::DiscrepancyError;
+use crate::{Bounds, BoxWitness, DiscrepancyError, PointSet};
 use input::Pts;
-use ldc_core::Par;
+use ldc_core::{Budget, Meter, Par};
 use std::time::Duration;
 
-/// Whether a box is the open `[0, r)` or the closed `[0, r]`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum BoxKind {
-    /// `[0, r)`: its local discrepancy is `vol - #/n` (too few points).
-    Open,
-    /// `[0, r]`: its local discrepancy is `#/n - vol` (too many points).
-    Closed,
-}
-
-impl BoxKind {
-    /// `"open"` or `"closed"`.
-    pub fn name(self) -> &'static str {
-        match self {
-            BoxKind::Open => "open",
-            BoxKind::Closed => "closed",
-        }
-    }
-}
-
-/// An anchored box and its local discrepancy.
+/// A value of the star discrepancy attained by a box (internal: the
+/// algorithms' answer before it becomes [`Bounds`]).
 #[derive(Clone, Debug, PartialEq)]
-pub struct StarBox {
-    /// Upper corner `r`.
-    pub corner: Vec<f64>,
-    /// Open or closed.
-    pub kind: BoxKind,
-    /// Points in the box (of that kind).
-    pub count: usize,
-    /// `r_1 r_2 ... r_d`, multiplied left to right.
-    pub volume: f64,
-    /// `vol - count/n` (open) or `count/n - vol` (closed).
-    pub local: f64,
-}
-
-/// A value of the star discrepancy attained by a box.
-#[derive(Clone, Debug, PartialEq)]
-pub struct StarResult {
-    /// The value (exact for [`star_exact`], a lower bound for the heuristic).
+pub(crate) struct StarResult {
+    /// The value (exact, or a lower bound).
     pub value: f64,
     /// A box attaining it.
-    pub attained: StarBox,
-}
-
-/// Exact star discrepancy and an attaining box.
-///
-/// `d = 1`: sorted coordinates (`1/(2n) + max_i |x_(i) - (2i-1)/(2n)|`);
-/// `d >= 2`: the DEM decomposition, parallel per `par`. The value does not
-/// depend on `par` or on the order of the points. `budget`, if set, stops the
-/// computation with [`DiscrepancyError::TimeBudgetExceeded`] (carrying a lower bound).
-pub fn star_exact<P: AsRef<[f64]>>(
-    points: &[P],
-    par: Par,
-    budget: Option<Duration>,
-) -> Result<StarResult, DiscrepancyError> {
-    let p = Pts::from_rows(points)?;
-    if p.d == 1 {
-        return Ok(exact::exact_1d(&p));
-    }
-    exact_warm(&p, par, budget)
-}
-
-/// DEM from a zero starting bound (a heuristic warm start was tried: the
-/// bound found by the first cells prunes as well, and the warm-up cost more).
-fn exact_warm(p: &Pts, par: Par, budget: Option<Duration>) -> Result<StarResult, DiscrepancyError> {
-    exact::exact_dem(p, par, budget, 0.0)
-}
-
-/// [`star_discrepancy`] of the crate's validated [`crate::PointSet`].
-pub fn star_discrepancy_set(
-    points: &crate::PointSet,
-    opts: &StarOptions,
-) -> Result<StarReport, DiscrepancyError> {
-    let rows: Vec<&[f64]> = points.iter().collect();
-    star_discrepancy(&rows, opts)
-}
-
-/// Brute force over the whole critical grid, `O(n^(d+1))`: a reference for
-/// tests on tiny sets (a few dozen points in d <= 3). Same result as
-/// [`star_exact`].
-pub fn star_brute_force<P: AsRef<[f64]>>(points: &[P]) -> Result<StarResult, DiscrepancyError> {
-    let p = Pts::from_rows(points)?;
-    Ok(exact::brute_force(&p))
+    pub attained: BoxWitness,
 }
 
 /// Which algorithm [`star_discrepancy`] should run.
@@ -159,20 +88,30 @@ impl StarMethod {
     }
 }
 
-/// Options of [`star_discrepancy`].
+/// Options of every star discrepancy entry point.
 #[derive(Clone, Debug)]
 pub struct StarOptions {
-    /// Which method (default `Auto`).
+    /// Which method [`star_discrepancy`] runs (default `Auto`).
     pub method: StarMethod,
-    /// Gap for the bounds (default 0.01).
+    /// Gap `upper - lower` of the certified bounds (default 0.01).
     pub gap: f64,
-    /// Time budget (default 60 s). Exact stops at it, bounds return what
-    /// they reached, the heuristic stops searching.
-    pub budget: Duration,
+    /// Budget (default 60 s of wall-clock time; the bounds count cells as
+    /// work, exact and heuristic honour time and cancellation). Exact returns the best
+    /// value found as a lower bound (upper bound 1), bounds return what they
+    /// reached, the heuristic stops searching; all with `exact = false`.
+    pub budget: Budget,
     /// Threads.
     pub par: Par,
-    /// Seed of the heuristic.
+    /// Seed of the heuristic (also the warm start of the bounds).
     pub seed: u64,
+    /// Iterations per restart of the heuristic (default 4000).
+    pub iterations: usize,
+    /// Independent restarts of the heuristic (default 8), run in parallel;
+    /// their number, not the thread count, fixes the result.
+    pub restarts: usize,
+    /// Heuristic iterations per restart of the warm start of the bounds
+    /// (default 2000; 0 to skip).
+    pub warm_start: usize,
 }
 
 impl Default for StarOptions {
@@ -180,28 +119,93 @@ impl Default for StarOptions {
         StarOptions {
             method: StarMethod::Auto,
             gap: 0.01,
-            budget: Duration::from_secs(60),
+            budget: Budget::time(Duration::from_secs(60)),
             par: Par::Auto,
             seed: 0,
+            iterations: 4000,
+            restarts: 8,
+            warm_start: 2000,
         }
     }
 }
 
-/// What [`star_discrepancy`] found.
-#[derive(Clone, Debug)]
-pub struct StarReport {
-    /// The method that ran (never `Auto`).
-    pub method: StarMethod,
-    /// Whether `value` is the exact star discrepancy.
-    pub exact: bool,
-    /// The best value: exact, or the certified lower bound / heuristic value.
-    pub value: f64,
-    /// Certified lower bound (equals `value`).
-    pub lower: f64,
-    /// Certified upper bound, if known (exact: `value`; heuristic: none).
-    pub upper: Option<f64>,
-    /// A box attaining `value`.
-    pub attained: StarBox,
+impl StarOptions {
+    fn check_gap(&self) -> Result<(), DiscrepancyError> {
+        if !(self.gap.is_finite() && self.gap > 0.0) {
+            return Err(DiscrepancyError::InvalidParameter {
+                name: "gap",
+                value: self.gap.to_string(),
+                valid: "a finite number > 0 (e.g. 0.01)",
+            });
+        }
+        Ok(())
+    }
+}
+
+/// Exact star discrepancy and an attaining box.
+///
+/// `d = 1`: sorted coordinates (`1/(2n) + max_i |x_(i) - (2i-1)/(2n)|`);
+/// `d >= 2`: the DEM decomposition, parallel per `opts.par`. The value does
+/// not depend on `par` or on the order of the points. An expired
+/// `opts.budget` returns the best value found as the lower bound, upper 1.
+pub fn star_exact(points: &PointSet, opts: &StarOptions) -> Result<Bounds, DiscrepancyError> {
+    let p = Pts::from_set(points)?;
+    exact_run(&p, opts.par, &opts.budget.start())
+}
+
+fn exact_run(p: &Pts, par: Par, meter: &Meter) -> Result<Bounds, DiscrepancyError> {
+    const NAME: &str = "exact";
+    let (r, stop) = if p.d == 1 {
+        (exact::exact_1d(p), None)
+    } else {
+        exact::exact_dem(p, par, meter, 0.0)?
+    };
+    let b = match stop {
+        None => Bounds::exact(r.value, NAME),
+        Some(s) => Bounds::stopped(r.value, 1.0, s, NAME),
+    };
+    Ok(b.with_witness(r.attained))
+}
+
+/// Certified `[lower, upper]` with `upper - lower <= opts.gap`, unless the
+/// budget runs out first (then `stopped` says why). `work` counts cells.
+pub fn star_bounds(points: &PointSet, opts: &StarOptions) -> Result<Bounds, DiscrepancyError> {
+    opts.check_gap()?;
+    let p = Pts::from_set(points)?;
+    bounds::run(&p, opts, &opts.budget.start())
+}
+
+/// A lower bound on the star discrepancy by threshold accepting, with the
+/// box attaining it (upper bound: the trivial 1). Reproducible for a given
+/// seed and options, unless the time budget cuts a run short.
+pub fn star_heuristic(points: &PointSet, opts: &StarOptions) -> Result<Bounds, DiscrepancyError> {
+    let p = Pts::from_set(points)?;
+    heuristic_run(&p, opts, &opts.budget.start())
+}
+
+fn heuristic_run(p: &Pts, opts: &StarOptions, meter: &Meter) -> Result<Bounds, DiscrepancyError> {
+    let h = heuristic::HeuristicOptions {
+        seed: opts.seed,
+        iterations: opts.iterations,
+        restarts: opts.restarts,
+        par: opts.par,
+    };
+    let r = heuristic::run(p, &h, meter)?;
+    let b = Bounds::new(r.value, 1.0, false, "heuristic");
+    let b = Bounds {
+        stopped: meter.interrupted(),
+        ..b
+    };
+    Ok(b.with_witness(r.attained))
+}
+
+/// Brute force over the whole critical grid, `O(n^(d+1))`: a reference for
+/// tests on tiny sets (a few dozen points in d <= 3). Same result as
+/// [`star_exact`].
+pub fn star_brute_force(points: &PointSet) -> Result<Bounds, DiscrepancyError> {
+    let p = Pts::from_set(points)?;
+    let r = exact::brute_force(&p);
+    Ok(Bounds::exact(r.value, "brute force").with_witness(r.attained))
 }
 
 /// Estimated seconds of [`star_exact`] on one core: `~2e-9 n^(1 + d/2)`,
@@ -214,23 +218,17 @@ pub fn exact_cost_estimate(n: usize, d: usize) -> f64 {
     }
 }
 
-/// Star discrepancy by the method in `opts` (see the module docs).
-pub fn star_discrepancy<P: AsRef<[f64]>>(
-    points: &[P],
-    opts: &StarOptions,
-) -> Result<StarReport, DiscrepancyError> {
-    let p = Pts::from_rows(points)?;
-    if !(opts.gap.is_finite() && opts.gap > 0.0) {
-        return Err(DiscrepancyError::InvalidParameter {
-            name: "gap",
-            value: opts.gap.to_string(),
-            valid: "a finite number > 0 (e.g. 0.01)",
-        });
-    }
+/// Star discrepancy by the method in `opts` (see the module docs); `Auto`
+/// runs exact when its estimated cost fits the time budget, else bounds.
+pub fn star_discrepancy(points: &PointSet, opts: &StarOptions) -> Result<Bounds, DiscrepancyError> {
+    opts.check_gap()?;
+    let p = Pts::from_set(points)?;
+    let meter = opts.budget.start();
     let method = match opts.method {
         StarMethod::Auto => {
             let est = exact_cost_estimate(p.n, p.d) / opts.par.threads().max(1) as f64;
-            if est <= opts.budget.as_secs_f64() {
+            let fits = meter.remaining().is_none_or(|r| est <= r.as_secs_f64());
+            if fits {
                 StarMethod::Exact
             } else {
                 StarMethod::Bounds
@@ -239,56 +237,9 @@ pub fn star_discrepancy<P: AsRef<[f64]>>(
         m => m,
     };
     match method {
-        StarMethod::Exact => {
-            let r = if p.d == 1 {
-                exact::exact_1d(&p)
-            } else {
-                exact_warm(&p, opts.par, Some(opts.budget))?
-            };
-            Ok(StarReport {
-                method,
-                exact: true,
-                value: r.value,
-                lower: r.value,
-                upper: Some(r.value),
-                attained: r.attained,
-            })
-        }
-        StarMethod::Heuristic => {
-            let h = HeuristicOptions {
-                seed: opts.seed,
-                par: opts.par,
-                budget: Some(opts.budget),
-                ..HeuristicOptions::default()
-            };
-            let r = heuristic::run(&p, &h)?;
-            Ok(StarReport {
-                method,
-                exact: false,
-                value: r.value,
-                lower: r.value,
-                upper: None,
-                attained: r.attained,
-            })
-        }
-        _ => {
-            let b = BoundsOptions {
-                gap: opts.gap,
-                budget: Some(opts.budget),
-                par: opts.par,
-                seed: opts.seed,
-                ..BoundsOptions::default()
-            };
-            let r = bounds::run(&p, &b)?;
-            Ok(StarReport {
-                method: StarMethod::Bounds,
-                exact: false,
-                value: r.lower,
-                lower: r.lower,
-                upper: Some(r.upper),
-                attained: r.attained,
-            })
-        }
+        StarMethod::Exact => exact_run(&p, opts.par, &meter),
+        StarMethod::Heuristic => heuristic_run(&p, opts, &meter),
+        _ => bounds::run(&p, opts, &meter),
     }
 }
 

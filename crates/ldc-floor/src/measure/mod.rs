@@ -27,7 +27,7 @@ mod star;
 pub use path::{segment_in_free, SNAP};
 pub use shares::{cell_shares, CellShare, CellShares};
 
-pub use ldc_discrepancy::{CurveBounds, CurveMeasure};
+pub use ldc_discrepancy::{Bounds, CurveMeasure};
 
 use crate::error::MeasureError;
 use crate::FloorMap;
@@ -74,12 +74,16 @@ pub struct LocalBox {
     pub value: f64,
 }
 
+/// The name of the algorithm in [`Bounds::method`].
+const METHOD: &str = "floor cuts";
+
 /// A discrepancy relative to the domain, with the box that attains the
 /// lower bound.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct DomainDiscrepancy {
-    /// `[lower, upper]`, exact unless the budget ran out.
-    pub bounds: CurveBounds,
+    /// `[lower, upper]`, exact unless the budget ran out (then `stopped`
+    /// says why); `work` counts cut cells and extreme nodes.
+    pub bounds: Bounds,
     /// A box whose `|value|` is `bounds.lower`.
     pub attained: LocalBox,
 }
@@ -123,24 +127,18 @@ pub fn domain_discrepancy(
     if measure == CurveMeasure::Star || pass.stop.is_some() {
         let exact = pass.stop.is_none() && measure == CurveMeasure::Star;
         let lower = pass.best.value.abs();
+        let bounds = Bounds {
+            stopped: pass.stop,
+            ..Bounds::new(lower, 1.0, exact, METHOD)
+        };
         return Ok(DomainDiscrepancy {
-            bounds: CurveBounds {
-                lower,
-                upper: if exact { lower } else { 1.0 },
-                exact,
-                evaluations: cells,
-            },
+            bounds: bounds.with_work(cells as u64),
             attained: star_box,
         });
     }
     let Some(grid) = pass.grid else {
         return Ok(DomainDiscrepancy {
-            bounds: CurveBounds {
-                lower: star_box.value.abs(),
-                upper: 1.0,
-                exact: false,
-                evaluations: cells,
-            },
+            bounds: Bounds::new(star_box.value.abs(), 1.0, false, METHOD).with_work(cells as u64),
             attained: star_box,
         });
     };
@@ -151,13 +149,13 @@ pub fn domain_discrepancy(
         Some(b) => to_local_box(map, b.lo, b.hi, problem.box_value(b.lo, b.hi)),
         None => star_box,
     };
+    let lower = attained.value.abs();
+    let bounds = Bounds {
+        stopped: r.stop,
+        ..Bounds::new(lower, r.upper.max(lower), r.exact, METHOD)
+    };
     Ok(DomainDiscrepancy {
-        bounds: CurveBounds {
-            lower: attained.value.abs(),
-            upper: r.upper.max(attained.value.abs()),
-            exact: r.exact,
-            evaluations: cells + r.nodes,
-        },
+        bounds: bounds.with_work((cells + r.nodes) as u64),
         attained,
     })
 }

@@ -46,6 +46,8 @@ pub(crate) struct Solved {
     pub upper: f64,
     pub exact: bool,
     pub nodes: usize,
+    /// Why the search stopped early, if it did.
+    pub stop: Option<ldc_core::Stop>,
 }
 
 #[derive(Clone, Copy, Debug)]
@@ -199,15 +201,17 @@ pub(crate) fn solve(
                 upper: best,
                 exact: true,
                 nodes,
+                stop: None,
             };
         }
-        if let Some(_stop) = meter.check(nodes as u64) {
+        if let Some(stop) = meter.check(nodes as u64) {
             let top = batch.iter().map(|n| n.bound).fold(best, f64::max);
             return Solved {
                 best: found,
                 upper: top.min(1.0),
                 exact: false,
                 nodes,
+                stop: Some(stop),
             };
         }
         nodes += batch.len();

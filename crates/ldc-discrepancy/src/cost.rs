@@ -1,0 +1,135 @@
+//! Cost estimates of the measures that have no bounds to return when a
+//! budget runs out (the L2 family and the ergodic metric): a caller (the
+//! command line) compares the estimate with its budget and refuses up
+//! front instead of running past it.
+//!
+//! Each estimate is `operations(n, d, ...) * seconds per operation /
+//! threads`, with the operation count of the algorithm that would run and
+//! a rate measured by `cargo run --release --example calibrate -p
+//! ldc-discrepancy` (which prints the constants below). The rates are
+//! upper-side: a machine under load is slower, and the estimate is meant
+//! for refusing runs of minutes, not for timing runs of milliseconds.
+
+use crate::ergodic::ErgodicParams;
+use crate::l2::{Algorithm, L2Kind, L2Method};
+use ldc_core::Par;
+use std::time::Duration;
+
+/// Seconds per pair and coordinate of the `O(n^2 d)` double sum (one
+/// product factor of `q(x_i, x_j)` and its share of the compensated sum).
+pub const L2_PAIR_RATE: f64 = 2.0e-9;
+/// Seconds per `n log2 n` of the 2D sweeps (L2-star and the moment sweep
+/// of centered, wrap-around, mixture).
+pub const L2_SWEEP_RATE: f64 = 6.0e-8;
+/// Seconds per `n log2(n)^2` of the 3D L2-star divide and conquer.
+pub const L2_CDQ_RATE: f64 = 2.0e-8;
+/// Seconds per coefficient, point and coordinate of the ergodic metric of
+/// a point set.
+pub const ERGODIC_POINT_RATE: f64 = 1.5e-9;
+/// Seconds per coefficient, segment and sign pattern of the ergodic metric
+/// of a polyline (a cosine and a sine each).
+pub const ERGODIC_SEGMENT_RATE: f64 = 2.0e-8;
+
+fn seconds(s: f64, par: Par) -> Duration {
+    let s = s / par.threads().max(1) as f64;
+    Duration::try_from_secs_f64(s).unwrap_or(Duration::MAX)
+}
+
+/// Estimated wall-clock time of [`crate::l2_discrepancy`] (`kind`) on `n`
+/// points in `d` dimensions with `par` threads.
+///
+/// ```
+/// use ldc_core::Par;
+/// use ldc_discrepancy::{l2_cost_estimate, L2Kind};
+/// // the 2D sweep is O(n log n); the double sum of d = 12 is O(n^2 d)
+/// assert!(l2_cost_estimate(1_000_000, 2, L2Kind::L2Star, Par::Seq).as_secs_f64() < 10.0);
+/// assert!(l2_cost_estimate(200_000, 12, L2Kind::Centered, Par::Seq).as_secs() > 60);
+/// ```
+pub fn l2_cost_estimate(n: usize, d: usize, kind: L2Kind, par: Par) -> Duration {
+    let nf = n as f64;
+    let lg = nf.max(2.0).log2();
+    let s = match Algorithm::of(kind, d, L2Method::Auto) {
+        Algorithm::StarSweep2d | Algorithm::PolySweep2d => L2_SWEEP_RATE * nf * lg,
+        Algorithm::StarCdq3d => L2_CDQ_RATE * nf * lg * lg,
+        Algorithm::DoubleSum => L2_PAIR_RATE * 0.5 * nf * nf * d as f64,
+    };
+    seconds(s, par)
+}
+
+/// What the ergodic metric is computed of.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ErgodicInput {
+    /// [`crate::ergodic_points`] of `n` points.
+    Points,
+    /// [`crate::ergodic_polyline`] of `n` segments.
+    Polyline,
+}
+
+/// Estimated wall-clock time of the ergodic metric of `n` points or
+/// segments in `d` dimensions: `modes^d` coefficients, each a sum over
+/// the input (for a polyline, over `2^(d-1)` sign patterns per segment).
+///
+/// ```
+/// use ldc_core::Par;
+/// use ldc_discrepancy::{ergodic_cost_estimate, ErgodicInput, ErgodicParams};
+/// let p = ErgodicParams::default(); // 10 modes per axis
+/// assert!(ergodic_cost_estimate(1000, 2, p, ErgodicInput::Points, Par::Seq).as_secs_f64() < 1.0);
+/// assert!(ergodic_cost_estimate(200_000, 6, p, ErgodicInput::Points, Par::Seq).as_secs() > 60);
+/// ```
+pub fn ergodic_cost_estimate(
+    n: usize,
+    d: usize,
+    params: ErgodicParams,
+    input: ErgodicInput,
+    par: Par,
+) -> Duration {
+    let coeffs = (params.modes as f64).powi(d.min(i32::MAX as usize) as i32);
+    let nf = n as f64;
+    let s = match input {
+        ErgodicInput::Points => ERGODIC_POINT_RATE * coeffs * nf * d as f64,
+        ErgodicInput::Polyline => {
+            let patterns = 2f64.powi(d.saturating_sub(1).min(1023) as i32);
+            ERGODIC_SEGMENT_RATE * coeffs * nf * patterns
+        }
+    };
+    seconds(s, par)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn estimates_grow_with_the_work_and_shrink_with_threads() {
+        let one = l2_cost_estimate(10_000, 5, L2Kind::Centered, Par::Seq);
+        let four = l2_cost_estimate(20_000, 5, L2Kind::Centered, Par::Seq);
+        // the double sum is quadratic in n
+        let r = four.as_secs_f64() / one.as_secs_f64();
+        assert!((r - 4.0).abs() < 1e-9, "{r}");
+        let two = l2_cost_estimate(10_000, 5, L2Kind::Centered, Par::threads_n(2));
+        assert!((one.as_secs_f64() / two.as_secs_f64() - 2.0).abs() < 1e-9);
+        // the sweeps are far cheaper than the double sum at the same n
+        let sweep = l2_cost_estimate(100_000, 2, L2Kind::Mixture, Par::Seq);
+        let dsum = l2_cost_estimate(100_000, 4, L2Kind::Mixture, Par::Seq);
+        assert!(sweep * 100 < dsum);
+        // huge inputs saturate instead of overflowing
+        let p = ErgodicParams { modes: 1000 };
+        let e = ergodic_cost_estimate(usize::MAX, 400, p, ErgodicInput::Polyline, Par::Seq);
+        assert_eq!(e, Duration::MAX);
+        let a = ergodic_cost_estimate(
+            100,
+            3,
+            ErgodicParams::default(),
+            ErgodicInput::Points,
+            Par::Seq,
+        );
+        let b = ergodic_cost_estimate(
+            100,
+            3,
+            ErgodicParams::default(),
+            ErgodicInput::Polyline,
+            Par::Seq,
+        );
+        assert!(a < b);
+    }
+}

@@ -1,0 +1,575 @@
+//! The L2 family of point-set discrepancies: Warnock's L2-star and
+//! Hickernell's centered, wrap-around and mixture discrepancies, with the
+//! definitions of `scipy.stats.qmc.discrepancy` (docs/MATH.md section 2.2).
+//!
+//! Every member is `C - (a/n) sum_i p(x_i) + (1/n^2) sum_ij q(x_i, x_j)`,
+//! a small number left after the three terms cancel. We therefore
+//! * evaluate the constant `C`, the single sum and the diagonal of the
+//!   double sum in double-double (`5/3`, `13/12`, ... are not doubles);
+//! * sum the `n(n-1)/2` off-diagonal terms once (i-j symmetry), each product
+//!   in `f64` (all factors are positive, so there is no cancellation inside
+//!   the double sum) with compensated lanes per row and double-double row
+//!   totals, reduced in a fixed order: bitwise identical for every thread
+//!   count;
+//! * for L2-star in `d = 2, 3` use an `O(n log^(d-1) n)` sweep (Fenwick tree
+//!   over fixed-point integers, exact) instead of the `O(n^2 d)` double sum;
+//! * for the centered, wrap-around and mixture discrepancies in `d = 2` use
+//!   an `O(n log n)` sweep over polynomial moments (the pair factors are
+//!   polynomials in `|x_i - x_j|` and `|x - 1/2|`), fixed-point moments in a
+//!   Fenwick tree and double-double coefficients.
+
+mod cdq3d;
+mod fixed;
+mod kernels;
+mod sweeps;
+
+use crate::{DiscrepancyError, PointSet};
+use cdq3d::*;
+use fixed::*;
+use kernels::*;
+use ldc_core::sum::DdSum;
+use ldc_core::{two_sum, Dd, Par};
+use sweeps::*;
+
+/// Which member of the L2 family.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum L2Kind {
+    /// Warnock's L2-star discrepancy (scipy `"L2-star"`; scipy returns the root).
+    L2Star,
+    /// Hickernell's centered discrepancy (scipy `"CD"`; scipy returns the square).
+    Centered,
+    /// Wrap-around discrepancy (scipy `"WD"`; scipy returns the square).
+    WrapAround,
+    /// Mixture discrepancy (scipy `"MD"`; scipy returns the square).
+    Mixture,
+}
+
+impl L2Kind {
+    /// Whether `scipy.stats.qmc.discrepancy` returns the squared value.
+    pub fn scipy_squared(self) -> bool {
+        !matches!(self, L2Kind::L2Star)
+    }
+
+    /// scipy's method name.
+    pub fn scipy_name(self) -> &'static str {
+        match self {
+            L2Kind::L2Star => "L2-star",
+            L2Kind::Centered => "CD",
+            L2Kind::WrapAround => "WD",
+            L2Kind::Mixture => "MD",
+        }
+    }
+}
+
+/// Algorithm choice for [`l2_discrepancy_with`].
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum L2Method {
+    /// The fast sweep where one exists (L2-star in `d = 2, 3`; centered,
+    /// wrap-around and mixture in `d = 2`), else the double sum.
+    #[default]
+    Auto,
+    /// Always the `O(n^2 d)` double sum.
+    DoubleSum,
+}
+
+/// A value of the L2 family. The discrepancy `D` is the square root of the
+/// closed form; both forms are available.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct L2Discrepancy {
+    /// Which discrepancy.
+    pub kind: L2Kind,
+    /// `D^2` in double-double (before rounding).
+    pub squared_dd: Dd,
+}
+
+impl L2Discrepancy {
+    /// `D^2`.
+    pub fn squared(&self) -> f64 {
+        self.squared_dd.to_f64()
+    }
+
+    /// `D` (the square root; 0 if rounding made `D^2` slightly negative).
+    pub fn root(&self) -> f64 {
+        self.squared_dd.sqrt().to_f64()
+    }
+
+    /// The value in the form scipy returns (squared for CD, WD, MD; root for L2-star).
+    pub fn scipy(&self) -> f64 {
+        if self.kind.scipy_squared() {
+            self.squared()
+        } else {
+            self.root()
+        }
+    }
+}
+
+/// The L2 discrepancy `kind` of `points`, with the default algorithm.
+///
+/// ```
+/// use ldc_core::Par;
+/// use ldc_discrepancy::{l2_discrepancy, L2Kind, PointSet};
+/// // One point at the centre of the square: T^2 = 1/9 - 2^(-1) (3/4)^2 + 1/4.
+/// let p = PointSet::new(vec![0.5, 0.5], 2).unwrap();
+/// let t = l2_discrepancy(&p, L2Kind::L2Star, Par::Seq).unwrap();
+/// assert!((t.squared() - (1.0 / 9.0 - 0.5 * 0.5625 + 0.25)).abs() < 1e-15);
+/// ```
+pub fn l2_discrepancy(
+    points: &PointSet,
+    kind: L2Kind,
+    par: Par,
+) -> Result<L2Discrepancy, DiscrepancyError> {
+    l2_discrepancy_with(points, kind, par, L2Method::Auto)
+}
+
+/// The algorithm [`l2_discrepancy_with`] runs (also what
+/// [`crate::l2_cost_estimate`] prices).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Algorithm {
+    /// L2-star in 2D: `O(n log n)` sweep.
+    StarSweep2d,
+    /// L2-star in 3D: `O(n log^2 n)` divide and conquer.
+    StarCdq3d,
+    /// Centered, wrap-around, mixture in 2D: `O(n log n)` moment sweep.
+    PolySweep2d,
+    /// `O(n^2 d)` double sum.
+    DoubleSum,
+}
+
+impl Algorithm {
+    pub(crate) fn of(kind: L2Kind, d: usize, method: L2Method) -> Self {
+        match (method, kind, d) {
+            (L2Method::DoubleSum, _, _) => Algorithm::DoubleSum,
+            (_, L2Kind::L2Star, 2) => Algorithm::StarSweep2d,
+            (_, L2Kind::L2Star, 3) => Algorithm::StarCdq3d,
+            (_, L2Kind::L2Star, _) => Algorithm::DoubleSum,
+            (_, _, 2) => Algorithm::PolySweep2d,
+            _ => Algorithm::DoubleSum,
+        }
+    }
+}
+
+/// Largest point count (exclusive) of the exact fixed-point sweeps.
+const MAX_SWEEP_POINTS: usize = 1 << 26;
+
+/// [`l2_discrepancy`] with an explicit algorithm.
+///
+/// Errors with [`DiscrepancyError::InvalidParameter`] when a sweep
+/// (`L2Method::Auto` in 2D, and for L2-star in 3D) would get `2^26` points
+/// or more.
+pub fn l2_discrepancy_with(
+    points: &PointSet,
+    kind: L2Kind,
+    par: Par,
+    method: L2Method,
+) -> Result<L2Discrepancy, DiscrepancyError> {
+    let d = points.d();
+    let algo = Algorithm::of(kind, d, method);
+    let fast = matches!(algo, Algorithm::StarSweep2d | Algorithm::StarCdq3d);
+    let sweep = algo == Algorithm::PolySweep2d;
+    // The sweeps sum fixed-point integers (scale 2^100) in i128: exact up to
+    // 2^26 points. (The O(n^2 d) double sum would need days there.)
+    if (fast || sweep) && points.n() >= MAX_SWEEP_POINTS {
+        return Err(DiscrepancyError::InvalidParameter {
+            name: "number of points",
+            value: points.n().to_string(),
+            valid: "below 2^26 (67108864) for the exact 2D/3D sweeps",
+        });
+    }
+    let squared_dd = par.install(|| {
+        let parallel = par.is_parallel();
+        if sweep {
+            let pairs = match kind {
+                L2Kind::Centered => poly_sweep_2d::<CenteredS, 3, 9, 6>(points, kind, parallel),
+                L2Kind::Mixture => poly_sweep_2d::<MixtureS, 4, 16, 8>(points, kind, parallel),
+                _ => poly_sweep_2d::<WrapS, 3, 9, 6>(points, kind, parallel),
+            };
+            combine(kind, points, single_sum(points, kind), pairs)
+        } else if fast {
+            let (single, pairs) = if d == 2 {
+                l2star_sweep_2d(points, parallel)
+            } else {
+                l2star_cdq_3d(points, parallel)
+            };
+            combine(kind, points, single, pairs)
+        } else {
+            let single = single_sum(points, kind);
+            let pairs = double_sum(points, kind, parallel);
+            combine(kind, points, single, pairs)
+        }
+    })?;
+    Ok(L2Discrepancy { kind, squared_dd })
+}
+
+fn dd_ratio(a: f64, b: f64) -> Dd {
+    Dd::from(a) / Dd::from(b)
+}
+
+fn dd_pow(x: Dd, d: usize) -> Dd {
+    let mut r = Dd::ONE;
+    for _ in 0..d {
+        r = r * x;
+    }
+    r
+}
+
+/// `|x - 1/2|` exactly, as a double-double.
+fn dist_half(x: f64) -> Dd {
+    let (s, e) = two_sum(x, -0.5);
+    Dd::new(s, e).abs()
+}
+
+/// The closed forms (docs/MATH.md section 2.2, scipy's definitions):
+/// `T^2 = C - a/n S1 + S2 / n^2` where `S2` is the full double sum.
+fn combine(kind: L2Kind, points: &PointSet, single: Dd, pairs: Dd) -> Dd {
+    let d = points.d();
+    let n = Dd::from(points.n() as f64);
+    let (c, a) = match kind {
+        L2Kind::L2Star => (
+            dd_pow(dd_ratio(1.0, 3.0), d),
+            Dd::from(2.0f64.powi(1 - d as i32)),
+        ),
+        L2Kind::Centered => (dd_pow(dd_ratio(13.0, 12.0), d), Dd::from(2.0)),
+        L2Kind::WrapAround => (-dd_pow(dd_ratio(4.0, 3.0), d), Dd::ZERO),
+        L2Kind::Mixture => (dd_pow(dd_ratio(19.0, 12.0), d), Dd::from(2.0)),
+    };
+    c - a * single / n + pairs / (n * n)
+}
+
+/// `sum_i p(x_i)` in double-double, plus nothing else.
+fn single_sum(points: &PointSet, kind: L2Kind) -> Dd {
+    let five_thirds = dd_ratio(5.0, 3.0);
+    let mut s = DdSum::new();
+    for p in points.iter() {
+        let mut prod = Dd::ONE;
+        for &x in p {
+            let f = match kind {
+                // 1 - x^2
+                L2Kind::L2Star => Dd::ONE - Dd::mul_f64(x, x),
+                // 1 + a/2 - a^2/2
+                L2Kind::Centered => {
+                    let a = dist_half(x);
+                    Dd::ONE + (a - a * a).scale(0.5)
+                }
+                L2Kind::WrapAround => Dd::ZERO,
+                // 5/3 - a/4 - a^2/4
+                L2Kind::Mixture => {
+                    let a = dist_half(x);
+                    five_thirds - (a + a * a).scale(0.25)
+                }
+            };
+            prod = prod * f;
+        }
+        s.add_dd(prod);
+    }
+    s.value()
+}
+
+/// Diagonal term `q(x, x)` in double-double.
+fn diagonal_term(p: &[f64], kind: L2Kind) -> Dd {
+    let mut prod = Dd::ONE;
+    for &x in p {
+        let f = match kind {
+            L2Kind::L2Star => Dd::ONE - Dd::from(x),
+            L2Kind::Centered => Dd::ONE + dist_half(x),
+            L2Kind::WrapAround => Dd::from(1.5),
+            L2Kind::Mixture => Dd::from(15.0 / 8.0) - dist_half(x).scale(0.5),
+        };
+        prod = prod * f;
+    }
+    prod
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use approx::assert_relative_eq;
+
+    fn lcg_points(n: usize, d: usize, seed: u64) -> PointSet {
+        let mut s = seed;
+        let data = (0..n * d)
+            .map(|_| {
+                s = s
+                    .wrapping_mul(6364136223846793005)
+                    .wrapping_add(1442695040888963407);
+                (s >> 11) as f64 / (1u64 << 53) as f64
+            })
+            .collect();
+        PointSet::new(data, d).unwrap()
+    }
+
+    /// Naive formula in plain f64, a second independent implementation.
+    fn naive(p: &PointSet, kind: L2Kind) -> f64 {
+        let (n, d) = (p.n() as f64, p.d() as i32);
+        let mut s1 = 0.0;
+        let mut s2 = 0.0;
+        for x in p.iter() {
+            s1 += x
+                .iter()
+                .map(|&x| {
+                    let a = (x - 0.5).abs();
+                    match kind {
+                        L2Kind::L2Star => 1.0 - x * x,
+                        L2Kind::Centered => 1.0 + 0.5 * a - 0.5 * a * a,
+                        L2Kind::WrapAround => 0.0,
+                        L2Kind::Mixture => 5.0 / 3.0 - 0.25 * a - 0.25 * a * a,
+                    }
+                })
+                .product::<f64>();
+            for y in p.iter() {
+                s2 += x
+                    .iter()
+                    .zip(y)
+                    .map(|(&x, &y)| {
+                        let (a, b, t) = ((x - 0.5).abs(), (y - 0.5).abs(), (x - y).abs());
+                        match kind {
+                            L2Kind::L2Star => 1.0 - x.max(y),
+                            L2Kind::Centered => 1.0 + 0.5 * a + 0.5 * b - 0.5 * t,
+                            L2Kind::WrapAround => 1.5 - t * (1.0 - t),
+                            L2Kind::Mixture => {
+                                15.0 / 8.0 - 0.25 * a - 0.25 * b - 0.75 * t + 0.5 * t * t
+                            }
+                        }
+                    })
+                    .product::<f64>();
+            }
+        }
+        match kind {
+            L2Kind::L2Star => 3f64.powi(-d) - 2f64.powi(1 - d) / n * s1 + s2 / (n * n),
+            L2Kind::Centered => (13.0f64 / 12.0).powi(d) - 2.0 / n * s1 + s2 / (n * n),
+            L2Kind::WrapAround => -(4.0f64 / 3.0).powi(d) + s2 / (n * n),
+            L2Kind::Mixture => (19.0f64 / 12.0).powi(d) - 2.0 / n * s1 + s2 / (n * n),
+        }
+    }
+
+    const KINDS: [L2Kind; 4] = [
+        L2Kind::L2Star,
+        L2Kind::Centered,
+        L2Kind::WrapAround,
+        L2Kind::Mixture,
+    ];
+
+    #[test]
+    fn agrees_with_naive() {
+        for d in 1..5 {
+            let p = lcg_points(37, d, d as u64);
+            for kind in KINDS {
+                let v = l2_discrepancy(&p, kind, Par::Seq).unwrap().squared();
+                // naive f64 loses ~1e-13 relative at this size
+                assert_relative_eq!(v, naive(&p, kind), max_relative = 1e-10);
+            }
+        }
+    }
+
+    #[test]
+    fn fast_sweeps_match_double_sum() {
+        for d in [2, 3] {
+            let mut p = lcg_points(300, d, 7).into_data();
+            // ties in every coordinate
+            p[3 * d] = p[0];
+            p[5 * d + 1] = p[1];
+            let first = p[0..d].to_vec();
+            p[8 * d..9 * d].copy_from_slice(&first);
+            p[9 * d + d - 1] = 1.0;
+            p[10 * d] = 0.0;
+            let p = PointSet::new(p, d).unwrap();
+            let f = l2_discrepancy_with(&p, L2Kind::L2Star, Par::Seq, L2Method::Auto).unwrap();
+            let s = l2_discrepancy_with(&p, L2Kind::L2Star, Par::Seq, L2Method::DoubleSum).unwrap();
+            assert_relative_eq!(f.squared(), s.squared(), max_relative = 1e-13);
+        }
+    }
+
+    #[test]
+    fn sweep_2d_over_several_slot_blocks_matches_double_sum() {
+        let mut p = lcg_points(SLOT_BLOCK + 900, 2, 5).into_data();
+        for i in 0..400 {
+            p[2 * i + 1] = (i % 5) as f64 / 4.0; // tie groups of y
+        }
+        let p = PointSet::new(p, 2).unwrap();
+        let f = l2_discrepancy_with(&p, L2Kind::L2Star, Par::Seq, L2Method::Auto).unwrap();
+        let s = l2_discrepancy_with(&p, L2Kind::L2Star, Par::Seq, L2Method::DoubleSum).unwrap();
+        assert_relative_eq!(f.squared(), s.squared(), max_relative = 1e-12);
+    }
+
+    /// A 2D set with tie groups in `x` and in `y`, duplicate points and
+    /// coordinates 0, 1/2 and 1.
+    fn tied_2d(n: usize, seed: u64) -> PointSet {
+        let mut p = lcg_points(n, 2, seed).into_data();
+        for i in 0..n / 5 {
+            p[2 * (3 * i % n) + 1] = (i % 9) as f64 / 8.0; // y on a grid
+        }
+        for i in 0..n / 7 {
+            p[2 * (5 * i % n)] = (i % 5) as f64 / 4.0; // x on a grid
+        }
+        for i in 0..n / 11 {
+            let (a, b) = (7 * i % n, (7 * i + 1) % n);
+            let src = [p[2 * a], p[2 * a + 1]];
+            p[2 * b..2 * b + 2].copy_from_slice(&src); // duplicates
+        }
+        p[0] = 0.0;
+        p[1] = 1.0;
+        p[2] = 1.0;
+        p[3] = 0.5;
+        PointSet::new(p, 2).unwrap()
+    }
+
+    #[test]
+    fn poly_sweeps_match_double_sum() {
+        // 3000 points: several blocks of the moment trees (2730 and 2048 slots).
+        for (n, seed) in [(1, 1), (2, 2), (13, 3), (300, 4), (3000, 5)] {
+            let p = if n < 5 {
+                lcg_points(n, 2, seed)
+            } else {
+                tied_2d(n, seed)
+            };
+            for kind in [L2Kind::Centered, L2Kind::WrapAround, L2Kind::Mixture] {
+                let fast = match kind {
+                    L2Kind::Centered => poly_sweep_2d::<CenteredS, 3, 9, 6>(&p, kind, false),
+                    L2Kind::Mixture => poly_sweep_2d::<MixtureS, 4, 16, 8>(&p, kind, false),
+                    _ => poly_sweep_2d::<WrapS, 3, 9, 6>(&p, kind, false),
+                };
+                let slow = double_sum(&p, kind, false);
+                let rel = ((fast - slow) / slow).abs().to_f64();
+                assert!(rel < 1e-15, "{kind:?} n {n}: double sum rel {rel:e}");
+                let f = l2_discrepancy_with(&p, kind, Par::Seq, L2Method::Auto).unwrap();
+                let s = l2_discrepancy_with(&p, kind, Par::Seq, L2Method::DoubleSum).unwrap();
+                assert_relative_eq!(f.squared(), s.squared(), max_relative = 1e-12);
+            }
+        }
+    }
+
+    #[test]
+    fn poly_sweep_factors_expand_the_pair_factors() {
+        // sum_p A_p(x, s) e_p(x') against the closed forms, both signs.
+        fn check<F: SweepFactor<M>, const M: usize>(q: impl Fn(f64, f64) -> f64) {
+            for (x, y) in [(0.3, 0.1), (0.9, 0.2), (0.5, 0.5), (0.0, 1.0), (0.7, 0.7)] {
+                for (a, b) in [(x, y), (y, x)] {
+                    let s = if a >= b { 1.0 } else { -1.0 };
+                    let v: Dd = F::coeffs(a, s)
+                        .iter()
+                        .zip(F::basis(b))
+                        .fold(Dd::ZERO, |acc, (&c, e)| acc + c * e);
+                    assert_relative_eq!(v.to_f64(), q(a, b), max_relative = 1e-15);
+                    // The sign enters only through -c s (a - b).
+                    let w: Dd = F::coeffs(a, 1.0)
+                        .iter()
+                        .zip(F::coeffs(a, -1.0))
+                        .zip(F::basis(b))
+                        .fold(Dd::ZERO, |acc, ((&c, d), e)| acc + (c - d) * e);
+                    let want = -2.0 * F::SLOPE * (a - b);
+                    assert!((w.to_f64() - want).abs() < 1e-15, "{a} {b}");
+                }
+            }
+        }
+        let h = |x: f64| (x - 0.5).abs();
+        check::<WrapS, 3>(|x, y| 1.5 - (x - y).abs() + (x - y) * (x - y));
+        check::<CenteredS, 3>(|x, y| 1.0 + 0.5 * h(x) + 0.5 * h(y) - 0.5 * (x - y).abs());
+        check::<MixtureS, 4>(|x, y| {
+            let t = (x - y).abs();
+            15.0 / 8.0 - 0.25 * h(x) - 0.25 * h(y) - 0.75 * t + 0.5 * t * t
+        });
+    }
+
+    fn both_paths<P: PairFactor>(p: &PointSet) {
+        let order: Vec<usize> = (0..p.n()).collect();
+        let mut sorted = order.clone();
+        sorted.sort_by(|&a, &b| p.point(a)[0].total_cmp(&p.point(b)[0]));
+        let ops = Operands::new::<P>(p, &sorted);
+        let n = p.n();
+        let unit = || Unit::<P> {
+            ops: &ops,
+            ranges: [(0, n / 2), (n / 2, n)],
+            _p: std::marker::PhantomData,
+        };
+        let (a, b) = (unit().sums::<false>(), unit().sums::<true>());
+        for r in 0..2 {
+            for (x, y) in a[r].iter().zip(&b[r]) {
+                assert_relative_eq!(x.to_f64(), y.to_f64(), max_relative = 1e-13);
+            }
+        }
+    }
+
+    #[test]
+    fn fused_and_plain_kernels_agree() {
+        let p = lcg_points(150, 3, 9);
+        both_paths::<StarF>(&p);
+        both_paths::<CenteredF>(&p);
+        both_paths::<WrapF>(&p);
+        both_paths::<MixtureF>(&p);
+    }
+
+    #[test]
+    fn blocked_dominance_sums_match_brute_force() {
+        // Many ties (values on a grid of 7), so tie groups cross block ends.
+        let ys: Vec<f64> = (0..200u64)
+            .map(|i| ((i * 2654435761) % 7) as f64 / 7.0)
+            .collect();
+        let (slot, last) = slots(&ys, false);
+        let fy: Vec<i128> = ys.iter().map(|&y| to_fix(y)).collect();
+        for block in [1, 3, 4, 64, 1000] {
+            let vals: Vec<[i128; 2]> = fy.iter().map(|&f| [1, f]).collect();
+            let acc = dominance_sums(&slot, &last, &vals, block);
+            for i in 0..ys.len() {
+                let (mut c, mut s) = (0i128, 0i128);
+                for j in 0..i {
+                    if ys[j] <= ys[i] {
+                        c += 1;
+                        s += fy[j];
+                    }
+                }
+                assert_eq!(acc[i], [c, s], "block {block}, position {i}");
+            }
+        }
+    }
+
+    #[test]
+    fn from_fix_matches_the_i128_cast() {
+        let mut s = 12345u64;
+        for k in 0..2000 {
+            s = s
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            // magnitudes from 2^0 to 2^125, both signs
+            let q =
+                ((u128::from(s) << 64 | u128::from(s.rotate_left(17))) >> (k % 125 + 3)) as i128;
+            for q in [q, -q] {
+                let hi = q as f64;
+                let lo = (q - hi as i128) as f64;
+                let want = Dd::new(hi, lo).scale(2f64.powi(-FIX_BITS));
+                let got = from_fix(q);
+                let err = (got - want).abs().to_f64();
+                assert!(
+                    err <= want.abs().to_f64() * 1e-31,
+                    "{q}: {got:?} vs {want:?}"
+                );
+            }
+        }
+        assert_eq!(from_fix(0), Dd::ZERO);
+        assert_eq!(from_fix(1i128 << 100), Dd::ONE);
+        assert_eq!(from_fix(-(3i128 << 99)), Dd::from(-1.5));
+    }
+
+    #[test]
+    fn fixed_point_matches_float_scaling() {
+        for x in [
+            0.0, -0.0, 1.0, 0.5, 0.1, 1e-10, 1e-20, 3e-31, 1e-300, 0.999999, -1.0, -0.3, -1e-17,
+            -3e-31,
+        ] {
+            assert_eq!(to_fix(x), (x * 2f64.powi(FIX_BITS)) as i128, "{x}");
+        }
+    }
+
+    #[test]
+    fn thread_count_invariant() {
+        for p in [lcg_points(3000, 3, 11), tied_2d(3000, 12)] {
+            for kind in KINDS {
+                for method in [L2Method::Auto, L2Method::DoubleSum] {
+                    let a = l2_discrepancy_with(&p, kind, Par::Seq, method).unwrap();
+                    let b = l2_discrepancy_with(&p, kind, Par::threads_n(2), method).unwrap();
+                    let c = l2_discrepancy_with(&p, kind, Par::threads_n(3), method).unwrap();
+                    assert_eq!(a.squared_dd, b.squared_dd);
+                    assert_eq!(a.squared_dd, c.squared_dd);
+                }
+            }
+        }
+    }
+}

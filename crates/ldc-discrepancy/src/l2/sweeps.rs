@@ -1,0 +1,261 @@
+//! The `O(n log n)` 2D sweeps: L2-star by dominance counts, and the
+//! centered, wrap-around and mixture discrepancies by polynomial moments
+//! (docs/MATH.md section 2.2).
+
+use super::*;
+
+/// L2-star in 2D: single sum and full double sum `sum_ij (1 - max x)(1 - max y)`
+/// by a sweep in `x` with a Fenwick tree over `y` slots (`O(n log n)`).
+///
+/// For `j` before `i` in `x` order, `1 - max(x_i, x_j) = 1 - x_i` and
+/// `sum_j (1 - max(y_i, y_j)) = (1 - y_i) #{y_j <= y_i} + sum_{y_j > y_i} (1 - y_j)`;
+/// the counts and the sums of `y_j` are exact fixed-point integers, and so is
+/// the whole inner sum (plus the diagonal term's `1 - y_i`).
+pub(super) fn l2star_sweep_2d(points: &PointSet, parallel: bool) -> (Dd, Dd) {
+    // Lexicographic (x, y) order: the keys carry both coordinates.
+    let mut xy: Vec<u128> = points
+        .iter()
+        .map(|p| (u128::from(key(p[0])) << 64) | u128::from(key(p[1])))
+        .collect();
+    sort_keys(&mut xy, parallel);
+    let ys: Vec<f64> = xy.iter().map(|&k| f64::from_bits(k as u64)).collect();
+    let (slot, last) = slots(&ys, parallel);
+    let fy: Vec<i128> = ys.iter().map(|&y| to_fix(y)).collect();
+    let vals: Vec<[i128; 2]> = fy.iter().map(|&f| [1, f]).collect();
+    let acc = dominance_sums(&slot, &last, &vals, SLOT_BLOCK);
+    let one = 1i128 << FIX_BITS;
+    let (mut tot_c, mut tot_y) = (0i128, 0i128);
+    let mut pairs = DdSum::new();
+    for (pos, &k) in xy.iter().enumerate() {
+        let x = f64::from_bits((k >> 64) as u64);
+        let [c_le, y_le] = acc[pos];
+        let (c_gt, y_gt) = (tot_c - c_le, tot_y - y_le);
+        // 2 sum_{j before i} (1 - max(y_i, y_j)) + (1 - y_i), times 2^100.
+        let inner = 2 * ((one - fy[pos]) * c_le + c_gt * one - y_gt) + (one - fy[pos]);
+        pairs.add_dd((Dd::ONE - Dd::from(x)) * from_fix(inner));
+        tot_c += 1;
+        tot_y += fy[pos];
+    }
+    (single_sum(points, L2Kind::L2Star), pairs.value())
+}
+
+/// Slots per cache block of [`dominance_sums`] (its Fenwick tree, 256 KiB, stays in L2).
+pub(super) const SLOT_BLOCK: usize = 8192;
+
+/// For every position `i`: the sum of `vals[j]` over the earlier positions
+/// `j < i` with `slot[j] <= last[i]` (exact integers).
+///
+/// The same as one Fenwick sweep over all slots, but cache-blocked: a coarse
+/// tree over blocks of [`SLOT_BLOCK`] slots handles whole blocks, and each
+/// block's partial prefix is a second sweep over just the positions that
+/// touch it (events bucketed by a stable counting sort).
+pub(super) fn dominance_sums<const K: usize>(
+    slot: &[u32],
+    last: &[u32],
+    vals: &[[i128; K]],
+    block: usize,
+) -> Vec<[i128; K]> {
+    let n = slot.len();
+    let blocks = n.div_ceil(block).max(1);
+    let blk = |s: u32| s as usize / block;
+    // Whole blocks below the query's block, in position order.
+    let mut acc = vec![[0i128; K]; n];
+    let mut coarse = Fenwick::<K>::new(blocks);
+    for i in 0..n {
+        let b = blk(last[i]);
+        if b > 0 {
+            acc[i] = coarse.prefix(b - 1);
+        }
+        coarse.add(blk(slot[i]), &vals[i], 1);
+    }
+    // Bucket queries (by the block of `last`) and insertions (by the block
+    // of `slot`); a stable counting sort keeps positions ascending.
+    let bucket = |key: &dyn Fn(usize) -> usize| -> (Vec<usize>, Vec<u32>) {
+        let mut start = vec![0usize; blocks + 1];
+        for i in 0..n {
+            start[key(i) + 1] += 1;
+        }
+        for b in 0..blocks {
+            start[b + 1] += start[b];
+        }
+        let mut fill = start.clone();
+        let mut out = vec![0u32; n];
+        for i in 0..n {
+            let b = key(i);
+            out[fill[b]] = i as u32;
+            fill[b] += 1;
+        }
+        (start, out)
+    };
+    let (qs, qv) = bucket(&|i| blk(last[i]));
+    let (is, iv) = bucket(&|i| blk(slot[i]));
+    let mut fine = Fenwick::<K>::new(block.min(n));
+    for b in 0..blocks {
+        let base = b * block;
+        let (queries, inserts) = (&qv[qs[b]..qs[b + 1]], &iv[is[b]..is[b + 1]]);
+        let mut t = 0;
+        for &q in queries {
+            // Insert everything strictly before the query's position.
+            while t < inserts.len() && inserts[t] < q {
+                let j = inserts[t] as usize;
+                fine.add(slot[j] as usize - base, &vals[j], 1);
+                t += 1;
+            }
+            let q = q as usize;
+            let p = fine.prefix(last[q] as usize - base);
+            for (a, v) in acc[q].iter_mut().zip(p) {
+                *a += v;
+            }
+        }
+        fine.clear();
+    }
+    acc
+}
+
+/// One coordinate's pair factor of the centered, wrap-around or mixture
+/// discrepancy (docs/MATH.md section 2.2, scipy's definitions) as a polynomial in
+/// a basis `e_p` of the partner's coordinate `x'`:
+/// `q(x, x') = sum_p A_p(x, s) e_p(x')` wherever `|x - x'| = s (x - x')`,
+/// `s = +1` or `-1`. (At `x = x'` both signs give the same polynomial value.)
+pub(super) trait SweepFactor<const M: usize> {
+    /// The basis `e_p(x)`, each in `[0, 1]` and exact in double-double.
+    fn basis(x: f64) -> [Dd; M];
+    /// The coefficients `A_p(x, s)`.
+    fn coeffs(x: f64, s: f64) -> [Dd; M];
+    /// `c` of the only sign-dependent term, `-c s (x - x')`.
+    const SLOPE: f64;
+}
+
+/// Wrap-around: `3/2 - s (x - x') + (x - x')^2` in the basis `1, x', x'^2`.
+pub(super) struct WrapS;
+impl SweepFactor<3> for WrapS {
+    const SLOPE: f64 = 1.0;
+    fn basis(x: f64) -> [Dd; 3] {
+        [Dd::ONE, Dd::from(x), Dd::mul_f64(x, x)]
+    }
+    fn coeffs(x: f64, s: f64) -> [Dd; 3] {
+        [
+            Dd::from(1.5) - Dd::from(s * x) + Dd::mul_f64(x, x),
+            Dd::from(s) - Dd::from(2.0 * x),
+            Dd::ONE,
+        ]
+    }
+}
+
+/// Centered: `1 + a/2 + a'/2 - s (x - x')/2` in the basis `1, a', x'`
+/// (`a = |x - 1/2|`).
+pub(super) struct CenteredS;
+impl SweepFactor<3> for CenteredS {
+    const SLOPE: f64 = 0.5;
+    fn basis(x: f64) -> [Dd; 3] {
+        [Dd::ONE, dist_half(x), Dd::from(x)]
+    }
+    fn coeffs(x: f64, s: f64) -> [Dd; 3] {
+        [
+            Dd::ONE + dist_half(x).scale(0.5) - Dd::from(0.5 * s * x),
+            Dd::from(0.5),
+            Dd::from(0.5 * s),
+        ]
+    }
+}
+
+/// Mixture: `15/8 - a/4 - a'/4 - 3 s (x - x')/4 + (x - x')^2/2` in the
+/// basis `1, a', x', x'^2`.
+pub(super) struct MixtureS;
+impl SweepFactor<4> for MixtureS {
+    const SLOPE: f64 = 0.75;
+    fn basis(x: f64) -> [Dd; 4] {
+        [Dd::ONE, dist_half(x), Dd::from(x), Dd::mul_f64(x, x)]
+    }
+    fn coeffs(x: f64, s: f64) -> [Dd; 4] {
+        [
+            Dd::from(15.0 / 8.0) - dist_half(x).scale(0.25) - Dd::mul_f64(0.75 * s, x)
+                + Dd::mul_f64(x, x).scale(0.5),
+            Dd::from(-0.25),
+            Dd::from(0.75 * s) - Dd::from(x),
+            Dd::from(0.5),
+        ]
+    }
+}
+
+/// A double-double in `[-1, 1]` as a fixed-point integer (scale `2^100`;
+/// error below `2^-99`).
+pub(super) fn dd_fix(v: Dd) -> i128 {
+    to_fix(v.hi) + to_fix(v.lo)
+}
+
+/// The full double sum `sum_ij q(x_i, x_j)` of the centered, wrap-around or
+/// mixture discrepancy in 2D by a sweep in `x` with a Fenwick tree over `y`
+/// slots (`O(n M log n)`; `K = M^2`, `L = 2 M`).
+///
+/// For `j` before `i` in `x` order `|x_i - x_j| = x_i - x_j`; the `y` factor
+/// with `s = -1` is right for `y_j >= y_i`, and for `y_j <= y_i` (ties
+/// either way) the `s = +1` factor is that minus `2 c (y_i - y_j)`. So
+///
+/// ```text
+/// sum_{j before i} q = sum_pq A_p(x_i, +1) B_q(y_i, -1) T_pq
+///                      - 2 c sum_p A_p(x_i, +1) (y_i P_p - Q_p)
+/// ```
+///
+/// with `T_pq = sum e_p(x_j) e_q(y_j)` over all `j` before `i` (a running
+/// total) and `P_p = sum e_p(x_j)`, `Q_p = sum e_p(x_j) y_j` over those with
+/// `y_j <= y_i` (from the tree). The moments are fixed-point integers (exact
+/// sums of values rounded to `2^-100`), the coefficients double-double; the
+/// cancellation between the expanded terms costs a few bits of the ~100.
+pub(super) fn poly_sweep_2d<F: SweepFactor<M>, const M: usize, const K: usize, const L: usize>(
+    points: &PointSet,
+    kind: L2Kind,
+    parallel: bool,
+) -> Dd {
+    debug_assert!(K == M * M && L == 2 * M);
+    let mut xy: Vec<u128> = points
+        .iter()
+        .map(|p| (u128::from(key(p[0])) << 64) | u128::from(key(p[1])))
+        .collect();
+    sort_keys(&mut xy, parallel);
+    let xs: Vec<f64> = xy
+        .iter()
+        .map(|&k| f64::from_bits((k >> 64) as u64))
+        .collect();
+    let ys: Vec<f64> = xy.iter().map(|&k| f64::from_bits(k as u64)).collect();
+    let (slot, last) = slots(&ys, parallel);
+    let bases: Vec<[Dd; M]> = xs.iter().map(|&x| F::basis(x)).collect();
+    let tree_vals: Vec<[i128; L]> = bases
+        .iter()
+        .zip(&ys)
+        .map(|(bx, &y)| {
+            let mut v = [0i128; L];
+            for (p, &e) in bx.iter().enumerate() {
+                v[p] = dd_fix(e);
+                v[M + p] = dd_fix(e * Dd::from(y));
+            }
+            v
+        })
+        .collect();
+    // Same tree footprint as the L2-star sweep's.
+    let acc = dominance_sums(&slot, &last, &tree_vals, (SLOT_BLOCK * 2 / L).max(64));
+    let mut tot = [0i128; K];
+    let mut pairs = DdSum::new();
+    for (pos, (&x, &y)) in xs.iter().zip(&ys).enumerate() {
+        let a = F::coeffs(x, 1.0);
+        let b = F::coeffs(y, -1.0);
+        let mut inner = Dd::ZERO;
+        for (p, &ap) in a.iter().enumerate() {
+            let mut u = Dd::ZERO;
+            for (q, &bq) in b.iter().enumerate() {
+                u += bq * from_fix(tot[p * M + q]);
+            }
+            let (pp, qp) = (from_fix(acc[pos][p]), from_fix(acc[pos][M + p]));
+            u -= (pp * Dd::from(y) - qp).scale(2.0 * F::SLOPE);
+            inner += ap * u;
+        }
+        pairs.add_dd(inner.scale(2.0) + diagonal_term(&[x, y], kind));
+        let by = F::basis(y);
+        for (p, &ex) in bases[pos].iter().enumerate() {
+            for (q, &ey) in by.iter().enumerate() {
+                tot[p * M + q] += dd_fix(ex * ey);
+            }
+        }
+    }
+    pairs.value()
+}
