@@ -57,7 +57,7 @@ fn fits_budget(
         return Ok(());
     }
     Err(CliError::failure(format!(
-        "--measure {}: estimated {:.3g} s on {} thread(s), more than the {:.3g} s left of --budget {}; \
+        "--measure {}: estimated {:.3} s on {} thread(s), more than the {:.3} s left of --budget {}; \
          raise --budget (inf: no limit) or --threads, or use fewer points",
         args.measure.name(),
         estimate.as_secs_f64(),

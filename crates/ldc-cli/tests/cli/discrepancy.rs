@@ -116,7 +116,13 @@ fn reads_ldc_curve_polyline_output() {
     for (i, s) in cc.polyline(10.0).unwrap().enumerate() {
         p.push(s.a.as_slice(), s.b.as_slice(), i).unwrap();
     }
-    let want = ldcurves::discrepancy::curve_star_exact_2d(&p, ldcurves::core::Par::Seq).unwrap();
+    let o = ldcurves::discrepancy::CurveOptions {
+        par: ldcurves::core::Par::Seq,
+        ..Default::default()
+    };
+    let want = ldcurves::discrepancy::curve_star_exact_2d(&p, &o)
+        .unwrap()
+        .upper;
     assert!((v - want).abs() < 1e-9, "{v} vs {want}");
     assert!((v - 0.046).abs() < 0.002);
 }
