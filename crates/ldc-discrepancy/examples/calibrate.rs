@@ -2,7 +2,7 @@
 //! (seconds per operation, one thread) and prints them next to the
 //! constants in the code. Run on an idle machine, in release:
 //! `cargo run --release --example calibrate -p ldc-discrepancy`.
-#![allow(missing_docs)]
+#![allow(missing_docs, clippy::unwrap_used, clippy::expect_used)]
 
 use ldc_core::Par;
 use ldc_discrepancy::sequences::halton;

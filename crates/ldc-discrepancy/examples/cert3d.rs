@@ -30,7 +30,6 @@ fn main() {
             gap,
             budget: ldc_discrepancy::Budget::work(500_000_000),
             par,
-            ..CurveOptions::default()
         },
     );
     println!(

@@ -136,6 +136,7 @@ mod tests {
     use super::*;
 
     #[test]
+    #[allow(clippy::float_cmp)] // clamped values are exact
     fn bounds_are_clamped_to_the_unit_interval() {
         // rounding above 1 (the star bounds round volumes up) and below 0
         let b = Bounds::new(-1e-17, 1.0000000000000142, false, "t");

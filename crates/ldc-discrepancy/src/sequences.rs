@@ -40,7 +40,10 @@ pub fn primes(d: usize) -> Vec<u64> {
     let mut p: Vec<u64> = Vec::with_capacity(d);
     let mut c = 2u64;
     while p.len() < d {
-        if p.iter().take_while(|&&q| q * q <= c).all(|&q| c % q != 0) {
+        if p.iter()
+            .take_while(|&&q| q * q <= c)
+            .all(|&q| !c.is_multiple_of(q))
+        {
             p.push(c);
         }
         c += 1;

@@ -187,7 +187,7 @@ fn star_points_methods() {
     let (c, o, _) = disc(&["--input", &f, "--measure", "star", "--method", "heuristic"]);
     assert_eq!(c, 0);
     // the heuristic proves no upper bound but the trivial one
-    assert_eq!(crate::num(&o, "upper"), 1.0);
+    assert!((crate::num(&o, "upper") - 1.0).abs() < 1e-15);
     assert_eq!(field(&o, "exact"), "false");
     let (c, o, e) = disc(&["--input", &f, "--measure", "star", "--budget", "0"]);
     assert!(c == 2 && o.is_empty() && e.contains("--budget"), "{e}");

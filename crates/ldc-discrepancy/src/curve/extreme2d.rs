@@ -1065,6 +1065,9 @@ fn run(curve: &Polyline, mut work: Work, parallel: bool) -> Result<Bounds, Halt>
     Ok(Bounds::exact(lower, NAME).with_work(work.used as u64))
 }
 
+/// A surviving y cell pair `(a, b, upper)` of the strip branch and bound.
+type Strip = (usize, usize, f64);
+
 /// A surviving elementary cell pair `(upper, i, j, a, b)`: x cells `i <= j`
 /// for `(c1, r1)`, y cells `a <= b` for `(c2, r2)`.
 type Pair = (f64, usize, usize, usize, usize);
@@ -1097,7 +1100,7 @@ fn strips<'a>(
     parallel: bool,
     lower: &mut f64,
     work: &mut Work,
-) -> Result<(Vec<(usize, usize, f64)>, Grid<'a>), Halt> {
+) -> Result<(Vec<Strip>, Grid<'a>), Halt> {
     let swapped = curve.swap_axes(0, 1);
     let ys = strip_bnb(curve, parallel, lower, work)?;
     let xs = strip_bnb(&swapped, parallel, lower, work)?;
@@ -1142,12 +1145,7 @@ fn strips<'a>(
 /// Phase 2: for every surviving `(c2, r2)` cell pair, the x cell pairs whose
 /// bound (the strip scans, localised to the x cells) exceeds `lower`; best
 /// first, ties in index order.
-fn candidate_cells(
-    g: &Grid<'_>,
-    ys: &[(usize, usize, f64)],
-    lower: f64,
-    parallel: bool,
-) -> Vec<Pair> {
+fn candidate_cells(g: &Grid<'_>, ys: &[Strip], lower: f64, parallel: bool) -> Vec<Pair> {
     let per_y = par_map(parallel, ys.to_vec(), |(a, b, _)| {
         pairs_of_strip(g, a, b, lower + TOL)
     });

@@ -213,7 +213,7 @@ fn heuristic_is_reproducible_and_thread_invariant() {
     let a = heuristic(&p, 7, 500, Par::Seq);
     let b = heuristic(&p, 7, 500, Par::threads_n(2));
     assert_eq!(a, b);
-    assert!(!a.exact && a.upper == 1.0);
+    assert!(!a.exact && a.upper.to_bits() == 1f64.to_bits());
     let e = exact(&p, Par::Seq).lower;
     assert!(a.lower <= e);
     // a decent search gets close on this easy case
