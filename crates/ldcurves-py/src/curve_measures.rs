@@ -3,11 +3,11 @@
 
 use crate::convert::{par, rows, value_error, vector};
 use crate::interrupt;
-use crate::star::duration;
+use crate::star::budget_over;
 use ldcurves::core::{Budget, Par};
 use ldcurves::discrepancy::{
     curve_discrepancy as curve_disc, ergodic_points, ergodic_polyline, CurveMeasure, CurveOptions,
-    DiscrepancyError, ErgodicParams, PointSet, Polyline,
+    ErgodicParams, PointSet, Polyline,
 };
 use numpy::{PyReadonlyArray1, PyReadonlyArray2};
 use pyo3::exceptions::PyValueError;
@@ -70,20 +70,18 @@ fn curve_discrepancy(
     };
     let (data, d) = rows(&points)?;
     let c = polyline_of(&vector(&s), &data, d)?;
-    let opts = CurveOptions {
+    let defaults = CurveOptions::default();
+    let limit = budget_over(&defaults.budget, time_budget)?;
+    let mut opts = CurveOptions {
         gap,
         par: workers.map(par).transpose()?.unwrap_or(Par::Auto),
-        time_budget: time_budget.map(|t| duration(Some(t))).transpose()?,
-        ..CurveOptions::default()
+        ..defaults
     };
-    let r = interrupt::run(py, Budget::default(), move |_budget| {
-        curve_disc(&c, measure, opts)
+    let r = interrupt::run(py, limit, move |budget| {
+        opts.budget = budget;
+        curve_disc(&c, measure, &opts)
     })?;
-    match r {
-        Ok(b) => Ok((b.exact, b.lower, b.upper)),
-        Err(DiscrepancyError::TimeBudgetBounds { lower, upper, .. }) => Ok((false, lower, upper)),
-        Err(e) => Err(value_error(e)),
-    }
+    r.map(|b| (b.exact, b.lower, b.upper)).map_err(value_error)
 }
 
 /// The ergodic metric `Phi^2` (Mathew-Mezic, the paper's weights) of the

@@ -146,7 +146,7 @@ fn curve_rows<M, const D: usize, const E: usize>(
     s: Vec<f64>,
 ) -> PyResult<(Rows, usize, usize)>
 where
-    M: Metric<D> + Embedding<D, E> + Clone,
+    M: Metric<D> + Embedding<D, E> + Clone + Sync,
 {
     let a = direction::<D>(alpha, Some(default))?;
     let curve = FairCurve::builder(space)

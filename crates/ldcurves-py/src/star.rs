@@ -1,15 +1,16 @@
 //! The L-infinity star discrepancy of point sets (paper eq. 1): exact,
 //! certified bounds or the heuristic, as the library picks or as asked.
 
-use crate::convert::{par, rows, value_error};
+use crate::convert::{budget, par, rows, value_error};
 use crate::interrupt;
 use ldcurves::core::{Budget, Par};
-use ldcurves::discrepancy::star::{star_discrepancy_set, StarMethod, StarOptions, StarReport};
-use ldcurves::discrepancy::{DiscrepancyError, PointSet};
+use ldcurves::discrepancy::star::{
+    star_discrepancy as star_discrepancy_of, StarMethod, StarOptions,
+};
+use ldcurves::discrepancy::{Bounds, PointSet};
 use numpy::PyReadonlyArray2;
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
-use std::time::Duration;
 
 /// Default gap of the certified bounds (as `ldc discrepancy --measure star`).
 const STAR_GAP: f64 = 0.01;
@@ -33,29 +34,27 @@ fn method_of(name: &str) -> PyResult<StarMethod> {
     }
 }
 
-/// "No limit": 30 years (`Duration::MAX` would overflow the deadline
-/// `Instant::now() + budget`).
-const NO_LIMIT: Duration = Duration::from_secs(1_000_000_000);
-
-/// A wall-clock budget in seconds (`None`: no limit, as `ldc` without `--budget`).
-pub fn duration(seconds: Option<f64>) -> PyResult<Duration> {
-    match seconds {
-        None => Ok(NO_LIMIT),
-        Some(s) if s.is_finite() && s > 0.0 => Ok(Duration::from_secs_f64(s.min(1e9))),
-        Some(s) => Err(PyValueError::new_err(format!(
-            "time_budget = {s}: a finite number of seconds > 0, or None for no limit"
-        ))),
-    }
+/// The caller's budget: `time_budget` seconds of wall-clock time (`None`:
+/// no limit, as `ldc` without `--budget`), keeping the work limit of the
+/// library's defaults (`default`).
+pub fn budget_over(default: &Budget, seconds: Option<f64>) -> PyResult<Budget> {
+    let b = budget(seconds)?;
+    Ok(match default.work_limit() {
+        Some(w) => b.with_work(w),
+        None => b,
+    })
 }
 
-fn tuple_of(r: &StarReport) -> StarTuple {
-    let b = &r.attained;
-    let bx = (b.corner.clone(), b.kind.name(), b.count, b.volume, b.local);
-    (r.method.name(), r.exact, r.lower, r.upper, Some(bx))
+fn tuple_of(r: &Bounds) -> StarTuple {
+    let bx = r
+        .witness
+        .as_ref()
+        .map(|b| (b.corner.clone(), b.kind.name(), b.count, b.volume, b.local));
+    (r.method, r.exact, r.lower, Some(r.upper), bx)
 }
 
-/// Star discrepancy of `sample`; an expired budget of the exact method
-/// returns its lower bound and the trivial upper bound 1, `exact = False`.
+/// Star discrepancy of `sample`; an expired budget returns the bounds
+/// reached, `exact = False` (the exact method: its lower bound, upper 1).
 #[pyfunction]
 #[pyo3(signature = (sample, method = "auto", gap = None, time_budget = None, workers = None, seed = 0))]
 fn star_discrepancy(
@@ -67,25 +66,22 @@ fn star_discrepancy(
     workers: Option<i64>,
     seed: u64,
 ) -> PyResult<StarTuple> {
-    let opts = StarOptions {
+    let defaults = StarOptions::default();
+    let limit = budget_over(&defaults.budget, time_budget)?;
+    let mut opts = StarOptions {
         method: method_of(method)?,
         gap: gap.unwrap_or(STAR_GAP),
-        budget: duration(time_budget)?,
         par: workers.map(par).transpose()?.unwrap_or(Par::Auto),
         seed,
+        ..defaults
     };
     let (data, d) = rows(&sample)?;
     let p = PointSet::new(data, d).map_err(value_error)?;
-    let r = interrupt::run(py, Budget::default(), move |_budget| {
-        star_discrepancy_set(&p, &opts)
+    let r = interrupt::run(py, limit, move |budget| {
+        opts.budget = budget;
+        star_discrepancy_of(&p, &opts)
     })?;
-    match r {
-        Ok(r) => Ok(tuple_of(&r)),
-        Err(DiscrepancyError::TimeBudgetExceeded { lower, .. }) => {
-            Ok((StarMethod::Exact.name(), false, lower, Some(1.0), None))
-        }
-        Err(e) => Err(value_error(e)),
-    }
+    r.map(|b| tuple_of(&b)).map_err(value_error)
 }
 
 /// Register the functions.
