@@ -102,7 +102,7 @@ def star_discrepancy(
     ``method``: ``"exact"`` (closed form in 1D, Dobkin-Eppstein-Mitchell in
     any ``d``), ``"bounds"`` (certified ``[lower, upper]`` with ``upper -
     lower <= gap``, default 0.01), ``"heuristic"`` (a lower bound by
-    threshold accepting, ``upper=None``, seeded) or ``"auto"`` (exact when
+    threshold accepting, ``upper=1`` (the trivial bound), seeded) or ``"auto"`` (exact when
     its estimated cost fits ``time_budget``, else bounds). ``time_budget``
     in seconds (``None``: no limit); when it expires the bounds reached are
     returned with ``exact=False``. ``workers`` (``None``: all cores) never

@@ -54,7 +54,7 @@ def test_bounds_and_heuristic_bracket_the_value(d):
     assert b.lower - 1e-15 <= want <= b.upper + 1e-15
     assert b.upper - b.lower <= 1e-3 + 1e-12
     h = ldcurves.star_discrepancy(x, method="heuristic")
-    assert h.upper is None and h.lower <= want + 1e-15
+    assert h.upper == 1.0 and h.lower <= want + 1e-15
 
 
 def test_an_expired_budget_returns_bounds():
@@ -83,8 +83,16 @@ def test_star_errors():
         ldcurves.star_discrepancy([[0.5, 0.5]], method="fast")
     with pytest.raises(ValueError, match="gap"):
         ldcurves.star_discrepancy([[0.5, 0.5]], gap=-1.0)
-    with pytest.raises(ValueError, match="time_budget"):
-        ldcurves.star_discrepancy([[0.5, 0.5]], time_budget=0.0)
+    with pytest.raises(ValueError, match="budget"):
+        ldcurves.star_discrepancy([[0.5, 0.5]], time_budget=-1.0)
+    with pytest.raises(ValueError, match="budget"):
+        ldcurves.star_discrepancy([[0.5, 0.5]], time_budget=float("nan"))
+
+
+def test_a_zero_budget_returns_bounds_not_an_error():
+    x = np.random.default_rng(5).random((300, 4))
+    b = ldcurves.star_discrepancy(x, method="bounds", gap=1e-6, time_budget=0.0)
+    assert not b.exact and 0.0 <= b.lower <= b.upper <= 1.0
 
 
 def test_curve_diagonal_of_the_square_is_a_quarter():
