@@ -48,10 +48,15 @@ fn worst<M: Metric<D> + Clone + Sync, const D: usize>(
     n: usize,
     ds: f64,
     regions: &[Region<D>],
+    quick: bool,
 ) -> Result<f64, String> {
     let samples = curve.midpoint_samples(n, ds).map_err(|e| e.to_string())?;
-    let c =
-        compare(metric, &samples, regions, &ShareOptions::default()).map_err(|e| e.to_string())?;
+    // quick: volume shares to 1e-7 (the claims' thresholds are 5e-3)
+    let opts = ShareOptions {
+        rel_tol: if quick { 1e-7 } else { 1e-10 },
+        ..ShareOptions::default()
+    };
+    let c = compare(metric, &samples, regions, &opts).map_err(|e| e.to_string())?;
     Ok(c.worst().error)
 }
 
@@ -70,7 +75,11 @@ pub fn run(r: &mut Report, quick: bool) {
 }
 
 fn claims(r: &mut Report, quick: bool) -> Result<(), String> {
-    let n = if quick { 20_000 } else { 200_000 };
+    // Quick: fewer samples; arm3 keeps its length in longer steps (its
+    // transport is cheap), terrain and density run a fifth of it (the
+    // spectral map's odometer costs ~ length).
+    let (n, arm_step) = if quick { (4_000, 5.0) } else { (200_000, 1.0) };
+    let step = 1.0;
     // arm3: time shares of 8 bands of joint 2 and of joint 3.
     let arm = Arm3::default();
     let bands: Vec<Region<3>> = Region::bands(1, 8)
@@ -89,14 +98,14 @@ fn claims(r: &mut Report, quick: bool) -> Result<(), String> {
         .build()
         .map_err(|e| e.to_string())?;
     let (wf, wn) = (
-        worst(&arm, &fair, n, 0.02, &bands)?,
-        worst(&arm, &naive, n, 0.02, &bands)?,
+        worst(&arm, &fair, n, 0.02 * arm_step, &bands, quick)?,
+        worst(&arm, &naive, n, 0.02 * arm_step, &bands, quick)?,
     );
     let limit = if quick { 5e-3 } else { 1e-3 };
     r.claim(
         "arm3: time share of 16 bands (joints 2, 3) against volume share (quadrature of sqrt det g); the naive curve's does not match",
         "docs/MATH.md section 7.1",
-        format!("time-fair {wf:.1e}; naive {wn:.1e} (T = {})", n as f64 * 0.02),
+        format!("time-fair {wf:.1e}; naive {wn:.1e} (T = {})", n as f64 * 0.02 * arm_step),
         format!("time-fair < {limit:.0e} and naive > 1e-2"),
         wf < limit && wn > 1e-2,
     );
@@ -135,7 +144,7 @@ fn claims(r: &mut Report, quick: bool) -> Result<(), String> {
             Ok(b)
         })
         .map_err(|e| e.to_string())?;
-    let wt = worst(&ter, &c, n / 2, 0.02, &tb)?;
+    let wt = worst(&ter, &c, n / 2, 0.02 * step, &tb, quick)?;
     r.claim(
         "terrain amp = 0.01: certified spectral length-fair solve; length share of 8 bands against area share",
         "docs/MATH.md section 7.2",
@@ -152,7 +161,9 @@ fn claims(r: &mut Report, quick: bool) -> Result<(), String> {
         .density(g.clone())
         .build()
         .map_err(|e| e.to_string())?;
-    let samples = dc.midpoint_samples(n, 0.05).map_err(|e| e.to_string())?;
+    let samples = dc
+        .midpoint_samples(n, 0.05 * step)
+        .map_err(|e| e.to_string())?;
     let total: f64 = g.values().iter().sum();
     let mut we = 0.0_f64;
     for (flat, &v) in g.values().iter().enumerate() {
