@@ -61,7 +61,9 @@ def test_an_expired_budget_returns_bounds():
     x = qmc.Halton(d=6, seed=1).random(3000)
     r = ldcurves.star_discrepancy(x, method="exact", time_budget=1e-3)
     assert not r.exact
-    assert 0.0 < r.lower <= r.upper
+    # how far 1 ms gets depends on the build and the machine: only the
+    # bracket is certain
+    assert 0.0 <= r.lower <= r.upper <= 1.0
     b = ldcurves.star_discrepancy(x, method="bounds", gap=1e-6, time_budget=1e-2)
     assert not b.exact and b.lower <= b.upper
 
