@@ -380,22 +380,9 @@ pub fn main(args: &[String]) -> i32 {
             return 1;
         }
     };
-    for (res, caption) in render_all(&out.join("figures"), &runs) {
-        match res {
-            Ok(p) => r.figures.push(crate::report::FigureRef {
-                png: format!(
-                    "figures/{}",
-                    p.file_name()
-                        .map(|f| f.to_string_lossy())
-                        .unwrap_or_default()
-                ),
-                caption: caption.to_string(),
-            }),
-            Err(e) => {
-                eprintln!("error: figure failed: {e}");
-                return 1;
-            }
-        }
+    if let Err(e) = r.add_figures(render_all(&out.join("figures"), &runs)) {
+        eprintln!("error: figure failed: {e}");
+        return 1;
     }
     if let Err(e) = r.write(&out, "ldcurves: floor plans", &[]) {
         eprintln!("error: cannot write the report to {}: {e}", out.display());

@@ -43,6 +43,26 @@ pub struct Report {
 }
 
 impl Report {
+    /// Register rendered figures (PNG paths, relative to the report
+    /// directory as `figures/NAME`), or return the first rendering error.
+    pub fn add_figures<'a, I>(&mut self, figs: I) -> Result<(), String>
+    where
+        I: IntoIterator<Item = (Result<std::path::PathBuf, String>, &'a str)>,
+    {
+        for (res, caption) in figs {
+            let p = res?;
+            let name = p
+                .file_name()
+                .map(|f| f.to_string_lossy())
+                .unwrap_or_default();
+            self.figures.push(FigureRef {
+                png: format!("figures/{name}"),
+                caption: caption.to_string(),
+            });
+        }
+        Ok(())
+    }
+
     /// Start a section.
     pub fn section(&mut self, name: &str) {
         if let Some(t) = self.started {

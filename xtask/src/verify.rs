@@ -135,23 +135,10 @@ pub fn main(args: &[String]) -> i32 {
         Err(e) => figs.push((Err(e.clone()), "arm3 time-fair figure")),
     }
     figs.extend(crate::coverage_figs::render_all(&fig_dir, &cov.0, &cov.1));
-    for (res, caption) in figs {
-        match res {
-            Ok(p) => r.figures.push(crate::report::FigureRef {
-                png: format!(
-                    "figures/{}",
-                    p.file_name()
-                        .map(|f| f.to_string_lossy())
-                        .unwrap_or_default()
-                ),
-                caption: caption.to_string(),
-            }),
-            Err(e) => {
-                spinner.finish_and_clear();
-                eprintln!("error: figure failed: {e}");
-                return 1;
-            }
-        }
+    if let Err(e) = r.add_figures(figs) {
+        spinner.finish_and_clear();
+        eprintln!("error: figure failed: {e}");
+        return 1;
     }
     spinner.finish_and_clear();
     eprintln!("== figures ({:.1} s)", t_fig.elapsed().as_secs_f64());
