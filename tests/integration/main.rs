@@ -9,4 +9,5 @@
 mod coverage;
 mod docs_refs;
 mod fair_spaces;
+mod star_annulus;
 mod user_space;

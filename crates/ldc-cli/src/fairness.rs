@@ -78,8 +78,8 @@ pub fn run(args: FairnessArgs, out: &mut dyn Write) -> Result<(), CliError> {
             args.grid
         )));
     }
-    match args.space {
-        Space::Cube { d } => {
+    match &args.space {
+        &Space::Cube { d } => {
             macro_rules! dispatch {
                 ($($n:literal)*) => {
                     match d {
@@ -90,13 +90,14 @@ pub fn run(args: FairnessArgs, out: &mut dyn Write) -> Result<(), CliError> {
             }
             dispatch!(1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16)
         }
-        Space::Annulus(s) => report::<_, 2>(&args, s, Some(s.default_direction()), out),
-        Space::Torus(s) => report::<_, 2>(&args, s, Some(s.default_direction()), out),
-        Space::SphereZone(s) => report::<_, 2>(&args, s, Some(s.default_direction()), out),
-        Space::So3Zone(s) => report::<_, 3>(&args, s, Some(s.default_direction()), out),
-        Space::Arm2(s) => report::<_, 2>(&args, s, Some(s.default_direction()), out),
-        Space::Arm3(s) => report::<_, 3>(&args, s, Some(s.default_direction()), out),
-        Space::Terrain(s) => report::<_, 2>(&args, s, Some(s.default_direction()), out),
+        Space::Annulus(s) => report::<_, 2>(&args, *s, Some(s.default_direction()), out),
+        Space::Torus(s) => report::<_, 2>(&args, *s, Some(s.default_direction()), out),
+        Space::SphereZone(s) => report::<_, 2>(&args, *s, Some(s.default_direction()), out),
+        Space::So3Zone(s) => report::<_, 3>(&args, *s, Some(s.default_direction()), out),
+        Space::Arm2(s) => report::<_, 2>(&args, *s, Some(s.default_direction()), out),
+        Space::Arm3(s) => report::<_, 3>(&args, *s, Some(s.default_direction()), out),
+        Space::Terrain(s) => report::<_, 2>(&args, *s, Some(s.default_direction()), out),
+        Space::StarAnnulus(s) => report::<_, 2>(&args, s.clone(), Some(s.default_direction()), out),
         Space::CubeSurface => Err(CliError::usage(
             "--space cube-surface: the faces are flat and the curve is drawn by rolling, so there is no reparametrisation (Q is constant)",
         )),

@@ -12,7 +12,8 @@ use ldc_core::Par;
 use ldc_cube::{CubeCurve, Direction};
 use ldc_fair::transport::*;
 use ldc_fair::FairError;
-use ldc_metric::{Arm3, Terrain};
+use ldc_metric::metric::determinant;
+use ldc_metric::{Arm3, Fourier, StarAnnulus, Terrain};
 use ldc_metric::{Boundary, Dependence, Metric};
 use nalgebra::{SMatrix, SVector};
 use rand::{Rng, SeedableRng};
@@ -172,20 +173,14 @@ fn time_share_equals_mass() {
     );
 }
 
-/// The star-convex annulus: the closed form has Jacobian determinant `A`
-/// (finite differences), and the general transport (angle first) agrees.
+/// The star-convex annulus (`ldc_metric::StarAnnulus`): its closed-form
+/// time-fair map has Jacobian determinant `A` in the plane (finite
+/// differences), and the general transport of `sqrt(det g)` (angle first)
+/// agrees with it.
 #[test]
 fn star_annulus_closed_form() {
-    let inner = Fourier {
-        c0: 1.0,
-        cos: vec![0.2, 0.0],
-        sin: vec![0.0, 0.1],
-    };
-    let outer = Fourier {
-        c0: 2.5,
-        cos: vec![0.0, 0.0, -0.2],
-        sin: vec![0.3],
-    };
+    let inner = Fourier::new(1.0, vec![0.2, 0.0], vec![0.0, 0.1]);
+    let outer = Fourier::new(2.5, vec![0.0, 0.0, -0.2], vec![0.3]);
     let s = StarAnnulus::new(inner, outer).unwrap();
     // A = (1/2) int (R2^2 - R1^2) by a fine trapezoid sum (exact for
     // trigonometric polynomials of low degree).
@@ -202,7 +197,7 @@ fn star_annulus_closed_form() {
     let h = 1e-6;
     for _ in 0..50 {
         let y = SVector::from([0.05 + 0.9 * r.gen::<f64>(), 0.05 + 0.9 * r.gen::<f64>()]);
-        let x = |y: SVector<f64, 2>| s.point(&s.fair_map(&y));
+        let x = |y: SVector<f64, 2>| SVector::from(s.point(&s.fair_map(&y)));
         let dx1 = (x(y + SVector::from([h, 0.0])) - x(y - SVector::from([h, 0.0]))) / (2.0 * h);
         let dx2 = (x(y + SVector::from([0.0, h])) - x(y - SVector::from([0.0, h]))) / (2.0 * h);
         let det = dx1[0] * dx2[1] - dx1[1] * dx2[0];
@@ -216,11 +211,9 @@ fn star_annulus_closed_form() {
         order: Some(vec![1, 0]),
         ..TransportOptions::default()
     };
-    let t = Transport::<2>::build(
-        &|p: &[f64]| s.volume_density(&SVector::from([p[0], p[1]])),
-        &opts,
-    )
-    .unwrap();
+    // the density from the tensor (not the closed-form volume density)
+    let mu = |p: &[f64]| determinant(&s.tensor(&SVector::from([p[0], p[1]]))).sqrt();
+    let t = Transport::<2>::build(&mu, &opts).unwrap();
     assert!((t.mass() - s.area()).abs() < 1e-10 * s.area());
     let mut worst = 0.0_f64;
     for _ in 0..300 {
@@ -230,17 +223,6 @@ fn star_annulus_closed_form() {
     // Interpolation error 1e-9 of the mean density, density >= 0.3 of its
     // mean: 1e-8.
     assert!(worst < 1e-8, "{worst:e}");
-    // Invalid radii.
-    assert!(StarAnnulus::new(Fourier::constant(2.0), Fourier::constant(1.0)).is_err());
-    assert!(StarAnnulus::new(
-        Fourier {
-            c0: 0.1,
-            cos: vec![0.2],
-            sin: vec![]
-        },
-        Fourier::constant(3.0)
-    )
-    .is_err());
 }
 
 /// `DT` against central differences of the map.

@@ -1,5 +1,5 @@
 //! The typed errors of the crate, one enum per layer: maps, the billiard,
-//! measures on a map, coverage plans, the star-convex annulus.
+//! measures on a map, coverage plans.
 
 use std::fmt;
 use thiserror::Error;
@@ -308,54 +308,4 @@ pub enum PlanError {
         /// Cells in the decomposition.
         total: usize,
     },
-}
-
-/// What can go wrong building the star-convex annulus.
-#[derive(Debug, Clone, PartialEq, Error)]
-pub enum AnnulusError {
-    /// A coefficient is not finite.
-    #[error("{which} radius coefficient {index} is {value}: coefficients must be finite")]
-    NotFinite {
-        /// `"inner"` or `"outer"`.
-        which: &'static str,
-        /// Index in the order a0, a1, b1, a2, b2, ...
-        index: usize,
-        /// The value.
-        value: f64,
-    },
-    /// `R1 > 0` or `R1 < R2` fails somewhere.
-    #[error("{what} fails at th = {theta} (value {value}): the annulus needs 0 < R1(th) < R2(th) for every th")]
-    Radii {
-        /// The condition: `"R1(th) > 0"` or `"R2(th) - R1(th) > 0"`.
-        what: &'static str,
-        /// The angle where it fails.
-        theta: f64,
-        /// The value of the left side there.
-        value: f64,
-    },
-    /// The conditions hold on the check grid but could not be certified.
-    #[error("{what} holds on a grid of {points} angles, but its smallest value {margin} is below the bound {bound} of the variation between grid points: it cannot be certified (the radii come too close to the limit)")]
-    Uncertified {
-        /// Which condition.
-        what: &'static str,
-        /// Grid points used.
-        points: usize,
-        /// Smallest grid value.
-        margin: f64,
-        /// Variation bound between grid points.
-        bound: f64,
-    },
-    /// A map argument is outside the unit square.
-    #[error("{name} = {value}: {valid}")]
-    Parameter {
-        /// The argument.
-        name: &'static str,
-        /// The value.
-        value: f64,
-        /// What would be valid.
-        valid: &'static str,
-    },
-    /// The unit-square curve could not be built.
-    #[error(transparent)]
-    Cube(#[from] ldc_cube::CubeError),
 }

@@ -2,8 +2,8 @@
 //!
 //! Floor plans with obstacles (occupancy grids), the billiard that covers
 //! them uniformly, exact measures of how uniformly a path covers a plan,
-//! a boustrophedon baseline, and the time-fair curve on a star-convex
-//! annulus. The mathematics is in docs/MATH.md section 9 and, in detail,
+//! and a boustrophedon baseline. (The star-convex annulus of the paper's
+//! section 6 is a space of `ldc-metric`, `StarAnnulus`.) The mathematics is in docs/MATH.md section 9 and, in detail,
 //! docs/floorplans.md.
 //!
 //! * [`map`]: [`FloorMap`], free and occupied square cells, read from text
@@ -18,8 +18,6 @@
 //!   ([`domain_discrepancy`]), with the attaining box.
 //! * [`plan`]: a boustrophedon ([`boustrophedon`]) by rectangle
 //!   decomposition, covering every free point within the sensor radius.
-//! * [`annulus`]: [`StarAnnulus`], its area-preserving map and the
-//!   time-fair [`AnnulusCurve`].
 //!
 //! ```
 //! use ldc_floor::*;
@@ -44,19 +42,17 @@
 //! ```
 #![warn(missing_docs)]
 
-pub mod annulus;
 pub mod billiard;
 pub mod error;
 pub mod map;
 pub mod measure;
 pub mod plan;
 
-pub use annulus::{AnnulusCurve, AnnulusCurveOptions, Fourier, StarAnnulus};
 pub use billiard::{
     Billiard, BilliardOptions, CurvePoint, PolylineIter, SampleIter, Trace, GOLDEN_SLOPE,
     MAX_CROSSINGS,
 };
-pub use error::{AnnulusError, BilliardError, Component, MapError, MeasureError, PlanError};
+pub use error::{BilliardError, Component, MapError, MeasureError, PlanError};
 pub use map::{
     office_map, FloorMap, Occupancy, OfficeOptions, PgmOptions, RosMap, TextOptions, ThresholdMode,
     MAX_CELLS,

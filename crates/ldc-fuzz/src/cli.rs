@@ -63,7 +63,7 @@ fn switch(name: &'static str) -> impl Strategy<Value = Vec<String>> {
 
 fn space() -> impl Strategy<Value = String> {
     prop_oneof![
-        2 => pick(&["cube:d=2", "cube:d=3", "cube:d=1", "torus", "annulus", "sphere-zone", "so3-zone", "arm2", "cube-surface", "cube:d=16"]),
+        2 => pick(&["cube:d=2", "cube:d=3", "cube:d=1", "torus", "annulus", "sphere-zone", "so3-zone", "arm2", "cube-surface", "cube:d=16", "star-annulus", "star-annulus:r1=0.5,r1c1=0.2,r2s3=0.1"]),
         1 => spec_text(),
     ]
 }

@@ -105,6 +105,14 @@ pub enum MetricError {
         /// The dimension.
         dim: usize,
     },
+    /// A radius function of the star-convex annulus is invalid.
+    #[error("star-annulus: {which}: {reason}")]
+    Radius {
+        /// The radius or the condition (`inner radius R1`, `R2(th) - R1(th) > 0`, ...).
+        which: &'static str,
+        /// What is wrong and what is valid.
+        reason: String,
+    },
     /// Bad direction or arc length for rolling.
     #[error("{reason}")]
     Direction {

@@ -24,7 +24,8 @@
 //! Modules: [`metric`] (the trait and its checks), [`embed`] (embeddings,
 //! `J^T J`), [`spaces`] (the built-in spaces, among them two whose metrics
 //! depend on several coordinates: the three-link arm [`Arm3`] and the
-//! periodic [`Terrain`]), [`spec`] (parsing and the
+//! periodic [`Terrain`]; and the star-convex annulus [`StarAnnulus`] with
+//! its closed-form time-fair map), [`spec`] (parsing and the
 //! catalogue), [`rolling`] (the cube surface by rolling, paper 5.1).
 #![warn(missing_docs)]
 
@@ -38,11 +39,13 @@ pub mod spec;
 pub use embed::{Embedding, Induced, Real};
 pub use error::MetricError;
 pub use ldc_core::Boundary;
-pub use metric::{check_dependence, check_point, check_tensor, Dependence, Metric};
+pub use metric::{
+    check_dependence, check_point, check_tensor, ClosedTransport, Dependence, Metric,
+};
 pub use rolling::{roll, RolledPoint, Roller};
 pub use spaces::{
-    planar_arm_kinetic_metric, Annulus, Arm2, Arm3, Arm3Links, Euclidean, So3Zone, SphereZone,
-    Terrain, Torus,
+    planar_arm_kinetic_metric, Annulus, Arm2, Arm3, Arm3Links, Euclidean, Fourier, So3Zone,
+    SphereZone, StarAnnulus, Terrain, Torus, MAX_HARMONIC,
 };
 pub use spec::{ParamInfo, Space, SpaceInfo, CATALOGUE, MAX_CUBE_DIM};
 

@@ -3,6 +3,7 @@
 use crate::MetricError;
 use ldc_core::Boundary;
 use nalgebra::{SMatrix, SVector};
+use std::sync::Arc;
 
 /// Which coordinates the metric tensor depends on.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -57,6 +58,13 @@ pub trait Metric<const D: usize> {
         (a.transpose() * self.tensor(u) * a)[(0, 0)].max(0.0).sqrt()
     }
 
+    /// A time-fair map in closed form, when the space has one (default
+    /// `None`): a time-fair curve uses it instead of tabulating the
+    /// Knothe-Rosenblatt transport (docs/MATH.md section 7.1).
+    fn closed_transport(&self) -> Option<Arc<dyn ClosedTransport<D>>> {
+        None
+    }
+
     /// The tensor after checking the point is in `[0,1]^D` and the tensor is
     /// finite, symmetric and positive definite there.
     fn checked_tensor(&self, u: &SVector<f64, D>) -> Result<SMatrix<f64, D, D>, MetricError> {
@@ -65,6 +73,20 @@ pub trait Metric<const D: usize> {
         check_tensor(u, &g)?;
         Ok(g)
     }
+}
+
+/// A measure-preserving map `u = T(y)` of the unit box onto itself in closed
+/// form: it pushes the uniform measure to the normalised volume density
+/// `mu / V` of its space (`(mu / V)(T(y)) det DT(y) = 1`) and fixes every
+/// face, so a unit-speed cube curve `y(t)` mapped by it is time-fair
+/// (docs/MATH.md section 7.1). Arguments outside the box are clamped to it.
+pub trait ClosedTransport<const D: usize>: std::fmt::Debug + Send + Sync {
+    /// `u = T(y)`.
+    fn map(&self, y: &SVector<f64, D>) -> SVector<f64, D>;
+    /// `y = T^-1(u)`.
+    fn inverse(&self, u: &SVector<f64, D>) -> SVector<f64, D>;
+    /// `du/dy` at `y`.
+    fn jacobian(&self, y: &SVector<f64, D>) -> SMatrix<f64, D, D>;
 }
 
 /// Relative tolerance of [`check_dependence`]: a tensor is taken to vary

@@ -1,7 +1,9 @@
 //! Space specifications `NAME[:KEY=VALUE,...]` and the catalogue of
 //! built-in spaces (what `ldc spaces` prints).
 
-use crate::spaces::{Annulus, Arm2, Arm3, So3Zone, SphereZone, Terrain, Torus};
+use crate::spaces::{
+    Annulus, Arm2, Arm3, Fourier, So3Zone, SphereZone, StarAnnulus, Terrain, Torus, MAX_HARMONIC,
+};
 use crate::MetricError;
 use std::fmt;
 use std::str::FromStr;
@@ -173,10 +175,25 @@ pub const CATALOGUE: &[SpaceInfo] = &[
         boundary: "both wrap; the metric depends on p1 and p2, so the one-coordinate reparametrisation does not apply (docs/MATH.md section 7)",
         depends: &[0, 1],
     },
+    SpaceInfo {
+        name: "star-annulus",
+        dim: "2",
+        params: &[
+            ParamInfo { name: "r1", default: 1.0, meaning: "mean a0 of the inner radius R1(th) = a0 + sum_k (a_k cos k th + b_k sin k th); its harmonics are r1cK = a_K and r1sK = b_K, K = 1..=16 (default 0 except r1c3)" },
+            ParamInfo { name: "r2", default: 2.0, meaning: "mean of the outer radius R2(th), harmonics r2cK, r2sK likewise (default 0 except r2s2); 0 < R1(th) < R2(th) at every angle" },
+            ParamInfo { name: "r1c3", default: 0.2, meaning: "cos 3 th coefficient of R1" },
+            ParamInfo { name: "r2s2", default: 0.3, meaning: "sin 2 th coefficient of R2" },
+        ],
+        about: "region between two star-convex curves R1(th) < r < R2(th) given by Fourier coefficients (paper section 6); time-fair coverage by its closed-form area-preserving map (docs/MATH.md section 7.1)",
+        parametrisation: "p1: radius fraction, r = R1 + p1 (R2 - R1); p2: angle th = 2 pi p2",
+        embedding: "(r cos th, r sin th) in R^2",
+        boundary: "p1 reflects, p2 wraps; the metric depends on p1 and p2 (unless both radii are constant), so use --fairness time: the p1 axis is not periodic, so no spectral length-fair solve applies",
+        depends: &[0, 1],
+    },
 ];
 
 /// A parsed, validated built-in space.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub enum Space {
     /// `cube:d=D`.
     Cube {
@@ -199,6 +216,8 @@ pub enum Space {
     Arm3(Arm3),
     /// `terrain:amp=..`.
     Terrain(Terrain),
+    /// `star-annulus:r1=..,r2=..,r1cK=..,r1sK=..,r2cK=..,r2sK=..`.
+    StarAnnulus(StarAnnulus),
 }
 
 impl Space {
@@ -214,6 +233,7 @@ impl Space {
             Space::Arm2(_) => "arm2",
             Space::Arm3(_) => "arm3",
             Space::Terrain(_) => "terrain",
+            Space::StarAnnulus(_) => "star-annulus",
         };
         CATALOGUE
             .iter()
@@ -234,7 +254,7 @@ impl Space {
     pub fn embedding_dim(&self) -> usize {
         match self {
             Space::Cube { d } => *d,
-            Space::Annulus(_) | Space::Arm2(_) | Space::Arm3(_) => 2,
+            Space::Annulus(_) | Space::Arm2(_) | Space::Arm3(_) | Space::StarAnnulus(_) => 2,
             Space::Torus(_) | Space::SphereZone(_) | Space::CubeSurface | Space::Terrain(_) => 3,
             Space::So3Zone(_) => 9,
         }
@@ -260,6 +280,7 @@ impl fmt::Display for Space {
                 write!(f, "arm3:l1={l1},l2={l2},l3={l3},m1={m1},m2={m2},m3={m3}")
             }
             Space::Terrain(s) => write!(f, "terrain:amp={}", s.amp()),
+            Space::StarAnnulus(s) => f.write_str(&s.spec()),
         }
     }
 }
@@ -293,47 +314,51 @@ impl FromStr for Space {
             })?;
         let mut values: Vec<f64> = info.params.iter().map(|p| p.default).collect();
         let mut seen = vec![false; values.len()];
-        if let Some(rest) = rest {
-            for kv in rest.split(',').filter(|s| !s.trim().is_empty()) {
-                let (key, val) = kv.split_once('=').ok_or_else(|| MetricError::Spec {
+        let mut harmonics: Vec<(Harmonic, f64)> = Vec::new();
+        for kv in rest
+            .iter()
+            .flat_map(|r| r.split(','))
+            .filter(|s| !s.trim().is_empty())
+        {
+            let (key, val) = kv.split_once('=').ok_or_else(|| MetricError::Spec {
+                spec: spec.to_string(),
+                reason: format!("`{kv}` is not KEY=VALUE"),
+            })?;
+            let key = key.trim();
+            let harmonic = (info.name == "star-annulus")
+                .then(|| Harmonic::parse(key))
+                .flatten();
+            let canonical = harmonic.map_or_else(|| key.to_string(), |h| h.key());
+            let idx = info
+                .params
+                .iter()
+                .position(|p| p.name.eq_ignore_ascii_case(&canonical));
+            let (name, meaning) = match (idx, harmonic) {
+                (Some(i), _) => (info.params[i].name.to_string(), info.params[i].meaning),
+                (None, Some(h)) => (h.key(), "a harmonic coefficient of a radius function"),
+                (None, None) => return Err(unknown_parameter(info, key)),
+            };
+            let repeated = match idx {
+                Some(i) => std::mem::replace(&mut seen[i], true),
+                None => harmonics.iter().any(|(h, _)| Some(*h) == harmonic),
+            };
+            if repeated {
+                return Err(MetricError::Spec {
                     spec: spec.to_string(),
-                    reason: format!("`{kv}` is not KEY=VALUE"),
-                })?;
-                let key = key.trim();
-                let idx = info
-                    .params
-                    .iter()
-                    .position(|p| p.name.eq_ignore_ascii_case(key))
-                    .ok_or_else(|| MetricError::UnknownParameter {
-                        space: info.name,
-                        name: key.to_string(),
-                        valid: if info.params.is_empty() {
-                            "none".to_string()
-                        } else {
-                            info.params
-                                .iter()
-                                .map(|p| p.name)
-                                .collect::<Vec<_>>()
-                                .join(", ")
-                        },
-                    })?;
-                if seen[idx] {
-                    return Err(MetricError::Spec {
-                        spec: spec.to_string(),
-                        reason: format!("parameter `{}` given twice", info.params[idx].name),
-                    });
-                }
-                seen[idx] = true;
-                let v: f64 = val.trim().parse().map_err(|_| MetricError::Spec {
-                    spec: spec.to_string(),
-                    reason: format!(
-                        "`{}` is not a number (parameter `{}`: {})",
-                        val.trim(),
-                        info.params[idx].name,
-                        info.params[idx].meaning
-                    ),
-                })?;
-                values[idx] = v;
+                    reason: format!("parameter `{name}` given twice"),
+                });
+            }
+            let v: f64 = val.trim().parse().map_err(|_| MetricError::Spec {
+                spec: spec.to_string(),
+                reason: format!(
+                    "`{}` is not a number (parameter `{name}`: {meaning})",
+                    val.trim()
+                ),
+            })?;
+            match (idx, harmonic) {
+                (Some(i), _) => values[i] = v,
+                (None, Some(h)) => harmonics.push((h, v)),
+                (None, None) => unreachable!("rejected above"),
             }
         }
         Ok(match info.name {
@@ -361,6 +386,15 @@ impl FromStr for Space {
                 [values[3], values[4], values[5]],
             )?),
             "terrain" => Space::Terrain(Terrain::new(values[0])?),
+            "star-annulus" => {
+                // the two harmonics the catalogue lists (values[2], values[3])
+                let listed = [(false, true, 3), (true, false, 2)];
+                for ((outer, cos, k), v) in listed.into_iter().zip(&values[2..]) {
+                    harmonics.push((Harmonic { outer, cos, k }, *v));
+                }
+                let (inner, outer) = Harmonic::radii(values[0], values[1], &harmonics);
+                Space::StarAnnulus(StarAnnulus::new(inner, outer)?)
+            }
             other => {
                 return Err(MetricError::UnknownSpace {
                     name: other.to_string(),
@@ -368,5 +402,77 @@ impl FromStr for Space {
                 })
             }
         })
+    }
+}
+
+fn unknown_parameter(info: &SpaceInfo, key: &str) -> MetricError {
+    let mut valid = if info.params.is_empty() {
+        "none".to_string()
+    } else {
+        info.params
+            .iter()
+            .map(|p| p.name)
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    if info.name == "star-annulus" {
+        valid += &format!(", and r1cK, r1sK, r2cK, r2sK for K = 1..={MAX_HARMONIC}");
+    }
+    MetricError::UnknownParameter {
+        space: info.name,
+        name: key.to_string(),
+        valid,
+    }
+}
+
+/// A harmonic key of `star-annulus`: `r1cK`, `r1sK`, `r2cK` or `r2sK`, the
+/// cosine or sine coefficient of frequency `K` of the inner (`r1`) or
+/// outer (`r2`) radius.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+struct Harmonic {
+    outer: bool,
+    cos: bool,
+    k: usize,
+}
+
+impl Harmonic {
+    /// The key, in any case, with `1 <= K <= MAX_HARMONIC`.
+    fn parse(key: &str) -> Option<Harmonic> {
+        let key = key.to_ascii_lowercase();
+        let (outer, rest) = match key.get(..2)? {
+            "r1" => (false, &key[2..]),
+            "r2" => (true, &key[2..]),
+            _ => return None,
+        };
+        let cos = match rest.get(..1)? {
+            "c" => true,
+            "s" => false,
+            _ => return None,
+        };
+        let k: usize = rest[1..].parse().ok()?;
+        (1..=MAX_HARMONIC)
+            .contains(&k)
+            .then_some(Harmonic { outer, cos, k })
+    }
+
+    fn key(&self) -> String {
+        let r = if self.outer { "r2" } else { "r1" };
+        let c = if self.cos { "c" } else { "s" };
+        format!("{r}{c}{}", self.k)
+    }
+
+    /// The two radius functions with means `r1`, `r2` and these harmonics.
+    fn radii(r1: f64, r2: f64, harmonics: &[(Harmonic, f64)]) -> (Fourier, Fourier) {
+        let mut f = [Fourier::constant(r1), Fourier::constant(r2)];
+        for (h, v) in harmonics {
+            let g = &mut f[usize::from(h.outer)];
+            let n = g.degree().max(h.k);
+            g.a.resize(n, 0.0);
+            g.b.resize(n, 0.0);
+            let c = if h.cos { &mut g.a } else { &mut g.b };
+            c[h.k - 1] = *v;
+        }
+        let [inner, outer] = f;
+        (inner, outer)
     }
 }

@@ -481,15 +481,16 @@ fn varying_axes<M: Metric<D>, const D: usize>(m: &M) -> Vec<usize> {
 fn catalogue_depends_matches_the_metrics() {
     for info in CATALOGUE {
         let s: Space = info.name.parse().unwrap();
-        let axes = match s {
+        let axes = match &s {
             Space::Cube { .. } | Space::CubeSurface => vec![],
-            Space::Annulus(m) => varying_axes(&m),
-            Space::Torus(m) => varying_axes(&m),
-            Space::SphereZone(m) => varying_axes(&m),
-            Space::So3Zone(m) => varying_axes(&m),
-            Space::Arm2(m) => varying_axes(&m),
-            Space::Arm3(m) => varying_axes(&m),
-            Space::Terrain(m) => varying_axes(&m),
+            Space::StarAnnulus(m) => varying_axes(m),
+            Space::Annulus(m) => varying_axes(m),
+            Space::Torus(m) => varying_axes(m),
+            Space::SphereZone(m) => varying_axes(m),
+            Space::So3Zone(m) => varying_axes(m),
+            Space::Arm2(m) => varying_axes(m),
+            Space::Arm3(m) => varying_axes(m),
+            Space::Terrain(m) => varying_axes(m),
         };
         assert_eq!(axes, info.depends, "{}", info.name);
         assert_eq!(

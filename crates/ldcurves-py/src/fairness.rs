@@ -96,6 +96,10 @@ fn report_of(space: Space, alpha: Option<&[f64]>, grid: usize) -> PyResult<serde
         Space::Arm2(s) => report(s, alpha, Some(s.default_direction()), grid),
         Space::Arm3(s) => report(s, alpha, Some(s.default_direction()), grid),
         Space::Terrain(s) => report(s, alpha, Some(s.default_direction()), grid),
+        Space::StarAnnulus(s) => {
+            let a = s.default_direction();
+            report(s, alpha, Some(a), grid)
+        }
         Space::CubeSurface => Err(PyValueError::new_err(
             "cube-surface: the faces are flat and the curve is drawn by rolling, so there is no reparametrisation (Q is constant)",
         )),
@@ -201,6 +205,10 @@ fn rows_of(
         Space::Arm2(m) => curve_rows::<_, 2, 2>(m, alpha, m.default_direction(), naive, s),
         Space::Arm3(m) => curve_rows::<_, 3, 2>(m, alpha, m.default_direction(), naive, s),
         Space::Terrain(m) => curve_rows::<_, 2, 3>(m, alpha, m.default_direction(), naive, s),
+        Space::StarAnnulus(m) => {
+            let a = m.default_direction();
+            curve_rows::<_, 2, 2>(m, alpha, a, naive, s)
+        }
         Space::CubeSurface => rolled_rows(alpha, s),
     }
 }

@@ -224,7 +224,7 @@ pub fn run(args: CurveArgs, show_progress: bool, out: &mut dyn Write) -> Result<
             space::cube_time(&args, *d, rows, &progress, out)
         }
         SpaceArg::Metric(Space::Cube { d }) => cube::run(&args, *d, rows, &progress, out),
-        SpaceArg::Metric(s) => space::run(&args, *s, rows, &progress, out),
+        SpaceArg::Metric(s) => space::run(&args, s.clone(), rows, &progress, out),
     };
     progress.finish();
     r

@@ -58,6 +58,10 @@ pub fn run(
         Space::Terrain(s) => {
             space_curve::<_, 2, 3>(args, s, s.default_direction(), rows, progress, out)
         }
+        Space::StarAnnulus(s) => {
+            let a = s.default_direction();
+            space_curve::<_, 2, 2>(args, s, a, rows, progress, out)
+        }
         Space::CubeSurface if args.fairness.is_some() => Err(CliError::usage(
             "--fairness: the cube surface is flat on every face and drawn by rolling, so its curve is length- and time-fair at once; leave --fairness out",
         )),

@@ -314,3 +314,90 @@ fn density_cells_get_their_mass() {
     ]);
     assert_eq!(code, 2, "{err}");
 }
+
+/// The star-convex annulus `R1 = 1 + 0.3 cos th`, `R2 = 2.5 + 0.4 sin th`
+/// on the command line: `--fairness time` uses the closed-form map; the
+/// time share of the half-plane `x1 > 0.5` matches its area share by polar
+/// quadrature written here; every point lies in the region.
+#[test]
+fn star_annulus_time_fair_by_the_closed_form() {
+    let (r1, r2) = (
+        |th: f64| 1.0 + 0.3 * th.cos(),
+        |th: f64| 2.5 + 0.4 * th.sin(),
+    );
+    let spec = "star-annulus:r1=1,r1c1=0.3,r1c3=0,r2=2.5,r2s1=0.4,r2s2=0";
+    let args = [
+        "curve",
+        "--space",
+        spec,
+        "--fairness",
+        "time",
+        "--length",
+        "600",
+        "--step",
+        "0.01",
+    ];
+    let (code, out, err) = run(&args);
+    assert_eq!(code, 0, "{err}");
+    let (header, rows) = table(&out);
+    assert_eq!(header, ["t", "s", "p1", "p2", "x1", "x2"]);
+    assert_eq!(rows.len(), 60_001);
+    for r in &rows {
+        let (x, y) = (r[4], r[5]);
+        let (rad, th) = (x.hypot(y), y.atan2(x));
+        assert!(rad >= r1(th) - 1e-9 && rad <= r2(th) + 1e-9, "{r:?}");
+    }
+    // area share of x > 0.5: for each angle the radial integral of r dr
+    let (m, mut part, mut total) = (20_000, 0.0, 0.0);
+    for i in 0..m {
+        let th = TAU * (i as f64 + 0.5) / m as f64;
+        let (a, b) = (r1(th), r2(th));
+        total += 0.5 * (b * b - a * a);
+        if th.cos() > 0.0 {
+            let lo = a.max(0.5 / th.cos()).min(b);
+            part += 0.5 * (b * b - lo * lo);
+        }
+    }
+    let want = part / total;
+    let time = rows.iter().filter(|r| r[4] > 0.5).count() as f64 / rows.len() as f64;
+    assert!((time - want).abs() < 4e-3, "time {time} vs area {want}");
+    let mut naive = args.to_vec();
+    naive.push("--naive");
+    let (code, out, err) = run(&naive);
+    assert_eq!(code, 0, "{err}");
+    let rows = table(&out).1;
+    let naive = rows.iter().filter(|r| r[4] > 0.5).count() as f64 / rows.len() as f64;
+    assert!((naive - want).abs() > 0.02, "naive {naive} vs area {want}");
+    let mut meta = args[..args.len() - 2].to_vec();
+    meta.extend(["--step", "100", "--format", "json"]);
+    let (code, out, err) = run(&meta);
+    assert_eq!(code, 0, "{err}");
+    assert_eq!(json(&out)["solver"], "closed-form", "{out}");
+    // the fairness report: closed form, residual at rounding
+    let (code, out, err) = run(&["fairness", "--space", spec, "--fairness", "time"]);
+    assert_eq!(code, 0, "{err}");
+    let r = json(&out);
+    assert_eq!(r["solver"], "closed-form");
+    assert!(r["residual"].as_f64().unwrap() < 1e-12, "{out}");
+    // length-fair is refused honestly, bad radii are a usage error
+    let (code, out, err) = run(&["curve", "--space", spec, "--length", "1", "--step", "1"]);
+    assert_eq!((code, out.is_empty()), (1, true), "{err}");
+    assert!(err.contains("--fairness time"), "{err}");
+    for (bad, says) in [
+        ("star-annulus:r1=1,r1c1=1.5", "R1(th) > 0"),
+        ("star-annulus:r2=1.1,r2c1=0.5", "R2(th) - R1(th) > 0"),
+        ("star-annulus:r1c99=1", "r1cK, r1sK"),
+    ] {
+        let (code, out, err) = run(&[
+            "curve",
+            "--space",
+            bad,
+            "--fairness",
+            "time",
+            "--length",
+            "1",
+        ]);
+        assert_eq!((code, out.is_empty()), (2, true), "{bad}: {err}");
+        assert!(err.contains(says), "{bad}: {err}");
+    }
+}

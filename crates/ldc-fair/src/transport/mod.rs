@@ -59,7 +59,6 @@ mod error;
 mod grid;
 mod poly;
 mod speed;
-mod star;
 mod table;
 mod walk;
 
@@ -67,7 +66,6 @@ pub(crate) use build::detect_dependence;
 pub use error::{GridError, TransportError, MAX_DEGREE, MAX_TRANSPORT_AXES};
 pub use grid::{DensityGrid, CENTRE_TOL};
 pub use speed::{SpeedOptions, SpeedProfile, MAP_BLOCK};
-pub use star::{Fourier, StarAnnulus};
 pub use walk::Walker;
 
 use crate::FairError;

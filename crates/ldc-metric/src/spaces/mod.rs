@@ -15,12 +15,14 @@ use std::f64::consts::PI;
 mod arms;
 mod cube;
 mod so3;
+mod star;
 mod surfaces;
 mod terrain;
 
 pub use arms::{planar_arm_kinetic_metric, Arm2, Arm3, Arm3Links};
 pub use cube::Euclidean;
 pub use so3::So3Zone;
+pub use star::{Fourier, StarAnnulus, MAX_HARMONIC};
 pub use surfaces::{Annulus, SphereZone, Torus};
 pub use terrain::Terrain;
 

@@ -2,11 +2,13 @@
 //! the identity (naive), the one-coordinate reparametrisation
 //! (docs/MATH.md sections 4, 5), the spectral length-fair deformation
 //! `u = y + e_k f(y)` (section 7.2) and the time-fair transport `u = T(y)`
-//! (section 7.1), each with its map, inverse and Jacobian.
+//! (section 7.1), tabulated or in closed form, each with its map, inverse
+//! and Jacobian.
 
 use ldc_fair::{Reparam, Spectral, Transport};
-use ldc_metric::Metric;
+use ldc_metric::{ClosedTransport, Metric};
 use nalgebra::{SMatrix, SVector};
+use std::sync::Arc;
 
 /// The maps a [`super::FairCurve`] can use.
 #[derive(Debug, Clone)]
@@ -19,6 +21,9 @@ pub(crate) enum CubeMap<M, const D: usize> {
     Spectral(Spectral<D>),
     /// `u = T(y)`, the Knothe-Rosenblatt map (docs/MATH.md section 7.1).
     Transport(Transport<D>),
+    /// `u = T(y)`, a time-fair map the space gives in closed form
+    /// ([`Metric::closed_transport`]).
+    Closed(Arc<dyn ClosedTransport<D>>),
 }
 
 impl<M: Metric<D> + Clone, const D: usize> CubeMap<M, D> {
@@ -29,6 +34,7 @@ impl<M: Metric<D> + Clone, const D: usize> CubeMap<M, D> {
             CubeMap::OneCoordinate(r) => r.to_original(y),
             CubeMap::Spectral(s) => s.phi(y),
             CubeMap::Transport(t) => t.walker().map(y),
+            CubeMap::Closed(t) => t.map(y),
         }
     }
 
@@ -40,6 +46,7 @@ impl<M: Metric<D> + Clone, const D: usize> CubeMap<M, D> {
             CubeMap::Spectral(s) => s.inverse(u),
             // `u` was checked to lie in the box
             CubeMap::Transport(t) => t.inverse(u).unwrap_or(*u),
+            CubeMap::Closed(t) => t.inverse(u),
         }
     }
 
@@ -52,6 +59,7 @@ impl<M: Metric<D> + Clone, const D: usize> CubeMap<M, D> {
             CubeMap::Transport(t) => t
                 .jacobian(&y.map(|v| v.clamp(0.0, 1.0)))
                 .unwrap_or_else(|_| SMatrix::identity()),
+            CubeMap::Closed(t) => t.jacobian(y),
         }
     }
 
@@ -79,6 +87,46 @@ impl<M: Metric<D> + Clone, const D: usize> CubeMap<M, D> {
             CubeMap::OneCoordinate(_) => "one-coordinate",
             CubeMap::Spectral(_) => "spectral",
             CubeMap::Transport(_) => "transport",
+            CubeMap::Closed(_) => "closed-form",
         }
+    }
+}
+
+/// Points per axis of [`closed_residual`]'s check grid (`D <= 2`; fewer in
+/// higher dimensions, at least 3).
+const CHECK_POINTS_2D: usize = 33;
+
+/// How far a closed-form map is from time-fair: on a grid of check points
+/// `y` in the open box, `r(y) = mu(T(y)) det DT(y)` must be the constant
+/// volume `V` (docs/MATH.md section 7.1); the residual is
+/// `(max r - min r) / mean r`.
+pub(crate) fn closed_residual<M: Metric<D>, const D: usize>(
+    space: &M,
+    t: &dyn ClosedTransport<D>,
+) -> f64 {
+    let n = match D {
+        1 | 2 => CHECK_POINTS_2D,
+        3 => 9,
+        _ => 3,
+    };
+    let total = n.pow(D as u32);
+    let (mut lo, mut hi, mut sum) = (f64::INFINITY, 0.0_f64, 0.0);
+    for flat in 0..total {
+        let mut rest = flat;
+        let y = SVector::<f64, D>::from_fn(|_, _| {
+            let i = rest % n;
+            rest /= n;
+            (i as f64 + 0.5) / n as f64
+        });
+        let r = space.volume_density(&t.map(&y)) * ldc_metric::metric::determinant(&t.jacobian(&y));
+        lo = lo.min(r);
+        hi = hi.max(r);
+        sum += r;
+    }
+    let mean = sum / total as f64;
+    if mean > 0.0 && lo.is_finite() {
+        (hi - lo) / mean
+    } else {
+        f64::INFINITY
     }
 }

@@ -153,6 +153,7 @@ pub struct FairCurveBuilder<M, const D: usize> {
     solve: SolveOptions,
     spectral: SpectralOptions,
     transport: TransportOptions,
+    closed_form: bool,
 }
 
 impl<M: Metric<D> + Clone + Sync, const D: usize> FairCurveBuilder<M, D> {
@@ -216,6 +217,15 @@ impl<M: Metric<D> + Clone + Sync, const D: usize> FairCurveBuilder<M, D> {
         self
     }
 
+    /// `true` (default): a time-fair curve uses the space's closed-form map
+    /// when it has one ([`Metric::closed_transport`], e.g. the star-convex
+    /// annulus) and no target density is given; `false`: always the
+    /// tabulated Knothe-Rosenblatt transport (to compare the two).
+    pub fn closed_form(mut self, yes: bool) -> Self {
+        self.closed_form = yes;
+        self
+    }
+
     /// The length-fair map for direction `a`.
     fn length_map(&self, a: &SVector<f64, D>) -> Result<CubeMap<M, D>, FairCurveError> {
         let space = &self.space;
@@ -246,6 +256,13 @@ impl<M: Metric<D> + Clone + Sync, const D: usize> FairCurveBuilder<M, D> {
 
     /// The time-fair map.
     fn time_map(&self) -> Result<CubeMap<M, D>, FairCurveError> {
+        if let (None, true, Some(t)) = (
+            &self.density,
+            self.closed_form,
+            self.space.closed_transport(),
+        ) {
+            return Ok(CubeMap::Closed(t));
+        }
         let t = match &self.density {
             Some(g) => Transport::from_grid(g, &self.transport)?,
             None => Transport::from_metric(&self.space, &self.transport)?,
@@ -362,6 +379,7 @@ impl<M: Metric<D> + Clone + Sync, const D: usize> FairCurve<M, D> {
             solve: SolveOptions::default(),
             spectral: SpectralOptions::default(),
             transport: TransportOptions::default(),
+            closed_form: true,
         }
     }
 }
@@ -397,7 +415,7 @@ impl<M: Metric<D> + Clone, const D: usize> FairCurve<M, D> {
     }
 
     /// The solver behind the map: `one-coordinate`, `spectral`,
-    /// `transport` or `none` (naive).
+    /// `transport`, `closed-form` or `none` (naive).
     pub fn solver_name(&self) -> &'static str {
         self.map.name()
     }

@@ -28,7 +28,8 @@ pub struct SpeedSummary {
 pub struct FairnessReport {
     /// Length- or time-fair.
     pub fairness: Fairness,
-    /// `one-coordinate`, `spectral`, `transport` or `none` (naive).
+    /// `one-coordinate`, `spectral`, `transport`, `closed-form` or `none`
+    /// (naive).
     pub solver: &'static str,
     /// The axis a length-fair map deforms (`None` for transport and naive).
     pub axis: Option<usize>,
@@ -37,7 +38,9 @@ pub struct FairnessReport {
     pub q: Option<f64>,
     /// Residual of the solve: the one-coordinate residual of `h`, the
     /// spectral residual on the check grid (relative to `|a|_g`), the
-    /// transport's interpolation error `max |rho~ - rho| / mean rho`.
+    /// transport's interpolation error `max |rho~ - rho| / mean rho`, for a
+    /// closed-form map the spread `(max - min) / mean` of
+    /// `mu(T(y)) det DT(y)` on check points (0 up to rounding).
     pub residual: Option<f64>,
     /// Points per axis of the accepted spectral grid, or cells per axis of
     /// the transport tables (in transport order).
@@ -87,6 +90,12 @@ impl<M: Metric<D> + Clone, const D: usize> FairCurve<M, D> {
                 vec![s.solution().grid()],
             ),
             CubeMap::Transport(t) => (None, None, Some(t.accuracy()), t.cells()),
+            CubeMap::Closed(t) => (
+                None,
+                None,
+                Some(super::map::closed_residual(&self.space, t.as_ref())),
+                vec![],
+            ),
         };
         Ok(FairnessReport {
             fairness: self.fairness,
