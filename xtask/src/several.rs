@@ -1,14 +1,16 @@
 //! Claims for metrics that depend on several coordinates (docs/MATH.md
 //! section 7): time-fair transport on the planar 3R arm, the spectral
-//! length-fair solve on the pulled-back torus and on small terrain, a
-//! target density's cells; and the data of the arm's figures.
+//! length-fair solve on the pulled-back torus and on small terrain, the
+//! star-convex annulus by its closed-form map, a target density's cells; and the data of the arm's figures.
 
 use crate::report::Report;
 use ldcurves::fair::{FairCurve, Fairness};
 use ldcurves::fairness::measure::{compare, Region, ShareOptions};
 use ldcurves::fairness::spectral::{discrete, SpectralOptions};
-use ldcurves::fairness::{DensityGrid, Reparam, SolveOptions};
-use ldcurves::metric::{Arm3, Boundary, Dependence, Euclidean, Metric, Terrain, Torus};
+use ldcurves::fairness::{DensityGrid, Reparam, SolveOptions, TransportOptions};
+use ldcurves::metric::{
+    Arm3, Boundary, Dependence, Euclidean, Metric, StarAnnulus, Terrain, Torus,
+};
 use nalgebra::{SMatrix, SVector};
 use std::f64::consts::PI;
 
@@ -152,6 +154,7 @@ fn claims(r: &mut Report, quick: bool) -> Result<(), String> {
         "spectral, residual < 1e-9, share error < 5e-3".into(),
         c.solver_name() == "spectral" && acc < 1e-9 && wt < 5e-3,
     );
+    star_annulus(r, n, quick)?;
     // A target density: each cell gets its mass.
     let g = DensityGrid::new(vec![3, 2], vec![1.0, 4.0, 7.0, 0.0, 3.0, 6.0])
         .map_err(|e| e.to_string())?;
@@ -180,6 +183,62 @@ fn claims(r: &mut Report, quick: bool) -> Result<(), String> {
         format!("worst {we:.1e}"),
         "< 5e-3".into(),
         we < 5e-3,
+    );
+    Ok(())
+}
+
+/// The star-convex annulus (paper section 6): the time-fair curve by the
+/// closed-form map, its time shares of 8 bands against volume shares, and
+/// its agreement with the tabulated transport in the same axis order.
+fn star_annulus(r: &mut Report, n: usize, quick: bool) -> Result<(), String> {
+    let star = StarAnnulus::default();
+    let build = |closed: bool, naive: bool| {
+        let order = TransportOptions {
+            order: Some(vec![1, 0]),
+            ..TransportOptions::default()
+        };
+        FairCurve::builder(star.clone())
+            .fairness(Fairness::Time)
+            .naive(naive)
+            .closed_form(closed)
+            .transport_options(order)
+            .build()
+            .map_err(|e| e.to_string())
+    };
+    let (closed, table, naive) = (
+        build(true, false)?,
+        build(false, false)?,
+        build(true, true)?,
+    );
+    let bands: Vec<Region<2>> = Region::bands(0, 4)
+        .and_then(|mut b| {
+            b.extend(Region::bands(1, 4)?);
+            Ok(b)
+        })
+        .map_err(|e| e.to_string())?;
+    let (wf, wn) = (
+        worst(&star, &closed, n, 0.1, &bands, quick)?,
+        worst(&star, &naive, n, 0.1, &bands, quick)?,
+    );
+    let mut gap = 0.0_f64;
+    for k in 0..200 {
+        let t = 0.77 * k as f64;
+        let (p, q) = (
+            closed.params(t).map_err(|e| e.to_string())?,
+            table.params(t).map_err(|e| e.to_string())?,
+        );
+        let d2 = (p[1] - q[1]).abs();
+        gap = gap.max((p[0] - q[0]).abs()).max(d2.min(1.0 - d2));
+    }
+    r.claim(
+        "star-convex annulus (R1 = 1 + 0.2 cos 3th, R2 = 2 + 0.3 sin 2th): the closed-form time-fair curve's share of 8 bands against volume share; the same curve by the tabulated transport",
+        "docs/MATH.md section 7.1 (paper section 6)",
+        format!(
+            "solver {}; time-fair {wf:.1e}, naive {wn:.1e}; closed vs tabulated {gap:.1e}",
+            closed.solver_name()
+        ),
+        "closed-form; < 5e-3, naive > 1e-2; < 1e-7".into(),
+        closed.solver_name() == "closed-form" && wf < 5e-3 && wn > 1e-2 && gap < 1e-7,
     );
     Ok(())
 }

@@ -533,3 +533,31 @@ fn bad_paths_are_typed_errors() {
     assert!(cell_shares(&m, &[[2.0, 1.0], [2.5, 1.0]]).is_ok());
     assert!(cell_shares(&m, &[[2.0, 1.5], [2.5, 1.5]]).is_err());
 }
+
+/// A segment through a grid vertex whose diagonal cell is occupied (found by
+/// the billiard property test): the x- and y-crossing parameters differ by
+/// rounding there, and the sliver between them must not count as entering
+/// the occupied cell. Its length is shared between the cells it crosses.
+#[test]
+fn a_segment_through_a_reflex_vertex_stays_in_free_space() {
+    let text = "#.....\n#.#...\n....#.\n....#.\n......\n";
+    let m = FloorMap::from_text(text, &TextOptions::default()).unwrap();
+    // (0, 2) -> (1, 3) -> (1.284.., 3.284..): passes the corner of the
+    // occupied cell (0, 3) at the vertex (1, 3)
+    let end = 1.0 + 0.284_271_247_461_901;
+    let v = [[0.0, 2.0], [end, 2.0 + end]];
+    let shares = cell_shares(&m, &v).unwrap();
+    let total = end * 2f64.sqrt();
+    let len = |i: usize, j: usize| {
+        shares
+            .cells
+            .iter()
+            .find(|c| (c.column, c.row) == (i, j))
+            .map_or(0.0, |c| c.length)
+    };
+    assert!((len(0, 2) - 2f64.sqrt()).abs() < 1e-12);
+    assert!((len(1, 3) - (end - 1.0) * 2f64.sqrt()).abs() < 1e-12);
+    assert!((len(0, 2) + len(1, 3) - total).abs() < 1e-12);
+    // a segment that really crosses the occupied cell is still refused
+    assert!(cell_shares(&m, &[[0.5, 2.5], [0.5, 3.5]]).is_err());
+}

@@ -52,7 +52,11 @@ pub(crate) struct Piece {
 }
 
 /// The pieces of `a -> b` (cell units), in order along it; zero-length
-/// pieces (through a grid vertex) are skipped. Cost: the cells crossed.
+/// pieces (through a grid vertex) are skipped. Crossings closer than
+/// [`SNAP`] cell units along the segment are one crossing: through a
+/// vertex the two lines' parameters differ by rounding, and the sliver
+/// between them would land in a diagonal cell the segment only touches.
+/// Cost: the cells crossed.
 pub(crate) fn pieces(a: [f64; 2], b: [f64; 2], mut f: impl FnMut(Piece)) {
     let d = [b[0] - a[0], b[1] - a[1]];
     // parameters where the segment crosses grid lines, per axis, in order
@@ -68,6 +72,14 @@ pub(crate) fn pieces(a: [f64; 2], b: [f64; 2], mut f: impl FnMut(Piece)) {
         }
     }
     ts.sort_by(f64::total_cmp);
+    let len = d[0].hypot(d[1]);
+    ts.dedup_by(|t, kept| (*t - *kept) * len <= SNAP);
+    let n = ts.len();
+    if n < 2 {
+        ts = vec![0.0, 1.0];
+    } else {
+        ts[n - 1] = 1.0;
+    }
     for w in ts.windows(2) {
         let (t0, t1) = (w[0], w[1]);
         if t1 <= t0 {
