@@ -134,6 +134,11 @@ pub fn main(args: &[String]) -> i32 {
         )),
         Err(e) => figs.push((Err(e.clone()), "arm3 time-fair figure")),
     }
+    figs.push((
+        crate::figures_several::FigStar::new(if quick { 60.0 } else { 120.0 })
+            .and_then(|f| crate::plot::render(&f, &fig_dir)),
+        "The star-convex annulus (default radii): the time-fair curve by the closed-form map beside the naive one, same direction and time",
+    ));
     figs.extend(crate::coverage_figs::render_all(&fig_dir, &cov.0, &cov.1));
     if let Err(e) = r.add_figures(figs) {
         spinner.finish_and_clear();
@@ -192,6 +197,7 @@ pub const README_FIGURES: &[&str] = &[
     "fig4_annulus.png",
     "fig5_torus.png",
     "fig_floor_plans.png",
+    "fig_star_annulus.png",
     "fig_coverage.png",
     "fig_coverage_floors.png",
 ];
