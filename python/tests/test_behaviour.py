@@ -85,3 +85,29 @@ def test_ctrl_c_raises_keyboard_interrupt():
             ldcurves.star_discrepancy(x, method="exact", time_budget=5.0)
     finally:
         timer.cancel()
+
+
+@pytest.mark.parametrize("method", ["CD", "WD", "MD", "L2-star"])
+def test_a_c_contiguous_array_read_in_place_equals_its_fortran_copy(method):
+    # C order is read in place (no copy), Fortran order, a strided view and
+    # float32 are converted once: the values are bitwise the same.
+    x = qmc.Halton(d=3, seed=5).random(300)
+    v = ldcurves.discrepancy(x, method=method)
+    assert ldcurves.discrepancy(np.asfortranarray(x), method=method) == v
+    wide = np.zeros((300, 6))
+    wide[:, ::2] = x
+    assert ldcurves.discrepancy(wide[:, ::2], method=method) == v
+    x32 = x.astype(np.float32)
+    assert ldcurves.discrepancy(x32, method=method) == ldcurves.discrepancy(x32.astype(np.float64), method=method)
+    start = ldcurves.discrepancy(x[:-1], iterative=True, method=method)
+    assert ldcurves.update_discrepancy(x[-1], x[:-1], start, method=method) == ldcurves.update_discrepancy(
+        x[-1], np.asfortranarray(x[:-1]), start, method=method
+    )
+
+
+def test_a_long_kernel_on_a_worker_thread_gives_the_in_place_value():
+    # n = 2e5 in 2D is estimated above the inline limit: the worker owns a
+    # copy; the value is the same as for the Fortran-order copy.
+    x = qmc.Halton(d=2, seed=6).random(200_000)
+    v = ldcurves.discrepancy(x, method="L2-star")
+    assert v == ldcurves.discrepancy(np.asfortranarray(x), method="L2-star")

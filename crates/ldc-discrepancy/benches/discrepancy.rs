@@ -8,7 +8,7 @@ use ldc_discrepancy::{l2_discrepancy, L2Kind, PointSet};
 use std::time::Duration;
 
 /// The first `n` unscrambled Halton points (scipy's `Halton(d, scramble=False)`).
-fn halton(n: usize, d: usize) -> PointSet {
+fn halton(n: usize, d: usize) -> PointSet<'static> {
     ldc_discrepancy::sequences::halton(n, d).unwrap()
 }
 

@@ -1,18 +1,23 @@
 //! Validated point sets in the unit cube `[0,1]^d`.
 
 use crate::DiscrepancyError;
+use std::borrow::Cow;
 
 /// `n` points in `[0,1]^d`, stored row-major (point `i` is
 /// `data[i*d..(i+1)*d]`), validated once on construction: non-empty, `d >= 1`,
 /// every coordinate finite and in the closed cube `[0, 1]`.
+///
+/// The buffer is owned ([`PointSet::new`], a `PointSet<'static>`) or
+/// borrowed from the caller ([`PointSet::borrowed`], e.g. a numpy array read
+/// in place); validation reads it and never copies.
 #[derive(Clone, Debug, PartialEq)]
-pub struct PointSet {
-    data: Vec<f64>,
+pub struct PointSet<'a> {
+    data: Cow<'a, [f64]>,
     n: usize,
     d: usize,
 }
 
-impl PointSet {
+impl PointSet<'static> {
     /// Take ownership of a row-major buffer of `n * d` coordinates.
     ///
     /// ```
@@ -23,20 +28,7 @@ impl PointSet {
     /// assert!(PointSet::new(vec![0.1, 1.5], 2).is_err());
     /// ```
     pub fn new(data: Vec<f64>, d: usize) -> Result<Self, DiscrepancyError> {
-        if d == 0 {
-            return Err(DiscrepancyError::ZeroDimension);
-        }
-        if data.is_empty() {
-            return Err(DiscrepancyError::Empty);
-        }
-        if !data.len().is_multiple_of(d) {
-            return Err(DiscrepancyError::RaggedBuffer { len: data.len(), d });
-        }
-        for (k, &value) in data.iter().enumerate() {
-            check_coordinate(value, k / d, k % d)?;
-        }
-        let n = data.len() / d;
-        Ok(PointSet { data, n, d })
+        PointSet::from_cow(Cow::Owned(data), d)
     }
 
     /// Copy a row-major slice of `n * d` coordinates.
@@ -64,6 +56,40 @@ impl PointSet {
             data.extend_from_slice(r);
         }
         Self::new(data, d)
+    }
+}
+
+impl<'a> PointSet<'a> {
+    /// Borrow a row-major slice of `n * d` coordinates (validated, not
+    /// copied).
+    ///
+    /// ```
+    /// use ldc_discrepancy::PointSet;
+    /// let buf = [0.1, 0.2, 0.7, 0.9];
+    /// let p = PointSet::borrowed(&buf, 2).unwrap();
+    /// assert_eq!(p.point(1), &[0.7, 0.9]);
+    /// assert_eq!(p, PointSet::new(buf.to_vec(), 2).unwrap());
+    /// ```
+    pub fn borrowed(data: &'a [f64], d: usize) -> Result<Self, DiscrepancyError> {
+        PointSet::from_cow(Cow::Borrowed(data), d)
+    }
+
+    /// An owned or borrowed buffer ([`PointSet::new`], [`PointSet::borrowed`]).
+    pub fn from_cow(data: Cow<'a, [f64]>, d: usize) -> Result<Self, DiscrepancyError> {
+        if d == 0 {
+            return Err(DiscrepancyError::ZeroDimension);
+        }
+        if data.is_empty() {
+            return Err(DiscrepancyError::Empty);
+        }
+        if !data.len().is_multiple_of(d) {
+            return Err(DiscrepancyError::RaggedBuffer { len: data.len(), d });
+        }
+        for (k, &value) in data.iter().enumerate() {
+            check_coordinate(value, k / d, k % d)?;
+        }
+        let n = data.len() / d;
+        Ok(PointSet { data, n, d })
     }
 
     /// Number of points.
@@ -96,9 +122,19 @@ impl PointSet {
         self.iter().map(|p| p[k]).collect()
     }
 
-    /// Give the buffer back.
+    /// Give the buffer back (a copy if it was borrowed).
     pub fn into_data(self) -> Vec<f64> {
-        self.data
+        self.data.into_owned()
+    }
+
+    /// The same points owning their buffer (a copy if it was borrowed), for
+    /// work that outlives the borrow (another thread).
+    pub fn into_owned(self) -> PointSet<'static> {
+        PointSet {
+            data: Cow::Owned(self.data.into_owned()),
+            n: self.n,
+            d: self.d,
+        }
     }
 }
 
@@ -169,5 +205,18 @@ mod tests {
         ));
         let p = PointSet::from_rows(&[[0.0, 1.0], [0.5, 0.25]]).unwrap();
         assert_eq!(p.column(1), vec![1.0, 0.25]);
+        // a borrowed buffer is validated the same way
+        assert!(matches!(
+            PointSet::borrowed(&[0.1, 2.0], 2),
+            Err(DiscrepancyError::OutsideCube {
+                point: 0,
+                coord: 1,
+                ..
+            })
+        ));
+        assert!(matches!(
+            PointSet::borrowed(&[0.1, 0.2, 0.3], 2),
+            Err(DiscrepancyError::RaggedBuffer { len: 3, d: 2 })
+        ));
     }
 }

@@ -62,7 +62,7 @@ pub fn primes(d: usize) -> Vec<u64> {
 /// assert_eq!(h.point(3), &[0.75, 1.0 / 9.0]);
 /// assert_eq!(halton(2, 20).unwrap().point(1)[19], 1.0 / 71.0); // the 20th prime
 /// ```
-pub fn halton(n: usize, d: usize) -> Result<PointSet, DiscrepancyError> {
+pub fn halton(n: usize, d: usize) -> Result<PointSet<'static>, DiscrepancyError> {
     if d == 0 {
         return Err(DiscrepancyError::ZeroDimension);
     }

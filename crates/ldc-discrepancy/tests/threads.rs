@@ -22,7 +22,7 @@ fn pars() -> [Par; 2] {
 }
 
 /// A set with structure and ties: Halton, then a few repeated rows.
-fn points(n: usize, d: usize) -> PointSet {
+fn points(n: usize, d: usize) -> PointSet<'static> {
     let h = halton(n, d).unwrap();
     let mut data = h.data().to_vec();
     data.extend_from_slice(&h.data()[..3 * d]);

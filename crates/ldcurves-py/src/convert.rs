@@ -1,9 +1,11 @@
 //! From numpy arrays to the library's validated inputs, and errors to
 //! Python exceptions.
 
+use ldcurves::discrepancy::PointSet;
 use numpy::{PyArray1, PyArray2, PyReadonlyArray1, PyReadonlyArray2, PyUntypedArrayMethods};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
+use std::borrow::Cow;
 
 /// A curve or path as numpy arrays: `(s, points)`.
 pub type Arrays<'py> = (Bound<'py, PyArray1<f64>>, Bound<'py, PyArray2<f64>>);
@@ -13,10 +15,10 @@ pub fn value_error(e: impl std::fmt::Display) -> PyErr {
     PyValueError::new_err(e.to_string())
 }
 
-/// The rows of an `n x d` float64 array, row-major (read in place when the
-/// array is C-contiguous; a Fortran-order or strided array is gathered row
-/// by row).
-pub fn rows(a: &PyReadonlyArray2<'_, f64>) -> PyResult<(Vec<f64>, usize)> {
+/// The rows of an `n x d` float64 array, row-major: borrowed in place when
+/// the array is C-contiguous, gathered row by row (one copy) when it is in
+/// Fortran order or strided.
+pub fn rows<'a>(a: &'a PyReadonlyArray2<'_, f64>) -> PyResult<(Cow<'a, [f64]>, usize)> {
     let shape = a.shape();
     let (n, d) = (shape[0], shape[1]);
     if n == 0 || d == 0 {
@@ -25,10 +27,17 @@ pub fn rows(a: &PyReadonlyArray2<'_, f64>) -> PyResult<(Vec<f64>, usize)> {
         )));
     }
     let data = match a.as_slice() {
-        Ok(s) if a.is_c_contiguous() => s.to_vec(),
-        _ => a.as_array().iter().copied().collect(),
+        Ok(s) if a.is_c_contiguous() => Cow::Borrowed(s),
+        _ => Cow::Owned(a.as_array().iter().copied().collect()),
     };
     Ok((data, d))
+}
+
+/// The rows of an `n x d` float64 array as a validated point set, borrowing
+/// the array's buffer when it is C-contiguous (see [`rows`]).
+pub fn points<'a>(a: &'a PyReadonlyArray2<'_, f64>) -> PyResult<PointSet<'a>> {
+    let (data, d) = rows(a)?;
+    PointSet::from_cow(data, d).map_err(value_error)
 }
 
 /// A 1-D float64 array as a vector.

@@ -1,13 +1,13 @@
 //! Measures of curves given as `(s, points)` in the curve CSV contract:
 //! consecutive rows are joined by a segment, a repeated `s` is a jump.
 
-use crate::convert::{par, rows, value_error, vector};
+use crate::convert::{self, par, rows, value_error, vector};
 use crate::interrupt;
 use crate::star::budget_over;
 use ldcurves::core::{Budget, Par};
 use ldcurves::discrepancy::{
     curve_discrepancy as curve_disc, ergodic_points, ergodic_polyline, CurveMeasure, CurveOptions,
-    ErgodicParams, PointSet, Polyline,
+    ErgodicParams, Polyline,
 };
 use numpy::{PyReadonlyArray1, PyReadonlyArray2};
 use pyo3::exceptions::PyValueError;
@@ -96,8 +96,9 @@ fn ergodic_metric(
     workers: i64,
 ) -> PyResult<f64> {
     let par = par(workers)?;
-    let (data, d) = rows(&points)?;
-    let p = PointSet::new(data, d).map_err(value_error)?;
+    // the kernel runs on a worker thread that may outlive the call (Ctrl-C):
+    // it owns its points
+    let p = convert::points(&points)?.into_owned();
     let params = ErgodicParams { modes };
     let c = if polyline {
         Some(Polyline::from_vertices(&p).map_err(value_error)?)

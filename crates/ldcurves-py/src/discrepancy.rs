@@ -1,11 +1,11 @@
 //! Discrepancy of point sets (scipy's conventions for the L2 family) and of
 //! curves.
 
-use crate::convert::{par, rows, value_error, vector};
+use crate::convert::{par, points, value_error, vector};
 use crate::interrupt;
-use ldcurves::core::{Budget, Dd};
+use ldcurves::core::Dd;
 use ldcurves::discrepancy::l2_update::{l2_iterative, l2_update};
-use ldcurves::discrepancy::{l2_discrepancy, L2Discrepancy, L2Kind, PointSet};
+use ldcurves::discrepancy::{l2_discrepancy, L2Discrepancy, L2Kind};
 use numpy::{PyReadonlyArray1, PyReadonlyArray2};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
@@ -50,14 +50,13 @@ fn discrepancy(
 ) -> PyResult<f64> {
     let k = kind(method)?;
     let par = par(workers)?;
-    let (data, d) = rows(&sample)?;
-    let p = PointSet::new(data, d).map_err(value_error)?;
-    let estimate = l2_estimate(k, p.n(), d);
-    let v = interrupt::run_sized(py, estimate, Budget::default(), move |_budget| {
+    let p = points(&sample)?;
+    let estimate = l2_estimate(k, p.n(), p.d());
+    let v = interrupt::run_on_points(py, estimate, p, move |p| {
         if iterative {
-            l2_iterative(&p, k, par)
+            l2_iterative(p, k, par)
         } else {
-            l2_discrepancy(&p, k, par)
+            l2_discrepancy(p, k, par)
         }
     })?;
     Ok(scipy_form(v.map_err(value_error)?))
@@ -96,12 +95,9 @@ fn update_discrepancy(
         squared_dd: Dd::from(squared),
     };
     let x = vector(&x_new);
-    let (data, d) = rows(&sample)?;
-    let p = PointSet::new(data, d).map_err(value_error)?;
-    let estimate = 1e-8 * (p.n() * d) as f64;
-    let v = interrupt::run_sized(py, estimate, Budget::default(), move |_budget| {
-        l2_update(&x, &p, initial)
-    })?;
+    let p = points(&sample)?;
+    let estimate = 1e-8 * (p.n() * p.d()) as f64;
+    let v = interrupt::run_on_points(py, estimate, p, move |p| l2_update(&x, p, initial))?;
     Ok(scipy_form(v.map_err(value_error)?))
 }
 
@@ -111,8 +107,7 @@ fn update_discrepancy(
 fn _kernel_seconds(sample: PyReadonlyArray2<'_, f64>, method: &str, workers: i64) -> PyResult<f64> {
     let k = kind(method)?;
     let par = par(workers)?;
-    let (data, d) = rows(&sample)?;
-    let p = PointSet::new(data, d).map_err(value_error)?;
+    let p = points(&sample)?;
     let t = std::time::Instant::now();
     l2_discrepancy(&p, k, par).map_err(value_error)?;
     Ok(t.elapsed().as_secs_f64())

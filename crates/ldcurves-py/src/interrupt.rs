@@ -1,6 +1,7 @@
 //! Running a kernel without the GIL, interruptible by Ctrl-C.
 
 use ldcurves::core::Budget;
+use ldcurves::discrepancy::PointSet;
 use pyo3::exceptions::PyRuntimeError;
 use pyo3::prelude::*;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -18,17 +19,23 @@ const GRACE: Duration = Duration::from_millis(500);
 /// loaded machine.
 const INLINE: f64 = 0.25;
 
-/// [`run`], or inline (GIL released) when `estimate` (seconds) is below
-/// [`INLINE`].
-pub fn run_sized<T, F>(py: Python<'_>, estimate: f64, budget: Budget, kernel: F) -> PyResult<T>
+/// `kernel` on the points `p`: inline on the calling thread (GIL released,
+/// no signal checks: Ctrl-C is seen within a second anyway) when `estimate`
+/// (seconds) is below [`INLINE`], reading the caller's buffer in place
+/// (a borrowed `p` is not copied) and saving the hand-off to a worker
+/// thread, which costs milliseconds on a loaded machine; otherwise by
+/// [`run`] on a copy of `p` owned by the worker (which may outlive the call
+/// after Ctrl-C; the copy costs well under 1% of such a kernel).
+pub fn run_on_points<T, F>(py: Python<'_>, estimate: f64, p: PointSet<'_>, kernel: F) -> PyResult<T>
 where
     T: Send + 'static,
-    F: FnOnce(Budget) -> T + Send + 'static,
+    F: FnOnce(&PointSet<'_>) -> T + Send + 'static,
 {
     if estimate < INLINE {
-        Ok(py.detach(move || kernel(budget)))
+        Ok(py.detach(|| kernel(&p)))
     } else {
-        run(py, budget, kernel)
+        let p = p.into_owned();
+        run(py, Budget::default(), move |_| kernel(&p))
     }
 }
 

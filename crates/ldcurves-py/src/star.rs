@@ -1,13 +1,13 @@
 //! The L-infinity star discrepancy of point sets (paper eq. 1): exact,
 //! certified bounds or the heuristic, as the library picks or as asked.
 
-use crate::convert::{budget, par, rows, value_error};
+use crate::convert::{budget, par, points, value_error};
 use crate::interrupt;
 use ldcurves::core::{Budget, Par};
 use ldcurves::discrepancy::star::{
     star_discrepancy as star_discrepancy_of, StarMethod, StarOptions,
 };
-use ldcurves::discrepancy::{Bounds, PointSet};
+use ldcurves::discrepancy::Bounds;
 use numpy::PyReadonlyArray2;
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
@@ -75,8 +75,9 @@ fn star_discrepancy(
         seed,
         ..defaults
     };
-    let (data, d) = rows(&sample)?;
-    let p = PointSet::new(data, d).map_err(value_error)?;
+    // the kernel runs on a worker thread that may outlive the call (Ctrl-C):
+    // it owns its points
+    let p = points(&sample)?.into_owned();
     let r = interrupt::run(py, limit, move |budget| {
         opts.budget = budget;
         star_discrepancy_of(&p, &opts)

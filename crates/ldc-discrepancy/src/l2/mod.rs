@@ -284,7 +284,7 @@ mod tests {
     use super::*;
     use approx::assert_relative_eq;
 
-    fn lcg_points(n: usize, d: usize, seed: u64) -> PointSet {
+    fn lcg_points(n: usize, d: usize, seed: u64) -> PointSet<'static> {
         let mut s = seed;
         let data = (0..n * d)
             .map(|_| {
@@ -392,7 +392,7 @@ mod tests {
 
     /// A 2D set with tie groups in `x` and in `y`, duplicate points and
     /// coordinates 0, 1/2 and 1.
-    fn tied_2d(n: usize, seed: u64) -> PointSet {
+    fn tied_2d(n: usize, seed: u64) -> PointSet<'static> {
         let mut p = lcg_points(n, 2, seed).into_data();
         for i in 0..n / 5 {
             p[2 * (3 * i % n) + 1] = (i % 9) as f64 / 8.0; // y on a grid

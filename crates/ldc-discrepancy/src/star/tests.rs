@@ -22,11 +22,11 @@ fn lcg_rows(n: usize, d: usize, seed: u64, levels: u64) -> Vec<Vec<f64>> {
         .collect()
 }
 
-fn lcg_points(n: usize, d: usize, seed: u64, levels: u64) -> PointSet {
+fn lcg_points(n: usize, d: usize, seed: u64, levels: u64) -> PointSet<'static> {
     PointSet::from_rows(&lcg_rows(n, d, seed, levels)).unwrap()
 }
 
-fn halton(n: usize, d: usize) -> PointSet {
+fn halton(n: usize, d: usize) -> PointSet<'static> {
     sequences::halton(n, d).unwrap()
 }
 
