@@ -5,7 +5,7 @@ and docstrings."""
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import List, Optional, Sequence, Tuple, Union
+from typing import Callable, List, Optional, Sequence, Tuple, Union
 
 import numpy as np
 
@@ -243,53 +243,187 @@ def spaces() -> List[dict]:
     return list(_ldcurves.spaces())
 
 
-def fairness(space: str, alpha: Optional[ArrayLike] = None, **options) -> dict:
+TOPOLOGIES = ("wrap", "reflect")
+
+
+class Metric:
+    """A Riemannian metric written in Python, for :func:`fairness` and
+    :func:`fair_curve` in place of a built-in space's spec.
+
+    ``tensor(p)`` returns the metric tensor ``g(p)``, a ``(dim, dim)``
+    array-like, symmetric positive definite, at a point ``p`` (a float64
+    array of shape ``(dim,)``) of the unit cube ``[0, 1]^dim`` in normalised
+    coordinates. ``topology`` gives each axis's boundary rule: ``"wrap"``
+    (an angle: periodic) or ``"reflect"`` (an interval with walls); one
+    string applies to every axis; the default reflects on every axis.
+    ``depends`` declares which coordinates the tensor depends on: ``None``
+    (detected by sampling, the same points as the solvers' check),
+    ``"constant"``, ``"several"`` or one axis ``k`` (then the exact
+    one-coordinate reparametrisation of docs/MATH.md section 4 applies;
+    several coordinates use the spectral solver of section 7.2 or the
+    transport of section 7.1). ``dim`` is 1 to 4.
+
+    The tensor is called on demand from the solvers (each call takes the
+    GIL; the solvers' threads are serialised by it), not tabulated: the
+    result is that of the same metric written in Rust. Every value is
+    checked; a bad one raises ``ValueError`` naming the point, and an
+    exception raised by ``tensor`` propagates unchanged. Example, the torus
+    ``torus:a=2,b=1``::
+
+        >>> import numpy as np, ldcurves
+        >>> tau = 2 * np.pi
+        >>> torus = ldcurves.Metric(
+        ...     lambda p: np.diag([(tau * (2 + np.cos(tau * p[1]))) ** 2, tau**2]),
+        ...     2, ("wrap", "wrap"), name="torus", depends=1)
+        >>> round(ldcurves.fairness(torus)["q"], 6)  # doctest: +SKIP
+        0.276202
+    """
+
+    def __init__(
+        self,
+        tensor: Callable[[np.ndarray], ArrayLike],
+        dim: int,
+        topology: Union[str, Sequence[str], None] = None,
+        *,
+        name: Optional[str] = None,
+        depends: Union[int, str, None] = None,
+    ) -> None:
+        if not callable(tensor):
+            raise ValueError(f"tensor must be a callable p -> (dim, dim) array, got {type(tensor).__name__}")
+        if isinstance(dim, bool) or not isinstance(dim, (int, np.integer)) or not 1 <= dim <= 4:
+            raise ValueError(f"dim = {dim!r}: an integer from 1 to 4")
+        dim = int(dim)
+        if topology is None:
+            topology = "reflect"
+        rules = (topology,) * dim if isinstance(topology, str) else tuple(topology)
+        if len(rules) != dim or any(r not in TOPOLOGIES for r in rules):
+            raise ValueError(
+                f"topology = {topology!r}: {dim} of {', '.join(map(repr, TOPOLOGIES))} (one per axis), or one for all"
+            )
+        if depends is None:
+            spec = "auto"
+        elif depends in ("constant", "several"):
+            spec = str(depends)
+        elif isinstance(depends, (int, np.integer)) and not isinstance(depends, bool) and 0 <= depends < dim:
+            spec = str(int(depends))
+        else:
+            raise ValueError(f'depends = {depends!r}: None (detect), "constant", "several" or an axis 0 to {dim - 1}')
+        self.tensor = tensor
+        self.dim = dim
+        self.topology: Tuple[str, ...] = rules
+        self.name = str(name) if name is not None else f"python-metric(dim={dim})"
+        self.depends = depends
+        self._depends = spec
+
+    def __call__(self, p: ArrayLike) -> np.ndarray:
+        """The tensor at ``p``, as a float64 array (unchecked)."""
+        return np.asarray(self.tensor(np.asarray(p, dtype=np.float64)), dtype=np.float64)
+
+    def __repr__(self) -> str:
+        return f"Metric(dim={self.dim}, topology={self.topology}, name={self.name!r}, depends={self.depends!r})"
+
+
+Space = Union[str, Metric]
+
+
+def _space(space: Space) -> Space:
+    if isinstance(space, Metric):
+        return space
+    if isinstance(space, str):
+        return space
+    raise ValueError(f"space must be a spec string (see spaces()) or an ldcurves.Metric, got {type(space).__name__}")
+
+
+FAIRNESS_OPTIONS = ("grid", "fairness", "solver", "spectral_grid")
+
+
+def fairness(space: Space, alpha: Optional[ArrayLike] = None, **options) -> dict:
     """The fairness report of a space, as ``ldc fairness --format json``
-    (the same keys and values): ``space``, ``alpha``, ``axis``, ``q`` (Q of
-    the paper's eq. 27 after reparametrisation), ``q_min``, ``w_qmin``,
+    (the same keys and values).
+
+    ``space`` is a spec of :func:`spaces`, e.g. ``"torus:a=2,b=1"``, or a
+    :class:`Metric`; ``alpha`` the direction (default: the space's, the
+    golden direction for a :class:`Metric`). Options:
+
+    * ``fairness``: ``"length"`` (default) or ``"time"``;
+    * ``solver`` (length-fair): ``"auto"`` (default: one-coordinate when the
+      metric depends on one coordinate, spectral otherwise),
+      ``"one-coordinate"`` or ``"spectral"``;
+    * ``grid``: intervals of the ``h`` table (default 100);
+    * ``spectral_grid``: points per axis of the first spectral grid
+      (default 64 for one coordinate, 32 for several).
+
+    Every report has ``space``, ``alpha``, ``fairness``, ``solver`` and
+    ``axis``. One-coordinate (docs/MATH.md section 4): ``q`` (Q of the
+    paper's eq. 27 after reparametrisation), ``q_min``, ``w_qmin``,
     ``max_feasible_ratio``, ``sheared``, ``residual``, ``naive_q_ratio``,
     ``naive_q_min``, ``naive_q_max`` and ``h`` (``[w, h(w)]`` rows).
-
-    ``space`` is a spec of :func:`spaces`, e.g. ``"torus:a=2,b=1"``;
-    ``alpha`` the direction (default: the space's). Options: ``grid``
-    (intervals of the ``h`` table, default 100).
+    Spectral (section 7.2): ``q``, ``q_spectral``, ``residual``, ``grid``,
+    ``check_grid``, ``q_coarse``, ``q_change``, ``tail``, ``min_j``,
+    ``grid_axes``; no certified solution is a ``ValueError`` naming
+    ``fairness="time"``. Time (the transport of section 7.1):
+    ``transport_axes``, ``cells``, ``residual``, ``efficiency`` (mean / max
+    speed), ``mean_speed``, ``max_speed``, ``min_speed``,
+    ``speed_samples``, ``speed_length``.
     """
     import json
 
-    grid = options.pop("grid", 100)
-    if options:
-        raise ValueError(f"unknown option(s) {sorted(options)}: the only option is grid")
+    unknown = sorted(set(options) - set(FAIRNESS_OPTIONS))
+    if unknown:
+        raise ValueError(f"unknown option(s) {unknown}: the options are {', '.join(FAIRNESS_OPTIONS)}")
     a = None if alpha is None else [float(v) for v in _vector(alpha, "alpha")]
-    return json.loads(_ldcurves.fairness(str(space), a, int(grid)))
+    sg = options.get("spectral_grid")
+    raw = _ldcurves.fairness(
+        _space(space),
+        a,
+        int(options.get("grid", 100)),
+        str(options.get("fairness", "length")),
+        str(options.get("solver", "auto")),
+        None if sg is None else int(sg),
+    )
+    return json.loads(raw)
 
 
-FAIRNESS = ("length", "naive")
+FAIRNESS = ("length", "time", "naive")
 
 
 def fair_curve(
-    space: str,
+    space: Space,
     *,
     length: float,
     step: float,
     fairness: str = "length",
     alpha: Optional[ArrayLike] = None,
     embedded: bool = False,
-) -> Tuple[np.ndarray, np.ndarray]:
-    """The low-discrepancy curve of ``space`` at Riemannian arc lengths
-    ``s = 0, step, 2 step, ...`` up to ``length``: ``(s, points)``.
+    solver: str = "auto",
+) -> Union[Tuple[np.ndarray, np.ndarray], Tuple[np.ndarray, np.ndarray, np.ndarray]]:
+    """The low-discrepancy curve of ``space`` (a spec of :func:`spaces` or a
+    :class:`Metric`).
 
-    ``fairness="length"`` reparametrises it so that its length in any region
-    is proportional to the region's volume (docs/MATH.md section 3);
-    ``"naive"`` is the straight line in the parameters. ``points`` are the
-    normalised coordinates in ``[0, 1]^d``, or with ``embedded=True`` the
-    embedding (e.g. the torus in 3D). ``cube-surface`` is rolled, not
-    reparametrised (its faces are flat).
+    ``fairness="length"`` (default) reparametrises it so that its
+    Riemannian length in any region is proportional to the region's volume
+    (docs/MATH.md sections 4 and 7.2, ``solver`` as in :func:`fairness`);
+    rows at arc lengths ``s = 0, step, 2 step, ...`` up to ``length``,
+    returned as ``(s, points)``. ``"naive"`` is the straight line in the
+    parameters, also ``(s, points)``. ``"time"`` makes the *time* spent in a
+    region proportional to its volume (the Knothe-Rosenblatt transport of
+    section 7.1, any metric, dimension up to 4): rows at times ``t = 0,
+    step, ...`` up to ``length``, returned as ``(t, s, points)`` with ``s``
+    the Riemannian arc length so far (the columns of ``ldc curve --fairness
+    time``). ``points`` are the normalised coordinates in ``[0, 1]^d``, or
+    with ``embedded=True`` the embedding of a built-in space (e.g. the
+    torus in 3D; a :class:`Metric` has none). ``cube-surface`` is rolled,
+    not reparametrised (its faces are flat: length- and time-fair at once).
     """
     if fairness not in FAIRNESS:
         raise ValueError(f"fairness = {fairness!r}: one of {', '.join(map(repr, FAIRNESS))}")
+    space = _space(space)
+    if embedded and isinstance(space, Metric):
+        raise ValueError(f"embedded=True: {space.name} is a Metric, which has no embedding; use embedded=False")
     a = None if alpha is None else [float(v) for v in _vector(alpha, "alpha")]
-    (s, u), x = _ldcurves.fair_curve(str(space), float(length), float(step), a, fairness == "naive")
-    return (s, x if embedded else u)
+    t, s, u, x = _ldcurves.fair_curve(space, float(length), float(step), a, fairness, str(solver))
+    points = x if embedded else u
+    return (t, s, points) if fairness == "time" else (s, points)
 
 
 def _domain(domain: str) -> str:

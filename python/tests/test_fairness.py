@@ -8,7 +8,7 @@ import ldcurves
 
 GOLDEN = (np.sqrt(5.0) - 1.0) / 2.0
 KEYS = {
-    "space", "alpha", "axis", "q", "q_min", "w_qmin", "max_feasible_ratio", "sheared",
+    "space", "alpha", "fairness", "solver", "axis", "q", "q_min", "w_qmin", "max_feasible_ratio", "sheared",
     "residual", "naive_q_ratio", "naive_q_min", "naive_q_max", "h",
 }
 
@@ -74,7 +74,7 @@ def test_fair_curve_length_tracks_area():
     s, v = ldcurves.fair_curve("annulus:r0=1,r1=2", length=10.0, step=0.01, fairness="naive")
     assert v.shape == (len(s), 2) and not np.allclose(v, u[: len(s)])
     with pytest.raises(ValueError, match="fairness"):
-        ldcurves.fair_curve("torus", length=1.0, step=0.1, fairness="time")
+        ldcurves.fair_curve("torus", length=1.0, step=0.1, fairness="fast")
     with pytest.raises(ValueError, match="step"):
         ldcurves.fair_curve("torus", length=1.0, step=0.0)
 

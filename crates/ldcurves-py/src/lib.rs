@@ -13,10 +13,12 @@ mod coverage;
 mod curve;
 mod curve_measures;
 mod discrepancy;
+mod fair_curve;
 mod fairness;
 mod interrupt;
 mod spaces;
 mod star;
+mod user_metric;
 
 use pyo3::prelude::*;
 
@@ -30,6 +32,7 @@ fn _ldcurves(m: &Bound<'_, PyModule>) -> PyResult<()> {
     curve_measures::register(m)?;
     spaces::register(m)?;
     fairness::register(m)?;
+    fair_curve::register(m)?;
     coverage::register(m)?;
     Ok(())
 }
