@@ -257,3 +257,32 @@ def test_a_constant_metric_is_detected_and_its_curve_is_the_straight_line():
     s, u = ldcurves.fair_curve(m, length=5.0, step=0.25, alpha=GOLDEN)
     y = ldcurves.CubeCurve(2, rules=["reflect", "reflect"], direction=GOLDEN).position(s / speed)
     assert np.abs(u - y).max() < 1e-10
+
+
+def test_ctrl_c_stops_a_solve_on_a_python_metric():
+    """SIGINT while the transport calls a slow Python tensor raises
+    KeyboardInterrupt, and the detached solver calls Python no more."""
+    import os
+    import signal
+    import threading
+    import time
+
+    calls = []
+
+    def slow(p):
+        calls.append(1)
+        time.sleep(1e-4)
+        return (1.0 + 0.5 * p[0] * p[1]) * np.eye(2)
+
+    m = ldcurves.Metric(slow, 2, depends="several")
+    timer = threading.Timer(0.3, lambda: os.kill(os.getpid(), signal.SIGINT))
+    timer.start()
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            ldcurves.fairness(m, fairness="time")
+    finally:
+        timer.cancel()
+    time.sleep(0.5)
+    n = len(calls)
+    time.sleep(0.5)
+    assert len(calls) == n > 0
