@@ -108,7 +108,11 @@ where
     F: FnOnce(PyMetric<D>) -> PyResult<T> + Send + 'static,
 {
     let handle = metric.clone();
-    match interrupt::run(py, Budget::default(), move |_| kernel(metric)) {
+    // The worker thread attaches once and detaches at once: it keeps its
+    // Python thread state, so each tensor call on it only takes the GIL
+    // (without this, every call would create and destroy a thread state).
+    let worker = move |_| Python::attach(|py| py.detach(|| kernel(metric)));
+    match interrupt::run(py, Budget::default(), worker) {
         Ok(r) => handle.result(r),
         Err(e) => {
             handle.stop();
@@ -183,13 +187,18 @@ impl<const D: usize> PyMetric<D> {
         let p = PyArray1::from_slice(py, u.as_slice());
         let value = self.tensor.bind(py).call1((p,))?;
         let valid = format!("a ({D}, {D}) array of finite numbers, symmetric positive definite");
-        let array = py
-            .import("numpy")?
-            .call_method1("asarray", (&value, "float64"))
-            .map_err(|e| PyValueError::new_err(format!("{} returned {e}: {valid}", at())))?;
-        let a: PyReadonlyArray2<'_, f64> = array.extract().map_err(|_| {
-            PyValueError::new_err(format!("{} did not return a 2-D array: {valid}", at()))
-        })?;
+        // a float64 array is read as it is; anything else through np.asarray
+        let a: PyReadonlyArray2<'_, f64> = match value.extract() {
+            Ok(a) => a,
+            Err(_) => py
+                .import("numpy")?
+                .call_method1("asarray", (&value, "float64"))
+                .map_err(|e| PyValueError::new_err(format!("{} returned {e}: {valid}", at())))?
+                .extract()
+                .map_err(|_| {
+                    PyValueError::new_err(format!("{} did not return a 2-D array: {valid}", at()))
+                })?,
+        };
         if a.shape() != [D, D] {
             return Err(PyValueError::new_err(format!(
                 "{} returned shape {:?}: {valid}",
