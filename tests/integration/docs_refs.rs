@@ -12,8 +12,9 @@ use std::path::{Path, PathBuf};
 /// writes its report into `target/verify`).
 const GENERATED: &[&str] = &["report.md"];
 
-/// Directories that are not part of the sources.
-const SKIP_DIRS: &[&str] = &["target", ".git"];
+/// Directories that are not part of the sources (build output, git, and
+/// the virtual environments of the Python build, ignored by git).
+const SKIP_DIRS: &[&str] = &["target", ".git", "venv", ".venv"];
 
 fn repo_root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
