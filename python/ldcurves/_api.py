@@ -1,6 +1,9 @@
 """The Python layer over the compiled module: argument conversion (any
-array-like to float64 without a copy when it already is one), type hints
-and docstrings."""
+array-like to float64 without a copy when it already is one; the compiled
+module validates and reads a C-contiguous float64 array in place for the
+L2 discrepancies run on the calling thread, and gathers a Fortran-order or
+strided one once; a kernel on a worker thread, which may outlive a Ctrl-C,
+owns a copy), type hints and docstrings."""
 
 from __future__ import annotations
 
