@@ -286,3 +286,30 @@ def test_ctrl_c_stops_a_solve_on_a_python_metric():
     n = len(calls)
     time.sleep(0.5)
     assert len(calls) == n > 0
+
+
+def test_star_annulus_time_fair_by_its_closed_form():
+    """The built-in star-convex annulus: time-fair by the closed-form map
+    (solver "closed-form"), time share of x > 0.5 against polar quadrature,
+    every point in the region; length fairness is refused."""
+    spec = "star-annulus:r1=1,r1c1=0.3,r1c3=0,r2=2.5,r2s1=0.4,r2s2=0"
+    r1 = lambda th: 1.0 + 0.3 * np.cos(th)
+    r2 = lambda th: 2.5 + 0.4 * np.sin(th)
+    rep = ldcurves.fairness(spec, fairness="time")
+    assert rep["solver"] == "closed-form"
+    assert rep["residual"] < 1e-12
+    t, s, x = ldcurves.fair_curve(spec, length=300.0, step=0.05, fairness="time", embedded=True)
+    assert x.shape == (6001, 2) and np.all(np.diff(s) > 0)
+    rad, th = np.hypot(x[:, 0], x[:, 1]), np.arctan2(x[:, 1], x[:, 0])
+    assert np.all(rad >= r1(th) - 1e-9) and np.all(rad <= r2(th) + 1e-9)
+    # area share of x > 0.5: radial integral of r dr per angle
+    th = TAU * (np.arange(20000) + 0.5) / 20000
+    a, b = r1(th), r2(th)
+    c = np.cos(th)
+    lo = np.where(c > 0, np.clip(0.5 / np.where(c > 0, c, 1.0), a, b), b)
+    want = np.sum(0.5 * (b * b - lo * lo)) / np.sum(0.5 * (b * b - a * a))
+    # (the naive curve's share is 0.43 against 0.376: tests/integration and
+    # the ldc-cli tests check that it fails the same comparison)
+    assert abs(np.mean(x[:, 0] > 0.5) - want) < 6e-3
+    with pytest.raises(ValueError, match="fairness=.time"):
+        ldcurves.fair_curve(spec, length=1.0, step=1.0)
