@@ -1,6 +1,6 @@
-//! The fairness report of a space, built-in or an `ldcurves.Metric`
-//! (`ldc fairness --format json`: the same keys, values and library calls
-//! as crates/ldc-cli/src/fairness.rs): the one-coordinate solve
+//! The fairness report of a space, built-in or an `ldcurves.Metric`: the
+//! library's fairness summary (`ldcurves::fair::summary`, what
+//! `ldc fairness --format json` prints): the one-coordinate solve
 //! (docs/MATH.md section 4), the pseudo-spectral one (section 7.2) or the
 //! time-fair transport (section 7.1).
 
@@ -9,17 +9,15 @@ use crate::interrupt;
 use crate::user_metric::{self, SpaceArg, UserSpec, MAX_USER_DIM};
 use ldcurves::core::Budget;
 use ldcurves::cube::Direction;
-use ldcurves::fair::{FairCurve, FairCurveError, Fairness, Solver};
-use ldcurves::fairness::{
-    feasibility, q_stats, FairError, Reparam, SolveOptions, Spectral, SpectralError,
-    SpectralOptions,
+use ldcurves::fair::{
+    fairness_summary, FairCurveError, Fairness, Solver, SummaryError, SummaryOptions,
 };
 use ldcurves::metric::metric::check_dependence;
-use ldcurves::metric::{Boundary, Dependence, Euclidean, Metric, Space};
+use ldcurves::metric::{Boundary, Euclidean, Metric, Space};
 use nalgebra::SVector;
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
-use serde_json::{json, Value};
+use serde_json::Value;
 
 /// A built-in space from its spec.
 pub fn space_of(text: &str) -> PyResult<Space> {
@@ -61,15 +59,6 @@ pub fn fair_curve_error(e: FairCurveError) -> PyErr {
     }
 }
 
-/// The options of a report.
-#[derive(Debug, Clone, Copy)]
-struct Options {
-    grid: usize,
-    fairness: Fairness,
-    solver: Solver,
-    spectral_grid: Option<usize>,
-}
-
 /// `alpha` as a direction of dimension `D`, or the default.
 pub fn direction<const D: usize>(
     alpha: Option<&[f64]>,
@@ -86,155 +75,29 @@ pub fn direction<const D: usize>(
 }
 
 /// The report of `ldc fairness` for `metric` (checked: its declared
-/// dependence, every tensor on the check's points).
+/// dependence, every tensor on the check's points): the library's
+/// fairness summary, its errors as `ValueError`.
 fn report<M: Metric<D> + Clone + Sync, const D: usize>(
     metric: M,
     alpha: Option<&[f64]>,
     default: Option<SVector<f64, D>>,
-    o: Options,
+    o: SummaryOptions,
 ) -> PyResult<Value> {
     let a = direction::<D>(alpha, default)?;
     check_dependence(&metric).map_err(value_error)?;
-    let several = metric.dependence() == Dependence::Several;
-    match (o.fairness, o.solver) {
-        (Fairness::Time, _) => time_report(&metric, &a),
-        (Fairness::Length, Solver::Spectral) => spectral_report(&metric, &a, o),
-        (Fairness::Length, Solver::Auto) if several => spectral_report(&metric, &a, o),
-        (Fairness::Length, _) => one_coordinate_report(&metric, &a, o.grid),
-    }
-}
-
-/// Speed samples and time (cube arc length) of the time-fair report's
-/// profile (as `ldc fairness --fairness time`).
-const SPEED_SAMPLES: usize = 20_000;
-const SPEED_LENGTH: f64 = 200.0;
-
-/// The time-fair transport and the speed profile of its curve.
-fn time_report<M: Metric<D> + Clone + Sync, const D: usize>(
-    metric: &M,
-    a: &SVector<f64, D>,
-) -> PyResult<Value> {
-    let curve = FairCurve::builder(metric.clone())
-        .direction(*a)
-        .fairness(Fairness::Time)
-        .build()
-        .map_err(fair_curve_error)?;
-    let r = curve
-        .fairness_report(SPEED_LENGTH, SPEED_SAMPLES)
-        .map_err(fair_curve_error)?;
-    Ok(json!({
-        "space": metric.describe(),
-        "alpha": a.as_slice(),
-        "fairness": "time",
-        "solver": r.solver,
-        "axis": Value::Null,
-        "transport_axes": curve.transport().map(|t| t.axes()),
-        "cells": r.grid,
-        "residual": r.residual,
-        "efficiency": r.speed.efficiency,
-        "mean_speed": r.speed.mean,
-        "max_speed": r.speed.max,
-        "min_speed": r.speed.min,
-        "speed_samples": r.speed.samples,
-        "speed_length": SPEED_LENGTH,
-    }))
-}
-
-/// The spectral length-fair solve with its refinement checks.
-fn spectral_report<M: Metric<D> + Clone + Sync, const D: usize>(
-    metric: &M,
-    a: &SVector<f64, D>,
-    o: Options,
-) -> PyResult<Value> {
-    let n = o.spectral_grid.unwrap_or(match metric.dependence() {
-        Dependence::Several => 32,
-        _ => 64,
-    });
-    if !(4..=1024).contains(&n) {
-        return Err(PyValueError::new_err(format!(
-            "spectral_grid = {n}: 4 to 1024 points per axis"
-        )));
-    }
-    let opts = SpectralOptions {
-        grid: n,
-        ..SpectralOptions::default()
-    };
-    let s = match Spectral::solve(metric, a, &opts) {
-        Ok(s) => s,
-        Err(FairError::Spectral(
-            e @ (SpectralError::Rejected { .. }
-            | SpectralError::Continuation { .. }
-            | SpectralError::NotPeriodic { .. }),
-        )) => {
-            return Err(fair_curve_error(FairCurveError::NoLengthFair {
-                space: metric.describe(),
-                reason: e.to_string(),
-            }))
+    fairness_summary(&metric, &a, &o).map_err(|e| match e {
+        SummaryError::Grid(n) => {
+            PyValueError::new_err(format!("grid = {n}: 1 to 100000 intervals"))
         }
-        Err(e) => return Err(value_error(e)),
-    };
-    let acc = s.acceptance();
-    Ok(json!({
-        "space": metric.describe(),
-        "alpha": a.as_slice(),
-        "fairness": "length",
-        "solver": "spectral",
-        "axis": s.axis(),
-        "q": s.q_section4(),
-        "q_spectral": s.q(),
-        "residual": acc.residual,
-        "grid": s.solution().grid(),
-        "check_grid": acc.check_grid,
-        "q_coarse": acc.q_coarse,
-        "q_change": acc.q_change,
-        "tail": acc.tail,
-        "min_j": acc.min_j,
-        "grid_axes": s.solution().axes(),
-    }))
+        SummaryError::SpectralGrid(n) => {
+            PyValueError::new_err(format!("spectral_grid = {n}: 4 to 1024 points per axis"))
+        }
+        SummaryError::Curve(e) => fair_curve_error(e),
+        e => value_error(e),
+    })
 }
 
-/// The one-coordinate reparametrisation (docs/MATH.md section 4): Q of
-/// eq. 27, its statistics over the naive parametrisation, the solved `h`
-/// on `grid` intervals, the feasibility limit.
-fn one_coordinate_report<M: Metric<D> + Clone, const D: usize>(
-    metric: &M,
-    a: &SVector<f64, D>,
-    grid: usize,
-) -> PyResult<Value> {
-    // as `ldc fairness`: (n + 1)^D statistics points, within q_stats's limit
-    let fit = (5e7_f64.powf(1.0 / D as f64).floor() as usize).saturating_sub(1);
-    let cap = if D >= 3 { 64 } else { 1000 };
-    let n_stats = grid.min(cap).min(fit).max(1);
-    let stats = q_stats(metric, a, n_stats).map_err(value_error)?;
-    let feas = feasibility(metric, a).map_err(value_error)?;
-    let r = Reparam::solve(metric, a, &SolveOptions::default()).map_err(value_error)?;
-    let fine = r.residual_on(10 * grid.max(200));
-    let h: Vec<[f64; 2]> = (0..=grid)
-        .map(|i| {
-            let w = i as f64 / grid as f64;
-            [w, r.h(w)]
-        })
-        .collect();
-    Ok(json!({
-        "space": metric.describe(),
-        "fairness": "length",
-        "solver": "one-coordinate",
-        "alpha": a.as_slice(),
-        "axis": r.axis(),
-        "q": r.q(),
-        "q_min": r.q_min(),
-        "w_qmin": feas.w_qmin,
-        "max_feasible_ratio": feas.max_ratio,
-        "sheared": feas.shear,
-        "residual": fine.max(r.residual()),
-        "naive_q_ratio": stats.ratio,
-        "naive_q_min": stats.min,
-        "naive_q_max": stats.max,
-        "h": h,
-    }))
-}
-
-fn report_of(space: Space, alpha: Option<&[f64]>, o: Options) -> PyResult<Value> {
+fn report_of(space: Space, alpha: Option<&[f64]>, o: SummaryOptions) -> PyResult<Value> {
     macro_rules! cube {
         ($d:expr, $($n:literal)*) => {
             match $d {
@@ -268,7 +131,7 @@ fn user_report(
     py: Python<'_>,
     spec: &UserSpec,
     alpha: Option<Vec<f64>>,
-    o: Options,
+    o: SummaryOptions,
 ) -> PyResult<Value> {
     macro_rules! dims {
         ($($n:literal)*) => {
@@ -299,12 +162,7 @@ fn fairness(
     solver: &str,
     spectral_grid: Option<usize>,
 ) -> PyResult<String> {
-    if grid == 0 || grid > 100_000 {
-        return Err(PyValueError::new_err(format!(
-            "grid = {grid}: 1 to 100000 intervals"
-        )));
-    }
-    let o = Options {
+    let o = SummaryOptions {
         grid,
         fairness: fairness_of(fairness)?,
         solver: solver_of(solver)?,

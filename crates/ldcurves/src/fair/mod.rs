@@ -38,10 +38,12 @@ mod map;
 mod odometer;
 mod report;
 mod rolled;
+pub mod summary;
 
 pub use odometer::{Odometer, STEPS_PER_UNIT};
 pub use report::{FairnessReport, SpeedSummary};
 pub use rolled::{RolledCurve, RolledCurveBuilder};
+pub use summary::{fairness_summary, SummaryError, SummaryOptions};
 
 use ldc_cube::{CubeCurve, CubeError, Direction};
 use ldc_fair::{
