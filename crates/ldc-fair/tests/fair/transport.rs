@@ -6,8 +6,7 @@
 #![allow(clippy::float_cmp)] // exact values (faces, corners, identity axes) are the point of some checks
 #![allow(clippy::unwrap_used)] // test helpers outside #[test] functions
 
-mod support;
-
+use crate::support::{bisect, box_integral};
 use ldc_core::Par;
 use ldc_cube::{CubeCurve, Direction};
 use ldc_fair::transport::*;
@@ -18,7 +17,6 @@ use nalgebra::{SMatrix, SVector};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use std::f64::consts::PI;
-use support::{bisect, box_integral};
 
 fn rng() -> ChaCha8Rng {
     ChaCha8Rng::seed_from_u64(20240611)

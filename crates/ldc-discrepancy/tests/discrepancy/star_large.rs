@@ -1,5 +1,5 @@
 //! Large star-discrepancy cases: `#[ignore]`d (minutes in debug builds).
-//! Run with `cargo test --release -p ldc-discrepancy --test star_large -- --ignored --nocapture`.
+//! Run with `cargo test --release -p ldc-discrepancy --test discrepancy -- --ignored --nocapture star_large`.
 #![allow(missing_docs)]
 
 use ldc_core::Par;

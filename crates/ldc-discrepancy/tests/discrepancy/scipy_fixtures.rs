@@ -1,8 +1,8 @@
 //! Cross-check against scipy.stats.qmc.discrepancy values generated once by
-//! `tests/fixtures/gen_scipy.py` (committed beside the CSV).
+//! `tests/discrepancy/fixtures/gen_scipy.py` (committed beside the CSV).
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
-mod common;
+use crate::common;
 
 use ldc_core::Par;
 use ldc_discrepancy::{l2_discrepancy, L2Kind, PointSet};

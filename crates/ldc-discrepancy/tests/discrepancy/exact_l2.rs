@@ -7,7 +7,7 @@
 )]
 //! per-axis common denominators, combined in `BigRational`), on Halton sets.
 
-mod common;
+use crate::common;
 
 use ldc_core::Par;
 use ldc_discrepancy::{l2_discrepancy, l2_discrepancy_with, L2Kind, L2Method, PointSet};

@@ -1,0 +1,7 @@
+//! The integration tests of ldc-coverage, one test binary (one link of the
+//! tree) with one module per subject.
+
+mod baselines;
+mod closed_forms;
+mod monte_carlo;
+mod report;

@@ -1,0 +1,10 @@
+//! The integration tests of ldc-discrepancy, one test binary (one link of
+//! the tree) with one module per subject.
+
+mod common;
+mod curve;
+mod exact_l2;
+mod properties;
+mod scipy_fixtures;
+mod star_large;
+mod threads;
