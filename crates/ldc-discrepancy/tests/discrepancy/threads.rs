@@ -131,7 +131,9 @@ fn curve_star_is_thread_invariant() {
 #[test]
 fn curve_extreme_is_thread_invariant() {
     let c2 = golden::<2>(25.0);
-    let c3 = golden::<3>(8.0);
+    // length 4: still ~1e5 cells in the branch and bound's batches (length 8
+    // took 13 times longer and checks the same reductions)
+    let c3 = golden::<3>(4.0);
     let s2 = curve_extreme_exact_2d(&c2, &curve_opts(1e-4, Par::Seq)).unwrap();
     let s3 = curve_bounds(&c3, CurveMeasure::Extreme, &curve_opts(2e-2, Par::Seq)).unwrap();
     for par in pars() {
