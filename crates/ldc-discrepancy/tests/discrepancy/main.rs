@@ -1,6 +1,7 @@
 //! The integration tests of ldc-discrepancy, one test binary (one link of
 //! the tree) with one module per subject.
 
+mod borrowed;
 mod common;
 mod curve;
 mod exact_l2;
