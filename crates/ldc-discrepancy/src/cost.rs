@@ -6,9 +6,12 @@
 //! Each estimate is `operations(n, d, ...) * seconds per operation /
 //! threads`, with the operation count of the algorithm that would run and
 //! a rate measured by `cargo run --release --example calibrate -p
-//! ldc-discrepancy` (which prints the constants below). The rates are
-//! upper-side: a machine under load is slower, and the estimate is meant
-//! for refusing runs of minutes, not for timing runs of milliseconds.
+//! ldc-discrepancy` (which prints each measured time beside its
+//! estimate). The rates are upper-side: 1.5 times what that example
+//! measured on the development machine (2 cores, idle, release build, one
+//! thread, 2026-12-15); a machine under load is slower, and the estimate is
+//! meant for refusing runs of minutes, not for timing runs of
+//! milliseconds.
 
 use crate::ergodic::ErgodicParams;
 use crate::l2::{Algorithm, L2Kind, L2Method};
@@ -16,19 +19,29 @@ use ldc_core::Par;
 use std::time::Duration;
 
 /// Seconds per pair and coordinate of the `O(n^2 d)` double sum (one
-/// product factor of `q(x_i, x_j)` and its share of the compensated sum).
-pub const L2_PAIR_RATE: f64 = 2.0e-9;
-/// Seconds per `n log2 n` of the 2D sweeps (L2-star and the moment sweep
-/// of centered, wrap-around, mixture).
-pub const L2_SWEEP_RATE: f64 = 6.0e-8;
-/// Seconds per `n log2(n)^2` of the 3D L2-star divide and conquer.
-pub const L2_CDQ_RATE: f64 = 2.0e-8;
-/// Seconds per coefficient, point and coordinate of the ergodic metric of
-/// a point set.
-pub const ERGODIC_POINT_RATE: f64 = 1.5e-9;
+/// product factor of `q(x_i, x_j)` and its share of the compensated sum;
+/// measured 2.1e-10 for centered, 1.0e-10 for L2-star at n = 4000, d = 6).
+pub const L2_PAIR_RATE: f64 = 3.0e-10;
+/// Seconds per `n log2 n` of the 2D L2-star sweep (measured 1.7e-8 at
+/// n = 400000).
+pub const L2_STAR_SWEEP_RATE: f64 = 2.5e-8;
+/// Seconds per `n log2 n` of the 2D moment sweep of centered, wrap-around
+/// and mixture (measured 7.0e-8 for mixture at n = 400000).
+pub const L2_SWEEP_RATE: f64 = 1.0e-7;
+/// Seconds per `n log2(n)^2` of the 3D L2-star divide and conquer
+/// (measured 8.8e-9 at n = 200000).
+pub const L2_CDQ_RATE: f64 = 1.3e-8;
+/// Seconds per coefficient and point of the ergodic metric of a point set
+/// (the product of the point's cosine tables; measured 4.6e-9 at d = 4).
+pub const ERGODIC_POINT_RATE: f64 = 7.0e-9;
+/// Seconds per point, coordinate and mode of the ergodic metric's cosine
+/// tables (measured 1.4e-8 from the d = 2 case, where they are a third of
+/// the time).
+pub const ERGODIC_TABLE_RATE: f64 = 2.0e-8;
 /// Seconds per coefficient, segment and sign pattern of the ergodic metric
-/// of a polyline (a cosine and a sine each).
-pub const ERGODIC_SEGMENT_RATE: f64 = 2.0e-8;
+/// of a polyline (a cosine and a sine each; measured 2.7e-8 at d = 2,
+/// 3.7e-8 at d = 4).
+pub const ERGODIC_SEGMENT_RATE: f64 = 5.5e-8;
 
 fn seconds(s: f64, par: Par) -> Duration {
     let s = s / par.threads().max(1) as f64;
@@ -49,7 +62,8 @@ pub fn l2_cost_estimate(n: usize, d: usize, kind: L2Kind, par: Par) -> Duration 
     let nf = n as f64;
     let lg = nf.max(2.0).log2();
     let s = match Algorithm::of(kind, d, L2Method::Auto) {
-        Algorithm::StarSweep2d | Algorithm::PolySweep2d => L2_SWEEP_RATE * nf * lg,
+        Algorithm::StarSweep2d => L2_STAR_SWEEP_RATE * nf * lg,
+        Algorithm::PolySweep2d => L2_SWEEP_RATE * nf * lg,
         Algorithm::StarCdq3d => L2_CDQ_RATE * nf * lg * lg,
         Algorithm::DoubleSum => L2_PAIR_RATE * 0.5 * nf * nf * d as f64,
     };
@@ -67,7 +81,8 @@ pub enum ErgodicInput {
 
 /// Estimated wall-clock time of the ergodic metric of `n` points or
 /// segments in `d` dimensions: `modes^d` coefficients, each a sum over
-/// the input (for a polyline, over `2^(d-1)` sign patterns per segment).
+/// the input (for a polyline, over `2^(d-1)` sign patterns per segment),
+/// and for points the cosine tables, `modes` per coordinate and point.
 ///
 /// ```
 /// use ldc_core::Par;
@@ -86,7 +101,9 @@ pub fn ergodic_cost_estimate(
     let coeffs = (params.modes as f64).powi(d.min(i32::MAX as usize) as i32);
     let nf = n as f64;
     let s = match input {
-        ErgodicInput::Points => ERGODIC_POINT_RATE * coeffs * nf * d as f64,
+        ErgodicInput::Points => {
+            nf * (ERGODIC_POINT_RATE * coeffs + ERGODIC_TABLE_RATE * (d * params.modes) as f64)
+        }
         ErgodicInput::Polyline => {
             let patterns = 2f64.powi(d.saturating_sub(1).min(1023) as i32);
             ERGODIC_SEGMENT_RATE * coeffs * nf * patterns
@@ -111,7 +128,7 @@ mod tests {
         // the sweeps are far cheaper than the double sum at the same n
         let sweep = l2_cost_estimate(100_000, 2, L2Kind::Mixture, Par::Seq);
         let dsum = l2_cost_estimate(100_000, 4, L2Kind::Mixture, Par::Seq);
-        assert!(sweep * 100 < dsum);
+        assert!(sweep * 20 < dsum);
         // huge inputs saturate instead of overflowing
         let p = ErgodicParams { modes: 1000 };
         let e = ergodic_cost_estimate(usize::MAX, 400, p, ErgodicInput::Polyline, Par::Seq);

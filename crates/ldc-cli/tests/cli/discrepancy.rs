@@ -253,10 +253,11 @@ fn expired_budget_has_one_shape_for_points_and_polylines() {
 #[test]
 fn unbounded_measures_are_refused_up_front_when_over_budget() {
     // the L2 family and ergodic have no bounds to return: an estimate over
-    // the budget is refused before any work, exit 1, one line, no stdout
+    // the budget (0.1 ms: every estimate of 1200 points in 3D is above it)
+    // is refused before any work, exit 1, one line, no stdout
     let f = random_rows_3d("refuse3d.csv");
     for measure in ["centered", "l2-star", "wrap-around", "mixture", "ergodic"] {
-        let (c, o, e) = disc(&["--input", &f, "--measure", measure, "--budget", "0.001"]);
+        let (c, o, e) = disc(&["--input", &f, "--measure", measure, "--budget", "0.0001"]);
         assert_eq!(c, 1, "{measure}: {e}");
         assert!(o.is_empty(), "{measure}: {o}");
         assert_eq!(e.trim_end().lines().count(), 1, "{e}");
@@ -276,7 +277,7 @@ fn unbounded_measures_are_refused_up_front_when_over_budget() {
         "--measure",
         "ergodic",
         "--budget",
-        "0.001",
+        "0.0001",
     ]);
     assert!(c == 1 && o.is_empty() && e.contains("estimated"), "{c} {e}");
 }
