@@ -327,7 +327,7 @@ impl Ctx<'_> {
     /// Closed and open sides then run separate one-sided programmes; the
     /// bound is exact when there is no multi point.
     #[allow(clippy::needless_range_loop)] // rows and corners indexed by axis
-    fn refine(&self, c: &Cell, s: &mut Scratch) -> Refined {
+    fn refine(&self, c: &Cell, meter: &Meter, s: &mut Scratch) -> Refined {
         let d = self.p.d;
         let nf = self.nf;
         for v in [&mut s.above, &mut s.assigned] {
@@ -383,7 +383,19 @@ impl Ctx<'_> {
             v.sort_unstable_by(f64::total_cmp);
         }
         let mut best = (f64::NEG_INFINITY, (BoxKind::Closed, 0));
-        let maxc = programme_sides::<true, false>(&s.assigned, &c.a, &c.b, &mut s.rows);
+        // out of time inside a big cell: no refinement (the cell's own bound
+        // stands; the caller stops before the next cell)
+        let stop = || meter.interrupted().is_some();
+        let unrefined = Refined {
+            upper: f64::INFINITY,
+            exact: false,
+            best: best.1,
+        };
+        let Some(maxc) =
+            programme_sides::<true, false>(&s.assigned, &c.a, &c.b, &mut s.rows, &stop)
+        else {
+            return unrefined;
+        };
         for j in 0..=maxc {
             let closed = (c.base + inside + j) as f64 / nf - s.rows.small[j];
             if closed > best.0 {
@@ -392,7 +404,11 @@ impl Ctx<'_> {
         }
         // no open corner in a cell with some a_k = 1 (see the module docs)
         if c.a.iter().all(|&x| x < 1.0) {
-            let maxp = programme_sides::<false, true>(&s.above, &c.a, &c.b, &mut s.rows);
+            let Some(maxp) =
+                programme_sides::<false, true>(&s.above, &c.a, &c.b, &mut s.rows, &stop)
+            else {
+                return unrefined;
+            };
             for j in 0..=maxp {
                 // count c.base + j - extra, an underestimate
                 let open = (s.rows.big[j] - (c.base + inside + j) as f64 / nf) + extra as f64 / nf;
@@ -440,9 +456,18 @@ impl Ctx<'_> {
     /// Expand cells depth first from `root` until their estimated cost
     /// reaches `budget` (a count of operations, so tasks of a batch are of
     /// similar size whatever their cells), pruning against
-    /// `low` (raised by every box met). Returns the largest upper bound of
-    /// the cells settled and the cells left over.
-    fn task(&self, root: Cell, mut low: Low, budget: u64, s: &mut Scratch) -> TaskOut {
+    /// `low` (raised by every box met), or until `meter`'s time runs out or
+    /// the caller cancels (checked before every cell: a batch must not run
+    /// far past the deadline). Returns the largest upper bound of the cells
+    /// settled and the cells left over.
+    fn task(
+        &self,
+        root: Cell,
+        mut low: Low,
+        budget: u64,
+        meter: &Meter,
+        s: &mut Scratch,
+    ) -> TaskOut {
         let mut stack = vec![root];
         let mut settled = f64::NEG_INFINITY;
         let mut expanded = 0u64;
@@ -452,7 +477,7 @@ impl Ctx<'_> {
                 settled = settled.max(c.upper);
                 continue;
             }
-            if work >= budget {
+            if work >= budget || (expanded > 0 && meter.interrupted().is_some()) {
                 stack.push(c);
                 break;
             }
@@ -460,7 +485,7 @@ impl Ctx<'_> {
             // the cell programme costs about K^2 / d for K boundary points
             let k = c.pts.len() as u64;
             work += 1 + k + k * k / self.p.d as u64;
-            let r = self.refine(&c, s);
+            let r = self.refine(&c, meter, s);
             let mut c = c;
             c.upper = c.upper.min(r.upper);
             if r.exact {
@@ -600,7 +625,7 @@ pub(crate) fn run(p: &Pts, opts: &StarOptions, meter: &Meter) -> Result<Bounds, 
             let low0 = low.clone();
             let go = |c: Cell| {
                 let mut s = Scratch::default();
-                ctx.task(c, low0.clone(), budget, &mut s)
+                ctx.task(c, low0.clone(), budget, meter, &mut s)
             };
             let outs: Vec<TaskOut> = if parallel && batch.len() > 1 {
                 batch.into_par_iter().map(go).collect()
@@ -649,6 +674,38 @@ pub(crate) fn run(p: &Pts, opts: &StarOptions, meter: &Meter) -> Result<Bounds, 
 mod tests {
     use super::*;
     use crate::star::rng::Rng;
+
+    /// A cell programme stops when asked (the time budget inside one big
+    /// cell), and otherwise gives the rows of the unstoppable programme.
+    #[test]
+    fn the_programme_stops_when_asked() {
+        let mut r = Rng::new(5, 0);
+        let d = 3;
+        let coords: Vec<Vec<f64>> = (0..d)
+            .map(|_| {
+                let mut v: Vec<f64> = (0..700).map(|_| r.uniform()).collect();
+                v.sort_unstable_by(f64::total_cmp);
+                v
+            })
+            .collect();
+        let (lo, hi) = (vec![0.0; d], vec![1.0; d]);
+        let mut rows = Rows::default();
+        let total = super::super::exact::programme(&coords, &lo, &hi, &mut rows);
+        let (small, big) = (rows.small.clone(), rows.big.clone());
+        let asked = std::cell::Cell::new(0);
+        let stop = || {
+            asked.set(asked.get() + 1);
+            asked.get() >= 3
+        };
+        assert_eq!(
+            programme_sides::<true, true>(&coords, &lo, &hi, &mut rows, &stop),
+            None
+        );
+        assert_eq!(asked.get(), 3);
+        let again = programme_sides::<true, true>(&coords, &lo, &hi, &mut rows, &|| false);
+        assert_eq!(again, Some(total));
+        assert_eq!((rows.small, rows.big), (small, big));
+    }
 
     /// Brute force over the corners of a cell: closed `a <= r < b` with
     /// `r_k` in `{a_k}` and the coordinates in `(a_k, b_k)`, open
@@ -769,6 +826,7 @@ mod tests {
                 })
                 .collect();
             let mut s = Scratch::default();
+            let unlimited = ldc_core::Budget::unlimited().start();
             for _ in 0..30 {
                 let (mut a, mut b) = (vec![0.0; d], vec![0.0; d]);
                 for k in 0..d {
@@ -781,7 +839,7 @@ mod tests {
                 let c = make_cell(&ctx, a, b);
                 let bf = brute_cell(&p, &c.a, &c.b);
                 assert!(c.upper >= bf, "volume bound {} < {bf}", c.upper);
-                let r = ctx.refine(&c, &mut s);
+                let r = ctx.refine(&c, &unlimited, &mut s);
                 assert!(
                     r.upper >= bf,
                     "programme bound {} < {bf} ({:?}, {:?})",

@@ -168,17 +168,26 @@ pub(crate) fn programme(
     upper: &[f64],
     rows: &mut Rows,
 ) -> usize {
-    programme_sides::<true, true>(coords, lower, upper, rows)
+    // never stopped: always `Some`
+    programme_sides::<true, true>(coords, lower, upper, rows, &|| false).unwrap_or(0)
 }
+
+/// Points of one axis between two calls of a programme's `stop` (each
+/// point costs a row of up to `total` products).
+const STOP_EVERY: usize = 256;
 
 /// [`programme`] for the closed side (`rows.small`, when `SMALL`) and the
 /// open side (`rows.big`, when `BIG`) only; the other row is left unset.
+/// `stop` is asked every [`STOP_EVERY`] points (a cell of `K` points costs
+/// about `K^2 / d` products: seconds for `K = 10^5`); `None` when it said
+/// stop, the rows then unusable.
 pub(crate) fn programme_sides<const SMALL: bool, const BIG: bool>(
     coords: &[Vec<f64>],
     lower: &[f64],
     upper: &[f64],
     rows: &mut Rows,
-) -> usize {
+    stop: &dyn Fn() -> bool,
+) -> Option<usize> {
     let d = coords.len();
     let total: usize = coords.iter().map(Vec::len).sum();
     let Rows {
@@ -222,6 +231,9 @@ pub(crate) fn programme_sides<const SMALL: bool, const BIG: bool>(
             }
             let smallp = &small[..=maxp];
             for (j, &c) in ci.iter().enumerate() {
+                if j % STOP_EVERY == STOP_EVERY - 1 && stop() {
+                    return None;
+                }
                 for (o, &v) in small2[j + 1..=j + 1 + maxp].iter_mut().zip(smallp) {
                     *o = o.min(v * c);
                 }
@@ -232,6 +244,9 @@ pub(crate) fn programme_sides<const SMALL: bool, const BIG: bool>(
             big2[..=maxp + ci.len()].fill(f64::NEG_INFINITY);
             let bigp = &big[..=maxp];
             for (j, &c) in ci.iter().enumerate() {
+                if j % STOP_EVERY == STOP_EVERY - 1 && stop() {
+                    return None;
+                }
                 for (o, &b) in big2[j..=j + maxp].iter_mut().zip(bigp) {
                     *o = o.max(b * c);
                 }
@@ -247,7 +262,7 @@ pub(crate) fn programme_sides<const SMALL: bool, const BIG: bool>(
         }
         maxp += ci.len();
     }
-    maxp
+    Some(maxp)
 }
 
 struct Dem<'a> {
