@@ -326,26 +326,45 @@ class Metric:
         return f"Metric(dim={self.dim}, topology={self.topology}, name={self.name!r}, depends={self.depends!r})"
 
 
-Space = Union[str, Metric]
+Space = Union[str, Metric, Callable[[np.ndarray], ArrayLike]]
 
 
-def _space(space: Space) -> Space:
-    if isinstance(space, Metric):
+def _space(space: Space, topology=None) -> Space:
+    """A spec string, a Metric, or a bare tensor callable with ``topology``
+    (one "wrap" or "reflect" per axis), made a Metric here."""
+    if isinstance(space, (Metric, str)):
+        if topology is not None:
+            raise ValueError(
+                "topology= is for a space given as a tensor callable; "
+                f"{type(space).__name__} {space!r} has its own topology"
+            )
         return space
-    if isinstance(space, str):
-        return space
-    raise ValueError(f"space must be a spec string (see spaces()) or an ldcurves.Metric, got {type(space).__name__}")
+    if callable(space):
+        if topology is None or isinstance(topology, str):
+            raise ValueError(
+                "a space given as a callable (the metric tensor at a point) needs "
+                "topology=: one 'wrap' or 'reflect' per axis, e.g. ('wrap', 'reflect'); "
+                "or pass an ldcurves.Metric"
+            )
+        topology = tuple(topology)
+        return Metric(space, len(topology), topology)
+    raise ValueError(
+        "space must be a spec string (see spaces()), an ldcurves.Metric, or a tensor "
+        f"callable with topology=, got {type(space).__name__}"
+    )
 
 
-FAIRNESS_OPTIONS = ("grid", "fairness", "solver", "spectral_grid")
+FAIRNESS_OPTIONS = ("grid", "fairness", "solver", "spectral_grid", "topology")
 
 
 def fairness(space: Space, alpha: Optional[ArrayLike] = None, **options) -> dict:
     """The fairness report of a space, as ``ldc fairness --format json``
     (the same keys and values).
 
-    ``space`` is a spec of :func:`spaces`, e.g. ``"torus:a=2,b=1"``, or a
-    :class:`Metric`; ``alpha`` the direction (default: the space's, the
+    ``space`` is a spec of :func:`spaces`, e.g. ``"torus:a=2,b=1"``, a
+    :class:`Metric`, or a bare tensor callable ``g(p)`` with the option
+    ``topology`` (one ``"wrap"`` or ``"reflect"`` per axis; it is made a
+    :class:`Metric`); ``alpha`` the direction (default: the space's, the
     golden direction for a :class:`Metric`). Options:
 
     * ``fairness``: ``"length"`` (default) or ``"time"``;
@@ -377,7 +396,7 @@ def fairness(space: Space, alpha: Optional[ArrayLike] = None, **options) -> dict
     a = None if alpha is None else [float(v) for v in _vector(alpha, "alpha")]
     sg = options.get("spectral_grid")
     raw = _ldcurves.fairness(
-        _space(space),
+        _space(space, options.get("topology")),
         a,
         int(options.get("grid", 100)),
         str(options.get("fairness", "length")),
@@ -399,9 +418,11 @@ def fair_curve(
     alpha: Optional[ArrayLike] = None,
     embedded: bool = False,
     solver: str = "auto",
+    topology: Optional[Sequence[str]] = None,
 ) -> Union[Tuple[np.ndarray, np.ndarray], Tuple[np.ndarray, np.ndarray, np.ndarray]]:
-    """The low-discrepancy curve of ``space`` (a spec of :func:`spaces` or a
-    :class:`Metric`).
+    """The low-discrepancy curve of ``space`` (a spec of :func:`spaces`, a
+    :class:`Metric`, or a bare tensor callable with ``topology``, one
+    ``"wrap"`` or ``"reflect"`` per axis).
 
     ``fairness="length"`` (default) reparametrises it so that its
     Riemannian length in any region is proportional to the region's volume
@@ -420,7 +441,7 @@ def fair_curve(
     """
     if fairness not in FAIRNESS:
         raise ValueError(f"fairness = {fairness!r}: one of {', '.join(map(repr, FAIRNESS))}")
-    space = _space(space)
+    space = _space(space, topology)
     if embedded and isinstance(space, Metric):
         raise ValueError(f"embedded=True: {space.name} is a Metric, which has no embedding; use embedded=False")
     a = None if alpha is None else [float(v) for v in _vector(alpha, "alpha")]

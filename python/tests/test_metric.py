@@ -313,3 +313,20 @@ def test_star_annulus_time_fair_by_its_closed_form():
     assert abs(np.mean(x[:, 0] > 0.5) - want) < 6e-3
     with pytest.raises(ValueError, match="fairness=.time"):
         ldcurves.fair_curve(spec, length=1.0, step=1.0)
+
+
+def test_a_bare_callable_with_topology_is_a_metric():
+    """fairness(g, topology=...) and fair_curve(g, ..., topology=...) make the
+    callable a Metric: the same report and curve as the torus built in."""
+    g = lambda p: np.diag([(TAU * (2.0 + np.cos(TAU * p[1]))) ** 2, TAU ** 2])
+    built = ldcurves.fairness("torus:a=2,b=1", alpha=GOLDEN)
+    bare = ldcurves.fairness(g, alpha=GOLDEN, topology=("wrap", "wrap"))
+    assert bare["solver"] == built["solver"] == "one-coordinate"
+    assert abs(bare["q"] - built["q"]) < 1e-12 * built["q"]
+    s, p = ldcurves.fair_curve(g, length=3.0, step=0.5, alpha=GOLDEN, topology=["wrap", "wrap"])
+    s0, p0 = ldcurves.fair_curve("torus:a=2,b=1", length=3.0, step=0.5, alpha=GOLDEN)
+    assert np.allclose(p, p0, atol=1e-10) and np.array_equal(s, s0)
+    with pytest.raises(ValueError, match="needs topology="):
+        ldcurves.fairness(g)
+    with pytest.raises(ValueError, match="topology= is for a space given as a tensor callable"):
+        ldcurves.fairness("torus", topology=("wrap", "wrap"))
