@@ -3,28 +3,11 @@
 //! the middle of a pass has a closed form, and a Monte-Carlo first-hit
 //! computation with exact point-segment distances.
 
-use crate::{json, parse_csv, run, temp};
+use crate::{json, ok, parse_csv, refused, temp};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use serde_json::Value;
 use std::f64::consts::PI;
-
-/// `ldc ARGS` that must succeed; returns stdout.
-fn ok(args: &[&str]) -> String {
-    let (code, out, err) = run(args);
-    assert_eq!(code, 0, "ldc {args:?}: {err}");
-    out
-}
-
-/// `ldc ARGS` refused as a usage error: exit 2, nothing on stdout, one
-/// line on stderr; returns that line.
-fn refused(args: &[&str]) -> String {
-    let (code, out, err) = run(args);
-    assert_eq!(code, 2, "ldc {args:?}: {out}{err}");
-    assert!(out.is_empty(), "ldc {args:?} wrote {out}");
-    assert_eq!(err.lines().count(), 1, "{err}");
-    err
-}
 
 /// Rows `(s, x, y)` as a file in the curve contract `s,p1,p2,x1,x2`.
 fn curve_file(name: &str, rows: &[(f64, [f64; 2])]) -> String {

@@ -4,18 +4,8 @@
 //! solver against the one-coordinate solver and against the small-terrain
 //! perturbation expansion, and target densities (`--density`).
 
-use crate::{json, run, temp};
+use crate::{json, parse_csv, run, temp};
 use std::f64::consts::TAU;
-
-/// Rows of a CSV output: the header and the numbers.
-fn table(out: &str) -> (Vec<String>, Vec<Vec<f64>>) {
-    let mut lines = out.lines();
-    let header = lines.next().unwrap().split(',').map(String::from).collect();
-    let rows = lines
-        .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
-        .collect();
-    (header, rows)
-}
 
 /// `sqrt(det g)` of the planar 3R arm, written here from scratch: point
 /// masses `m_i` at the link ends, `x_i = sum_{j<=i} l_j e(q_1 + .. + q_j)`,
@@ -88,7 +78,7 @@ fn arm3_time_fair_shares_are_volume_shares() {
     ];
     let (code, out, err) = run(&args);
     assert_eq!(code, 0, "{err}");
-    let (header, rows) = table(&out);
+    let (header, rows) = parse_csv(&out);
     assert_eq!(header, ["t", "s", "p1", "p2", "p3", "x1", "x2"]);
     assert_eq!(rows.len(), 40_001);
     for (k, r) in rows.iter().enumerate().step_by(997) {
@@ -104,7 +94,7 @@ fn arm3_time_fair_shares_are_volume_shares() {
     naive.push("--naive");
     let (code, out, err) = run(&naive);
     assert_eq!(code, 0, "{err}");
-    let naive = time_share(&table(&out).1, lo, hi);
+    let naive = time_share(&parse_csv(&out).1, lo, hi);
     assert!(
         (naive - want).abs() > 0.015,
         "naive {naive} vs volume {want}"
@@ -251,7 +241,7 @@ fn density_cells_get_their_mass() {
         "0.05",
     ]);
     assert_eq!(code, 0, "{err}");
-    let (header, rows) = table(&out);
+    let (header, rows) = parse_csv(&out);
     assert_eq!(header, ["t", "s", "p1", "p2", "x1", "x2"]);
     let total: f64 = cells.iter().map(|c| c.2).sum();
     for (i, j, v) in cells {
@@ -339,7 +329,7 @@ fn star_annulus_time_fair_by_the_closed_form() {
     ];
     let (code, out, err) = run(&args);
     assert_eq!(code, 0, "{err}");
-    let (header, rows) = table(&out);
+    let (header, rows) = parse_csv(&out);
     assert_eq!(header, ["t", "s", "p1", "p2", "x1", "x2"]);
     assert_eq!(rows.len(), 60_001);
     for r in &rows {
@@ -365,7 +355,7 @@ fn star_annulus_time_fair_by_the_closed_form() {
     naive.push("--naive");
     let (code, out, err) = run(&naive);
     assert_eq!(code, 0, "{err}");
-    let rows = table(&out).1;
+    let rows = parse_csv(&out).1;
     let naive = rows.iter().filter(|r| r[4] > 0.5).count() as f64 / rows.len() as f64;
     assert!((naive - want).abs() > 0.02, "naive {naive} vs area {want}");
     let mut meta = args[..args.len() - 2].to_vec();

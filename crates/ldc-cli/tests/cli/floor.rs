@@ -5,7 +5,7 @@
 //! occupancy grid (`ldc_tests::floor`), closed forms, and the unit-square
 //! discrepancy of ldc-discrepancy.
 
-use crate::{json, parse_csv, run, temp};
+use crate::{json, ok, parse_csv, refused, temp};
 use ldc_tests::floor::{clipped_cell_lengths, in_free, points_outside, uncovered};
 use ldcurves::core::geom::segment_box_length;
 use ldcurves::floor::{Billiard, BilliardOptions, FloorMap, TextOptions};
@@ -36,23 +36,6 @@ fn text_map(text: &str, cell: f64) -> FloorMap {
         ..TextOptions::default()
     };
     FloorMap::from_text(text, &o).unwrap()
-}
-
-/// `ldc ARGS` that must succeed; returns stdout.
-fn ok(args: &[&str]) -> String {
-    let (code, out, err) = run(args);
-    assert_eq!(code, 0, "ldc {args:?}: {err}");
-    out
-}
-
-/// `ldc ARGS` that must be refused as a usage error: exit 2, nothing on
-/// stdout, one line on stderr; returns that line.
-fn refused(args: &[&str]) -> String {
-    let (code, out, err) = run(args);
-    assert_eq!(code, 2, "ldc {args:?}: {out}{err}");
-    assert!(out.is_empty(), "ldc {args:?} wrote {out}");
-    assert_eq!(err.lines().count(), 1, "{err}");
-    err
 }
 
 /// The `x1, x2` columns of curve CSV rows.

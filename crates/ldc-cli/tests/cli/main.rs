@@ -46,6 +46,23 @@ pub fn temp(name: &str, text: impl AsRef<[u8]>) -> String {
     f.display().to_string()
 }
 
+/// `ldc ARGS` that must succeed; returns stdout.
+pub fn ok(args: &[&str]) -> String {
+    let (code, out, err) = run(args);
+    assert_eq!(code, 0, "ldc {args:?}: {err}");
+    out
+}
+
+/// `ldc ARGS` refused as a usage error: exit 2, nothing on stdout, one
+/// line on stderr; returns that line.
+pub fn refused(args: &[&str]) -> String {
+    let (code, out, err) = run(args);
+    assert_eq!(code, 2, "ldc {args:?}: {out}{err}");
+    assert!(out.is_empty(), "ldc {args:?} wrote {out}");
+    assert_eq!(err.lines().count(), 1, "{err}");
+    err
+}
+
 /// Parse one JSON document.
 pub fn json(text: &str) -> Value {
     serde_json::from_str(text).unwrap_or_else(|e| panic!("not JSON ({e}): {text}"))
