@@ -87,19 +87,7 @@ impl Model<'_> {
                 let zx: Vec<f64> = z.iter().map(|e| e.x).collect();
                 attained = attained.max(self.f_at(cell, &z, &zx).abs());
             }
-            // solve exactly only cells that can still beat the best value
-            // (`lower` is the snapshot at the start of the batch)
-            let tiny = cell.iv.iter().all(|v| v.width() < 1e-12);
-            if exact
-                && oblique
-                && (cell.kinked.len() <= EXACT_TERMS || tiny)
-                && cell.upper > lower + EXACT_TOL
-            {
-                let v = self.solve_cell(cell).max(attained);
-                cell.upper = v;
-                return (v, true);
-            }
-            (attained, false)
+            self.finish(cell, exact && oblique, lower, attained)
         } else {
             // interval arithmetic for many parameters
             let c0 = cell.c0.value().to_f64() + tc0;
@@ -301,12 +289,16 @@ impl Model<'_> {
         }
         // the parent's bound holds on the child too
         cell.upper = umax.max(-lmin).min(cell.upper).max(attained);
+        self.finish(cell, exact && oblique, lower, attained)
+    }
+
+    /// The end of both evaluations: in the exact mode (`solve`, every
+    /// kinked term oblique) a cell with few kinked terms (or a tiny one)
+    /// that can still beat the best value (`lower`, the snapshot at the
+    /// start of the batch) is solved exactly; otherwise the attained value.
+    fn finish(&self, cell: &mut Cell, solve: bool, lower: f64, attained: f64) -> (f64, bool) {
         let tiny = cell.iv.iter().all(|v| v.width() < 1e-12);
-        if exact
-            && oblique
-            && (cell.kinked.len() <= EXACT_TERMS || tiny)
-            && cell.upper > lower + EXACT_TOL
-        {
+        if solve && (cell.kinked.len() <= EXACT_TERMS || tiny) && cell.upper > lower + EXACT_TOL {
             let v = self.solve_cell(cell).max(attained);
             cell.upper = v;
             return (v, true);
