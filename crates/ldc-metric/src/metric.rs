@@ -87,6 +87,11 @@ pub trait ClosedTransport<const D: usize>: std::fmt::Debug + Send + Sync {
     fn inverse(&self, u: &SVector<f64, D>) -> SVector<f64, D>;
     /// `du/dy` at `y`.
     fn jacobian(&self, y: &SVector<f64, D>) -> SMatrix<f64, D, D>;
+    /// `T(y)` and `du/dy` together (a curve's speed needs both at every
+    /// step; an implementation can share their work).
+    fn map_and_jacobian(&self, y: &SVector<f64, D>) -> (SVector<f64, D>, SMatrix<f64, D, D>) {
+        (self.map(y), self.jacobian(y))
+    }
 }
 
 /// Relative tolerance of [`check_dependence`]: a tensor is taken to vary

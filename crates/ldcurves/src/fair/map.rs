@@ -76,6 +76,10 @@ impl<M: Metric<D> + Clone, const D: usize> CubeMap<M, D> {
                 w[k] += grad.dot(v);
                 space.speed(&u, &w)
             }
+            CubeMap::Closed(t) => {
+                let (u, j) = t.map_and_jacobian(y);
+                space.speed(&u, &(j * v))
+            }
             _ => space.speed(&self.to_original(y), &(self.jacobian(y) * v)),
         }
     }

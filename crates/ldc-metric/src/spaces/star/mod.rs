@@ -161,7 +161,11 @@ impl StarAnnulus {
     /// `p1 = (rho - R1) / (R2 - R1)` at `Theta(y2)`, computed without
     /// cancellation as `p1 = y1 (R1 + R2) / (rho + R1)`.
     pub fn fair_map(&self, y: &SVector<f64, 2>) -> SVector<f64, 2> {
-        let th = self.theta(y[1]);
+        self.fair_map_at(y, self.theta(y[1]))
+    }
+
+    /// [`StarAnnulus::fair_map`] with `Theta(y2)` given.
+    fn fair_map_at(&self, y: &SVector<f64, 2>, th: f64) -> SVector<f64, 2> {
         let (r1, r2) = (self.inner.eval(th), self.outer.eval(th));
         let y1 = y[0].clamp(0.0, 1.0);
         let rho = (r1 * r1 + y1 * self.d.eval(th)).sqrt();
@@ -184,7 +188,11 @@ impl StarAnnulus {
     /// `dp/dy` of [`StarAnnulus::fair_map`]; its determinant is
     /// `A / (2 pi rho (R2 - R1)) = A / mu(T(y))`.
     pub fn fair_jacobian(&self, y: &SVector<f64, 2>) -> SMatrix<f64, 2, 2> {
-        let th = self.theta(y[1]);
+        self.fair_jacobian_at(y, self.theta(y[1]))
+    }
+
+    /// [`StarAnnulus::fair_jacobian`] with `Theta(y2)` given.
+    fn fair_jacobian_at(&self, y: &SVector<f64, 2>, th: f64) -> SMatrix<f64, 2, 2> {
         let y1 = y[0].clamp(0.0, 1.0);
         let (r1, r2) = (self.inner.eval(th), self.outer.eval(th));
         let (d1, d2) = (self.inner.deriv(th), self.outer.deriv(th));
@@ -294,6 +302,12 @@ impl ClosedTransport<2> for StarAnnulus {
 
     fn jacobian(&self, y: &SVector<f64, 2>) -> SMatrix<f64, 2, 2> {
         self.fair_jacobian(y)
+    }
+
+    /// One inversion `Theta(y2)` for both.
+    fn map_and_jacobian(&self, y: &SVector<f64, 2>) -> (SVector<f64, 2>, SMatrix<f64, 2, 2>) {
+        let th = self.theta(y[1]);
+        (self.fair_map_at(y, th), self.fair_jacobian_at(y, th))
     }
 }
 
