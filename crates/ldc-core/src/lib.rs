@@ -12,6 +12,10 @@
 //!   combination of discrepancy sums.
 //! * [`Budget`]: limits (time, work, cancellation) for every long
 //!   computation, and the [`Meter`] that checks them.
+//! * [`search`]: the one best-first branch and bound of the workspace (a
+//!   problem gives bounds and expansions; the driver owns order, batches,
+//!   pruning, budget and thread-count independence) and the extended line
+//!   its boxes live on.
 //! * [`sum`]: compensated (Neumaier) and double-double accumulators with a
 //!   deterministic reduction order.
 //!
@@ -35,4 +39,5 @@ pub use boundary::{Boundary, BoundaryParseError, BOUNDARY_NAMES};
 pub use budget::{Budget, BudgetError, Meter, Stop};
 pub use dd::{floor_fast, floor_small, round_down_half, split, split_bits, two_prod, two_sum, Dd};
 pub mod geom;
+pub mod search;
 pub use par::{Par, ParError};

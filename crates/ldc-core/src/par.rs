@@ -72,6 +72,19 @@ impl Par {
     pub fn is_parallel(self) -> bool {
         self.threads() > 1
     }
+
+    /// `f` over `v` in order, in parallel when [`Par::is_parallel`] (and
+    /// there is more than one item): the one place that decides. The
+    /// results are in the order of `v` either way, so any ordered
+    /// reduction of them is thread-count independent.
+    pub fn map<T: Send, R: Send>(self, v: Vec<T>, f: impl Fn(T) -> R + Sync + Send) -> Vec<R> {
+        if self.is_parallel() && v.len() > 1 {
+            use rayon::prelude::*;
+            v.into_par_iter().map(f).collect()
+        } else {
+            v.into_iter().map(f).collect()
+        }
+    }
 }
 
 #[cfg(test)]

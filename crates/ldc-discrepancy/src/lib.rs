@@ -46,7 +46,6 @@ pub mod ergodic;
 mod error;
 pub mod l2;
 pub mod l2_update;
-mod order;
 mod points;
 mod polyline;
 mod result;

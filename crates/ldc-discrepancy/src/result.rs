@@ -48,7 +48,30 @@ pub struct BoxWitness {
 }
 
 /// Certified bounds on a discrepancy (every discrepancy here lies in
-/// `[0, 1]`: `0 <= lower <= upper <= 1`, rounding at the ends clamped).
+/// `[0, 1]`).
+///
+/// # The value
+///
+/// [`Bounds::value`] is the one number to read, by one rule everywhere (the
+/// library, `ldc`'s JSON `"value"`, Python's `Bounds.value`):
+///
+/// * exact (`exact`): the value, `lower == upper`;
+/// * otherwise the certified lower bound `lower`, which is always the value
+///   of a box the algorithm evaluated (or a limit of boxes): a heuristic's
+///   best box, a search's best box when it stopped at its budget or reached
+///   its gap. The empty box attains 0, so every algorithm here has attained
+///   something: the value is never absent, and never a number no box
+///   attains (such as the midpoint of `[lower, upper]`). `upper` is a
+///   proven bound, not a value (the trivial 1 where nothing better is
+///   proven).
+///
+/// # Construction
+///
+/// [`Bounds::new`] keeps what it is given: no clamping, no repair. Debug
+/// builds assert that both ends are finite, `lower <= upper`, and
+/// `lower == upper` when exact, so a bug giving crossed or NaN bounds
+/// fails loudly instead of being repaired. A call site that knows a
+/// mathematical bound (a discrepancy is at most 1) applies it itself.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Bounds {
     /// Certified lower bound (attained by a box, or a limit of boxes).
@@ -71,21 +94,20 @@ pub struct Bounds {
 }
 
 impl Bounds {
-    /// `[lower, upper]` clamped to `[0, 1]` (and `upper >= lower`).
+    /// `[lower, upper]` as given (type docs: debug builds assert finite
+    /// ends, `lower <= upper`, and `lower == upper` when `exact`).
     pub fn new(lower: f64, upper: f64, exact: bool, method: &'static str) -> Self {
-        let lower = if lower.is_nan() {
-            0.0
-        } else {
-            lower.clamp(0.0, 1.0)
-        };
-        let upper = if upper.is_nan() {
-            1.0
-        } else {
-            upper.clamp(lower, 1.0)
-        };
+        debug_assert!(
+            lower.is_finite() && upper.is_finite() && lower <= upper,
+            "{method}: bounds [{lower}, {upper}] are not finite and ordered"
+        );
+        debug_assert!(
+            !exact || lower.total_cmp(&upper).is_eq(),
+            "{method}: exact, but lower {lower} != upper {upper}"
+        );
         Bounds {
             lower,
-            upper: if exact { lower } else { upper },
+            upper,
             exact,
             witness: None,
             stopped: None,
@@ -125,9 +147,10 @@ impl Bounds {
         self.upper - self.lower
     }
 
-    /// The midpoint of `[lower, upper]` (the value when exact).
+    /// The value by the rule of the type docs: exact, or the certified
+    /// lower bound (attained by a box); never the midpoint.
     pub fn value(&self) -> f64 {
-        0.5 * (self.lower + self.upper)
+        self.lower
     }
 }
 
@@ -136,19 +159,41 @@ mod tests {
     use super::*;
 
     #[test]
-    #[allow(clippy::float_cmp)] // clamped values are exact
-    fn bounds_are_clamped_to_the_unit_interval() {
-        // rounding above 1 (the star bounds round volumes up) and below 0
+    #[allow(clippy::float_cmp)] // kept values are exact
+    fn bounds_keep_what_they_are_given() {
+        // no clamping: a bound above 1 or below 0 stays (the call site that
+        // knows the trivial bound applies it)
         let b = Bounds::new(-1e-17, 1.0000000000000142, false, "t");
-        assert_eq!((b.lower, b.upper), (0.0, 1.0));
-        let b = Bounds::new(0.3, 0.2, false, "t");
-        assert_eq!((b.lower, b.upper), (0.3, 0.3));
-        let b = Bounds::new(f64::NAN, f64::NAN, false, "t");
-        assert_eq!((b.lower, b.upper), (0.0, 1.0));
-        let b = Bounds::exact(1.0 + 1e-15, "t");
-        assert!(b.exact && b.lower == 1.0 && b.upper == 1.0);
-        let s = Bounds::stopped(0.25, 2.0, Stop::Time, "t");
-        assert!(!s.exact && s.upper == 1.0 && s.stopped == Some(Stop::Time));
-        assert!((s.gap() - 0.75).abs() < 1e-15 && (s.value() - 0.625).abs() < 1e-15);
+        assert_eq!((b.lower, b.upper), (-1e-17, 1.0000000000000142));
+        let s = Bounds::stopped(0.25, 0.75, Stop::Time, "t");
+        assert!(!s.exact && s.upper == 0.75 && s.stopped == Some(Stop::Time));
+        // the value of an inexact result is its lower bound, not the midpoint
+        assert!((s.gap() - 0.5).abs() < 1e-15 && s.value() == 0.25);
+        let e = Bounds::exact(0.3, "t");
+        assert!(e.exact && e.lower == 0.3 && e.upper == 0.3 && e.value() == 0.3);
+    }
+
+    /// Crossed bounds are caught (debug builds), not repaired.
+    #[test]
+    #[cfg(debug_assertions)]
+    #[should_panic(expected = "not finite and ordered")]
+    fn crossed_bounds_are_caught() {
+        let _ = Bounds::new(0.3, 0.2, false, "t");
+    }
+
+    /// NaN bounds are caught (debug builds), not turned into 0 or 1.
+    #[test]
+    #[cfg(debug_assertions)]
+    #[should_panic(expected = "not finite and ordered")]
+    fn nan_bounds_are_caught() {
+        let _ = Bounds::new(f64::NAN, 1.0, false, "t");
+    }
+
+    /// An exact result with different ends is caught.
+    #[test]
+    #[cfg(debug_assertions)]
+    #[should_panic(expected = "exact, but")]
+    fn exact_with_a_gap_is_caught() {
+        let _ = Bounds::new(0.2, 0.3, true, "t");
     }
 }

@@ -115,11 +115,7 @@ pub fn run(
         map: map_json(&map),
         n: path.vertices.len(),
         d: 2,
-        value: if b.exact {
-            b.upper
-        } else {
-            0.5 * (b.lower + b.upper)
-        },
+        value: b.value(),
         lower: b.lower,
         upper: b.upper,
         exact: b.exact,

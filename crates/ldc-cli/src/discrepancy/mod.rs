@@ -9,8 +9,10 @@
 //! Output (`--format json`): `{"measure", "n", "d", "value", "lower",
 //! "upper", "exact", "squared"}`; `n` is the number of data rows read (for
 //! a polyline, `segments` adds the number of segments); `lower == upper ==
-//! value` when exact; otherwise `value` is the midpoint of `[lower, upper]`
-//! (`0 <= lower <= upper <= 1`; the heuristic's upper bound is the trivial 1).
+//! value` when exact; otherwise `value` is `lower`, the value of the best
+//! box found (one rule, [`ldcurves::discrepancy::Bounds::value`]: never a
+//! number no box attains); `upper` is a proven bound (the heuristic's is
+//! the trivial 1).
 //! Star and extreme add `"method"` (the algorithm that ran).
 //!
 //! `--measure star` on points (the L-infinity star discrepancy, paper eq. 1)

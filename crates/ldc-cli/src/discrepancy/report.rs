@@ -15,7 +15,9 @@ pub struct Report {
     /// Segments of a polyline (absent for points).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub segments: Option<usize>,
-    /// The value: exact, or the midpoint of the bounds.
+    /// The value by the library's one rule ([`Bounds::value`]): exact, or
+    /// the certified lower bound (the value of a box found; never the
+    /// midpoint of the bounds).
     pub value: f64,
     /// Certified lower bound.
     pub lower: f64,
@@ -71,8 +73,8 @@ impl Report {
         }
     }
 
-    /// The bounds of a star or extreme computation (already clamped to
-    /// `[0, 1]` by the library), with the box attaining `lower` if known.
+    /// The bounds of a star or extreme computation as the library returns
+    /// them, with the box attaining `lower` if known.
     pub fn of_bounds(measure: &'static str, (n, d): (usize, usize), b: &Bounds) -> Self {
         Report {
             value: b.value(),

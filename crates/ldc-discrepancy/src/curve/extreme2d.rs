@@ -67,69 +67,49 @@
 //! rounding tolerance of [`TOL`]. The batches of the branch and bound have a
 //! fixed size, so the result does not depend on the thread count.
 
-use super::{same, CurveOptions};
+use super::CurveOptions;
 use crate::{Bounds, DiscrepancyError, Polyline};
 use ldc_core::geom::clip_interval;
+use ldc_core::search::{same, At, Driver, Expansion, Ext, Interval, Outcome, Problem};
 use ldc_core::sum::DdSum;
-use ldc_core::Meter;
-use std::collections::BinaryHeap;
+use ldc_core::{Meter, Par, Stop};
 
 /// Pruning tolerance (rounding of the bounds).
 const TOL: f64 = 1e-13;
 /// Nodes evaluated per parallel batch (fixed: results independent of threads).
 const BATCH: usize = 64;
 
-/// A point of the extended line: `x^+` (`plus`) or `x^-`.
-#[derive(Clone, Copy, Debug, PartialEq)]
-struct E {
-    x: f64,
-    plus: bool,
-}
-
-impl E {
-    fn le(self, o: E) -> bool {
-        self.x < o.x || (same(self.x, o.x) && (!self.plus || o.plus))
-    }
-}
-
 /// Whether a segment lying in the line `coordinate = v` is inside `[c, r]`.
-fn incl(v: f64, c: E, r: E) -> bool {
-    (c.x < v || (same(c.x, v) && !c.plus)) && (v < r.x || (same(v, r.x) && r.plus))
+fn incl(v: f64, c: Ext, r: Ext) -> bool {
+    Interval { lo: c, hi: r }.holds(v)
 }
 
-/// A closed cell of the extended line.
-#[derive(Clone, Copy, Debug)]
-struct Cell {
-    lo: E,
-    hi: E,
-}
-
-fn cells_of(cuts: &[f64]) -> Vec<Cell> {
-    let mut v = vec![Cell {
-        lo: E {
+fn cells_of(cuts: &[f64]) -> Vec<Interval> {
+    let mut v = vec![Interval {
+        lo: Ext {
             x: 0.0,
             plus: false,
         },
-        hi: E {
+        hi: Ext {
             x: 0.0,
             plus: false,
         },
     }];
     for w in cuts.windows(2) {
-        v.push(Cell {
-            lo: E {
+        v.push(Interval {
+            lo: Ext {
                 x: w[0],
                 plus: true,
             },
-            hi: E {
+            hi: Ext {
                 x: w[1],
                 plus: false,
             },
         });
     }
-    v.push(Cell {
-        lo: E { x: 1.0, plus: true },
-        hi: E { x: 1.0, plus: true },
+    v.push(Interval {
+        lo: Ext { x: 1.0, plus: true },
+        hi: Ext { x: 1.0, plus: true },
     });
     v
 }
@@ -146,7 +126,7 @@ fn cuts(curve: &Polyline, axis: usize) -> Vec<f64> {
 }
 
 /// Length of segment `s` inside the extended box `[lo, hi]`.
-fn seg_box(curve: &Polyline, s: usize, lo: [E; 2], hi: [E; 2]) -> f64 {
+fn seg_box(curve: &Polyline, s: usize, lo: [Ext; 2], hi: [Ext; 2]) -> f64 {
     let (p, q) = (curve.start(s), curve.end(s));
     for k in 0..2 {
         if same(p[k], q[k]) && !incl(p[k], lo[k], hi[k]) {
@@ -164,7 +144,7 @@ fn seg_box(curve: &Polyline, s: usize, lo: [E; 2], hi: [E; 2]) -> f64 {
 
 /// The breakpoints of `G` for the strip (`None`: empty): `(x, slope change,
 /// step)`, unsorted.
-fn strip_events(curve: &Polyline, strip: Option<(E, E)>, ev: &mut Vec<(f64, f64, f64)>) {
+fn strip_events(curve: &Polyline, strip: Option<(Ext, Ext)>, ev: &mut Vec<(f64, f64, f64)>) {
     ev.clear();
     if let Some((c2, r2)) = strip {
         for s in 0..curve.segments() {
@@ -242,7 +222,7 @@ impl MaxTree {
 /// `(max, min)` over `c1 <= r1` (extended) of `(G(r1) - G(c1))/L - h (r1 - c1)`.
 fn scan(
     curve: &Polyline,
-    strip: Option<(E, E)>,
+    strip: Option<(Ext, Ext)>,
     h: f64,
     ev: &mut Vec<(f64, f64, f64)>,
 ) -> (f64, f64) {
@@ -256,7 +236,7 @@ type Recorder<'a> = (&'a [f64], &'a mut Vec<(f64, f64)>);
 /// `rec.0` (the cuts of the x axis) into `rec.1`.
 fn scan_rec(
     curve: &Polyline,
-    strip: Option<(E, E)>,
+    strip: Option<(Ext, Ext)>,
     h: f64,
     ev: &mut Vec<(f64, f64, f64)>,
     mut rec: Option<Recorder<'_>>,
@@ -322,17 +302,16 @@ struct Node {
     a: (usize, usize),
     b: (usize, usize),
     upper: f64,
-    id: u64,
 }
-
-crate::order::best_first_order!(Node, |n| (n.upper, n.id));
 
 /// The name of the algorithm in [`Bounds::method`].
 const NAME: &str = "strips";
 
+/// The work done so far across the phases, against one meter.
 struct Work {
-    used: usize,
+    used: u64,
     meter: Meter,
+    par: Par,
 }
 
 /// The budget ran out: the bounds reached (`lower` attained, `upper` proven).
@@ -342,31 +321,40 @@ impl Work {
     /// Counts `k` units of work; past the budget, [`Halt`] carries the
     /// bounds reached.
     fn spend(&mut self, k: usize, lower: f64, upper: f64) -> Result<(), Halt> {
-        self.used += k;
-        match self.meter.check(self.used as u64) {
+        self.used += k as u64;
+        match self.meter.check(self.used) {
             None => Ok(()),
-            Some(stop) => Err(Halt(
-                Bounds::stopped(lower, upper, stop, NAME).with_work(self.used as u64),
-            )),
+            Some(stop) => Err(Halt(self.halt(lower, upper, stop))),
+        }
+    }
+
+    fn halt(&self, lower: f64, upper: f64, stop: Stop) -> Bounds {
+        Bounds::stopped(lower, upper.min(1.0), stop, NAME).with_work(self.used)
+    }
+
+    /// The driver of a phase, continuing the work count.
+    fn driver(&self, batch: usize) -> Driver<'_> {
+        Driver {
+            batch,
+            tol: TOL,
+            par: self.par,
+            meter: &self.meter,
+            work: self.used,
+        }
+    }
+
+    /// The end of a phase: its work counted; a stop is a [`Halt`].
+    fn finish<N, F>(&mut self, out: &Outcome<N, F>) -> Result<(), Halt> {
+        self.used = out.work;
+        match out.stop {
+            None => Ok(()),
+            Some(stop) => Err(Halt(self.halt(out.lower, out.upper, stop))),
         }
     }
 }
 
-fn par_map<T: Send, R: Send>(
-    parallel: bool,
-    v: Vec<T>,
-    f: impl Fn(T) -> R + Sync + Send,
-) -> Vec<R> {
-    if parallel {
-        use rayon::prelude::*;
-        v.into_par_iter().map(f).collect()
-    } else {
-        v.into_iter().map(f).collect()
-    }
-}
-
 /// Evaluate a node: (upper bound, attained value).
-fn eval_node(curve: &Polyline, cells: &[Cell], a: (usize, usize), b: (usize, usize)) -> (f64, f64) {
+fn eval_node(curve: &Polyline, cells: &[Interval], a: (usize, usize), b: (usize, usize)) -> (f64, f64) {
     let mut ev = Vec::with_capacity(2 * curve.segments() + 2);
     let (ca0, ca1, cb0, cb1) = (cells[a.0], cells[a.1], cells[b.0], cells[b.1]);
     let h_min = (cb0.lo.x - ca1.hi.x).max(0.0);
@@ -384,74 +372,75 @@ fn eval_node(curve: &Polyline, cells: &[Cell], a: (usize, usize), b: (usize, usi
     (upper, m.max(-n))
 }
 
+/// Strip pairs expanded per batch (fixed: results independent of threads).
+const STRIP_BATCH: usize = 32;
+
+/// The strip branch and bound over `(c2, r2)` cell pairs as a problem of
+/// the one driver: a node's expansion splits its wider range and scans
+/// both halves (one unit of work per half); an elementary pair is a leaf.
+struct Strips<'a> {
+    curve: &'a Polyline,
+    cells: Vec<Interval>,
+}
+
+impl Problem for Strips<'_> {
+    type Node = Node;
+    type Found = ();
+
+    fn bound(&self, n: &Node) -> f64 {
+        n.upper
+    }
+
+    fn expand(&self, nd: Node, _: &At<'_>) -> Expansion<Node, ()> {
+        if nd.a.0 == nd.a.1 && nd.b.0 == nd.b.1 {
+            return Expansion::leaf(nd);
+        }
+        let (wa, wb) = (nd.a.1 - nd.a.0, nd.b.1 - nd.b.0);
+        let halves = |r: (usize, usize)| {
+            let mid = (r.0 + r.1) / 2;
+            [(r.0, mid), (mid + 1, r.1)]
+        };
+        let kids = if wa >= wb {
+            halves(nd.a).map(|a| (a, nd.b))
+        } else {
+            halves(nd.b).map(|b| (nd.a, b))
+        };
+        let mut e = Expansion::empty();
+        for (a, b) in kids {
+            // `c2 <= r2`: the pair holds a box
+            if a.0 <= b.1 {
+                let b = (b.0.max(a.0), b.1);
+                let (u, v) = eval_node(self.curve, &self.cells, a, b);
+                e.work += 1;
+                e.children.push(Node { a, b, upper: u });
+                e = e.with_found(v, ());
+            }
+        }
+        e
+    }
+}
+
 /// Branch and bound over `(c2, r2)` cell pairs; returns the surviving
 /// elementary pairs `(a, b, upper)` and raises `lower`.
 fn strip_bnb(
     curve: &Polyline,
-    parallel: bool,
     lower: &mut f64,
     work: &mut Work,
 ) -> Result<Vec<(usize, usize, f64)>, Halt> {
     let cells = cells_of(&cuts(curve, 1));
     let m = cells.len() - 1;
-    let mut heap = BinaryHeap::new();
-    let mut id = 0u64;
     let (u, v) = eval_node(curve, &cells, (0, m), (0, m));
-    work.spend(1, *lower, 1.0)?;
-    *lower = lower.max(v);
-    heap.push(Node {
+    let root = Node {
         a: (0, m),
         b: (0, m),
         upper: u,
-        id,
-    });
-    let mut leaves = Vec::new();
-    loop {
-        let mut batch = Vec::new();
-        while batch.len() < BATCH {
-            let Some(nd) = heap.pop() else { break };
-            if nd.upper <= *lower + TOL {
-                heap.clear();
-                break;
-            }
-            if nd.a.0 == nd.a.1 && nd.b.0 == nd.b.1 {
-                leaves.push((nd.a.0, nd.b.0, nd.upper));
-                continue;
-            }
-            // split the wider range
-            let (wa, wb) = (nd.a.1 - nd.a.0, nd.b.1 - nd.b.0);
-            let halves = |r: (usize, usize)| {
-                let mid = (r.0 + r.1) / 2;
-                [(r.0, mid), (mid + 1, r.1)]
-            };
-            let kids: Vec<_> = if wa >= wb {
-                halves(nd.a).iter().map(|&a| (a, nd.b)).collect()
-            } else {
-                halves(nd.b).iter().map(|&b| (nd.a, b)).collect()
-            };
-            for (a, b) in kids {
-                if a.0 <= b.1 {
-                    batch.push((a, (b.0.max(a.0), b.1)));
-                }
-            }
-        }
-        if batch.is_empty() {
-            break;
-        }
-        let top = heap.peek().map_or(0.0, |n| n.upper);
-        work.spend(batch.len(), *lower, top.max(1.0))?;
-        let res = par_map(parallel, batch, |(a, b)| {
-            let (u, v) = eval_node(curve, &cells, a, b);
-            (a, b, u, v)
-        });
-        for (a, b, u, v) in res {
-            *lower = lower.max(v);
-            id += 1;
-            heap.push(Node { a, b, upper: u, id });
-        }
-    }
-    leaves.retain(|l| l.2 > *lower + TOL);
-    Ok(leaves)
+    };
+    let first = Expansion::roots(vec![root], 1).with_found(v, ());
+    let problem = Strips { curve, cells };
+    let out = work.driver(STRIP_BATCH).run(&problem, *lower, first);
+    *lower = out.lower;
+    work.finish(&out)?;
+    Ok(out.leaves.iter().map(|l| (l.a.0, l.b.0, l.upper)).collect())
 }
 
 /// Largest number of kinked terms of a cell solved exactly (more: split).
@@ -460,14 +449,13 @@ const SOLVE_KINKS: usize = 3;
 /// A 4D cell of the best-first search.
 #[derive(Clone, Copy, Debug)]
 struct C4 {
-    iv: [Cell; 4],
+    iv: [Interval; 4],
     /// Indices of the grid cells holding the four parameters.
     g: [usize; 4],
     upper: f64,
-    id: u64,
+    /// Whether the cell is an elementary pair (its O(1) bound is tried first).
+    root: bool,
 }
-
-crate::order::best_first_order!(C4, |c| (c.upper, c.id));
 
 /// A plane `n . z = c` of the 4D parameter space `z = (c1, r1, c2, r2)`.
 #[derive(Clone, Copy, Debug)]
@@ -482,13 +470,13 @@ const CORNERS: [(usize, usize, f64); 4] = [(1, 3, 1.0), (0, 3, -1.0), (1, 2, -1.
 /// The exact solver of one 4D cell (module docs).
 struct Cell4<'a> {
     curve: &'a Polyline,
-    iv: [Cell; 4],
+    iv: [Interval; 4],
     /// Per corner: affine part `(alpha, beta, gamma)` and the kinked segments.
     aff: [(f64, f64, f64); 4],
     kinked: [Vec<usize>; 4],
 }
 
-const ORIGIN: E = E {
+const ORIGIN: Ext = Ext {
     x: 0.0,
     plus: false,
 };
@@ -496,7 +484,7 @@ const ORIGIN: E = E {
 /// [`Cell4::model_bound`] from the affine parts and the sums `kmin, kmax`
 /// (divided by `L`) of the ranges of the kinked terms.
 fn multilinear_bound(
-    iv: &[Cell; 4],
+    iv: &[Interval; 4],
     aff: &[(f64, f64, f64); 4],
     ltot: f64,
     kmin: f64,
@@ -516,7 +504,7 @@ fn multilinear_bound(
 }
 
 /// The bound of [`multilinear_bound`] from the summed affine part `k0 + c . z`.
-fn vertex_bound(iv: &[Cell; 4], k0: f64, c: [f64; 4], ltot: f64, kmin: f64, kmax: f64) -> f64 {
+fn vertex_bound(iv: &[Interval; 4], k0: f64, c: [f64; 4], ltot: f64, kmin: f64, kmax: f64) -> f64 {
     let inv = 1.0 / ltot;
     let k0 = k0 * inv;
     let side = |p: usize| {
@@ -562,7 +550,7 @@ fn half_bound(x: usize, ya: &Grid2, yb: &Grid2, ltot: f64) -> [f64; 6] {
 
 /// [`Cell4::model_bound`] of an elementary cell pair (each parameter a whole
 /// grid cell) straight from the grid models, in `O(1)`.
-fn root_bound(iv: &[Cell; 4], grid: [&Grid2; 4], ltot: f64) -> f64 {
+fn root_bound(iv: &[Interval; 4], grid: [&Grid2; 4], ltot: f64) -> f64 {
     let (mut kmin, mut kmax) = (0.0f64, 0.0f64);
     let mut aff = [(0.0, 0.0, 0.0); 4];
     for (ci, &(_, _, sg)) in CORNERS.iter().enumerate() {
@@ -587,7 +575,7 @@ struct Grid2 {
 }
 
 impl Grid2 {
-    fn new(curve: &Polyline, ca: Cell, cb: Cell) -> Self {
+    fn new(curve: &Polyline, ca: Interval, cb: Interval) -> Self {
         let open = !same(ca.lo.x, ca.hi.x) && !same(cb.lo.x, cb.hi.x);
         let mut cross = Vec::new();
         let mut nk = Vec::with_capacity(curve.segments());
@@ -598,7 +586,7 @@ impl Grid2 {
                 nk.push(s);
             }
         }
-        let sum = |a: E, b: E| {
+        let sum = |a: Ext, b: Ext| {
             let mut acc = DdSum::new();
             for &s in &nk {
                 acc.add(seg_box(curve, s, [ORIGIN; 2], [a, b]));
@@ -621,7 +609,7 @@ impl Grid2 {
 
 /// `S(x, y) = l([0^-, x] x [0^-, y])` at the extended copies of the x cuts
 /// (index `2 k + plus`) for one extended `y`: one strip scan.
-fn s_row(curve: &Polyline, ey: E, xcuts: &[f64]) -> Vec<f64> {
+fn s_row(curve: &Polyline, ey: Ext, xcuts: &[f64]) -> Vec<f64> {
     let mut ev = Vec::with_capacity(2 * curve.segments());
     strip_events(curve, Some((ORIGIN, ey)), &mut ev);
     ev.sort_unstable_by(|a, b| a.0.total_cmp(&b.0));
@@ -650,7 +638,7 @@ fn s_row(curve: &Polyline, ey: E, xcuts: &[f64]) -> Vec<f64> {
 }
 
 /// Index of an extended cut value in [`s_row`].
-fn ext_index(cuts: &[f64], e: E) -> usize {
+fn ext_index(cuts: &[f64], e: Ext) -> usize {
     let k = cuts.partition_point(|&c| c < e.x && !same(c, e.x));
     2 * k.min(cuts.len().saturating_sub(1)) + usize::from(e.plus)
 }
@@ -659,7 +647,7 @@ fn ext_index(cuts: &[f64], e: E) -> usize {
 /// `O(n log n)` plus the crossings: `S` at the row's vertices from two strip
 /// scans, each segment tested only against the x cells its part inside the
 /// band spans.
-fn grid_row(curve: &Polyline, xcuts: &[f64], cx: &[Cell], cb: Cell) -> Vec<Grid2> {
+fn grid_row(curve: &Polyline, xcuts: &[f64], cx: &[Interval], cb: Interval) -> Vec<Grid2> {
     let (lo_row, hi_row) = (s_row(curve, cb.lo, xcuts), s_row(curve, cb.hi, xcuts));
     let mut cross: Vec<Vec<usize>> = vec![Vec::new(); cx.len()];
     if !same(cb.lo.x, cb.hi.x) {
@@ -689,7 +677,7 @@ fn grid_row(curve: &Polyline, xcuts: &[f64], cx: &[Cell], cb: Cell) -> Vec<Grid2
     cx.iter()
         .zip(cross)
         .map(|(&ca, cross)| {
-            let total = |a: E, b: E| {
+            let total = |a: Ext, b: Ext| {
                 let k = ext_index(xcuts, a);
                 if b == cb.lo {
                     lo_row[k]
@@ -697,7 +685,7 @@ fn grid_row(curve: &Polyline, xcuts: &[f64], cx: &[Cell], cb: Cell) -> Vec<Grid2
                     hi_row[k]
                 }
             };
-            let sum = |a: E, b: E| {
+            let sum = |a: Ext, b: Ext| {
                 let mut acc = DdSum::new();
                 acc.add(total(a, b));
                 for &s in &cross {
@@ -722,7 +710,7 @@ fn grid_row(curve: &Polyline, xcuts: &[f64], cx: &[Cell], cb: Cell) -> Vec<Grid2
 
 /// Affine fit `(alpha, beta, gamma)` of a function of the corner that is
 /// affine on the cell `ca x cb`, from its values at three vertices.
-fn fit(ca: Cell, cb: Cell, sum: impl Fn(E, E) -> f64) -> (f64, f64, f64) {
+fn fit(ca: Interval, cb: Interval, sum: impl Fn(Ext, Ext) -> f64) -> (f64, f64, f64) {
     let s00 = sum(ca.lo, cb.lo);
     let beta = if same(ca.lo.x, ca.hi.x) {
         0.0
@@ -741,7 +729,7 @@ impl<'a> Cell4<'a> {
     /// The model of a cell inside the grid cells of `grid` (one per corner):
     /// only the segments crossing a corner's grid cell are examined, those
     /// not crossing the corner's own cell join the affine part.
-    fn new(curve: &'a Polyline, iv: [Cell; 4], grid: [&Grid2; 4]) -> Self {
+    fn new(curve: &'a Polyline, iv: [Interval; 4], grid: [&Grid2; 4]) -> Self {
         let mut aff = [(0.0, 0.0, 0.0); 4];
         let mut kinked: [Vec<usize>; 4] = Default::default();
         for (ci, &(i, j, _)) in CORNERS.iter().enumerate() {
@@ -757,7 +745,7 @@ impl<'a> Cell4<'a> {
                 }
             }
             let (al, be, ga) = g.aff;
-            let sum = |a: E, b: E| {
+            let sum = |a: Ext, b: Ext| {
                 let mut acc = DdSum::new();
                 acc.add(al);
                 acc.add(be * a.x);
@@ -778,7 +766,7 @@ impl<'a> Cell4<'a> {
     }
 
     /// Exact `l` of the (extended) box at a point of the cell's closure.
-    fn length_at(&self, e: [E; 4]) -> f64 {
+    fn length_at(&self, e: [Ext; 4]) -> f64 {
         let mut l = DdSum::new();
         for (ci, &(i, j, sg)) in CORNERS.iter().enumerate() {
             let (al, be, ga) = self.aff[ci];
@@ -818,14 +806,14 @@ impl<'a> Cell4<'a> {
     }
 
     /// Extended coordinate of a value clamped into parameter `k`'s cell.
-    fn ext(&self, k: usize, z: f64) -> E {
+    fn ext(&self, k: usize, z: f64) -> Ext {
         let c = self.iv[k];
         if z <= c.lo.x {
             c.lo
         } else if z >= c.hi.x {
             c.hi
         } else {
-            E { x: z, plus: true }
+            Ext { x: z, plus: true }
         }
     }
 
@@ -941,7 +929,7 @@ impl<'a> Cell4<'a> {
     }
 
     fn signed(&self, z: [f64; 4]) -> f64 {
-        let e: [E; 4] = std::array::from_fn(|k| self.ext(k, z[k]));
+        let e: [Ext; 4] = std::array::from_fn(|k| self.ext(k, z[k]));
         self.length_at(e) / self.curve.length() - (e[1].x - e[0].x) * (e[3].x - e[2].x)
     }
 
@@ -972,13 +960,13 @@ impl<'a> Cell4<'a> {
 }
 
 /// Whether oblique segment `s` passes through the open 2D cell `ca x cb`.
-fn crosses(curve: &Polyline, s: usize, ca: Cell, cb: Cell) -> bool {
+fn crosses(curve: &Polyline, s: usize, ca: Interval, cb: Interval) -> bool {
     let (p, q) = (curve.start(s), curve.end(s));
     let (dx, dy) = (q[0] - p[0], q[1] - p[1]);
     if same(dx, 0.0) || same(dy, 0.0) {
         return false;
     }
-    let cover = |u: f64, v: f64, c: Cell| u.min(v) <= c.lo.x && u.max(v) >= c.hi.x;
+    let cover = |u: f64, v: f64, c: Interval| u.min(v) <= c.lo.x && u.max(v) >= c.hi.x;
     if !cover(p[0], q[0], ca) || !cover(p[1], q[1], cb) {
         return false;
     }
@@ -1046,23 +1034,23 @@ pub(super) fn extreme_exact_2d(
     curve: &Polyline,
     options: &CurveOptions,
 ) -> Result<Bounds, DiscrepancyError> {
-    let parallel = options.par.is_parallel();
     let work = Work {
         used: 0,
         meter: options.budget.start(),
+        par: options.par,
     };
-    let r = options.par.install(|| run(curve, work, parallel))?;
+    let r = options.par.install(|| run(curve, work))?;
     Ok(r.unwrap_or_else(|Halt(b)| b))
 }
 
 /// The phases of the algorithm (module docs): strips, candidate 4D cells,
 /// best-first search over them.
-fn run(curve: &Polyline, mut work: Work, parallel: bool) -> Result<Bounds, Halt> {
+fn run(curve: &Polyline, mut work: Work) -> Result<Bounds, Halt> {
     let mut lower = 0.0f64;
-    let (ys, grid) = strips(curve, parallel, &mut lower, &mut work)?;
-    let pairs = candidate_cells(&grid, &ys, lower, parallel);
-    search_cells(&grid, &pairs, &mut lower, &mut work, parallel)?;
-    Ok(Bounds::exact(lower, NAME).with_work(work.used as u64))
+    let (ys, grid) = strips(curve, &mut lower, &mut work)?;
+    let pairs = candidate_cells(&grid, &ys, lower, work.par);
+    search_cells(&grid, &pairs, &mut lower, &mut work)?;
+    Ok(Bounds::exact(lower, NAME).with_work(work.used))
 }
 
 /// A surviving y cell pair `(a, b, upper)` of the strip branch and bound.
@@ -1078,8 +1066,8 @@ type Pair = (f64, usize, usize, usize, usize);
 struct Grid<'a> {
     curve: &'a Polyline,
     xcuts: Vec<f64>,
-    cx: Vec<Cell>,
-    cy: Vec<Cell>,
+    cx: Vec<Interval>,
+    cy: Vec<Interval>,
     /// Upper bound of x cell pair `(i, j)` at `i * cx.len() + j`.
     xub: Vec<f64>,
     rows: Vec<Option<Vec<Grid2>>>,
@@ -1097,13 +1085,12 @@ impl Grid<'_> {
 /// surviving y cell pairs, and the grid rows they need.
 fn strips<'a>(
     curve: &'a Polyline,
-    parallel: bool,
     lower: &mut f64,
     work: &mut Work,
 ) -> Result<(Vec<Strip>, Grid<'a>), Halt> {
     let swapped = curve.swap_axes(0, 1);
-    let ys = strip_bnb(curve, parallel, lower, work)?;
-    let xs = strip_bnb(&swapped, parallel, lower, work)?;
+    let ys = strip_bnb(curve, lower, work)?;
+    let xs = strip_bnb(&swapped, lower, work)?;
     let (xcuts, ycuts) = (cuts(curve, 0), cuts(curve, 1));
     let (cx, cy) = (cells_of(&xcuts), cells_of(&ycuts));
     // x cell pairs that survive the transposed branch and bound
@@ -1122,7 +1109,7 @@ fn strips<'a>(
     }
     let row_ids: Vec<usize> = (0..cy.len()).filter(|&r| need[r]).collect();
     work.spend(row_ids.len() * curve.segments(), *lower, 1.0)?;
-    let built = par_map(parallel, row_ids.clone(), |r| {
+    let built = work.par.map(row_ids.clone(), |r| {
         grid_row(curve, &xcuts, &cx, cy[r])
     });
     let mut rows: Vec<Option<Vec<Grid2>>> = (0..cy.len()).map(|_| None).collect();
@@ -1145,8 +1132,8 @@ fn strips<'a>(
 /// Phase 2: for every surviving `(c2, r2)` cell pair, the x cell pairs whose
 /// bound (the strip scans, localised to the x cells) exceeds `lower`; best
 /// first, ties in index order.
-fn candidate_cells(g: &Grid<'_>, ys: &[Strip], lower: f64, parallel: bool) -> Vec<Pair> {
-    let per_y = par_map(parallel, ys.to_vec(), |(a, b, _)| {
+fn candidate_cells(g: &Grid<'_>, ys: &[Strip], lower: f64, par: Par) -> Vec<Pair> {
+    let per_y = par.map(ys.to_vec(), |(a, b, _)| {
         pairs_of_strip(g, a, b, lower + TOL)
     });
     let mut pairs: Vec<Pair> = per_y.into_iter().flatten().collect();
@@ -1213,7 +1200,7 @@ fn pairs_of_strip(g: &Grid<'_>, a: usize, b: usize, thr: f64) -> Vec<Pair> {
 /// to the x cells: per x cell, `(min, max)` of the outer strip's `F` and of
 /// the inner strip's.
 #[allow(clippy::type_complexity)]
-fn strip_scans(g: &Grid<'_>, ca: Cell, cb: Cell) -> (Vec<(f64, f64)>, Vec<(f64, f64)>) {
+fn strip_scans(g: &Grid<'_>, ca: Interval, cb: Interval) -> (Vec<(f64, f64)>, Vec<(f64, f64)>) {
     let h_min = (cb.lo.x - ca.hi.x).max(0.0);
     let h_max = cb.hi.x - ca.lo.x;
     let mut ev = Vec::new();
@@ -1229,79 +1216,51 @@ fn strip_scans(g: &Grid<'_>, ca: Cell, cb: Cell) -> (Vec<(f64, f64)>, Vec<(f64, 
     (out, inn)
 }
 
-/// A 4D cell after its evaluation: the value attained (0 if none), the
-/// children to push, and the work it cost.
-type Expanded = (f64, Vec<([Cell; 4], [usize; 4], f64)>, usize);
-
 /// Phase 3: best-first over 4D cells: bracket, split the widest parameter
 /// at its midpoint (no vertex line inside, so the cells stay free of axis
 /// kinks) until few segments cross the corners' cells, then solve exactly.
-/// The pairs (sorted, best first) are merged with the heap of split cells:
-/// pair k has id k + 1, split cells larger ids (ties: the pair first).
-fn search_cells(
-    g: &Grid<'_>,
-    pairs: &[Pair],
-    lower: &mut f64,
-    work: &mut Work,
-    parallel: bool,
-) -> Result<(), Halt> {
-    let mut heap: BinaryHeap<C4> = BinaryHeap::new();
-    let mut next = 0usize;
-    let mut id = pairs.len() as u64;
-    let npairs = id;
-    loop {
-        let mut batch = Vec::new();
-        while batch.len() < BATCH {
-            let from_pairs =
-                next < pairs.len() && heap.peek().is_none_or(|c| pairs[next].0 >= c.upper);
-            let c = if from_pairs {
-                let (u, i, j, a, b) = pairs[next];
-                next += 1;
-                Some(C4 {
-                    iv: [g.cx[i], g.cx[j], g.cy[a], g.cy[b]],
-                    g: [i, j, a, b],
-                    upper: u,
-                    id: next as u64,
-                })
-            } else {
-                heap.pop()
-            };
-            match c {
-                Some(c) if c.upper > *lower + TOL => batch.push(c),
-                _ => {
-                    heap.clear();
-                    next = pairs.len();
-                    break;
-                }
-            }
-        }
-        if batch.is_empty() {
-            return Ok(());
-        }
-        let lo = *lower;
-        let res = par_map(parallel, batch, |c| expand(g, &c, lo, npairs));
-        let mut cost = 0;
-        for (v, kids, w) in res {
-            *lower = lower.max(v);
-            cost += w;
-            for (iv, gi, upper) in kids {
-                id += 1;
-                heap.push(C4 {
-                    iv,
-                    g: gi,
-                    upper,
-                    id,
-                });
-            }
-        }
-        let top = heap.peek().map_or(*lower, |c| c.upper);
-        work.spend(cost, *lower, top.max(*lower))?;
+/// The pairs (sorted, best first) are the roots, in that order (ties: the
+/// earlier pair first, and every pair before the cells split from it).
+fn search_cells(g: &Grid<'_>, pairs: &[Pair], lower: &mut f64, work: &mut Work) -> Result<(), Halt> {
+    let roots = pairs
+        .iter()
+        .map(|&(u, i, j, a, b)| C4 {
+            iv: [g.cx[i], g.cx[j], g.cy[a], g.cy[b]],
+            g: [i, j, a, b],
+            upper: u,
+            root: true,
+        })
+        .collect();
+    let out = work
+        .driver(BATCH)
+        .run(&Cells4 { g }, *lower, Expansion::roots(roots, 0));
+    *lower = out.lower;
+    work.finish(&out)
+}
+
+/// The 4D cells as a problem of the one driver.
+struct Cells4<'g, 'a> {
+    g: &'g Grid<'a>,
+}
+
+impl Problem for Cells4<'_, '_> {
+    type Node = C4;
+    type Found = ();
+
+    fn bound(&self, c: &C4) -> f64 {
+        c.upper
+    }
+
+    fn expand(&self, c: C4, at: &At<'_>) -> Expansion<C4, ()> {
+        expand(self.g, &c, at.lower)
     }
 }
 
-/// Evaluate one 4D cell against the best value `lo`: pruned, solved
-/// exactly, or split in two along its widest parameter.
-fn expand(g: &Grid<'_>, c: &C4, lo: f64, npairs: u64) -> Expanded {
+/// Evaluate one 4D cell against the best value `lo`: pruned (settled at the
+/// bound that prunes it), solved exactly, or split in two along its widest
+/// parameter. Work: one unit per bound, `(k + 8)^3` per exact solve with `k`
+/// kinks.
+fn expand(g: &Grid<'_>, c: &C4, lo: f64) -> Expansion<C4, ()> {
     // every corner's grid cell has a model (the keys cover all pairs)
     let own = CORNERS.map(|(p, q, _)| match g.model(c.g[p], c.g[q]) {
         Some(_) => None,
@@ -1313,19 +1272,26 @@ fn expand(g: &Grid<'_>, c: &C4, lo: f64, npairs: u64) -> Expanded {
     });
     // (always all present: `own[k]` is built when the lookup fails)
     let [Some(m0), Some(m1), Some(m2), Some(m3)] = ms else {
-        return (0.0, Vec::new(), 1);
+        return Expansion::settle(c.upper, 1);
     };
     let ms = [m0, m1, m2, m3];
     // a root (an elementary pair): its model bound in O(1) first
-    if c.id <= npairs && root_bound(&c.iv, ms, g.ltot).min(c.upper) <= lo + TOL {
-        return (0.0, Vec::new(), 1);
+    if c.root {
+        let ub = root_bound(&c.iv, ms, g.ltot).min(c.upper);
+        if ub <= lo + TOL {
+            return Expansion::settle(ub, 1);
+        }
     }
     let cell = Cell4::new(g.curve, c.iv, ms);
     // the model bound first (cheaper), then the bracket
     let k = cell.kinks();
     let ub = cell.model_bound().min(c.upper);
-    if ub <= lo + TOL || cell.bracket() <= lo + TOL {
-        return (0.0, Vec::new(), 1);
+    if ub <= lo + TOL {
+        return Expansion::settle(ub, 1);
+    }
+    let br = cell.bracket();
+    if br <= lo + TOL {
+        return Expansion::settle(br, 1);
     }
     let width = |k: usize| c.iv[k].hi.x - c.iv[k].lo.x;
     let widest = (0..4)
@@ -1333,27 +1299,33 @@ fn expand(g: &Grid<'_>, c: &C4, lo: f64, npairs: u64) -> Expanded {
         .unwrap_or(0);
     let w = width(widest);
     if k <= SOLVE_KINKS || (k <= 3 * SOLVE_KINKS && w < 1e-3) || w < 1e-6 {
-        let h = k + 8;
-        return (cell.solve(), Vec::new(), 1 + h * h * h);
+        let h = (k + 8) as u64;
+        let v = cell.solve();
+        return Expansion::settle(v, 1 + h * h * h).with_found(v, ());
     }
     let mid = 0.5 * (c.iv[widest].lo.x + c.iv[widest].hi.x);
     let halves = [
-        Cell {
+        Interval {
             lo: c.iv[widest].lo,
-            hi: E { x: mid, plus: true },
+            hi: Ext::plus(mid),
         },
-        Cell {
-            lo: E { x: mid, plus: true },
+        Interval {
+            lo: Ext::plus(mid),
             hi: c.iv[widest].hi,
         },
     ];
-    let kids = halves
+    let children = halves
         .into_iter()
         .map(|half| {
             let mut iv = c.iv;
             iv[widest] = half;
-            (iv, c.g, ub)
+            C4 {
+                iv,
+                g: c.g,
+                upper: ub,
+                root: false,
+            }
         })
         .collect();
-    (0.0, kids, 3)
+    Expansion::roots(children, 3)
 }

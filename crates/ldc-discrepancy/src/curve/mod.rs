@@ -36,6 +36,7 @@ mod extreme2d;
 mod star2d;
 
 use crate::{Bounds, DiscrepancyError, Polyline};
+use ldc_core::search::same;
 use ldc_core::{Budget, Par};
 use std::cmp::Ordering;
 
@@ -180,12 +181,6 @@ fn check_2d(
     Ok(())
 }
 
-/// Exact equality of coordinates: the geometry here needs exact ties (a
-/// segment lying in a box face), not a tolerance.
-#[allow(clippy::float_cmp)]
-fn same(a: f64, b: f64) -> bool {
-    a == b
-}
 
 fn total_order(a: &f64, b: &f64) -> Ordering {
     a.total_cmp(b)

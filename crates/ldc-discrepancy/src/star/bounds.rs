@@ -45,9 +45,8 @@ use super::heuristic::{self, HeuristicOptions};
 use super::input::{volume, Pts};
 use super::StarOptions;
 use crate::{Bounds, BoxKind, DiscrepancyError};
-use ldc_core::{Meter, Stop};
-use rayon::prelude::*;
-use std::collections::BinaryHeap;
+use ldc_core::search::{At, Driver, Expansion, Problem};
+use ldc_core::Meter;
 
 /// Share of a cell's corners above a multi point beyond which the open
 /// side counts it by copies (see [`Ctx::refine`]). Tuned on Halton sets:
@@ -534,21 +533,44 @@ struct TaskOut {
     expanded: u64,
 }
 
-/// Heap entry: largest upper bound first, then the earliest pushed.
-struct Entry {
-    cell: Cell,
-    seq: u64,
-}
-
-crate::order::best_first_order!(Entry, |e| (e.cell.upper, e.seq));
-
 /// Cells taken from the heap per batch (fixed: the result must not depend
 /// on the thread count).
 const BATCH: usize = 64;
 
+impl Problem for Ctx<'_> {
+    type Node = Cell;
+    type Found = Low;
+
+    fn bound(&self, c: &Cell) -> f64 {
+        c.upper
+    }
+
+    /// A bounded depth-first task from the cell: one level while few cells
+    /// are open (the lower bound rises fastest best first), then up to
+    /// `2^20` operations.
+    fn expand(&self, c: Cell, at: &At<'_>) -> Expansion<Cell, Low> {
+        let budget = if at.open < 1 << 8 { 1 } else { 1 << 20 };
+        let low = Low {
+            value: at.lower,
+            corner: Vec::new(),
+            kind: BoxKind::Open,
+        };
+        let mut s = Scratch::default();
+        let o = self.task(c, low, budget, at.meter, &mut s);
+        Expansion {
+            children: o.left,
+            found: Some((o.low.value, o.low)),
+            settled: o.settled,
+            leaves: Vec::new(),
+            work: 2 * o.expanded,
+        }
+    }
+}
+
 /// Certified bounds (module docs); `opts.gap` was checked by the caller.
-/// `meter` is checked between batches; a quarter of its time goes to the
-/// heuristic warm start.
+/// `meter` is checked before every cell (by the driver before every task,
+/// by a task before every cell); a quarter of its time goes to the
+/// heuristic warm start. The work limit counts cells evaluated.
 pub(crate) fn run(p: &Pts, opts: &StarOptions, meter: &Meter) -> Result<Bounds, DiscrepancyError> {
     let d = p.d;
     let mut low = Low {
@@ -591,81 +613,28 @@ pub(crate) fn run(p: &Pts, opts: &StarOptions, meter: &Meter) -> Result<Bounds, 
     };
     let mut scratch = Scratch::default();
     ctx.offer(&root, &mut low, &mut scratch);
-    let parallel = opts.par.is_parallel();
-    let search = move || {
-        let mut low = low;
-        let mut heap = BinaryHeap::new();
-        let mut seq = 0u64;
-        heap.push(Entry { cell: root, seq });
-        let mut settled = f64::NEG_INFINITY;
-        let mut cells = 1u64;
-        let mut stop = None;
-        while let Some(top) = heap.peek() {
-            if top.cell.upper <= low.value + ctx.gap {
-                break;
-            }
-            stop = meter.check(cells);
-            if stop.is_some() {
-                break;
-            }
-            // expand one level while the heap is small (the lower bound
-            // rises fastest best first), then bounded depth-first tasks
-            let budget = if heap.len() < 1 << 8 { 1 } else { 1 << 20 };
-            let mut batch = Vec::with_capacity(BATCH);
-            while batch.len() < BATCH {
-                match heap.pop() {
-                    Some(e) if e.cell.upper > low.value + ctx.gap => batch.push(e.cell),
-                    Some(e) => {
-                        heap.push(e);
-                        break;
-                    }
-                    None => break,
-                }
-            }
-            let low0 = low.clone();
-            let go = |c: Cell| {
-                let mut s = Scratch::default();
-                ctx.task(c, low0.clone(), budget, meter, &mut s)
-            };
-            let outs: Vec<TaskOut> = if parallel && batch.len() > 1 {
-                batch.into_par_iter().map(go).collect()
-            } else {
-                batch.into_iter().map(go).collect()
-            };
-            for o in &outs {
-                if o.low.value > low.value {
-                    low = o.low.clone();
-                }
-            }
-            for o in outs {
-                settled = settled.max(o.settled);
-                cells += 2 * o.expanded;
-                for c in o.left {
-                    if c.upper <= low.value + ctx.gap {
-                        settled = settled.max(c.upper);
-                    } else {
-                        seq += 1;
-                        heap.push(Entry { cell: c, seq });
-                    }
-                }
-            }
-        }
-        if let Some(top) = heap.peek() {
-            settled = settled.max(top.cell.upper);
-        }
-        (low, settled, cells, stop)
+    let start = low.clone();
+    let first = Expansion::roots(vec![root], 1).with_found(low.value, low);
+    let driver = Driver {
+        batch: BATCH,
+        tol: opts.gap,
+        par: opts.par,
+        meter,
+        work: 0,
     };
-    let (low, settled, cells, stop): (Low, f64, u64, Option<Stop>) = if parallel {
-        opts.par.install(search)?
-    } else {
-        search()
-    };
-    let upper = settled;
+    let out = opts
+        .par
+        .install(|| driver.run(&ctx, f64::NEG_INFINITY, first))?;
+    let (low, upper, cells, stop) = (out.found.unwrap_or(start), out.upper, out.work, out.stop);
     let attained = make_box(p, low.corner, low.kind);
     let lower = attained.local;
+    // the cells' bound covers the box found (`max`: the box's local value
+    // is recomputed); a discrepancy is at most 1 (the root reaches past 1
+    // by an ulp)
+    let upper = upper.max(lower).min(1.0);
     let b = match stop {
-        None => Bounds::new(lower, upper.max(lower), false, "bounds"),
-        Some(s) => Bounds::stopped(lower, upper.max(lower), s, "bounds"),
+        None => Bounds::new(lower, upper, false, "bounds"),
+        Some(s) => Bounds::stopped(lower, upper, s, "bounds"),
     };
     Ok(b.with_witness(attained).with_work(cells))
 }

@@ -20,12 +20,7 @@ use super::same;
 use ldc_core::geom::clip_interval;
 use ldc_core::sum::DdSum;
 
-/// A point of the extended line: `x^+` if `plus`, else `x^-`.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub(crate) struct Ext {
-    pub x: f64,
-    pub plus: bool,
-}
+pub(crate) use ldc_core::search::Ext;
 
 /// Extended cell `c` of an axis: its closure `[lo, hi]` (module docs).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -116,7 +111,7 @@ impl Axis {
 /// Whether a segment lying in the line `coordinate = v` is in `[.., e]`.
 #[inline]
 pub(crate) fn below(v: f64, e: Ext) -> bool {
-    v < e.x || (same(v, e.x) && e.plus)
+    e.holds_below(v)
 }
 
 /// Length of one segment in the anchored box `[0^-, a] x [0^-, b]`.

@@ -35,13 +35,7 @@ use cuts::{Ext, Span};
 use ldc_core::{Budget, Par};
 use problem::Problem;
 
-/// Exact equality of coordinates: the geometry needs exact ties (a segment
-/// lying in a box face), not a tolerance.
-#[allow(clippy::float_cmp)]
-#[inline]
-pub(crate) fn same(a: f64, b: f64) -> bool {
-    a == b
-}
+pub(crate) use ldc_core::search::same;
 
 /// Largest number of cut cells (`x cells * y cells`) the extreme
 /// discrepancy keeps bounds for (about 180 MB of bounds at this size).
@@ -129,7 +123,11 @@ pub fn domain_discrepancy(
         let lower = pass.best.value.abs();
         let bounds = Bounds {
             stopped: pass.stop,
-            ..Bounds::new(lower, 1.0, exact, METHOD)
+            ..if exact {
+                Bounds::exact(lower, METHOD)
+            } else {
+                Bounds::new(lower, 1.0, false, METHOD)
+            }
         };
         return Ok(DomainDiscrepancy {
             bounds: bounds.with_work(cells as u64),
@@ -152,7 +150,12 @@ pub fn domain_discrepancy(
     let lower = attained.value.abs();
     let bounds = Bounds {
         stopped: r.stop,
-        ..Bounds::new(lower, r.upper.max(lower), r.exact, METHOD)
+        // the search's bound covers the box found; a discrepancy is at most 1
+        ..if r.exact {
+            Bounds::exact(lower, METHOD)
+        } else {
+            Bounds::new(lower, r.upper.max(lower).min(1.0), false, METHOD)
+        }
     };
     Ok(DomainDiscrepancy {
         bounds: bounds.with_work((cells + r.nodes) as u64),

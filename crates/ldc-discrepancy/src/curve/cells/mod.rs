@@ -72,7 +72,6 @@ use super::CurveOptions;
 use crate::Bounds;
 use crate::{DiscrepancyError, Polyline};
 use ldc_core::sum::DdSum;
-use std::collections::BinaryHeap;
 
 pub(crate) use model::*;
 pub(crate) use search::*;
@@ -108,7 +107,7 @@ mod tests {
         Polyline::from_vertices(&PointSet::new(v, d).unwrap()).unwrap()
     }
 
-    fn random_cell(rng: &mut Lcg, model: &Model<'_>) -> Vec<Iv> {
+    fn random_cell(rng: &mut Lcg, model: &Model<'_>) -> Vec<Interval> {
         (0..model.m)
             .map(|_| {
                 let (a, b) = (rng.next(), rng.next());
@@ -119,7 +118,7 @@ mod tests {
                 } else {
                     b
                 };
-                Iv {
+                Interval {
                     lo: Ext { x: a, plus: true },
                     hi: Ext { x: b, plus: true },
                 }
@@ -127,7 +126,7 @@ mod tests {
             .collect()
     }
 
-    fn ml(vals: &[f64], iv: &[Iv], z: &[f64]) -> f64 {
+    fn ml(vals: &[f64], iv: &[Interval], z: &[f64]) -> f64 {
         let m = iv.len();
         let mut out = 0.0;
         for (v, val) in vals.iter().enumerate().take(1 << m) {
@@ -223,7 +222,6 @@ mod tests {
                     g: vec![0.0; model.m],
                     kinked: all.clone(),
                     upper: f64::INFINITY,
-                    id: 0,
                 };
                 let (attained, _) = model.eval(&mut cell, false, 0.0);
                 let mut vmax = 0.0f64;

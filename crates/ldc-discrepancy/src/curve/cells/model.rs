@@ -4,19 +4,7 @@
 
 use super::*;
 
-/// A point of the extended line: `x^+` (`plus`) or `x^-`.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub(crate) struct Ext {
-    pub(super) x: f64,
-    pub(super) plus: bool,
-}
-
-/// Exact float equality: the geometry needs exact ties (a segment lying in a
-/// face, an endpoint on a split line), not a tolerance.
-#[allow(clippy::float_cmp)]
-pub(super) fn same(a: f64, b: f64) -> bool {
-    a == b
-}
+pub(crate) use ldc_core::search::{same, Ext, Interval};
 
 /// `min` without NaN handling (one instruction; the operands are numbers).
 #[inline(always)]
@@ -39,20 +27,9 @@ pub(super) fn fmax(a: f64, b: f64) -> f64 {
 }
 
 /// Whether a step at `p` (a segment in the hyperplane `z_k = p`) counts at `z`.
+#[inline]
 pub(super) fn incl(p: f64, z: Ext) -> bool {
-    p < z.x || (same(p, z.x) && z.plus)
-}
-
-#[derive(Clone, Copy, Debug)]
-pub(super) struct Iv {
-    pub(super) lo: Ext,
-    pub(super) hi: Ext,
-}
-
-impl Iv {
-    pub(super) fn width(&self) -> f64 {
-        self.hi.x - self.lo.x
-    }
+    z.holds_below(p)
 }
 
 /// The problem: segments, parameter layout, measure.
@@ -88,15 +65,12 @@ pub(super) const NONE: usize = usize::MAX;
 /// (normalised by `1/L`, signed), the kinked terms.
 #[derive(Clone, Debug)]
 pub(crate) struct Cell {
-    pub(super) iv: Vec<Iv>,
+    pub(super) iv: Vec<Interval>,
     pub(super) c0: DdSum,
     pub(super) g: Vec<f64>,
     pub(super) kinked: Vec<u32>,
     pub(super) upper: f64,
-    pub(super) id: u64,
 }
-
-crate::order::best_first_order!(Cell, |c| (c.upper, c.id));
 
 impl Cell {
     /// Folds a term that is linear on the cell, `c + a.1 z_(a.0) + b.1
@@ -213,7 +187,7 @@ impl<'a> Model<'a> {
     /// Classify a term on a cell; when `out.record`, also leave its
     /// candidates there (for [`Self::kinked_vertices`]).
     #[inline(always)]
-    pub(super) fn classify(&self, t: u32, iv: &[Iv], out: &mut Cands) -> Class {
+    pub(super) fn classify(&self, t: u32, iv: &[Interval], out: &mut Cands) -> Class {
         out.nh = 0;
         out.nl = 0;
         out.step_fail_lo = 0;
@@ -333,7 +307,7 @@ impl<'a> Model<'a> {
     pub(super) fn affine_bound(
         &self,
         t: u32,
-        iv: &[Iv],
+        iv: &[Interval],
     ) -> Option<(f64, (usize, f64), (usize, f64), f64, f64)> {
         let (s, corner) = self.split_term(t);
         let (p, _, dir, wl) = self.seg(s);

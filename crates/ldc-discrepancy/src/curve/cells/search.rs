@@ -1,35 +1,77 @@
-//! The best-first branch and bound over cells, in fixed batches evaluated
-//! in parallel (the result does not depend on the thread count).
+//! The cell engine as a problem of the workspace's one best-first branch
+//! and bound ([`ldc_core::search`]): a cell's bound is its `upper`; its
+//! expansion splits it and evaluates both children.
 
 use super::*;
+use ldc_core::search::{At, Driver, Expansion, Problem};
 
-/// Two evaluated children `(cell, attained, solved)`, or the upper bound
-/// of a parent that cannot be split.
-pub(super) type Expanded = Result<[(Cell, f64, bool); 2], f64>;
-
-/// Cells refined per batch (fixed, so results do not depend on the thread count).
+/// Cells expanded per batch (fixed, so results do not depend on the thread count).
 pub(super) const BATCH: usize = 256;
 
+/// Pruning tolerance of the exact mode (rounding of the cell bounds).
+pub(super) const EXACT_TOL: f64 = 1e-14;
+
+/// The cell search: certified to a gap, or exact (`exact`, 2D).
+struct Cells<'m, 'a> {
+    model: &'m Model<'a>,
+    exact: bool,
+}
+
+impl Cells<'_, '_> {
+    /// A cell just evaluated: attained `a`, resolved `r` (solved exactly:
+    /// settled at its `upper`) or a child to search.
+    fn add(&self, e: &mut Expansion<Cell, ()>, c: Cell, a: f64, resolved: bool) {
+        e.found = match e.found {
+            Some((v, ())) if v >= a => Some((v, ())),
+            _ => Some((a, ())),
+        };
+        if resolved {
+            e.settled = e.settled.max(c.upper);
+        } else {
+            e.children.push(c);
+        }
+    }
+}
+
+impl Problem for Cells<'_, '_> {
+    type Node = Cell;
+    type Found = ();
+
+    fn bound(&self, c: &Cell) -> f64 {
+        c.upper
+    }
+
+    fn expand(&self, c: Cell, at: &At<'_>) -> Expansion<Cell, ()> {
+        let upper = c.upper;
+        let Some((mut a, mut b)) = self.model.split(c) else {
+            return Expansion::settle(upper, 0);
+        };
+        let (fa, ra) = self.model.eval(&mut a, self.exact, at.lower);
+        let (fb, rb) = self.model.eval(&mut b, self.exact, at.lower);
+        let mut e = Expansion::empty();
+        e.work = 2;
+        self.add(&mut e, a, fa, ra);
+        self.add(&mut e, b, fb, rb);
+        e
+    }
+}
+
 /// Best-first branch and bound: certified to `gap`, or exact (`exact`, 2D).
+/// The work limit counts cells evaluated.
 pub(crate) fn branch_and_bound(
     model: &Model<'_>,
     gap: f64,
     exact: bool,
     options: &CurveOptions,
 ) -> Result<Bounds, DiscrepancyError> {
-    let par = options.par;
-    // the budget is checked between batches (a batch is milliseconds)
     let meter = options.budget.start();
     let name = if exact { "cells exact" } else { "cells" };
     let m = model.m;
-    let root = Cell {
+    let mut root = Cell {
         iv: vec![
-            Iv {
-                lo: Ext {
-                    x: 0.0,
-                    plus: false
-                },
-                hi: Ext { x: 1.0, plus: true },
+            Interval {
+                lo: Ext::minus(0.0),
+                hi: Ext::plus(1.0),
             };
             m
         ],
@@ -37,81 +79,30 @@ pub(crate) fn branch_and_bound(
         g: vec![0.0; m],
         kinked: (0..model.terms() as u32).collect(),
         upper: f64::INFINITY,
-        id: 0,
     };
-    let thresh = if exact { EXACT_TOL } else { gap };
-    let run = || -> Bounds {
-        let mut heap = BinaryHeap::new();
-        let mut lower = 0.0f64;
-        let mut evals = 0usize;
-        let mut settled = 0.0f64;
-        let mut next_id = 1u64;
-        // the root, then the children of the popped parents, split and
-        // evaluated in parallel (in a fixed order: thread-count invariant)
-        let mut root = root;
-        let (a, r) = model.eval(&mut root, exact, lower);
-        let mut evaluated = vec![(root, a, r)];
-        loop {
-            evals += evaluated.len();
-            for (_, a, _) in &evaluated {
-                lower = lower.max(*a);
-            }
-            for (mut c, _, resolved) in evaluated {
-                if resolved || c.upper <= lower + thresh {
-                    settled = settled.max(c.upper);
-                } else {
-                    c.id = next_id;
-                    next_id += 1;
-                    heap.push(c);
-                }
-            }
-            let top = heap.peek().map_or(lower, |c| c.upper);
-            let upper = top.max(lower).max(settled);
-            if heap.is_empty() || (!exact && upper - lower <= gap) {
-                if exact {
-                    // every cell was solved exactly or bounded by `lower` (up
-                    // to the rounding tolerance)
-                    let ok = upper <= lower + EXACT_TOL;
-                    return Bounds::new(lower, upper, ok, name).with_work(evals as u64);
-                }
-                return Bounds::new(lower, upper, false, name).with_work(evals as u64);
-            }
-            // the work limit counts cells evaluated
-            if let Some(stop) = meter.check(evals as u64 + 1) {
-                return Bounds::stopped(lower, upper, stop, name).with_work(evals as u64);
-            }
-            let mut parents = Vec::with_capacity(BATCH);
-            while parents.len() < BATCH {
-                match heap.pop() {
-                    Some(c) if c.upper > lower + thresh => parents.push(c),
-                    Some(c) => settled = settled.max(c.upper),
-                    None => break,
-                }
-            }
-            let expand = |c: Cell| -> Expanded {
-                let upper = c.upper;
-                let (mut a, mut b) = model.split(c).ok_or(upper)?;
-                let (fa, ra) = model.eval(&mut a, exact, lower);
-                let (fb, rb) = model.eval(&mut b, exact, lower);
-                Ok([(a, fa, ra), (b, fb, rb)])
-            };
-            let expanded: Vec<Expanded> = if par.is_parallel() {
-                use rayon::prelude::*;
-                parents.into_par_iter().map(expand).collect()
-            } else {
-                parents.into_iter().map(expand).collect()
-            };
-            evaluated = Vec::with_capacity(2 * expanded.len());
-            for e in expanded {
-                match e {
-                    Ok(pair) => evaluated.extend(pair),
-                    Err(upper) => settled = settled.max(upper),
-                }
-            }
-        }
+    let problem = Cells { model, exact };
+    let driver = Driver {
+        batch: BATCH,
+        tol: if exact { EXACT_TOL } else { gap },
+        par: options.par,
+        meter: &meter,
+        work: 0,
     };
-    Ok(par.install(run)?)
+    let run = || {
+        let (a, r) = model.eval(&mut root, exact, 0.0);
+        let mut first = Expansion::roots(Vec::new(), 1);
+        problem.add(&mut first, root, a, r);
+        driver.run(&problem, 0.0, first)
+    };
+    let out = options.par.install(run)?;
+    // a discrepancy is at most 1: the trivial bound where the cells' is larger
+    let upper = out.upper.min(1.0);
+    let b = match out.stop {
+        Some(stop) => Bounds::stopped(out.lower, upper, stop, name),
+        // every cell was solved exactly or bounded by `lower` (up to the
+        // rounding tolerance)
+        None if exact && out.upper <= out.lower + EXACT_TOL => Bounds::exact(out.lower, name),
+        None => Bounds::new(out.lower, upper, false, name),
+    };
+    Ok(b.with_work(out.work))
 }
-
-/// Pruning tolerance of the exact mode (rounding of the cell bounds).
-pub(super) const EXACT_TOL: f64 = 1e-14;

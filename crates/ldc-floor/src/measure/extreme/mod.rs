@@ -9,9 +9,10 @@
 //! Over a family of boxes (a dyadic range of cells per parameter) the exact
 //! per-cell extremes of `Phi` from the star pass bound `F` above by
 //! `max Phi(R1 x R2) - min Phi(C1 x R2) - min Phi(R1 x C2) + max Phi(C1 x C2)`
-//! and `-F` likewise; the `pyramid` answers those range queries. Nodes are
-//! refined in batches of fixed size (leaves solved in parallel, results
-//! merged in batch order), so the result does not depend on the threads.
+//! and `-F` likewise; the `pyramid` answers those range queries. The
+//! search is the workspace's one best-first driver ([`ldc_core::search`]):
+//! nodes are refined in batches of fixed size (in parallel, results merged
+//! in batch order), so the result does not depend on the threads.
 
 mod leaf;
 mod pyramid;
@@ -20,10 +21,12 @@ use super::cuts::Ext;
 use super::model::CellModel;
 use super::problem::Problem;
 use super::star::Grid2;
+use ldc_core::search::{self, At, Driver, Expansion};
 use ldc_core::{Meter, Par};
 use leaf::Leaf;
 use pyramid::{Pyramid, Range};
-use std::collections::{BinaryHeap, HashMap};
+use std::collections::HashMap;
+use std::sync::{Arc, Mutex};
 
 /// Pruning tolerance (rounding of the bounds).
 const TOL: f64 = 1e-12;
@@ -50,37 +53,23 @@ pub(crate) struct Solved {
     pub stop: Option<ldc_core::Stop>,
 }
 
+/// A node: a dyadic range of cells per parameter, and its bound.
 #[derive(Clone, Copy, Debug)]
 struct Node {
     bound: f64,
-    seq: u64,
     r: [Range; 4],
 }
 
-impl PartialEq for Node {
-    fn eq(&self, o: &Self) -> bool {
-        self.cmp(o).is_eq()
-    }
-}
-impl Eq for Node {}
-impl PartialOrd for Node {
-    fn partial_cmp(&self, o: &Self) -> Option<std::cmp::Ordering> {
-        Some(self.cmp(o))
-    }
-}
-impl Ord for Node {
-    /// Largest bound first; among equal bounds the older node.
-    fn cmp(&self, o: &Self) -> std::cmp::Ordering {
-        self.bound
-            .total_cmp(&o.bound)
-            .then_with(|| o.seq.cmp(&self.seq))
-    }
-}
+/// A key of the cell models: (x cell, y cell).
+type Key = (usize, usize);
 
 struct Search<'a> {
     problem: &'a Problem,
     pyr: Pyramid,
     n: [usize; 4],
+    /// Cell models built so far (at most [`CACHE`]; a model is a function of
+    /// its key, so who builds it first does not change any result).
+    cache: Mutex<HashMap<Key, Arc<CellModel>>>,
 }
 
 impl Search<'_> {
@@ -108,17 +97,28 @@ impl Search<'_> {
         }
     }
 
-    fn leaf(&self, r: &[Range; 4], cache: &HashMap<(usize, usize), CellModel>) -> Option<Found> {
+    /// The model of cell `key`, from the cache or built (and cached).
+    fn model(&self, key: Key) -> Arc<CellModel> {
+        let cache = || self.cache.lock().unwrap_or_else(|e| e.into_inner());
+        if let Some(m) = cache().get(&key) {
+            return m.clone();
+        }
+        let m = Arc::new(self.problem.model(key.0, key.1));
+        let mut c = cache();
+        if c.len() >= CACHE {
+            c.clear();
+        }
+        c.entry(key).or_insert(m).clone()
+    }
+
+    /// Solve a leaf (one cell per parameter) exactly.
+    fn leaf(&self, r: &[Range; 4]) -> Found {
         let c: [usize; 4] = std::array::from_fn(|i| r[i].first());
         let (xs, ys) = (&self.problem.xs, &self.problem.ys);
         let spans = [xs.span(c[0]), xs.span(c[1]), ys.span(c[2]), ys.span(c[3])];
         let key = [(c[1], c[3]), (c[0], c[3]), (c[1], c[2]), (c[0], c[2])];
-        let models = [
-            cache.get(&key[0])?,
-            cache.get(&key[1])?,
-            cache.get(&key[2])?,
-            cache.get(&key[3])?,
-        ];
+        let owned = key.map(|k| self.model(k));
+        let models = [&*owned[0], &*owned[1], &*owned[2], &*owned[3]];
         let res = Leaf { spans, models }.solve();
         let (v, p) = if res.max.0 >= -res.min.0 {
             res.max
@@ -135,11 +135,41 @@ impl Search<'_> {
         };
         let (x0, x1) = order(e[0], e[1]);
         let (y0, y1) = order(e[2], e[3]);
-        Some(Found {
+        Found {
             lo: [x0, y0],
             hi: [x1, y1],
             value: v,
-        })
+        }
+    }
+}
+
+impl search::Problem for Search<'_> {
+    type Node = Node;
+    type Found = Found;
+
+    fn bound(&self, n: &Node) -> f64 {
+        n.bound
+    }
+
+    /// A leaf is solved exactly (settled at its value); an inner node is
+    /// split on its coarsest parameter. One unit of work either way.
+    fn expand(&self, n: Node, _: &At<'_>) -> Expansion<Node, Found> {
+        match children(&n.r) {
+            None => {
+                let f = self.leaf(&n.r);
+                Expansion::settle(f.value, 1).with_found(f.value, f)
+            }
+            Some(kids) => {
+                let kids = kids
+                    .into_iter()
+                    .map(|r| Node {
+                        bound: self.bound(&r),
+                        r,
+                    })
+                    .collect();
+                Expansion::roots(kids, 1)
+            }
+        }
     }
 }
 
@@ -170,113 +200,31 @@ pub(crate) fn solve(
         problem,
         pyr: Pyramid::new(grid),
         n: [grid.nxc, grid.nxc, grid.nyc, grid.nyc],
+        cache: Mutex::new(HashMap::new()),
     };
-    let root = [
+    let r = [
         Range::root(grid.nxc),
         Range::root(grid.nxc),
         Range::root(grid.nyc),
         Range::root(grid.nyc),
     ];
-    let mut heap = BinaryHeap::new();
-    let mut seq = 0u64;
-    heap.push(Node {
-        bound: search.bound(&root),
-        seq,
-        r: root,
-    });
-    let (mut best, mut found) = (lower, None);
-    let mut nodes = 0usize;
-    let mut cache: HashMap<(usize, usize), CellModel> = HashMap::new();
-    loop {
-        let mut batch = Vec::with_capacity(BATCH);
-        while batch.len() < BATCH {
-            match heap.peek() {
-                Some(n) if n.bound > best + TOL => batch.extend(heap.pop()),
-                _ => break,
-            }
-        }
-        if batch.is_empty() {
-            return Solved {
-                best: found,
-                upper: best,
-                exact: true,
-                nodes,
-                stop: None,
-            };
-        }
-        if let Some(stop) = meter.check(nodes as u64) {
-            let top = batch.iter().map(|n| n.bound).fold(best, f64::max);
-            return Solved {
-                best: found,
-                upper: top.min(1.0),
-                exact: false,
-                nodes,
-                stop: Some(stop),
-            };
-        }
-        nodes += batch.len();
-        let (leaves, inner): (Vec<Node>, Vec<Node>) =
-            batch.into_iter().partition(|n| children(&n.r).is_none());
-        for n in &inner {
-            for c in children(&n.r).into_iter().flatten() {
-                let b = search.bound(&c);
-                if b > best + TOL {
-                    seq += 1;
-                    heap.push(Node {
-                        bound: b,
-                        seq,
-                        r: c,
-                    });
-                }
-            }
-        }
-        if leaves.is_empty() {
-            continue;
-        }
-        prepare_models(&search, &leaves, &mut cache, par);
-        let solve_one = |n: &Node| search.leaf(&n.r, &cache);
-        let results: Vec<Option<Found>> = if par.is_parallel() {
-            use rayon::prelude::*;
-            leaves.par_iter().map(solve_one).collect()
-        } else {
-            leaves.iter().map(solve_one).collect()
-        };
-        for f in results.into_iter().flatten() {
-            if f.value > best {
-                best = f.value;
-                found = Some(f);
-            }
-        }
-    }
-}
-
-/// Build the cell models the leaves need and are not cached.
-fn prepare_models(
-    search: &Search,
-    leaves: &[Node],
-    cache: &mut HashMap<(usize, usize), CellModel>,
-    par: Par,
-) {
-    if cache.len() > CACHE {
-        cache.clear();
-    }
-    let mut need: Vec<(usize, usize)> = Vec::new();
-    for n in leaves {
-        let c: [usize; 4] = std::array::from_fn(|i| n.r[i].first());
-        for k in [(c[1], c[3]), (c[0], c[3]), (c[1], c[2]), (c[0], c[2])] {
-            if !cache.contains_key(&k) {
-                need.push(k);
-            }
-        }
-    }
-    need.sort_unstable();
-    need.dedup();
-    let build = |&(cx, cy): &(usize, usize)| ((cx, cy), search.problem.model(cx, cy));
-    let built: Vec<((usize, usize), CellModel)> = if par.is_parallel() {
-        use rayon::prelude::*;
-        need.par_iter().map(build).collect()
-    } else {
-        need.iter().map(build).collect()
+    let root = Node {
+        bound: search.bound(&r),
+        r,
     };
-    cache.extend(built);
+    let driver = Driver {
+        batch: BATCH,
+        tol: TOL,
+        par,
+        meter,
+        work: 0,
+    };
+    let out = driver.run(&search, lower, Expansion::roots(vec![root], 0));
+    Solved {
+        best: out.found,
+        upper: out.upper,
+        exact: out.stop.is_none(),
+        nodes: out.work as usize,
+        stop: out.stop,
+    }
 }
