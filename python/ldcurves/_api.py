@@ -86,7 +86,10 @@ class Bounds:
 
     @property
     def value(self) -> float:
-        """The best value known: exact, or the certified lower bound."""
+        """The value by the library's one rule (Rust ``Bounds::value``, ``ldc``'s
+        ``"value"``): exact, or the certified lower bound, the value of the best
+        box found; never a number no box attains (such as the midpoint of
+        ``[lower, upper]``)."""
         return self.lower
 
 

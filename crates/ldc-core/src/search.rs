@@ -401,7 +401,9 @@ impl Driver<'_> {
         for (bound, e) in batch {
             match e {
                 _ if st.stop == Some(Stop::Work) => st.settled = st.settled.max(bound),
-                Ok(e) if e.work > 0 && limit.is_some_and(|l| st.work.saturating_add(e.work) > l) => {
+                Ok(e)
+                    if e.work > 0 && limit.is_some_and(|l| st.work.saturating_add(e.work) > l) =>
+                {
                     st.stop = Some(Stop::Work);
                     st.settled = st.settled.max(bound);
                 }
@@ -417,13 +419,11 @@ impl Driver<'_> {
                 }
             }
         }
-        for e in &mut kept {
-            if let Ok(e) = e {
-                if let Some((v, f)) = e.found.take() {
-                    if v > st.lower {
-                        st.lower = v;
-                        st.found = Some(f);
-                    }
+        for e in kept.iter_mut().flatten() {
+            if let Some((v, f)) = e.found.take() {
+                if v > st.lower {
+                    st.lower = v;
+                    st.found = Some(f);
                 }
             }
         }
@@ -450,5 +450,172 @@ impl Driver<'_> {
                 }
             }
         }
+    }
+}
+
+#[cfg(test)]
+#[allow(clippy::float_cmp)] // bitwise equality across thread counts is the point
+mod tests {
+    use super::*;
+    use crate::Budget;
+    use std::sync::atomic::AtomicBool;
+    use std::sync::Arc;
+
+    /// `f(x) = sin(0.37 x) + 0.5 sin(1.91 x) + 0.3 sin(7.3 x)`, Lipschitz
+    /// with constant `L = 0.37 + 0.955 + 2.19`.
+    fn f(x: f64) -> f64 {
+        (0.37 * x).sin() + 0.5 * (1.91 * x).sin() + 0.3 * (7.3 * x).sin()
+    }
+    const LIP: f64 = 0.37 + 0.955 + 2.19;
+    const N: u64 = 4096;
+
+    /// The maximum of `f` over the integers `0..=N`: a node is an integer
+    /// range `[a, b]`, bounded by `max(f(a), f(b)) + L (b - a) / 2`
+    /// (Lipschitz); an expansion halves it and evaluates the new ends (two
+    /// units of work); a range of two integers is solved.
+    struct MaxOfF;
+
+    #[derive(Debug, Clone, Copy, PartialEq)]
+    struct Range(u64, u64);
+
+    impl Problem for MaxOfF {
+        type Node = Range;
+        type Found = u64;
+
+        fn bound(&self, r: &Range) -> f64 {
+            let (a, b) = (r.0 as f64, r.1 as f64);
+            f(a).max(f(b)) + LIP * (b - a) / 2.0
+        }
+
+        fn expand(&self, r: Range, _: &At<'_>) -> Expansion<Range, u64> {
+            if r.1 - r.0 <= 1 {
+                let (fa, fb) = (f(r.0 as f64), f(r.1 as f64));
+                let e = Expansion::settle(fa.max(fb), 1).with_found(fa, r.0);
+                return e.with_found(fb, r.1);
+            }
+            let m = (r.0 + r.1) / 2;
+            Expansion::roots(vec![Range(r.0, m), Range(m, r.1)], 2).with_found(f(m as f64), m)
+        }
+    }
+
+    fn brute() -> (f64, u64) {
+        (0..=N).fold((f64::NEG_INFINITY, 0), |b, i| {
+            let v = f(i as f64);
+            if v > b.0 {
+                (v, i)
+            } else {
+                b
+            }
+        })
+    }
+
+    fn search(tol: f64, budget: &Budget, par: Par) -> Outcome<Range, u64> {
+        let meter = budget.start();
+        let d = Driver {
+            batch: 16,
+            tol,
+            par,
+            meter: &meter,
+            work: 0,
+        };
+        let first = Expansion::roots(vec![Range(0, N)], 2)
+            .with_found(f(0.0), 0)
+            .with_found(f(N as f64), N);
+        par.install(|| d.run(&MaxOfF, f64::NEG_INFINITY, first))
+            .unwrap()
+    }
+
+    fn same(a: &Outcome<Range, u64>, b: &Outcome<Range, u64>) {
+        assert_eq!(
+            (
+                a.lower.to_bits(),
+                a.upper.to_bits(),
+                a.found,
+                a.work,
+                a.stop
+            ),
+            (
+                b.lower.to_bits(),
+                b.upper.to_bits(),
+                b.found,
+                b.work,
+                b.stop
+            )
+        );
+    }
+
+    /// Run to the end: the brute-force maximum and its argument, whatever
+    /// the threads; to a gap: bounds that bracket it within the gap.
+    #[test]
+    fn the_search_finds_the_brute_force_maximum() {
+        let (best, at) = brute();
+        let none = Budget::unlimited();
+        let s = search(1e-12, &none, Par::Seq);
+        assert_eq!(s.stop, None);
+        assert_eq!((s.lower, s.found), (best, Some(at)));
+        assert!(s.upper >= best && s.upper <= best + 1e-12, "{s:?}");
+        same(&s, &search(1e-12, &none, Par::threads_n(3)));
+        let g = search(0.05, &none, Par::Seq);
+        assert_eq!(g.stop, None);
+        assert!(g.lower <= best && best <= g.upper && g.upper - g.lower <= 0.05);
+        assert!(g.work < s.work, "{} {}", g.work, s.work);
+        same(&g, &search(0.05, &none, Par::threads_n(3)));
+    }
+
+    /// A work limit stops at the same node whatever the threads, spends at
+    /// most the limit and leaves less than one expansion of it unspent
+    /// (checked node by node, not per batch of 16); the bounds bracket the
+    /// maximum.
+    #[test]
+    fn a_work_limit_stops_node_by_node() {
+        let (best, _) = brute();
+        for limit in [0, 1, 2, 51, 200] {
+            let w = Budget::work(limit);
+            let s = search(1e-12, &w, Par::Seq);
+            assert_eq!(s.stop, Some(Stop::Work), "{limit}");
+            assert!(
+                s.work <= limit.max(2) && s.work + 2 > limit,
+                "{limit}: {}",
+                s.work
+            );
+            assert!(s.lower <= best && best <= s.upper, "{limit}: {s:?}");
+            same(&s, &search(1e-12, &w, Par::threads_n(3)));
+        }
+    }
+
+    /// A raised cancellation flag or a spent deadline stops before any
+    /// expansion: the roots' bound comes back.
+    #[test]
+    fn cancellation_and_time_stop_at_once() {
+        let (best, _) = brute();
+        let root = MaxOfF.bound(&Range(0, N));
+        let flag = Arc::new(AtomicBool::new(true));
+        for (b, stop) in [
+            (Budget::unlimited().with_cancel(flag), Stop::Cancelled),
+            (Budget::time(std::time::Duration::ZERO), Stop::Time),
+        ] {
+            let s = search(1e-12, &b, Par::threads_n(2));
+            assert_eq!((s.stop, s.work, s.upper), (Some(stop), 2, root));
+            assert!(s.lower <= best && best <= s.upper);
+        }
+    }
+
+    #[test]
+    fn the_extended_line() {
+        let (m, p) = (Ext::minus(0.5), Ext::plus(0.5));
+        assert!(m.le(p) && !p.le(m) && m.le(m) && p.le(Ext::minus(0.6)));
+        // a face at 0.5 is inside an upper edge at 0.5^+, not at 0.5^-
+        assert!(p.holds_below(0.5) && !m.holds_below(0.5));
+        assert!(m.holds_above(0.5) && !p.holds_above(0.5));
+        let iv = Interval { lo: m, hi: p };
+        assert!(iv.holds(0.5) && !Interval { lo: p, hi: p }.holds(0.5));
+        assert_eq!(
+            Interval {
+                lo: m,
+                hi: Ext::plus(0.75)
+            }
+            .width(),
+            0.25
+        );
     }
 }

@@ -189,6 +189,13 @@ fn star_points_methods() {
     // the heuristic proves no upper bound but the trivial one
     assert!((crate::num(&o, "upper") - 1.0).abs() < 1e-15);
     assert_eq!(field(&o, "exact"), "false");
+    // its value is the best box it found (its lower bound, the box's local
+    // discrepancy), never more than the exact g (the midpoint of [lower, 1]
+    // would be (g + 1) / 2)
+    let (v, lo) = (crate::num(&o, "value"), crate::num(&o, "lower"));
+    assert_eq!(v.to_bits(), lo.to_bits(), "{o}");
+    assert_eq!(crate::json(&o)["box"]["local"].as_f64(), Some(v), "{o}");
+    assert!(v <= g + 1e-15, "{o}");
     let (c, o, e) = disc(&["--input", &f, "--measure", "star", "--budget", "0"]);
     assert!(c == 2 && o.is_empty() && e.contains("--budget"), "{e}");
 }
