@@ -80,14 +80,7 @@ fn map_coeffs(
     par: Par,
     f: impl Fn(usize) -> f64 + Sync + Send,
 ) -> Result<Vec<f64>, DiscrepancyError> {
-    Ok(par.install(|| {
-        if par.is_parallel() {
-            use rayon::prelude::*;
-            (0..total).into_par_iter().map(&f).collect()
-        } else {
-            (0..total).map(&f).collect()
-        }
-    })?)
+    Ok(par.install(|| par.map((0..total).collect(), &f))?)
 }
 
 /// `Phi^2` of a point set (each point weighs `1/n`).

@@ -49,9 +49,9 @@ pub(super) fn star_exact_2d(
         expired: AtomicBool::new(false),
     };
     let v = par.install(|| {
-        let a = line_sweeps(curve, par.is_parallel(), &clock);
-        let b = line_sweeps(&swapped, par.is_parallel(), &clock);
-        let c = segment_sweeps(curve, par.is_parallel(), &clock);
+        let a = line_sweeps(curve, par, &clock);
+        let b = line_sweeps(&swapped, par, &clock);
+        let c = segment_sweeps(curve, par, &clock);
         a.max(b).max(c)
     })?;
     if clock.expired.load(AtomicOrdering::Relaxed) {
@@ -82,26 +82,16 @@ impl Clock<'_> {
     }
 }
 
-fn par_max(
-    n: usize,
-    parallel: bool,
-    clock: &Clock<'_>,
-    f: impl Fn(usize) -> f64 + Sync + Send,
-) -> f64 {
+fn par_max(n: usize, par: Par, clock: &Clock<'_>, f: impl Fn(usize) -> f64 + Sync + Send) -> f64 {
     let g = |i: usize| if clock.out_of_time() { 0.0 } else { f(i) };
-    if parallel {
-        use rayon::prelude::*;
-        (0..n).into_par_iter().map(g).reduce(|| 0.0, f64::max)
-    } else {
-        (0..n).map(g).fold(0.0, f64::max)
-    }
+    par.map((0..n).collect(), g).into_iter().fold(0.0, f64::max)
 }
 
 /// Sweep every vertical line `x = a` (`a` a vertex abscissa, 0 or 1): for
 /// fixed `a`, `l(a, b)` is piecewise linear in `b` with breakpoints where a
 /// clipped segment starts or stops; evaluate `|F|` at every breakpoint, for
 /// closed and open boxes in both variables.
-fn line_sweeps(curve: &Polyline, parallel: bool, clock: &Clock<'_>) -> f64 {
+fn line_sweeps(curve: &Polyline, par: Par, clock: &Clock<'_>) -> f64 {
     let n = curve.segments();
     let mut xs: Vec<f64> = (0..n)
         .flat_map(|s| [curve.start(s)[0], curve.end(s)[0]])
@@ -111,7 +101,7 @@ fn line_sweeps(curve: &Polyline, parallel: bool, clock: &Clock<'_>) -> f64 {
     xs.dedup();
     let has_vertical =
         |a: f64| (0..n).any(|s| same(curve.start(s)[0], a) && same(curve.end(s)[0], a));
-    par_max(xs.len(), parallel, clock, |ia| {
+    par_max(xs.len(), par, clock, |ia| {
         let a = xs[ia];
         let mut best = sweep_b(curve, a, false);
         if has_vertical(a) {
@@ -202,10 +192,10 @@ fn sweep_b(curve: &Polyline, a: f64, open_a: bool) -> f64 {
 /// crosses the kink lines of every other segment at known `t`; between them
 /// `l` is linear and `F` quadratic. Evaluate `|F|` at every breakpoint and at
 /// the critical point of each quadratic piece.
-fn segment_sweeps(curve: &Polyline, parallel: bool, clock: &Clock<'_>) -> f64 {
+fn segment_sweeps(curve: &Polyline, par: Par, clock: &Clock<'_>) -> f64 {
     let n = curve.segments();
     let ltot = curve.length();
-    par_max(n, parallel, clock, |s| {
+    par_max(n, par, clock, |s| {
         let (p, q) = (curve.start(s), curve.end(s));
         let (dx, dy) = (q[0] - p[0], q[1] - p[1]);
         if dx == 0.0 || dy == 0.0 {

@@ -12,7 +12,6 @@ use super::StarResult;
 use crate::{BoxKind, BoxWitness, DiscrepancyError};
 use ldc_core::Par;
 use ldc_core::{Meter, Stop};
-use rayon::prelude::*;
 use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 
 /// The attaining box of a value, for an upper corner and a kind.
@@ -634,11 +633,7 @@ pub(crate) fn exact_dem(
         );
         local
     };
-    let locals: Vec<Local> = if par.is_parallel() {
-        par.install(|| slabs.par_iter().map(run).collect::<Vec<_>>())?
-    } else {
-        slabs.iter().map(run).collect()
-    };
+    let locals: Vec<Local> = par.install(|| par.map(slabs.iter().collect(), run))?;
     let stop = if expired.load(Ordering::Relaxed) {
         Some(meter.interrupted().unwrap_or(Stop::Time))
     } else {

@@ -18,7 +18,6 @@ use crate::BoxKind;
 use crate::DiscrepancyError;
 use ldc_core::Meter;
 use ldc_core::Par;
-use rayon::prelude::*;
 
 /// Options of the heuristic (from [`super::StarOptions`]).
 #[derive(Clone, Debug)]
@@ -194,12 +193,9 @@ pub(crate) fn run(
     let restarts = opts.restarts.max(1);
     let iters = opts.iterations.max(1);
     let go = |i: usize| s.restart(opts.seed, i as u64, iters, meter);
-    let results: Vec<Scored> = if opts.par.is_parallel() {
-        opts.par
-            .install(|| (0..restarts).into_par_iter().map(go).collect::<Vec<_>>())?
-    } else {
-        (0..restarts).map(go).collect()
-    };
+    let results: Vec<Scored> = opts
+        .par
+        .install(|| opts.par.map((0..restarts).collect(), go))?;
     let mut best: Option<Scored> = None;
     for r in results {
         if best.as_ref().is_none_or(|b| r.value > b.value) {

@@ -92,12 +92,7 @@ pub(crate) fn pass(problem: &Problem, keep: bool, par: Par, meter: &Meter) -> Pa
             },
         })
     };
-    let rows: Vec<Result<Row, Stop>> = if par.is_parallel() {
-        use rayon::prelude::*;
-        (0..nyc).into_par_iter().map(run).collect()
-    } else {
-        (0..nyc).map(run).collect()
-    };
+    let rows: Vec<Result<Row, Stop>> = par.map((0..nyc).collect(), run);
     let mut best = Best {
         value: 0.0,
         cell: (0, 0),
