@@ -59,8 +59,10 @@ pub struct CurveOptions {
     /// limit). A unit is a cell evaluated (the cell engine), a strip pair,
     /// 4D cell or segment scan (the exact 2D extreme algorithm); the exact
     /// 2D star sweep (`O(n^2 log n)`, 0.4 s for 1400 segments) honours
-    /// only time and cancellation, checked between sweeps. Checked between
-    /// batches of work.
+    /// only time and cancellation, checked between sweeps. The searches
+    /// check time and cancellation before every node and the work limit
+    /// node by node in a fixed order ([`ldc_core::search`]), so a work
+    /// limit stops at the same place whatever the threads.
     pub budget: Budget,
     /// Threads.
     pub par: Par,
