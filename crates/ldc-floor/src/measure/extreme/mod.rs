@@ -26,7 +26,7 @@ use ldc_core::{Meter, Par};
 use leaf::Leaf;
 use pyramid::{Pyramid, Range};
 use std::collections::HashMap;
-use std::sync::{Arc, Mutex};
+use std::sync::{Arc, Mutex, OnceLock};
 
 /// Pruning tolerance (rounding of the bounds).
 const TOL: f64 = 1e-12;
@@ -67,9 +67,11 @@ struct Search<'a> {
     problem: &'a Problem,
     pyr: Pyramid,
     n: [usize; 4],
-    /// Cell models built so far (at most [`CACHE`]; a model is a function of
-    /// its key, so who builds it first does not change any result).
-    cache: Mutex<HashMap<Key, Arc<CellModel>>>,
+    /// Cell models built so far (at most [`CACHE`] keys). Each is built
+    /// once, by the first expansion asking for it (the others wait for it);
+    /// a model is a function of its key, so who builds it does not change
+    /// any result.
+    cache: Mutex<HashMap<Key, Arc<OnceLock<CellModel>>>>,
 }
 
 impl Search<'_> {
@@ -97,18 +99,17 @@ impl Search<'_> {
         }
     }
 
-    /// The model of cell `key`, from the cache or built (and cached).
-    fn model(&self, key: Key) -> Arc<CellModel> {
-        let cache = || self.cache.lock().unwrap_or_else(|e| e.into_inner());
-        if let Some(m) = cache().get(&key) {
-            return m.clone();
-        }
-        let m = Arc::new(self.problem.model(key.0, key.1));
-        let mut c = cache();
-        if c.len() >= CACHE {
-            c.clear();
-        }
-        c.entry(key).or_insert(m).clone()
+    /// The cache slot of the model of cell `key` (built by the first
+    /// `get_or_init` on it).
+    fn slot(&self, key: Key) -> Arc<OnceLock<CellModel>> {
+        let slot = {
+            let mut c = self.cache.lock().unwrap_or_else(|e| e.into_inner());
+            if c.len() >= CACHE && !c.contains_key(&key) {
+                c.clear();
+            }
+            c.entry(key).or_default().clone()
+        };
+        slot
     }
 
     /// Solve a leaf (one cell per parameter) exactly.
@@ -117,8 +118,9 @@ impl Search<'_> {
         let (xs, ys) = (&self.problem.xs, &self.problem.ys);
         let spans = [xs.span(c[0]), xs.span(c[1]), ys.span(c[2]), ys.span(c[3])];
         let key = [(c[1], c[3]), (c[0], c[3]), (c[1], c[2]), (c[0], c[2])];
-        let owned = key.map(|k| self.model(k));
-        let models = [&*owned[0], &*owned[1], &*owned[2], &*owned[3]];
+        let owned = key.map(|k| self.slot(k));
+        let built = |k: usize| owned[k].get_or_init(|| self.problem.model(key[k].0, key[k].1));
+        let models = [built(0), built(1), built(2), built(3)];
         let res = Leaf { spans, models }.solve();
         let (v, p) = if res.max.0 >= -res.min.0 {
             res.max
