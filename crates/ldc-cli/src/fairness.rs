@@ -20,8 +20,7 @@ use crate::args::{
 use crate::output::write_json;
 use crate::CliError;
 use ldcurves::fair::{fairness_summary, SummaryError, SummaryOptions};
-use ldcurves::metric::{Boundary, Euclidean, Metric, Space, MAX_CUBE_DIM};
-use nalgebra::SVector;
+use ldcurves::metric::{Embedding, Metric, Space, SpaceVisitor};
 use std::io::Write;
 
 /// Arguments of `ldc fairness`.
@@ -66,42 +65,41 @@ pub enum FairFormat {
 
 /// Run `ldc fairness`.
 pub fn run(args: FairnessArgs, out: &mut dyn Write) -> Result<(), CliError> {
-    match &args.space {
-        &Space::Cube { d } => {
-            macro_rules! dispatch {
-                ($($n:literal)*) => {
-                    match d {
-                        $($n => report::<_, $n>(&args, Euclidean::<$n>::new([Boundary::Wrap; $n]), None, out),)*
-                        _ => Err(CliError::usage(format!("--space cube:d={d}: the fairness report supports d = 1 to {MAX_CUBE_DIM}"))),
-                    }
-                };
-            }
-            dispatch!(1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16)
-        }
-        Space::Annulus(s) => report::<_, 2>(&args, *s, Some(s.default_direction()), out),
-        Space::Torus(s) => report::<_, 2>(&args, *s, Some(s.default_direction()), out),
-        Space::SphereZone(s) => report::<_, 2>(&args, *s, Some(s.default_direction()), out),
-        Space::So3Zone(s) => report::<_, 3>(&args, *s, Some(s.default_direction()), out),
-        Space::Arm2(s) => report::<_, 2>(&args, *s, Some(s.default_direction()), out),
-        Space::Arm3(s) => report::<_, 3>(&args, *s, Some(s.default_direction()), out),
-        Space::Terrain(s) => report::<_, 2>(&args, *s, Some(s.default_direction()), out),
-        Space::StarAnnulus(s) => report::<_, 2>(&args, s.clone(), Some(s.default_direction()), out),
-        Space::CubeSurface => Err(CliError::usage(
+    args.space
+        .visit(Report { args: &args, out })
+        .map_err(|e| CliError::usage(format!("--space {}: {e}", args.space)))?
+}
+
+/// The visitor of [`run`]: the report of the typed space.
+struct Report<'a> {
+    args: &'a FairnessArgs,
+    out: &'a mut dyn Write,
+}
+
+impl SpaceVisitor for Report<'_> {
+    type Output = Result<(), CliError>;
+
+    fn metric<M, const D: usize, const E: usize>(self, space: M) -> Self::Output
+    where
+        M: Metric<D> + Embedding<D, E> + Clone + Send + Sync + 'static,
+    {
+        report::<M, D>(self.args, space, self.out)
+    }
+
+    fn rolled(self) -> Self::Output {
+        Err(CliError::usage(
             "--space cube-surface: the faces are flat and the curve is drawn by rolling, so there is no reparametrisation (Q is constant)",
-        )),
+        ))
     }
 }
 
 fn report<M: Metric<D> + Clone + Sync, const D: usize>(
     args: &FairnessArgs,
     metric: M,
-    default: Option<SVector<f64, D>>,
     out: &mut dyn Write,
 ) -> Result<(), CliError> {
     let a = direction_arg::<D>(args.alpha.as_deref(), args.direction)?
-        .map(|d| *d.vector())
-        .or(default)
-        .unwrap_or_else(|| *ldcurves::cube::Direction::<D>::golden().vector());
+        .map_or_else(|| metric.default_direction(), |d| *d.vector());
     let opts = SummaryOptions {
         grid: args.grid,
         fairness: args.fairness.into(),

@@ -50,6 +50,27 @@ pub fn clip_interval(a: &[f64], b: &[f64], lo: &[f64], hi: &[f64]) -> Option<(f6
     Some((t0, t1))
 }
 
+/// `phi_k`: the positive root of `x^(k+1) = x + 1` (Roberts' generalised golden
+/// ratio; `phi_1 = 1.618...`, `phi_2 = 1.3247...`). `phi_0` is taken as 1
+/// (the 1-D direction is `(1)`).
+pub fn generalised_golden(k: usize) -> f64 {
+    if k == 0 {
+        return 1.0;
+    }
+    // Fixed point x = (1 + x)^(1/(k+1)) converges monotonically from 2; finish with Newton.
+    let n = (k + 1) as i32;
+    let mut x = 2.0f64;
+    for _ in 0..60 {
+        x = (1.0 + x).powf(1.0 / f64::from(n));
+    }
+    for _ in 0..3 {
+        let f = x.powi(n) - x - 1.0;
+        let df = f64::from(n) * x.powi(n - 1) - 1.0;
+        x -= f / df;
+    }
+    x
+}
+
 #[cfg(test)]
 #[allow(clippy::float_cmp)] // exact values are the point of these checks
 mod tests {

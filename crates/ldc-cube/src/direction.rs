@@ -2,6 +2,7 @@
 //! built-in badly approximable families (docs/MATH.md section 1.7).
 
 use crate::CubeError;
+pub use ldc_core::geom::generalised_golden;
 use nalgebra::SVector;
 
 /// The `n`-th prime (0-based: `nth_prime(0) = 2`), by trial division.
@@ -125,27 +126,6 @@ impl<const D: usize> Default for Direction<D> {
     fn default() -> Self {
         Self::golden()
     }
-}
-
-/// `phi_k`: the positive root of `x^(k+1) = x + 1` (Roberts' generalised golden
-/// ratio; `phi_1 = 1.618...`, `phi_2 = 1.3247...`). `phi_0` is taken as 1
-/// (the 1-D direction is `(1)`).
-pub fn generalised_golden(k: usize) -> f64 {
-    if k == 0 {
-        return 1.0;
-    }
-    // Fixed point x = (1 + x)^(1/(k+1)) converges monotonically from 2; finish with Newton.
-    let n = (k + 1) as i32;
-    let mut x = 2.0f64;
-    for _ in 0..60 {
-        x = (1.0 + x).powf(1.0 / f64::from(n));
-    }
-    for _ in 0..3 {
-        let f = x.powi(n) - x - 1.0;
-        let df = f64::from(n) * x.powi(n - 1) - 1.0;
-        x -= f / df;
-    }
-    x
 }
 
 #[cfg(test)]

@@ -29,6 +29,7 @@
 //! catalogue), [`rolling`] (the cube surface by rolling, paper 5.1).
 #![warn(missing_docs)]
 
+pub mod dim;
 pub mod embed;
 mod error;
 pub mod metric;
@@ -36,18 +37,19 @@ pub mod rolling;
 pub mod spaces;
 pub mod spec;
 
+pub use dim::DimError;
 pub use embed::{Embedding, Induced, Real};
 pub use error::MetricError;
 pub use ldc_core::Boundary;
 pub use metric::{
     check_dependence, check_point, check_tensor, ClosedTransport, Dependence, Metric,
 };
-pub use rolling::{roll, RolledPoint, Roller};
+pub use rolling::{roll, CubeSurface, RolledPoint, Roller};
 pub use spaces::{
     planar_arm_kinetic_metric, Annulus, Arm2, Arm3, Arm3Links, Euclidean, Fourier, So3Zone,
     SphereZone, StarAnnulus, Terrain, Torus, MAX_HARMONIC,
 };
-pub use spec::{ParamInfo, Space, SpaceInfo, CATALOGUE, MAX_CUBE_DIM};
+pub use spec::{BuiltIn, ParamInfo, Space, SpaceInfo, SpaceVisitor, CATALOGUE, MAX_CUBE_DIM};
 
 #[cfg(test)]
 mod tests;

@@ -47,6 +47,16 @@ pub trait Metric<const D: usize> {
     /// A short name with parameters, e.g. `torus(a=2, b=1)`, for messages.
     fn describe(&self) -> String;
 
+    /// The direction (normalised coordinates) of a curve drawn without a
+    /// choice: feasible for the space's default parameters. The default is
+    /// Roberts' generalised golden direction `(1, phi^-1, ..., phi^-(D-1))`
+    /// with `phi` the root of `x^D = x + 1` (docs/MATH.md section 1.7), the
+    /// same numbers as `ldc_cube::Direction::<D>::golden()`.
+    fn default_direction(&self) -> SVector<f64, D> {
+        let inv = 1.0 / ldc_core::geom::generalised_golden(D.saturating_sub(1));
+        SVector::from_fn(|i, _| inv.powi(i as i32))
+    }
+
     /// Volume density `sqrt(det g(u))` (the Riemannian volume element
     /// relative to `du_1 ... du_D`, paper eq. 26).
     fn volume_density(&self, u: &SVector<f64, D>) -> f64 {

@@ -18,8 +18,37 @@
 //! first stands on), 5 is `z = 1`. A face's own coordinates `(p1, p2)` are
 //! the other two body coordinates in increasing axis order.
 
+use crate::spec::{BuiltIn, SpaceInfo};
 use crate::MetricError;
 use nalgebra::{Matrix3, Vector3};
+use std::fmt;
+
+/// `cube-surface`: the surface of the unit cube as a built-in space. It
+/// has no metric of its own (flat faces): its curve is drawn by rolling
+/// ([`Roller`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct CubeSurface;
+
+impl BuiltIn for CubeSurface {
+    const INFO: SpaceInfo = SpaceInfo {
+        name: "cube-surface",
+        dim: "2",
+        params: &[],
+        about: "surface of the unit cube, drawn by rolling the cube along a straight line (paper section 5.1)",
+        parametrisation: "p1, p2: the point in the current face's own coordinates (the other two body coordinates in axis order)",
+        embedding: "the point of [0,1]^3, plus a `face` column 0..5 (2*axis + side: 0 x=0, 1 x=1, 2 y=0, 3 y=1, 4 z=0, 5 z=1)",
+        boundary: "none: the cube rolls over an edge whenever the line crosses a grid line; flat faces, no reparametrisation",
+        depends: &[],
+    };
+
+    fn from_params(_: &[f64], _: &[(String, f64)]) -> Result<Self, MetricError> {
+        Ok(CubeSurface)
+    }
+
+    fn write_spec(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str("cube-surface")
+    }
+}
 
 /// A point of the cube surface reached by rolling.
 #[derive(Debug, Clone, Copy, PartialEq)]

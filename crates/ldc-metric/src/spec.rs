@@ -1,16 +1,18 @@
 //! Space specifications `NAME[:KEY=VALUE,...]` and the catalogue of
 //! built-in spaces (what `ldc spaces` prints).
 
+use crate::rolling::CubeSurface;
 use crate::spaces::{
-    Annulus, Arm2, Arm3, Fourier, So3Zone, SphereZone, StarAnnulus, Terrain, Torus, MAX_HARMONIC,
+    Annulus, Arm2, Arm3, Euclidean, So3Zone, SphereZone, StarAnnulus, Terrain, Torus, CUBE,
 };
-use crate::MetricError;
+use crate::{with_dim, DimError, Embedding, Metric, MetricError};
+use ldc_core::Boundary;
 use std::fmt;
 use std::str::FromStr;
 
-/// Largest cube dimension accepted by `cube:d=D`: the one limit of the
-/// workspace (the command line dispatches cube curves up to it).
-pub const MAX_CUBE_DIM: usize = 16;
+/// Largest cube dimension accepted by `cube:d=D`: the cap of the one
+/// dimension dispatch ([`crate::dim::MAX_DIM`]).
+pub const MAX_CUBE_DIM: usize = crate::dim::MAX_DIM;
 
 /// One parameter of a built-in space.
 #[derive(Debug, Clone, Copy)]
@@ -59,182 +61,163 @@ impl SpaceInfo {
     }
 }
 
-/// Every built-in space.
-pub const CATALOGUE: &[SpaceInfo] = &[
-    SpaceInfo {
-        name: "cube",
-        dim: "d",
-        params: &[ParamInfo { name: "d", default: 2.0, meaning: "dimension, integer 1..=16" }],
-        about: "the unit cube [0,1]^d with the Euclidean metric (paper section 3, Theorem 3)",
-        parametrisation: "p_i = x_i",
-        embedding: "x_i = p_i (m = d)",
-        boundary: "one rule per axis, chosen by the curve's class (A: wrap, B: axis 2 reflects, C: reflect); no reparametrisation",
-        depends: &[],
-    },
-    SpaceInfo {
-        name: "annulus",
-        dim: "2",
-        params: &[
-            ParamInfo { name: "r0", default: 1.0, meaning: "inner radius, > 0" },
-            ParamInfo { name: "r1", default: 2.0, meaning: "outer radius, > r0" },
-        ],
-        about: "planar annulus r0 <= r <= r1 (paper section 5.2, closed form eq. 31)",
-        parametrisation: "p1: radius r = r0 + (r1 - r0) p1; p2: angle 2 pi p2",
-        embedding: "(r cos 2 pi p2, r sin 2 pi p2) in R^2",
-        boundary: "p1 reflects (reparametrised), p2 wraps",
-        depends: &[0],
-    },
-    SpaceInfo {
-        name: "torus",
-        dim: "2",
-        params: &[
-            ParamInfo { name: "a", default: 2.0, meaning: "major radius, > b" },
-            ParamInfo { name: "b", default: 1.0, meaning: "tube radius, > 0" },
-        ],
-        about: "torus of revolution (paper section 5.3, eq. 37)",
-        parametrisation: "p1: angle 2 pi p1 around the main axis; p2: angle 2 pi p2 around the tube",
-        embedding: "((a + b cos 2 pi p2) cos 2 pi p1, (a + b cos 2 pi p2) sin 2 pi p1, b sin 2 pi p2) in R^3",
-        boundary: "both wrap; p2 reparametrised (h'(0) = h'(1), smooth across the seam)",
-        depends: &[1],
-    },
-    SpaceInfo {
-        name: "sphere-zone",
-        dim: "2",
-        params: &[
-            ParamInfo { name: "v0", default: 0.2, meaning: "lower polar angle in units of pi, 0 < v0 < v1" },
-            ParamInfo { name: "v1", default: 0.8, meaning: "upper polar angle in units of pi, v1 < 1" },
-        ],
-        about: "zone of the unit sphere between polar angles pi v0 and pi v1 (paper section 5.4, eq. 38)",
-        parametrisation: "p1: azimuth 2 pi p1; p2: polar angle pi (v0 + (v1 - v0) p2)",
-        embedding: "(sin th cos ph, sin th sin ph, cos th) in R^3",
-        boundary: "p1 wraps, p2 reflects (reparametrised)",
-        depends: &[1],
-    },
-    SpaceInfo {
-        name: "cube-surface",
-        dim: "2",
-        params: &[],
-        about: "surface of the unit cube, drawn by rolling the cube along a straight line (paper section 5.1)",
-        parametrisation: "p1, p2: the point in the current face's own coordinates (the other two body coordinates in axis order)",
-        embedding: "the point of [0,1]^3, plus a `face` column 0..5 (2*axis + side: 0 x=0, 1 x=1, 2 y=0, 3 y=1, 4 z=0, 5 z=1)",
-        boundary: "none: the cube rolls over an edge whenever the line crosses a grid line; flat faces, no reparametrisation",
-        depends: &[],
-    },
-    SpaceInfo {
-        name: "so3-zone",
-        dim: "3",
-        params: &[
-            ParamInfo { name: "b0", default: 0.3, meaning: "lower tilt (radians), 0 < b0 < b1" },
-            ParamInfo { name: "b1", default: 2.8, meaning: "upper tilt (radians), b1 < pi" },
-        ],
-        about: "rotations, ZYZ Euler angles, tilt in a zone; bi-invariant metric, Haar volume (docs/MATH.md section 5.3)",
-        parametrisation: "p1: alpha = 2 pi p1; p2: beta = b0 + (b1 - b0) p2; p3: gamma = 2 pi p3",
-        embedding: "the rotation matrix Rz(alpha) Ry(beta) Rz(gamma), row-major in R^9",
-        boundary: "p1, p3 wrap; p2 reflects (reparametrised; its cross term is between the two periodic axes only)",
-        depends: &[1],
-    },
-    SpaceInfo {
-        name: "arm2",
-        dim: "2",
-        params: &[
-            ParamInfo { name: "l1", default: 1.0, meaning: "first link length, > 0" },
-            ParamInfo { name: "l2", default: 0.7, meaning: "second link length, > 0" },
-            ParamInfo { name: "t0", default: 0.3, meaning: "lower elbow angle (radians), 0 < t0 < t1" },
-            ParamInfo { name: "t1", default: 2.8, meaning: "upper elbow angle (radians), t1 < pi" },
-        ],
-        about: "planar two-link arm, metric of end-effector motion J^T J, elbow zone (docs/MATH.md section 5.2)",
-        parametrisation: "p1: shoulder angle 2 pi p1; p2: elbow angle t0 + (t1 - t0) p2",
-        embedding: "end-effector position (l1 cos q1 + l2 cos(q1 + q2), l1 sin q1 + l2 sin(q1 + q2)) in R^2",
-        boundary: "p1 wraps, p2 reflects (reparametrised, after the shear that removes the cross term)",
-        depends: &[1],
-    },
-    SpaceInfo {
-        name: "arm3",
-        dim: "3",
-        params: &[
-            ParamInfo { name: "l1", default: 1.0, meaning: "first link length, > 0" },
-            ParamInfo { name: "l2", default: 0.8, meaning: "second link length, > 0" },
-            ParamInfo { name: "l3", default: 0.6, meaning: "third link length, > 0" },
-            ParamInfo { name: "m1", default: 1.0, meaning: "mass at the end of link 1, > 0" },
-            ParamInfo { name: "m2", default: 0.7, meaning: "mass at the end of link 2, > 0" },
-            ParamInfo { name: "m3", default: 0.4, meaning: "mass at the end of link 3, > 0" },
-        ],
-        about: "planar three-link arm, revolute joints without limits (the torus T^3), kinetic-energy metric of point masses at the link ends (docs/MATH.md section 7.3)",
-        parametrisation: "p_i: joint angle q_i = 2 pi p_i (relative to the previous link)",
-        embedding: "end-effector position in R^2",
-        boundary: "all wrap; the metric depends on p2 and p3, so the one-coordinate reparametrisation does not apply (docs/MATH.md section 7)",
-        depends: &[1, 2],
-    },
-    SpaceInfo {
-        name: "terrain",
-        dim: "2",
-        params: &[ParamInfo { name: "amp", default: 0.05, meaning: "amplitude A >= 0 (largest slope |grad h| = 12.95 A)" }],
-        about: "periodic terrain z = h(x, y) = A (sin 2 pi x cos 2 pi y + 0.5 cos 2 pi (x + 2 y)) over the unit torus, metric I + grad h grad h^T (docs/MATH.md section 7.3)",
-        parametrisation: "p1 = x, p2 = y",
-        embedding: "(x, y, h(x, y)) in R^3",
-        boundary: "both wrap; the metric depends on p1 and p2, so the one-coordinate reparametrisation does not apply (docs/MATH.md section 7)",
-        depends: &[0, 1],
-    },
-    SpaceInfo {
-        name: "star-annulus",
-        dim: "2",
-        params: &[
-            ParamInfo { name: "r1", default: 1.0, meaning: "mean a0 of the inner radius R1(th) = a0 + sum_k (a_k cos k th + b_k sin k th); its harmonics are r1cK = a_K and r1sK = b_K, K = 1..=16 (default 0 except r1c3)" },
-            ParamInfo { name: "r2", default: 2.0, meaning: "mean of the outer radius R2(th), harmonics r2cK, r2sK likewise (default 0 except r2s2); 0 < R1(th) < R2(th) at every angle" },
-            ParamInfo { name: "r1c3", default: 0.2, meaning: "cos 3 th coefficient of R1" },
-            ParamInfo { name: "r2s2", default: 0.3, meaning: "sin 2 th coefficient of R2" },
-        ],
-        about: "region between two star-convex curves R1(th) < r < R2(th) given by Fourier coefficients (paper section 6); time-fair coverage by its closed-form area-preserving map (docs/MATH.md section 7.1)",
-        parametrisation: "p1: radius fraction, r = R1 + p1 (R2 - R1); p2: angle th = 2 pi p2",
-        embedding: "(r cos th, r sin th) in R^2",
-        boundary: "p1 reflects, p2 wraps; the metric depends on p1 and p2 (unless both radii are constant), so use --fairness time: the p1 axis is not periodic, so no spectral length-fair solve applies",
-        depends: &[0, 1],
-    },
-];
+/// A built-in space other than the cube: its catalogue entry, its
+/// construction from the entry's parameters and its specification. Each
+/// space implements it in its own file; [`catalogue!`] (the list below)
+/// makes it a [`Space`], an entry of [`CATALOGUE`] and a case of
+/// [`Space::visit`].
+pub trait BuiltIn: Sized + Into<Space> {
+    /// The catalogue entry (what `ldc spaces` prints).
+    const INFO: SpaceInfo;
 
-/// A parsed, validated built-in space.
-#[derive(Debug, Clone, PartialEq)]
-pub enum Space {
-    /// `cube:d=D`.
-    Cube {
-        /// Dimension.
-        d: usize,
-    },
+    /// The space from the values of [`SpaceInfo::params`] (in their order,
+    /// defaults filled in) and the keys outside them that
+    /// [`BuiltIn::extra_key`] accepts (canonical name, value).
+    fn from_params(values: &[f64], extra: &[(String, f64)]) -> Result<Self, MetricError>;
+
+    /// The specification that parses back to this space (`Display`).
+    fn write_spec(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result;
+
+    /// A key outside [`SpaceInfo::params`] that the space accepts (any
+    /// case): its canonical name and meaning. Default: none.
+    fn extra_key(_key: &str) -> Option<(String, &'static str)> {
+        None
+    }
+
+    /// The keys [`BuiltIn::extra_key`] accepts, in words (for messages).
+    fn extra_keys() -> Option<String> {
+        None
+    }
+}
+
+/// The catalogue: the built-in spaces other than the cube, in the order
+/// `ldc spaces` lists them, each with its [`BuiltIn`] type and how
+/// [`Space::visit`] types it (`v.metric::<_, D, E>(s)` for a metric on
+/// `[0,1]^D` embedded in `R^E`; a space of a run-time dimension writes
+/// `with_dim!(s.dim(), D => v.metric::<_, D, E>(s.typed::<D>()))?`, say).
+/// Adding a space is its own file (the type, its `Metric`, `Embedding` and
+/// `BuiltIn`) and one line here.
+macro_rules! catalogue {
+    ($($(#[$doc:meta])* $V:ident($T:ty) => |$s:ident, $v:ident| $visit:expr,)*) => {
+        /// Every built-in space.
+        pub const CATALOGUE: &[SpaceInfo] = &[CUBE, $(<$T as BuiltIn>::INFO),*];
+
+        /// A parsed, validated built-in space.
+        #[derive(Debug, Clone, PartialEq)]
+        pub enum Space {
+            /// `cube:d=D`.
+            Cube {
+                /// Dimension.
+                d: usize,
+            },
+            $($(#[$doc])* $V($T),)*
+        }
+
+        $(impl From<$T> for Space {
+            fn from(s: $T) -> Space {
+                Space::$V(s)
+            }
+        })*
+
+        impl Space {
+            /// The catalogue entry's name.
+            fn name(&self) -> &'static str {
+                match self {
+                    Space::Cube { .. } => CUBE.name,
+                    $(Space::$V(_) => <$T as BuiltIn>::INFO.name,)*
+                }
+            }
+
+            /// The space as a typed metric: calls [`SpaceVisitor::metric`]
+            /// with the space's `Metric<D> + Embedding<D, E>` (for
+            /// `cube:d=D`, [`Euclidean<D>`] with the visitor's
+            /// [`SpaceVisitor::cube_rules`]), or [`SpaceVisitor::rolled`]
+            /// for the cube surface. This is the one place a built-in space
+            /// becomes a type; the front-ends implement a visitor. A
+            /// dimension the dispatch ([`with_dim!`]) does not cover (only
+            /// a `Space::Cube` built by hand: parsing caps it) is a
+            /// [`DimError`].
+            pub fn visit<V: SpaceVisitor>(&self, visitor: V) -> Result<V::Output, DimError> {
+                match self {
+                    Space::Cube { d } => {
+                        let rules = visitor.cube_rules(*d);
+                        let rule = |i: usize| rules.get(i).copied().unwrap_or(Boundary::Wrap);
+                        with_dim!(*d, D => {
+                            visitor.metric::<_, D, D>(Euclidean::<D>::new(std::array::from_fn(rule)))
+                        })
+                    }
+                    $(Space::$V(s) => {
+                        let ($s, $v) = (s.clone(), visitor);
+                        Ok($visit)
+                    })*
+                }
+            }
+        }
+
+        impl fmt::Display for Space {
+            fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+                match self {
+                    Space::Cube { d } => write!(f, "cube:d={d}"),
+                    $(Space::$V(s) => s.write_spec(f),)*
+                }
+            }
+        }
+
+        /// How the entry named `name` is built from its parameters.
+        fn kind(name: &str) -> Option<Kind> {
+            $(if name == <$T as BuiltIn>::INFO.name {
+                return Some(Kind::of::<$T>());
+            })*
+            None
+        }
+    };
+}
+
+catalogue! {
     /// `annulus:r0=..,r1=..`.
-    Annulus(Annulus),
+    Annulus(Annulus) => |s, v| v.metric::<_, 2, 2>(s),
     /// `torus:a=..,b=..`.
-    Torus(Torus),
+    Torus(Torus) => |s, v| v.metric::<_, 2, 3>(s),
     /// `sphere-zone:v0=..,v1=..`.
-    SphereZone(SphereZone),
+    SphereZone(SphereZone) => |s, v| v.metric::<_, 2, 3>(s),
     /// `cube-surface`.
-    CubeSurface,
+    CubeSurface(CubeSurface) => |_s, v| v.rolled(),
     /// `so3-zone:b0=..,b1=..`.
-    So3Zone(So3Zone),
+    So3Zone(So3Zone) => |s, v| v.metric::<_, 3, 9>(s),
     /// `arm2:l1=..,l2=..,t0=..,t1=..`.
-    Arm2(Arm2),
+    Arm2(Arm2) => |s, v| v.metric::<_, 2, 2>(s),
     /// `arm3:l1=..,l2=..,l3=..,m1=..,m2=..,m3=..`.
-    Arm3(Arm3),
+    Arm3(Arm3) => |s, v| v.metric::<_, 3, 2>(s),
     /// `terrain:amp=..`.
-    Terrain(Terrain),
+    Terrain(Terrain) => |s, v| v.metric::<_, 2, 3>(s),
     /// `star-annulus:r1=..,r2=..,r1cK=..,r1sK=..,r2cK=..,r2sK=..`.
-    StarAnnulus(StarAnnulus),
+    StarAnnulus(StarAnnulus) => |s, v| v.metric::<_, 2, 2>(s),
+}
+
+/// Keys outside an entry's parameters: (canonical name, value).
+type Extra = [(String, f64)];
+
+/// The [`BuiltIn`] functions of one entry, for parsing.
+struct Kind {
+    build: fn(&[f64], &Extra) -> Result<Space, MetricError>,
+    extra_key: fn(&str) -> Option<(String, &'static str)>,
+    extra_keys: fn() -> Option<String>,
+}
+
+impl Kind {
+    fn of<T: BuiltIn>() -> Kind {
+        Kind {
+            build: |v, x| Ok(T::from_params(v, x)?.into()),
+            extra_key: T::extra_key,
+            extra_keys: T::extra_keys,
+        }
+    }
 }
 
 impl Space {
     /// The catalogue entry.
     pub fn info(&self) -> &'static SpaceInfo {
-        let name = match self {
-            Space::Cube { .. } => "cube",
-            Space::Annulus(_) => "annulus",
-            Space::Torus(_) => "torus",
-            Space::SphereZone(_) => "sphere-zone",
-            Space::CubeSurface => "cube-surface",
-            Space::So3Zone(_) => "so3-zone",
-            Space::Arm2(_) => "arm2",
-            Space::Arm3(_) => "arm3",
-            Space::Terrain(_) => "terrain",
-            Space::StarAnnulus(_) => "star-annulus",
-        };
+        let name = self.name();
         CATALOGUE
             .iter()
             .find(|i| i.name == name)
@@ -245,8 +228,7 @@ impl Space {
     pub fn dim(&self) -> usize {
         match self {
             Space::Cube { d } => *d,
-            Space::So3Zone(_) | Space::Arm3(_) => 3,
-            _ => 2,
+            _ => self.visit(Dims).map_or(0, |(d, _)| d),
         }
     }
 
@@ -254,34 +236,44 @@ impl Space {
     pub fn embedding_dim(&self) -> usize {
         match self {
             Space::Cube { d } => *d,
-            Space::Annulus(_) | Space::Arm2(_) | Space::Arm3(_) | Space::StarAnnulus(_) => 2,
-            Space::Torus(_) | Space::SphereZone(_) | Space::CubeSurface | Space::Terrain(_) => 3,
-            Space::So3Zone(_) => 9,
+            _ => self.visit(Dims).map_or(0, |(_, e)| e),
         }
     }
 }
 
-impl fmt::Display for Space {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            Space::Cube { d } => write!(f, "cube:d={d}"),
-            Space::Annulus(s) => write!(f, "annulus:r0={},r1={}", s.r0(), s.r1()),
-            Space::Torus(s) => write!(f, "torus:a={},b={}", s.a(), s.b()),
-            Space::SphereZone(s) => write!(f, "sphere-zone:v0={},v1={}", s.v0(), s.v1()),
-            Space::CubeSurface => write!(f, "cube-surface"),
-            Space::So3Zone(s) => write!(f, "so3-zone:b0={},b1={}", s.b0(), s.b1()),
-            Space::Arm2(s) => {
-                let (l1, l2) = s.links();
-                let (t0, t1) = s.zone();
-                write!(f, "arm2:l1={l1},l2={l2},t0={t0},t1={t1}")
-            }
-            Space::Arm3(s) => {
-                let ([l1, l2, l3], [m1, m2, m3]) = (s.lengths(), s.masses());
-                write!(f, "arm3:l1={l1},l2={l2},l3={l3},m1={m1},m2={m2},m3={m3}")
-            }
-            Space::Terrain(s) => write!(f, "terrain:amp={}", s.amp()),
-            Space::StarAnnulus(s) => f.write_str(&s.spec()),
-        }
+/// What a front-end does with a built-in space once it is a type: the
+/// argument of [`Space::visit`], which calls exactly one method.
+pub trait SpaceVisitor {
+    /// What the visit gives.
+    type Output;
+
+    /// A space with metric `M` on `[0,1]^D` and an embedding into `R^E`
+    /// (its default direction is [`Metric::default_direction`]).
+    fn metric<M, const D: usize, const E: usize>(self, space: M) -> Self::Output
+    where
+        M: Metric<D> + Embedding<D, E> + Clone + Send + Sync + 'static;
+
+    /// The cube surface: flat faces, no metric of its own; its curve is
+    /// drawn by rolling ([`crate::roll`], paper section 5.1).
+    fn rolled(self) -> Self::Output;
+
+    /// The boundary rule of each axis of `cube:d=D` (`d` rules; a missing
+    /// one is [`Boundary::Wrap`]). Default: every axis wraps.
+    fn cube_rules(&self, d: usize) -> Vec<Boundary> {
+        vec![Boundary::Wrap; d]
+    }
+}
+
+/// The visitor of [`Space::dim`] and [`Space::embedding_dim`]: `(D, E)`.
+struct Dims;
+
+impl SpaceVisitor for Dims {
+    type Output = (usize, usize);
+    fn metric<M, const D: usize, const E: usize>(self, _: M) -> (usize, usize) {
+        (D, E)
+    }
+    fn rolled(self) -> (usize, usize) {
+        (2, 3)
     }
 }
 
@@ -305,16 +297,19 @@ impl FromStr for Space {
             Some((n, r)) => (n.trim(), Some(r)),
             None => (spec, None),
         };
+        let unknown = || MetricError::UnknownSpace {
+            name: name.to_string(),
+            known: known_names(),
+        };
         let info = CATALOGUE
             .iter()
             .find(|i| i.name.eq_ignore_ascii_case(name))
-            .ok_or_else(|| MetricError::UnknownSpace {
-                name: name.to_string(),
-                known: known_names(),
-            })?;
+            .ok_or_else(unknown)?;
+        let kind = kind(info.name);
+        let extra_key = |key: &str| kind.as_ref().and_then(|k| (k.extra_key)(key));
         let mut values: Vec<f64> = info.params.iter().map(|p| p.default).collect();
         let mut seen = vec![false; values.len()];
-        let mut harmonics: Vec<(Harmonic, f64)> = Vec::new();
+        let mut extra: Vec<(String, f64)> = Vec::new();
         for kv in rest
             .iter()
             .flat_map(|r| r.split(','))
@@ -325,22 +320,20 @@ impl FromStr for Space {
                 reason: format!("`{kv}` is not KEY=VALUE"),
             })?;
             let key = key.trim();
-            let harmonic = (info.name == "star-annulus")
-                .then(|| Harmonic::parse(key))
-                .flatten();
-            let canonical = harmonic.map_or_else(|| key.to_string(), |h| h.key());
+            let other = extra_key(key);
+            let canonical = other.as_ref().map_or(key, |(k, _)| k.as_str());
             let idx = info
                 .params
                 .iter()
-                .position(|p| p.name.eq_ignore_ascii_case(&canonical));
-            let (name, meaning) = match (idx, harmonic) {
+                .position(|p| p.name.eq_ignore_ascii_case(canonical));
+            let (name, meaning) = match (idx, &other) {
                 (Some(i), _) => (info.params[i].name.to_string(), info.params[i].meaning),
-                (None, Some(h)) => (h.key(), "a harmonic coefficient of a radius function"),
-                (None, None) => return Err(unknown_parameter(info, key)),
+                (None, Some((k, m))) => (k.clone(), *m),
+                (None, None) => return Err(unknown_parameter(info, kind.as_ref(), key)),
             };
             let repeated = match idx {
                 Some(i) => std::mem::replace(&mut seen[i], true),
-                None => harmonics.iter().any(|(h, _)| Some(*h) == harmonic),
+                None => extra.iter().any(|(k, _)| *k == name),
             };
             if repeated {
                 return Err(MetricError::Spec {
@@ -355,57 +348,34 @@ impl FromStr for Space {
                     val.trim()
                 ),
             })?;
-            match (idx, harmonic) {
-                (Some(i), _) => values[i] = v,
-                (None, Some(h)) => harmonics.push((h, v)),
-                (None, None) => unreachable!("rejected above"),
+            match idx {
+                Some(i) => values[i] = v,
+                None => extra.push((name, v)),
             }
         }
-        Ok(match info.name {
-            "cube" => {
-                let d = values[0];
-                let ok = d.fract() == 0.0 && (1.0..=MAX_CUBE_DIM as f64).contains(&d);
-                if !ok {
-                    return Err(MetricError::Parameter {
-                        space: "cube",
-                        name: "d",
-                        value: d,
-                        valid: format!("dimension d must be an integer in 1..={MAX_CUBE_DIM}"),
-                    });
-                }
-                Space::Cube { d: d as usize }
-            }
-            "annulus" => Space::Annulus(Annulus::new(values[0], values[1])?),
-            "torus" => Space::Torus(Torus::new(values[0], values[1])?),
-            "sphere-zone" => Space::SphereZone(SphereZone::new(values[0], values[1])?),
-            "cube-surface" => Space::CubeSurface,
-            "so3-zone" => Space::So3Zone(So3Zone::new(values[0], values[1])?),
-            "arm2" => Space::Arm2(Arm2::new(values[0], values[1], values[2], values[3])?),
-            "arm3" => Space::Arm3(Arm3::new(
-                [values[0], values[1], values[2]],
-                [values[3], values[4], values[5]],
-            )?),
-            "terrain" => Space::Terrain(Terrain::new(values[0])?),
-            "star-annulus" => {
-                // the two harmonics the catalogue lists (values[2], values[3])
-                let listed = [(false, true, 3), (true, false, 2)];
-                for ((outer, cos, k), v) in listed.into_iter().zip(&values[2..]) {
-                    harmonics.push((Harmonic { outer, cos, k }, *v));
-                }
-                let (inner, outer) = Harmonic::radii(values[0], values[1], &harmonics);
-                Space::StarAnnulus(StarAnnulus::new(inner, outer)?)
-            }
-            other => {
-                return Err(MetricError::UnknownSpace {
-                    name: other.to_string(),
-                    known: known_names(),
-                })
-            }
-        })
+        match kind {
+            Some(k) => (k.build)(&values, &extra),
+            None if info.name == CUBE.name => cube(values[0]),
+            None => Err(unknown()),
+        }
     }
 }
 
-fn unknown_parameter(info: &SpaceInfo, key: &str) -> MetricError {
+/// `cube:d=D` with `D` an integer in `1..=MAX_CUBE_DIM`.
+fn cube(d: f64) -> Result<Space, MetricError> {
+    let ok = d.fract() == 0.0 && (1.0..=MAX_CUBE_DIM as f64).contains(&d);
+    if !ok {
+        return Err(MetricError::Parameter {
+            space: "cube",
+            name: "d",
+            value: d,
+            valid: format!("dimension d must be an integer in 1..={MAX_CUBE_DIM}"),
+        });
+    }
+    Ok(Space::Cube { d: d as usize })
+}
+
+fn unknown_parameter(info: &SpaceInfo, kind: Option<&Kind>, key: &str) -> MetricError {
     let mut valid = if info.params.is_empty() {
         "none".to_string()
     } else {
@@ -415,64 +385,12 @@ fn unknown_parameter(info: &SpaceInfo, key: &str) -> MetricError {
             .collect::<Vec<_>>()
             .join(", ")
     };
-    if info.name == "star-annulus" {
-        valid += &format!(", and r1cK, r1sK, r2cK, r2sK for K = 1..={MAX_HARMONIC}");
+    if let Some(more) = kind.and_then(|k| (k.extra_keys)()) {
+        valid += &format!(", and {more}");
     }
     MetricError::UnknownParameter {
         space: info.name,
         name: key.to_string(),
         valid,
-    }
-}
-
-/// A harmonic key of `star-annulus`: `r1cK`, `r1sK`, `r2cK` or `r2sK`, the
-/// cosine or sine coefficient of frequency `K` of the inner (`r1`) or
-/// outer (`r2`) radius.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-struct Harmonic {
-    outer: bool,
-    cos: bool,
-    k: usize,
-}
-
-impl Harmonic {
-    /// The key, in any case, with `1 <= K <= MAX_HARMONIC`.
-    fn parse(key: &str) -> Option<Harmonic> {
-        let key = key.to_ascii_lowercase();
-        let (outer, rest) = match key.get(..2)? {
-            "r1" => (false, &key[2..]),
-            "r2" => (true, &key[2..]),
-            _ => return None,
-        };
-        let cos = match rest.get(..1)? {
-            "c" => true,
-            "s" => false,
-            _ => return None,
-        };
-        let k: usize = rest[1..].parse().ok()?;
-        (1..=MAX_HARMONIC)
-            .contains(&k)
-            .then_some(Harmonic { outer, cos, k })
-    }
-
-    fn key(&self) -> String {
-        let r = if self.outer { "r2" } else { "r1" };
-        let c = if self.cos { "c" } else { "s" };
-        format!("{r}{c}{}", self.k)
-    }
-
-    /// The two radius functions with means `r1`, `r2` and these harmonics.
-    fn radii(r1: f64, r2: f64, harmonics: &[(Harmonic, f64)]) -> (Fourier, Fourier) {
-        let mut f = [Fourier::constant(r1), Fourier::constant(r2)];
-        for (h, v) in harmonics {
-            let g = &mut f[usize::from(h.outer)];
-            let n = g.degree().max(h.k);
-            g.a.resize(n, 0.0);
-            g.b.resize(n, 0.0);
-            let c = if h.cos { &mut g.a } else { &mut g.b };
-            c[h.k - 1] = *v;
-        }
-        let [inner, outer] = f;
-        (inner, outer)
     }
 }

@@ -476,22 +476,32 @@ fn varying_axes<M: Metric<D>, const D: usize>(m: &M) -> Vec<usize> {
     (0..D).filter(|&a| varies(m, a)).collect()
 }
 
+/// The visitor of the test below: the axes the typed metric varies along
+/// (none for the rolled cube surface), and the default direction is
+/// usable (finite, every component non-zero, as a direction must be).
+struct VaryingAxes;
+
+impl crate::SpaceVisitor for VaryingAxes {
+    type Output = Vec<usize>;
+    fn metric<M, const D: usize, const E: usize>(self, m: M) -> Vec<usize>
+    where
+        M: Metric<D> + crate::Embedding<D, E> + Clone + Send + Sync + 'static,
+    {
+        let a = m.default_direction();
+        assert!(a.iter().all(|x| x.is_finite() && *x != 0.0), "{a:?}");
+        varying_axes(&m)
+    }
+    fn rolled(self) -> Vec<usize> {
+        vec![]
+    }
+}
+
 // The catalogue's `depends` field is what the metrics do, for every space.
 #[test]
 fn catalogue_depends_matches_the_metrics() {
     for info in CATALOGUE {
         let s: Space = info.name.parse().unwrap();
-        let axes = match &s {
-            Space::Cube { .. } | Space::CubeSurface => vec![],
-            Space::StarAnnulus(m) => varying_axes(m),
-            Space::Annulus(m) => varying_axes(m),
-            Space::Torus(m) => varying_axes(m),
-            Space::SphereZone(m) => varying_axes(m),
-            Space::So3Zone(m) => varying_axes(m),
-            Space::Arm2(m) => varying_axes(m),
-            Space::Arm3(m) => varying_axes(m),
-            Space::Terrain(m) => varying_axes(m),
-        };
+        let axes = s.visit(VaryingAxes).unwrap();
         assert_eq!(axes, info.depends, "{}", info.name);
         assert_eq!(
             s.dim().to_string(),

@@ -7,10 +7,10 @@
 use crate::convert::value_error;
 use crate::fairness::{direction, fair_curve_error, fairness_of, solver_of, space_of};
 use crate::interrupt;
-use crate::user_metric::{self, SpaceArg, UserSpec, MAX_USER_DIM};
+use crate::user_metric::{self, SpaceArg, UserSpec};
 use ldcurves::core::Budget;
 use ldcurves::fair::{FairCurve, Fairness, RolledCurve, Solver};
-use ldcurves::metric::{Embedding, Metric, Space};
+use ldcurves::metric::{with_dim, Embedding, Metric, Space, SpaceVisitor};
 use nalgebra::SVector;
 use numpy::{IntoPyArray, PyArray1, PyArray2, PyArrayMethods};
 use pyo3::exceptions::PyValueError;
@@ -91,22 +91,31 @@ fn curve_rows<M: Metric<D> + Clone + Sync, const D: usize>(
     Ok(r)
 }
 
-/// [`curve_rows`] of a built-in space with its embedding.
-fn embedded_rows<M, const D: usize, const E: usize>(
-    space: M,
-    alpha: Option<&[f64]>,
-    default: SVector<f64, D>,
+/// The visitor of a built-in space's rows: [`curve_rows`] with its
+/// embedding, or the rolled cube surface.
+struct Draw<'a> {
+    alpha: Option<&'a [f64]>,
     kind: Kind,
     rs: Vec<f64>,
-) -> PyResult<Rows>
-where
-    M: Metric<D> + Embedding<D, E> + Clone + Sync,
-{
-    let a = direction::<D>(alpha, Some(default))?;
-    curve_rows(space, a, kind, rs, E, |m, p, x| {
-        let y: SVector<f64, E> = m.embed(p);
-        x.extend_from_slice(y.as_slice());
-    })
+}
+
+impl SpaceVisitor for Draw<'_> {
+    type Output = PyResult<Rows>;
+
+    fn metric<M, const D: usize, const E: usize>(self, space: M) -> Self::Output
+    where
+        M: Metric<D> + Embedding<D, E> + Clone + Send + Sync + 'static,
+    {
+        let a = direction::<D>(self.alpha, Some(space.default_direction()))?;
+        curve_rows(space, a, self.kind, self.rs, E, |m, p, x| {
+            let y: SVector<f64, E> = m.embed(p);
+            x.extend_from_slice(y.as_slice());
+        })
+    }
+
+    fn rolled(self) -> Self::Output {
+        rolled_rows(self.alpha, self.kind, self.rs)
+    }
 }
 
 /// The cube surface, rolled (flat faces: length- and time-fair at once).
@@ -138,27 +147,19 @@ fn rolled_rows(alpha: Option<&[f64]>, kind: Kind, rs: Vec<f64>) -> PyResult<Rows
     })
 }
 
-fn builtin_rows(space: Space, alpha: Option<&[f64]>, kind: Kind, rs: Vec<f64>) -> PyResult<Rows> {
-    match space {
-        Space::Cube { .. } => Err(PyValueError::new_err(
+fn builtin_rows(space: &Space, alpha: Option<&[f64]>, kind: Kind, rs: Vec<f64>) -> PyResult<Rows> {
+    if matches!(space, Space::Cube { .. }) {
+        return Err(PyValueError::new_err(
             "cube: use CubeCurve (its curves are exact polylines)",
-        )),
-        Space::Annulus(m) => embedded_rows::<_, 2, 2>(m, alpha, m.default_direction(), kind, rs),
-        Space::Torus(m) => embedded_rows::<_, 2, 3>(m, alpha, m.default_direction(), kind, rs),
-        Space::SphereZone(m) => embedded_rows::<_, 2, 3>(m, alpha, m.default_direction(), kind, rs),
-        Space::So3Zone(m) => embedded_rows::<_, 3, 9>(m, alpha, m.default_direction(), kind, rs),
-        Space::Arm2(m) => embedded_rows::<_, 2, 2>(m, alpha, m.default_direction(), kind, rs),
-        Space::Arm3(m) => embedded_rows::<_, 3, 2>(m, alpha, m.default_direction(), kind, rs),
-        Space::Terrain(m) => embedded_rows::<_, 2, 3>(m, alpha, m.default_direction(), kind, rs),
-        Space::StarAnnulus(m) => {
-            let a = m.default_direction();
-            embedded_rows::<_, 2, 2>(m, alpha, a, kind, rs)
-        }
-        Space::CubeSurface => rolled_rows(alpha, kind, rs),
+        ));
     }
+    space
+        .visit(Draw { alpha, kind, rs })
+        .map_err(|e| PyValueError::new_err(format!("{space}: {e}")))?
 }
 
-/// The rows of a metric written in Python (dimension 1 to 4; no embedding).
+/// The rows of a metric written in Python (dimension 1 to
+/// [`user_metric::MAX_USER_DIM`]; no embedding).
 fn user_rows(
     py: Python<'_>,
     spec: &UserSpec,
@@ -166,23 +167,14 @@ fn user_rows(
     kind: Kind,
     rs: Vec<f64>,
 ) -> PyResult<Rows> {
-    macro_rules! dims {
-        ($($n:literal)*) => {
-            match spec.dim() {
-                $($n => {
-                    let m = spec.metric::<$n>(py)?;
-                    user_metric::run(py, m, move |m| {
-                        let a = direction::<$n>(alpha.as_deref(), None)?;
-                        curve_rows(m, a, kind, rs, 0, |_, _, _| {})
-                    })
-                })*
-                d => Err(PyValueError::new_err(format!(
-                    "{}: {d} axes in topology: a Python metric has 1 to {MAX_USER_DIM}", spec.name()
-                ))),
-            }
-        };
-    }
-    dims!(1 2 3 4)
+    with_dim!(spec.dim(), D <= 4 => {
+        let m = spec.metric::<D>(py)?;
+        user_metric::run(py, m, move |m| {
+            let a = direction::<D>(alpha.as_deref(), None)?;
+            curve_rows(m, a, kind, rs, 0, |_, _, _| {})
+        })
+    })
+    .map_err(|e| user_metric::dim_error(spec, e))?
 }
 
 /// `(t, s, p, x)` arrays: time, arc length, parameters, embedding (`None`
@@ -223,7 +215,7 @@ fn fair_curve<'py>(
         SpaceArg::Spec(text) => {
             let space = space_of(&text)?;
             interrupt::run(py, Budget::default(), move |_| {
-                builtin_rows(space, alpha.as_deref(), kind, rs)
+                builtin_rows(&space, alpha.as_deref(), kind, rs)
             })??
         }
         SpaceArg::User(spec) => user_rows(py, &spec, alpha, kind, rs)?,

@@ -6,14 +6,15 @@
 
 use crate::convert::value_error;
 use crate::interrupt;
-use crate::user_metric::{self, SpaceArg, UserSpec, MAX_USER_DIM};
+use crate::user_metric::{self, SpaceArg, UserSpec};
+use ldcurves::metric::with_dim;
 use ldcurves::core::Budget;
 use ldcurves::cube::Direction;
 use ldcurves::fair::{
     fairness_summary, FairCurveError, Fairness, Solver, SummaryError, SummaryOptions,
 };
 use ldcurves::metric::metric::check_dependence;
-use ldcurves::metric::{Boundary, Euclidean, Metric, Space};
+use ldcurves::metric::{Embedding, Metric, Space, SpaceVisitor};
 use nalgebra::SVector;
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
@@ -80,10 +81,9 @@ pub fn direction<const D: usize>(
 fn report<M: Metric<D> + Clone + Sync, const D: usize>(
     metric: M,
     alpha: Option<&[f64]>,
-    default: Option<SVector<f64, D>>,
     o: SummaryOptions,
 ) -> PyResult<Value> {
-    let a = direction::<D>(alpha, default)?;
+    let a = direction::<D>(alpha, Some(metric.default_direction()))?;
     check_dependence(&metric).map_err(value_error)?;
     fairness_summary(&metric, &a, &o).map_err(|e| match e {
         SummaryError::Grid(n) => {
@@ -97,56 +97,49 @@ fn report<M: Metric<D> + Clone + Sync, const D: usize>(
     })
 }
 
-fn report_of(space: Space, alpha: Option<&[f64]>, o: SummaryOptions) -> PyResult<Value> {
-    macro_rules! cube {
-        ($d:expr, $($n:literal)*) => {
-            match $d {
-                $($n => report::<_, $n>(Euclidean::<$n>::new([Boundary::Wrap; $n]), alpha, None, o),)*
-                d => Err(PyValueError::new_err(format!("cube:d={d}: the fairness report supports d = 1 to 16"))),
-            }
-        };
+/// The visitor of a built-in space's report.
+struct Report<'a> {
+    alpha: Option<&'a [f64]>,
+    o: SummaryOptions,
+}
+
+impl SpaceVisitor for Report<'_> {
+    type Output = PyResult<Value>;
+
+    fn metric<M, const D: usize, const E: usize>(self, space: M) -> Self::Output
+    where
+        M: Metric<D> + Embedding<D, E> + Clone + Send + Sync + 'static,
+    {
+        report(space, self.alpha, self.o)
     }
-    match space {
-        Space::Cube { d } => cube!(d, 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16),
-        Space::Annulus(s) => report(s, alpha, Some(s.default_direction()), o),
-        Space::Torus(s) => report(s, alpha, Some(s.default_direction()), o),
-        Space::SphereZone(s) => report(s, alpha, Some(s.default_direction()), o),
-        Space::So3Zone(s) => report(s, alpha, Some(s.default_direction()), o),
-        Space::Arm2(s) => report(s, alpha, Some(s.default_direction()), o),
-        Space::Arm3(s) => report(s, alpha, Some(s.default_direction()), o),
-        Space::Terrain(s) => report(s, alpha, Some(s.default_direction()), o),
-        Space::StarAnnulus(s) => {
-            let a = s.default_direction();
-            report(s, alpha, Some(a), o)
-        }
-        Space::CubeSurface => Err(PyValueError::new_err(
+
+    fn rolled(self) -> Self::Output {
+        Err(PyValueError::new_err(
             "cube-surface: the faces are flat and the curve is drawn by rolling, so there is no reparametrisation (Q is constant)",
-        )),
+        ))
     }
 }
 
-/// The report of a metric written in Python (dimension 1 to 4), solved
-/// with the GIL released; each tensor evaluation takes it.
+fn report_of(space: &Space, alpha: Option<&[f64]>, o: SummaryOptions) -> PyResult<Value> {
+    space
+        .visit(Report { alpha, o })
+        .map_err(|e| PyValueError::new_err(format!("{space}: {e}")))?
+}
+
+/// The report of a metric written in Python (dimension 1 to
+/// [`user_metric::MAX_USER_DIM`]), solved with the GIL released; each tensor evaluation
+/// takes it.
 fn user_report(
     py: Python<'_>,
     spec: &UserSpec,
     alpha: Option<Vec<f64>>,
     o: SummaryOptions,
 ) -> PyResult<Value> {
-    macro_rules! dims {
-        ($($n:literal)*) => {
-            match spec.dim() {
-                $($n => {
-                    let m = spec.metric::<$n>(py)?;
-                    user_metric::run(py, m, move |m| report(m, alpha.as_deref(), None, o))
-                })*
-                d => Err(PyValueError::new_err(format!(
-                    "{}: {d} axes in topology: a Python metric has 1 to {MAX_USER_DIM}", spec.name()
-                ))),
-            }
-        };
-    }
-    dims!(1 2 3 4)
+    with_dim!(spec.dim(), D <= 4 => {
+        let m = spec.metric::<D>(py)?;
+        user_metric::run(py, m, move |m| report(m, alpha.as_deref(), o))
+    })
+    .map_err(|e| user_metric::dim_error(spec, e))?
 }
 
 /// `ldc fairness --format json` as a JSON string (the Python layer decodes
@@ -172,7 +165,7 @@ fn fairness(
         SpaceArg::Spec(text) => {
             let space = space_of(&text)?;
             interrupt::run(py, Budget::default(), move |_| {
-                report_of(space, alpha.as_deref(), o)
+                report_of(&space, alpha.as_deref(), o)
             })??
         }
         SpaceArg::User(spec) => user_report(py, &spec, alpha, o)?,

@@ -19,7 +19,7 @@ use crate::convert::value_error;
 use crate::interrupt;
 use ldcurves::core::Budget;
 use ldcurves::metric::metric::{check_dependence, check_tensor};
-use ldcurves::metric::{Boundary, Dependence, Metric, MetricError};
+use ldcurves::metric::{Boundary, Dependence, DimError, Metric, MetricError};
 use nalgebra::{SMatrix, SVector};
 use numpy::{PyArray1, PyReadonlyArray2, PyUntypedArrayMethods};
 use pyo3::exceptions::PyValueError;
@@ -28,8 +28,19 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Mutex};
 
 /// Largest dimension of a Python metric (the transport's limit; the
-/// spectral solver's cost grows as `grid^D`).
-pub const MAX_USER_DIM: usize = 4;
+/// spectral solver's cost grows as `grid^D`): the small cap of the
+/// dimension dispatch, `with_dim!(d, D <= 4 => ...)`.
+pub const MAX_USER_DIM: usize = ldcurves::metric::dim::MAX_SMALL_DIM;
+
+/// A Python metric's dimension outside `1..=MAX_USER_DIM`.
+pub fn dim_error(spec: &UserSpec, e: DimError) -> PyErr {
+    PyValueError::new_err(format!(
+        "{}: {} axes in topology: a Python metric has 1 to {}",
+        spec.name(),
+        e.d,
+        e.max
+    ))
+}
 
 /// An `ldcurves.Metric` (read from its attributes): the callable, the
 /// boundary rule of each axis, the name, and the declared dependence

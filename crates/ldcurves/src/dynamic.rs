@@ -21,7 +21,7 @@ use nalgebra::SVector;
 use std::ops::ControlFlow;
 
 /// Largest dimension [`AnyCubeCurve`] dispatches to.
-pub const MAX_DIM: usize = 16;
+pub const MAX_DIM: usize = ldc_metric::dim::MAX_DIM;
 
 /// A row callback: `(s, point)`; `Break` stops the walk early.
 pub type RowFn<'a> = dyn FnMut(f64, &[f64]) -> ControlFlow<()> + 'a;
@@ -122,16 +122,12 @@ fn build<const D: usize>(
     Ok(Box::new(c))
 }
 
-/// `$f::<D>$args` for the run-time `D = $d`, or the dimension error.
+/// `$f::<D>$args` for the run-time `D = $d` (the one dimension dispatch,
+/// [`ldc_metric::with_dim!`]), or the dimension error.
 macro_rules! dispatch {
     ($d:expr, $f:ident $args:tt) => {
-        match $d {
-            1 => $f::<1> $args, 2 => $f::<2> $args, 3 => $f::<3> $args, 4 => $f::<4> $args,
-            5 => $f::<5> $args, 6 => $f::<6> $args, 7 => $f::<7> $args, 8 => $f::<8> $args,
-            9 => $f::<9> $args, 10 => $f::<10> $args, 11 => $f::<11> $args, 12 => $f::<12> $args,
-            13 => $f::<13> $args, 14 => $f::<14> $args, 15 => $f::<15> $args, 16 => $f::<16> $args,
-            d => Err(CubeError::Dimension { d, max: MAX_DIM }),
-        }
+        ldc_metric::with_dim!($d, D => $f::<D> $args)
+            .unwrap_or_else(|e| Err(CubeError::Dimension { d: e.d, max: e.max }))
     };
 }
 

@@ -220,11 +220,10 @@ pub fn run(args: CurveArgs, show_progress: bool, out: &mut dyn Write) -> Result<
             "--fairness time: a floor plan's billiard is already uniform in time (unit speed); leave it out for grid:FILE",
         )),
         SpaceArg::Grid(file) => grid::run(&args, file, rows, &progress, out),
-        SpaceArg::Metric(Space::Cube { d }) if time_fair => {
-            space::cube_time(&args, *d, rows, &progress, out)
+        SpaceArg::Metric(Space::Cube { d }) if !time_fair => {
+            cube::run(&args, *d, rows, &progress, out)
         }
-        SpaceArg::Metric(Space::Cube { d }) => cube::run(&args, *d, rows, &progress, out),
-        SpaceArg::Metric(s) => space::run(&args, s.clone(), rows, &progress, out),
+        SpaceArg::Metric(s) => space::run(&args, s, rows, &progress, out),
     };
     progress.finish();
     r

@@ -8,21 +8,25 @@ use crate::progress::Progress;
 use crate::CliError;
 use ldcurves::cube::{Direction, DirectionFamily};
 use ldcurves::fair::{FairCurve, Fairness, RolledCurve};
-use ldcurves::fairness::transport::MAX_TRANSPORT_AXES;
-use ldcurves::metric::{Boundary, Embedding, Euclidean, Metric, Space};
+use ldcurves::metric::{Boundary, Embedding, Metric, Space, SpaceVisitor};
 use nalgebra::SVector;
 use serde_json::json;
 use std::io::Write;
 
-/// Run `ldc curve` for a non-cube space.
+/// Run `ldc curve` for a space of the catalogue other than the cube's
+/// polylines: a fair (or `--naive`) curve of a metric space, the time-fair
+/// curve of a cube (`--fairness time` or `--density FILE`: the transport
+/// of the uniform density, the identity, or of the target density, with
+/// the cube's boundary rules), or the rolled cube surface.
 pub fn run(
     args: &CurveArgs,
-    space: Space,
+    space: &Space,
     rows: Rows,
     progress: &Progress,
     out: &mut dyn Write,
 ) -> Result<(), CliError> {
-    if args.class.is_some() || args.rules.is_some() {
+    let cube = matches!(space, Space::Cube { .. });
+    if !cube && (args.class.is_some() || args.rules.is_some()) {
         return Err(CliError::usage(format!(
             "--class/--rules: the boundary rules of {} are fixed by the space ({}); they apply to the cube only",
             args.space,
@@ -30,42 +34,63 @@ pub fn run(
         )));
     }
     if matches!(rows, Rows::Polyline) {
-        return Err(CliError::usage(format!(
-            "--polyline: only the cube's curves are polylines; use --step or --samples for {}",
-            args.space
-        )));
+        return Err(CliError::usage(if cube {
+            "--polyline: a time-fair curve is not a polyline; use --step or --samples".to_string()
+        } else {
+            format!(
+                "--polyline: only the cube's curves are polylines; use --step or --samples for {}",
+                args.space
+            )
+        }));
     }
-    match space {
-        Space::Cube { .. } => Err(CliError::usage("--space: cube is handled by the cube path")),
-        Space::Annulus(s) => {
-            space_curve::<_, 2, 2>(args, s, s.default_direction(), rows, progress, out)
+    let rules = match space {
+        Space::Cube { d } => Some(super::cube::rules_arg(args, *d)?),
+        _ => None,
+    };
+    let draw = Draw {
+        args,
+        rows,
+        progress,
+        out,
+        rules,
+    };
+    space
+        .visit(draw)
+        .map_err(|e| CliError::usage(format!("--space {}: {e}", args.space)))?
+}
+
+/// The visitor of [`run`]: the curve of the typed space.
+struct Draw<'a> {
+    args: &'a CurveArgs,
+    rows: Rows,
+    progress: &'a Progress,
+    out: &'a mut dyn Write,
+    rules: Option<Vec<Boundary>>,
+}
+
+impl SpaceVisitor for Draw<'_> {
+    type Output = Result<(), CliError>;
+
+    fn metric<M, const D: usize, const E: usize>(self, space: M) -> Self::Output
+    where
+        M: Metric<D> + Embedding<D, E> + Clone + Send + Sync + 'static,
+    {
+        space_curve::<M, D, E>(self.args, space, self.rows, self.progress, self.out)
+    }
+
+    fn rolled(self) -> Self::Output {
+        if self.args.fairness.is_some() {
+            return Err(CliError::usage(
+                "--fairness: the cube surface is flat on every face and drawn by rolling, so its curve is length- and time-fair at once; leave --fairness out",
+            ));
         }
-        Space::Torus(s) => {
-            space_curve::<_, 2, 3>(args, s, s.default_direction(), rows, progress, out)
-        }
-        Space::SphereZone(s) => {
-            space_curve::<_, 2, 3>(args, s, s.default_direction(), rows, progress, out)
-        }
-        Space::So3Zone(s) => {
-            space_curve::<_, 3, 9>(args, s, s.default_direction(), rows, progress, out)
-        }
-        Space::Arm2(s) => {
-            space_curve::<_, 2, 2>(args, s, s.default_direction(), rows, progress, out)
-        }
-        Space::Arm3(s) => {
-            space_curve::<_, 3, 2>(args, s, s.default_direction(), rows, progress, out)
-        }
-        Space::Terrain(s) => {
-            space_curve::<_, 2, 3>(args, s, s.default_direction(), rows, progress, out)
-        }
-        Space::StarAnnulus(s) => {
-            let a = s.default_direction();
-            space_curve::<_, 2, 2>(args, s, a, rows, progress, out)
-        }
-        Space::CubeSurface if args.fairness.is_some() => Err(CliError::usage(
-            "--fairness: the cube surface is flat on every face and drawn by rolling, so its curve is length- and time-fair at once; leave --fairness out",
-        )),
-        Space::CubeSurface => surface_curve(args, rows, progress, out),
+        surface_curve(self.args, self.rows, self.progress, self.out)
+    }
+
+    fn cube_rules(&self, d: usize) -> Vec<Boundary> {
+        self.rules
+            .clone()
+            .unwrap_or_else(|| vec![Boundary::Wrap; d])
     }
 }
 
@@ -96,7 +121,6 @@ fn row_lengths(rows: Rows, length: f64) -> Result<Box<dyn Iterator<Item = f64>>,
 fn space_curve<M, const D: usize, const E: usize>(
     args: &CurveArgs,
     space: M,
-    default_direction: SVector<f64, D>,
     rows: Rows,
     progress: &Progress,
     stdout: &mut dyn Write,
@@ -105,7 +129,7 @@ where
     M: Metric<D> + Embedding<D, E> + Clone + Sync,
 {
     let alpha = direction_arg::<D>(args.alpha.as_deref(), args.direction)?
-        .map_or(default_direction, |d| *d.vector());
+        .map_or_else(|| space.default_direction(), |d| *d.vector());
     let fairness = match (args.fairness, &args.density) {
         (_, Some(_)) => Fairness::Time,
         (f, None) => f.unwrap_or_default().into(),
@@ -173,40 +197,6 @@ where
     }
     w.finish()?;
     Ok(())
-}
-
-/// `ldc curve --space cube:d=D --fairness time` or `--density FILE`: the
-/// transport of the uniform density (the identity) or of the target
-/// density, with the cube's boundary rules.
-pub fn cube_time(
-    args: &CurveArgs,
-    d: usize,
-    rows: Rows,
-    progress: &Progress,
-    out: &mut dyn Write,
-) -> Result<(), CliError> {
-    if matches!(rows, Rows::Polyline) {
-        return Err(CliError::usage(
-            "--polyline: a time-fair curve is not a polyline; use --step or --samples",
-        ));
-    }
-    let rules = super::cube::rules_arg(args, d)?;
-    macro_rules! dispatch {
-        ($($n:literal)*) => {
-            match d {
-                $($n => {
-                    let mut r = [Boundary::Wrap; $n];
-                    r.copy_from_slice(&rules);
-                    let default = *Direction::<$n>::golden().vector();
-                    space_curve::<_, $n, $n>(args, Euclidean::<$n>::new(r), default, rows, progress, out)
-                })*
-                _ => Err(CliError::usage(format!(
-                    "--space cube:d={d}: time-fair transport supports d = 1 to {MAX_TRANSPORT_AXES}"
-                ))),
-            }
-        };
-    }
-    dispatch!(1 2 3 4)
 }
 
 fn surface_curve(

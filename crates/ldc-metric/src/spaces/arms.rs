@@ -5,10 +5,12 @@
 use super::{golden2, k, param, TAU};
 use crate::embed::{Embedding, Real};
 use crate::metric::{Dependence, Metric};
+use crate::spec::{BuiltIn, ParamInfo, SpaceInfo};
 use crate::MetricError;
 use ldc_core::Boundary;
 use nalgebra::{SMatrix, SVector};
 use std::f64::consts::PI;
+use std::fmt;
 
 // ---------------------------------------------------------------- arm2
 
@@ -74,6 +76,34 @@ impl Default for Arm2 {
     }
 }
 
+impl BuiltIn for Arm2 {
+    const INFO: SpaceInfo = SpaceInfo {
+        name: "arm2",
+        dim: "2",
+        params: &[
+            ParamInfo { name: "l1", default: 1.0, meaning: "first link length, > 0" },
+            ParamInfo { name: "l2", default: 0.7, meaning: "second link length, > 0" },
+            ParamInfo { name: "t0", default: 0.3, meaning: "lower elbow angle (radians), 0 < t0 < t1" },
+            ParamInfo { name: "t1", default: 2.8, meaning: "upper elbow angle (radians), t1 < pi" },
+        ],
+        about: "planar two-link arm, metric of end-effector motion J^T J, elbow zone (docs/MATH.md section 5.2)",
+        parametrisation: "p1: shoulder angle 2 pi p1; p2: elbow angle t0 + (t1 - t0) p2",
+        embedding: "end-effector position (l1 cos q1 + l2 cos(q1 + q2), l1 sin q1 + l2 sin(q1 + q2)) in R^2",
+        boundary: "p1 wraps, p2 reflects (reparametrised, after the shear that removes the cross term)",
+        depends: &[1],
+    };
+
+    fn from_params(v: &[f64], _extra: &[(String, f64)]) -> Result<Self, MetricError> {
+        Arm2::new(v[0], v[1], v[2], v[3])
+    }
+
+    fn write_spec(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let (l1, l2) = self.links();
+        let (t0, t1) = self.zone();
+        write!(f, "arm2:l1={l1},l2={l2},t0={t0},t1={t1}")
+    }
+}
+
 impl Metric<2> for Arm2 {
     fn tensor(&self, u: &SVector<f64, 2>) -> SMatrix<f64, 2, 2> {
         let c = self.elbow(u[1]).cos();
@@ -101,6 +131,11 @@ impl Metric<2> for Arm2 {
             self.l1, self.l2, self.t0, self.t1
         )
     }
+    /// A direction (normalised coordinates) that is feasible for the
+    /// default parameters, so a curve can be drawn without choosing one.
+    fn default_direction(&self) -> SVector<f64, 2> {
+        golden2()
+    }
 }
 
 impl Embedding<2, 2> for Arm2 {
@@ -111,14 +146,6 @@ impl Embedding<2, 2> for Arm2 {
             a1.cos() * self.l1 + a2.cos() * self.l2,
             a1.sin() * self.l1 + a2.sin() * self.l2,
         ])
-    }
-}
-
-impl Arm2 {
-    /// A direction (normalised coordinates) that is feasible for the
-    /// default parameters, so a curve can be drawn without choosing one.
-    pub fn default_direction(&self) -> SVector<f64, 2> {
-        golden2()
     }
 }
 
@@ -250,12 +277,6 @@ impl Arm3 {
         Arm3Links(*self)
     }
 
-    /// The generalised golden direction `(1, phi^-1, phi^-2)` (plastic number).
-    pub fn default_direction(&self) -> SVector<f64, 3> {
-        let phi2 = 1.324_717_957_244_746_f64;
-        SVector::from([1.0, 1.0 / phi2, 1.0 / (phi2 * phi2)])
-    }
-
     /// Link ends `p_1, p_2, p_3` (generic scalar, for the embeddings).
     fn ends<T: Real>(&self, u: &SVector<T, 3>) -> [[T; 2]; 3] {
         let t1 = u[0] * TAU;
@@ -277,6 +298,35 @@ impl Default for Arm3 {
     }
 }
 
+impl BuiltIn for Arm3 {
+    const INFO: SpaceInfo = SpaceInfo {
+        name: "arm3",
+        dim: "3",
+        params: &[
+            ParamInfo { name: "l1", default: 1.0, meaning: "first link length, > 0" },
+            ParamInfo { name: "l2", default: 0.8, meaning: "second link length, > 0" },
+            ParamInfo { name: "l3", default: 0.6, meaning: "third link length, > 0" },
+            ParamInfo { name: "m1", default: 1.0, meaning: "mass at the end of link 1, > 0" },
+            ParamInfo { name: "m2", default: 0.7, meaning: "mass at the end of link 2, > 0" },
+            ParamInfo { name: "m3", default: 0.4, meaning: "mass at the end of link 3, > 0" },
+        ],
+        about: "planar three-link arm, revolute joints without limits (the torus T^3), kinetic-energy metric of point masses at the link ends (docs/MATH.md section 7.3)",
+        parametrisation: "p_i: joint angle q_i = 2 pi p_i (relative to the previous link)",
+        embedding: "end-effector position in R^2",
+        boundary: "all wrap; the metric depends on p2 and p3, so the one-coordinate reparametrisation does not apply (docs/MATH.md section 7)",
+        depends: &[1, 2],
+    };
+
+    fn from_params(v: &[f64], _extra: &[(String, f64)]) -> Result<Self, MetricError> {
+        Arm3::new([v[0], v[1], v[2]], [v[3], v[4], v[5]])
+    }
+
+    fn write_spec(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let ([l1, l2, l3], [m1, m2, m3]) = (self.lengths(), self.masses());
+        write!(f, "arm3:l1={l1},l2={l2},l3={l3},m1={m1},m2={m2},m3={m3}")
+    }
+}
+
 impl Metric<3> for Arm3 {
     fn tensor(&self, u: &SVector<f64, 3>) -> SMatrix<f64, 3, 3> {
         planar_arm_kinetic_metric(&self.l, &self.m, &self.joint_angles(u)) * (TAU * TAU)
@@ -292,6 +342,11 @@ impl Metric<3> for Arm3 {
             "arm3(l1={}, l2={}, l3={}, m1={}, m2={}, m3={})",
             self.l[0], self.l[1], self.l[2], self.m[0], self.m[1], self.m[2]
         )
+    }
+    /// The generalised golden direction `(1, phi^-1, phi^-2)` (plastic number).
+    fn default_direction(&self) -> SVector<f64, 3> {
+        let phi2 = 1.324_717_957_244_746_f64;
+        SVector::from([1.0, 1.0 / phi2, 1.0 / (phi2 * phi2)])
     }
 }
 

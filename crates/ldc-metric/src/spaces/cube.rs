@@ -2,10 +2,24 @@
 
 use crate::embed::{Embedding, Real};
 use crate::metric::{Dependence, Metric};
+use crate::spec::{ParamInfo, SpaceInfo};
 use ldc_core::Boundary;
 use nalgebra::{SMatrix, SVector};
 
 // ---------------------------------------------------------------- cube
+
+/// The catalogue entry of `cube:d=D` (its dimension is a parameter, so
+/// it is no [`crate::spec::BuiltIn`]: the spec module builds it).
+pub(crate) const CUBE: SpaceInfo = SpaceInfo {
+    name: "cube",
+    dim: "d",
+    params: &[ParamInfo { name: "d", default: 2.0, meaning: "dimension, integer 1..=16" }],
+    about: "the unit cube [0,1]^d with the Euclidean metric (paper section 3, Theorem 3)",
+    parametrisation: "p_i = x_i",
+    embedding: "x_i = p_i (m = d)",
+    boundary: "one rule per axis, chosen by the curve's class (A: wrap, B: axis 2 reflects, C: reflect); no reparametrisation",
+    depends: &[],
+};
 
 /// The unit cube `[0,1]^D` with the Euclidean metric; one boundary rule per
 /// axis (the paper's classes A, B, C and their d-dimensional extension).

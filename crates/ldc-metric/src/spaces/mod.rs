@@ -21,6 +21,7 @@ mod terrain;
 
 pub use arms::{planar_arm_kinetic_metric, Arm2, Arm3, Arm3Links};
 pub use cube::Euclidean;
+pub(crate) use cube::CUBE;
 pub use so3::So3Zone;
 pub use star::{Fourier, StarAnnulus, MAX_HARMONIC};
 pub use surfaces::{Annulus, SphereZone, Torus};

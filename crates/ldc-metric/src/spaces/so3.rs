@@ -3,10 +3,12 @@
 use super::{k, param, TAU};
 use crate::embed::{Embedding, Real};
 use crate::metric::{Dependence, Metric};
+use crate::spec::{BuiltIn, ParamInfo, SpaceInfo};
 use crate::MetricError;
 use ldc_core::Boundary;
 use nalgebra::{SMatrix, SVector};
 use std::f64::consts::PI;
+use std::fmt;
 
 // ---------------------------------------------------------------- SO(3) zone
 
@@ -65,6 +67,30 @@ impl Default for So3Zone {
     }
 }
 
+impl BuiltIn for So3Zone {
+    const INFO: SpaceInfo = SpaceInfo {
+        name: "so3-zone",
+        dim: "3",
+        params: &[
+            ParamInfo { name: "b0", default: 0.3, meaning: "lower tilt (radians), 0 < b0 < b1" },
+            ParamInfo { name: "b1", default: 2.8, meaning: "upper tilt (radians), b1 < pi" },
+        ],
+        about: "rotations, ZYZ Euler angles, tilt in a zone; bi-invariant metric, Haar volume (docs/MATH.md section 5.3)",
+        parametrisation: "p1: alpha = 2 pi p1; p2: beta = b0 + (b1 - b0) p2; p3: gamma = 2 pi p3",
+        embedding: "the rotation matrix Rz(alpha) Ry(beta) Rz(gamma), row-major in R^9",
+        boundary: "p1, p3 wrap; p2 reflects (reparametrised; its cross term is between the two periodic axes only)",
+        depends: &[1],
+    };
+
+    fn from_params(v: &[f64], _extra: &[(String, f64)]) -> Result<Self, MetricError> {
+        So3Zone::new(v[0], v[1])
+    }
+
+    fn write_spec(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "so3-zone:b0={},b1={}", self.b0(), self.b1())
+    }
+}
+
 impl Metric<3> for So3Zone {
     fn tensor(&self, u: &SVector<f64, 3>) -> SMatrix<f64, 3, 3> {
         let c = self.tilt(u[1]).cos();
@@ -90,6 +116,13 @@ impl Metric<3> for So3Zone {
     fn describe(&self) -> String {
         format!("so3-zone(b0={}, b1={})", self.b0, self.b1)
     }
+    /// A direction (normalised coordinates) that is feasible for the
+    /// default parameters, so a curve can be drawn without choosing one.
+    fn default_direction(&self) -> SVector<f64, 3> {
+        // (1, 1/phi_2, 1/phi_2^2), phi_2 the plastic number (docs/MATH.md sections 1.7 and 5.3).
+        let phi2 = 1.324_717_957_244_746_f64;
+        SVector::from([1.0, 1.0 / phi2, 1.0 / (phi2 * phi2)])
+    }
 }
 
 impl Embedding<3, 9> for So3Zone {
@@ -111,15 +144,5 @@ impl Embedding<3, 9> for So3Zone {
             sb * sg,
             cb,
         ])
-    }
-}
-
-impl So3Zone {
-    /// A direction (normalised coordinates) that is feasible for the
-    /// default parameters, so a curve can be drawn without choosing one.
-    pub fn default_direction(&self) -> SVector<f64, 3> {
-        // (1, 1/phi_2, 1/phi_2^2), phi_2 the plastic number (docs/MATH.md sections 1.7 and 5.3).
-        let phi2 = 1.324_717_957_244_746_f64;
-        SVector::from([1.0, 1.0 / phi2, 1.0 / (phi2 * phi2)])
     }
 }

@@ -3,10 +3,12 @@
 use super::{golden2, k, param, TAU};
 use crate::embed::{Embedding, Real};
 use crate::metric::{Dependence, Metric};
+use crate::spec::{BuiltIn, ParamInfo, SpaceInfo};
 use crate::MetricError;
 use ldc_core::Boundary;
 use nalgebra::{SMatrix, SVector};
 use std::f64::consts::PI;
+use std::fmt;
 
 // ---------------------------------------------------------------- torus
 
@@ -51,6 +53,30 @@ impl Default for Torus {
     }
 }
 
+impl BuiltIn for Torus {
+    const INFO: SpaceInfo = SpaceInfo {
+        name: "torus",
+        dim: "2",
+        params: &[
+            ParamInfo { name: "a", default: 2.0, meaning: "major radius, > b" },
+            ParamInfo { name: "b", default: 1.0, meaning: "tube radius, > 0" },
+        ],
+        about: "torus of revolution (paper section 5.3, eq. 37)",
+        parametrisation: "p1: angle 2 pi p1 around the main axis; p2: angle 2 pi p2 around the tube",
+        embedding: "((a + b cos 2 pi p2) cos 2 pi p1, (a + b cos 2 pi p2) sin 2 pi p1, b sin 2 pi p2) in R^3",
+        boundary: "both wrap; p2 reparametrised (h'(0) = h'(1), smooth across the seam)",
+        depends: &[1],
+    };
+
+    fn from_params(v: &[f64], _extra: &[(String, f64)]) -> Result<Self, MetricError> {
+        Torus::new(v[0], v[1])
+    }
+
+    fn write_spec(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "torus:a={},b={}", self.a(), self.b())
+    }
+}
+
 impl Metric<2> for Torus {
     fn tensor(&self, u: &SVector<f64, 2>) -> SMatrix<f64, 2, 2> {
         let r = self.a + self.b * (TAU * u[1]).cos();
@@ -65,6 +91,11 @@ impl Metric<2> for Torus {
     fn describe(&self) -> String {
         format!("torus(a={}, b={})", self.a, self.b)
     }
+    /// A direction (normalised coordinates) that is feasible for the
+    /// default parameters, so a curve can be drawn without choosing one.
+    fn default_direction(&self) -> SVector<f64, 2> {
+        golden2()
+    }
 }
 
 impl Embedding<2, 3> for Torus {
@@ -73,14 +104,6 @@ impl Embedding<2, 3> for Torus {
         let th = u[1] * TAU;
         let r = th.cos() * self.b + k::<T>(self.a);
         SVector::from([r * phi.cos(), r * phi.sin(), th.sin() * self.b])
-    }
-}
-
-impl Torus {
-    /// A direction (normalised coordinates) that is feasible for the
-    /// default parameters, so a curve can be drawn without choosing one.
-    pub fn default_direction(&self) -> SVector<f64, 2> {
-        golden2()
     }
 }
 
@@ -130,6 +153,38 @@ impl Default for Annulus {
     }
 }
 
+impl BuiltIn for Annulus {
+    const INFO: SpaceInfo = SpaceInfo {
+        name: "annulus",
+        dim: "2",
+        params: &[
+            ParamInfo {
+                name: "r0",
+                default: 1.0,
+                meaning: "inner radius, > 0",
+            },
+            ParamInfo {
+                name: "r1",
+                default: 2.0,
+                meaning: "outer radius, > r0",
+            },
+        ],
+        about: "planar annulus r0 <= r <= r1 (paper section 5.2, closed form eq. 31)",
+        parametrisation: "p1: radius r = r0 + (r1 - r0) p1; p2: angle 2 pi p2",
+        embedding: "(r cos 2 pi p2, r sin 2 pi p2) in R^2",
+        boundary: "p1 reflects (reparametrised), p2 wraps",
+        depends: &[0],
+    };
+
+    fn from_params(v: &[f64], _extra: &[(String, f64)]) -> Result<Self, MetricError> {
+        Annulus::new(v[0], v[1])
+    }
+
+    fn write_spec(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "annulus:r0={},r1={}", self.r0(), self.r1())
+    }
+}
+
 impl Metric<2> for Annulus {
     fn tensor(&self, u: &SVector<f64, 2>) -> SMatrix<f64, 2, 2> {
         let r = self.radius(u[0]);
@@ -145,6 +200,13 @@ impl Metric<2> for Annulus {
     fn describe(&self) -> String {
         format!("annulus(r0={}, r1={})", self.r0, self.r1)
     }
+    /// A direction (normalised coordinates) that is feasible for the
+    /// default parameters, so a curve can be drawn without choosing one.
+    fn default_direction(&self) -> SVector<f64, 2> {
+        // Radial component small: the radial axis is the reparametrised one
+        // and steep radial directions are infeasible (docs/MATH.md section 4.4).
+        SVector::from([(5.0_f64.sqrt() - 1.0) / 2.0, 1.0])
+    }
 }
 
 impl Embedding<2, 2> for Annulus {
@@ -152,16 +214,6 @@ impl Embedding<2, 2> for Annulus {
         let r = u[0] * (self.r1 - self.r0) + k::<T>(self.r0);
         let th = u[1] * TAU;
         SVector::from([r * th.cos(), r * th.sin()])
-    }
-}
-
-impl Annulus {
-    /// A direction (normalised coordinates) that is feasible for the
-    /// default parameters, so a curve can be drawn without choosing one.
-    pub fn default_direction(&self) -> SVector<f64, 2> {
-        // Radial component small: the radial axis is the reparametrised one
-        // and steep radial directions are infeasible (docs/MATH.md section 4.4).
-        SVector::from([(5.0_f64.sqrt() - 1.0) / 2.0, 1.0])
     }
 }
 
@@ -219,6 +271,30 @@ impl Default for SphereZone {
     }
 }
 
+impl BuiltIn for SphereZone {
+    const INFO: SpaceInfo = SpaceInfo {
+        name: "sphere-zone",
+        dim: "2",
+        params: &[
+            ParamInfo { name: "v0", default: 0.2, meaning: "lower polar angle in units of pi, 0 < v0 < v1" },
+            ParamInfo { name: "v1", default: 0.8, meaning: "upper polar angle in units of pi, v1 < 1" },
+        ],
+        about: "zone of the unit sphere between polar angles pi v0 and pi v1 (paper section 5.4, eq. 38)",
+        parametrisation: "p1: azimuth 2 pi p1; p2: polar angle pi (v0 + (v1 - v0) p2)",
+        embedding: "(sin th cos ph, sin th sin ph, cos th) in R^3",
+        boundary: "p1 wraps, p2 reflects (reparametrised)",
+        depends: &[1],
+    };
+
+    fn from_params(v: &[f64], _extra: &[(String, f64)]) -> Result<Self, MetricError> {
+        SphereZone::new(v[0], v[1])
+    }
+
+    fn write_spec(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "sphere-zone:v0={},v1={}", self.v0(), self.v1())
+    }
+}
+
 impl Metric<2> for SphereZone {
     fn tensor(&self, u: &SVector<f64, 2>) -> SMatrix<f64, 2, 2> {
         let s = self.polar(u[1]).sin();
@@ -234,6 +310,11 @@ impl Metric<2> for SphereZone {
     fn describe(&self) -> String {
         format!("sphere-zone(v0={}, v1={})", self.v0, self.v1)
     }
+    /// A direction (normalised coordinates) that is feasible for the
+    /// default parameters, so a curve can be drawn without choosing one.
+    fn default_direction(&self) -> SVector<f64, 2> {
+        golden2()
+    }
 }
 
 impl Embedding<2, 3> for SphereZone {
@@ -241,13 +322,5 @@ impl Embedding<2, 3> for SphereZone {
         let phi = u[0] * TAU;
         let th = u[1] * (PI * (self.v1 - self.v0)) + k::<T>(PI * self.v0);
         SVector::from([th.sin() * phi.cos(), th.sin() * phi.sin(), th.cos()])
-    }
-}
-
-impl SphereZone {
-    /// A direction (normalised coordinates) that is feasible for the
-    /// default parameters, so a curve can be drawn without choosing one.
-    pub fn default_direction(&self) -> SVector<f64, 2> {
-        golden2()
     }
 }

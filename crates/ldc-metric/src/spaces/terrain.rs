@@ -4,9 +4,11 @@
 use super::{golden2, k, param, TAU};
 use crate::embed::{Embedding, Real};
 use crate::metric::{Dependence, Metric};
+use crate::spec::{BuiltIn, ParamInfo, SpaceInfo};
 use crate::MetricError;
 use ldc_core::Boundary;
 use nalgebra::{SMatrix, SVector};
+use std::fmt;
 
 /// The surface `z = h(x, y)` over the periodic unit square, with
 /// `h = A (sin 2 pi x cos 2 pi y + 0.5 cos 2 pi (x + 2 y))`.
@@ -57,11 +59,6 @@ impl Terrain {
         ]
     }
 
-    /// The golden direction `(1, (sqrt5 - 1)/2)`.
-    pub fn default_direction(&self) -> SVector<f64, 2> {
-        golden2()
-    }
-
     fn height_generic<T: Real>(&self, u: &SVector<T, 2>) -> T {
         let x = u[0] * TAU;
         let y = u[1] * TAU;
@@ -73,6 +70,27 @@ impl Terrain {
 impl Default for Terrain {
     fn default() -> Self {
         Terrain { amp: 0.05 }
+    }
+}
+
+impl BuiltIn for Terrain {
+    const INFO: SpaceInfo = SpaceInfo {
+        name: "terrain",
+        dim: "2",
+        params: &[ParamInfo { name: "amp", default: 0.05, meaning: "amplitude A >= 0 (largest slope |grad h| = 12.95 A)" }],
+        about: "periodic terrain z = h(x, y) = A (sin 2 pi x cos 2 pi y + 0.5 cos 2 pi (x + 2 y)) over the unit torus, metric I + grad h grad h^T (docs/MATH.md section 7.3)",
+        parametrisation: "p1 = x, p2 = y",
+        embedding: "(x, y, h(x, y)) in R^3",
+        boundary: "both wrap; the metric depends on p1 and p2, so the one-coordinate reparametrisation does not apply (docs/MATH.md section 7)",
+        depends: &[0, 1],
+    };
+
+    fn from_params(v: &[f64], _extra: &[(String, f64)]) -> Result<Self, MetricError> {
+        Terrain::new(v[0])
+    }
+
+    fn write_spec(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "terrain:amp={}", self.amp())
     }
 }
 
@@ -93,6 +111,10 @@ impl Metric<2> for Terrain {
     }
     fn describe(&self) -> String {
         format!("terrain(amp={})", self.amp)
+    }
+    /// The golden direction `(1, (sqrt5 - 1)/2)`.
+    fn default_direction(&self) -> SVector<f64, 2> {
+        golden2()
     }
 }
 

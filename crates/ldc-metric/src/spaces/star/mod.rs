@@ -24,6 +24,7 @@
 //! by Newton's method safeguarded by bisection.
 
 mod fourier;
+mod spec;
 
 pub use fourier::{Fourier, MAX_HARMONIC};
 
@@ -289,6 +290,11 @@ impl Metric<2> for StarAnnulus {
     fn closed_transport(&self) -> Option<Arc<dyn ClosedTransport<2>>> {
         Some(Arc::new(self.clone()))
     }
+    /// A direction (normalised coordinates) for a curve without a choice:
+    /// the golden direction `(1, (sqrt5 - 1)/2)`.
+    fn default_direction(&self) -> SVector<f64, 2> {
+        golden2()
+    }
 }
 
 impl ClosedTransport<2> for StarAnnulus {
@@ -317,14 +323,6 @@ impl Embedding<2, 2> for StarAnnulus {
         let (r1, r2) = (self.inner.eval_generic(th), self.outer.eval_generic(th));
         let r = r1 + u[0] * (r2 - r1);
         SVector::from([r * th.cos(), r * th.sin()])
-    }
-}
-
-impl StarAnnulus {
-    /// A direction (normalised coordinates) for a curve without a choice:
-    /// the golden direction `(1, (sqrt5 - 1)/2)`.
-    pub fn default_direction(&self) -> SVector<f64, 2> {
-        golden2()
     }
 }
 
