@@ -1,9 +1,12 @@
 //! Cross-crate integration tests live in `integration/`; this library holds
 //! the helpers they share with `cargo xtask verify` (one implementation for
 //! both): seeded random boxes, the measured form of the paper's eq. 15,
-//! and independent checks of paths on floor plans ([`floor`]).
+//! independent checks of paths on floor plans ([`floor`]), and independent
+//! references (exact folds, chord integrals, the paper's examples by
+//! quadrature of their closed forms: [`reference`]).
 
 pub mod floor;
+pub mod reference;
 
 use ldcurves::core::geom::segment_box_length;
 use ldcurves::fairness::measure::Region;
@@ -62,14 +65,4 @@ pub fn eq15_average_length(a: f64, b: f64, phi: f64, n: usize) -> f64 {
         left += chord([0.0, x]);
     }
     (bottom * s + left * c) * h
-}
-
-/// The paper's closed forms (eqs. 11-13) for the case `b/a <= tan phi`,
-/// `b < 1 - tan phi`: `I1 sin phi + (I2 + I3) cos phi` (eq. 15).
-pub fn eq15_closed_form(a: f64, b: f64, phi: f64) -> f64 {
-    let (c, s) = (phi.cos(), phi.sin());
-    let i1 = a * b / s - b * b * c / (2.0 * s * s);
-    let i2 = b * b / (2.0 * s);
-    let i3 = 0.0;
-    i1 * s + (i2 + i3) * c
 }

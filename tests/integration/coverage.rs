@@ -1,6 +1,7 @@
 //! The cheap versions of `cargo xtask verify`'s unit-cube claims.
 
-use ldc_tests::{eq15_average_length, eq15_closed_form, random_boxes};
+use ldc_tests::reference::{chord_integral_error, chord_integrals};
+use ldc_tests::{eq15_average_length, random_boxes};
 use ldcurves::boxes::worst_box_error;
 use ldcurves::cube::{best_rational_approximations, Class, CubeCurve, Direction, Segment};
 use ldcurves::prelude::Par;
@@ -74,10 +75,18 @@ fn eq15_measured_equals_area() {
             a * b
         );
     }
-    // The paper's case: b/a <= tan phi and b < 1 - tan phi.
+    // The paper's case, b/a <= tan phi and b < 1 - tan phi: eqs. 11 and 12
+    // each against its chord integral (clipped without the library), within
+    // the midpoint rule's bound h^2 / (sin phi cos phi).
     let (a, b, phi) = (0.6f64, 0.2, 0.5f64);
     assert!(b / a <= phi.tan() && b < 1.0 - phi.tan());
-    assert!((eq15_closed_form(a, b, phi) - a * b).abs() < 1e-15);
+    let (s, c) = (phi.sin(), phi.cos());
+    let (i1, i2) = chord_integrals(a, b, phi, 20_000);
+    let tol = chord_integral_error(phi, 20_000) + 1e-14;
+    assert!((i1 - (a * b / s - b * b * c / (2.0 * s * s))).abs() < tol, "eq. 11: {i1}");
+    assert!((i2 - b * b / (2.0 * s)).abs() < tol, "eq. 12: {i2}");
+    // a wrong closed form is caught: eq. 12 with cos for sin is off by far more
+    assert!((i2 - b * b / (2.0 * c)).abs() > 1e3 * tol);
 }
 
 // The seeded boxes are reproducible, inside the unit square, and differ

@@ -9,5 +9,6 @@
 mod coverage;
 mod docs_refs;
 mod fair_spaces;
+mod spectral_fair;
 mod star_annulus;
 mod user_space;

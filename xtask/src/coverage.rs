@@ -426,19 +426,21 @@ pub fn claims(r: &mut Report, q: &Square) {
         .zip(curve_r.iter().zip(lawn_r))
         .map(|(f, (c, l))| {
             format!(
-                "r = {:.3}: curve {:.3}, lawnmower {:.3} (T_cov {})",
+                "r = {:.3}: at the lawnmower's length {:.0} curve {:.3} vs lawnmower {:.3}; curve at L = {l_max:.0} {:.3} (lawnmower T_cov {})",
                 f * s.r,
-                c.at_end,
+                q.t_lawn,
+                c.at_lawn,
                 l.at_end,
+                c.at_end,
                 fmt_len(l.cover, q.t_lawn)
             )
         })
         .collect();
     r.claim(
-        &format!("unknown radius: with a true radius below the planned {} (r = {:.3}, {:.3}) the lawnmower never covers and ends near P = r / r0, while the billiard, planned for no radius, keeps covering: its P at the end of its run (L = {l_max:.0}) is larger (where the curve wins)", s.r, RADIUS_FACTORS[0] * s.r, RADIUS_FACTORS[1] * s.r),
+        &format!("unknown radius: with a true radius below the planned {} (r = {:.3}, {:.3}) the lawnmower never covers and ends near P = r / r0; the billiard, planned for no radius, keeps covering and passes the lawnmower's final P, but only by running longer (to L = {l_max:.0}): at equal length the lawnmower is ahead (where the curve loses)", s.r, RADIUS_FACTORS[0] * s.r, RADIUS_FACTORS[1] * s.r),
         SOURCE,
         smaller.join("; "),
-        "lawnmower never covers; curve P(end) > lawnmower P(end)".into(),
+        "lawnmower never covers; curve P(L max) > lawnmower P(end); equal-length values reported".into(),
         curve_r[..2]
             .iter()
             .zip(&lawn_r[..2])
@@ -534,7 +536,7 @@ pub fn run(
     quick: bool,
     progress: &dyn Fn(&str),
 ) -> Result<(Square, Vec<crate::coverage_floors::FloorRun>), String> {
-    r.section("Coverage benchmark: the golden billiard against lawnmower, spiral, Hilbert, random walk and SMC (docs/MATH.md section 8)");
+    r.section_beyond("Coverage benchmark: the golden billiard against lawnmower, spiral, Hilbert, random walk and SMC (docs/MATH.md section 8)");
     let s = Settings::new(quick);
     let q = square(s, progress)?;
     claims(r, &q);

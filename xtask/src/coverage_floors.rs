@@ -103,7 +103,7 @@ pub fn claims(r: &mut Report, runs: &[FloorRun]) {
     let show: Vec<String> = bills
         .iter()
         .map(|f| {
-            let v: Vec<String> = TAUS[..3]
+            let v: Vec<String> = TAUS
                 .iter()
                 .zip(&f.p)
                 .map(|(&t, p)| format!("{p:.3} vs {:.3} at tau {t}", koopman::random(t)))
@@ -112,10 +112,10 @@ pub fn claims(r: &mut Report, runs: &[FloorRun]) {
         })
         .collect();
     r.claim(
-        "the billiard's coverage beats random search at tau = 0.5 and 1 on the open plans (l-room, pillars); on the office, whose rooms open through doors one or two cells wide, it loses at every tau (reported: where the curve loses)",
+        "the billiard's coverage beats random search at tau = 0.5 and 1 on the open plans (l-room, pillars); it does not at every tau: the l-room falls behind at tau = 2 and 3, and the office, whose rooms open through doors one or two cells wide, loses at every tau (all four taus shown: where the curve loses)",
         "docs/MATH.md sections 8-9",
         show.join("; "),
-        "P > 1 - exp(-tau) at tau 0.5, 1 on l-room and pillars".into(),
+        "P > 1 - exp(-tau) at tau 0.5, 1 on l-room and pillars (tau 2, 3 and the office: reported, not required)".into(),
         bills.iter().filter(|f| f.map != "office").all(|f| beats(f)),
     );
 }

@@ -10,6 +10,7 @@ use ldcurves::discrepancy::sequences::{halton, sobol_2d};
 use ldcurves::discrepancy::star::{star_exact, StarOptions};
 use ldcurves::discrepancy::{curve_star_exact_2d, Budget, CurveOptions, PointSet};
 use ldcurves::prelude::Par;
+use ldc_tests::reference::fold_reference;
 use nalgebra::SVector;
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -49,7 +50,7 @@ fn star_value(p: &PointSet) -> f64 {
 }
 
 fn curve_disc(class: Class, l: f64) -> f64 {
-    let t = std::time::Instant::now();
+    crate::report::progress(&format!("curve star discrepancy, class {class:?}, L = {l}"));
     let c = CubeCurve::<2>::with_class(Direction::golden(), class).expect("valid");
     let segs: Vec<_> = c.polyline(l).expect("valid").collect();
     let p = to_polyline(&segs).expect("valid polyline");
@@ -59,14 +60,7 @@ fn curve_disc(class: Class, l: f64) -> f64 {
     };
     let b = curve_star_exact_2d(&p, &o).expect("exact 2D");
     assert!(b.exact, "no budget: exact");
-    let v = b.upper;
-    if std::env::var_os("LDC_VERIFY_TIMING").is_some() {
-        eprintln!(
-            "   curve star {class:?} L={l}: {:.2} s",
-            t.elapsed().as_secs_f64()
-        );
-    }
-    v
+    b.upper
 }
 
 /// Run the section; returns the data for the figures.
@@ -109,7 +103,10 @@ pub fn run(r: &mut Report, quick: bool, progress: &dyn Fn(&str)) -> Data {
         }
         curves.push((format!("class {class:?}"), pts));
     }
-    // Derived sequence: samples of the class C curve at a fixed step.
+    // Derived sequence: samples of the class A curve at a fixed step. With
+    // both axes wrapping and step 1 it is the Kronecker sequence
+    // x_n = frac(x0 + n u), u = a / |a| (eq. 7): its points are checked
+    // against the exact fold, its discrepancy against Halton's.
     progress("star discrepancy of the derived sequence vs Halton and Sobol");
     let ns: Vec<usize> = if quick {
         vec![64, 256, 1024]
@@ -118,40 +115,47 @@ pub fn run(r: &mut Report, quick: bool, progress: &dyn Fn(&str)) -> Data {
     };
     let delta = 1.0;
     let c = CubeCurve::<2>::class_a(Direction::golden()).expect("valid");
+    let (a, x0) = (
+        c.direction().vector().as_slice().to_vec(),
+        c.start().as_slice().to_vec(),
+    );
     let mut derived = Vec::new();
     let mut hal = Vec::new();
     let mut sob = Vec::new();
+    let mut pos_err: f64 = 0.0;
     for &n in &ns {
         let mut buf = vec![SVector::<f64, 2>::zeros(); n];
         c.fill_samples(delta, 0, &mut buf).expect("valid");
+        for (k, p) in buf.iter().enumerate().step_by(n.div_ceil(256)) {
+            let want = fold_reference(&a, &x0, &[false, false], k as u64, delta);
+            for i in 0..2 {
+                let d = (p[i] - want[i]).abs();
+                pos_err = pos_err.max(d.min(1.0 - d));
+            }
+        }
         let rows: Vec<[f64; 2]> = buf.iter().map(|p| [p[0], p[1]]).collect();
-        let t = std::time::Instant::now();
         derived.push((
             n as f64,
             star_value(&PointSet::from_rows(&rows).expect("samples in the square")),
         ));
-        if std::env::var_os("LDC_VERIFY_TIMING").is_some() {
-            eprintln!("   star exact n={n}: {:.2} s", t.elapsed().as_secs_f64());
-        }
         hal.push((n as f64, star_value(&halton(n, 2).expect("n >= 1"))));
         sob.push((
             n as f64,
             star_value(&PointSet::from_rows(&sobol_2d(n)).expect("n >= 1")),
         ));
     }
-    let k = loglog_slope(&derived);
+    let (k, kh) = (loglog_slope(&derived), loglog_slope(&hal));
+    let (dl, hl) = (derived.last().expect("n").1, hal.last().expect("n").1);
     r.claim(
-        &format!("the derived sequence x_n = C(n Delta) (class A, golden, Delta = {delta}) is low-discrepancy: star discrepancy ~ n^k"),
-        "section 3 (derived sequence), eq. 7",
+        &format!("the derived sequence x_n = C(n Delta) (class A, golden, Delta = {delta}: the Kronecker sequence frac(x0 + n u) of eq. 7) is low-discrepancy like Halton's: star discrepancy ~ n^k"),
+        "section 3 (derived sequence), eq. 7; docs/MATH.md 1.8",
         format!(
-            "k = {k:.3}; at n = {}: derived {:.2e}, Halton {:.2e}, Sobol {:.2e}",
+            "points vs the exact fold {pos_err:.1e}; k = {k:.3} (Halton {kh:.3}); at n = {}: derived {dl:.2e}, Halton {hl:.2e}, Sobol {:.2e}",
             ns.last().expect("ns"),
-            derived.last().expect("n").1,
-            hal.last().expect("n").1,
             sob.last().expect("n").1
         ),
-        "k < -0.7 (random points: -0.5)".into(),
-        k < -0.7,
+        "points < 1e-15 + 1e-24 n; k < Halton's k + 0.15 and < -0.5 - 0.15 (random points: n^-1/2); D < 2 x Halton's at the largest n".into(),
+        pos_err < 1e-15 + 1e-24 * *ns.last().expect("ns") as f64 && k < kh + 0.15 && k < -0.65 && dl < 2.0 * hl,
     );
     Data {
         curves,

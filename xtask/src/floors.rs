@@ -175,12 +175,9 @@ fn claim_discrepancy(
     let o = DiscrepancyOptions::default();
     let mut exact = true;
     let mut measure = |l: f64, m: CurveMeasure| -> Result<f64, String> {
+        crate::report::progress(&format!("{name}: {m:?} discrepancy at L = {l}"));
         let v = billiard(map, l)?;
-        let t = std::time::Instant::now();
         let d = domain_discrepancy(map, &v, m, &o).map_err(|e| e.to_string())?;
-        if std::env::var_os("LDC_VERIFY_TIMING").is_some() {
-            eprintln!("   {name} {m:?} L={l}: {:.2} s", t.elapsed().as_secs_f64());
-        }
         exact &= d.bounds.exact;
         Ok(d.bounds.upper)
     };
@@ -204,13 +201,18 @@ fn claim_discrepancy(
         s.len() < 2 || s[s.len() - 1].1 < s[0].1
     };
     r.claim(
-        &format!("{name}: exact discrepancy of the billiard relative to the free area (sup over boxes of |l(C ∩ B)/L - |Omega ∩ B|/|Omega||) falls from L = 1e3 to the longest; extreme >= star"),
+        &format!("{name}: exact discrepancy of the billiard relative to the free area (sup over boxes of |l(C ∩ B)/L - |Omega ∩ B|/|Omega||) is lower at the longest L than at L = 1e3 (first against last only: the series need not fall monotonically{}); extreme >= star", if monotone(&star) { ", and here it does" } else { ", and here it does not" }),
         SOURCE,
         format!("star {}; extreme {}", fmt_series(&star), fmt_series(&extreme)),
         "exact; last < first; extreme >= star".into(),
         exact && falls(&star) && falls(&extreme) && consistent,
     );
     Ok(star)
+}
+
+/// Whether a series falls at every step.
+fn monotone(s: &[(f64, f64)]) -> bool {
+    s.windows(2).all(|w| w[1].1 < w[0].1)
 }
 
 /// The boustrophedon covers every free point within the radius.
@@ -242,7 +244,7 @@ fn claim_plan(r: &mut Report, name: &str, map: &FloorMap) -> Result<Vec<[f64; 2]
 
 /// Run the section on every plan; the data feed the figures.
 pub fn run(r: &mut Report, quick: bool, progress: &dyn Fn(&str)) -> Result<Vec<PlanRun>, String> {
-    r.section("Floor plans: billiards, cell shares, discrepancy relative to the domain, boustrophedon (docs/MATH.md section 9)");
+    r.section_beyond("Floor plans: billiards, cell shares, discrepancy relative to the domain, boustrophedon (docs/MATH.md section 9)");
     let lengths = Lengths::new(quick);
     let mut runs = Vec::new();
     for name in MAPS {

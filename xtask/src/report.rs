@@ -2,6 +2,66 @@
 
 use std::fmt::Write as _;
 use std::path::Path;
+use std::sync::Mutex;
+use std::time::{Duration, Instant};
+
+/// What the run is doing now: the task's name, when it started, and when
+/// the last line was printed (a claim, a section or a progress line).
+struct Status {
+    task: String,
+    started: Instant,
+    printed: Instant,
+}
+
+static STATUS: Mutex<Option<Status>> = Mutex::new(None);
+
+/// A progress line goes out when nothing was printed for this long.
+const QUIET: Duration = Duration::from_secs(8);
+
+/// Print a line on stderr and note the time (the heartbeat stays quiet
+/// for [`QUIET`] after it).
+pub fn say(line: &str) {
+    eprintln!("{line}");
+    if let Ok(mut s) = STATUS.lock() {
+        if let Some(st) = s.as_mut() {
+            st.printed = Instant::now();
+        }
+    }
+}
+
+/// Name the task now running (printed at once, and again with its elapsed
+/// time whenever it runs [`QUIET`] without printing anything).
+pub fn progress(task: &str) {
+    let now = Instant::now();
+    eprintln!("   .. {task}");
+    if let Ok(mut s) = STATUS.lock() {
+        *s = Some(Status {
+            task: task.to_string(),
+            started: now,
+            printed: now,
+        });
+    }
+}
+
+/// Start the heartbeat thread (once per run): a line
+/// `.. TASK: still running (N s)` after every [`QUIET`] without output.
+pub fn start_heartbeat() {
+    std::thread::spawn(|| loop {
+        std::thread::sleep(Duration::from_millis(500));
+        if let Ok(mut s) = STATUS.lock() {
+            if let Some(st) = s.as_mut() {
+                if st.printed.elapsed() >= QUIET {
+                    eprintln!(
+                        "   .. {}: still running ({:.0} s)",
+                        st.task,
+                        st.started.elapsed().as_secs_f64()
+                    );
+                    st.printed = Instant::now();
+                }
+            }
+        }
+    });
+}
 
 /// One checked claim.
 #[derive(Clone, Debug)]
@@ -18,6 +78,8 @@ pub struct Claim {
     pub threshold: String,
     /// Whether it holds.
     pub pass: bool,
+    /// A claim of the paper (else: beyond the paper).
+    pub paper: bool,
 }
 
 /// A figure in the report.
@@ -38,8 +100,11 @@ pub struct Report {
     pub figures: Vec<FigureRef>,
     /// Free-form Markdown tables `(title, text)`, after the claims.
     pub tables: Vec<(String, String)>,
+    /// Seconds per finished section, in order.
+    pub timings: Vec<(String, f64)>,
     section: String,
-    started: Option<std::time::Instant>,
+    paper: bool,
+    started: Option<Instant>,
 }
 
 impl Report {
@@ -63,14 +128,33 @@ impl Report {
         Ok(())
     }
 
-    /// Start a section.
+    /// Start a section of the paper's claims.
     pub fn section(&mut self, name: &str) {
-        if let Some(t) = self.started {
-            eprintln!("   ({:.1} s)", t.elapsed().as_secs_f64());
-        }
-        self.started = Some(std::time::Instant::now());
+        self.start(name, true);
+    }
+
+    /// Start a section of claims beyond the paper (the library's own
+    /// extensions: other spaces, several coordinates, floors, coverage).
+    pub fn section_beyond(&mut self, name: &str) {
+        self.start(name, false);
+    }
+
+    fn start(&mut self, name: &str, paper: bool) {
+        self.paper = paper;
+        self.end_section();
+        self.started = Some(Instant::now());
         self.section = name.to_string();
-        eprintln!("== {name}");
+        say(&format!("== {name}"));
+        progress(name);
+    }
+
+    /// Print the running section's time (if one runs) and record it.
+    pub fn end_section(&mut self) {
+        if let Some(t) = self.started.take() {
+            let secs = t.elapsed().as_secs_f64();
+            say(&format!("   ({secs:.1} s)"));
+            self.timings.push((self.section.clone(), secs));
+        }
     }
 
     /// Record a claim and print it.
@@ -82,10 +166,10 @@ impl Report {
         threshold: String,
         pass: bool,
     ) {
-        eprintln!(
+        say(&format!(
             "  [{}] {claim}: {measured} (threshold {threshold})",
             if pass { "pass" } else { "FAIL" }
-        );
+        ));
         self.claims.push(Claim {
             section: self.section.clone(),
             claim: claim.to_string(),
@@ -93,6 +177,7 @@ impl Report {
             measured,
             threshold,
             pass,
+            paper: self.paper,
         });
     }
 
@@ -108,25 +193,33 @@ impl Report {
         for n in notes {
             let _ = writeln!(s, "{n}\n");
         }
-        let mut current = String::new();
-        for c in &self.claims {
-            if c.section != current {
-                current = c.section.clone();
-                let _ = writeln!(s, "\n## {current}\n");
-                let _ = writeln!(s, "| claim | source | measured | threshold | result |");
-                let _ = writeln!(s, "|---|---|---|---|---|");
+        for (paper, part) in [(true, "The paper"), (false, "Beyond the paper")] {
+            let claims: Vec<&Claim> = self.claims.iter().filter(|c| c.paper == paper).collect();
+            if claims.is_empty() {
+                continue;
             }
-            // A bare `|` inside a cell would end it.
-            let cell = |t: &str| t.replace('|', "\\|");
-            let _ = writeln!(
-                s,
-                "| {} | {} | {} | {} | {} |",
-                cell(&c.claim),
-                cell(&c.source),
-                cell(&c.measured),
-                cell(&c.threshold),
-                if c.pass { "pass" } else { "**FAIL**" }
-            );
+            let f = claims.iter().filter(|c| !c.pass).count();
+            let _ = writeln!(s, "\n# {part} ({} of {} claims pass)\n", claims.len() - f, claims.len());
+            let mut current = String::new();
+            for c in claims {
+                if c.section != current {
+                    current = c.section.clone();
+                    let _ = writeln!(s, "\n## {current}\n");
+                    let _ = writeln!(s, "| claim | source | measured | threshold | result |");
+                    let _ = writeln!(s, "|---|---|---|---|---|");
+                }
+                // A bare `|` inside a cell would end it.
+                let cell = |t: &str| t.replace('|', "\\|");
+                let _ = writeln!(
+                    s,
+                    "| {} | {} | {} | {} | {} |",
+                    cell(&c.claim),
+                    cell(&c.source),
+                    cell(&c.measured),
+                    cell(&c.threshold),
+                    if c.pass { "pass" } else { "**FAIL**" }
+                );
+            }
         }
         for (title, text) in &self.tables {
             let _ = writeln!(s, "\n## {title}\n\n{text}");
@@ -174,32 +267,39 @@ impl Report {
         for n in notes {
             let _ = writeln!(s, "<p>{}</p>", esc(n));
         }
-        let mut current = String::new();
-        for c in &self.claims {
-            if c.section != current {
-                if !current.is_empty() {
-                    let _ = writeln!(s, "</table>");
+        for (paper, part) in [(true, "The paper"), (false, "Beyond the paper")] {
+            let claims: Vec<&Claim> = self.claims.iter().filter(|c| c.paper == paper).collect();
+            if claims.is_empty() {
+                continue;
+            }
+            let _ = writeln!(s, "<h1>{part}</h1>");
+            let mut current = String::new();
+            for c in claims {
+                if c.section != current {
+                    if !current.is_empty() {
+                        let _ = writeln!(s, "</table>");
+                    }
+                    current = c.section.clone();
+                    let _ = writeln!(
+                        s,
+                        "<h2>{}</h2><table><tr><th>claim</th><th>source</th><th>measured</th><th>threshold</th><th>result</th></tr>",
+                        esc(&current)
+                    );
                 }
-                current = c.section.clone();
                 let _ = writeln!(
                     s,
-                    "<h2>{}</h2><table><tr><th>claim</th><th>source</th><th>measured</th><th>threshold</th><th>result</th></tr>",
-                    esc(&current)
+                    "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td class=\"{}\">{}</td></tr>",
+                    esc(&c.claim),
+                    esc(&c.source),
+                    esc(&c.measured),
+                    esc(&c.threshold),
+                    if c.pass { "pass" } else { "fail" },
+                    if c.pass { "pass" } else { "FAIL" }
                 );
             }
-            let _ = writeln!(
-                s,
-                "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td class=\"{}\">{}</td></tr>",
-                esc(&c.claim),
-                esc(&c.source),
-                esc(&c.measured),
-                esc(&c.threshold),
-                if c.pass { "pass" } else { "fail" },
-                if c.pass { "pass" } else { "FAIL" }
-            );
-        }
-        if !current.is_empty() {
-            let _ = writeln!(s, "</table>");
+            if !current.is_empty() {
+                let _ = writeln!(s, "</table>");
+            }
         }
         let n = self.claims.len();
         let f = self.failures();

@@ -64,7 +64,7 @@ fn worst<M: Metric<D> + Clone + Sync, const D: usize>(
 
 /// Run the claims.
 pub fn run(r: &mut Report, quick: bool) {
-    r.section("Several coordinates: time-fair transport and spectral length-fair (docs/MATH.md section 7)");
+    r.section_beyond("Several coordinates: time-fair transport and spectral length-fair (docs/MATH.md section 7)");
     if let Err(e) = claims(r, quick) {
         r.claim(
             "several-coordinate claims ran",

@@ -10,6 +10,7 @@ use ldcurves::fairness::measure::{compare, sample_fraction, Comparison, Region, 
 use ldcurves::fairness::{q_stats, Reparam, SolveOptions};
 use ldcurves::metric::{Annulus, Arm2, Embedding, Metric, So3Zone, SphereZone, Torus};
 use nalgebra::SVector;
+use ldc_tests::reference::{annulus_closed_form, annulus_max_ratio, OneCoordinate};
 use std::f64::consts::PI;
 
 /// Length fraction of `region` (samples at equal Riemannian steps,
@@ -36,6 +37,72 @@ where
     sample_fraction(samples.iter().map(|p| space.embed(p)), region).expect("samples")
 }
 
+/// What a space's claims compare against (independent of the solver).
+struct Refs {
+    /// The naive `Q max / Q min` over the grid in closed form (docs/MATH.md
+    /// section 4.6), if there is one (eq. 27 from the embedding's `J^T J`
+    /// is always compared).
+    naive_ratio: Option<f64>,
+    /// The largest feasible ratio in closed form or by plain quadrature
+    /// (docs/MATH.md sections 4.6, 5.2), or `None`: checked by solving just
+    /// inside and just outside it.
+    max_ratio: Option<(f64, &'static str)>,
+    /// `q` and `h(0.25, 0.5, 0.75)` in closed form or by quadrature.
+    solution: Option<(f64, [f64; 3], &'static str)>,
+    /// One of the paper's examples (else beyond the paper).
+    paper: bool,
+}
+
+/// `Q(u)` of eq. 27 from the embedding: `g = J^T J`, `J = d f / d u` by
+/// fourth-order central differences (step `1e-3`: truncation
+/// `h^4 |f^(5)| / 30`, about `1e-10` for the built-in embeddings, whose
+/// derivatives grow like `(2 pi)^k`; rounding `eps / h`, `2e-13`).
+fn q_embedded<const D: usize, const E: usize>(
+    f: &dyn Fn(&SVector<f64, D>) -> SVector<f64, E>,
+    u: &SVector<f64, D>,
+    a: &SVector<f64, D>,
+) -> f64 {
+    let h = 1e-3;
+    let mut j = nalgebra::SMatrix::<f64, E, D>::zeros();
+    for k in 0..D {
+        let at = |t: f64| {
+            let mut v = *u;
+            v[k] += t * h;
+            f(&v)
+        };
+        let d = (at(-2.0) - 8.0 * at(-1.0) + 8.0 * at(1.0) - at(2.0)) / (12.0 * h);
+        j.set_column(k, &d);
+    }
+    let g = j.transpose() * j;
+    let prod: f64 = a.iter().map(|x| x.abs()).product();
+    (a.transpose() * g * a)[(0, 0)].sqrt() / (ldcurves::metric::metric::determinant(&g).sqrt() * prod)
+}
+
+/// `max Q / min Q` of [`q_embedded`] over the grid `(i / n)^D`,
+/// `i = 0..=n` (as `q_stats`), or over the interior grid
+/// `((i + 1/2) / n)^D`, `i < n`, where the stencil stays inside the box.
+fn q_ratio_embedded<const D: usize, const E: usize>(
+    f: &dyn Fn(&SVector<f64, D>) -> SVector<f64, E>,
+    a: &SVector<f64, D>,
+    n: usize,
+    interior: bool,
+) -> f64 {
+    let (mut lo, mut hi) = (f64::INFINITY, 0.0_f64);
+    let (count, shift) = if interior { (n, 0.5) } else { (n + 1, 0.0) };
+    for flat in 0..count.pow(D as u32) {
+        let mut rest = flat;
+        let u = SVector::<f64, D>::from_fn(|_, _| {
+            let i = rest % count;
+            rest /= count;
+            (i as f64 + shift) / n as f64
+        });
+        let q = q_embedded(f, &u, a);
+        lo = lo.min(q);
+        hi = hi.max(q);
+    }
+    hi / lo
+}
+
 #[allow(clippy::too_many_arguments)]
 fn space<M, const D: usize, const E: usize>(
     r: &mut Report,
@@ -46,31 +113,50 @@ fn space<M, const D: usize, const E: usize>(
     share: f64,
     region: &dyn Fn(&SVector<f64, E>) -> bool,
     length: f64,
+    refs: &Refs,
 ) where
     M: Metric<D> + Embedding<D, E> + Clone + Sync,
 {
-    r.section(&format!(
-        "Fair curves: {name} (paper sections 4-5, docs/MATH.md sections 4-5)"
-    ));
-    let st = q_stats(&s, &a, if D >= 3 { 48 } else { 400 }).expect("valid");
+    if refs.paper {
+        r.section(&format!(
+            "Fair curves: {name} (paper sections 4-5, docs/MATH.md sections 4-5)"
+        ));
+    } else {
+        r.section_beyond(&format!(
+            "Fair curves: {name} (docs/MATH.md section 5, beyond the paper's examples)"
+        ));
+    }
+    let grid = if D >= 3 { 48 } else { 400 };
+    let st = q_stats(&s, &a, grid).expect("valid");
     let rep = Reparam::solve(&s, &a, &SolveOptions::default()).expect("feasible");
+    let n_emb = if D >= 3 { 12 } else { 40 };
+    // the embedding's Q on the same grid (the stencil reaches 2e-3 past the
+    // walls, where the embeddings' formulas still hold)
+    let emb = q_ratio_embedded(&|u| s.embed(u), &a, grid, false);
+    let e_emb = ((st.ratio - emb) / emb).abs();
+    let (closed, e_closed) = match refs.naive_ratio {
+        Some(x) => (format!("; closed form {x:.12}"), ((st.ratio - x) / x).abs()),
+        None => (String::new(), 0.0),
+    };
     r.claim(
         &format!(
-            "naive parametrisation is unfair: Q max/min over the grid, a = {:?}",
-            a.as_slice()
+            "naive parametrisation: Q max/min over the grid {grid}^{D} (a = {:?}) against eq. 27 from the embedding's J^T J{}",
+            a.as_slice(),
+            if refs.naive_ratio.is_some() { " and the closed form of docs/MATH.md 4.6" } else { "" }
         ),
         "eq. 27",
-        format!("{:.6}", st.ratio),
-        "> 1 (informative)".into(),
-        st.ratio > 1.0,
+        format!("{:.12} vs embedding {emb:.12}{closed}", st.ratio),
+        "relative < 1e-8 (differencing) and < 1e-12 (closed form)".into(),
+        e_emb < 1e-8 && e_closed < 1e-12,
     );
-    let res = rep.residual_on(20_000);
+    // Q of the solved map from the embedding (not from the solver's Q code)
+    let fair = q_ratio_embedded(&|y| s.embed(&rep.to_original(y)), &a, n_emb, true);
     r.claim(
-        "after solving, Q is constant: max |Q - q| / q on 20001 x 2 points (h' from the table)",
+        &format!("after solving, Q is constant: max/min of eq. 27 for the embedding composed with the solved map, on the interior grid {n_emb}^{D} (J by differences)"),
         "docs/MATH.md section 4, Algorithm 1",
-        format!("{res:.1e} (q = {:.12})", rep.q()),
-        "< 1e-9".into(),
-        res < 1e-9,
+        format!("max/min - 1 = {:.1e}", fair - 1.0),
+        "< 1e-7 (differencing 1e-10, the map's table 1e-10; a wrong h or metric is O(1e-2))".into(),
+        fair - 1.0 < 1e-7,
     );
     let ws = [0.25, 0.5, 0.75];
     let shot = rep.shoot(&ws).expect("shooting");
@@ -84,23 +170,62 @@ fn space<M, const D: usize, const E: usize>(
         "shooting (DOP853, Brent) agrees with quadrature of the inverse map: q and h(0.25, 0.5, 0.75)",
         "docs/MATH.md section 4.3",
         format!("q: {dq:.1e} relative, h: {dh:.1e}"),
-        "< 1e-10".into(),
+        "< 1e-10 (DOP853 at rtol 1e-13; docs/MATH.md 4.3 observes 1e-13)".into(),
         dq < 1e-10 && dh < 1e-10,
     );
+    if let Some((q, hs, how)) = refs.solution {
+        let eq = ((rep.q() - q) / q).abs();
+        let eh = ws
+            .iter()
+            .zip(&hs)
+            .map(|(w, h)| (rep.h(*w) - h).abs())
+            .fold(0.0, f64::max);
+        r.claim(
+            &format!("the solution against the {how}: q and h(0.25, 0.5, 0.75)"),
+            "docs/MATH.md sections 4.6, 4.8",
+            format!("q {rep_q:.13} vs {q:.13} ({eq:.1e} relative); h {eh:.1e}", rep_q = rep.q()),
+            "< 1e-10 (the reference by bisection to 1e-15 with 1600-point Gauss-Legendre; the solver's table to about 1e-12)".into(),
+            eq < 1e-10 && eh < 1e-10,
+        );
+    }
+    let ratio = rep.max_feasible_ratio();
+    let (measured, threshold, ok) = match refs.max_ratio {
+        Some((want, how)) => {
+            let e = ((ratio - want) / want).abs();
+            (
+                format!("{ratio:.10} vs {want:.10} ({how}): {e:.1e} relative"),
+                "< 1e-9 (quadrature at a square-root end point, docs/MATH.md 4.4)".to_string(),
+                e < 1e-9,
+            )
+        }
+        None => {
+            // scale a_k to just inside and just outside the limit
+            let k = rep.axis();
+            let others = (0..D).filter(|&i| i != k).map(|i| a[i] * a[i]).sum::<f64>().sqrt();
+            let at = |f: f64| {
+                let mut b = a;
+                b[k] = a[k].signum() * f * ratio * others;
+                Reparam::solve(&s, &b, &SolveOptions::default()).is_ok()
+            };
+            let (inside, outside) = (at(1.0 - 1e-4), at(1.0 + 1e-4));
+            (
+                format!("ratio {ratio:.8}: x(1 - 1e-4) solves: {inside}; x(1 + 1e-4) solves: {outside}"),
+                "inside solves, outside is refused".to_string(),
+                inside && !outside,
+            )
+        }
+    };
     r.claim(
         &format!(
-            "feasibility limit along axis {} (W(q_min) = {:.4}{})",
+            "largest feasible |a_k|/|a_others| along axis {} (W(q_min) = {:.4}{})",
             rep.axis() + 1,
             rep.w_qmin(),
             if rep.sheared() { ", sheared" } else { "" }
         ),
         "docs/MATH.md section 4.4 (feasibility), section 5.1 (shear)",
-        format!(
-            "max feasible |a_k|/|a_others| = {:.10}",
-            rep.max_feasible_ratio()
-        ),
-        "W(q_min) < 1".into(),
-        rep.w_qmin() < 1.0,
+        measured,
+        threshold,
+        ok,
     );
     let fair = fraction(&s, a, false, length, region);
     let naive = fraction(&s, a, true, length, region);
@@ -116,59 +241,96 @@ fn space<M, const D: usize, const E: usize>(
 /// Run the sections.
 pub fn run(r: &mut Report, quick: bool) {
     let l = if quick { 1000.0 } else { 4000.0 };
+    let ws = [0.25, 0.5, 0.75];
+    let solved = |oc: &OneCoordinate| {
+        let q = oc.q();
+        (q, ws.map(|w| oc.h(q, w)))
+    };
     let (a, b) = (2.0, 1.0);
     let torus = Torus::new(a, b).expect("valid");
+    let ta = torus.default_direction();
+    let tref = OneCoordinate::torus(a, b, ta[0], ta[1]);
+    let (tq, th) = solved(&tref);
+    let q_of_r = |rr: f64| (ta[0] * ta[0] + b * b * ta[1] * ta[1] / (rr * rr)).sqrt();
     space(
         r,
         "torus a=2, b=1",
         torus,
-        torus.default_direction(),
+        ta,
         "the outer half x1^2 + x2^2 > a^2",
         0.5 + b / (PI * a),
         &|x: &SVector<f64, 3>| x[0] * x[0] + x[1] * x[1] > a * a,
         l,
+        &Refs {
+            naive_ratio: Some(q_of_r(a - b) / q_of_r(a + b)),
+            max_ratio: Some((tref.max_feasible_ratio(), "1 / int b sqrt(R^2/(a-b)^2 - 1) / R by quadrature; docs: 1.3476623123626543")),
+            solution: Some((tq, th, "plain quadrature of dw/dh (docs/MATH.md 4.6, eq. 37)")),
+            paper: true,
+        },
     );
-    let tor = Reparam::solve(
-        &Torus::default(),
-        &SVector::from([1.0, (5f64.sqrt() - 1.0) / 2.0]),
-        &SolveOptions::default(),
-    )
-    .expect("feasible");
-    let e = (tor.q() - 0.2762017631668548)
+    // the second torus row of docs/MATH.md 4.8, and h' at the seam
+    let a2 = SVector::from([1.0, 2f64.sqrt() - 1.0]);
+    let tor = Reparam::solve(&Torus::default(), &a2, &SolveOptions::default()).expect("feasible");
+    let t2 = OneCoordinate::torus(a, b, a2[0], a2[1]);
+    let q2 = t2.q();
+    let e = ((tor.q() - q2) / q2)
         .abs()
-        .max((tor.h(0.25) - 0.23896911401312268).abs());
+        .max((tor.h(0.25) - t2.h(q2, 0.25)).abs());
+    // h'(0) = 1 / (dw/dh at h = 0), h'(1) = 1 / (dw/dh at h = 1): the seam
+    let hp = 1.0 / t2.dwdh(0.0, q2);
+    let e_seam = (tor.h_prime(0.0) - hp).abs().max((tor.h_prime(1.0) - hp).abs());
     r.claim(
-        "torus reference values q, h(0.25); h'(0) = h'(1) (smooth seam)",
-        "docs/MATH.md section 4.8, paper 5.3",
-        format!(
-            "max error {e:.1e}; h'(0) - h'(1) = {:.1e}",
-            tor.h_prime(0.0) - tor.h_prime(1.0)
-        ),
-        "< 1e-12".into(),
-        e < 1e-12 && (tor.h_prime(0.0) - tor.h_prime(1.0)).abs() < 1e-12,
+        "torus, a = (1, sqrt2 - 1): q, h(0.25) and h'(0), h'(1) (the smooth seam of paper 5.3) against plain quadrature of docs/MATH.md 4.6",
+        "docs/MATH.md sections 4.5, 4.8, paper 5.3",
+        format!("q, h: {e:.1e}; h'(0), h'(1) vs 1/(dw/dh)(0) = {hp:.13}: {e_seam:.1e}"),
+        "< 1e-10 (reference bisection 1e-15; the solver's table about 1e-12)".into(),
+        e < 1e-10 && e_seam < 1e-10,
     );
+    let an = Annulus::default();
+    let (r0, r1) = (an.r0(), an.r1());
+    let aa = SVector::from(ANNULUS_ALPHA);
+    let (aq, ah) = annulus_closed_form(r0, r1, aa[0], aa[1], &ws);
+    let (ka, kb) = ((r1 - r0).powi(2) * aa[0] * aa[0], 4.0 * PI * PI * aa[1] * aa[1]);
     space(
         r,
         "annulus r0=1, r1=2",
-        Annulus::default(),
+        an,
         // Irrational, so the curve is dense (a rational direction closes);
         // steep enough that the naive curve is visibly unfair.
-        SVector::from([5.0, (5f64.sqrt() - 1.0) / 2.0]),
+        aa,
         "r < 1.5",
         1.25 / 3.0,
         &|x: &SVector<f64, 2>| x[0].hypot(x[1]) < 1.5,
         l,
+        &Refs {
+            naive_ratio: Some((ka / (r0 * r0) + kb).sqrt() / (ka / (r1 * r1) + kb).sqrt()),
+            max_ratio: Some((annulus_max_ratio(r0, r1), "2 pi / (sqrt 3 - pi/3), docs/MATH.md 4.6")),
+            solution: Some((aq, [ah[0], ah[1], ah[2]], "closed form w(r) = a1/(2 pi a2) [sigma - arctan sigma] (eqs. 31-33)")),
+            paper: true,
+        },
     );
     let (c0, c1, cm) = ((0.2 * PI).cos(), (0.8 * PI).cos(), (0.3 * PI).cos());
+    let sz = SphereZone::default();
+    let sa = SVector::from(SPHERE_ALPHA);
+    let sref = OneCoordinate::sphere_zone(sz.v0(), sz.v1(), sa[0], sa[1]);
+    let (sq, sh) = solved(&sref);
+    let dv = sz.v1() - sz.v0();
+    let q_of_sin = |sn: f64| (4.0 * sa[0] * sa[0] + dv * dv * sa[1] * sa[1] / (sn * sn)).sqrt();
     space(
         r,
         "sphere zone v0=0.2, v1=0.8",
-        SphereZone::default(),
-        SVector::from([1.0, 6f64.sqrt()]),
+        sz,
+        sa,
         "polar angle < 0.3 pi",
         (c0 - cm) / (c0 - c1),
         &move |x: &SVector<f64, 3>| x[2] > cm,
         l,
+        &Refs {
+            naive_ratio: Some(q_of_sin((PI * sz.v0()).sin().min((PI * sz.v1()).sin())) / q_of_sin(1.0)),
+            max_ratio: Some((sref.max_feasible_ratio(), "quadrature of eq. 39 at q_min; docs: 2.85184")),
+            solution: Some((sq, sh, "plain quadrature of dw/dh (docs/MATH.md 4.6, eq. 39)")),
+            paper: true,
+        },
     );
     let arm = Arm2::default();
     let (l1, l2) = arm.links();
@@ -183,6 +345,15 @@ pub fn run(r: &mut Report, quick: bool) {
         (1.0 - r2(t1)) / (r2(t0) - r2(t1)),
         &|x: &SVector<f64, 2>| x[0].hypot(x[1]) < 1.0,
         l,
+        &Refs {
+            naive_ratio: None,
+            max_ratio: Some((
+                annulus_max_ratio(r2(t1).sqrt(), r2(t0).sqrt()),
+                "the annulus between the reaches (docs/MATH.md 5.2)",
+            )),
+            solution: None,
+            paper: false,
+        },
     );
     space(
         r,
@@ -193,6 +364,12 @@ pub fn run(r: &mut Report, quick: bool) {
         (0.3f64.cos() - 1f64.cos()) / (0.3f64.cos() - 2.8f64.cos()),
         &|x: &SVector<f64, 9>| x[8] > 1f64.cos(),
         l,
+        &Refs {
+            naive_ratio: None,
+            max_ratio: None,
+            solution: None,
+            paper: false,
+        },
     );
     r.section("Fair curves: cube surface by rolling (paper 5.1, docs/MATH.md section 5.4)");
     let g = (5f64.sqrt() - 1.0) / 2.0;

@@ -1,6 +1,8 @@
-//! `cargo xtask verify [--quick] [--update-readme-figures] [--out DIR]`: reproduce the paper's claims and
-//! write `DIR/report.md` (default `target/verify`). Exits non-zero if any
-//! claim fails.
+//! `cargo xtask verify [--quick] [--only SECTIONS] [--update-readme-figures] [--out DIR]`:
+//! reproduce the paper's claims and write `DIR/report.md` (default
+//! `target/verify`). Exits non-zero if any claim fails. `--only cube,several`
+//! runs those sections' claims (no figures). Every claim is printed as it
+//! finishes, and a progress line whenever a task runs 8 s without output.
 
 use crate::report::Report;
 use std::path::PathBuf;
@@ -9,6 +11,7 @@ use std::time::Instant;
 /// Run the verification; returns the exit status.
 pub fn main(args: &[String]) -> i32 {
     let mut quick = false;
+    let mut only: Option<String> = None;
     let mut update_readme = false;
     let mut out = PathBuf::from("target/verify");
     let mut it = args.iter();
@@ -16,6 +19,13 @@ pub fn main(args: &[String]) -> i32 {
         match a.as_str() {
             "--quick" => quick = true,
             "--update-readme-figures" => update_readme = true,
+            "--only" => match it.next() {
+                Some(list) => only = Some(list.clone()),
+                None => {
+                    eprintln!("error: --only needs sections (comma-separated: {})", SECTIONS.join(", "));
+                    return 2;
+                }
+            },
             "--out" => match it.next() {
                 Some(d) => out = PathBuf::from(d),
                 None => {
@@ -24,79 +34,77 @@ pub fn main(args: &[String]) -> i32 {
                 }
             },
             other => {
-                eprintln!("error: unknown argument `{other}` (valid: --quick, --update-readme-figures, --out DIR)");
+                eprintln!("error: unknown argument `{other}` (valid: --quick, --only SECTIONS, --update-readme-figures, --out DIR)");
                 return 2;
             }
         }
     }
+    let only: Option<Vec<String>> = only.map(|o| o.split(',').map(str::to_string).collect());
+    if let Some(bad) = only
+        .iter()
+        .flatten()
+        .find(|n| !SECTIONS.contains(&n.as_str()))
+    {
+        eprintln!("error: unknown section `{bad}` for --only (valid: {})", SECTIONS.join(", "));
+        return 2;
+    }
+    let run = |name: &str| only.as_ref().is_none_or(|o| o.iter().any(|n| n == name));
     let t0 = Instant::now();
     let mut r = Report::default();
-    let spinner = indicatif::ProgressBar::new_spinner();
-    spinner.set_style(
-        indicatif::ProgressStyle::with_template("{spinner} [{elapsed_precise}] {msg}")
-            .unwrap_or_else(|_| indicatif::ProgressStyle::default_spinner()),
-    );
-    spinner.enable_steady_tick(std::time::Duration::from_millis(120));
-    let progress = |m: &str| spinner.set_message(m.to_string());
-    progress("unit-cube curves");
-    crate::cube::run(&mut r, quick);
-    progress("fair curves on spaces");
-    crate::spaces::run(&mut r, quick);
-    progress("several coordinates: transport and spectral");
-    crate::several::run(&mut r, quick);
-    let arm = crate::several::arm_data(quick);
-    let data = crate::discrepancy::run(&mut r, quick, &progress);
-    progress("length fraction against area share, every space");
-    r.section("Length fraction against area share, every space (figure data)");
-    let scatter = match crate::spaces::scatter_data(quick) {
-        Ok(data) => {
-            for sp in &data {
-                let (wf, wn) = (sp.worst_fair(), sp.worst_naive());
-                let limit = if quick { 1e-2 } else { 3e-3 };
-                let naive = if wn.is_nan() {
-                    "no naive curve (flat faces)".to_string()
-                } else {
-                    format!("naive {wn:.1e}")
-                };
-                r.claim(
-                    &format!(
-                        "{}: worst |length fraction - share| over {} regions (shares by quadrature, within {:.0e} of their closed forms)",
-                        sp.name,
-                        sp.share.len(),
-                        sp.share_check.max(1e-16)
-                    ),
-                    "sections 4-5 (Q constant => length tracks area)",
-                    format!("fair {wf:.1e}; {naive}"),
-                    format!("fair < {limit:.0e}; shares within 1e-9"),
-                    wf < limit && sp.share_check < 1e-9,
-                );
+    crate::report::start_heartbeat();
+    let progress = |m: &str| crate::report::progress(m);
+    if run("cube") {
+        crate::cube::run(&mut r, quick);
+    }
+    if run("spaces") {
+        crate::spaces::run(&mut r, quick);
+    }
+    if run("several") {
+        crate::several::run(&mut r, quick);
+    }
+    let data = run("discrepancy").then(|| crate::discrepancy::run(&mut r, quick, &progress));
+    let scatter = if run("scatter") {
+        match scatter_claims(&mut r, quick) {
+            Ok(s) => Some(s),
+            Err(e) => {
+                eprintln!("error: scatter data failed: {e}");
+                return 1;
             }
-            data
         }
-        Err(e) => {
-            spinner.finish_and_clear();
-            eprintln!("error: scatter data failed: {e}");
-            return 1;
-        }
+    } else {
+        None
     };
-    let floors = match crate::floors::run(&mut r, quick, &progress) {
-        Ok(f) => f,
-        Err(e) => {
-            spinner.finish_and_clear();
-            eprintln!("error: floor plans failed: {e}");
-            return 1;
+    let floors = if run("floors") {
+        match crate::floors::run(&mut r, quick, &progress) {
+            Ok(f) => Some(f),
+            Err(e) => {
+                eprintln!("error: floor plans failed: {e}");
+                return 1;
+            }
         }
+    } else {
+        None
     };
-    let cov = match crate::coverage::run(&mut r, quick, &progress) {
-        Ok(c) => c,
-        Err(e) => {
-            spinner.finish_and_clear();
-            eprintln!("error: coverage benchmark failed: {e}");
-            return 1;
+    let cov = if run("coverage") {
+        match crate::coverage::run(&mut r, quick, &progress) {
+            Ok(c) => Some(c),
+            Err(e) => {
+                eprintln!("error: coverage benchmark failed: {e}");
+                return 1;
+            }
         }
+    } else {
+        None
     };
-    progress("figures");
-    let t_fig = Instant::now();
+    r.end_section();
+    let (Some(data), Some(scatter), Some(floors), Some(cov)) = (data, scatter, floors, cov) else {
+        // a run of some sections only: no figures (they need every section's data)
+        return finish(&r, &out, quick, t0);
+    };
+    r.section_beyond("Figures");
+    progress("the planar 3R arm's figure data");
+    let arm = crate::several::arm_data(quick);
+    progress("rendering the figures");
     let fig_dir = out.join("figures");
     let figs: Vec<(Result<PathBuf, String>, &str)> = vec![
         (
@@ -141,12 +149,10 @@ pub fn main(args: &[String]) -> i32 {
     ));
     figs.extend(crate::coverage_figs::render_all(&fig_dir, &cov.0, &cov.1));
     if let Err(e) = r.add_figures(figs) {
-        spinner.finish_and_clear();
         eprintln!("error: figure failed: {e}");
         return 1;
     }
-    spinner.finish_and_clear();
-    eprintln!("== figures ({:.1} s)", t_fig.elapsed().as_secs_f64());
+    r.end_section();
     if update_readme {
         let dst = PathBuf::from("docs/figures");
         if let Err(e) = std::fs::create_dir_all(&dst) {
@@ -165,18 +171,33 @@ pub fn main(args: &[String]) -> i32 {
             README_FIGURES.len()
         );
     }
-    let notes = vec![format!(
-        "Generated by `cargo xtask verify{}` in {:.1} s.",
-        if quick { " --quick" } else { "" },
-        t0.elapsed().as_secs_f64()
-    )];
-    if let Err(e) = r.write(&out, "ldcurves: verification of the paper's claims", &notes) {
+    finish(&r, &out, quick, t0)
+}
+
+/// Write the report (with the time of every section), print the summary,
+/// return the exit status.
+fn finish(r: &Report, out: &std::path::Path, quick: bool, t0: Instant) -> i32 {
+    let times = r
+        .timings
+        .iter()
+        .map(|(name, secs)| format!("{name}: {secs:.1} s"))
+        .collect::<Vec<_>>()
+        .join("; ");
+    let notes = vec![
+        format!(
+            "Generated by `cargo xtask verify{}` in {:.1} s.",
+            if quick { " --quick" } else { "" },
+            t0.elapsed().as_secs_f64()
+        ),
+        format!("Time per section: {times}."),
+    ];
+    if let Err(e) = r.write(out, "ldcurves: verification of the paper's claims", &notes) {
         eprintln!("error: cannot write the report to {}: {e}", out.display());
         return 1;
     }
     let f = r.failures();
     eprintln!(
-        "{} of {} claims pass{}; report: {} (and report.html)",
+        "{} of {} claims pass{} in {:.1} s; report: {} (and report.html)",
         r.claims.len() - f,
         r.claims.len(),
         if f > 0 {
@@ -184,9 +205,59 @@ pub fn main(args: &[String]) -> i32 {
         } else {
             String::new()
         },
+        t0.elapsed().as_secs_f64(),
         out.join("report.md").display()
     );
     i32::from(f > 0)
+}
+
+/// The sections `--only` selects (comma-separated).
+pub const SECTIONS: &[&str] = &[
+    "cube",
+    "spaces",
+    "several",
+    "discrepancy",
+    "scatter",
+    "floors",
+    "coverage",
+];
+
+/// The length-fraction claims of every space (the scatter figure's data).
+fn scatter_claims(
+    r: &mut Report,
+    quick: bool,
+) -> Result<Vec<crate::spaces::SpaceScatter>, String> {
+    r.section_beyond("Length fraction against area share, every space (figure data)");
+    let data = crate::spaces::scatter_data(quick)?;
+    for sp in &data {
+        let (wf, wn) = (sp.worst_fair(), sp.worst_naive());
+        let limit = if quick { 1e-2 } else { 3e-3 };
+        let naive = if wn.is_nan() {
+            "no naive curve (flat faces)".to_string()
+        } else {
+            format!("naive {wn:.1e}")
+        };
+        let shares = if sp.naive.is_empty() {
+            "shares in closed form: areas on the faces of the unit cube".to_string()
+        } else {
+            format!(
+                "shares by quadrature, within {:.0e} of their closed forms",
+                sp.share_check.max(1e-16)
+            )
+        };
+        r.claim(
+            &format!(
+                "{}: worst |length fraction - share| over {} regions ({shares})",
+                sp.name,
+                sp.share.len(),
+            ),
+            "sections 4-5 (Q constant => length tracks area)",
+            format!("fair {wf:.1e}; {naive}"),
+            format!("fair < {limit:.0e}; shares within 1e-9"),
+            wf < limit && sp.share_check < 1e-9,
+        );
+    }
+    Ok(data)
 }
 
 /// Figures the README shows (committed under `docs/figures`, refreshed by

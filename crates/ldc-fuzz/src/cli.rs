@@ -246,8 +246,14 @@ pub fn check_cli_code(case: &CliCase) -> Result<i32, String> {
         .map(|a| if a == INPUT { file.clone() } else { a.clone() })
         .collect();
     let (code, out, err) = run(args.clone())?;
+    check_run(&args, code, &out, &err)
+}
+
+/// The check of [`check_cli`] on one run's exit status, stdout and stderr
+/// (public so that tests can feed it bad runs and see it fire).
+pub fn check_run(args: &[String], code: i32, out: &[u8], err: &str) -> Result<i32, String> {
     match code {
-        0 => check_output(&args, &out, &err).map(|()| 0),
+        0 => check_output(args, out, err).map(|()| 0),
         1 | 2 => {
             if !out.is_empty() {
                 return Err(format!(
@@ -299,18 +305,31 @@ fn check_output(args: &[String], out: &[u8], err: &str) -> Result<(), String> {
     Ok(())
 }
 
-/// A discrepancy report: finite numbers, `0 <= lower <= upper <= 1` for
-/// the sup-type measures.
+/// A discrepancy report: a finite `lower >= 0`; for the sup-type measures
+/// (star, extreme) a finite `upper` too (a missing one is an error, not
+/// "equal to lower") with `lower <= upper <= 1`; a `value`, where given,
+/// finite and inside `[lower, upper]`.
 fn check_bounds(j: &serde_json::Value) -> Result<(), String> {
     let lower = j["lower"].as_f64().ok_or("no lower bound")?;
-    let value = j["value"].as_f64().ok_or("no value")?;
-    if !(lower.is_finite() && value.is_finite() && lower >= 0.0) {
-        return Err(format!("bad numbers in {j}"));
+    if !(lower.is_finite() && lower >= 0.0) {
+        return Err(format!("bad lower bound in {j}"));
     }
+    let value = j.get("value").filter(|v| !v.is_null());
+    let value = match value {
+        Some(v) => Some(v.as_f64().filter(|x| x.is_finite()).ok_or_else(|| format!("bad value in {j}"))?),
+        None => None,
+    };
     if matches!(j["measure"].as_str(), Some("star" | "extreme")) {
-        let upper = j["upper"].as_f64().unwrap_or(lower);
-        if !(lower <= upper && upper <= 1.0) {
+        let upper = j["upper"]
+            .as_f64()
+            .ok_or_else(|| format!("no upper bound in {j}"))?;
+        if !(upper.is_finite() && lower <= upper && upper <= 1.0) {
             return Err(format!("bounds out of [0, 1] or crossed: {j}"));
+        }
+        if let Some(v) = value {
+            if !(lower <= v && v <= upper) {
+                return Err(format!("value {v} outside [lower, upper]: {j}"));
+            }
         }
     }
     Ok(())

@@ -34,8 +34,8 @@ mod cli;
 mod reader;
 mod spec;
 
-pub use cli::{check_cli, check_cli_code, cli_case, CliCase, OUTPUT_CAP};
-pub use reader::{check_reader, reader_case, ReaderCase};
+pub use cli::{check_cli, check_cli_code, check_run, cli_case, CliCase, OUTPUT_CAP};
+pub use reader::{check_read_error, check_reader, check_table, reader_case, ReaderCase};
 pub use spec::{check_spec, spec_text};
 
 use proptest::strategy::{Strategy, ValueTree};

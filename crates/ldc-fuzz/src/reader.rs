@@ -103,27 +103,37 @@ fn data_lines(text: &str) -> usize {
 pub fn check_reader(bytes: &[u8], header: HeaderArg) -> Result<(), String> {
     let meter = Budget::default().start();
     match read_bytes(bytes.to_vec(), "fuzz.csv", header, &meter) {
-        Ok(t) => {
-            if t.d == 0 || t.data.len() % t.d != 0 || t.data.is_empty() {
-                return Err(format!("a table of {} values in d = {}", t.data.len(), t.d));
-            }
-            if let Some(v) = t.data.iter().find(|v| !v.is_finite()) {
-                return Err(format!("a non-finite value {v} was accepted"));
-            }
-            if !bytes.starts_with(b"\x93NUMPY") {
-                let text =
-                    std::str::from_utf8(bytes).map_err(|_| "non-UTF-8 accepted".to_string())?;
-                let lines = data_lines(text);
-                if t.n() != lines && t.n() + 1 != lines {
-                    return Err(format!("{} rows read from {lines} data lines", t.n()));
-                }
-            }
-            Ok(())
+        Ok(t) => check_table(bytes, t.d, &t.data),
+        Err(e) => check_read_error(e.code, &e.message),
+    }
+}
+
+/// The check of [`check_reader`] on a table read from `bytes`: `d >= 1`
+/// coordinates, whole rows, finite values, and (text input) a row per data
+/// line or per data line less a header.
+pub fn check_table(bytes: &[u8], d: usize, data: &[f64]) -> Result<(), String> {
+    if d == 0 || data.len() % d != 0 || data.is_empty() {
+        return Err(format!("a table of {} values in d = {d}", data.len()));
+    }
+    if let Some(v) = data.iter().find(|v| !v.is_finite()) {
+        return Err(format!("a non-finite value {v} was accepted"));
+    }
+    if !bytes.starts_with(b"\x93NUMPY") {
+        let text = std::str::from_utf8(bytes).map_err(|_| "non-UTF-8 accepted".to_string())?;
+        let (lines, rows) = (data_lines(text), data.len() / d);
+        if rows != lines && rows + 1 != lines {
+            return Err(format!("{rows} rows read from {lines} data lines"));
         }
-        Err(e) if e.code == 2 && !e.message.is_empty() && !e.message.contains('\n') => Ok(()),
-        Err(e) => Err(format!(
-            "bad error: code {} message {:?}",
-            e.code, e.message
-        )),
+    }
+    Ok(())
+}
+
+/// The check of [`check_reader`] on a refusal: exit code 2 and a message of
+/// one line.
+pub fn check_read_error(code: i32, message: &str) -> Result<(), String> {
+    if code == 2 && !message.is_empty() && !message.contains('\n') {
+        Ok(())
+    } else {
+        Err(format!("bad error: code {code} message {message:?}"))
     }
 }

@@ -1,12 +1,66 @@
-//! Large star-discrepancy cases: `#[ignore]`d (minutes in debug builds).
-//! Run with `cargo test --release -p ldc-discrepancy --test discrepancy -- --ignored --nocapture star_large`.
+//! Large star-discrepancy cases: `#[ignore]`d (minutes in debug builds,
+//! kept out of `cargo test` and CI). Run them with
+//! `cargo test --release -p ldc-discrepancy --test discrepancy -- --ignored --nocapture star_large`
+//! (sizes by `STAR_EXACT=2:16384,3:4096`, `STAR_BOUNDS=4:1000`, `STAR_GAP`,
+//! `STAR_BUDGET` seconds). Each asserts what it can check independently of
+//! the algorithm: the witness box recounted by brute force equals the
+//! value, no box of a seeded random sample beats it, one thread and two
+//! give the same bits, and the bounds bracket the exact value.
 #![allow(missing_docs)]
 
 use ldc_core::Par;
 use ldc_discrepancy::sequences::halton;
 use ldc_discrepancy::star::{star_bounds, star_exact, StarOptions};
 use ldc_discrepancy::Budget;
+use ldc_discrepancy::{BoxKind, Bounds, PointSet};
 use std::time::Instant;
+
+/// The local discrepancy of the anchored box `[0, r)` (open) or `[0, r]`
+/// (closed), by counting every point.
+fn local(p: &PointSet, r: &[f64], kind: BoxKind) -> f64 {
+    let inside = |x: &[f64]| match kind {
+        BoxKind::Open => x.iter().zip(r).all(|(a, b)| a < b),
+        BoxKind::Closed => x.iter().zip(r).all(|(a, b)| a <= b),
+    };
+    let count = p.iter().filter(|x| inside(x)).count() as f64 / p.n() as f64;
+    let vol: f64 = r.iter().product();
+    match kind {
+        BoxKind::Open => vol - count,
+        BoxKind::Closed => count - vol,
+    }
+}
+
+/// The witness recounted gives `lower`; 2000 seeded random corners (both
+/// kinds, and the corners snapped to point coordinates) give no more than
+/// `upper`.
+fn check_witness(p: &PointSet, b: &Bounds) {
+    let w = b.witness.as_ref().expect("a witness box");
+    let l = local(p, &w.corner, w.kind);
+    assert!((l - b.lower).abs() <= 1e-14, "witness recount {l} vs lower {}", b.lower);
+    let mut state = 0x9e37_79b9_7f4a_7c15_u64;
+    let mut next = || {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        (state >> 11) as f64 / (1u64 << 53) as f64
+    };
+    for _ in 0..2000 {
+        let r: Vec<f64> = (0..p.d())
+            .map(|k| {
+                // half the corners on a point's coordinate (where the sup is attained)
+                if next() < 0.5 {
+                    p.point((next() * p.n() as f64) as usize % p.n())[k]
+                } else {
+                    next()
+                }
+            })
+            .collect();
+        for kind in [BoxKind::Open, BoxKind::Closed] {
+            let l = local(p, &r, kind);
+            assert!(l <= b.upper + 1e-14, "a random box has {l} > upper {}", b.upper);
+        }
+    }
+}
 
 fn env_list(name: &str, default: &str) -> Vec<(usize, usize)> {
     std::env::var(name)
@@ -25,6 +79,7 @@ fn env_list(name: &str, default: &str) -> Vec<(usize, usize)> {
 fn star_exact_large() {
     for (d, n) in env_list("STAR_EXACT", "2:16384,3:4096,4:1000") {
         let p = halton(n, d).unwrap();
+        let mut values = Vec::new();
         for par in [Par::Seq, Par::threads_n(2)] {
             let t = Instant::now();
             let o = StarOptions {
@@ -41,7 +96,11 @@ fn star_exact_large() {
                 r.witness.as_ref().map(|w| &w.corner),
                 t.elapsed().as_secs_f64()
             );
+            assert!(r.exact && r.lower == r.upper, "no budget: exact");
+            check_witness(&p, &r);
+            values.push(r.lower.to_bits());
         }
+        assert_eq!(values[0], values[1], "thread count changed the value");
     }
 }
 
@@ -76,5 +135,20 @@ fn star_bounds_large() {
             b.work,
             t.elapsed().as_secs_f64()
         );
+        assert!(b.lower <= b.upper && b.lower.is_finite() && b.upper.is_finite());
+        if b.stopped.is_none() {
+            assert!(b.upper - b.lower <= gap * (1.0 + 1e-12), "reached, but the gap is {}", b.upper - b.lower);
+        }
+        check_witness(&p, &b);
+        // small enough for the exact algorithm: the bounds bracket it
+        if d <= 4 && n <= 1000 {
+            let o = StarOptions {
+                budget: Budget::unlimited(),
+                par: Par::threads_n(2),
+                ..StarOptions::default()
+            };
+            let e = star_exact(&p, &o).unwrap();
+            assert!(b.lower <= e.lower + 1e-15 && e.lower <= b.upper + 1e-15, "exact {} outside [{}, {}]", e.lower, b.lower, b.upper);
+        }
     }
 }

@@ -46,8 +46,10 @@ mod grid;
 mod linear;
 mod newton;
 mod problem;
+mod table;
 
 pub use error::SpectralError;
+pub use table::TABLE_TOL;
 
 use crate::q::check_direction;
 use crate::transport::detect_dependence;
@@ -58,6 +60,7 @@ use ldc_metric::{Boundary, Metric};
 use nalgebra::{SMatrix, SVector};
 use newton::{continuation, newton, State};
 use problem::Problem;
+use table::Table;
 use rustfft::num_complex::Complex64;
 use std::f64::consts::PI;
 
@@ -259,6 +262,9 @@ pub struct Acceptance {
 pub struct Spectral<const D: usize> {
     solution: Discrete<D>,
     acceptance: Acceptance,
+    /// `f` and `grad f` tabulated (within [`TABLE_TOL`] of the interpolant),
+    /// if a table of at most 2^20 nodes meets it.
+    table: Option<Table>,
 }
 
 fn option(what: &'static str, value: String, valid: &str) -> FairError {
@@ -518,9 +524,19 @@ impl<const D: usize> Spectral<D> {
         if let Some(reason) = reason {
             return Err(rejected(fine.q, residual, tail, e4.min_j, reason));
         }
+        let exact = |y: &[f64]| {
+            let mut u = SVector::<f64, D>::zeros();
+            for (j, &ax) in fine.axes.iter().enumerate() {
+                u[ax] = y[j];
+            }
+            let (f, g) = fine.f_grad(&u);
+            (f, fine.axes.iter().map(|&ax| g[ax]).collect())
+        };
+        let table = Table::build(&fine.grid, &fine.coef, &exact);
         Ok(Spectral {
             solution: fine,
             acceptance,
+            table,
         })
     }
 
@@ -544,14 +560,24 @@ impl<const D: usize> Spectral<D> {
         self.solution.q_section4()
     }
 
-    /// `f(y)`.
+    /// `f(y)` (by the table when there is one: see [`Spectral::f_grad`]).
     pub fn f(&self, y: &SVector<f64, D>) -> f64 {
-        self.solution.f(y)
+        self.f_grad(y).0
     }
 
-    /// `Phi(y) = y + e_k f(y)`.
+    /// `Phi(y) = y + e_k f(y)`, the deformed coordinate wrapped into `[0, 1)`.
     pub fn phi(&self, y: &SVector<f64, D>) -> SVector<f64, D> {
-        self.solution.phi(y)
+        let mut u = *y;
+        let k = self.solution.axis;
+        let x = y[k] + self.f(y);
+        u[k] = x - x.floor();
+        u
+    }
+
+    /// Nodes per axis of the table of `f` and `grad f` ([`Spectral::f_grad`]),
+    /// or `None` when the exact interpolant is used.
+    pub fn table_nodes(&self) -> Option<usize> {
+        self.table.as_ref().map(Table::nodes)
     }
 
     /// The deformed axis.
@@ -559,9 +585,27 @@ impl<const D: usize> Spectral<D> {
         self.solution.axis
     }
 
-    /// `f(y)` and `grad f(y)`.
+    /// `f(y)` and `grad f(y)`: from the table (tensor Lagrange
+    /// interpolation of the exact nodal values, within [`TABLE_TOL`] of the
+    /// trigonometric interpolant, checked when the table is made), or, if no
+    /// table met that, the interpolant itself ([`Discrete::f_grad`], whose
+    /// cost is one term per Fourier mode).
     pub fn f_grad(&self, y: &SVector<f64, D>) -> (f64, SVector<f64, D>) {
-        self.solution.f_grad(y)
+        let Some(t) = &self.table else {
+            return self.solution.f_grad(y);
+        };
+        let axes = &self.solution.axes;
+        let (mut yy, mut out) = ([0.0; 9], [0.0; 9]);
+        for (j, &ax) in axes.iter().enumerate() {
+            yy[j] = y[ax];
+        }
+        let m = axes.len();
+        t.eval(&yy[..m], &mut out[..=m]);
+        let mut grad = SVector::<f64, D>::zeros();
+        for (j, &ax) in axes.iter().enumerate() {
+            grad[ax] = out[j + 1];
+        }
+        (out[0], grad)
     }
 
     /// `DPhi(y) = I + e_k (grad f)^T`.
