@@ -9,7 +9,7 @@ use ldcurves::cube::{
     best_rational_approximations, Boundary, Class, CubeCurve, Direction, Segment,
 };
 use ldcurves::boxes::to_polyline;
-use ldcurves::discrepancy::curve::{curve_bounds, curve_extreme_exact_2d, CurveMeasure};
+use ldcurves::discrepancy::curve::{curve_bounds, curve_star_exact_2d, CurveMeasure};
 use ldcurves::discrepancy::{Budget, CurveOptions};
 use ldcurves::prelude::Par;
 use nalgebra::SVector;
@@ -85,31 +85,35 @@ fn envelope(l: f64) -> f64 {
     l.ln().powi(2) / l
 }
 
-/// The curve's discrepancy over all boxes at length `l` as the bound of the
-/// random boxes' worst error: exact extreme discrepancy in 2D, else the
-/// certified upper bound of the star discrepancy times `2^d` (a box is a
-/// signed sum of `2^d` anchored boxes).
+/// A bound of the random boxes' worst error at length `l`: a box is a
+/// signed sum of `2^d` anchored boxes, so its error is at most `2^d` times
+/// the star discrepancy; in 2D the exact star discrepancy (the sweep of
+/// docs/MATH.md 2.6), in 3D the certified upper bound of the branch and
+/// bound (section 2.5; gap 1e-3, at most 4e6 cells: an inexact result's
+/// upper bound is still an upper bound).
 fn box_bound<const D: usize>(segs: &[Segment<D>]) -> Result<(f64, String), String> {
     let p = to_polyline(segs).map_err(|e| e.to_string())?;
-    if D == 2 {
+    let (b, what) = if D == 2 {
         let o = CurveOptions {
             budget: Budget::unlimited(),
             ..CurveOptions::default()
         };
-        let b = curve_extreme_exact_2d(&p, &o).map_err(|e| e.to_string())?;
-        Ok((b.upper, "exact extreme discrepancy".into()))
+        (curve_star_exact_2d(&p, &o).map_err(|e| e.to_string())?, "exact star")
     } else {
         let o = CurveOptions {
-            gap: 1e-4,
-            budget: Budget::unlimited(),
+            gap: 1e-3,
+            budget: Budget::work(4_000_000),
             ..CurveOptions::default()
         };
-        let b = curve_bounds(&p, CurveMeasure::Star, &o).map_err(|e| e.to_string())?;
-        Ok((
-            (1u32 << D) as f64 * b.upper,
-            format!("2^{D} x certified star upper bound {:.2e}", b.upper),
-        ))
-    }
+        (
+            curve_bounds(&p, CurveMeasure::Star, &o).map_err(|e| e.to_string())?,
+            "certified upper bound of the star",
+        )
+    };
+    Ok((
+        (1u32 << D) as f64 * b.upper,
+        format!("2^{D} x {what} discrepancy {:.3e}", b.upper),
+    ))
 }
 
 fn box_fractions<const D: usize>(r: &mut Report, lengths: &[f64], bound_at: f64) {
@@ -129,7 +133,7 @@ fn box_fractions<const D: usize>(r: &mut Report, lengths: &[f64], bound_at: f64)
         let k = lengths.iter().position(|&l| l == bound_at).unwrap_or(0);
         match box_bound(&segments(&c, bound_at)) {
             Ok((bound, what)) => r.claim(
-                &format!("class {class:?}, d = {D}: worst |l/L - vol| over 1000 random boxes at L = {bound_at:e} is within the curve's discrepancy over all boxes"),
+                &format!("class {class:?}, d = {D}: worst |l/L - vol| over 1000 random boxes at L = {bound_at:e} is within 2^d times the curve's star discrepancy (every box is a signed sum of 2^d anchored ones)"),
                 "eq. 8, Theorems 1-3",
                 format!("{:.3e}", errs[k]),
                 format!("<= {bound:.3e} ({what})"),
@@ -242,14 +246,25 @@ fn theorem4(r: &mut Report, quick: bool) {
         "rational <= irrational".into(),
         e1 <= e1_irr,
     );
-    let e10 = worst_box_error(&segments(&rc, 10.0 * period), &boxes, Par::Auto);
-    let e10_irr = worst_box_error(&segments(&ic, 10.0 * period), &boxes, Par::Auto);
+    // A coarser convergent retraces itself after its shorter period: at the
+    // fine one's period it has run several periods and stopped improving.
+    let coarse = approx
+        .iter()
+        .rev()
+        .find(|c| 3 * c.q <= best.q)
+        .unwrap_or(&approx[0]);
+    let cperiod = coarse.direction.closed_length(&rules);
+    let cc = CubeCurve::class_a(coarse.direction.direction())
+        .and_then(|c| c.with_start(x0))
+        .expect("valid");
+    let e_coarse = worst_box_error(&segments(&cc, period), &boxes, Par::Auto);
+    let factor = (period / cperiod).sqrt();
     r.claim(
-        "beyond its period the rational curve stops improving (it retraces itself) while the irrational one keeps falling: worst box error at 10 periods",
+        &format!("beyond its period a rational curve stops improving: the coarser convergent q = {} (period {cperiod:.1}) run to the q = {} period {period:.1} ({:.1} of its periods) against the q = {} curve there", coarse.q, best.q, period / cperiod, best.q),
         "Theorem 4 (N ~ q)",
-        format!("rational {e10:.3e} (1 period: {e1:.3e}); irrational {e10_irr:.3e}"),
-        "irrational < rational / sqrt 10 (the irrational error falls like 1/L, eq. 10; sqrt 10 allows the random-point rate L^-1/2)".into(),
-        e10_irr * 10f64.sqrt() < e10,
+        format!("coarse {e_coarse:.3e} vs fine {e1:.3e} (ratio {:.1})", e_coarse / e1),
+        format!("ratio > sqrt(T_fine / T_coarse) = {factor:.2} (the closed curves' errors fall at least like T^-1/2 from period to period)"),
+        e_coarse > factor * e1,
     );
 }
 
@@ -355,9 +370,9 @@ pub fn run(r: &mut Report, quick: bool) {
     } else {
         &[100.0, 1000.0, 10000.0]
     };
-    // the discrepancy bound at L = 1000 (the exact 2D extreme algorithm and
-    // the 3D certified bounds grow fast with the segment count)
+    // the discrepancy bound at L = 1000 in 2D, 100 in 3D (the certified
+    // bounds grow fast with the segment count)
     box_fractions::<2>(r, lengths, 1000.0);
-    box_fractions::<3>(r, lengths, if quick { 100.0 } else { 1000.0 });
+    box_fractions::<3>(r, lengths, 100.0);
     theorem4(r, quick);
 }

@@ -15,6 +15,9 @@ struct Status {
 
 static STATUS: Mutex<Option<Status>> = Mutex::new(None);
 
+/// When the run started (the first progress line), for the progress lines.
+static START: std::sync::OnceLock<Instant> = std::sync::OnceLock::new();
+
 /// A progress line goes out when nothing was printed for this long.
 const QUIET: Duration = Duration::from_secs(8);
 
@@ -33,7 +36,8 @@ pub fn say(line: &str) {
 /// time whenever it runs [`QUIET`] without printing anything).
 pub fn progress(task: &str) {
     let now = Instant::now();
-    eprintln!("   .. {task}");
+    let since = START.get_or_init(Instant::now).elapsed().as_secs_f64();
+    eprintln!("   .. [{since:.1} s] {task}");
     if let Ok(mut s) = STATUS.lock() {
         *s = Some(Status {
             task: task.to_string(),

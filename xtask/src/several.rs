@@ -5,7 +5,7 @@
 
 use crate::report::Report;
 use ldcurves::fair::{FairCurve, Fairness};
-use ldcurves::fairness::measure::{compare, Region, ShareOptions};
+use ldcurves::fairness::measure::{compare, sample_fractions, Comparison, Region, ShareOptions};
 use ldcurves::fairness::spectral::{discrete, SpectralOptions};
 use ldcurves::fairness::{DensityGrid, Reparam, SolveOptions, TransportOptions};
 use ldcurves::metric::{
@@ -43,23 +43,37 @@ impl Metric<2> for Pulled {
 }
 
 /// Worst |time (or length) fraction - volume share| over `regions` for the
-/// samples of `curve`.
+/// samples of each curve (`n` samples at steps `ds`). The shares are
+/// computed once, to 1e-7 relative (the claims' thresholds are above 1e-4).
 fn worst<M: Metric<D> + Clone + Sync, const D: usize>(
     metric: &M,
-    curve: &FairCurve<M, D>,
+    curves: &[&FairCurve<M, D>],
     n: usize,
     ds: f64,
     regions: &[Region<D>],
-    quick: bool,
-) -> Result<f64, String> {
-    let samples = curve.midpoint_samples(n, ds).map_err(|e| e.to_string())?;
-    // quick: volume shares to 1e-7 (the claims' thresholds are 5e-3)
+) -> Result<Vec<f64>, String> {
+    crate::report::progress(&format!("{}: volume shares of {} regions", metric.describe(), regions.len()));
     let opts = ShareOptions {
-        rel_tol: if quick { 1e-7 } else { 1e-10 },
+        rel_tol: 1e-7,
         ..ShareOptions::default()
     };
-    let c = compare(metric, &samples, regions, &opts).map_err(|e| e.to_string())?;
-    Ok(c.worst().error)
+    let mut shares: Option<Vec<f64>> = None;
+    let mut out = Vec::new();
+    for c in curves {
+        crate::report::progress(&format!("{}: {n} samples of the {} curve", metric.describe(), c.solver_name()));
+        let samples = c.midpoint_samples(n, ds).map_err(|e| e.to_string())?;
+        let cmp = match &shares {
+            None => compare(metric, &samples, regions, &opts).map_err(|e| e.to_string())?,
+            Some(sh) => Comparison::new(
+                sh.clone(),
+                sample_fractions(&samples, regions).map_err(|e| e.to_string())?,
+            )
+            .map_err(|e| e.to_string())?,
+        };
+        shares.get_or_insert_with(|| cmp.shares().to_vec());
+        out.push(cmp.worst().error);
+    }
+    Ok(out)
 }
 
 /// Run the claims.
@@ -77,11 +91,12 @@ pub fn run(r: &mut Report, quick: bool) {
 }
 
 fn claims(r: &mut Report, quick: bool) -> Result<(), String> {
-    // Quick: fewer samples; arm3 keeps its length in longer steps (its
-    // transport is cheap), terrain and density run a fifth of it (the
-    // spectral map's odometer costs ~ length).
-    let (n, arm_step) = if quick { (4_000, 5.0) } else { (200_000, 1.0) };
-    let step = 1.0;
+    // Samples: every claim's threshold is share_limit(L, d), so the length
+    // L = n ds sets it; quick runs a quarter of the length. Sampling costs
+    // little (the spectral map is tabulated, the transports are tables);
+    // the volume shares (adaptive quadrature, once per region set) cost most.
+    let n = if quick { 20_000 } else { 80_000 };
+    let arm_step = 5.0;
     // arm3: time shares of 8 bands of joint 2 and of joint 3.
     let arm = Arm3::default();
     let bands: Vec<Region<3>> = Region::bands(1, 8)
@@ -90,6 +105,7 @@ fn claims(r: &mut Report, quick: bool) -> Result<(), String> {
             Ok(b)
         })
         .map_err(|e| e.to_string())?;
+    crate::report::progress(&format!("arm3: time-fair transport, {n} samples of the fair and the naive curve"));
     let fair = FairCurve::builder(arm)
         .fairness(Fairness::Time)
         .build()
@@ -99,19 +115,19 @@ fn claims(r: &mut Report, quick: bool) -> Result<(), String> {
         .naive(true)
         .build()
         .map_err(|e| e.to_string())?;
-    let (wf, wn) = (
-        worst(&arm, &fair, n, 0.02 * arm_step, &bands, quick)?,
-        worst(&arm, &naive, n, 0.02 * arm_step, &bands, quick)?,
-    );
-    let limit = if quick { 5e-3 } else { 1e-3 };
+    let w = worst(&arm, &[&fair, &naive], n, 0.02 * arm_step, &bands)?;
+    let (wf, wn) = (w[0], w[1]);
+    let t_arm = n as f64 * 0.02 * arm_step;
+    let limit = share_limit(t_arm, 3);
     r.claim(
         "arm3: time share of 16 bands (joints 2, 3) against volume share (quadrature of sqrt det g); the naive curve's does not match",
         "docs/MATH.md section 7.1",
-        format!("time-fair {wf:.1e}; naive {wn:.1e} (T = {})", n as f64 * 0.02 * arm_step),
-        format!("time-fair < {limit:.0e} and naive > 1e-2"),
-        wf < limit && wn > 1e-2,
+        format!("time-fair {wf:.1e}; naive {wn:.1e} (T = {t_arm})"),
+        format!("time-fair < {limit:.1e} < naive ({SHARE_LIMIT_TEXT})"),
+        wf < limit && wn > limit,
     );
     // The pulled-back torus: the torus's q and f = h(y2) - y2 - eps sin 2 pi y1.
+    crate::report::progress("pulled-back torus: spectral collocation at N = 32");
     let torus = Torus::default();
     let a = SVector::from([1.0, (5f64.sqrt() - 1.0) / 2.0]);
     let rt = Reparam::solve(&torus, &a, &SolveOptions::default()).map_err(|e| e.to_string())?;
@@ -133,29 +149,40 @@ fn claims(r: &mut Report, quick: bool) -> Result<(), String> {
         "q < 1e-9; f < 1e-7 (the N = 32 interpolant)".into(),
         qe < 1e-9 && fe < 1e-7,
     );
-    // Small terrain: length-fair by the spectral solver, length shares = area shares.
-    let ter = Terrain::new(0.01).map_err(|e| e.to_string())?;
+    // Small terrain: the certified spectral q against the second-order
+    // perturbation expansion q = |a| + A^2 q2 + O(A^4) (h = A h1),
+    // q2 = mean[(a . grad h1)^2] / (2|a|) - |a| mean|grad h1|^2 / 2.
+    crate::report::progress("terrain: certified spectral solve (N = 32 and 64)");
+    let amp = 0.01;
+    let ter = Terrain::new(amp).map_err(|e| e.to_string())?;
     let c = FairCurve::builder(ter).build().map_err(|e| e.to_string())?;
-    let acc = c
-        .spectral()
-        .map(|s| s.acceptance().residual)
-        .unwrap_or(f64::NAN);
-    let tb: Vec<Region<2>> = Region::bands(0, 4)
-        .and_then(|mut b| {
-            b.extend(Region::bands(1, 4)?);
-            Ok(b)
-        })
-        .map_err(|e| e.to_string())?;
-    let wt = worst(&ter, &c, n / 2, 0.02 * step, &tb, quick)?;
+    let unit = Terrain::new(1.0).map_err(|e| e.to_string())?;
+    let ga = c.cube_curve().direction().vector().normalize();
+    let (mut s1, mut s2, m) = (0.0, 0.0, 64);
+    for i in 0..m * m {
+        let u = SVector::from([(i / m) as f64 / m as f64, (i % m) as f64 / m as f64]);
+        let g = unit.gradient(&u);
+        s1 += (ga[0] * g[0] + ga[1] * g[1]).powi(2);
+        s2 += g[0] * g[0] + g[1] * g[1];
+    }
+    let q2 = s1 / (m * m) as f64 / 2.0 - s2 / (m * m) as f64 / 2.0;
+    let (q, acc, nodes) = match c.spectral() {
+        Some(sp) => (sp.q() / sp_norm(&c), sp.acceptance().residual, sp.table_nodes()),
+        None => (f64::NAN, f64::NAN, None),
+    };
+    let dev = (q - (1.0 + amp * amp * q2)).abs();
+    let bound = 0.05 * (amp * amp * q2).abs();
     r.claim(
-        "terrain amp = 0.01: certified spectral length-fair solve; length share of 8 bands against area share",
+        "terrain amp = 0.01: the certified spectral length-fair solve's q (per unit |a|) against the perturbation expansion 1 + A^2 q2",
         "docs/MATH.md section 7.2",
-        format!("solver {}, residual {acc:.1e}; worst share error {wt:.1e}", c.solver_name()),
-        "spectral, residual < 1e-9, share error < 5e-3".into(),
-        c.solver_name() == "spectral" && acc < 1e-9 && wt < 5e-3,
+        format!("solver {}, residual {acc:.1e}, map table {}; |q - (1 + A^2 q2)| = {dev:.1e} (A^2 q2 = {:.2e})", c.solver_name(), nodes.map_or("none".into(), |n| format!("{n}^2")), amp * amp * q2),
+        "spectral; < 0.05 A^2 |q2| (the O(A^4) remainder is A^2 = 1e-4 of the A^2 term)".into(),
+        c.solver_name() == "spectral" && dev < bound,
     );
-    star_annulus(r, n, quick)?;
+    spectral_torus(r, n)?;
+    star_annulus(r, n)?;
     // A target density: each cell gets its mass.
+    crate::report::progress(&format!("density grid: {n} samples of the time-fair curve"));
     let g = DensityGrid::new(vec![3, 2], vec![1.0, 4.0, 7.0, 0.0, 3.0, 6.0])
         .map_err(|e| e.to_string())?;
     let cube = Euclidean::<2>::new([Boundary::Wrap; 2]);
@@ -164,9 +191,8 @@ fn claims(r: &mut Report, quick: bool) -> Result<(), String> {
         .density(g.clone())
         .build()
         .map_err(|e| e.to_string())?;
-    let samples = dc
-        .midpoint_samples(n, 0.05 * step)
-        .map_err(|e| e.to_string())?;
+    let samples = dc.midpoint_samples(n, 0.05).map_err(|e| e.to_string())?;
+    let limit = share_limit(n as f64 * 0.05, 2);
     let total: f64 = g.values().iter().sum();
     let mut we = 0.0_f64;
     for (flat, &v) in g.values().iter().enumerate() {
@@ -178,19 +204,20 @@ fn claims(r: &mut Report, quick: bool) -> Result<(), String> {
         we = we.max((k as f64 / n as f64 - v / total).abs());
     }
     r.claim(
-        "density grid 3 x 2 (one empty cell): time share of every cell against its mass",
+        &format!("density grid 3 x 2 (one empty cell): time share of every cell against its mass (T = {})", n as f64 * 0.05),
         "docs/MATH.md section 7.1",
         format!("worst {we:.1e}"),
-        "< 5e-3".into(),
-        we < 5e-3,
+        format!("< {limit:.1e} ({SHARE_LIMIT_TEXT})"),
+        we < limit,
     );
     Ok(())
 }
 
-/// The star-convex annulus (paper section 6): the time-fair curve by the
+/// The star-convex annulus (docs/MATH.md 7.1): the time-fair curve by the
 /// closed-form map, its time shares of 8 bands against volume shares, and
 /// its agreement with the tabulated transport in the same axis order.
-fn star_annulus(r: &mut Report, n: usize, quick: bool) -> Result<(), String> {
+fn star_annulus(r: &mut Report, n: usize) -> Result<(), String> {
+    crate::report::progress(&format!("star-convex annulus: {n} samples, closed-form and naive"));
     let star = StarAnnulus::default();
     let build = |closed: bool, naive: bool| {
         let order = TransportOptions {
@@ -216,10 +243,10 @@ fn star_annulus(r: &mut Report, n: usize, quick: bool) -> Result<(), String> {
             Ok(b)
         })
         .map_err(|e| e.to_string())?;
-    let (wf, wn) = (
-        worst(&star, &closed, n, 0.1, &bands, quick)?,
-        worst(&star, &naive, n, 0.1, &bands, quick)?,
-    );
+    let n = n / 2;
+    let w = worst(&star, &[&closed, &naive], n, 0.1, &bands)?;
+    let (wf, wn) = (w[0], w[1]);
+    let limit = share_limit(n as f64 * 0.1, 2);
     let mut gap = 0.0_f64;
     for k in 0..200 {
         let t = 0.77 * k as f64;
@@ -232,16 +259,88 @@ fn star_annulus(r: &mut Report, n: usize, quick: bool) -> Result<(), String> {
     }
     r.claim(
         "star-convex annulus (R1 = 1 + 0.2 cos 3th, R2 = 2 + 0.3 sin 2th): the closed-form time-fair curve's share of 8 bands against volume share; the same curve by the tabulated transport",
-        "docs/MATH.md section 7.1 (paper section 6)",
+        "docs/MATH.md section 7.1 (a time-fair map: the paper's section 6 poses a length-fair PDE instead)",
         format!(
             "solver {}; time-fair {wf:.1e}, naive {wn:.1e}; closed vs tabulated {gap:.1e}",
             closed.solver_name()
         ),
-        "closed-form; < 5e-3, naive > 1e-2; < 1e-7".into(),
-        closed.solver_name() == "closed-form" && wf < 5e-3 && wn > 1e-2 && gap < 1e-7,
+        format!("closed-form; time-fair < {limit:.1e} < naive ({SHARE_LIMIT_TEXT}); < 1e-7 (the tables' interpolation)"),
+        closed.solver_name() == "closed-form" && wf < limit && wn > limit && gap < 1e-7,
     );
     Ok(())
 }
+
+/// `|a|` of the curve's direction (the spectral `q` is `|v|_g / (mu J)`,
+/// `|a|` for the flat metric).
+fn sp_norm<M: Metric<2> + Clone + Sync>(c: &FairCurve<M, 2>) -> f64 {
+    c.cube_curve().direction().vector().norm()
+}
+
+/// The torus posed as a metric of several coordinates (its one-coordinate
+/// structure hidden), length-fair by the spectral solver through the
+/// builder (solve, refinement checks, tabulated map, odometer): length
+/// shares of 6 bands of the tube angle against their closed form
+/// `p + b/(2 pi a) sin 2 pi p`, the naive curve as the control.
+fn spectral_torus(r: &mut Report, n: usize) -> Result<(), String> {
+    crate::report::progress(&format!("torus posed as several coordinates: spectral solve, {n} samples"));
+    let space = Several(Torus::default());
+    let build = |naive: bool| {
+        FairCurve::builder(space.clone())
+            .direction(SVector::from([1.0, (5f64.sqrt() - 1.0) / 2.0]))
+            .naive(naive)
+            .spectral_options(SpectralOptions {
+                grid: 64,
+                ..SpectralOptions::default()
+            })
+            .build()
+            .map_err(|e| e.to_string())
+    };
+    let (fair, naive) = (build(false)?, build(true)?);
+    let bands = Region::bands(1, 6).map_err(|e| e.to_string())?;
+    let ds = 0.05;
+    let w = worst(&space, &[&fair, &naive], n, ds, &bands)?;
+    let (wf, wn) = (w[0], w[1]);
+    let length = n as f64 * ds;
+    let limit = share_limit(length, 2);
+    r.claim(
+        &format!("torus posed as several coordinates (a = 2, b = 1): the spectral length-fair curve's length share of 6 bands against area share (L = {length}); the naive curve's does not match"),
+        "docs/MATH.md section 7.2",
+        format!("solver {}; fair {wf:.1e}; naive {wn:.1e}", fair.solver_name()),
+        format!("spectral; fair < {limit:.1e} < naive ({})", SHARE_LIMIT_TEXT),
+        fair.solver_name() == "spectral" && wf < limit && wn > limit,
+    );
+    Ok(())
+}
+
+/// The torus with its one-coordinate structure hidden.
+#[derive(Debug, Clone)]
+struct Several(Torus);
+
+impl Metric<2> for Several {
+    fn tensor(&self, u: &SVector<f64, 2>) -> SMatrix<f64, 2, 2> {
+        self.0.tensor(u)
+    }
+    fn boundaries(&self) -> [Boundary; 2] {
+        self.0.boundaries()
+    }
+    fn dependence(&self) -> Dependence {
+        Dependence::Several
+    }
+    fn describe(&self) -> String {
+        format!("several({})", self.0.describe())
+    }
+}
+
+/// How far a fair curve's share of a band may miss at length `L` in `d`
+/// dimensions: 3 times `2^d x 0.4 / L`, the box error of a low-discrepancy
+/// curve (a box is `2^d` anchored boxes; the class A constant 0.4 of
+/// docs/MATH.md 2.7), the map's distortion of boxes taken as the factor 3.
+fn share_limit(length: f64, d: i32) -> f64 {
+    3.0 * 2f64.powi(d) * 0.4 / length
+}
+
+/// The derivation of [`share_limit`], for the reports.
+const SHARE_LIMIT_TEXT: &str = "3 x 2^d x 0.4 / L: 2^d anchored boxes of the 0.4/L of docs/MATH.md 2.7, a factor 3 for the map";
 
 /// The arm's figure data: speed along the time-fair curve over `[0, t_max]`
 /// and the curve in `(p2, p3)`.

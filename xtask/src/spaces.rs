@@ -54,15 +54,16 @@ struct Refs {
 }
 
 /// `Q(u)` of eq. 27 from the embedding: `g = J^T J`, `J = d f / d u` by
-/// fourth-order central differences (step `1e-3`: truncation
-/// `h^4 |f^(5)| / 30`, about `1e-10` for the built-in embeddings, whose
-/// derivatives grow like `(2 pi)^k`; rounding `eps / h`, `2e-13`).
+/// fourth-order central differences (step `2.5e-4`: truncation
+/// `h^4 |f^(5)| / 30`, below `1e-10` for the built-in embeddings and maps,
+/// whose derivatives grow like `(2 pi)^k` and, through `h(w)`, faster near
+/// a wall; rounding `eps / h`, `1e-12`).
 fn q_embedded<const D: usize, const E: usize>(
     f: &dyn Fn(&SVector<f64, D>) -> SVector<f64, E>,
     u: &SVector<f64, D>,
     a: &SVector<f64, D>,
 ) -> f64 {
-    let h = 1e-3;
+    let h = 2.5e-4;
     let mut j = nalgebra::SMatrix::<f64, E, D>::zeros();
     for k in 0..D {
         let at = |t: f64| {
@@ -130,7 +131,7 @@ fn space<M, const D: usize, const E: usize>(
     let st = q_stats(&s, &a, grid).expect("valid");
     let rep = Reparam::solve(&s, &a, &SolveOptions::default()).expect("feasible");
     let n_emb = if D >= 3 { 12 } else { 40 };
-    // the embedding's Q on the same grid (the stencil reaches 2e-3 past the
+    // the embedding's Q on the same grid (the stencil reaches 5e-4 past the
     // walls, where the embeddings' formulas still hold)
     let emb = q_ratio_embedded(&|u| s.embed(u), &a, grid, false);
     let e_emb = ((st.ratio - emb) / emb).abs();
