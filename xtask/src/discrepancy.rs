@@ -8,6 +8,7 @@ use ldcurves::boxes::to_polyline;
 use ldcurves::cube::{Class, CubeCurve, Direction};
 use ldcurves::discrepancy::sequences::{halton, sobol_2d};
 use ldcurves::discrepancy::star::{star_exact, StarOptions};
+use ldcurves::discrepancy::curve::{curve_bounds, CurveMeasure};
 use ldcurves::discrepancy::{curve_star_exact_2d, Budget, CurveOptions, PointSet};
 use ldcurves::prelude::Par;
 use ldc_tests::reference::fold_reference;
@@ -101,8 +102,13 @@ pub fn run(r: &mut Report, quick: bool, progress: &dyn Fn(&str)) -> Data {
                 ok,
             );
         }
+        if class == Class::C {
+            koksma_hlawka(r, &pts);
+        }
         curves.push((format!("class {class:?}"), pts));
     }
+    other_directions(r, &lengths);
+    theorem3(r, quick);
     // Derived sequence: samples of the class A curve at a fixed step. With
     // both axes wrapping and step 1 it is the Kronecker sequence
     // x_n = frac(x0 + n u), u = a / |a| (eq. 7): its points are checked
@@ -165,6 +171,117 @@ pub fn run(r: &mut Report, quick: bool, progress: &dyn Fn(&str)) -> Data {
             ("Sobol".into(), sob),
         ],
     }
+}
+
+/// Theorem 1 for directions other than the golden one: class A along the
+/// badly approximable slopes `sqrt 2 - 1` (partial quotients all 2) and
+/// `(sqrt 3 - 1) / 2`, against a slope with a large partial quotient,
+/// `pi - 3 = [0; 7, 15, 1, 292, ...]`, which a curve of length `L < q`
+/// cannot tell from the rational `1/7` or `15/106`.
+fn other_directions(r: &mut Report, lengths: &[f64]) {
+    let run = |slope: f64| -> Vec<(f64, f64)> {
+        lengths
+            .iter()
+            .map(|&l| {
+                crate::report::progress(&format!("curve star discrepancy, class A, slope {slope:.6}, L = {l}"));
+                let dir = Direction::new(SVector::from([1.0, slope])).expect("valid");
+                let c = CubeCurve::<2>::with_class(dir, Class::A).expect("valid");
+                let segs: Vec<_> = c.polyline(l).expect("valid").collect();
+                let p = to_polyline(&segs).expect("valid polyline");
+                let o = CurveOptions {
+                    budget: Budget::unlimited(),
+                    ..CurveOptions::default()
+                };
+                (l, curve_star_exact_2d(&p, &o).expect("exact 2D").upper)
+            })
+            .collect()
+    };
+    let mut txt = Vec::new();
+    let mut ks = Vec::new();
+    for (name, slope) in [("sqrt2 - 1", 2f64.sqrt() - 1.0), ("(sqrt3 - 1)/2", (3f64.sqrt() - 1.0) / 2.0)] {
+        let pts = run(slope);
+        let k = loglog_slope(&pts);
+        ks.push(k);
+        txt.push(format!("{name}: k = {k:.3}, D(L max) = {:.2e}", pts.last().expect("L").1));
+    }
+    let pi = run(std::f64::consts::PI - 3.0);
+    let kp = loglog_slope(&pi);
+    txt.push(format!("pi - 3: k = {kp:.3}, D(L max) = {:.2e}", pi.last().expect("L").1));
+    r.claim(
+        "Theorem 1 beyond the golden direction: class A along the badly approximable slopes sqrt2 - 1 and (sqrt3 - 1)/2 decays like L^k with the golden curve's k; the slope pi - 3 (partial quotient 292) decays more slowly",
+        "Theorem 1 (almost every direction), docs/MATH.md 1.7",
+        txt.join("; "),
+        "-1.25 < k < -0.8 for both; k(pi - 3) > k of both".into(),
+        ks.iter().all(|&k| k > -1.25 && k < -0.8 && kp > k),
+    );
+}
+
+/// Theorem 3 in d = 3 with certified bounds: the star discrepancy of the
+/// class C curve (golden direction of docs/MATH.md 1.7) bracketed by the
+/// branch and bound of docs/MATH.md 2.5 at L = 30, 100, 300; the bracket
+/// must fall: the upper bound at the longest length below the lower bound
+/// at the shortest.
+fn theorem3(r: &mut Report, quick: bool) {
+    let lengths: &[f64] = if quick { &[30.0, 100.0] } else { &[30.0, 100.0, 300.0] };
+    let c = CubeCurve::<3>::class_c(Direction::golden()).expect("valid");
+    let mut out = Vec::new();
+    for &l in lengths {
+        crate::report::progress(&format!("certified curve star discrepancy, d = 3, L = {l}"));
+        let segs: Vec<_> = c.polyline(l).expect("valid").collect();
+        let p = to_polyline(&segs).expect("valid polyline");
+        let o = CurveOptions {
+            gap: 1e-3,
+            budget: Budget::work(4_000_000),
+            ..CurveOptions::default()
+        };
+        match curve_bounds(&p, CurveMeasure::Star, &o) {
+            Ok(b) => out.push((l, b.lower, b.upper)),
+            Err(e) => {
+                r.claim("Theorem 3, d = 3: certified bounds ran", "Theorem 3", e.to_string(), "no error".into(), false);
+                return;
+            }
+        }
+    }
+    let (first, last) = (out[0], out[out.len() - 1]);
+    r.claim(
+        "Theorem 3 in d = 3: certified bounds [lower, upper] of the class C curve's star discrepancy fall with L (the upper bound at the longest L below the lower bound at the shortest)",
+        "Theorem 3, docs/MATH.md 2.5",
+        out.iter().map(|(l, lo, up)| format!("L={l}: [{lo:.3e}, {up:.3e}]")).collect::<Vec<_>>().join("; "),
+        "upper(L max) < lower(L min); lower <= upper".into(),
+        last.2 < first.1 && out.iter().all(|&(_, lo, up)| lo <= up),
+    );
+}
+
+/// Koksma-Hlawka along a curve: for `f(x, y) = x y`, whose Hardy-Krause
+/// variation is 3 (`int |f_xy| + V(f(., 1)) + V(f(1, .))`),
+/// `|(1/L) int_C f ds - 1/4| <= 3 D*(C)` with the exact star discrepancy of
+/// the same class C polylines; the curve integral exact per segment
+/// (Simpson is exact for the quadratic `f` along a segment).
+fn koksma_hlawka(r: &mut Report, pts: &[(f64, f64)]) {
+    let c = CubeCurve::<2>::with_class(Direction::golden(), Class::C).expect("valid");
+    let mut ok = true;
+    let mut txt = Vec::new();
+    for &(l, d) in pts {
+        let segs: Vec<_> = c.polyline(l).expect("valid").collect();
+        let (mut sum, mut total) = (0.0, 0.0);
+        for s in &segs {
+            let len = s.length();
+            let m = (s.a + s.b) / 2.0;
+            let f = |p: &SVector<f64, 2>| p[0] * p[1];
+            sum += len * (f(&s.a) + 4.0 * f(&m) + f(&s.b)) / 6.0;
+            total += len;
+        }
+        let err = (sum / total - 0.25).abs();
+        ok &= err <= 3.0 * d;
+        txt.push(format!("L={l}: {err:.2e} <= {:.2e}", 3.0 * d));
+    }
+    r.claim(
+        "Koksma-Hlawka along a curve: |mean of f = xy over class C - 1/4| <= V_HK(f) D*(C) = 3 D*(C) at every length",
+        "eq. 8 (curve discrepancy) with the Koksma-Hlawka inequality",
+        txt.join("; "),
+        "each <= 3 D* (exact star discrepancy above)".into(),
+        ok,
+    );
 }
 
 /// The figure: curve discrepancy against L; point sets against n.

@@ -67,6 +67,17 @@ pub fn start_heartbeat() {
     });
 }
 
+/// How far a fair curve's share of a band may miss at length `L` in `d`
+/// dimensions: 3 times `2^d x 0.4 / L`, the box error of a low-discrepancy
+/// curve (a box is `2^d` anchored boxes; the class A constant 0.4 of
+/// docs/MATH.md 2.7), the map's distortion of boxes taken as the factor 3.
+pub fn share_limit(length: f64, d: i32) -> f64 {
+    3.0 * 2f64.powi(d) * 0.4 / length
+}
+
+/// The derivation of [`share_limit`], for the reports.
+pub const SHARE_LIMIT_TEXT: &str = "3 x 2^d x 0.4 / L: 2^d anchored boxes of the 0.4/L of docs/MATH.md 2.7, a factor 3 for the map";
+
 /// One checked claim.
 #[derive(Clone, Debug)]
 pub struct Claim {

@@ -3,7 +3,7 @@
 //! length-fair solve on the pulled-back torus and on small terrain, the
 //! star-convex annulus by its closed-form map, a target density's cells; and the data of the arm's figures.
 
-use crate::report::Report;
+use crate::report::{share_limit, Report, SHARE_LIMIT_TEXT};
 use ldcurves::fair::{FairCurve, Fairness};
 use ldcurves::fairness::measure::{compare, sample_fractions, Comparison, Region, ShareOptions};
 use ldcurves::fairness::spectral::{discrete, SpectralOptions};
@@ -330,17 +330,6 @@ impl Metric<2> for Several {
         format!("several({})", self.0.describe())
     }
 }
-
-/// How far a fair curve's share of a band may miss at length `L` in `d`
-/// dimensions: 3 times `2^d x 0.4 / L`, the box error of a low-discrepancy
-/// curve (a box is `2^d` anchored boxes; the class A constant 0.4 of
-/// docs/MATH.md 2.7), the map's distortion of boxes taken as the factor 3.
-fn share_limit(length: f64, d: i32) -> f64 {
-    3.0 * 2f64.powi(d) * 0.4 / length
-}
-
-/// The derivation of [`share_limit`], for the reports.
-const SHARE_LIMIT_TEXT: &str = "3 x 2^d x 0.4 / L: 2^d anchored boxes of the 0.4/L of docs/MATH.md 2.7, a factor 3 for the map";
 
 /// The arm's figure data: speed along the time-fair curve over `[0, t_max]`
 /// and the curve in `(p2, p3)`.

@@ -3,7 +3,7 @@
 //! shooting against quadrature, and length-versus-area fractions of a
 //! region for the fair and the naive curve.
 
-use crate::report::Report;
+use crate::report::{share_limit, Report, SHARE_LIMIT_TEXT};
 use ldcurves::cube::Direction;
 use ldcurves::fair::{FairCurve, RolledCurve};
 use ldcurves::fairness::measure::{compare, sample_fraction, Comparison, Region, ShareOptions};
@@ -230,12 +230,13 @@ fn space<M, const D: usize, const E: usize>(
     );
     let fair = fraction(&s, a, false, length, region);
     let naive = fraction(&s, a, true, length, region);
+    let limit = share_limit(length, D as i32);
     r.claim(
         &format!("length fraction in {region_name} matches its area/volume share {share:.6} (L = {length})"),
         "sections 4-5",
         format!("fair {fair:.6} (err {:.1e}), naive {naive:.6} (err {:.1e})", fair - share, naive - share),
-        "fair err < 3e-3 < naive err".into(),
-        (fair - share).abs() < 3e-3 && (naive - share).abs() > 3e-3,
+        format!("fair err < {limit:.1e} < naive err ({SHARE_LIMIT_TEXT})"),
+        (fair - share).abs() < limit && (naive - share).abs() > limit,
     );
 }
 
