@@ -8,8 +8,10 @@ use ldcurves::boxes::to_polyline;
 use ldcurves::cube::{Class, CubeCurve, Direction};
 use ldcurves::discrepancy::sequences::{halton, sobol_2d};
 use ldcurves::discrepancy::star::{star_exact, StarOptions};
+use ldcurves::discrepancy::curve::{curve_bounds, CurveMeasure};
 use ldcurves::discrepancy::{curve_star_exact_2d, Budget, CurveOptions, PointSet};
 use ldcurves::prelude::Par;
+use ldc_tests::reference::fold_reference;
 use nalgebra::SVector;
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -49,7 +51,7 @@ fn star_value(p: &PointSet) -> f64 {
 }
 
 fn curve_disc(class: Class, l: f64) -> f64 {
-    let t = std::time::Instant::now();
+    crate::report::progress(&format!("curve star discrepancy, class {class:?}, L = {l}"));
     let c = CubeCurve::<2>::with_class(Direction::golden(), class).expect("valid");
     let segs: Vec<_> = c.polyline(l).expect("valid").collect();
     let p = to_polyline(&segs).expect("valid polyline");
@@ -59,14 +61,7 @@ fn curve_disc(class: Class, l: f64) -> f64 {
     };
     let b = curve_star_exact_2d(&p, &o).expect("exact 2D");
     assert!(b.exact, "no budget: exact");
-    let v = b.upper;
-    if std::env::var_os("LDC_VERIFY_TIMING").is_some() {
-        eprintln!(
-            "   curve star {class:?} L={l}: {:.2} s",
-            t.elapsed().as_secs_f64()
-        );
-    }
-    v
+    b.upper
 }
 
 /// Run the section; returns the data for the figures.
@@ -107,9 +102,17 @@ pub fn run(r: &mut Report, quick: bool, progress: &dyn Fn(&str)) -> Data {
                 ok,
             );
         }
+        if class == Class::C {
+            koksma_hlawka(r, &pts);
+        }
         curves.push((format!("class {class:?}"), pts));
     }
-    // Derived sequence: samples of the class C curve at a fixed step.
+    other_directions(r, &lengths);
+    theorem3(r, quick);
+    // Derived sequence: samples of the class A curve at a fixed step. With
+    // both axes wrapping and step 1 it is the Kronecker sequence
+    // x_n = frac(x0 + n u), u = a / |a| (eq. 7): its points are checked
+    // against the exact fold, its discrepancy against Halton's.
     progress("star discrepancy of the derived sequence vs Halton and Sobol");
     let ns: Vec<usize> = if quick {
         vec![64, 256, 1024]
@@ -118,40 +121,47 @@ pub fn run(r: &mut Report, quick: bool, progress: &dyn Fn(&str)) -> Data {
     };
     let delta = 1.0;
     let c = CubeCurve::<2>::class_a(Direction::golden()).expect("valid");
+    let (a, x0) = (
+        c.direction().vector().as_slice().to_vec(),
+        c.start().as_slice().to_vec(),
+    );
     let mut derived = Vec::new();
     let mut hal = Vec::new();
     let mut sob = Vec::new();
+    let mut pos_err: f64 = 0.0;
     for &n in &ns {
         let mut buf = vec![SVector::<f64, 2>::zeros(); n];
         c.fill_samples(delta, 0, &mut buf).expect("valid");
+        for (k, p) in buf.iter().enumerate().step_by(n.div_ceil(256)) {
+            let want = fold_reference(&a, &x0, &[false, false], k as u64, delta);
+            for i in 0..2 {
+                let d = (p[i] - want[i]).abs();
+                pos_err = pos_err.max(d.min(1.0 - d));
+            }
+        }
         let rows: Vec<[f64; 2]> = buf.iter().map(|p| [p[0], p[1]]).collect();
-        let t = std::time::Instant::now();
         derived.push((
             n as f64,
             star_value(&PointSet::from_rows(&rows).expect("samples in the square")),
         ));
-        if std::env::var_os("LDC_VERIFY_TIMING").is_some() {
-            eprintln!("   star exact n={n}: {:.2} s", t.elapsed().as_secs_f64());
-        }
         hal.push((n as f64, star_value(&halton(n, 2).expect("n >= 1"))));
         sob.push((
             n as f64,
             star_value(&PointSet::from_rows(&sobol_2d(n)).expect("n >= 1")),
         ));
     }
-    let k = loglog_slope(&derived);
+    let (k, kh) = (loglog_slope(&derived), loglog_slope(&hal));
+    let (dl, hl) = (derived.last().expect("n").1, hal.last().expect("n").1);
     r.claim(
-        &format!("the derived sequence x_n = C(n Delta) (class A, golden, Delta = {delta}) is low-discrepancy: star discrepancy ~ n^k"),
-        "section 3 (derived sequence), eq. 7",
+        &format!("the derived sequence x_n = C(n Delta) (class A, golden, Delta = {delta}: the Kronecker sequence frac(x0 + n u) of eq. 7) is low-discrepancy like Halton's: star discrepancy ~ n^k"),
+        "section 3 (derived sequence), eq. 7; docs/MATH.md 1.8",
         format!(
-            "k = {k:.3}; at n = {}: derived {:.2e}, Halton {:.2e}, Sobol {:.2e}",
+            "points vs the exact fold {pos_err:.1e}; k = {k:.3} (Halton {kh:.3}); at n = {}: derived {dl:.2e}, Halton {hl:.2e}, Sobol {:.2e}",
             ns.last().expect("ns"),
-            derived.last().expect("n").1,
-            hal.last().expect("n").1,
             sob.last().expect("n").1
         ),
-        "k < -0.7 (random points: -0.5)".into(),
-        k < -0.7,
+        "points < 1e-15 + 1e-24 n; k < Halton's k + 0.15 and < -0.5 - 0.15 (random points: n^-1/2); D < 2 x Halton's at the largest n".into(),
+        pos_err < 1e-15 + 1e-24 * *ns.last().expect("ns") as f64 && k < kh + 0.15 && k < -0.65 && dl < 2.0 * hl,
     );
     Data {
         curves,
@@ -161,6 +171,117 @@ pub fn run(r: &mut Report, quick: bool, progress: &dyn Fn(&str)) -> Data {
             ("Sobol".into(), sob),
         ],
     }
+}
+
+/// Theorem 1 for directions other than the golden one: class A along the
+/// badly approximable slopes `sqrt 2 - 1` (partial quotients all 2) and
+/// `(sqrt 3 - 1) / 2`, against a slope with a large partial quotient,
+/// `pi - 3 = [0; 7, 15, 1, 292, ...]`, which a curve of length `L < q`
+/// cannot tell from the rational `1/7` or `15/106`.
+fn other_directions(r: &mut Report, lengths: &[f64]) {
+    let run = |slope: f64| -> Vec<(f64, f64)> {
+        lengths
+            .iter()
+            .map(|&l| {
+                crate::report::progress(&format!("curve star discrepancy, class A, slope {slope:.6}, L = {l}"));
+                let dir = Direction::new(SVector::from([1.0, slope])).expect("valid");
+                let c = CubeCurve::<2>::with_class(dir, Class::A).expect("valid");
+                let segs: Vec<_> = c.polyline(l).expect("valid").collect();
+                let p = to_polyline(&segs).expect("valid polyline");
+                let o = CurveOptions {
+                    budget: Budget::unlimited(),
+                    ..CurveOptions::default()
+                };
+                (l, curve_star_exact_2d(&p, &o).expect("exact 2D").upper)
+            })
+            .collect()
+    };
+    let mut txt = Vec::new();
+    let mut ks = Vec::new();
+    for (name, slope) in [("sqrt2 - 1", 2f64.sqrt() - 1.0), ("(sqrt3 - 1)/2", (3f64.sqrt() - 1.0) / 2.0)] {
+        let pts = run(slope);
+        let k = loglog_slope(&pts);
+        ks.push(k);
+        txt.push(format!("{name}: k = {k:.3}, D(L max) = {:.2e}", pts.last().expect("L").1));
+    }
+    let pi = run(std::f64::consts::PI - 3.0);
+    let kp = loglog_slope(&pi);
+    txt.push(format!("pi - 3: k = {kp:.3}, D(L max) = {:.2e}", pi.last().expect("L").1));
+    r.claim(
+        "Theorem 1 beyond the golden direction: class A along the badly approximable slopes sqrt2 - 1 and (sqrt3 - 1)/2 decays like L^k with the golden curve's k; the slope pi - 3 (partial quotient 292) decays more slowly",
+        "Theorem 1 (almost every direction), docs/MATH.md 1.7",
+        txt.join("; "),
+        "-1.25 < k < -0.8 for both; k(pi - 3) > k of both".into(),
+        ks.iter().all(|&k| k > -1.25 && k < -0.8 && kp > k),
+    );
+}
+
+/// Theorem 3 in d = 3 with certified bounds: the star discrepancy of the
+/// class C curve (golden direction of docs/MATH.md 1.7) bracketed by the
+/// branch and bound of docs/MATH.md 2.5 at L = 30, 100, 300; the bracket
+/// must fall: the upper bound at the longest length below the lower bound
+/// at the shortest.
+fn theorem3(r: &mut Report, quick: bool) {
+    let lengths: &[f64] = if quick { &[30.0, 100.0] } else { &[30.0, 100.0, 300.0] };
+    let c = CubeCurve::<3>::class_c(Direction::golden()).expect("valid");
+    let mut out = Vec::new();
+    for &l in lengths {
+        crate::report::progress(&format!("certified curve star discrepancy, d = 3, L = {l}"));
+        let segs: Vec<_> = c.polyline(l).expect("valid").collect();
+        let p = to_polyline(&segs).expect("valid polyline");
+        let o = CurveOptions {
+            gap: 1e-3,
+            budget: Budget::work(4_000_000),
+            ..CurveOptions::default()
+        };
+        match curve_bounds(&p, CurveMeasure::Star, &o) {
+            Ok(b) => out.push((l, b.lower, b.upper)),
+            Err(e) => {
+                r.claim("Theorem 3, d = 3: certified bounds ran", "Theorem 3", e.to_string(), "no error".into(), false);
+                return;
+            }
+        }
+    }
+    let (first, last) = (out[0], out[out.len() - 1]);
+    r.claim(
+        "Theorem 3 in d = 3: certified bounds [lower, upper] of the class C curve's star discrepancy fall with L (the upper bound at the longest L below the lower bound at the shortest)",
+        "Theorem 3, docs/MATH.md 2.5",
+        out.iter().map(|(l, lo, up)| format!("L={l}: [{lo:.3e}, {up:.3e}]")).collect::<Vec<_>>().join("; "),
+        "upper(L max) < lower(L min); lower <= upper".into(),
+        last.2 < first.1 && out.iter().all(|&(_, lo, up)| lo <= up),
+    );
+}
+
+/// Koksma-Hlawka along a curve: for `f(x, y) = x y`, whose Hardy-Krause
+/// variation is 3 (`int |f_xy| + V(f(., 1)) + V(f(1, .))`),
+/// `|(1/L) int_C f ds - 1/4| <= 3 D*(C)` with the exact star discrepancy of
+/// the same class C polylines; the curve integral exact per segment
+/// (Simpson is exact for the quadratic `f` along a segment).
+fn koksma_hlawka(r: &mut Report, pts: &[(f64, f64)]) {
+    let c = CubeCurve::<2>::with_class(Direction::golden(), Class::C).expect("valid");
+    let mut ok = true;
+    let mut txt = Vec::new();
+    for &(l, d) in pts {
+        let segs: Vec<_> = c.polyline(l).expect("valid").collect();
+        let (mut sum, mut total) = (0.0, 0.0);
+        for s in &segs {
+            let len = s.length();
+            let m = (s.a + s.b) / 2.0;
+            let f = |p: &SVector<f64, 2>| p[0] * p[1];
+            sum += len * (f(&s.a) + 4.0 * f(&m) + f(&s.b)) / 6.0;
+            total += len;
+        }
+        let err = (sum / total - 0.25).abs();
+        ok &= err <= 3.0 * d;
+        txt.push(format!("L={l}: {err:.2e} <= {:.2e}", 3.0 * d));
+    }
+    r.claim(
+        "Koksma-Hlawka along a curve: |mean of f = xy over class C - 1/4| <= V_HK(f) D*(C) = 3 D*(C) at every length",
+        "eq. 8 (curve discrepancy) with the Koksma-Hlawka inequality",
+        txt.join("; "),
+        "each <= 3 D* (exact star discrepancy above)".into(),
+        ok,
+    );
 }
 
 /// The figure: curve discrepancy against L; point sets against n.
