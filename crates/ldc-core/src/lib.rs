@@ -27,6 +27,7 @@
 mod boundary;
 mod budget;
 mod dd;
+pub mod exact;
 mod par;
 pub mod simd;
 pub mod sum;

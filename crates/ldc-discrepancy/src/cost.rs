@@ -14,7 +14,7 @@
 //! milliseconds.
 
 use crate::ergodic::ErgodicParams;
-use crate::l2::{Algorithm, L2Kind, L2Method};
+use crate::l2::{Algorithm, L2Kind, L2Method, Weights};
 use ldc_core::Par;
 use std::time::Duration;
 
@@ -22,6 +22,9 @@ use std::time::Duration;
 /// product factor of `q(x_i, x_j)` and its share of the compensated sum;
 /// measured 2.1e-10 for centered, 1.0e-10 for L2-star at n = 4000, d = 6).
 pub const L2_PAIR_RATE: f64 = 3.0e-10;
+/// Seconds per pair of the exact pair loop beyond its coordinates' factors
+/// (the superaccumulator's addition; measured 1.9e-9 at n = 4000, d = 6).
+pub const L2_EXACT_PAIR_RATE: f64 = 3.0e-9;
 /// Seconds per `n log2 n` of the 2D L2-star sweep (measured 1.7e-8 at
 /// n = 400000).
 pub const L2_STAR_SWEEP_RATE: f64 = 2.5e-8;
@@ -59,13 +62,31 @@ fn seconds(s: f64, par: Par) -> Duration {
 /// assert!(l2_cost_estimate(200_000, 12, L2Kind::Centered, Par::Seq).as_secs() > 60);
 /// ```
 pub fn l2_cost_estimate(n: usize, d: usize, kind: L2Kind, par: Par) -> Duration {
+    l2_cost_estimate_with(n, d, kind, &Weights::Classical, L2Method::Auto, par)
+}
+
+/// [`l2_cost_estimate`] of [`crate::l2_evaluate`] with `weights` and `method`
+/// (POD weights cost `O(d^2)` per pair, the exact sum a superaccumulator
+/// addition per pair).
+pub fn l2_cost_estimate_with(
+    n: usize,
+    d: usize,
+    kind: L2Kind,
+    weights: &Weights,
+    method: L2Method,
+    par: Par,
+) -> Duration {
     let nf = n as f64;
     let lg = nf.max(2.0).log2();
-    let s = match Algorithm::of(kind, d, L2Method::Auto) {
+    let classical = matches!(weights, Weights::Classical);
+    let pod = matches!(weights, Weights::Pod { .. });
+    let per_pair = if pod { (d * (d + 1)) as f64 } else { d as f64 };
+    let s = match Algorithm::of(kind, d, method, classical, pod) {
         Algorithm::StarSweep2d => L2_STAR_SWEEP_RATE * nf * lg,
         Algorithm::PolySweep2d => L2_SWEEP_RATE * nf * lg,
         Algorithm::StarCdq3d => L2_CDQ_RATE * nf * lg * lg,
         Algorithm::DoubleSum => L2_PAIR_RATE * 0.5 * nf * nf * d as f64,
+        Algorithm::PairLoop => 0.5 * nf * nf * (L2_PAIR_RATE * per_pair + L2_EXACT_PAIR_RATE),
     };
     seconds(s, par)
 }

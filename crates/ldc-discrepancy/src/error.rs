@@ -68,6 +68,14 @@ pub enum DiscrepancyError {
         /// What would be valid.
         valid: &'static str,
     },
+    /// Coordinate weights of an L2 kernel that are not valid.
+    #[error("invalid {name}: {detail}")]
+    InvalidWeights {
+        /// Which weights (`weights`, `order weights`).
+        name: &'static str,
+        /// What was wrong, and what would be valid.
+        detail: String,
+    },
     /// The method does not exist for this dimension.
     #[error("{what} is not available in dimension {d}: {valid}")]
     UnsupportedDimension {

@@ -18,73 +18,21 @@
 //! D^2(m) = D'^2 - (c/m) P(y) + (2 sum_i Q(x_i, y) + Q(y, y)) / m^2.
 //! ```
 
-use crate::l2::{l2_discrepancy, L2Discrepancy, L2Kind};
+use crate::l2::{
+    by_kind, l2_evaluate, pair_value, CenteredF, L2Discrepancy, L2Kind, L2Method, MixtureF,
+    PairFactor, PeriodicF, Prepped, Spec, StarF, SymmetricF, UnanchoredF, Weights, WrapF,
+};
 use crate::{DiscrepancyError, PointSet};
 use ldc_core::sum::DdSum;
-use ldc_core::{two_sum, Dd, Par};
+use ldc_core::{Dd, Par};
 
-/// `C` and `c` of docs/MATH.md section 2.2, in double-double.
-fn constants(kind: L2Kind, d: usize) -> (Dd, Dd) {
-    let pow = |x: Dd| (0..d).fold(Dd::ONE, |r, _| r * x);
-    let ratio = |a: f64, b: f64| Dd::from(a) / Dd::from(b);
-    match kind {
-        L2Kind::L2Star => (pow(ratio(1.0, 3.0)), Dd::from(2.0f64.powi(1 - d as i32))),
-        L2Kind::Centered => (pow(ratio(13.0, 12.0)), Dd::from(2.0)),
-        L2Kind::WrapAround => (-pow(ratio(4.0, 3.0)), Dd::ZERO),
-        L2Kind::Mixture => (pow(ratio(19.0, 12.0)), Dd::from(2.0)),
+/// `S1 = sum_i P(x_i)` in double-double.
+fn single_sum(spec: &Spec, points: &PointSet) -> Dd {
+    let mut s1 = DdSum::new();
+    for p in points.iter() {
+        s1.add_dd(spec.single(p));
     }
-}
-
-/// `|x - 1/2|` exactly.
-fn dist_half(x: f64) -> Dd {
-    let (s, e) = two_sum(x, -0.5);
-    Dd::new(s, e).abs()
-}
-
-/// `P(x) = prod_k p(x_k)` in double-double (docs/MATH.md section 2.2).
-fn single(kind: L2Kind, x: &[f64]) -> Dd {
-    x.iter().fold(Dd::ONE, |prod, &v| {
-        prod * match kind {
-            L2Kind::L2Star => Dd::ONE - Dd::mul_f64(v, v),
-            L2Kind::Centered => {
-                let z = dist_half(v);
-                Dd::ONE + (z - z * z).scale(0.5)
-            }
-            L2Kind::WrapAround => Dd::ZERO,
-            L2Kind::Mixture => {
-                let z = dist_half(v);
-                Dd::from(5.0) / Dd::from(3.0) - (z + z * z).scale(0.25)
-            }
-        }
-    })
-}
-
-/// `Q(x, y) = prod_k q(x_k, y_k)` in `f64` (every factor is positive: no
-/// cancellation inside the product).
-fn pair(kind: L2Kind, x: &[f64], y: &[f64]) -> f64 {
-    x.iter().zip(y).fold(1.0, |prod, (&a, &b)| {
-        let u = (a - b).abs();
-        let (za, zb) = ((a - 0.5).abs(), (b - 0.5).abs());
-        prod * match kind {
-            L2Kind::L2Star => 1.0 - a.max(b),
-            L2Kind::Centered => 1.0 + 0.5 * za + 0.5 * zb - 0.5 * u,
-            L2Kind::WrapAround => 1.5 - u * (1.0 - u),
-            L2Kind::Mixture => 15.0 / 8.0 - 0.25 * za - 0.25 * zb - 0.75 * u + 0.5 * u * u,
-        }
-    })
-}
-
-/// `Q(y, y)` in double-double (the diagonal is of the same order as the
-/// result's cancellation).
-fn diagonal(kind: L2Kind, y: &[f64]) -> Dd {
-    y.iter().fold(Dd::ONE, |prod, &v| {
-        prod * match kind {
-            L2Kind::L2Star => Dd::ONE - Dd::from(v),
-            L2Kind::Centered => Dd::ONE + dist_half(v),
-            L2Kind::WrapAround => Dd::from(1.5),
-            L2Kind::Mixture => Dd::from(15.0 / 8.0) - dist_half(v).scale(0.5),
-        }
-    })
+    s1.value()
 }
 
 /// The value of `points` computed as if there were `n + 1` of them
@@ -107,18 +55,25 @@ pub fn l2_iterative(
     kind: L2Kind,
     par: Par,
 ) -> Result<L2Discrepancy, DiscrepancyError> {
-    let full = l2_discrepancy(points, kind, par)?;
-    let (c, a) = constants(kind, points.d());
-    let mut s1 = DdSum::new();
-    for p in points.iter() {
-        s1.add_dd(single(kind, p));
-    }
-    let s1 = s1.value();
+    l2_iterative_weighted(points, kind, &Weights::Classical, par)
+}
+
+/// [`l2_iterative`] with coordinate weights (docs/qmc.md eq. (1)).
+pub fn l2_iterative_weighted(
+    points: &PointSet,
+    kind: L2Kind,
+    weights: &Weights,
+    par: Par,
+) -> Result<L2Discrepancy, DiscrepancyError> {
+    let spec = Spec::new(kind, weights, points.d())?;
+    let full = l2_evaluate(points, kind, weights, L2Method::Auto, par)?;
+    let c = spec.constant();
+    let s1 = single_sum(&spec, points).scale(2.0);
     let n = Dd::from(points.n() as f64);
     let m = n + Dd::ONE;
     // S2 / n^2 from D^2(n), then divided by m^2 instead.
-    let pairs_n2 = full.squared_dd - c + a * s1 / n;
-    let squared_dd = c - a * s1 / m + pairs_n2 * (n * n) / (m * m);
+    let pairs_n2 = full.squared_dd - c + s1 / n;
+    let squared_dd = c - s1 / m + pairs_n2 * (n * n) / (m * m);
     Ok(L2Discrepancy { kind, squared_dd })
 }
 
@@ -161,28 +116,138 @@ pub fn l2_update(
     points: &PointSet,
     initial: L2Discrepancy,
 ) -> Result<L2Discrepancy, DiscrepancyError> {
+    l2_update_weighted(x_new, points, initial, &Weights::Classical)
+}
+
+/// [`l2_update`] with coordinate weights (the weights `initial` was
+/// computed with).
+pub fn l2_update_weighted(
+    x_new: &[f64],
+    points: &PointSet,
+    initial: L2Discrepancy,
+    weights: &Weights,
+) -> Result<L2Discrepancy, DiscrepancyError> {
     check_new(x_new, points)?;
     let kind = initial.kind;
-    let (_, a) = constants(kind, points.d());
+    let spec = Spec::new(kind, weights, points.d())?;
+    let y = PointSet::from_slice(x_new, points.d())?;
+    let cross = by_kind!(kind, cross_sum(&spec, points, &y));
     let m = Dd::from((points.n() + 1) as f64);
-    let mut cross = DdSum::new();
-    for p in points.iter() {
-        cross.add(pair(kind, p, x_new));
-    }
-    let pairs = cross.value().scale(2.0) + diagonal(kind, x_new);
-    let squared_dd = initial.squared_dd - a * single(kind, x_new) / m + pairs / (m * m);
+    let pairs = cross.scale(2.0) + spec.diag(x_new);
+    let squared_dd = initial.squared_dd - spec.single(x_new).scale(2.0) / m + pairs / (m * m);
     Ok(L2Discrepancy { kind, squared_dd })
+}
+
+/// `sum_i Q(x_i, y)` for the one point `y`, compensated.
+fn cross_sum<P: PairFactor>(spec: &Spec, points: &PointSet, y: &PointSet) -> Dd {
+    let pr = Prepped::new::<P>(points, spec);
+    let py = Prepped::new::<P>(y, spec);
+    let mut buf = vec![0.0; 2 * spec.d + 1];
+    let mut s = DdSum::new();
+    for i in 0..pr.len() {
+        s.add(pair_value::<P>(&pr, pr.point(i), py.point(0), &mut buf));
+    }
+    s.value()
+}
+
+/// The value after exchanging coordinate `k` of points `i` and `j`
+/// (the move of a Latin-hypercube optimiser: the design stays a Latin
+/// hypercube), from the value `current` of `points`, in `O(n d)`: only the
+/// rows `i` and `j` of the double sum and their single terms change.
+/// `points` is the set before the exchange.
+///
+/// ```
+/// use ldc_core::Par;
+/// use ldc_discrepancy::l2_update::l2_swap_update;
+/// use ldc_discrepancy::{l2_discrepancy, L2Kind, PointSet, Weights};
+/// let p = PointSet::new(vec![0.1, 0.7, 0.4, 0.2, 0.9, 0.5], 2).unwrap();
+/// let now = l2_discrepancy(&p, L2Kind::Centered, Par::Seq).unwrap();
+/// let after = l2_swap_update(&p, 0, 2, 1, now, &Weights::Classical).unwrap();
+/// let q = PointSet::new(vec![0.1, 0.5, 0.4, 0.2, 0.9, 0.7], 2).unwrap();
+/// let want = l2_discrepancy(&q, L2Kind::Centered, Par::Seq).unwrap();
+/// assert!((after.squared() - want.squared()).abs() < 1e-15);
+/// ```
+pub fn l2_swap_update(
+    points: &PointSet,
+    i: usize,
+    j: usize,
+    k: usize,
+    current: L2Discrepancy,
+    weights: &Weights,
+) -> Result<L2Discrepancy, DiscrepancyError> {
+    let (n, d) = (points.n(), points.d());
+    for (name, v, bound) in [("i", i, n), ("j", j, n), ("k", k, d)] {
+        if v >= bound {
+            return Err(DiscrepancyError::InvalidParameter {
+                name,
+                value: v.to_string(),
+                valid: "i and j below the number of points, k below the dimension",
+            });
+        }
+    }
+    if i == j {
+        return Ok(current);
+    }
+    let kind = current.kind;
+    let spec = Spec::new(kind, weights, d)?;
+    let delta = by_kind!(kind, swap_delta(&spec, points, i, j, k));
+    let nn = Dd::from(n as f64);
+    let squared_dd = current.squared_dd - delta.0.scale(2.0) / nn + delta.1 / (nn * nn);
+    Ok(L2Discrepancy { kind, squared_dd })
+}
+
+/// The changes `(dS1, dS2)` of exchanging coordinate `k` of points `i`, `j`.
+fn swap_delta<P: PairFactor>(
+    spec: &Spec,
+    points: &PointSet,
+    i: usize,
+    j: usize,
+    k: usize,
+) -> (Dd, Dd) {
+    let (xi, xj) = (points.point(i).to_vec(), points.point(j).to_vec());
+    let (mut yi, mut yj) = (xi.clone(), xj.clone());
+    yi[k] = xj[k];
+    yj[k] = xi[k];
+    let d = spec.d;
+    let four: Vec<f64> = [&xi, &xj, &yi, &yj]
+        .iter()
+        .flat_map(|v| v.iter().copied())
+        .collect();
+    let Ok(four) = PointSet::new(four, d) else {
+        return (Dd::ZERO, Dd::ZERO);
+    };
+    let pf = Prepped::new::<P>(&four, spec);
+    let pr = Prepped::new::<P>(points, spec);
+    let mut buf = vec![0.0; 2 * d + 1];
+    let mut q = |a: &[[f64; 2]], b: &[[f64; 2]]| pair_value::<P>(&pr, a, b, &mut buf);
+    let mut rows = DdSum::new();
+    for l in (0..points.n()).filter(|&l| l != i && l != j) {
+        let x = pr.point(l);
+        rows.add(q(pf.point(2), x) - q(pf.point(0), x));
+        rows.add(q(pf.point(3), x) - q(pf.point(1), x));
+    }
+    let cross = q(pf.point(2), pf.point(3)) - q(pf.point(0), pf.point(1));
+    let diag = spec.diag(&yi) + spec.diag(&yj) - spec.diag(&xi) - spec.diag(&xj);
+    let d2 = (rows.value() + Dd::from(cross)).scale(2.0) + diag;
+    let d1 = spec.single(&yi) + spec.single(&yj) - spec.single(&xi) - spec.single(&xj);
+    (d1, d2)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::l2::l2_discrepancy;
 
-    const KINDS: [L2Kind; 4] = [
+    const KINDS: [L2Kind; 9] = [
         L2Kind::L2Star,
         L2Kind::Centered,
         L2Kind::WrapAround,
         L2Kind::Mixture,
+        L2Kind::Unanchored,
+        L2Kind::Symmetric,
+        L2Kind::Periodic(2),
+        L2Kind::Periodic(4),
+        L2Kind::Periodic(6),
     ];
 
     /// A deterministic pseudo-random sample (a Weyl sequence per coordinate).

@@ -53,14 +53,17 @@ mod result;
 pub mod sequences;
 pub mod star;
 
-pub use cost::{ergodic_cost_estimate, l2_cost_estimate, ErgodicInput};
+pub use cost::{ergodic_cost_estimate, l2_cost_estimate, l2_cost_estimate_with, ErgodicInput};
 pub use curve::{
     curve_bounds, curve_discrepancy, curve_extreme_exact_2d, curve_star_exact_2d, CurveMeasure,
     CurveOptions,
 };
 pub use ergodic::{ergodic_points, ergodic_polyline, ErgodicParams};
 pub use error::DiscrepancyError;
-pub use l2::{l2_discrepancy, l2_discrepancy_with, L2Discrepancy, L2Kind, L2Method};
+pub use l2::{
+    kronecker_prefix, l2_algorithm, l2_discrepancy, l2_discrepancy_with, l2_evaluate, l2_prefix,
+    L2Discrepancy, L2Kind, L2Method, L2Partial, Weights, METHOD_NAMES,
+};
 pub use ldc_core::{Budget, Stop};
 pub use points::PointSet;
 pub use polyline::Polyline;

@@ -180,6 +180,7 @@ pub(super) fn merge_by(
 /// `(1 - max(y_i, y_j)) (1 - max(z_i, z_j))`, split into the four quadrants
 /// of `(y_j <= y_i, z_j <= z_i)`; every quadrant sum is an exact integer.
 pub(super) fn l2star_cdq_3d(points: &PointSet, parallel: bool) -> (Dd, Dd) {
+    let spec = Spec::classical(L2Kind::L2Star, 3);
     let order = lex_order(points, parallel);
     let n = order.len();
     let ys: Vec<f64> = order.iter().map(|&i| points.point(i)[1]).collect();
@@ -224,7 +225,7 @@ pub(super) fn l2star_cdq_3d(points: &PointSet, parallel: bool) -> (Dd, Dd) {
             + uz * from_fix(a[2])
             + from_fix(a[3]);
         pairs.add_dd(((Dd::ONE - Dd::from(p[0])) * inner).scale(2.0));
-        pairs.add_dd(diagonal_term(p, L2Kind::L2Star));
+        pairs.add_dd(spec.diag(p));
     }
-    (single_sum(points, L2Kind::L2Star), pairs.value())
+    (single_sum(points, &spec), pairs.value())
 }

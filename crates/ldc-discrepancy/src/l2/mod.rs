@@ -1,6 +1,10 @@
 //! The L2 family of point-set discrepancies: Warnock's L2-star and
 //! Hickernell's centered, wrap-around and mixture discrepancies, with the
-//! definitions of `scipy.stats.qmc.discrepancy` (docs/MATH.md section 2.2).
+//! definitions of `scipy.stats.qmc.discrepancy` (docs/MATH.md section 2.2),
+//! and the unanchored (Morokoff-Caflisch), symmetric and periodic `P_alpha`
+//! kernels, all with product or POD coordinate weights (docs/qmc.md), exact
+//! mergeable block partials ([`L2Partial`]) and every prefix at once
+//! ([`l2_prefix`], [`kronecker_prefix`]).
 //!
 //! Every member is `C - (a/n) sum_i p(x_i) + (1/n^2) sum_ij q(x_i, x_j)`,
 //! a small number left after the three terms cancel. We therefore
@@ -21,6 +25,9 @@
 mod cdq3d;
 mod fixed;
 mod kernels;
+mod partial;
+mod prefix;
+mod spec;
 mod sweeps;
 
 use crate::{DiscrepancyError, PointSet};
@@ -28,48 +35,35 @@ use cdq3d::*;
 use fixed::*;
 use kernels::*;
 use ldc_core::sum::DdSum;
-use ldc_core::{two_sum, Dd, Par};
+use ldc_core::{Dd, Par};
+pub use partial::L2Partial;
+pub(crate) use partial::{pair_value, Prepped};
+pub use prefix::{kronecker_prefix, l2_prefix};
+pub(crate) use spec::Spec;
+use spec::*;
+pub use spec::{L2Kind, Weights, METHOD_NAMES};
 use sweeps::*;
 
-/// Which member of the L2 family.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum L2Kind {
-    /// Warnock's L2-star discrepancy (scipy `"L2-star"`; scipy returns the root).
-    L2Star,
-    /// Hickernell's centered discrepancy (scipy `"CD"`; scipy returns the square).
-    Centered,
-    /// Wrap-around discrepancy (scipy `"WD"`; scipy returns the square).
-    WrapAround,
-    /// Mixture discrepancy (scipy `"MD"`; scipy returns the square).
-    Mixture,
-}
+/// Call `$f::<P>(...)` with the pair factor of a kind (for the update code).
+pub(crate) use kernels::by_kind;
+pub(crate) use kernels::{
+    CenteredF, MixtureF, PairFactor, PeriodicF, StarF, SymmetricF, UnanchoredF, WrapF,
+};
 
-impl L2Kind {
-    /// Whether `scipy.stats.qmc.discrepancy` returns the squared value.
-    pub fn scipy_squared(self) -> bool {
-        !matches!(self, L2Kind::L2Star)
-    }
-
-    /// scipy's method name.
-    pub fn scipy_name(self) -> &'static str {
-        match self {
-            L2Kind::L2Star => "L2-star",
-            L2Kind::Centered => "CD",
-            L2Kind::WrapAround => "WD",
-            L2Kind::Mixture => "MD",
-        }
-    }
-}
-
-/// Algorithm choice for [`l2_discrepancy_with`].
+/// Algorithm choice for [`l2_evaluate`].
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum L2Method {
-    /// The fast sweep where one exists (L2-star in `d = 2, 3`; centered,
-    /// wrap-around and mixture in `d = 2`), else the double sum.
+    /// The fast sweep where one exists (classical L2-star in `d = 2, 3`;
+    /// classical centered, wrap-around and mixture in `d = 2`), else the
+    /// double sum.
     #[default]
     Auto,
-    /// Always the `O(n^2 d)` double sum.
+    /// Always the `O(n^2 d)` double sum (compensated row sums).
     DoubleSum,
+    /// The `O(n^2 d)` double sum summed exactly ([`L2Partial`] of one
+    /// block): the same bits as any partition into block partials, on any
+    /// machine.
+    Exact,
 }
 
 /// A value of the L2 family. The discrepancy `D` is the square root of the
@@ -93,7 +87,8 @@ impl L2Discrepancy {
         self.squared_dd.sqrt().to_f64()
     }
 
-    /// The value in the form scipy returns (squared for CD, WD, MD; root for L2-star).
+    /// The value in the form scipy returns (squared for CD, WD, MD and the
+    /// kernels scipy lacks; root for L2-star).
     pub fn scipy(&self) -> f64 {
         if self.kind.scipy_squared() {
             self.squared()
@@ -118,10 +113,10 @@ pub fn l2_discrepancy(
     kind: L2Kind,
     par: Par,
 ) -> Result<L2Discrepancy, DiscrepancyError> {
-    l2_discrepancy_with(points, kind, par, L2Method::Auto)
+    l2_evaluate(points, kind, &Weights::Classical, L2Method::Auto, par)
 }
 
-/// The algorithm [`l2_discrepancy_with`] runs (also what
+/// The algorithm [`l2_evaluate`] runs (also what
 /// [`crate::l2_cost_estimate`] prices).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub(crate) enum Algorithm {
@@ -131,21 +126,48 @@ pub(crate) enum Algorithm {
     StarCdq3d,
     /// Centered, wrap-around, mixture in 2D: `O(n log n)` moment sweep.
     PolySweep2d,
-    /// `O(n^2 d)` double sum.
+    /// `O(n^2 d)` double sum, register-blocked, compensated.
     DoubleSum,
+    /// `O(n^2 d)` plain pair loop (exact summation, or POD weights).
+    PairLoop,
 }
 
 impl Algorithm {
-    pub(crate) fn of(kind: L2Kind, d: usize, method: L2Method) -> Self {
+    /// `classical`: the kernel without weights (the sweeps are written for those).
+    pub(crate) fn of(kind: L2Kind, d: usize, method: L2Method, classical: bool, pod: bool) -> Self {
         match (method, kind, d) {
+            (L2Method::Exact, _, _) => Algorithm::PairLoop,
+            _ if pod => Algorithm::PairLoop,
             (L2Method::DoubleSum, _, _) => Algorithm::DoubleSum,
+            _ if !classical => Algorithm::DoubleSum,
             (_, L2Kind::L2Star, 2) => Algorithm::StarSweep2d,
             (_, L2Kind::L2Star, 3) => Algorithm::StarCdq3d,
-            (_, L2Kind::L2Star, _) => Algorithm::DoubleSum,
-            (_, _, 2) => Algorithm::PolySweep2d,
+            (_, L2Kind::Centered | L2Kind::WrapAround | L2Kind::Mixture, 2) => {
+                Algorithm::PolySweep2d
+            }
             _ => Algorithm::DoubleSum,
         }
     }
+
+    /// The name reported as the output's `method`.
+    pub(crate) fn name(self) -> &'static str {
+        match self {
+            Algorithm::StarSweep2d => "sweep-2d",
+            Algorithm::StarCdq3d => "divide-and-conquer-3d",
+            Algorithm::PolySweep2d => "moment-sweep-2d",
+            Algorithm::DoubleSum => "double-sum",
+            Algorithm::PairLoop => "exact-pairs",
+        }
+    }
+}
+
+/// The algorithm [`l2_evaluate`] runs for these arguments, by the name the
+/// command line reports (`sweep-2d`, `divide-and-conquer-3d`,
+/// `moment-sweep-2d`, `double-sum`, `exact-pairs`).
+pub fn l2_algorithm(kind: L2Kind, weights: &Weights, d: usize, method: L2Method) -> &'static str {
+    let classical = matches!(weights, Weights::Classical);
+    let pod = matches!(weights, Weights::Pod { .. });
+    Algorithm::of(kind, d, method, classical, pod).name()
 }
 
 /// Largest point count (exclusive) of the exact fixed-point sweeps.
@@ -162,8 +184,47 @@ pub fn l2_discrepancy_with(
     par: Par,
     method: L2Method,
 ) -> Result<L2Discrepancy, DiscrepancyError> {
+    l2_evaluate(points, kind, &Weights::Classical, method, par)
+}
+
+/// The L2 discrepancy `kind` of `points` with coordinate `weights`
+/// (docs/qmc.md eq. (1)) by `method`.
+///
+/// ```
+/// use ldc_core::Par;
+/// use ldc_discrepancy::{l2_evaluate, L2Kind, L2Method, PointSet, Weights};
+/// let p = PointSet::new(vec![0.1, 0.7, 0.4, 0.2, 0.9, 0.5], 2).unwrap();
+/// // unit product weights are the classical centered discrepancy
+/// let w = Weights::Product(vec![1.0, 1.0]);
+/// let a = l2_evaluate(&p, L2Kind::Centered, &w, L2Method::Auto, Par::Seq).unwrap();
+/// let b = l2_evaluate(&p, L2Kind::Centered, &Weights::Classical, L2Method::Auto, Par::Seq).unwrap();
+/// assert!((a.squared() - b.squared()).abs() < 1e-15);
+/// // a negative weight is refused
+/// let bad = Weights::Product(vec![1.0, -1.0]);
+/// assert!(l2_evaluate(&p, L2Kind::Centered, &bad, L2Method::Auto, Par::Seq).is_err());
+/// ```
+pub fn l2_evaluate(
+    points: &PointSet,
+    kind: L2Kind,
+    weights: &Weights,
+    method: L2Method,
+    par: Par,
+) -> Result<L2Discrepancy, DiscrepancyError> {
     let d = points.d();
-    let algo = Algorithm::of(kind, d, method);
+    let spec = Spec::new(kind, weights, d)?;
+    let algo = Algorithm::of(kind, d, method, spec.is_classical(), spec.order.is_some());
+    if algo == Algorithm::PairLoop {
+        return if method == L2Method::Exact {
+            L2Partial::single_block(points, kind, weights, par)?.finish(points.n())
+        } else {
+            let (single, pairs) = par.install(|| {
+                let p = par.is_parallel();
+                by_kind!(kind, pair_loop_dd(points, &spec, p))
+            })?;
+            let squared_dd = spec.finish(points.n(), single, pairs);
+            Ok(L2Discrepancy { kind, squared_dd })
+        };
+    }
     let fast = matches!(algo, Algorithm::StarSweep2d | Algorithm::StarCdq3d);
     let sweep = algo == Algorithm::PolySweep2d;
     // The sweeps sum fixed-point integers (scale 2^100) in i128: exact up to
@@ -177,106 +238,43 @@ pub fn l2_discrepancy_with(
     }
     let squared_dd = par.install(|| {
         let parallel = par.is_parallel();
-        if sweep {
+        let (single, pairs) = if sweep {
             let pairs = match kind {
                 L2Kind::Centered => poly_sweep_2d::<CenteredS, 3, 9, 6>(points, kind, parallel),
                 L2Kind::Mixture => poly_sweep_2d::<MixtureS, 4, 16, 8>(points, kind, parallel),
                 _ => poly_sweep_2d::<WrapS, 3, 9, 6>(points, kind, parallel),
             };
-            combine(kind, points, single_sum(points, kind), pairs)
+            (single_sum(points, &spec), pairs)
         } else if fast {
-            let (single, pairs) = if d == 2 {
+            if d == 2 {
                 l2star_sweep_2d(points, parallel)
             } else {
                 l2star_cdq_3d(points, parallel)
-            };
-            combine(kind, points, single, pairs)
+            }
         } else {
-            let single = single_sum(points, kind);
-            let pairs = double_sum(points, kind, parallel);
-            combine(kind, points, single, pairs)
-        }
+            (
+                single_sum(points, &spec),
+                double_sum(points, &spec, parallel),
+            )
+        };
+        spec.finish(points.n(), single, pairs)
     })?;
     Ok(L2Discrepancy { kind, squared_dd })
 }
 
-fn dd_ratio(a: f64, b: f64) -> Dd {
-    Dd::from(a) / Dd::from(b)
+/// The plain pair loop with compensated sums (POD weights).
+fn pair_loop_dd<P: PairFactor>(points: &PointSet, spec: &Spec, parallel: bool) -> (Dd, Dd) {
+    let (a, b) = partial::block_sums::<P, DdSum>(points, spec, parallel, partial::merge_dd);
+    (a.value(), b.value())
 }
 
-fn dd_pow(x: Dd, d: usize) -> Dd {
-    let mut r = Dd::ONE;
-    for _ in 0..d {
-        r = r * x;
-    }
-    r
-}
-
-/// `|x - 1/2|` exactly, as a double-double.
-fn dist_half(x: f64) -> Dd {
-    let (s, e) = two_sum(x, -0.5);
-    Dd::new(s, e).abs()
-}
-
-/// The closed forms (docs/MATH.md section 2.2, scipy's definitions):
-/// `T^2 = C - a/n S1 + S2 / n^2` where `S2` is the full double sum.
-fn combine(kind: L2Kind, points: &PointSet, single: Dd, pairs: Dd) -> Dd {
-    let d = points.d();
-    let n = Dd::from(points.n() as f64);
-    let (c, a) = match kind {
-        L2Kind::L2Star => (
-            dd_pow(dd_ratio(1.0, 3.0), d),
-            Dd::from(2.0f64.powi(1 - d as i32)),
-        ),
-        L2Kind::Centered => (dd_pow(dd_ratio(13.0, 12.0), d), Dd::from(2.0)),
-        L2Kind::WrapAround => (-dd_pow(dd_ratio(4.0, 3.0), d), Dd::ZERO),
-        L2Kind::Mixture => (dd_pow(dd_ratio(19.0, 12.0), d), Dd::from(2.0)),
-    };
-    c - a * single / n + pairs / (n * n)
-}
-
-/// `sum_i p(x_i)` in double-double, plus nothing else.
-fn single_sum(points: &PointSet, kind: L2Kind) -> Dd {
-    let five_thirds = dd_ratio(5.0, 3.0);
+/// `sum_i P(x_i)` in double-double.
+fn single_sum(points: &PointSet, spec: &Spec) -> Dd {
     let mut s = DdSum::new();
     for p in points.iter() {
-        let mut prod = Dd::ONE;
-        for &x in p {
-            let f = match kind {
-                // 1 - x^2
-                L2Kind::L2Star => Dd::ONE - Dd::mul_f64(x, x),
-                // 1 + a/2 - a^2/2
-                L2Kind::Centered => {
-                    let a = dist_half(x);
-                    Dd::ONE + (a - a * a).scale(0.5)
-                }
-                L2Kind::WrapAround => Dd::ZERO,
-                // 5/3 - a/4 - a^2/4
-                L2Kind::Mixture => {
-                    let a = dist_half(x);
-                    five_thirds - (a + a * a).scale(0.25)
-                }
-            };
-            prod = prod * f;
-        }
-        s.add_dd(prod);
+        s.add_dd(spec.single(p));
     }
     s.value()
-}
-
-/// Diagonal term `q(x, x)` in double-double.
-fn diagonal_term(p: &[f64], kind: L2Kind) -> Dd {
-    let mut prod = Dd::ONE;
-    for &x in p {
-        let f = match kind {
-            L2Kind::L2Star => Dd::ONE - Dd::from(x),
-            L2Kind::Centered => Dd::ONE + dist_half(x),
-            L2Kind::WrapAround => Dd::from(1.5),
-            L2Kind::Mixture => Dd::from(15.0 / 8.0) - dist_half(x).scale(0.5),
-        };
-        prod = prod * f;
-    }
-    prod
 }
 
 #[cfg(test)]
@@ -312,6 +310,7 @@ mod tests {
                         L2Kind::Centered => 1.0 + 0.5 * a - 0.5 * a * a,
                         L2Kind::WrapAround => 0.0,
                         L2Kind::Mixture => 5.0 / 3.0 - 0.25 * a - 0.25 * a * a,
+                        _ => unreachable!(),
                     }
                 })
                 .product::<f64>();
@@ -328,6 +327,7 @@ mod tests {
                             L2Kind::Mixture => {
                                 15.0 / 8.0 - 0.25 * a - 0.25 * b - 0.75 * t + 0.5 * t * t
                             }
+                            _ => unreachable!(),
                         }
                     })
                     .product::<f64>();
@@ -338,6 +338,7 @@ mod tests {
             L2Kind::Centered => (13.0f64 / 12.0).powi(d) - 2.0 / n * s1 + s2 / (n * n),
             L2Kind::WrapAround => -(4.0f64 / 3.0).powi(d) + s2 / (n * n),
             L2Kind::Mixture => (19.0f64 / 12.0).powi(d) - 2.0 / n * s1 + s2 / (n * n),
+            _ => unreachable!(),
         }
     }
 
@@ -427,7 +428,7 @@ mod tests {
                     L2Kind::Mixture => poly_sweep_2d::<MixtureS, 4, 16, 8>(&p, kind, false),
                     _ => poly_sweep_2d::<WrapS, 3, 9, 6>(&p, kind, false),
                 };
-                let slow = double_sum(&p, kind, false);
+                let slow = double_sum(&p, &Spec::classical(kind, 2), false);
                 let rel = ((fast - slow) / slow).abs().to_f64();
                 assert!(rel < 1e-15, "{kind:?} n {n}: double sum rel {rel:e}");
                 let f = l2_discrepancy_with(&p, kind, Par::Seq, L2Method::Auto).unwrap();
@@ -469,11 +470,12 @@ mod tests {
         });
     }
 
-    fn both_paths<P: PairFactor>(p: &PointSet) {
+    fn both_paths<P: PairFactor>(p: &PointSet, kind: L2Kind) {
+        let spec = Spec::classical(kind, p.d());
         let order: Vec<usize> = (0..p.n()).collect();
         let mut sorted = order.clone();
         sorted.sort_by(|&a, &b| p.point(a)[0].total_cmp(&p.point(b)[0]));
-        let ops = Operands::new::<P>(p, &sorted);
+        let ops = Operands::new::<P>(p, &sorted, &spec);
         let n = p.n();
         let unit = || Unit::<P> {
             ops: &ops,
@@ -491,10 +493,13 @@ mod tests {
     #[test]
     fn fused_and_plain_kernels_agree() {
         let p = lcg_points(150, 3, 9);
-        both_paths::<StarF>(&p);
-        both_paths::<CenteredF>(&p);
-        both_paths::<WrapF>(&p);
-        both_paths::<MixtureF>(&p);
+        both_paths::<StarF>(&p, L2Kind::L2Star);
+        both_paths::<CenteredF>(&p, L2Kind::Centered);
+        both_paths::<WrapF>(&p, L2Kind::WrapAround);
+        both_paths::<MixtureF>(&p, L2Kind::Mixture);
+        both_paths::<UnanchoredF>(&p, L2Kind::Unanchored);
+        both_paths::<SymmetricF>(&p, L2Kind::Symmetric);
+        both_paths::<PeriodicF<4>>(&p, L2Kind::Periodic(4));
     }
 
     #[test]

@@ -36,7 +36,10 @@ pub(super) fn l2star_sweep_2d(points: &PointSet, parallel: bool) -> (Dd, Dd) {
         tot_c += 1;
         tot_y += fy[pos];
     }
-    (single_sum(points, L2Kind::L2Star), pairs.value())
+    (
+        single_sum(points, &Spec::classical(L2Kind::L2Star, 2)),
+        pairs.value(),
+    )
 }
 
 /// Slots per cache block of [`dominance_sums`] (its Fenwick tree, 256 KiB, stays in L2).
@@ -208,6 +211,7 @@ pub(super) fn poly_sweep_2d<F: SweepFactor<M>, const M: usize, const K: usize, c
     parallel: bool,
 ) -> Dd {
     debug_assert!(K == M * M && L == 2 * M);
+    let spec = Spec::classical(kind, 2);
     let mut xy: Vec<u128> = points
         .iter()
         .map(|p| (u128::from(key(p[0])) << 64) | u128::from(key(p[1])))
@@ -249,7 +253,7 @@ pub(super) fn poly_sweep_2d<F: SweepFactor<M>, const M: usize, const K: usize, c
             u -= (pp * Dd::from(y) - qp).scale(2.0 * F::SLOPE);
             inner += ap * u;
         }
-        pairs.add_dd(inner.scale(2.0) + diagonal_term(&[x, y], kind));
+        pairs.add_dd(inner.scale(2.0) + spec.diag(&[x, y]));
         let by = F::basis(y);
         for (p, &ex) in bases[pos].iter().enumerate() {
             for (q, &ey) in by.iter().enumerate() {

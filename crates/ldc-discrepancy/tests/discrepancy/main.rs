@@ -6,6 +6,8 @@ mod common;
 mod curve;
 mod exact_l2;
 mod properties;
+mod qmc_kernels;
+mod qmc_partials;
 mod scipy_fixtures;
 mod star_large;
 mod threads;
