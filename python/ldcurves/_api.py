@@ -33,29 +33,152 @@ def _vector(x: ArrayLike, name: str) -> np.ndarray:
     return a
 
 
-def discrepancy(sample: ArrayLike, *, iterative: bool = False, method: str = "CD", workers: int = 1) -> float:
+def _weights(weights, order_weights):
+    """Weights as lists of floats (validated by the library, which names
+    the bad entry)."""
+    w = None if weights is None else [float(v) for v in np.asarray(weights, dtype=np.float64).ravel()]
+    o = None if order_weights is None else [float(v) for v in np.asarray(order_weights, dtype=np.float64).ravel()]
+    return w, o
+
+
+def discrepancy(
+    sample: ArrayLike,
+    *,
+    iterative: bool = False,
+    method: str = "CD",
+    workers: int = 1,
+    weights: Optional[ArrayLike] = None,
+    order_weights: Optional[ArrayLike] = None,
+    alpha: Optional[int] = None,
+    exact: bool = False,
+    prefix: bool = False,
+):
     """Discrepancy of a point set in ``[0, 1]^d``, as ``scipy.stats.qmc.discrepancy``.
 
     ``method`` is ``"CD"`` (centered), ``"WD"`` (wrap-around), ``"MD"``
-    (mixture) or ``"L2-star"`` (Warnock). Like scipy, CD, WD and MD are
-    returned squared and L2-star as its root. ``workers`` (``-1``: all
-    cores) never changes the result: the sums are reduced in a fixed order.
+    (mixture), ``"L2-star"`` (Warnock), ``"L2"`` (unanchored,
+    Morokoff-Caflisch), ``"S2"`` (symmetric) or ``"periodic"`` (the
+    lattice-rule kernel ``P_alpha``, ``alpha`` 2, 4 or 6; also ``"P2"``,
+    ``"P4"``, ``"P6"``). Like scipy, CD, WD, MD (and the kernels scipy
+    lacks) are returned squared and L2-star as its root. ``workers``
+    (``-1``: all cores) never changes the result.
+
+    ``weights``: product weights ``gamma_k`` (one per coordinate, ``>= 0``);
+    with ``order_weights`` ``Gamma_1..Gamma_d``, POD weights
+    ``gamma_u = Gamma_|u| prod gamma_k`` (docs/qmc.md). ``exact=True`` sums
+    the double sum exactly (the same bits as any split into block
+    partials). ``prefix=True`` returns the array of the values of every
+    prefix ``sample[:k]``, ``k = 1..n`` (one pass, exact sums).
     ``iterative=True`` computes the value as if the sample had ``n + 1``
     points, the starting value of :func:`update_discrepancy`.
     """
-    return _ldcurves.discrepancy(_points(sample), method, int(workers), bool(iterative))
+    w, o = _weights(weights, order_weights)
+    a = None if alpha is None else int(alpha)
+    if prefix:
+        if iterative:
+            raise ValueError("prefix=True and iterative=True: choose one")
+        return _ldcurves.discrepancy_prefix(_points(sample), method, int(workers), w, o, a)
+    return _ldcurves.discrepancy(_points(sample), method, int(workers), bool(iterative), w, o, a, bool(exact))
 
 
-def update_discrepancy(x_new: ArrayLike, sample: ArrayLike, initial_disc: float, *, method: str = "CD") -> float:
+def update_discrepancy(
+    x_new: ArrayLike,
+    sample: ArrayLike,
+    initial_disc: float,
+    *,
+    method: str = "CD",
+    weights: Optional[ArrayLike] = None,
+    order_weights: Optional[ArrayLike] = None,
+    alpha: Optional[int] = None,
+) -> float:
     """The discrepancy of ``sample`` plus the point ``x_new`` in ``O(n d)``,
     as ``scipy.stats.qmc.update_discrepancy`` (which has ``"CD"`` only), for
-    every method of :func:`discrepancy`.
+    every method and weights of :func:`discrepancy`.
 
     ``initial_disc`` is ``discrepancy(sample, iterative=True, method=method)``
     (in scipy's form: L2-star as its root); the result equals
     ``discrepancy(np.vstack([sample, x_new]), method=method)``.
     """
-    return _ldcurves.update_discrepancy(_vector(x_new, "x_new"), _points(sample), float(initial_disc), method)
+    w, o = _weights(weights, order_weights)
+    a = None if alpha is None else int(alpha)
+    return _ldcurves.update_discrepancy(_vector(x_new, "x_new"), _points(sample), float(initial_disc), method, w, o, a)
+
+
+def swap_update(
+    sample: ArrayLike,
+    i: int,
+    j: int,
+    k: int,
+    disc: float,
+    *,
+    method: str = "CD",
+    weights: Optional[ArrayLike] = None,
+    order_weights: Optional[ArrayLike] = None,
+    alpha: Optional[int] = None,
+) -> float:
+    """The discrepancy after exchanging coordinate ``k`` of points ``i`` and
+    ``j`` of ``sample`` (whose discrepancy is ``disc``, scipy's form), in
+    ``O(n d)``: the move of Latin-hypercube optimisers (``sample`` itself is
+    not changed)."""
+    w, o = _weights(weights, order_weights)
+    a = None if alpha is None else int(alpha)
+    return _ldcurves.swap_update(_points(sample), int(i), int(j), int(k), float(disc), method, w, o, a)
+
+
+def optimize_lhs(
+    sample: ArrayLike,
+    *,
+    method: str = "CD",
+    n_nochange: int = 100,
+    n_iters: int = 10000,
+    seed: Optional[int] = None,
+    weights: Optional[ArrayLike] = None,
+    alpha: Optional[int] = None,
+) -> np.ndarray:
+    """scipy's ``optimization="random-cd"`` for any kernel: random exchanges
+    of one coordinate between two points, kept when the discrepancy
+    decreases (each scored by :func:`swap_update` in ``O(n d)``), until
+    ``n_nochange`` exchanges in a row did not help or ``n_iters`` were
+    tried. Returns the optimised copy of ``sample``."""
+    x = np.array(_points(sample), dtype=np.float64, order="C", copy=True)
+    n, d = x.shape
+    if n < 2 or d < 1:
+        return x
+    rng = np.random.default_rng(seed)
+    best = discrepancy(x, method=method, weights=weights, alpha=alpha)
+    nochange = iters = 0
+    while nochange < n_nochange and iters < n_iters:
+        iters += 1
+        k = int(rng.integers(0, d))
+        i, j = (int(v) for v in rng.integers(0, n, size=2))
+        disc = swap_update(x, i, j, k, best, method=method, weights=weights, alpha=alpha)
+        if disc < best:
+            x[i, k], x[j, k] = x[j, k], x[i, k]
+            best = disc
+            nochange = 0
+        else:
+            nochange += 1
+    return x
+
+
+def kronecker_discrepancy(
+    generator: ArrayLike,
+    n: int,
+    *,
+    method: str = "periodic",
+    alpha: Optional[int] = None,
+    weights: Optional[ArrayLike] = None,
+    order_weights: Optional[ArrayLike] = None,
+) -> np.ndarray:
+    """The discrepancy of every prefix of the Kronecker sequence
+    ``x_a = {s + a generator}`` (``a = 0..n-1``; a rank-1 lattice for
+    ``generator = z / N``) in ``O(n d)``, for the shift-invariant kernels
+    ``"periodic"`` and ``"WD"``: the pair terms depend on ``a - b`` only
+    (docs/qmc.md section 4), so the values do not depend on the shift ``s``
+    and none is taken. Squared values, one per prefix length ``1..n``."""
+    w, o = _weights(weights, order_weights)
+    a = None if alpha is None else int(alpha)
+    return _ldcurves.kronecker_discrepancy(_vector(generator, "generator"), int(n), method, w, o, a)
 
 
 @dataclass(frozen=True)

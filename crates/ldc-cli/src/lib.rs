@@ -69,6 +69,8 @@ pub enum Command {
     Curve(curve::CurveArgs),
     /// Measure the discrepancy of a point set or a polyline read from a file.
     Discrepancy(discrepancy::DiscrepancyArgs),
+    /// Merge the exact L2 partials of `ldc discrepancy --block I,J --blocks B --partial-out P` into the value.
+    Combine(discrepancy::combine::CombineArgs),
     /// Solve the fairness reparametrisation of a space for a direction.
     Fairness(fairness::FairnessArgs),
     /// List the built-in spaces, their parameters and defaults.
@@ -87,6 +89,7 @@ pub fn run(cli: Cli, out: &mut dyn Write) -> Result<(), CliError> {
     match cli.command {
         Command::Curve(a) => curve::run(a, show, out),
         Command::Discrepancy(a) => discrepancy::run(a, show, out),
+        Command::Combine(a) => discrepancy::combine::run(a, out),
         Command::Fairness(a) => fairness::run(a, out),
         Command::Spaces(a) => spaces::run(a, out),
         Command::FloorShares(a) => floor::shares::run(a, out),

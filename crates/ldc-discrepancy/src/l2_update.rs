@@ -204,32 +204,131 @@ fn swap_delta<P: PairFactor>(
     j: usize,
     k: usize,
 ) -> (Dd, Dd) {
-    let (xi, xj) = (points.point(i).to_vec(), points.point(j).to_vec());
-    let (mut yi, mut yj) = (xi.clone(), xj.clone());
+    let pr = Prepped::new::<P>(points, spec);
+    let mut buf = vec![0.0; 2 * spec.d + 1];
+    swap_delta_prepped::<P>(spec, &pr, points.data(), (i, j, k), &mut buf)
+}
+
+/// Options of [`l2_optimize_swaps`] (scipy's `random-cd` defaults).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct SwapSearch {
+    /// Stop after this many exchanges in a row that did not lower the value.
+    pub n_nochange: usize,
+    /// Stop after this many exchanges tried.
+    pub n_iters: usize,
+    /// Seed of the exchanges drawn.
+    pub seed: u64,
+}
+
+impl Default for SwapSearch {
+    fn default() -> Self {
+        SwapSearch {
+            n_nochange: 100,
+            n_iters: 10_000,
+            seed: 0,
+        }
+    }
+}
+
+/// scipy's `optimization="random-cd"` for every kernel and weights: draw
+/// a coordinate `k` and two points `i`, `j`, keep the exchange of their
+/// coordinate `k` when it lowers the value (scored as [`l2_swap_update`],
+/// `O(n d)`, the operands prepared once), until `n_nochange` exchanges in a
+/// row did not help or `n_iters` were tried. `data` (row-major, `d`
+/// columns) is optimised in place; returns its final value.
+pub fn l2_optimize_swaps(
+    data: &mut [f64],
+    d: usize,
+    kind: L2Kind,
+    weights: &Weights,
+    search: SwapSearch,
+    par: Par,
+) -> Result<L2Discrepancy, DiscrepancyError> {
+    let points = PointSet::from_slice(data, d)?;
+    let spec = Spec::new(kind, weights, d)?;
+    let start = l2_evaluate(&points, kind, weights, L2Method::Auto, par)?;
+    if points.n() < 2 {
+        return Ok(start);
+    }
+    let pr = Prepped::new_dispatch(&points, &spec);
+    drop(points);
+    Ok(by_kind!(
+        kind,
+        optimize_with(data, &spec, pr, start, search)
+    ))
+}
+
+fn optimize_with<P: PairFactor>(
+    data: &mut [f64],
+    spec: &Spec,
+    mut pr: Prepped,
+    mut best: L2Discrepancy,
+    search: SwapSearch,
+) -> L2Discrepancy {
+    let d = spec.d;
+    let n = data.len() / d;
+    let nn = Dd::from(n as f64);
+    let mut s = search.seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1;
+    let mut draw = |m: usize| {
+        s ^= s << 13;
+        s ^= s >> 7;
+        s ^= s << 17;
+        ((s >> 11) % m as u64) as usize
+    };
+    let mut buf = vec![0.0; 2 * d + 1];
+    let (mut nochange, mut iters) = (0, 0);
+    while nochange < search.n_nochange && iters < search.n_iters {
+        iters += 1;
+        let (k, i, j) = (draw(d), draw(n), draw(n));
+        if i == j {
+            nochange += 1;
+            continue;
+        }
+        let (d1, d2) = swap_delta_prepped::<P>(spec, &pr, data, (i, j, k), &mut buf);
+        let value = best.squared_dd - d1.scale(2.0) / nn + d2 / (nn * nn);
+        if value.to_f64() < best.squared_dd.to_f64() {
+            data.swap(i * d + k, j * d + k);
+            pr.v.swap(i * d + k, j * d + k);
+            best.squared_dd = value;
+            nochange = 0;
+        } else {
+            nochange += 1;
+        }
+    }
+    best
+}
+
+/// [`swap_delta`] on prepared operands: exchanging coordinate `k` swaps
+/// the prepared entries of that coordinate (the preparation is per
+/// coordinate).
+fn swap_delta_prepped<P: PairFactor>(
+    spec: &Spec,
+    pr: &Prepped,
+    data: &[f64],
+    (i, j, k): (usize, usize, usize),
+    buf: &mut [f64],
+) -> (Dd, Dd) {
+    let d = spec.d;
+    let (xi, xj) = (&data[i * d..(i + 1) * d], &data[j * d..(j + 1) * d]);
+    let (mut yi, mut yj) = (xi.to_vec(), xj.to_vec());
     yi[k] = xj[k];
     yj[k] = xi[k];
-    let d = spec.d;
-    let four: Vec<f64> = [&xi, &xj, &yi, &yj]
-        .iter()
-        .flat_map(|v| v.iter().copied())
-        .collect();
-    let Ok(four) = PointSet::new(four, d) else {
-        return (Dd::ZERO, Dd::ZERO);
-    };
-    let pf = Prepped::new::<P>(&four, spec);
-    let pr = Prepped::new::<P>(points, spec);
-    let mut buf = vec![0.0; 2 * d + 1];
-    let mut q = |a: &[[f64; 2]], b: &[[f64; 2]]| pair_value::<P>(&pr, a, b, &mut buf);
+    let (pi, pj) = (pr.point(i), pr.point(j));
+    let (mut qi, mut qj) = (pi.to_vec(), pj.to_vec());
+    qi[k] = pj[k];
+    qj[k] = pi[k];
     let mut rows = DdSum::new();
-    for l in (0..points.n()).filter(|&l| l != i && l != j) {
+    for l in (0..pr.len()).filter(|&l| l != i && l != j) {
         let x = pr.point(l);
-        rows.add(q(pf.point(2), x) - q(pf.point(0), x));
-        rows.add(q(pf.point(3), x) - q(pf.point(1), x));
+        let a = pair_value::<P>(pr, &qi, x, buf) - pair_value::<P>(pr, pi, x, buf);
+        let b = pair_value::<P>(pr, &qj, x, buf) - pair_value::<P>(pr, pj, x, buf);
+        rows.add(a);
+        rows.add(b);
     }
-    let cross = q(pf.point(2), pf.point(3)) - q(pf.point(0), pf.point(1));
-    let diag = spec.diag(&yi) + spec.diag(&yj) - spec.diag(&xi) - spec.diag(&xj);
+    let cross = pair_value::<P>(pr, &qi, &qj, buf) - pair_value::<P>(pr, pi, pj, buf);
+    let diag = spec.diag(&yi) + spec.diag(&yj) - spec.diag(xi) - spec.diag(xj);
     let d2 = (rows.value() + Dd::from(cross)).scale(2.0) + diag;
-    let d1 = spec.single(&yi) + spec.single(&yj) - spec.single(&xi) - spec.single(&xj);
+    let d1 = spec.single(&yi) + spec.single(&yj) - spec.single(xi) - spec.single(xj);
     (d1, d2)
 }
 

@@ -1,69 +1,41 @@
-//! Discrepancy of point sets (scipy's conventions for the L2 family) and of
-//! curves.
+//! Discrepancy of point sets (scipy's conventions for the L2 family, and
+//! the kernels, weights, prefixes and updates scipy lacks: docs/qmc.md).
 
 use crate::convert::{par, points, value_error, vector};
 use crate::interrupt;
 use ldcurves::core::Dd;
-use ldcurves::discrepancy::l2_update::{l2_iterative, l2_update};
-use ldcurves::discrepancy::{l2_discrepancy, L2Discrepancy, L2Kind};
-use numpy::{PyReadonlyArray1, PyReadonlyArray2};
+use ldcurves::discrepancy::l2_update::{
+    l2_iterative_weighted, l2_swap_update, l2_update_weighted,
+};
+use ldcurves::discrepancy::{
+    kronecker_prefix, l2_cost_estimate_with, l2_evaluate, l2_prefix, L2Discrepancy, L2Kind,
+    L2Method, Weights,
+};
+use numpy::{PyArray1, PyReadonlyArray1, PyReadonlyArray2};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 
-/// scipy's method names.
-fn kind(method: &str) -> PyResult<L2Kind> {
-    match method {
-        "CD" => Ok(L2Kind::Centered),
-        "WD" => Ok(L2Kind::WrapAround),
-        "MD" => Ok(L2Kind::Mixture),
-        "L2-star" => Ok(L2Kind::L2Star),
-        m => Err(PyValueError::new_err(format!(
-            "method = {m:?}: one of \"CD\", \"WD\", \"MD\", \"L2-star\""
-        ))),
+/// The kernel named `method` (scipy's names and `"L2"`, `"S2"`,
+/// `"periodic"` with `alpha`).
+fn kind(method: &str, alpha: Option<u32>) -> PyResult<L2Kind> {
+    L2Kind::from_name(method, alpha).map_err(value_error)
+}
+
+/// `weights=` (product weights) and `order_weights=` (POD's `Gamma_l`).
+fn weights(w: Option<Vec<f64>>, order: Option<Vec<f64>>) -> PyResult<Weights> {
+    match (w, order) {
+        (None, None) => Ok(Weights::Classical),
+        (Some(w), None) => Ok(Weights::Product(w)),
+        (Some(product), Some(order)) => Ok(Weights::Pod { product, order }),
+        (None, Some(_)) => Err(PyValueError::new_err(
+            "order_weights needs weights (POD weights: gamma_k per coordinate and Gamma_l per projection order)",
+        )),
     }
 }
 
-/// `scipy.stats.qmc.discrepancy`: CD, WD, MD squared, L2-star its root.
-/// Estimated seconds of an L2 value on one core: the 2D sweeps (and the
-/// 3D L2-star one) `~1e-7 n log2 n`, the double sum `~0.3 ns` per pair
-/// and coordinate (measured on this workspace's benchmarks).
-fn l2_estimate(kind: L2Kind, n: usize, d: usize) -> f64 {
-    let nf = n as f64;
-    let sweep = d == 2 || (d == 3 && kind == L2Kind::L2Star);
-    if sweep {
-        1e-7 * nf * nf.max(2.0).log2()
-    } else {
-        0.3e-9 * nf * nf * d as f64
-    }
-}
-
-/// `iterative`: the value as if there were `n + 1` points (the starting
-/// value of [`update_discrepancy`]).
-#[pyfunction]
-#[pyo3(signature = (sample, method = "CD", workers = 1, iterative = false))]
-fn discrepancy(
-    py: Python<'_>,
-    sample: PyReadonlyArray2<'_, f64>,
-    method: &str,
-    workers: i64,
-    iterative: bool,
-) -> PyResult<f64> {
-    let k = kind(method)?;
-    let par = par(workers)?;
-    let p = points(&sample)?;
-    let estimate = l2_estimate(k, p.n(), p.d());
-    let v = interrupt::run_on_points(py, estimate, p, move |p| {
-        if iterative {
-            l2_iterative(p, k, par)
-        } else {
-            l2_discrepancy(p, k, par)
-        }
-    })?;
-    Ok(scipy_form(v.map_err(value_error)?))
-}
-
-/// scipy's output form; unlike [`L2Discrepancy::scipy`], an iterative
-/// L2-star value whose square is negative is NaN (as `sqrt` in scipy), not 0.
+/// The value in scipy's output form; unlike [`L2Discrepancy::scipy`], an
+/// iterative L2-star value whose square is negative is NaN (as `sqrt` in
+/// scipy), not 0.
 fn scipy_form(v: L2Discrepancy) -> f64 {
     if v.kind.scipy_squared() {
         v.squared()
@@ -72,32 +44,155 @@ fn scipy_form(v: L2Discrepancy) -> f64 {
     }
 }
 
+/// `scipy.stats.qmc.discrepancy` for every kernel: CD, WD, MD and the new
+/// kernels squared, L2-star its root. `iterative`: the value as if there
+/// were `n + 1` points (the starting value of [`update_discrepancy`]).
+#[pyfunction]
+#[pyo3(signature = (sample, method = "CD", workers = 1, iterative = false, weights = None, order_weights = None, alpha = None, exact = false))]
+#[allow(clippy::too_many_arguments)]
+fn discrepancy(
+    py: Python<'_>,
+    sample: PyReadonlyArray2<'_, f64>,
+    method: &str,
+    workers: i64,
+    iterative: bool,
+    weights: Option<Vec<f64>>,
+    order_weights: Option<Vec<f64>>,
+    alpha: Option<u32>,
+    exact: bool,
+) -> PyResult<f64> {
+    let k = kind(method, alpha)?;
+    let w = self::weights(weights, order_weights)?;
+    let par = par(workers)?;
+    let p = points(&sample)?;
+    let m = if exact { L2Method::Exact } else { L2Method::Auto };
+    let estimate = l2_cost_estimate_with(p.n(), p.d(), k, &w, m, par).as_secs_f64();
+    let v = interrupt::run_on_points(py, estimate, p, move |p| {
+        if iterative {
+            l2_iterative_weighted(p, k, &w, par)
+        } else {
+            l2_evaluate(p, k, &w, m, par)
+        }
+    })?;
+    Ok(scipy_form(v.map_err(value_error)?))
+}
+
+/// The value of every prefix `x_1..x_k`, `k = 1..n`, in scipy's form (one
+/// `O(n^2 d)` pass, exact sums).
+#[pyfunction]
+#[pyo3(signature = (sample, method = "CD", workers = 1, weights = None, order_weights = None, alpha = None))]
+fn discrepancy_prefix<'py>(
+    py: Python<'py>,
+    sample: PyReadonlyArray2<'_, f64>,
+    method: &str,
+    workers: i64,
+    weights: Option<Vec<f64>>,
+    order_weights: Option<Vec<f64>>,
+    alpha: Option<u32>,
+) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    let k = kind(method, alpha)?;
+    let w = self::weights(weights, order_weights)?;
+    let par = par(workers)?;
+    let p = points(&sample)?;
+    let estimate = 2.0 * l2_cost_estimate_with(p.n(), p.d(), k, &w, L2Method::Exact, par).as_secs_f64();
+    let v = interrupt::run_on_points(py, estimate, p, move |p| l2_prefix(p, k, &w, par))?
+        .map_err(value_error)?;
+    Ok(PyArray1::from_vec(py, forms(k, &v)))
+}
+
+fn forms(k: L2Kind, v: &[Dd]) -> Vec<f64> {
+    v.iter()
+        .map(|&squared_dd| {
+            scipy_form(L2Discrepancy {
+                kind: k,
+                squared_dd,
+            })
+        })
+        .collect()
+}
+
+/// The value of every prefix of the Kronecker sequence `{s + a generator}`
+/// (a rank-1 lattice: `generator = z / N`) in `O(n d)`, for the
+/// shift-invariant kernels (WD, periodic); independent of the shift.
+#[pyfunction]
+#[pyo3(signature = (generator, n, method = "periodic", weights = None, order_weights = None, alpha = None))]
+fn kronecker_discrepancy<'py>(
+    py: Python<'py>,
+    generator: PyReadonlyArray1<'_, f64>,
+    n: usize,
+    method: &str,
+    weights: Option<Vec<f64>>,
+    order_weights: Option<Vec<f64>>,
+    alpha: Option<u32>,
+) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    let k = kind(method, alpha)?;
+    let w = self::weights(weights, order_weights)?;
+    let g = vector(&generator);
+    let v = py
+        .detach(move || kronecker_prefix(&g, n, k, &w))
+        .map_err(value_error)?;
+    Ok(PyArray1::from_vec(py, forms(k, &v)))
+}
+
+/// scipy's value form back to the squared value.
+fn squared_of(k: L2Kind, value: f64) -> L2Discrepancy {
+    let squared = if k.scipy_squared() { value } else { value * value };
+    L2Discrepancy {
+        kind: k,
+        squared_dd: Dd::from(squared),
+    }
+}
+
 /// `scipy.stats.qmc.update_discrepancy` for every method: the value of
 /// `sample` plus `x_new` from `initial_disc`, the iterative value of
 /// `sample` in scipy's form (L2-star: the root).
 #[pyfunction]
-#[pyo3(signature = (x_new, sample, initial_disc, method = "CD"))]
+#[pyo3(signature = (x_new, sample, initial_disc, method = "CD", weights = None, order_weights = None, alpha = None))]
+#[allow(clippy::too_many_arguments)]
 fn update_discrepancy(
     py: Python<'_>,
     x_new: PyReadonlyArray1<'_, f64>,
     sample: PyReadonlyArray2<'_, f64>,
     initial_disc: f64,
     method: &str,
+    weights: Option<Vec<f64>>,
+    order_weights: Option<Vec<f64>>,
+    alpha: Option<u32>,
 ) -> PyResult<f64> {
-    let k = kind(method)?;
-    let squared = if k.scipy_squared() {
-        initial_disc
-    } else {
-        initial_disc * initial_disc
-    };
-    let initial = L2Discrepancy {
-        kind: k,
-        squared_dd: Dd::from(squared),
-    };
+    let k = kind(method, alpha)?;
+    let w = self::weights(weights, order_weights)?;
+    let initial = squared_of(k, initial_disc);
     let x = vector(&x_new);
     let p = points(&sample)?;
     let estimate = 1e-8 * (p.n() * p.d()) as f64;
-    let v = interrupt::run_on_points(py, estimate, p, move |p| l2_update(&x, p, initial))?;
+    let v = interrupt::run_on_points(py, estimate, p, move |p| {
+        l2_update_weighted(&x, p, initial, &w)
+    })?;
+    Ok(scipy_form(v.map_err(value_error)?))
+}
+
+/// The value after exchanging coordinate `k` of points `i` and `j` of
+/// `sample` (whose value is `disc`, scipy's form), in `O(n d)`.
+#[pyfunction]
+#[pyo3(signature = (sample, i, j, k, disc, method = "CD", weights = None, order_weights = None, alpha = None))]
+#[allow(clippy::too_many_arguments)]
+fn swap_update(
+    py: Python<'_>,
+    sample: PyReadonlyArray2<'_, f64>,
+    i: usize,
+    j: usize,
+    k: usize,
+    disc: f64,
+    method: &str,
+    weights: Option<Vec<f64>>,
+    order_weights: Option<Vec<f64>>,
+    alpha: Option<u32>,
+) -> PyResult<f64> {
+    let kd = kind(method, alpha)?;
+    let w = self::weights(weights, order_weights)?;
+    let current = squared_of(kd, disc);
+    let p = points(&sample)?;
+    let v = py.detach(|| l2_swap_update(&p, i, j, k, current, &w));
     Ok(scipy_form(v.map_err(value_error)?))
 }
 
@@ -105,18 +200,21 @@ fn update_discrepancy(
 /// the reference of the call-overhead benchmark (python/bench).
 #[pyfunction]
 fn _kernel_seconds(sample: PyReadonlyArray2<'_, f64>, method: &str, workers: i64) -> PyResult<f64> {
-    let k = kind(method)?;
+    let k = kind(method, None)?;
     let par = par(workers)?;
     let p = points(&sample)?;
     let t = std::time::Instant::now();
-    l2_discrepancy(&p, k, par).map_err(value_error)?;
+    l2_evaluate(&p, k, &Weights::Classical, L2Method::Auto, par).map_err(value_error)?;
     Ok(t.elapsed().as_secs_f64())
 }
 
 /// Register the functions.
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(discrepancy, m)?)?;
+    m.add_function(wrap_pyfunction!(discrepancy_prefix, m)?)?;
+    m.add_function(wrap_pyfunction!(kronecker_discrepancy, m)?)?;
     m.add_function(wrap_pyfunction!(update_discrepancy, m)?)?;
+    m.add_function(wrap_pyfunction!(swap_update, m)?)?;
     m.add_function(wrap_pyfunction!(_kernel_seconds, m)?)?;
     Ok(())
 }

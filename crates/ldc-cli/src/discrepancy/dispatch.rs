@@ -7,9 +7,9 @@ use crate::input::Table;
 use crate::CliError;
 use ldcurves::core::{Meter, Par};
 use ldcurves::discrepancy::{
-    curve_discrepancy, ergodic_cost_estimate, ergodic_points, ergodic_polyline, l2_cost_estimate,
-    l2_discrepancy, star_discrepancy, Budget, CurveMeasure, CurveOptions, DiscrepancyError,
-    ErgodicInput, ErgodicParams, L2Kind, PointSet, Polyline, StarMethod, StarOptions,
+    curve_discrepancy, ergodic_cost_estimate, ergodic_points, ergodic_polyline, star_discrepancy,
+    Budget, CurveMeasure, CurveOptions, DiscrepancyError, ErgodicInput, ErgodicParams, PointSet,
+    Polyline, StarMethod, StarOptions,
 };
 use std::time::Duration;
 
@@ -20,7 +20,7 @@ const CURVE_GAP: f64 = 1e-4;
 
 /// A library error as a command-line error, with the file position of the
 /// point or vertex it names.
-fn lib_err(t: &Table, e: DiscrepancyError) -> CliError {
+pub(super) fn lib_err(t: &Table, e: DiscrepancyError) -> CliError {
     match e {
         DiscrepancyError::NonFinite { point, coord, .. }
         | DiscrepancyError::OutsideCube { point, coord, .. } => {
@@ -44,7 +44,7 @@ fn remaining(meter: &Meter) -> Budget {
 /// Refuse up front (exit 1, one line) a measure without bounds (the L2
 /// family, the ergodic metric) whose estimated cost exceeds the time left:
 /// it could not honour `--budget` and has nothing to return when stopped.
-fn fits_budget(
+pub(super) fn fits_budget(
     args: &DiscrepancyArgs,
     estimate: Duration,
     meter: &Meter,
@@ -68,7 +68,7 @@ fn fits_budget(
 }
 
 /// The squared value in the form `--form` asks for: `(value, squared)`.
-fn form(args: &DiscrepancyArgs, squared: f64, scipy_squared: bool) -> (f64, bool) {
+pub(super) fn form(args: &DiscrepancyArgs, squared: f64, scipy_squared: bool) -> (f64, bool) {
     match args.form {
         Form::Squared => (squared, true),
         Form::Scipy if scipy_squared => (squared, true),
@@ -88,17 +88,16 @@ pub fn points(
     let t = &table;
     let p = PointSet::new(data, t.d).map_err(|e| lib_err(t, e))?;
     let (n, d) = (p.n(), p.d());
-    let l2 = |k: L2Kind| -> Result<Report, CliError> {
-        fits_budget(args, l2_cost_estimate(n, d, k, par), meter, par)?;
-        let v = l2_discrepancy(&p, k, par).map_err(|e| lib_err(t, e))?;
-        let (v, sq) = form(args, v.squared(), k.scipy_squared());
-        Ok(Report::exact(args.measure.name(), n, d, v, sq))
-    };
+    if let Some(kind) = super::l2::kind_of(args)? {
+        return super::l2::points(args, kind, &p, par, meter, &|e| lib_err(t, e));
+    }
+    if args.prefix || args.exact || args.weights.is_some() || args.order_weights.is_some() {
+        return Err(CliError::usage(format!(
+            "--prefix, --exact, --weights and --order-weights belong to the L2 family (--measure l2-star, centered, wrap-around, mixture, unanchored, symmetric, periodic), not --measure {}",
+            args.measure.name()
+        )));
+    }
     match args.measure {
-        Measure::L2Star => l2(L2Kind::L2Star),
-        Measure::Centered => l2(L2Kind::Centered),
-        Measure::WrapAround => l2(L2Kind::WrapAround),
-        Measure::Mixture => l2(L2Kind::Mixture),
         Measure::Ergodic => {
             let params = ErgodicParams { modes: args.modes };
             let est = ergodic_cost_estimate(n, d, params, ErgodicInput::Points, par);
@@ -111,7 +110,30 @@ pub fn points(
         Measure::Extreme => Err(CliError::usage(
             "--measure extreme is implemented for curves only; use --as polyline",
         )),
+        // the L2 family returned above
+        _ => Err(CliError::failure(format!(
+            "internal error: --measure {} has no point-set evaluation",
+            args.measure.name()
+        ))),
     }
+}
+
+/// `--block I,J`: one block pair's exact partial (see [`super::l2::write_partial`]).
+pub fn partial(
+    args: &DiscrepancyArgs,
+    mut table: Table,
+    block: &str,
+    par: Par,
+) -> Result<serde_json::Value, CliError> {
+    if args.kind != super::InputKind::Points {
+        return Err(CliError::usage(
+            "--block: partials are of point sets (--as points)",
+        ));
+    }
+    let data = std::mem::take(&mut table.data);
+    let t = &table;
+    let p = PointSet::new(data, t.d).map_err(|e| lib_err(t, e))?;
+    super::l2::write_partial(args, &p, block, par, &|e| lib_err(t, e))
 }
 
 fn star_points(

@@ -32,8 +32,10 @@
 //! exceeds the budget is refused up front (one line on stderr naming the
 //! estimate, `--budget` and `--threads`; exit 1, nothing on stdout).
 
+pub mod combine;
 mod dispatch;
 pub mod domain;
+pub mod l2;
 mod report;
 
 use crate::args::{budget_arg, par_arg, DomainArg, DomainArgs};
@@ -68,6 +70,12 @@ pub enum Measure {
     WrapAround,
     /// Mixture L2 discrepancy (points).
     Mixture,
+    /// Morokoff-Caflisch unanchored L2 discrepancy (points; scipy-style name "L2").
+    Unanchored,
+    /// Hickernell's symmetric L2 discrepancy (points; "S2").
+    Symmetric,
+    /// The periodic kernel P_alpha of lattice rules (points; `--alpha` 2, 4, 6).
+    Periodic,
     /// Mathew-Mezic ergodic metric (points or polylines).
     Ergodic,
 }
@@ -82,6 +90,9 @@ impl Measure {
             Measure::Centered => "centered",
             Measure::WrapAround => "wrap-around",
             Measure::Mixture => "mixture",
+            Measure::Unanchored => "unanchored",
+            Measure::Symmetric => "symmetric",
+            Measure::Periodic => "periodic",
             Measure::Ergodic => "ergodic",
         }
     }
@@ -161,6 +172,32 @@ pub struct DiscrepancyArgs {
     /// Seed of the heuristic lower bound (`--measure star`).
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
+    /// Smoothness of `--measure periodic`: 2, 4 or 6 (default 2).
+    #[arg(long)]
+    pub alpha: Option<u32>,
+    /// Coordinate weights of an L2 kernel, one per coordinate, comma-separated
+    /// (product weights; with `--order-weights`, POD weights).
+    #[arg(long)]
+    pub weights: Option<String>,
+    /// POD order weights `Gamma_1,...,Gamma_d` (with `--weights`).
+    #[arg(long)]
+    pub order_weights: Option<String>,
+    /// Sum the L2 double sum exactly (the bits of any split into block partials).
+    #[arg(long)]
+    pub exact: bool,
+    /// Also print the value of every prefix `x_1..x_k` (`"prefix"`, one pass, exact sums).
+    #[arg(long)]
+    pub prefix: bool,
+    /// Compute only the exact partial of blocks `I,J` (`0 <= I <= J < B`) of the
+    /// points split into `--blocks B` contiguous blocks; `ldc combine` merges them.
+    #[arg(long, value_name = "I,J")]
+    pub block: Option<String>,
+    /// Number of blocks of `--block`.
+    #[arg(long, value_name = "B")]
+    pub blocks: Option<usize>,
+    /// Where `--block` writes its partial (JSON).
+    #[arg(long, value_name = "P")]
+    pub partial_out: Option<PathBuf>,
     /// The domain: the unit cube, or a floor plan.
     #[command(flatten)]
     pub domain: DomainArgs,
@@ -192,6 +229,16 @@ pub fn run(
     let meter = budget.start();
     let progress = Progress::timer(show_progress, budget.time_limit(), args.measure.name());
     let table = read_table(&args.input, args.header, &meter)?;
+    if let Some(block) = &args.block {
+        let v = dispatch::partial(&args, table, block, par)?;
+        progress.finish();
+        return write_json(out, &v);
+    }
+    if args.blocks.is_some() || args.partial_out.is_some() {
+        return Err(CliError::usage(
+            "--blocks and --partial-out belong to --block I,J (one block pair's partial)",
+        ));
+    }
     let report = match args.kind {
         InputKind::Points => dispatch::points(&args, table, par, &meter)?,
         InputKind::Polyline => dispatch::polyline(&args, &table, par, &meter)?,

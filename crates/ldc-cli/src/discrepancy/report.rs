@@ -32,6 +32,12 @@ pub struct Report {
     /// The algorithm that ran (star, extreme).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub method: Option<&'static str>,
+    /// The coordinate weights of an L2 kernel (absent: the classical definition).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub weights: Option<serde_json::Value>,
+    /// `--prefix`: the value of the first `k` points for `k = 1..n`, in the form of `value`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub prefix: Option<Vec<f64>>,
     /// The attaining box (star on points).
     #[serde(rename = "box", skip_serializing_if = "Option::is_none")]
     pub witness: Option<Witness>,
@@ -67,6 +73,8 @@ impl Report {
             squared,
             stopped: None,
             method: None,
+            weights: None,
+            prefix: None,
             witness: None,
         }
     }

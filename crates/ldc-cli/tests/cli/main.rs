@@ -12,6 +12,7 @@ mod coverage;
 mod curve;
 mod discrepancy;
 mod discrepancy_curve;
+mod discrepancy_qmc;
 mod fair_time;
 mod fairness;
 mod floor;

@@ -69,6 +69,11 @@ impl<'s> Prepped<'s> {
         }
     }
 
+    /// [`Prepped::new`] with the pair factor of `spec.kind`.
+    pub(crate) fn new_dispatch(points: &PointSet, spec: &'s Spec) -> Self {
+        by_kind!(spec.kind, prepped_of(points, spec))
+    }
+
     pub(crate) fn point(&self, i: usize) -> &[[f64; 2]] {
         &self.v[i * self.d..(i + 1) * self.d]
     }
@@ -76,6 +81,10 @@ impl<'s> Prepped<'s> {
     pub(crate) fn len(&self) -> usize {
         self.v.len() / self.d.max(1)
     }
+}
+
+fn prepped_of<'s, P: PairFactor>(points: &PointSet, spec: &'s Spec) -> Prepped<'s> {
+    Prepped::new::<P>(points, spec)
 }
 
 /// `Q(a, b)`: the product of the coordinate factors in coordinate order, or

@@ -36,6 +36,7 @@ fn exact(num: &[Vec<u64>], den: &[u64], kind: L2Kind) -> f64 {
                 15 * bb * bb - (ea + eb) * bb - 6 * t * bb + 4 * t * t,
                 8 * bb * bb,
             ),
+            _ => unreachable!("the new kernels: qmc_kernels.rs"),
         }
     };
     let single = |k: usize, a: i128| -> (i128, i128) {
@@ -46,6 +47,7 @@ fn exact(num: &[Vec<u64>], den: &[u64], kind: L2Kind) -> f64 {
             L2Kind::Centered => (8 * bb * bb + 2 * e * bb - e * e, 8 * bb * bb),
             L2Kind::WrapAround => (0, 1),
             L2Kind::Mixture => (80 * bb * bb - 6 * e * bb - 3 * e * e, 48 * bb * bb),
+            _ => unreachable!("the new kernels: qmc_kernels.rs"),
         }
     };
     let mut s2: i128 = 0;
@@ -94,6 +96,7 @@ fn exact(num: &[Vec<u64>], den: &[u64], kind: L2Kind) -> f64 {
         L2Kind::Centered => (pow(13, 12), big(2)),
         L2Kind::WrapAround => (-pow(4, 3), BigRational::zero()),
         L2Kind::Mixture => (pow(19, 12), big(2)),
+        _ => unreachable!("the new kernels: qmc_kernels.rs"),
     };
     let v = c - a * s1 / nn.clone() + s2 / (nn.clone() * nn);
     v.to_f64().unwrap()
