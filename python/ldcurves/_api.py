@@ -131,34 +131,20 @@ def optimize_lhs(
     method: str = "CD",
     n_nochange: int = 100,
     n_iters: int = 10000,
-    seed: Optional[int] = None,
+    seed: int = 0,
     weights: Optional[ArrayLike] = None,
+    order_weights: Optional[ArrayLike] = None,
     alpha: Optional[int] = None,
-) -> np.ndarray:
-    """scipy's ``optimization="random-cd"`` for any kernel: random exchanges
-    of one coordinate between two points, kept when the discrepancy
-    decreases (each scored by :func:`swap_update` in ``O(n d)``), until
-    ``n_nochange`` exchanges in a row did not help or ``n_iters`` were
-    tried. Returns the optimised copy of ``sample``."""
-    x = np.array(_points(sample), dtype=np.float64, order="C", copy=True)
-    n, d = x.shape
-    if n < 2 or d < 1:
-        return x
-    rng = np.random.default_rng(seed)
-    best = discrepancy(x, method=method, weights=weights, alpha=alpha)
-    nochange = iters = 0
-    while nochange < n_nochange and iters < n_iters:
-        iters += 1
-        k = int(rng.integers(0, d))
-        i, j = (int(v) for v in rng.integers(0, n, size=2))
-        disc = swap_update(x, i, j, k, best, method=method, weights=weights, alpha=alpha)
-        if disc < best:
-            x[i, k], x[j, k] = x[j, k], x[i, k]
-            best = disc
-            nochange = 0
-        else:
-            nochange += 1
-    return x
+) -> Tuple[np.ndarray, float]:
+    """scipy's ``optimization="random-cd"`` for every kernel and weights:
+    random exchanges of one coordinate between two points, kept when the
+    discrepancy decreases (each scored in ``O(n d)`` as
+    :func:`swap_update`, the loop in Rust), until ``n_nochange`` exchanges
+    in a row did not help or ``n_iters`` were tried. A Latin hypercube stays
+    one. Returns the optimised copy of ``sample`` and its discrepancy."""
+    w, o = _weights(weights, order_weights)
+    a = None if alpha is None else int(alpha)
+    return _ldcurves.optimize_swaps(_points(sample), method, int(n_nochange), int(n_iters), int(seed), w, o, a)
 
 
 def kronecker_discrepancy(

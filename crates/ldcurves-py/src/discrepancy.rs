@@ -5,13 +5,14 @@ use crate::convert::{par, points, value_error, vector};
 use crate::interrupt;
 use ldcurves::core::Dd;
 use ldcurves::discrepancy::l2_update::{
-    l2_iterative_weighted, l2_swap_update, l2_update_weighted,
+    l2_iterative_weighted, l2_optimize_swaps, l2_swap_update, l2_update_weighted, SwapSearch,
 };
 use ldcurves::discrepancy::{
     kronecker_prefix, l2_cost_estimate_with, l2_evaluate, l2_prefix, L2Discrepancy, L2Kind,
-    L2Method, Weights,
+    L2Method, L2Partial, Weights,
 };
-use numpy::{PyArray1, PyReadonlyArray1, PyReadonlyArray2};
+use ldcurves::core::exact::ExactSum;
+use numpy::{PyArray1, PyArray2, PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 
@@ -196,6 +197,102 @@ fn swap_update(
     Ok(scipy_form(v.map_err(value_error)?))
 }
 
+/// scipy's `random-cd` optimisation for every kernel: returns the
+/// optimised copy of `sample` and its value (scipy's form).
+#[pyfunction]
+#[pyo3(signature = (sample, method = "CD", n_nochange = 100, n_iters = 10000, seed = 0, weights = None, order_weights = None, alpha = None))]
+#[allow(clippy::too_many_arguments)]
+fn optimize_swaps<'py>(
+    py: Python<'py>,
+    sample: PyReadonlyArray2<'_, f64>,
+    method: &str,
+    n_nochange: usize,
+    n_iters: usize,
+    seed: u64,
+    weights: Option<Vec<f64>>,
+    order_weights: Option<Vec<f64>>,
+    alpha: Option<u32>,
+) -> PyResult<(Bound<'py, PyArray2<f64>>, f64)> {
+    let kd = kind(method, alpha)?;
+    let w = self::weights(weights, order_weights)?;
+    let p = points(&sample)?;
+    let (n, d) = (p.n(), p.d());
+    let mut data = p.data().to_vec();
+    let search = SwapSearch {
+        n_nochange,
+        n_iters,
+        seed,
+    };
+    let v = py
+        .detach(|| l2_optimize_swaps(&mut data, d, kd, &w, search, ldcurves::core::Par::Seq))
+        .map_err(value_error)?;
+    let out = PyArray1::from_vec(py, data).reshape([n, d])?;
+    Ok((out, scipy_form(v)))
+}
+
+/// A partial as plain Python data: `(points, S1 chunks, S2 chunks)`.
+type PartialData = (usize, Vec<(usize, i64)>, Vec<(usize, i64)>);
+
+/// The exact partial of one block `x` (`y` = None) or of the block pair
+/// `(x, y)` (docs/qmc.md section 3), one thread, the GIL released: the
+/// task of `ldcurves.dask`.
+#[pyfunction]
+#[pyo3(signature = (x, y = None, method = "CD", weights = None, order_weights = None, alpha = None))]
+fn _l2_partial(
+    py: Python<'_>,
+    x: PyReadonlyArray2<'_, f64>,
+    y: Option<PyReadonlyArray2<'_, f64>>,
+    method: &str,
+    weights: Option<Vec<f64>>,
+    order_weights: Option<Vec<f64>>,
+    alpha: Option<u32>,
+) -> PyResult<PartialData> {
+    let k = kind(method, alpha)?;
+    let w = self::weights(weights, order_weights)?;
+    let px = points(&x)?;
+    let py_ = y.as_ref().map(points).transpose()?;
+    let part = py
+        .detach(|| match &py_ {
+            None => L2Partial::single_block(&px, k, &w, ldcurves::core::Par::Seq),
+            Some(q) => L2Partial::pair_block(&px, q, k, &w, ldcurves::core::Par::Seq),
+        })
+        .map_err(value_error)?;
+    let (s1, s2) = part.sums();
+    Ok((part.points(), s1.chunks(), s2.chunks()))
+}
+
+/// Merge partials of `_l2_partial` (exact, any order) into the value of
+/// the `n` points in `d` dimensions, scipy's form.
+#[pyfunction]
+#[pyo3(signature = (parts, n, d, method = "CD", weights = None, order_weights = None, alpha = None))]
+#[allow(clippy::too_many_arguments)]
+fn _l2_combine(
+    parts: Vec<PartialData>,
+    n: usize,
+    d: usize,
+    method: &str,
+    weights: Option<Vec<f64>>,
+    order_weights: Option<Vec<f64>>,
+    alpha: Option<u32>,
+) -> PyResult<f64> {
+    let k = kind(method, alpha)?;
+    let w = self::weights(weights, order_weights)?;
+    let sum = |c: &[(usize, i64)]| {
+        ExactSum::from_chunks(c).ok_or_else(|| PyValueError::new_err("not an exact-sum partial"))
+    };
+    let mut total: Option<L2Partial> = None;
+    for (points, s1, s2) in &parts {
+        let p = L2Partial::from_parts(k, w.clone(), d, *points, sum(s1)?, sum(s2)?)
+            .map_err(value_error)?;
+        match &mut total {
+            None => total = Some(p),
+            Some(t) => t.merge(&p).map_err(value_error)?,
+        }
+    }
+    let total = total.ok_or_else(|| PyValueError::new_err("no partials to combine"))?;
+    Ok(scipy_form(total.finish(n).map_err(value_error)?))
+}
+
 /// Seconds of the kernel alone (after the conversion, on this thread):
 /// the reference of the call-overhead benchmark (python/bench).
 #[pyfunction]
@@ -215,6 +312,9 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(kronecker_discrepancy, m)?)?;
     m.add_function(wrap_pyfunction!(update_discrepancy, m)?)?;
     m.add_function(wrap_pyfunction!(swap_update, m)?)?;
+    m.add_function(wrap_pyfunction!(optimize_swaps, m)?)?;
+    m.add_function(wrap_pyfunction!(_l2_partial, m)?)?;
+    m.add_function(wrap_pyfunction!(_l2_combine, m)?)?;
     m.add_function(wrap_pyfunction!(_kernel_seconds, m)?)?;
     Ok(())
 }

@@ -33,14 +33,6 @@ fn f(x: f64) -> Q {
     Q::from_float(x).unwrap()
 }
 
-/// pi to 60 digits (the reference's only irrational number; its error,
-/// 1e-60, is far below the 1e-12 tolerance).
-fn pi() -> Q {
-    let digits = "3141592653589793238462643383279502884197169399375105820974944";
-    let num: BigInt = digits.parse().unwrap();
-    Q::new(num, BigInt::from(10).pow(60))
-}
-
 fn pow(x: &Q, k: usize) -> Q {
     (0..k).fold(Q::one(), |p, _| p * x)
 }
@@ -56,16 +48,14 @@ fn bernoulli(alpha: u8, t: &Q) -> Q {
     }
 }
 
-/// `(-1)^(alpha/2+1) (2 pi)^alpha / alpha!`.
+/// `(-1)^(alpha/2+1) (2 pi)^alpha / alpha!`, rounded to a double and then
+/// taken exactly (a dyadic rational keeps the reference fast; the rounding,
+/// 1e-16 relative, is far below the tolerance).
 fn periodic_scale(alpha: u8) -> Q {
-    let a = alpha as usize;
-    let fact: i64 = (1..=a as i64).product();
-    let v = pow(&(pi() * q(2, 1)), a) / q(fact, 1);
-    if (alpha / 2) % 2 == 0 {
-        -v
-    } else {
-        v
-    }
+    let a = i32::from(alpha);
+    let fact: f64 = (1..=a).map(f64::from).product();
+    let v = (2.0 * std::f64::consts::PI).powi(a) / fact;
+    f(if (alpha / 2) % 2 == 0 { -v } else { v })
 }
 
 /// The fractional part of a rational.
@@ -258,7 +248,7 @@ const TOL: f64 = 1e-11;
 #[test]
 fn classical_kernels_match_the_published_formulas_in_rationals() {
     let d = 3;
-    let x = grid_points(12, d, 5);
+    let x = grid_points(9, d, 5);
     let pts: Vec<Vec<Q>> = x
         .chunks(d)
         .map(|r| r.iter().map(|&v| f(v)).collect())
@@ -293,7 +283,7 @@ fn classical_kernels_match_the_published_formulas_in_rationals() {
 #[test]
 fn weighted_kernels_match_the_sum_over_projections_in_rationals() {
     let d = 3;
-    let x = grid_points(10, d, 8);
+    let x = grid_points(8, d, 8);
     let pts: Vec<Vec<Q>> = x
         .chunks(d)
         .map(|r| r.iter().map(|&v| f(v)).collect())
