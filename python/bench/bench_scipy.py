@@ -7,7 +7,10 @@ Prints, with the load average (the numbers mean little on a loaded machine):
   kernel timed inside Rust (``_ldcurves._kernel_seconds``) at n = 16384;
 * the ratio to scipy single-threaded (``workers=1`` both) at n = 16384 for
   d = 2, 5, 10 and every method;
-* L2-star in 2D at n = 10^6.
+* L2-star in 2D at n = 10^6;
+* Latin-hypercube optimisation: ``ldcurves.optimize_lhs`` against scipy's
+  ``LatinHypercube(optimization="random-cd")`` on the same starting
+  design (the same moves, scipy's defaults), time and final CD.
 """
 
 import os
@@ -68,7 +71,27 @@ def main():
     ldcurves.discrepancy(x, method="L2-star")
     cpu = time.process_time() - c
     print(f"\nL2-star 2D n = {big}: {t:.3f} s wall (best of 3, workers = 1), {cpu:.3f} s CPU")
+    if "--no-scipy" not in sys.argv:
+        lhs_ratios()
     print(f"load average at end: {os.getloadavg()}")
+
+
+def lhs_ratios():
+    from scipy.stats._qmc import _random_cd
+
+    print("\nrandom-cd Latin-hypercube optimisation (scipy's defaults: 100 without change, 10000 at most)")
+    for n, d in ((100, 2), (200, 5), (1000, 5)):
+        x = qmc.LatinHypercube(d=d, seed=1).random(n)
+        t = time.perf_counter()
+        y = _random_cd(x.copy(), n_iters=10000, n_nochange=100, rng=np.random.default_rng(2))
+        theirs = time.perf_counter() - t
+        t = time.perf_counter()
+        z, v = ldcurves.optimize_lhs(x, seed=2)
+        ours = time.perf_counter() - t
+        print(
+            f"  n={n:5d} d={d:2d} scipy {theirs:7.3f} s CD {qmc.discrepancy(y):.6e}   "
+            f"ldcurves {ours * 1e3:8.2f} ms CD {v:.6e}   ratio {theirs / ours:7.1f}x"
+        )
 
 
 def scipy_ratios(rng, n):

@@ -7,8 +7,9 @@
 use ldc_core::Par;
 use ldc_discrepancy::sequences::halton;
 use ldc_discrepancy::{
-    ergodic_cost_estimate, ergodic_points, ergodic_polyline, l2_cost_estimate, l2_discrepancy,
-    ErgodicInput, ErgodicParams, L2Kind, Polyline,
+    ergodic_cost_estimate, ergodic_points, ergodic_polyline, l2_cost_estimate,
+    l2_cost_estimate_with, l2_discrepancy, l2_evaluate, ErgodicInput, ErgodicParams, L2Kind,
+    L2Method, Polyline, Weights,
 };
 use std::time::Instant;
 
@@ -47,6 +48,23 @@ fn main() {
         });
         let e = l2_cost_estimate(n, d, kind, par).as_secs_f64();
         report(&format!("l2 {kind:?} n={n} d={d}"), t, e);
+    }
+    // the exact pair loop (partials, --exact) and POD weights
+    let pod = Weights::Pod {
+        product: vec![1.0; 6],
+        order: vec![1.0; 6],
+    };
+    for (w, m, name) in [
+        (&Weights::Classical, L2Method::Exact, "exact"),
+        (&pod, L2Method::Auto, "pod"),
+    ] {
+        let (n, d, kind) = (4000, 6, L2Kind::Centered);
+        let p = halton(n, d).expect("valid");
+        let t = time(|| {
+            l2_evaluate(&p, kind, w, m, par).expect("valid");
+        });
+        let e = l2_cost_estimate_with(n, d, kind, w, m, par).as_secs_f64();
+        report(&format!("l2 {kind:?} {name} n={n} d={d}"), t, e);
     }
     let params = ErgodicParams::default();
     for (n, d) in [(20_000, 2), (2000, 4)] {

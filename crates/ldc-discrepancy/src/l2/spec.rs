@@ -199,7 +199,7 @@ pub(super) fn periodic_scale(alpha: u8) -> Dd {
     for k in 1..=alpha {
         v = v * two_pi / Dd::from(f64::from(k));
     }
-    if (alpha / 2) % 2 == 0 {
+    if (alpha / 2).is_multiple_of(2) {
         -v
     } else {
         v

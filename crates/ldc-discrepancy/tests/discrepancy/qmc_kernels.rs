@@ -55,7 +55,7 @@ fn periodic_scale(alpha: u8) -> Q {
     let a = i32::from(alpha);
     let fact: f64 = (1..=a).map(f64::from).product();
     let v = (2.0 * std::f64::consts::PI).powi(a) / fact;
-    f(if (alpha / 2) % 2 == 0 { -v } else { v })
+    f(if (alpha / 2).is_multiple_of(2) { -v } else { v })
 }
 
 /// The fractional part of a rational.
