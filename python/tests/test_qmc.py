@@ -116,7 +116,7 @@ def test_bad_weights_and_alpha(kwargs, needle):
 
 
 def test_kronecker_prefix_is_shift_free_and_non_negative():
-    # QMCPy issue 612: randomly shifted Kronecker sets, d = 3, n = 32
+    # QMCSoftware/qmcpy#612: randomly shifted Kronecker sets, d = 3, n = 32
     g = np.array([0.7548776662466927, 0.5698402909980532, 0.4301597090019468])
     pre = ldcurves.kronecker_discrepancy(g, 32)
     assert pre.shape == (32,) and (pre >= 0).all()

@@ -318,12 +318,33 @@ fn swap_delta_prepped<P: PairFactor>(
     qi[k] = pj[k];
     qj[k] = pi[k];
     let mut rows = DdSum::new();
-    for l in (0..pr.len()).filter(|&l| l != i && l != j) {
-        let x = pr.point(l);
-        let a = pair_value::<P>(pr, &qi, x, buf) - pair_value::<P>(pr, pi, x, buf);
-        let b = pair_value::<P>(pr, &qj, x, buf) - pair_value::<P>(pr, pj, x, buf);
-        rows.add(a);
-        rows.add(b);
+    if pr.order.is_none() {
+        // product form: Q = A f_k with A the factors of the other
+        // coordinates, shared by the old and the new point
+        let w = pr.coef[k];
+        let fk = |a: &[f64; 2], b: &[f64; 2]| P::f::<false>(w, a[0], a[1], b[0], b[1]);
+        let rest = |a: &[[f64; 2]], b: &[[f64; 2]]| {
+            let mut q = 1.0;
+            for (m, ((w, x), y)) in pr.coef.iter().zip(a).zip(b).enumerate() {
+                if m != k {
+                    q *= P::f::<false>(*w, x[0], x[1], y[0], y[1]);
+                }
+            }
+            q
+        };
+        for l in (0..pr.len()).filter(|&l| l != i && l != j) {
+            let x = pr.point(l);
+            rows.add(rest(pi, x) * (fk(&qi[k], &x[k]) - fk(&pi[k], &x[k])));
+            rows.add(rest(pj, x) * (fk(&qj[k], &x[k]) - fk(&pj[k], &x[k])));
+        }
+    } else {
+        for l in (0..pr.len()).filter(|&l| l != i && l != j) {
+            let x = pr.point(l);
+            let a = pair_value::<P>(pr, &qi, x, buf) - pair_value::<P>(pr, pi, x, buf);
+            let b = pair_value::<P>(pr, &qj, x, buf) - pair_value::<P>(pr, pj, x, buf);
+            rows.add(a);
+            rows.add(b);
+        }
     }
     let cross = pair_value::<P>(pr, &qi, &qj, buf) - pair_value::<P>(pr, pi, pj, buf);
     let diag = spec.diag(&yi) + spec.diag(&yj) - spec.diag(xi) - spec.diag(xj);

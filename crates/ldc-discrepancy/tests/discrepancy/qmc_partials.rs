@@ -1,7 +1,7 @@
 //! Exact block partials (bitwise the same for every partition and merge
 //! order, and equal to the in-memory exact sum), never-negative values,
 //! every prefix at once (against per-prefix evaluation), the Kronecker
-//! Toeplitz prefix (QMCPy's issue-612 case), updates and swaps (against
+//! Toeplitz prefix (the case of QMCPy report QMCSoftware/qmcpy#612), updates and swaps (against
 //! recomputation). docs/qmc.md sections 3-5.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
 
@@ -208,7 +208,7 @@ fn kronecker(alpha: &[f64], shift: &[f64], n: usize) -> Vec<f64> {
 
 #[test]
 fn kronecker_prefix_equals_the_pairwise_values_and_ignores_the_shift() {
-    // QMCPy issue 612: a randomly shifted Kronecker set, d = 3, n = 32,
+    // QMCSoftware/qmcpy#612: a randomly shifted Kronecker set, d = 3, n = 32,
     // periodic kernel. The pairwise values of shifted copies agree with the
     // unshifted ones and with the O(n d) prefix, and none is negative.
     let alpha = [0.7548776662466927, 0.5698402909980532, 0.4301597090019468];
@@ -297,4 +297,54 @@ fn updates_and_swaps_equal_recomputation_for_every_kernel() {
         &w
     )
     .is_err());
+}
+
+#[test]
+fn the_swap_search_lowers_the_value_and_keeps_the_columns() {
+    use ldc_discrepancy::l2_update::{l2_optimize_swaps, SwapSearch};
+    let d = 3;
+    // a Latin hypercube: column k is a permutation of (i + 1/2) / n
+    let n = 50;
+    let mut x = vec![0.0; n * d];
+    for k in 0..d {
+        for i in 0..n {
+            x[i * d + k] = (((i * (2 * k + 3)) % n) as f64 + 0.5) / n as f64;
+        }
+    }
+    for kind in [L2Kind::Centered, L2Kind::Periodic(2), L2Kind::Symmetric] {
+        let w = Weights::Classical;
+        let start = l2_evaluate(
+            &PointSet::from_slice(&x, d).unwrap(),
+            kind,
+            &w,
+            L2Method::Auto,
+            Par::Seq,
+        )
+        .unwrap();
+        let mut y = x.clone();
+        let search = SwapSearch {
+            seed: 5,
+            ..SwapSearch::default()
+        };
+        let v = l2_optimize_swaps(&mut y, d, kind, &w, search, Par::Seq).unwrap();
+        assert!(v.squared() < start.squared(), "{kind:?}");
+        let again = l2_evaluate(
+            &PointSet::from_slice(&y, d).unwrap(),
+            kind,
+            &w,
+            L2Method::Auto,
+            Par::Seq,
+        )
+        .unwrap();
+        // the running value is the sum of the accepted updates (each ~1e-16)
+        assert!((v.squared() - again.squared()).abs() < 1e-13, "{kind:?}");
+        for k in 0..d {
+            let col = |z: &[f64]| {
+                let mut c: Vec<u64> = (0..n).map(|i| z[i * d + k].to_bits()).collect();
+                c.sort_unstable();
+                c
+            };
+            assert_eq!(col(&x), col(&y));
+        }
+    }
 }
