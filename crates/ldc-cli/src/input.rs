@@ -13,6 +13,9 @@
 //!   (so `ldc curve` output reads directly), otherwise every column whose
 //!   first value is a number, except `s` (the arc length of the curve CSV
 //!   contract, kept apart); without a header every column is a coordinate;
+//!   the columns `t`, `v`, `heading` and `kappa` of a timed path (`ldc
+//!   drive`) are kept apart like `s` ([`Table::column`]), and without
+//!   `p1..pd` the columns `x1..xm` are the coordinates;
 //!   paths on a floor plan are read with [`Coords::Embedded`]: the columns
 //!   `x1..xm` (map coordinates) instead of `p1..pd`, and a header with `p1`
 //!   but no `x1` is refused rather than read as map coordinates;
@@ -74,6 +77,9 @@ pub struct Table {
     pub data: Vec<f64>,
     /// The `s` column, when the file has one (text with a header only).
     pub s: Option<Vec<f64>>,
+    /// The named columns of [`NAMED_COLUMNS`] the header has: name, 1-based
+    /// file column, values.
+    named: Vec<(String, usize, Vec<f64>)>,
     /// 1-based file column of each coordinate.
     columns: Vec<usize>,
     /// 1-based file column of `s`.
@@ -85,7 +91,18 @@ pub struct Table {
     binary: bool,
 }
 
+/// Columns of a timed path kept apart from the coordinates, like `s`.
+pub const NAMED_COLUMNS: [&str; 4] = ["t", "v", "heading", "kappa"];
+
 impl Table {
+    /// The values of a column of [`NAMED_COLUMNS`], when the header has it.
+    pub fn column(&self, name: &str) -> Option<&[f64]> {
+        self.named
+            .iter()
+            .find(|c| c.0 == name)
+            .map(|c| c.2.as_slice())
+    }
+
     /// Number of data rows.
     pub fn n(&self) -> usize {
         self.data.len() / self.d.max(1)
@@ -232,6 +249,7 @@ mod text {
         coords: Vec<usize>,
         names: Vec<String>,
         s: Option<usize>,
+        named: Vec<usize>,
         want: Coords,
     }
 
@@ -252,27 +270,36 @@ mod text {
                 coords: (0..n).collect(),
                 names: vec![],
                 s: None,
+                named: vec![],
                 want,
             };
         }
         let names: Vec<String> = fields.iter().map(|c| c.to_string()).collect();
-        let mut coords = vec![];
-        for k in 1.. {
-            match names
-                .iter()
-                .position(|c| *c == format!("{}{k}", want.prefix()))
-            {
-                Some(i) => coords.push(i),
-                None => break,
+        let find = |prefix: &str| {
+            let mut coords = vec![];
+            for k in 1.. {
+                match names.iter().position(|c| *c == format!("{prefix}{k}")) {
+                    Some(i) => coords.push(i),
+                    None => break,
+                }
             }
+            coords
+        };
+        let mut coords = find(want.prefix());
+        if coords.is_empty() && want == Coords::Normalised {
+            coords = find(Coords::Embedded.prefix());
         }
         let s = names.iter().position(|c| c == "s");
+        let named = (0..n)
+            .filter(|&i| NAMED_COLUMNS.contains(&names[i].as_str()))
+            .collect();
         Layout {
             delim,
             fields: n,
             coords,
             names,
             s,
+            named,
             want,
         }
     }
@@ -326,6 +353,7 @@ mod text {
             d: 0,
             data: vec![],
             s: None,
+            named: vec![],
             columns: vec![],
             s_column: None,
             lines: vec![],
@@ -405,6 +433,9 @@ mod text {
             if let (Some(sv), Some(sc)) = (t.s.as_mut(), t.s_column) {
                 sv.push(number(&source, line_no, sc, fields[sc - 1], "s")?);
             }
+            for (name, c, v) in &mut t.named {
+                v.push(number(&source, line_no, *c, fields[*c - 1], name)?);
+            }
         }
         t.data.shrink_to_fit();
         if let Some(s) = t.s.as_mut() {
@@ -451,7 +482,9 @@ mod text {
         }
         if cols.is_empty() {
             cols = (0..l.fields)
-                .filter(|&i| Some(i) != l.s && first[i].parse::<f64>().is_ok())
+                .filter(|&i| {
+                    Some(i) != l.s && !l.named.contains(&i) && first[i].parse::<f64>().is_ok()
+                })
                 .collect();
         }
         if cols.is_empty() {
@@ -463,6 +496,11 @@ mod text {
         t.d = cols.len();
         t.s_column = l.s.map(|c| c + 1);
         t.s = l.s.map(|_| Vec::new());
+        t.named = l
+            .named
+            .iter()
+            .map(|&i| (l.names[i].clone(), i + 1, Vec::new()))
+            .collect();
         Ok(())
     }
 }
@@ -536,6 +574,7 @@ mod npy {
             d,
             data,
             s: None,
+            named: vec![],
             columns: (1..=d).collect(),
             s_column: None,
             lines: vec![],

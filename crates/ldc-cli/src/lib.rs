@@ -38,13 +38,16 @@ pub mod baseline;
 pub mod coverage;
 pub mod curve;
 pub mod discrepancy;
+pub mod drive;
 mod error;
+pub mod export;
 pub mod fairness;
 pub mod floor;
 pub mod input;
 pub mod output;
 pub mod progress;
 pub mod spaces;
+pub mod split;
 
 pub use error::{CliError, EXIT_FAILURE, EXIT_USAGE};
 
@@ -79,6 +82,12 @@ pub enum Command {
     Baseline(baseline::BaselineArgs),
     /// How well a path covers the unit square or a floor plan with a sensor of radius R.
     Coverage(coverage::CoverageArgs),
+    /// Make a path drivable: turns of a minimum radius, the time-optimal speed profile.
+    Drive(drive::DriveArgs),
+    /// Write a path in a format robots load (nav_msgs/Path, GeoJSON, QGroundControl plan, WPL).
+    Export(export::ExportArgs),
+    /// Share a path among robots (arc offsets) or battery sorties.
+    Split(split::SplitArgs),
 }
 
 /// Run a parsed command line, writing results to `out`.
@@ -92,6 +101,9 @@ pub fn run(cli: Cli, out: &mut dyn Write) -> Result<(), CliError> {
         Command::FloorShares(a) => floor::shares::run(a, out),
         Command::Baseline(a) => baseline::run(a, out),
         Command::Coverage(a) => coverage::run(a, out),
+        Command::Drive(a) => drive::run(a, out),
+        Command::Export(a) => export::run(a, out),
+        Command::Split(a) => split::run(a, out),
     }
 }
 

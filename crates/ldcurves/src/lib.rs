@@ -83,6 +83,7 @@ pub mod fair;
 pub use ldc_coverage as coverage;
 pub use ldc_discrepancy as discrepancy;
 pub use ldc_floor as floor;
+pub use ldc_mission as mission;
 
 pub mod boxes;
 
