@@ -21,6 +21,12 @@
 //! writes the `coverage` rows (`tau,length,fraction`) after `#` comment
 //! lines `# key = value` with the other fields (the reader of [`crate::input`]
 //! and `numpy.loadtxt` skip them).
+//!
+//! A timed path (a `t` column, as `ldc drive` writes it with limits) is
+//! also measured against time (docs/missions.md section 8): the report
+//! gains `"time"` (the total) and `"coverage_by_time": [{"time", "length",
+//! "fraction"}, ...]` at the times of `--time LIST` (default: 20 evenly
+//! spaced); in CSV they are `# coverage_by_time = ...` comment lines.
 
 use crate::args::{DomainArg, DomainArgs};
 use crate::floor::load_map;
@@ -29,7 +35,8 @@ use crate::output::{open_out, write_json, Format, RowWriter};
 use crate::CliError;
 use ldcurves::core::Budget;
 use ldcurves::coverage::{
-    coverage, CoverageError, CoverageOptions, CoverageReport, Domain, Path, PathError,
+    coverage, coverage_by_time, CoverageError, CoverageOptions, CoverageReport, Domain, Path,
+    PathError, Timing,
 };
 use serde_json::{Map, Value};
 use std::io::Write;
@@ -53,6 +60,10 @@ pub struct CoverageArgs {
     /// measured length's).
     #[arg(long, value_name = "LIST")]
     pub tau: Option<String>,
+    /// Times at which to report the coverage of a timed path (a `t`
+    /// column), comma-separated (default: 20 evenly spaced).
+    #[arg(long, value_name = "LIST")]
+    pub time: Option<String>,
     /// Measure only the first L of arc length.
     #[arg(long, value_name = "L")]
     pub length: Option<f64>,
@@ -87,11 +98,20 @@ pub fn load_domain(d: &DomainArgs) -> Result<Domain, CliError> {
 
 /// `--tau LIST`: comma-separated finite numbers >= 0.
 fn parse_taus(text: &str) -> Result<Vec<f64>, CliError> {
+    parse_nonnegative(
+        "--tau",
+        text,
+        "normalised lengths 2 R L / |Omega|, e.g. 0.5,1,2",
+    )
+}
+
+/// `ARG LIST`: comma-separated finite numbers >= 0 (`what` they are).
+fn parse_nonnegative(arg: &str, text: &str, what: &str) -> Result<Vec<f64>, CliError> {
     text.split(',')
         .map(|t| match t.trim().parse::<f64>() {
             Ok(v) if v.is_finite() && v >= 0.0 => Ok(v),
             _ => Err(CliError::usage(format!(
-                "--tau: `{}` in `{text}` is not a finite number >= 0 (give normalised lengths 2 R L / |Omega|, e.g. 0.5,1,2)",
+                "{arg}: `{}` in `{text}` is not a finite number >= 0 (give {what})",
                 t.trim()
             ))),
         })
@@ -193,6 +213,7 @@ fn coverage_error(e: CoverageError, t: &Table) -> CliError {
             let arg = match name {
                 "radius" => "--radius",
                 "length" => "--length",
+                "time" => "--time",
                 "tau" => "--tau",
                 _ => "--modes",
             };
@@ -223,19 +244,52 @@ pub fn run(args: CoverageArgs, stdout: &mut dyn Write) -> Result<(), CliError> {
         modes: args.modes,
         ..CoverageOptions::default()
     };
-    let rep = coverage(&path, &domain, &o).map_err(|e| coverage_error(e, &table))?;
+    let (rep, by_time) = match table.column("t") {
+        None if args.time.is_some() => {
+            return Err(CliError::usage(format!(
+                "--time: {} has no t column (a timed path, as `ldc drive --vmax V --amax A --alat B` writes it)",
+                table.source
+            )))
+        }
+        None => (
+            coverage(&path, &domain, &o).map_err(|e| coverage_error(e, &table))?,
+            None,
+        ),
+        Some(t) => {
+            let times = args
+                .time
+                .as_deref()
+                .map(|x| parse_nonnegative("--time", x, "times in seconds, e.g. 10,20,60"))
+                .transpose()?;
+            let times = times.unwrap_or_default();
+            let s = table.s.clone().unwrap_or_else(|| chord_lengths(&table.data));
+            let timing = Timing {
+                t,
+                s: &s,
+                v: table.column("v"),
+            };
+            let (rep, pts) = coverage_by_time(&path, &domain, &timing, &times, &o)
+                .map_err(|e| coverage_error(e, &table))?;
+            (rep, Some((timing.total(), pts)))
+        }
+    };
+    let mut value = serde_json::to_value(&rep)?;
+    if let (Some((total, pts)), Value::Object(m)) = (&by_time, &mut value) {
+        m.insert("time".into(), serde_json::json!(total));
+        m.insert("coverage_by_time".into(), serde_json::to_value(pts)?);
+    }
     let mut out = open_out(args.out.as_deref(), stdout)?;
     match args.format {
-        Format::Json => write_json(&mut *out, &rep)?,
-        Format::Csv => write_csv(&mut *out, &rep)?,
+        Format::Json => write_json(&mut *out, &value)?,
+        Format::Csv => write_csv(&mut *out, &value, &rep)?,
     }
     out.flush()?;
     Ok(())
 }
 
 /// `# key = value` lines with the scalar fields, then the coverage rows.
-fn write_csv(out: &mut dyn Write, rep: &CoverageReport) -> Result<(), CliError> {
-    let Value::Object(fields) = serde_json::to_value(rep)? else {
+fn write_csv(out: &mut dyn Write, value: &Value, rep: &CoverageReport) -> Result<(), CliError> {
+    let Value::Object(fields) = value else {
         return Err(CliError::failure("internal: the report is not an object"));
     };
     for (k, v) in fields.iter().filter(|(k, _)| *k != "coverage") {

@@ -56,6 +56,7 @@ pub mod koopman;
 mod path;
 mod raster;
 mod report;
+mod timed;
 mod turns;
 
 pub use baseline::{baseline, BaselineOptions, Pattern};
@@ -67,4 +68,5 @@ pub use report::{
     coverage, Accuracy, Bound, CoverBounds, CoverageOptions, CoveragePoint, CoverageReport,
     FAILURE_PROBABILITY, MAX_PIXELS,
 };
+pub use timed::{coverage_by_time, TimePoint, Timing};
 pub use turns::DEFAULT_TURN_THRESHOLD;

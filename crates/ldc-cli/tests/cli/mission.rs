@@ -1,0 +1,322 @@
+//! `ldc drive`, `ldc export`, `ldc split` end to end: the limits and
+//! standoffs on the rows, the refusals, and the exports read back with a
+//! general JSON reader.
+
+use super::*;
+
+const PHI: f64 = 1.618_033_988_749_895;
+
+/// `# key = value` lines and the CSV after them.
+fn notes_and_rows(text: &str) -> (Vec<(String, String)>, Vec<String>, Vec<Vec<f64>>) {
+    let notes = text
+        .lines()
+        .filter_map(|l| l.strip_prefix("# "))
+        .filter_map(|l| l.split_once(" = "))
+        .map(|(k, v)| (k.to_string(), v.to_string()))
+        .collect();
+    let csv: String = text
+        .lines()
+        .filter(|l| !l.starts_with('#'))
+        .map(|l| format!("{l}\n"))
+        .collect();
+    let (h, r) = parse_csv(&csv);
+    (notes, h, r)
+}
+
+fn note(notes: &[(String, String)], key: &str) -> f64 {
+    let v = &notes
+        .iter()
+        .find(|n| n.0 == key)
+        .unwrap_or_else(|| panic!("{key}: {notes:?}"))
+        .1;
+    v.split_whitespace().next().unwrap().parse().unwrap()
+}
+
+fn billiard(length: &str) -> String {
+    temp(
+        &format!("billiard-{length}.csv"),
+        ok(&["curve", "--class", "c", "--length", length, "--polyline"]),
+    )
+}
+
+#[test]
+fn drive_respects_its_limits_and_prints_the_golden_standoffs() {
+    let input = billiard("30");
+    let r = 0.01;
+    let text = ok(&[
+        "drive",
+        "--input",
+        &input,
+        "--turn-radius",
+        "0.01",
+        "--sensor-radius",
+        "0.005",
+        "--vmax",
+        "1",
+        "--amax",
+        "0.5",
+        "--alat",
+        "0.5",
+    ]);
+    let (notes, header, rows) = notes_and_rows(&text);
+    assert_eq!(header, ["t", "s", "x1", "x2", "heading", "v", "kappa"]);
+    // docs/missions.md eq. 4.1: R (sqrt(1 + phi^2) - 1) at vertical walls
+    let sv = note(&notes, "standoff vertical walls");
+    let sh = note(&notes, "standoff horizontal walls");
+    assert!(
+        (sv / r - ((1.0 + PHI * PHI).sqrt() - 1.0)).abs() < 1e-9,
+        "{sv}"
+    );
+    assert!(
+        (sh / r - ((1.0 + 1.0 / (PHI * PHI)).sqrt() - 1.0)).abs() < 1e-9,
+        "{sh}"
+    );
+    assert!((note(&notes, "uncovered band vertical walls") - (sv - 0.005)).abs() < 1e-15);
+    assert_eq!(note(&notes, "uncovered band horizontal walls"), 0.0);
+    for w in rows.windows(2) {
+        let (a, b) = (&w[0], &w[1]);
+        if b[0] > a[0] + 1e-9 {
+            assert!(((b[5] - a[5]) / (b[0] - a[0])).abs() <= 0.5 + 1e-9);
+        }
+    }
+    for q in &rows {
+        assert!(q[6].abs() <= 1.0 / r + 1e-12);
+        assert!(q[5] * q[5] * q[6].abs() <= 0.5 + 1e-9);
+        assert!((0.0..=1.0).contains(&q[2]) && (0.0..=1.0).contains(&q[3]));
+    }
+    assert!((rows.last().unwrap()[0] - note(&notes, "time")).abs() < 1e-9);
+}
+
+#[test]
+fn overfly_moves_the_band_outside_the_square() {
+    let input = billiard("30");
+    let text = ok(&[
+        "drive",
+        "--input",
+        &input,
+        "--turn-radius",
+        "0.01",
+        "--sensor-radius",
+        "0.005",
+        "--overfly",
+        "auto",
+    ]);
+    let (notes, header, rows) = notes_and_rows(&text);
+    assert_eq!(header, ["s", "x1", "x2", "heading", "kappa"]);
+    let e = note(&notes, "overfly margin");
+    assert!(
+        (e - (0.01 * ((1.0 + PHI * PHI).sqrt() - 1.0) - 0.005)).abs() < 1e-12,
+        "{e}"
+    );
+    // the apexes at the vertical walls of the grown square sit at
+    // -e + standoff = r: the sensor just reaches the unit square's wall
+    // (rows in turns, 0.05 rad apart: within R (1 - cos 0.025) = 3.2e-6 of the apex)
+    let min_x = rows
+        .iter()
+        .filter(|q| q[4] != 0.0)
+        .map(|q| q[1])
+        .fold(f64::INFINITY, f64::min);
+    assert!(min_x >= 0.005 - 1e-12 && min_x < 0.005 + 3.2e-6, "{min_x}");
+    assert!(refused(&[
+        "drive",
+        "--input",
+        &input,
+        "--turn-radius",
+        "0.01",
+        "--overfly",
+        "auto"
+    ])
+    .contains("--sensor-radius"));
+}
+
+#[test]
+fn drive_refusals_name_the_corner_and_what_fits() {
+    let zig = temp("zig.csv", "x1,x2\n0,0\n2,0\n2,0.5\n4,0.5\n");
+    let e = refused(&["drive", "--input", &zig, "--turn-radius", "0.3"]);
+    assert!(
+        e.contains("zig.csv:3")
+            && e.contains("largest turn radius with which every turn fits is 0.250000000"),
+        "{e}"
+    );
+    let back = temp("back.csv", "x1,x2\n0,0\n1,0\n0.5,0\n");
+    assert!(refused(&["drive", "--input", &back, "--turn-radius", "0.1"]).contains("reversal"));
+    let jump = temp("jump.csv", "s,x1,x2\n0,0,0\n1,1,0\n1,0,0\n2,1,0\n");
+    assert!(refused(&["drive", "--input", &jump, "--turn-radius", "0.1"]).contains("jump"));
+    assert!(refused(&[
+        "drive",
+        "--input",
+        &zig,
+        "--turn-radius",
+        "0.1",
+        "--vmax",
+        "1"
+    ])
+    .contains("go together"));
+    assert!(refused(&["drive", "--input", &zig, "--turn-radius", "0"]).contains("turn-radius"));
+    assert!(refused(&[
+        "drive",
+        "--input",
+        &zig,
+        "--turn-radius",
+        "0.1",
+        "--vmax",
+        "0",
+        "--amax",
+        "1",
+        "--alat",
+        "1"
+    ])
+    .contains("vmax"));
+}
+
+#[test]
+fn drive_checks_turns_against_a_floor_plan() {
+    let map = temp("pillar.txt", "....\n.##.\n.##.\n....\n");
+    let p = temp("around.csv", "x1,x2\n0.5,0.9\n3.1,0.9\n3.1,3.5\n");
+    let e = refused(&[
+        "drive",
+        "--input",
+        &p,
+        "--turn-radius",
+        "1",
+        "--domain",
+        &format!("grid:{map}"),
+    ]);
+    assert!(
+        e.contains("around.csv:3") && e.contains("leaves free space"),
+        "{e}"
+    );
+    ok(&[
+        "drive",
+        "--input",
+        &p,
+        "--turn-radius",
+        "0.1",
+        "--domain",
+        &format!("grid:{map}"),
+    ]);
+}
+
+fn timed_path() -> String {
+    let input = billiard("12");
+    temp(
+        "timed.csv",
+        ok(&[
+            "drive",
+            "--input",
+            &input,
+            "--turn-radius",
+            "0.02",
+            "--vmax",
+            "1",
+            "--amax",
+            "0.5",
+            "--alat",
+            "0.5",
+        ]),
+    )
+}
+
+#[test]
+fn exports_carry_times_and_refuse_what_they_cannot_hold() {
+    let timed = timed_path();
+    let origin = "47.3977,8.5456,488";
+    // nav_msgs/Path: stamps from t, unit quaternions about z
+    let y = ok(&[
+        "export", "--input", &timed, "--format", "nav-path", "--frame", "odom", "--ds", "0.05",
+    ]);
+    assert!(y.contains("frame_id: odom") && y.contains("poses:") && y.contains("nanosec:"));
+    // GeoJSON: lon first, times and speeds as properties
+    let g = json(&ok(&[
+        "export", "--input", &timed, "--format", "geojson", "--origin", origin,
+    ]));
+    let f = &g["features"][0];
+    let n = f["geometry"]["coordinates"].as_array().unwrap().len();
+    assert_eq!(f["properties"]["times"].as_array().unwrap().len(), n);
+    assert_eq!(f["properties"]["speeds"].as_array().unwrap().len(), n);
+    assert!(g.get("crs").is_none());
+    assert!((f["geometry"]["coordinates"][0][0].as_f64().unwrap() - 8.5456).abs() < 1e-4);
+    // QGroundControl: takeoff, speed, waypoints, return
+    let p = json(&ok(&[
+        "export",
+        "--input",
+        &timed,
+        "--format",
+        "qgc-plan",
+        "--origin",
+        origin,
+        "--firmware",
+        "ardupilot",
+    ]));
+    let items = p["mission"]["items"].as_array().unwrap();
+    assert_eq!(items.len(), n + 3);
+    assert_eq!(p["mission"]["firmwareType"], 3);
+    assert_eq!(p["geoFence"]["polygons"][0]["inclusion"], true);
+    let e = refused(&[
+        "export",
+        "--input",
+        &timed,
+        "--format",
+        "qgc-plan",
+        "--origin",
+        origin,
+        "--max-items",
+        "10",
+    ]);
+    assert!(e.contains(&format!("needs {} mission items", n + 3)), "{e}");
+    let w = ok(&[
+        "export", "--input", &timed, "--format", "wpl", "--origin", origin,
+    ]);
+    assert!(w.starts_with("QGC WPL 110\n"));
+    assert_eq!(w.lines().count(), n + 5);
+    for f in ["geojson", "qgc-plan", "wpl"] {
+        assert!(refused(&["export", "--input", &timed, "--format", f]).contains("--origin"));
+    }
+}
+
+#[test]
+fn split_among_robots_and_batteries() {
+    let input = billiard("10");
+    let r = json(&ok(&[
+        "split", "--input", &input, "--robots", "3", "--radius", "0.05",
+    ]));
+    let d = r["closest_approach"]["distance"].as_f64().unwrap();
+    assert!(d >= 0.0 && d < 1.5);
+    assert_eq!(r["pieces"].as_array().unwrap().len(), 3);
+    let u = r["union_coverage"].as_f64().unwrap();
+    for p in r["pieces"].as_array().unwrap() {
+        assert!(p["coverage"].as_f64().unwrap() <= u + 1e-3);
+    }
+    let b = json(&ok(&["split", "--input", &input, "--battery", "4"]));
+    assert_eq!(b["sorties"], 3);
+    let s = b["pieces"].as_array().unwrap();
+    assert_eq!(s[0]["end"], s[1]["start"]);
+    assert!(refused(&["split", "--input", &input]).contains("--robots"));
+    assert!(refused(&["split", "--input", &input, "--robots", "0"]).contains("--robots"));
+}
+
+#[test]
+fn coverage_by_time_of_a_timed_path() {
+    let timed = timed_path();
+    let r = json(&ok(&[
+        "coverage", "--input", &timed, "--radius", "0.02", "--time", "1,5,20",
+    ]));
+    let total = r["time"].as_f64().unwrap();
+    let pts = r["coverage_by_time"].as_array().unwrap();
+    assert_eq!(pts.len(), 3);
+    // a robot at most 1 m/s has driven at most t metres by time t
+    for p in pts {
+        assert!(p["length"].as_f64().unwrap() <= p["time"].as_f64().unwrap() + 1e-9);
+    }
+    let f: Vec<f64> = pts
+        .iter()
+        .map(|p| p["fraction"].as_f64().unwrap())
+        .collect();
+    assert!(f[0] <= f[1] && f[1] <= f[2]);
+    assert!(total > 12.0);
+    let plain = billiard("5");
+    assert!(
+        refused(&["coverage", "--input", &plain, "--radius", "0.02", "--time", "1"])
+            .contains("no t column")
+    );
+}
