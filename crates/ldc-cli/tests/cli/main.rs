@@ -17,6 +17,7 @@ mod fair_time;
 mod fairness;
 mod floor;
 mod input;
+mod mission;
 
 use serde_json::Value;
 
