@@ -100,6 +100,10 @@ pub struct CellArg {
     /// 1); a ROS map YAML gives its own resolution.
     #[arg(long = "cell", value_name = "SIZE")]
     pub size: Option<f64>,
+    /// Grow the obstacles of a `grid:` map by the robot's radius R (map
+    /// units) before anything else, as a costmap's inflation layer does.
+    #[arg(long = "inflate", value_name = "R")]
+    pub inflate: Option<f64>,
 }
 
 /// `--domain` with its `--cell`, for subcommands to flatten into their

@@ -139,7 +139,7 @@ fn domain_map(d: &DomainArgs) -> Result<FloorMap, CliError> {
     match &d.domain {
         DomainArg::Grid(file) => load_map("--domain", file, d.cell),
         DomainArg::Unit => {
-            if d.cell.size.is_some() {
+            if d.cell.size.is_some() || d.cell.inflate.is_some() {
                 return Err(CliError::usage(
                     "--cell: the cell size belongs to a floor plan; use it with --domain grid:FILE",
                 ));

@@ -75,7 +75,7 @@ pub fn load_domain(d: &DomainArgs) -> Result<Domain, CliError> {
     match &d.domain {
         DomainArg::Grid(file) => Ok(Domain::Floor(load_map("--domain", file, d.cell)?)),
         DomainArg::Unit => {
-            if d.cell.size.is_some() {
+            if d.cell.size.is_some() || d.cell.inflate.is_some() {
                 return Err(CliError::usage(
                     "--cell: the cell size belongs to a floor plan; use it with --domain grid:FILE",
                 ));

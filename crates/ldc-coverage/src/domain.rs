@@ -68,22 +68,12 @@ impl Rect {
     }
 }
 
-/// Whether `p` lies in a closed free cell of `map` (on a cell edge or
-/// corner, any cell touching it counts).
+/// Whether `p` lies in a closed free cell of `map`: the map's one rule for
+/// points on walls (`FloorMap::contains`: within `ldc_floor::SNAP` cell
+/// units of a grid line, the cells on both sides count), the rule every
+/// reader of paths on a map uses.
 fn floor_contains(map: &FloorMap, p: [f64; 2]) -> bool {
-    let u = map.to_cell_units(p);
-    let (nx, ny) = map.size();
-    if !(u[0] >= 0.0 && u[0] <= nx as f64 && u[1] >= 0.0 && u[1] <= ny as f64) {
-        return false;
-    }
-    let cells = |v: f64| {
-        let f = v.floor();
-        // on a grid line: the cell on either side
-        let lo = if v <= f { f as i64 - 1 } else { f as i64 };
-        (lo, f as i64)
-    };
-    let ((i0, i1), (j0, j1)) = (cells(u[0]), cells(u[1]));
-    (i0..=i1).any(|i| (j0..=j1).any(|j| map.is_free_at(i, j)))
+    map.contains(p)
 }
 
 /// A flat domain `Omega` (docs/MATH.md sections 8 and 9).

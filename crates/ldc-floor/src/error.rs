@@ -15,14 +15,16 @@ pub struct Component {
     pub row: usize,
     /// Centre of that cell in map coordinates.
     pub centre: [f64; 2],
+    /// The centre printed at the map's resolution.
+    pub at: String,
 }
 
 impl fmt::Display for Component {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write!(
             f,
-            "{} cells, e.g. column {}, row {} (centre ({}, {}))",
-            self.cells, self.column, self.row, self.centre[0], self.centre[1]
+            "{} cells, e.g. column {}, row {} (centre {})",
+            self.cells, self.column, self.row, self.at
         )
     }
 }
@@ -106,51 +108,36 @@ pub enum MapError {
     #[error("the map has no free cell: a billiard and a coverage plan need at least one")]
     NoFreeCell,
     /// Free space falls into several pieces.
-    #[error("free space is not connected through shared cell edges (cells touching only at a corner are not neighbours): {} components: {}; join them or mark the unwanted ones occupied", components.len(), list_components(components))]
+    #[error("free space is not connected through shared cell edges (cells touching only at a corner are not neighbours): {} components: {}; join them, mark the unwanted ones occupied, or read the map keeping one component (the largest, or the one holding the start)", components.len(), list_components(components))]
     Disconnected {
         /// Every component, largest first.
         components: Vec<Component>,
     },
-    /// A malformed PGM file (header or ASCII raster).
-    #[error("PGM: {what}")]
-    Pgm {
-        /// What is wrong and what is expected.
+    /// A map image could not be decoded.
+    #[error("map image: {what}")]
+    Image {
+        /// What the decoder said, and what is expected.
         what: String,
     },
-    /// The PGM raster is shorter than its header says.
-    #[error(
-        "PGM raster: {width} x {height} pixels need {expected} values, the file holds {found}"
-    )]
-    PgmTruncated {
-        /// Image width.
-        width: usize,
-        /// Image height.
-        height: usize,
-        /// Values expected.
-        expected: usize,
-        /// Values found.
-        found: usize,
+    /// Inflation closed every free cell.
+    #[error("inflation by {radius} closes every free cell: the widest clearance of the map is {widest}; give a radius below it (the robot's radius in map units)")]
+    InflatedShut {
+        /// The radius given.
+        radius: f64,
+        /// The largest clearance of a free cell (map units).
+        widest: f64,
     },
-    /// A PGM pixel exceeds the maximum value of the header.
-    #[error("PGM pixel {index} (row {row} from the top, column {column}) is {value}, above the maximum value {maxval} of the header")]
-    PgmValue {
-        /// 0-based pixel index in file order.
-        index: usize,
-        /// 0-based row from the top.
-        row: usize,
-        /// 0-based column.
-        column: usize,
-        /// The value.
-        value: u32,
-        /// The header's maximum value.
-        maxval: u32,
+    /// The start that picks the component is not in free space.
+    #[error("start {at} is {what}: start in a free cell of the component to keep")]
+    StartOutside {
+        /// The start, printed at the map's resolution.
+        at: String,
+        /// Where it is.
+        what: &'static str,
     },
-    /// Data after the raster.
-    #[error("PGM: {extra} bytes after the raster; only single-image PGM files are read")]
-    PgmTrailing {
-        /// Number of extra bytes.
-        extra: usize,
-    },
+    /// Free space is a single cell.
+    #[error("free space is a single cell: a floor plan needs at least two free cells (for one square use the unit square domain)")]
+    OneCell,
     /// A line of the map YAML could not be read.
     #[error("map YAML line {line}: {what}")]
     Yaml {

@@ -7,8 +7,10 @@
 //! docs/floorplans.md.
 //!
 //! * [`map`]: [`FloorMap`], free and occupied square cells, read from text
-//!   grids, PGM images and ROS map_server YAML ([`FloorMap::load`]); free
-//!   space must be connected through cell edges.
+//!   grids, images (PGM, PNG, ...) and ROS map_server YAML
+//!   ([`FloorMap::load`]); free space must be connected through cell edges,
+//!   and [`FloorMap::load_with`] inflates obstacles by the robot's radius
+//!   and keeps one component, as SLAM maps need.
 //! * [`billiard`]: [`Billiard`], unit speed, direction `(+-c, +-s)` (the
 //!   golden slope by default), exact reflections by a walk over the cells
 //!   on the unfolded square-tiled surface; the wall-to-wall polyline and
@@ -54,8 +56,8 @@ pub use billiard::{
 };
 pub use error::{BilliardError, Component, MapError, MeasureError, PlanError};
 pub use map::{
-    office_map, FloorMap, Occupancy, OfficeOptions, PgmOptions, RosMap, TextOptions, ThresholdMode,
-    MAX_CELLS,
+    office_map, Dropped, FloorMap, ImageOptions, Keep, LoadOptions, Loaded, Occupancy,
+    OfficeOptions, RosMap, TextOptions, ThresholdMode, MAX_CELLS, SNAP,
 };
 pub use measure::{
     cell_shares, domain_discrepancy, local_discrepancy, segment_in_free, Bounds, CellShare,

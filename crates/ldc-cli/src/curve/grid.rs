@@ -13,12 +13,12 @@
 
 use super::{columns, tick, CurveArgs, Rows};
 use crate::args::{parse_list, start_arg, DirectionArg};
-use crate::floor::{load_map, map_json};
+use crate::floor::{load_map_keeping, map_json};
 use crate::output::{object, open_out, RowWriter};
 use crate::progress::Progress;
 use crate::CliError;
 use ldcurves::cube::Direction;
-use ldcurves::floor::{Billiard, BilliardError, BilliardOptions, CurvePoint};
+use ldcurves::floor::{Billiard, BilliardError, BilliardOptions, CurvePoint, Keep};
 use serde_json::json;
 use std::io::Write;
 use std::path::Path;
@@ -69,10 +69,12 @@ pub fn run(
             "--naive: a floor plan has no fairness reparametrisation to skip (the billiard is fair as it is)",
         ));
     }
-    let map = load_map("--space", file, args.cell)?;
+    let start = start_arg::<2>(args.start.as_deref())?.map(|v| [v[0], v[1]]);
+    let keep = start.map_or(Keep::Largest, Keep::Containing);
+    let map = load_map_keeping("--space", file, args.cell, keep)?;
     let options = BilliardOptions {
         direction: direction(args)?,
-        start: start_arg::<2>(args.start.as_deref())?.map(|v| [v[0], v[1]]),
+        start,
     };
     let b = Billiard::new(&map, &options).map_err(billiard_err)?;
     let length = args.length;

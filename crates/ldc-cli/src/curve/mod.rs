@@ -197,7 +197,7 @@ fn columns_from(mut c: Vec<String>, d: usize, m: usize) -> Vec<String> {
 /// Run `ldc curve`.
 pub fn run(args: CurveArgs, show_progress: bool, out: &mut dyn Write) -> Result<(), CliError> {
     let rows = args.rows()?;
-    if args.cell.size.is_some() && !matches!(args.space, SpaceArg::Grid(_)) {
+    if (args.cell.size.is_some() || args.cell.inflate.is_some()) && !matches!(args.space, SpaceArg::Grid(_)) {
         return Err(CliError::usage(
             "--cell: the cell size belongs to a floor plan; use it with --space grid:FILE",
         ));

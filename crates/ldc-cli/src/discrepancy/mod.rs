@@ -184,7 +184,7 @@ pub fn run(
     if let DomainArg::Grid(file) = &args.domain.domain {
         return domain::run(&args, file, par, &budget, show_progress, out);
     }
-    if args.domain.cell.size.is_some() {
+    if args.domain.cell.size.is_some() || args.domain.cell.inflate.is_some() {
         return Err(CliError::usage(
             "--cell: the cell size belongs to a floor plan; use it with --domain grid:FILE",
         ));

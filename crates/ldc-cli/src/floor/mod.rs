@@ -7,12 +7,16 @@
 //! `ldc baseline --pattern boustrophedon --domain grid:FILE`.
 //!
 //! Map files, chosen by the file name: `.yaml`/`.yml` a ROS map_server
-//! description (its `image` is a PGM file relative to the YAML's folder,
-//! its `resolution` the cell size, its `origin` the lower-left corner),
-//! `.pgm` an image read with the ROS thresholds, anything else a text grid
+//! description (its `image`, PGM or PNG or another image format, relative
+//! to the YAML's folder, its `resolution` the cell size, its `origin` the
+//! lower-left corner), `.pgm`, `.png`, ... an image read with the ROS
+//! thresholds (unknown cells count as occupied), anything else a text grid
 //! (`.` free, `#` occupied, the first line the top row). Text grids and
 //! bare images have their lower-left corner at `(0, 0)` and cells of side
-//! `--cell` (default 1).
+//! `--cell` (default 1). `--inflate R` grows the obstacles by the robot's
+//! radius first; then the component of free space holding `--start` (where
+//! a command has one; else the largest) is kept and the others are dropped,
+//! with a note on stderr saying how many cells of how many components.
 //!
 //! Paths are the rows of a file read by [`crate::input`] with the columns
 //! `x1, x2` (map coordinates, as `ldc curve --space grid:FILE` writes
@@ -24,13 +28,24 @@ use crate::args::CellArg;
 use crate::input::{read_table_as, Coords, HeaderArg, Table};
 use crate::CliError;
 use ldcurves::core::Meter;
-use ldcurves::floor::measure::SNAP;
-use ldcurves::floor::{FloorMap, MapError, MeasureError, PgmOptions, TextOptions, MAX_CELLS};
+use ldcurves::floor::{FloorMap, Keep, LoadOptions, Loaded, MapError, MeasureError, MAX_CELLS};
 use std::path::Path;
 
 /// Read the floor plan `grid:FILE` given to the argument `arg`
-/// (`--space`, `--domain`), with `--cell` for text grids and images.
+/// (`--space`, `--domain`), with `--cell` for text grids and images and
+/// `--inflate`, keeping the largest component of free space.
 pub fn load_map(arg: &str, path: &Path, cell: CellArg) -> Result<FloorMap, CliError> {
+    load_map_keeping(arg, path, cell, Keep::Largest)
+}
+
+/// [`load_map`] keeping the component of free space that `keep` names
+/// (the one holding `--start`); the components dropped are said on stderr.
+pub fn load_map_keeping(
+    arg: &str,
+    path: &Path,
+    cell: CellArg,
+    keep: Keep,
+) -> Result<FloorMap, CliError> {
     let name = format!("{arg} grid:{}", path.display());
     if let Some(h) = cell.size {
         if !(h.is_finite() && h > 0.0) {
@@ -39,13 +54,19 @@ pub fn load_map(arg: &str, path: &Path, cell: CellArg) -> Result<FloorMap, CliEr
             )));
         }
     }
+    let inflate = cell.inflate.unwrap_or(0.0);
+    if !(inflate.is_finite() && inflate >= 0.0) {
+        return Err(CliError::usage(format!(
+            "--inflate {inflate}: the robot's radius must be a finite number >= 0 (map units)"
+        )));
+    }
     // a device or a pipe could be endless: only regular files of a size a
     // map can have (a 16-bit image of the largest map and its header)
-    let limit = 2 * MAX_CELLS as u64 + (1 << 20);
+    let limit = 8 * MAX_CELLS as u64 + (1 << 20);
     match std::fs::metadata(path) {
         Ok(m) if !m.is_file() => {
             return Err(CliError::usage(format!(
-                "{name}: not a regular file (give a text grid, a .pgm image or a ROS map .yaml)"
+                "{name}: not a regular file (give a text grid, an image such as .pgm or .png, or a ROS map .yaml)"
             )))
         }
         Ok(m) if m.len() > limit => {
@@ -54,52 +75,51 @@ pub fn load_map(arg: &str, path: &Path, cell: CellArg) -> Result<FloorMap, CliEr
                 m.len()
             )))
         }
+        Err(e) => {
+            return Err(CliError::usage(format!(
+                "{name}: cannot read the map file: {e} (give a text grid, an image such as .pgm or .png, or a ROS map .yaml)"
+            )))
+        }
         _ => {}
     }
-    let bytes = std::fs::read(path).map_err(|e| {
-        CliError::usage(format!(
-            "{name}: cannot read the map file: {e} (give a text grid, a .pgm image or a ROS map .yaml)"
-        ))
-    })?;
-    let text = |bytes: Vec<u8>| {
-        String::from_utf8(bytes).map_err(|_| {
-            CliError::usage(format!(
-                "{name}: not UTF-8 text (a text grid or a map YAML is text; images end in .pgm)"
-            ))
-        })
+    let o = LoadOptions {
+        cell: cell.size,
+        inflate,
+        keep,
     };
-    let ext = path
-        .extension()
-        .and_then(|e| e.to_str())
-        .map(str::to_ascii_lowercase);
-    let map_err = |e: MapError| CliError::usage(format!("{name}: {e}"));
-    let h = cell.size.unwrap_or(1.0);
-    match ext.as_deref() {
-        Some("yaml" | "yml") => {
-            if let Some(h) = cell.size {
-                return Err(CliError::usage(format!(
-                    "--cell {h}: {} is a ROS map YAML, whose `resolution` is the cell size; leave --cell out",
-                    path.display()
-                )));
-            }
-            let dir = path.parent().unwrap_or(Path::new("."));
-            FloorMap::from_ros_yaml(&text(bytes)?, dir).map_err(map_err)
-        }
-        Some("pgm") => {
-            let o = PgmOptions {
-                cell: h,
-                ..PgmOptions::default()
-            };
-            FloorMap::from_pgm(&bytes, &o).map_err(map_err)
-        }
-        _ => {
-            let o = TextOptions {
-                cell: h,
-                ..TextOptions::default()
-            };
-            FloorMap::from_text(&text(bytes)?, &o).map_err(map_err)
-        }
+    let Loaded { map, dropped } = FloorMap::load_with(path, &o).map_err(|e| match e {
+        e @ MapError::StartOutside { .. } => CliError::usage(format!("--start: {e} ({name})")),
+        e @ MapError::InflatedShut { .. } => CliError::usage(format!("--inflate: {e}")),
+        MapError::Parameter {
+            name: "cell size",
+            ..
+        } => CliError::usage(format!(
+            "--cell {}: {} is a ROS map YAML, whose `resolution` is the cell size; leave --cell out",
+            cell.size.unwrap_or(f64::NAN),
+            path.display()
+        )),
+        e => CliError::usage(format!("{name}: {e}")),
+    })?;
+    if dropped.components > 0 {
+        eprintln!(
+            "note: {name}: kept the component of free space {} ({} free cells); dropped {} cells of {} other component{}",
+            match keep {
+                Keep::Largest => "that is largest".to_string(),
+                Keep::Containing(p) => format!("holding the start {}", map.fmt_point(p)),
+            },
+            map.free_cells(),
+            dropped.cells,
+            dropped.components,
+            if dropped.components == 1 { "" } else { "s" }
+        );
     }
+    if dropped.inflated > 0 {
+        eprintln!(
+            "note: {name}: --inflate {inflate} closed {} free cells within {inflate} of a wall",
+            dropped.inflated
+        );
+    }
+    Ok(map)
 }
 
 /// The map as a JSON object: columns `nx`, rows `ny`, `cell`, `origin`
@@ -161,20 +181,10 @@ pub fn read_path(input: &Path, header: HeaderArg, meter: &Meter) -> Result<MapPa
     Ok(MapPath { table, vertices })
 }
 
-/// Whether `p` is in the closed free region (on a grid line within the
-/// library's snap distance, the cells on both sides count).
+/// Whether `p` is in the closed free region (the map's one rule for points
+/// on walls, `FloorMap::contains`).
 fn in_free(map: &FloorMap, p: [f64; 2]) -> bool {
-    let u = map.to_cell_units(p);
-    let around = |v: f64| {
-        let r = v.round();
-        if (v - r).abs() <= SNAP {
-            [r as i64 - 1, r as i64]
-        } else {
-            [v.floor() as i64; 2]
-        }
-    };
-    let (ci, cj) = (around(u[0]), around(u[1]));
-    ci.iter().any(|&i| cj.iter().any(|&j| map.is_free_at(i, j)))
+    map.contains(p)
 }
 
 /// A library error about a path as a command-line error naming the file
@@ -188,15 +198,15 @@ pub fn path_error(p: &MapPath, map: &FloorMap, e: MeasureError) -> CliError {
                 .find(|&k| p.vertices.get(k).is_some_and(|&v| !in_free(map, v)));
             match bad {
                 Some(k) => CliError::usage(format!(
-                    "{}: the vertex ({}, {}) is outside free space (every vertex and segment of the path must lie in the map's free cells)",
+                    "{}: the vertex {} is outside free space (every vertex and segment of the path must lie in the map's free cells)",
                     t.locate(k, 0),
-                    p.vertices[k][0],
-                    p.vertices[k][1]
+                    map.fmt_point(p.vertices[k])
                 )),
                 None => CliError::usage(format!(
-                    "{}: the segment from line {} to this one passes through occupied space near ({x}, {y}) (every segment must stay in the map's free cells)",
+                    "{}: the segment from line {} to this one passes through occupied space near {} (every segment must stay in the map's free cells)",
                     t.locate(index + 1, 0),
-                    t.line_of(index)
+                    t.line_of(index),
+                    map.fmt_point([x, y])
                 )),
             }
         }

@@ -5,9 +5,16 @@
 use super::FloorMap;
 use crate::error::Component;
 
-/// Every component, largest first (ties: the one whose first cell comes
-/// first in row-major order from the bottom); each names its first cell.
-pub(super) fn components(map: &FloorMap) -> Vec<Component> {
+/// A component and its label in the label grid.
+pub(super) struct Labelled {
+    pub component: Component,
+    pub label: u32,
+}
+
+/// The label of every cell (`u32::MAX` for occupied ones) and every
+/// component, largest first (ties: the one whose first cell comes first in
+/// row-major order from the bottom); each names its first cell.
+pub(super) fn components(map: &FloorMap) -> (Vec<u32>, Vec<Labelled>) {
     let (nx, ny) = (map.nx, map.ny);
     let mut label = vec![u32::MAX; nx * ny];
     let mut out = Vec::new();
@@ -43,14 +50,18 @@ pub(super) fn components(map: &FloorMap) -> Vec<Component> {
             }
         }
         let (i, j) = (start % nx, start / nx);
-        out.push(Component {
-            cells: count,
-            column: i,
-            row: j,
-            centre: map.centre(i, j),
+        out.push(Labelled {
+            component: Component {
+                cells: count,
+                column: i,
+                row: j,
+                centre: map.centre(i, j),
+                at: map.fmt_point(map.centre(i, j)),
+            },
+            label: id,
         });
     }
     // stable: equal sizes keep their row-major order
-    out.sort_by_key(|c| std::cmp::Reverse(c.cells));
-    out
+    out.sort_by_key(|c| std::cmp::Reverse(c.component.cells));
+    (label, out)
 }

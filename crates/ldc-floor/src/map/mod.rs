@@ -9,20 +9,35 @@
 //! through shared edges (cells touching only at a corner are not
 //! neighbours), which every constructor checks.
 //!
-//! Readers: text grids ([`FloorMap::from_text`]), PGM images with or without
-//! a ROS map_server YAML ([`FloorMap::from_pgm`], [`FloorMap::from_ros_yaml`]),
-//! and [`FloorMap::load`], which picks the reader from the file name.
+//! Readers: text grids ([`FloorMap::from_text`]), images (PGM, PNG, ...)
+//! with or without a ROS map_server YAML ([`FloorMap::from_image`],
+//! [`FloorMap::from_ros_yaml`]), and [`FloorMap::load`], which picks the
+//! reader from the file name; [`FloorMap::load_with`] also inflates the
+//! obstacles and keeps one component of free space, as a robot needs.
+//!
+//! **Points on walls.** One tolerance rule decides where a point is, for
+//! every reader of paths (measures, coverage, plans, the command line): a
+//! coordinate within [`SNAP`] cell units (`SNAP h` map units) of a grid
+//! line is on it ([`FloorMap::closure_cells`]). A vertex written as
+//! `ox + k h` in map coordinates rounds by far less, at any cell size and
+//! origin.
 
 mod components;
+pub(crate) mod distance;
+mod image;
+mod load;
 mod office;
-mod pgm;
 mod ros;
 mod text;
 
+pub use self::image::{ImageOptions, Occupancy, ThresholdMode};
+pub use load::{Dropped, Keep, LoadOptions, Loaded};
 pub use office::{office_map, OfficeOptions};
-pub use pgm::{Occupancy, PgmOptions, ThresholdMode};
 pub use ros::RosMap;
 pub use text::TextOptions;
+
+/// Tolerance for points on grid lines, in cell units (module docs).
+pub const SNAP: f64 = 1e-9;
 
 use crate::error::MapError;
 use std::path::Path;
@@ -63,6 +78,28 @@ impl FloorMap {
         ny: usize,
         free: Vec<bool>,
     ) -> Result<Self, MapError> {
+        let map = FloorMap::unchecked(origin, cell, nx, ny, free)?;
+        if map.n_free == 0 {
+            return Err(MapError::NoFreeCell);
+        }
+        let comps = components::components(&map).1;
+        if comps.len() > 1 {
+            return Err(MapError::Disconnected {
+                components: comps.into_iter().map(|c| c.component).collect(),
+            });
+        }
+        Ok(map)
+    }
+
+    /// The map without the connectivity check (sizes, cell and origin
+    /// checked).
+    pub(crate) fn unchecked(
+        origin: [f64; 2],
+        cell: f64,
+        nx: usize,
+        ny: usize,
+        free: Vec<bool>,
+    ) -> Result<Self, MapError> {
         if !(cell.is_finite() && cell > 0.0) {
             return Err(MapError::Parameter {
                 name: "cell size",
@@ -95,43 +132,90 @@ impl FloorMap {
             });
         }
         let n_free = free.iter().filter(|&&f| f).count();
-        if n_free == 0 {
-            return Err(MapError::NoFreeCell);
-        }
-        let map = FloorMap {
+        Ok(FloorMap {
             origin,
             cell,
             nx,
             ny,
             free,
             n_free,
-        };
-        let comps = components::components(&map);
-        if comps.len() > 1 {
-            return Err(MapError::Disconnected { components: comps });
+        })
+    }
+
+    /// The component label of every cell (`u32::MAX` for occupied cells).
+    pub(crate) fn labels(&self) -> Vec<u32> {
+        components::components(self).0
+    }
+
+    /// The cells whose closure holds `p` within [`SNAP`] (module docs):
+    /// per axis one index, or two on a grid line; `None` outside the map.
+    pub fn closure_cells(&self, p: [f64; 2]) -> Option<([i64; 2], [i64; 2])> {
+        if !(p[0].is_finite() && p[1].is_finite()) {
+            return None;
         }
-        Ok(map)
+        let u = self.to_cell_units(p);
+        let axis = |v: f64, n: usize| -> Option<[i64; 2]> {
+            let c = match load::near_integer(v) {
+                Some(k) => [k - 1, k],
+                None => [v.floor() as i64; 2],
+            };
+            (c[1] >= 0 && c[0] < n as i64).then_some(c)
+        };
+        Some((axis(u[0], self.nx)?, axis(u[1], self.ny)?))
+    }
+
+    /// Whether `p` lies in the closed free region (module docs: on a grid
+    /// line within [`SNAP`], the cells on both sides count).
+    pub fn contains(&self, p: [f64; 2]) -> bool {
+        self.closure_cells(p).is_some_and(|(ci, cj)| {
+            ci.iter()
+                .any(|&i| cj.iter().any(|&j| self.is_free_at(i, j)))
+        })
+    }
+
+    /// Decimals that show a position at the map's resolution (a tenth of
+    /// a half cell: cell centres and corners exactly).
+    pub fn decimals(&self) -> usize {
+        (20.0 / self.cell).log10().ceil().clamp(0.0, 15.0) as usize
+    }
+
+    /// `(x, y)` printed at the map's resolution ([`FloorMap::decimals`],
+    /// trailing zeros dropped), for messages.
+    ///
+    /// ```
+    /// use ldc_floor::FloorMap;
+    /// let m = FloorMap::new([-1.2, 0.0], 0.05, 4, 2, vec![true; 8]).unwrap();
+    /// assert_eq!(m.fmt_point([-1.0749999999999993, 0.1]), "(-1.075, 0.1)");
+    /// ```
+    pub fn fmt_point(&self, p: [f64; 2]) -> String {
+        let d = self.decimals();
+        let f = |v: f64| {
+            let s = format!("{v:.d$}");
+            let s = if s.contains('.') {
+                s.trim_end_matches('0').trim_end_matches('.').to_string()
+            } else {
+                s
+            };
+            if s == "-0" {
+                "0".to_string()
+            } else {
+                s
+            }
+        };
+        format!("({}, {})", f(p[0]), f(p[1]))
     }
 
     /// Read a map file, choosing the reader by the file name: `.yaml` or
-    /// `.yml` is a ROS map_server description (its `image` is a PGM file,
-    /// relative to the YAML's folder), `.pgm` an image with the ROS defaults
-    /// ([`PgmOptions::default`]), anything else a text grid with unit cells
-    /// ([`TextOptions::default`]).
+    /// `.yml` is a ROS map_server description (its `image` is relative to
+    /// the YAML's folder), `.pgm`, `.png` (and the other image formats of
+    /// [`FloorMap::from_image`]) an image with the ROS defaults, anything
+    /// else a text grid with unit cells ([`TextOptions::default`]). Free
+    /// space must be connected; [`FloorMap::load_with`] keeps one component.
     pub fn load(path: &Path) -> Result<Self, MapError> {
-        let ext = path
-            .extension()
-            .and_then(|e| e.to_str())
-            .map(|e| e.to_ascii_lowercase());
-        match ext.as_deref() {
-            Some("yaml") | Some("yml") => {
-                let text = read_text(path)?;
-                let dir = path.parent().unwrap_or(Path::new("."));
-                FloorMap::from_ros_yaml(&text, dir)
-            }
-            Some("pgm") => FloorMap::from_pgm(&read_bytes(path)?, &PgmOptions::default()),
-            _ => FloorMap::from_text(&read_text(path)?, &TextOptions::default()),
-        }
+        let bytes = read_bytes(path)?;
+        let dir = path.parent().unwrap_or(Path::new("."));
+        let g = raw_grid(path, &bytes, dir, None)?;
+        FloorMap::new(g.origin, g.cell, g.nx, g.ny, g.free)
     }
 
     /// Whether cell `(i, j)` is free (cells outside the map are not).
@@ -235,11 +319,64 @@ fn read_bytes(path: &Path) -> Result<Vec<u8>, MapError> {
     })
 }
 
-fn read_text(path: &Path) -> Result<String, MapError> {
-    let b = read_bytes(path)?;
-    String::from_utf8(b).map_err(|e| MapError::Io {
-        path: path.display().to_string(),
-        message: format!("not UTF-8 text ({e})"),
+/// Whether a file name names an image (by its extension).
+pub fn is_image_name(path: &Path) -> bool {
+    let ext = path
+        .extension()
+        .and_then(|e| e.to_str())
+        .map(|e| e.to_ascii_lowercase());
+    matches!(
+        ext.as_deref(),
+        Some("pgm" | "pnm" | "ppm" | "pbm" | "pam" | "png" | "bmp" | "jpg" | "jpeg")
+    )
+}
+
+/// The grid of a map file's bytes, by the file name (see [`FloorMap::load`]);
+/// `cell` for text grids and bare images.
+pub(crate) fn raw_grid(
+    path: &Path,
+    bytes: &[u8],
+    dir: &Path,
+    cell: Option<f64>,
+) -> Result<load::RawGrid, MapError> {
+    let ext = path
+        .extension()
+        .and_then(|e| e.to_str())
+        .map(|e| e.to_ascii_lowercase());
+    let text = || {
+        std::str::from_utf8(bytes).map_err(|e| MapError::Io {
+            path: path.display().to_string(),
+            message: format!("not UTF-8 text ({e}); a text grid or a map YAML is text, images end in .pgm, .png, ..."),
+        })
+    };
+    let h = cell.unwrap_or(1.0);
+    if matches!(ext.as_deref(), Some("yaml" | "yml")) {
+        if let Some(c) = cell {
+            return Err(MapError::Parameter {
+                name: "cell size",
+                value: c.to_string(),
+                valid: "a ROS map YAML gives its own `resolution`; give no cell size with one",
+            });
+        }
+        return ros::raw_from_yaml(text()?, dir);
+    }
+    if is_image_name(path) {
+        let (nx, ny, free) = self::image::free_mask(bytes, &Occupancy::default())?;
+        return Ok(load::RawGrid {
+            origin: [0.0, 0.0],
+            cell: h,
+            nx,
+            ny,
+            free,
+        });
+    }
+    let (nx, ny, free) = text::parse(text()?)?;
+    Ok(load::RawGrid {
+        origin: [0.0, 0.0],
+        cell: h,
+        nx,
+        ny,
+        free,
     })
 }
 

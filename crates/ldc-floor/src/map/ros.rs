@@ -1,4 +1,6 @@
-//! ROS map_server map descriptions: a small YAML file beside a PGM image.
+//! ROS map_server map descriptions: a small YAML file beside a map image
+//! (PGM as map_saver writes it, PNG as Nav2's map_saver writes it with
+//! `--fmt png`, or any other format of [`FloorMap::from_image`]).
 //!
 //! The file is a flat list of `key: value` lines with the keys `image`,
 //! `resolution`, `origin: [x, y, yaw]` (required), `negate`,
@@ -9,7 +11,8 @@
 //! need no general YAML. Unknown keys, indented (nested) lines and repeated
 //! keys are errors, so that nothing in the file is silently ignored.
 
-use super::pgm::{decode, Occupancy, PgmOptions, ThresholdMode};
+use super::image::{free_mask, Occupancy, ThresholdMode};
+use super::load::RawGrid;
 use super::FloorMap;
 use crate::error::MapError;
 use std::path::Path;
@@ -186,23 +189,42 @@ impl FloorMap {
     /// A map from a ROS map_server YAML text; its image is read from
     /// `dir` (the YAML's folder) unless its path is absolute.
     pub fn from_ros_yaml(text: &str, dir: &Path) -> Result<Self, MapError> {
-        let ros = RosMap::parse(text)?;
-        let path = dir.join(&ros.image);
-        let bytes = std::fs::read(&path).map_err(|e| MapError::Io {
-            path: path.display().to_string(),
-            message: e.to_string(),
-        })?;
-        FloorMap::from_ros(&ros, &bytes)
+        let g = raw_from_yaml(text, dir)?;
+        FloorMap::new(g.origin, g.cell, g.nx, g.ny, g.free)
     }
 
-    /// A map from a parsed ROS description and the bytes of its PGM image.
-    pub fn from_ros(ros: &RosMap, pgm: &[u8]) -> Result<Self, MapError> {
-        let img = decode(pgm)?;
-        let options = PgmOptions {
-            cell: ros.resolution,
-            origin: ros.origin,
-            occupancy: ros.occupancy,
-        };
-        FloorMap::from_gray(&img, &options)
+    /// A map from a parsed ROS description and the bytes of its image.
+    pub fn from_ros(ros: &RosMap, image: &[u8]) -> Result<Self, MapError> {
+        let g = raw_from_ros(ros, image)?;
+        FloorMap::new(g.origin, g.cell, g.nx, g.ny, g.free)
     }
+}
+
+/// The grid of a YAML text and the image it names.
+pub(super) fn raw_from_yaml(text: &str, dir: &Path) -> Result<RawGrid, MapError> {
+    let ros = RosMap::parse(text)?;
+    let path = dir.join(&ros.image);
+    let bytes = std::fs::read(&path).map_err(|e| MapError::Io {
+        path: path.display().to_string(),
+        message: format!(
+            "{e} (the image named by the YAML's `image` key, relative to the YAML's folder)"
+        ),
+    })?;
+    raw_from_ros(&ros, &bytes).map_err(|e| match e {
+        MapError::Image { what } => MapError::Image {
+            what: format!("{}: {what}", path.display()),
+        },
+        e => e,
+    })
+}
+
+fn raw_from_ros(ros: &RosMap, image: &[u8]) -> Result<RawGrid, MapError> {
+    let (nx, ny, free) = free_mask(image, &ros.occupancy)?;
+    Ok(RawGrid {
+        origin: ros.origin,
+        cell: ros.resolution,
+        nx,
+        ny,
+        free,
+    })
 }

@@ -144,17 +144,17 @@ fn p5(vals: &[u32], w: usize, h: usize, maxval: u32) -> Vec<u8> {
 
 #[test]
 fn pgm_ascii_and_binary_agree_with_the_ros_rule() {
-    let o = PgmOptions::default();
-    let a = FloorMap::from_pgm(&p2(&IMG, 4, 3, 255), &o).unwrap();
-    let b = FloorMap::from_pgm(&p5(&IMG, 4, 3, 255), &o).unwrap();
+    let o = ImageOptions::default();
+    let a = FloorMap::from_image(&p2(&IMG, 4, 3, 255), &o).unwrap();
+    let b = FloorMap::from_image(&p5(&IMG, 4, 3, 255), &o).unwrap();
     assert_eq!(a, b);
     // top image row = top map row (j = 2); 205 is unknown, hence occupied
     let expect = "..##\n.##.\n....\n";
     assert_eq!(a.to_text(), expect);
     // 16 bit: the same picture scaled to 65535 (v * 257 keeps p exactly)
     let wide: Vec<u32> = IMG.iter().map(|v| v * 257).collect();
-    let c = FloorMap::from_pgm(&p5(&wide, 4, 3, 65535), &o).unwrap();
-    let d = FloorMap::from_pgm(&p2(&wide, 4, 3, 65535), &o).unwrap();
+    let c = FloorMap::from_image(&p5(&wide, 4, 3, 65535), &o).unwrap();
+    let d = FloorMap::from_image(&p2(&wide, 4, 3, 65535), &o).unwrap();
     assert_eq!(c.to_text(), expect);
     assert_eq!(c, d);
     // the threshold itself: p = 49/255 = 0.192 < 0.196 is free, 50/255 = 0.196078 is not
@@ -178,52 +178,95 @@ fn pgm_ascii_and_binary_agree_with_the_ros_rule() {
     assert!(scale.is_free(206, 255) && !scale.is_free(205, 255));
 }
 
+/// A PNG of `w x h` pixels of the given colour type, encoded by the
+/// `image` crate (as Nav2's map_saver writes PNG maps).
+fn png(pixels: &[u8], w: u32, h: u32, color: ::image::ColorType) -> Vec<u8> {
+    let mut out = Vec::new();
+    ::image::write_buffer_with_format(
+        &mut std::io::Cursor::new(&mut out),
+        pixels,
+        w,
+        h,
+        color,
+        ::image::ImageFormat::Png,
+    )
+    .unwrap();
+    out
+}
+
 #[test]
-fn pgm_errors() {
-    let o = PgmOptions::default();
-    let e = |b: &[u8]| FloorMap::from_pgm(b, &o).unwrap_err();
-    assert!(matches!(e(b"P6\n1 1\n255\n\0\0\0"), MapError::Pgm { .. }));
-    assert!(matches!(e(b"P2\n2\n"), MapError::Pgm { .. }));
-    assert!(matches!(e(b"P2\n2 2\n0\n"), MapError::Pgm { .. }));
-    assert_eq!(e(b"P2\n0 2\n255\n"), MapError::Empty);
+fn png_grey_rgb_and_alpha_as_map_server_reads_them() {
+    let o = ImageOptions::default();
+    // grey PNG: the same picture as the PGM
+    let grey: Vec<u8> = IMG.iter().map(|&v| v as u8).collect();
+    let g = FloorMap::from_image(&png(&grey, 4, 3, ::image::ColorType::L8), &o).unwrap();
+    assert_eq!(g.to_text(), "..##\n.##.\n....\n");
+    // RGB is averaged: (255 + 255 + 150) / 3 = 220 -> p = 0.137, free;
+    // (255 + 100 + 100) / 3 = 151.7 -> p = 0.405, unknown (occupied)
+    let rgb = [255, 255, 150, 255, 100, 100, 254, 254, 254];
+    let m = FloorMap::new_keeping(
+        [0.0, 0.0],
+        1.0,
+        3,
+        1,
+        crate::map::image::free_mask(
+            &png(&rgb, 3, 1, ::image::ColorType::Rgb8),
+            &Occupancy::default(),
+        )
+        .unwrap()
+        .2,
+        Keep::Largest,
+    )
+    .unwrap()
+    .0;
+    assert!(m.is_free(0, 0) && !m.is_free(1, 0) && !m.is_free(2, 0));
+    // alpha: trinary averages it in (white, alpha 0: mean 191 -> p = 0.25,
+    // unknown); scale leaves it out but a pixel that is not opaque is
+    // unknown; opaque white is free in both
+    let la = [255, 0, 255, 255];
+    let bytes = png(&la, 2, 1, ::image::ColorType::La8);
+    let tri = crate::map::image::free_mask(&bytes, &Occupancy::default())
+        .unwrap()
+        .2;
+    assert_eq!(tri, vec![false, true]);
+    let sc = Occupancy {
+        mode: ThresholdMode::Scale,
+        ..Occupancy::default()
+    };
     assert_eq!(
-        e(b"P2\n2 2\n255\n255 255 255\n"),
-        MapError::PgmTruncated {
-            width: 2,
-            height: 2,
-            expected: 4,
-            found: 3
-        }
+        crate::map::image::free_mask(&bytes, &sc).unwrap().2,
+        vec![false, true]
+    );
+    // alpha 250 (nearly opaque): trinary mean 252.5 -> free; scale: not opaque
+    let la = [255, 250];
+    let bytes = png(&la, 1, 1, ::image::ColorType::La8);
+    assert_eq!(
+        crate::map::image::free_mask(&bytes, &Occupancy::default())
+            .unwrap()
+            .2,
+        vec![true]
     );
     assert_eq!(
-        e(b"P5\n2 1\n255\n\xff"),
-        MapError::PgmTruncated {
-            width: 2,
-            height: 1,
-            expected: 2,
-            found: 1
-        }
+        crate::map::image::free_mask(&bytes, &sc).unwrap().2,
+        vec![false]
     );
-    assert_eq!(
-        e(b"P5\n1 1\n255\n\xff\xff\xff"),
-        MapError::PgmTrailing { extra: 2 }
-    );
-    assert_eq!(
-        e(b"P2\n1 1\n255\n255 7\n"),
-        MapError::PgmTrailing { extra: 2 }
-    );
-    assert_eq!(
-        e(b"P2\n2 2\n100\n100 100\n100 101\n"),
-        MapError::PgmValue {
-            index: 3,
-            row: 1,
-            column: 1,
-            value: 101,
-            maxval: 100
-        }
-    );
-    assert!(matches!(e(b"P2\n1 1\n255\nx\n"), MapError::Pgm { .. }));
-    let bad = PgmOptions {
+}
+
+#[test]
+fn image_errors() {
+    let o = ImageOptions::default();
+    let e = |b: &[u8]| FloorMap::from_image(b, &o).unwrap_err();
+    assert!(matches!(e(b"hello, not an image"), MapError::Image { .. }));
+    assert!(matches!(e(b"P2\n2\n"), MapError::Image { .. }));
+    // truncated rasters, ASCII and binary
+    let t = e(b"P2\n2 2\n255\n255 255 255\n");
+    assert!(matches!(t, MapError::Image { .. }), "{t}");
+    let t = e(b"P5\n2 1\n255\n\xff");
+    assert!(matches!(t, MapError::Image { .. }), "{t}");
+    let full = png(&[255; 64], 8, 8, ::image::ColorType::L8);
+    let t = e(&full[..full.len() / 2]);
+    assert!(matches!(t, MapError::Image { .. }), "{t}");
+    let bad = ImageOptions {
         occupancy: Occupancy {
             free_thresh: 0.7,
             ..Occupancy::default()
@@ -231,12 +274,75 @@ fn pgm_errors() {
         ..o
     };
     assert!(matches!(
-        FloorMap::from_pgm(&p2(&IMG, 4, 3, 255), &bad).unwrap_err(),
+        FloorMap::from_image(&p2(&IMG, 4, 3, 255), &bad).unwrap_err(),
         MapError::Parameter {
             name: "free_thresh",
             ..
         }
     ));
+}
+
+#[test]
+fn keeping_one_component_and_inflating() {
+    // four components: 6 cells (top left), 4 (top right), 3 (bottom left), 1 stray cell
+    let t = "..#..\n..#.#\n..#.#\n#####\n...#.\n";
+    let (nx, ny, free) = super::text::parse(t).unwrap();
+    let (m, d) =
+        FloorMap::new_keeping([0.0, 0.0], 1.0, nx, ny, free.clone(), Keep::Largest).unwrap();
+    assert_eq!((m.free_cells(), d.components, d.cells), (6, 3, 4 + 3 + 1));
+    // the start picks the component: (3.5, 4.5) is in the top right one
+    let (m, d) = FloorMap::new_keeping(
+        [0.0, 0.0],
+        1.0,
+        nx,
+        ny,
+        free.clone(),
+        Keep::Containing([3.5, 4.5]),
+    )
+    .unwrap();
+    assert_eq!((m.free_cells(), d.components), (4, 3));
+    // on the edge between an occupied and a free cell: the free one
+    let (m, _) = FloorMap::new_keeping(
+        [0.0, 0.0],
+        1.0,
+        nx,
+        ny,
+        free.clone(),
+        Keep::Containing([4.0, 0.5]),
+    )
+    .unwrap();
+    assert_eq!(m.free_cells(), 1);
+    for (p, what) in [
+        ([2.5, 4.5], "in an occupied cell"),
+        ([9.0, 1.0], "outside the map"),
+    ] {
+        let e = FloorMap::new_keeping([0.0, 0.0], 1.0, nx, ny, free.clone(), Keep::Containing(p))
+            .unwrap_err();
+        assert!(
+            matches!(e, MapError::StartOutside { what: w, .. } if w == what),
+            "{e}"
+        );
+    }
+    // inflation: a 7 x 7 room keeps the cells at clearance >= R
+    let mut g = super::load::RawGrid {
+        origin: [0.0, 0.0],
+        cell: 0.5,
+        nx: 7,
+        ny: 7,
+        free: vec![true; 49],
+    };
+    // R = 0.5 = one cell: the border ring closes, 5 x 5 stay
+    assert_eq!(g.clone().inflate(0.5).unwrap(), 24);
+    // R = 1.0: 3 x 3 stay; 1.5: the centre; 1.6: nothing (widest clearance 1.5)
+    assert_eq!(g.clone().inflate(1.0).unwrap(), 40);
+    assert_eq!(g.clone().inflate(1.5).unwrap(), 48);
+    assert_eq!(
+        g.inflate(1.6).unwrap_err(),
+        MapError::InflatedShut {
+            radius: 1.6,
+            widest: 1.5
+        }
+    );
 }
 
 const YAML: &str = "\
@@ -317,6 +423,12 @@ fn load_picks_the_reader_by_extension() {
     std::fs::write(dir.join("floor.txt"), "..##\n.##.\n....\n").unwrap();
     let y = FloorMap::load(&dir.join("floor.yaml")).unwrap();
     let p = FloorMap::load(&dir.join("floor.pgm")).unwrap();
+    std::fs::write(
+        dir.join("floor.png"),
+        png(&IMG.map(|v| v as u8), 4, 3, ::image::ColorType::L8),
+    )
+    .unwrap();
+    assert_eq!(FloorMap::load(&dir.join("floor.png")).unwrap(), p);
     let t = FloorMap::load(&dir.join("floor.txt")).unwrap();
     assert_eq!(y.mask(), p.mask());
     assert_eq!(p, t);

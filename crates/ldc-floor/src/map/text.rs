@@ -40,54 +40,7 @@ impl FloorMap {
     /// );
     /// ```
     pub fn from_text(text: &str, options: &TextOptions) -> Result<Self, MapError> {
-        let mut lines: Vec<&str> = text
-            .split('\n')
-            .map(|l| l.strip_suffix('\r').unwrap_or(l))
-            .collect();
-        while lines.last().is_some_and(|l| l.is_empty()) {
-            lines.pop();
-        }
-        let ny = lines.len();
-        let nx = lines.first().map_or(0, |l| l.chars().count());
-        if nx == 0 || ny == 0 {
-            return Err(MapError::Empty);
-        }
-        if nx.checked_mul(ny).is_none_or(|n| n > super::MAX_CELLS) {
-            return Err(MapError::TooLarge {
-                nx,
-                ny,
-                max: super::MAX_CELLS,
-            });
-        }
-        let mut free = vec![false; nx * ny];
-        for (r, line) in lines.iter().enumerate() {
-            let j = ny - 1 - r;
-            let mut width = 0;
-            for (i, ch) in line.chars().enumerate() {
-                width += 1;
-                let f = match ch {
-                    '.' => true,
-                    '#' => false,
-                    other => {
-                        return Err(MapError::Character {
-                            line: r + 1,
-                            column: i + 1,
-                            found: other,
-                        })
-                    }
-                };
-                if i < nx {
-                    free[j * nx + i] = f;
-                }
-            }
-            if width != nx {
-                return Err(MapError::Ragged {
-                    line: r + 1,
-                    expected: nx,
-                    found: width,
-                });
-            }
-        }
+        let (nx, ny, free) = parse(text)?;
         FloorMap::new(options.origin, options.cell, nx, ny, free)
     }
 
@@ -102,4 +55,57 @@ impl FloorMap {
         }
         s
     }
+}
+
+/// The size and free mask (row-major from the bottom) of a text grid.
+pub(super) fn parse(text: &str) -> Result<(usize, usize, Vec<bool>), MapError> {
+    let mut lines: Vec<&str> = text
+        .split('\n')
+        .map(|l| l.strip_suffix('\r').unwrap_or(l))
+        .collect();
+    while lines.last().is_some_and(|l| l.is_empty()) {
+        lines.pop();
+    }
+    let ny = lines.len();
+    let nx = lines.first().map_or(0, |l| l.chars().count());
+    if nx == 0 || ny == 0 {
+        return Err(MapError::Empty);
+    }
+    if nx.checked_mul(ny).is_none_or(|n| n > super::MAX_CELLS) {
+        return Err(MapError::TooLarge {
+            nx,
+            ny,
+            max: super::MAX_CELLS,
+        });
+    }
+    let mut free = vec![false; nx * ny];
+    for (r, line) in lines.iter().enumerate() {
+        let j = ny - 1 - r;
+        let mut width = 0;
+        for (i, ch) in line.chars().enumerate() {
+            width += 1;
+            let f = match ch {
+                '.' => true,
+                '#' => false,
+                other => {
+                    return Err(MapError::Character {
+                        line: r + 1,
+                        column: i + 1,
+                        found: other,
+                    })
+                }
+            };
+            if i < nx {
+                free[j * nx + i] = f;
+            }
+        }
+        if width != nx {
+            return Err(MapError::Ragged {
+                line: r + 1,
+                expected: nx,
+                found: width,
+            });
+        }
+    }
+    Ok((nx, ny, free))
 }

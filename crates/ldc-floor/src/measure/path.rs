@@ -9,8 +9,9 @@
 use crate::error::MeasureError;
 use crate::FloorMap;
 
-/// Snapping tolerance, in cell units.
-pub const SNAP: f64 = 1e-9;
+/// Snapping tolerance, in cell units: the map's one rule for points on
+/// walls (`ldc_floor::map`, "Points on walls").
+pub use crate::map::SNAP;
 
 /// A straight piece in cell units.
 #[derive(Clone, Copy, Debug, PartialEq)]
