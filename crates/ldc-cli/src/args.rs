@@ -127,12 +127,15 @@ pub enum DirectionArg {
     Golden,
     /// Square roots of the first d primes.
     SqrtPrimes,
+    /// Floor plans only: the slope matched to each room's aspect (the
+    /// golden slope relative to it, docs/MATH.md section 9).
+    Auto,
 }
 
 impl From<DirectionArg> for DirectionFamily {
     fn from(a: DirectionArg) -> Self {
         match a {
-            DirectionArg::Golden => DirectionFamily::Golden,
+            DirectionArg::Golden | DirectionArg::Auto => DirectionFamily::Golden,
             DirectionArg::SqrtPrimes => DirectionFamily::SqrtPrimes,
         }
     }
@@ -241,6 +244,11 @@ pub fn direction_arg<const D: usize>(
                 Direction::<D>::from_slice(&v)
                     .map_err(|e| CliError::usage(format!("--alpha: {e}")))?,
             )
+        }
+        (None, Some(DirectionArg::Auto)) => {
+            return Err(CliError::usage(
+                "--direction auto: a slope matched to the rooms of a floor plan; use it with --space grid:FILE (elsewhere golden or sqrt-primes)",
+            ))
         }
         (None, Some(f)) => Some(Direction::<D>::family(f.into())),
         (None, None) => None,

@@ -18,6 +18,9 @@
 //! * [`measure`]: per-cell length shares ([`cell_shares`]) and the exact
 //!   star and extreme discrepancy relative to free space
 //!   ([`domain_discrepancy`]), with the attaining box.
+//! * [`rooms`]: free space cut into regions joined by doors ([`rooms()`]),
+//!   and the room-aware coverage path ([`rooms_path`]): a billiard in
+//!   every region on a rotor-router schedule whose visits track the areas.
 //! * [`plan`]: a boustrophedon ([`boustrophedon`]) by rectangle
 //!   decomposition, covering every free point within the sensor radius.
 //!
@@ -49,6 +52,7 @@ pub mod error;
 pub mod map;
 pub mod measure;
 pub mod plan;
+pub mod rooms;
 
 pub use billiard::{
     Billiard, BilliardOptions, CurvePoint, PolylineIter, SampleIter, Trace, GOLDEN_SLOPE,
@@ -64,3 +68,4 @@ pub use measure::{
     CellShares, CurveMeasure, DiscrepancyOptions, DomainDiscrepancy, LocalBox, MAX_CUT_CELLS,
 };
 pub use plan::{boustrophedon, CellRect, Plan, PlanOptions, Sweep, MAX_PASSES};
+pub use rooms::{rooms, rooms_path, Door, Region, RoomOptions, Rooms, RoomsOptions, RoomsPath};

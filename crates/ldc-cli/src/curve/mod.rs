@@ -98,6 +98,12 @@ pub struct CurveArgs {
     /// piecewise constant; time-fair coverage of it.
     #[arg(long, value_name = "FILE")]
     pub density: Option<PathBuf>,
+    /// On a floor plan (`grid:FILE`): `rooms` (the default on grids) cuts
+    /// free space into rooms joined by doors and drives a billiard in each
+    /// on a rotor-router schedule whose visits track the rooms' areas;
+    /// `billiard` is the one billiard of the whole plan.
+    #[arg(long, value_enum)]
+    pub schedule: Option<grid::ScheduleArg>,
     /// Output format.
     #[arg(long, value_enum, default_value = "csv")]
     pub format: Format,
@@ -197,9 +203,16 @@ fn columns_from(mut c: Vec<String>, d: usize, m: usize) -> Vec<String> {
 /// Run `ldc curve`.
 pub fn run(args: CurveArgs, show_progress: bool, out: &mut dyn Write) -> Result<(), CliError> {
     let rows = args.rows()?;
-    if (args.cell.size.is_some() || args.cell.inflate.is_some()) && !matches!(args.space, SpaceArg::Grid(_)) {
+    if (args.cell.size.is_some() || args.cell.inflate.is_some() || args.schedule.is_some())
+        && !matches!(args.space, SpaceArg::Grid(_))
+    {
         return Err(CliError::usage(
-            "--cell: the cell size belongs to a floor plan; use it with --space grid:FILE",
+            "--cell/--inflate/--schedule belong to a floor plan; use them with --space grid:FILE",
+        ));
+    }
+    if args.direction == Some(DirectionArg::Auto) && !matches!(args.space, SpaceArg::Grid(_)) {
+        return Err(CliError::usage(
+            "--direction auto: a slope matched to the rooms of a floor plan; use it with --space grid:FILE (elsewhere golden or sqrt-primes)",
         ));
     }
     let time_fair = args.fairness == Some(FairnessArg::Time) || args.density.is_some();

@@ -8,6 +8,7 @@
 //! there), or at its natural end if that comes first: the returned path's
 //! [`Path::length`] says which.
 
+mod bounce;
 mod builder;
 mod gilbert;
 mod planned;
@@ -37,16 +38,20 @@ pub enum Pattern {
     RandomWalk,
     /// Spectral Multiscale Coverage (Mathew and Mezic 2011).
     Smc,
+    /// Straight until an obstacle, then a uniformly random heading into
+    /// free space (the cheapest vacuum robots); floor plans and rectangles.
+    RandomBounce,
 }
 
 impl Pattern {
     /// Every pattern.
-    pub const ALL: [Pattern; 5] = [
+    pub const ALL: [Pattern; 6] = [
         Pattern::Boustrophedon,
         Pattern::Spiral,
         Pattern::Hilbert,
         Pattern::RandomWalk,
         Pattern::Smc,
+        Pattern::RandomBounce,
     ];
 
     /// The pattern's name: `boustrophedon`, `spiral`, `hilbert`,
@@ -58,6 +63,7 @@ impl Pattern {
             Pattern::Hilbert => "hilbert",
             Pattern::RandomWalk => "random-walk",
             Pattern::Smc => "smc",
+            Pattern::RandomBounce => "random-bounce",
         }
     }
 
@@ -177,6 +183,9 @@ pub fn baseline(
     if let (Pattern::Boustrophedon, Domain::Floor(map)) = (pattern, domain) {
         return floor_boustrophedon(map, r, o);
     }
+    if pattern == Pattern::RandomBounce {
+        return random_bounce(domain, o);
+    }
     let Some(rect) = domain.as_rect() else {
         return Err(BaselineError::UnsupportedDomain {
             pattern: pattern.name(),
@@ -227,7 +236,44 @@ pub fn baseline(
             smc::smc(&mut b, &rect, o.modes, dt, &meter).map_err(|s| stopped(s, &b))?;
             b.finish()
         }
+        Pattern::RandomBounce => random_bounce(domain, o),
     }
+}
+
+/// The random bounce (module `bounce`) on a floor plan, or on a rectangle
+/// as a one-cell map.
+fn random_bounce(domain: &Domain, o: &BaselineOptions) -> Result<Path, BaselineError> {
+    let map = match domain {
+        Domain::Floor(m) => m.clone(),
+        d => {
+            let r = d.bbox();
+            let [w, h] = r.size();
+            // a square is a one-cell map; other rectangles have no exact
+            // grid of square cells
+            if (w - h).abs() > 1e-12 * w.max(h) {
+                return Err(BaselineError::UnsupportedDomain {
+                    pattern: Pattern::RandomBounce.name(),
+                    domain: d.to_string(),
+                });
+            }
+            ldc_floor::FloorMap::new(r.lo(), w, 1, 1, vec![true]).map_err(|e| {
+                BaselineError::UnsupportedDomain {
+                    pattern: Pattern::RandomBounce.name(),
+                    domain: e.to_string(),
+                }
+            })?
+        }
+    };
+    let (i, j) = map.first_free_cell();
+    let meter = o.budget.start();
+    let mut b = Builder::new(map.centre(i, j), o.length);
+    bounce::random_bounce(&mut b, &map, o.seed, &meter).map_err(|stop| BaselineError::Budget {
+        pattern: Pattern::RandomBounce.name(),
+        stop,
+        reached: b.length(),
+        length: o.length,
+    })?;
+    b.finish()
 }
 
 /// The boustrophedon of a floor plan: `ldc_floor::boustrophedon` (free

@@ -68,6 +68,11 @@ impl Default for PlanOptions {
     }
 }
 
+/// The rectangles of free cells of the decomposition by rows (module docs).
+pub fn decompose_rects(map: &FloorMap) -> Vec<CellRect> {
+    decompose::decompose(map, true)
+}
+
 /// A coverage plan: a polyline in map coordinates.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Plan {

@@ -19,7 +19,9 @@
 
 mod schedule;
 
-pub use schedule::{rooms_path, RoomsOptions, RoomsPath, Visit};
+pub use schedule::{
+    auto_direction, direction_for, max_partial_quotient, rooms_path, RoomsOptions, RoomsPath, Visit,
+};
 
 use crate::map::distance::clearance2;
 use crate::plan::CellRect;
@@ -113,8 +115,7 @@ impl Rooms {
         }
         let origin = map.grid_point(b.i0 as f64, b.j0 as f64);
         // a region is 4-connected and has a cell (module docs)
-        FloorMap::unchecked(origin, map.cell(), w, h, free)
-            .unwrap_or_else(|_| map.clone())
+        FloorMap::unchecked(origin, map.cell(), w, h, free).unwrap_or_else(|_| map.clone())
     }
 }
 
@@ -155,7 +156,10 @@ pub fn rooms(map: &FloorMap, options: &RoomOptions) -> Rooms {
     let mask = map.mask();
     let d2 = clearance2(nx, ny, mask);
     let d: Vec<f64> = d2.iter().map(|v| v.sqrt()).collect();
-    let mut order: Vec<u32> = (0..nx * ny).filter(|&c| mask[c]).map(|c| c as u32).collect();
+    let mut order: Vec<u32> = (0..nx * ny)
+        .filter(|&c| mask[c])
+        .map(|c| c as u32)
+        .collect();
     // from the largest clearance down (squared clearances are integers)
     order.sort_unstable_by_key(|&c| (std::cmp::Reverse(d2[c as usize] as u64), c));
     let mut f = Forest {

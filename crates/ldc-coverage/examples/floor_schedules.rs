@@ -1,0 +1,99 @@
+//! Coverage of the room-aware path against the billiard and the
+//! boustrophedon on floor plans: `P(tau)` at tau = 0.5, 1, 2, 3 and the
+//! worst cell's time-share error, sensor radius one cell.
+//!
+//! `cargo run -p ldc-coverage --example floor_schedules --release -- MAP...`
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
+use ldc_coverage::{baseline, coverage, BaselineOptions, CoverageOptions, Domain, Path, Pattern};
+use ldc_floor::{
+    cell_shares, rooms_path, Billiard, BilliardOptions, FloorMap, LoadOptions, RoomsOptions,
+};
+
+fn chord(v: &[[f64; 2]]) -> Path {
+    let mut s = vec![0.0];
+    for w in v.windows(2) {
+        s.push(s[s.len() - 1] + (w[1][0] - w[0][0]).hypot(w[1][1] - w[0][1]));
+    }
+    Path::from_rows(&s, v).unwrap()
+}
+
+fn main() {
+    let taus = [0.5, 1.0, 1.1, 2.0, 2.9, 2.999];
+    let width: Option<f64> = std::env::var("W").ok().map(|v| v.parse().unwrap());
+    for file in std::env::args().skip(1) {
+        let map = FloorMap::load_with(std::path::Path::new(&file), &LoadOptions::default())
+            .unwrap()
+            .map;
+        let r = map.cell();
+        let l = 3.0 * map.area() / (2.0 * r);
+        let dom = Domain::Floor(map.clone());
+        let rp = rooms_path(
+            &map,
+            l,
+            &RoomsOptions {
+                width: width.map(|w| w * r),
+                direction: std::env::var("GOLDEN").ok().map(|_| [1.0, ldc_floor::GOLDEN_SLOPE]),
+                ..Default::default()
+            },
+        )
+        .unwrap();
+        let rv: Vec<[f64; 2]> = rp.vertices.iter().map(|v| v.x).collect();
+        if std::env::var("DEBUG").is_ok() {
+            let mut per = vec![0.0; rp.rooms.regions.len()];
+            for v in &rp.visits {
+                per[v.region] += v.s[1] - v.s[0];
+            }
+            for (k, g) in rp.rooms.regions.iter().enumerate() {
+                println!("region {k}: area {} bbox {:?} peak {} time share/area share {:.3} doors {}", g.area, g.bbox, g.peak, per[k] / l / (g.area / map.area()), rp.rooms.doors_of(k).len());
+            }
+            for v in rp.visits.iter().take(20) {
+                println!("visit {:?}", v);
+            }
+            println!("length {} of {l}", rp.vertices.last().unwrap().s);
+        }
+        let b = Billiard::new(&map, &BilliardOptions::default()).unwrap();
+        let bv: Vec<[f64; 2]> = b.polyline(l).unwrap().map(|v| v.x).collect();
+        let plan = baseline(
+            Pattern::Boustrophedon,
+            &BaselineOptions {
+                radius: r,
+                ..Default::default()
+            },
+            &dom,
+        )
+        .unwrap();
+        println!(
+            "{file}: {} regions, {} doors, {} visits",
+            rp.rooms.regions.len(),
+            rp.rooms.doors.len(),
+            rp.visits.len()
+        );
+        for (name, path) in [
+            ("rooms", chord(&rv)),
+            ("billiard", chord(&bv)),
+            ("boustrophedon", plan),
+        ] {
+            let tau_end = 2.0 * r * path.length() / map.area();
+            let t: Vec<f64> = taus.iter().copied().filter(|&t| t <= tau_end).collect();
+            let o = CoverageOptions {
+                radius: r,
+                taus: t,
+                ..Default::default()
+            };
+            let rep = coverage(&path, &dom, &o).unwrap();
+            let p: Vec<String> = rep
+                .coverage
+                .iter()
+                .map(|c| format!("{:.3}", c.fraction))
+                .collect();
+            let pts: Vec<[f64; 2]> = path.points().to_vec();
+            let w = cell_shares(&map, &pts).unwrap().worst_relative_error();
+            println!(
+                "  {name:14} P = {}  E[T] = {:.0}  worst cell error {w:.3}",
+                p.join(" "),
+                rep.expected_detection_length
+            );
+        }
+    }
+}
