@@ -16,7 +16,10 @@
 //! * `random-walk`: straight runs of exponential length (mean 0.1), uniform
 //!   headings, reflecting at the walls, seeded by `--seed`;
 //! * `smc`: Spectral Multiscale Coverage (Mathew and Mezic 2011) at unit
-//!   speed, time step `R / 4`, 10 modes per axis.
+//!   speed, time step `R / 4`, 10 modes per axis;
+//! * `random-bounce`: straight until an obstacle, then a new heading
+//!   uniformly at random into free space, seeded by `--seed` (the cheapest
+//!   vacuum robots); on floor plans and the unit square.
 //!
 //! The last four are `ldc_coverage`'s baselines (docs/coverage.md, section
 //! Baselines, has their layout and why each planned one covers), on
@@ -24,8 +27,8 @@
 //! `--length`.
 //!
 //! `--length L` keeps the first `L` of arc length (the last row
-//! interpolated on its segment); it may not exceed a planned pattern's
-//! length. JSON output (`--format json`) adds `pattern`, `domain`, `radius`,
+//! interpolated on its segment); a planned pattern shorter than `L` is
+//! given whole, and a note on stderr says where it ends. JSON output (`--format json`) adds `pattern`, `domain`, `radius`,
 //! `length`; for the boustrophedon also the plan: `sweep`, `plan_length`,
 //! `join_length` (the part spent between rectangles), `rectangles`; for the
 //! random walk the `seed`.
@@ -36,7 +39,7 @@ use crate::curve::columns;
 use crate::floor::{load_map, map_json};
 use crate::output::{object, open_out, Format, RowWriter};
 use crate::CliError;
-use ldcurves::coverage::{baseline, BaselineError, BaselineOptions, Pattern};
+use ldcurves::coverage::{baseline, BaselineError, BaselineOptions, Domain, Pattern};
 use ldcurves::floor::{boustrophedon, CurvePoint, FloorMap, PlanError, PlanOptions, Sweep};
 use serde_json::json;
 use std::io::Write;
@@ -55,6 +58,9 @@ pub enum PatternArg {
     RandomWalk,
     /// Spectral Multiscale Coverage (unit square; needs --length).
     Smc,
+    /// Straight until an obstacle, then a uniformly random heading into
+    /// free space, seeded (floor plans and the unit square; needs --length).
+    RandomBounce,
 }
 
 impl PatternArg {
@@ -66,6 +72,7 @@ impl PatternArg {
             PatternArg::Hilbert => Pattern::Hilbert,
             PatternArg::RandomWalk => Pattern::RandomWalk,
             PatternArg::Smc => Pattern::Smc,
+            PatternArg::RandomBounce => Pattern::RandomBounce,
         }
     }
 
@@ -120,7 +127,7 @@ pub struct BaselineArgs {
     /// for the random walk and SMC).
     #[arg(long, value_name = "L")]
     pub length: Option<f64>,
-    /// Seed of the random walk.
+    /// Seed of the random walk and the random bounce.
     #[arg(long, value_name = "S", default_value_t = 0)]
     pub seed: u64,
     /// Direction of the boustrophedon's passes.
@@ -194,7 +201,11 @@ fn radius_arg(args: &BaselineArgs) -> Result<f64, CliError> {
 
 /// Run `ldc baseline`.
 pub fn run(args: BaselineArgs, stdout: &mut dyn Write) -> Result<(), CliError> {
-    let radius = radius_arg(&args)?;
+    // the random bounce is planned for no radius
+    let radius = match (args.pattern, args.radius) {
+        (PatternArg::RandomBounce, None) => 1.0,
+        _ => radius_arg(&args)?,
+    };
     match args.pattern {
         PatternArg::Boustrophedon => run_boustrophedon(&args, radius, stdout),
         _ => run_pattern(&args, radius, stdout),
@@ -220,11 +231,16 @@ fn run_boustrophedon(
     })?;
     let mut points: Vec<CurvePoint> = plan.curve_points(&map).collect();
     if let Some(l) = args.length {
-        if !(l.is_finite() && l >= 0.0) || l > plan.length {
+        if !(l.is_finite() && l >= 0.0) {
             return Err(CliError::usage(format!(
-                "--length {l}: give a length from 0 to the plan's {} (or leave --length out for the whole plan)",
-                plan.length
+                "--length {l}: give a finite length >= 0 (or leave --length out for the whole plan)"
             )));
+        }
+        if l > plan.length {
+            eprintln!(
+                "note: --length {l}: the plan ends at length {}; the whole plan is given",
+                plan.length
+            );
         }
         points = truncate(points, &map, l);
     }
@@ -237,7 +253,10 @@ fn run_boustrophedon(
         ("plan_length", json!(plan.length)),
         ("join_length", json!(plan.join_length)),
         ("rectangles", json!(plan.cells.len())),
-        ("length", json!(args.length.unwrap_or(plan.length))),
+        (
+            "length",
+            json!(args.length.unwrap_or(plan.length).min(plan.length)),
+        ),
     ]);
     let mut out = open_out(args.out.as_deref(), stdout)?;
     let mut w = RowWriter::begin(&mut *out, args.format, &columns(2, 2), meta)?;
@@ -281,11 +300,11 @@ fn run_pattern(args: &BaselineArgs, radius: f64, stdout: &mut dyn Write) -> Resu
         e => CliError::failure(e.to_string()),
     })?;
     if length.is_finite() && path.length() < length * (1.0 - 1e-12) {
-        return Err(CliError::usage(format!(
-            "--length {length}: give a length from 0 to the {}'s {} (or leave --length out for the whole pattern)",
+        eprintln!(
+            "note: --length {length}: the {} ends at length {}; the whole pattern is given",
             args.pattern.name(),
             path.length()
-        )));
+        );
     }
     let mut meta = object([
         ("pattern", json!(args.pattern.name())),
@@ -293,13 +312,24 @@ fn run_pattern(args: &BaselineArgs, radius: f64, stdout: &mut dyn Write) -> Resu
         ("radius", json!(radius)),
         ("length", json!(path.length())),
     ]);
-    if args.pattern == PatternArg::RandomWalk {
+    if matches!(
+        args.pattern,
+        PatternArg::RandomWalk | PatternArg::RandomBounce
+    ) {
         meta.insert("seed".into(), json!(args.seed));
+    }
+    if let Domain::Floor(m) = &domain {
+        meta.insert("map".into(), map_json(m));
     }
     let mut out = open_out(args.out.as_deref(), stdout)?;
     let mut w = RowWriter::begin(&mut *out, args.format, &columns(2, 2), meta)?;
-    for (&s, p) in path.s().iter().zip(path.points()) {
-        w.row(&[s, p[0], p[1], p[0], p[1]])?;
+    for (&s, x) in path.s().iter().zip(path.points()) {
+        // p normalised to the domain's bounding box, x in its coordinates
+        let p = match &domain {
+            Domain::Floor(m) => m.normalise(*x),
+            _ => *x,
+        };
+        w.row(&[s, p[0], p[1], x[0], x[1]])?;
     }
     w.finish()?;
     Ok(())

@@ -33,7 +33,9 @@ fn main() {
             l,
             &RoomsOptions {
                 width: width.map(|w| w * r),
-                direction: std::env::var("GOLDEN").ok().map(|_| [1.0, ldc_floor::GOLDEN_SLOPE]),
+                direction: std::env::var("GOLDEN")
+                    .ok()
+                    .map(|_| [1.0, ldc_floor::GOLDEN_SLOPE]),
                 ..Default::default()
             },
         )
@@ -45,7 +47,14 @@ fn main() {
                 per[v.region] += v.s[1] - v.s[0];
             }
             for (k, g) in rp.rooms.regions.iter().enumerate() {
-                println!("region {k}: area {} bbox {:?} peak {} time share/area share {:.3} doors {}", g.area, g.bbox, g.peak, per[k] / l / (g.area / map.area()), rp.rooms.doors_of(k).len());
+                println!(
+                    "region {k}: area {} bbox {:?} peak {} time share/area share {:.3} doors {}",
+                    g.area,
+                    g.bbox,
+                    g.peak,
+                    per[k] / l / (g.area / map.area()),
+                    rp.rooms.doors_of(k).len()
+                );
             }
             for v in rp.visits.iter().take(20) {
                 println!("visit {:?}", v);

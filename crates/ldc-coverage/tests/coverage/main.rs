@@ -3,5 +3,6 @@
 
 mod baselines;
 mod closed_forms;
+mod floor_plans;
 mod monte_carlo;
 mod report;

@@ -595,8 +595,9 @@ fn to_curve(map: &FloorMap, xs: &[[f64; 2]], length: f64) -> Vec<CurvePoint> {
 
 /// A slope badly approximable relative to the aspect of every large
 /// rectangle of a map's free space (`--direction auto`; docs/floorplans.md,
-/// "Rooms"): the rectangles of the boustrophedon's decomposition holding
-/// at least a tenth of the area (at least the largest); among the golden
+/// "Rooms"): the rectangles of the boustrophedon's decomposition with a
+/// side of at least 4 cells and an aspect up to 8 holding at least a tenth
+/// of the area (at least the largest such); among the golden
 /// slope and the slopes matched to each of them ([`direction_for`]), the
 /// one whose worst rectangle has the smallest largest partial quotient of
 /// `slope * w / h` (first 8 quotients; ties: the first candidate). Unfolded,
@@ -607,8 +608,14 @@ pub fn auto_direction(map: &FloorMap) -> [f64; 2] {
     let mut rects = crate::plan::decompose_rects(map);
     rects.sort_by_key(|r| std::cmp::Reverse(r.width() * r.height()));
     let big = map.free_cells() / 10;
+    // rooms, not strips: a side of 4 cells or more, an aspect up to 8
+    let roomy = |r: &crate::plan::CellRect| {
+        let (a, b) = (r.width().min(r.height()), r.width().max(r.height()));
+        a >= 4 && b <= 8 * a
+    };
     let keep: Vec<_> = rects
         .iter()
+        .filter(|r| roomy(r))
         .enumerate()
         .filter(|(k, r)| *k == 0 || r.width() * r.height() >= big.max(1))
         .map(|(_, r)| *r)
