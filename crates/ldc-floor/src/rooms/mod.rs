@@ -333,3 +333,6 @@ fn doors(map: &FloorMap, label: &[u32], d: &[f64]) -> Vec<Door> {
     }
     best.into_values().map(|(_, d)| d).collect()
 }
+
+#[cfg(test)]
+mod tests;

@@ -43,7 +43,7 @@ pub struct RoomsOptions {
     /// `Some(d)`: every region's billiard has direction `d`; `None`: the
     /// slope matched to each region ([`auto_direction`]).
     pub direction: Option<[f64; 2]>,
-    /// A visit's quota is `area / (doors * width)` (map units; default 2
+    /// A visit's quota is `area / (doors * width)` (map units; default 3
     /// cells): one round of the rotor walk covers the plan `width` apart.
     pub width: Option<f64>,
     /// After its quota the billiard goes on until it is this close to the
@@ -370,7 +370,7 @@ pub fn rooms_path(
     }
     let rooms = rooms(map, &options.rooms);
     let h = map.cell();
-    let width = options.width.unwrap_or(2.0 * h);
+    let width = options.width.unwrap_or(3.0 * h);
     let near = options.near.unwrap_or(2.0 * h);
     for (name, v) in [("width", width), ("near", near)] {
         if !(v.is_finite() && v > 0.0) {
