@@ -161,6 +161,50 @@ pub fn check_dependence<M: Metric<D> + ?Sized, const D: usize>(
     Ok(())
 }
 
+/// Relative variation below which [`detect_dependence`] takes a function
+/// not to depend on an axis (rounding of closed forms is about 1e-15).
+pub const DETECT_TOL: f64 = 1e-12;
+
+/// The axes a function of the point depends on, by sampling: at 8 base
+/// points of the Kronecker sequence `frac(1/2 + k alpha)`,
+/// `alpha_i = frac(sqrt(prime_i))`, each coordinate is set to 7 values
+/// (including 0 and 1); an axis counts when a value changes by more than
+/// [`DETECT_TOL`] times the largest value seen. A sampling test, not a
+/// proof: the accuracy checks of the transport (at points that vary every
+/// coordinate) catch a dependence the sampling missed.
+pub fn detect_dependence<const D: usize>(f: impl Fn(&SVector<f64, D>) -> Vec<f64>) -> [bool; D] {
+    const PRIMES: [f64; 8] = [2.0, 3.0, 5.0, 7.0, 11.0, 13.0, 17.0, 19.0];
+    let kronecker = |k: usize| {
+        SVector::<f64, D>::from_fn(|i, _| {
+            let a = PRIMES[i % 8].sqrt().fract() + (i / 8) as f64 * 0.1234;
+            (0.5 + k as f64 * a).fract()
+        })
+    };
+    let mut dep = [false; D];
+    let mut scale = 0.0_f64;
+    let mut spread = [0.0_f64; D];
+    for b in 0..8 {
+        let base = kronecker(b + 1);
+        let f0 = f(&base);
+        scale = f0.iter().fold(scale, |m, v| m.max(v.abs()));
+        for (axis, sp) in spread.iter_mut().enumerate() {
+            for j in 0..7 {
+                let mut x = base;
+                x[axis] = j as f64 / 6.0;
+                let fx = f(&x);
+                for (a, b) in fx.iter().zip(&f0) {
+                    scale = scale.max(a.abs());
+                    *sp = sp.max((a - b).abs());
+                }
+            }
+        }
+    }
+    for (d, sp) in dep.iter_mut().zip(spread) {
+        *d = sp > DETECT_TOL * scale || !sp.is_finite();
+    }
+    dep
+}
+
 /// Check that `u` lies in `[0,1]^D` and is finite.
 pub fn check_point<const D: usize>(u: &SVector<f64, D>) -> Result<(), MetricError> {
     for (axis, &x) in u.iter().enumerate() {

@@ -13,9 +13,6 @@ use nalgebra::SVector;
 
 /// Density evaluations between two budget checks.
 const CHUNK: usize = 4096;
-/// Relative variation below which a density (or metric) is taken not to
-/// depend on an axis.
-pub(crate) const DEPEND_TOL: f64 = 1e-12;
 
 fn stop_err(meter: &Meter, used: u64, during: &'static str) -> Result<(), FairError> {
     match meter.check(used) {
@@ -38,39 +35,9 @@ pub(crate) fn kronecker<const D: usize>(k: usize) -> SVector<f64, D> {
     })
 }
 
-/// The axes a function of the point depends on, by sampling: at 8 base
-/// points of the Kronecker sequence, each coordinate is set to 7 values
-/// (including 0 and 1); an axis counts when a value changes by more than
-/// `DEPEND_TOL` times the largest value seen. A sampling test, not a proof:
-/// the accuracy check of the transport tables (at points that vary every
-/// coordinate) catches a dependence the sampling missed.
-pub(crate) fn detect_dependence<const D: usize>(
-    f: impl Fn(&SVector<f64, D>) -> Vec<f64>,
-) -> [bool; D] {
-    let mut dep = [false; D];
-    let mut scale = 0.0_f64;
-    let mut spread = [0.0_f64; D];
-    for b in 0..8 {
-        let base = kronecker::<D>(b + 1);
-        let f0 = f(&base);
-        scale = f0.iter().fold(scale, |m, v| m.max(v.abs()));
-        for (axis, sp) in spread.iter_mut().enumerate() {
-            for j in 0..7 {
-                let mut x = base;
-                x[axis] = j as f64 / 6.0;
-                let fx = f(&x);
-                for (a, b) in fx.iter().zip(&f0) {
-                    scale = scale.max(a.abs());
-                    *sp = sp.max((a - b).abs());
-                }
-            }
-        }
-    }
-    for (d, sp) in dep.iter_mut().zip(spread) {
-        *d = sp > DEPEND_TOL * scale || !sp.is_finite();
-    }
-    dep
-}
+/// The axes a function of the point depends on, by sampling
+/// ([`ldc_metric::metric::detect_dependence`]).
+pub(crate) use ldc_metric::metric::detect_dependence;
 
 /// Validate the options; returns the dependent axes in transport order.
 pub(crate) fn plan<const D: usize>(

@@ -1,0 +1,43 @@
+//! # ldc-robot: robot arms from URDF files
+//!
+//! A URDF file ([`load`]) gives the serial chain from a base link to a tip
+//! link: its movable joints (revolute, continuous, prismatic; fixed joints
+//! are composed into their parent) and the rigid body each moves. The
+//! chain's joint-space kinetic-energy metric is the mass matrix `M(q)`
+//! ([`Chain::mass_matrix`], the composite-rigid-body algorithm), and in the
+//! normalised coordinates `p` of the unit box `g = D M D`,
+//! `D = diag(upper - lower)` ([`Arm`], a [`ldc_metric::Metric`]). Its volume
+//! density `sqrt(det g)` is the kinetic-energy volume of joint space: a
+//! time-fair curve on it spends its time in each region of joint space in
+//! proportion to that volume (docs/MATH.md sections 7.1, 10).
+//!
+//! ```
+//! use ldc_robot::{parse, Arm, UrdfOptions};
+//! use ldc_metric::Metric;
+//! use nalgebra::SVector;
+//! let urdf = r#"<robot name="pendulum">
+//!   <link name="base"/>
+//!   <link name="bob"><inertial><mass value="2"/><origin xyz="0.5 0 0"/>
+//!     <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/></inertial></link>
+//!   <joint name="swing" type="revolute"><parent link="base"/><child link="bob"/>
+//!     <axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+//! </robot>"#;
+//! let chain = parse(urdf, "pendulum.urdf", &UrdfOptions::default()).unwrap();
+//! let arm = Arm::<1>::new(chain.into(), "pendulum.urdf").unwrap();
+//! // m r^2 = 0.5, times the range width 2 squared
+//! let g = arm.tensor(&SVector::from([0.3]));
+//! assert!((g[(0, 0)] - 0.5 * 4.0).abs() < 1e-12);
+//! ```
+#![warn(missing_docs)]
+
+mod arm;
+mod chain;
+mod error;
+mod pose;
+mod urdf;
+
+pub use arm::Arm;
+pub use chain::{Body, Chain, Joint, JointKind, MAX_JOINTS};
+pub use error::RobotError;
+pub use pose::{axis_angle, rpy_matrix, Pose};
+pub use urdf::{load, parse, UrdfOptions};
