@@ -1,6 +1,7 @@
 //! `cargo xtask verify`: see [`verify`].
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
+mod arms;
 mod coverage;
 mod coverage_figs;
 mod coverage_floors;

@@ -44,6 +44,8 @@ pub fn main(args: &[String]) -> i32 {
     crate::spaces::run(&mut r, quick);
     progress("several coordinates: transport and spectral");
     crate::several::run(&mut r, quick);
+    progress("robot arms from URDF");
+    crate::arms::run(&mut r, quick);
     let arm = crate::several::arm_data(quick);
     let data = crate::discrepancy::run(&mut r, quick, &progress);
     progress("length fraction against area share, every space");

@@ -43,7 +43,7 @@ pub use solve::{feasibility, Feasibility, Reparam, Shot, SolveOptions};
 pub use spectral::{Spectral, SpectralError, SpectralOptions};
 pub use transport::{
     Density, DensityGrid, SpeedOptions, SpeedProfile, Transport, TransportError, TransportOptions,
-    VolumeDensity,
+    TransportRoute, TtOptions, TtReport, VolumeDensity,
 };
 
 #[cfg(test)]

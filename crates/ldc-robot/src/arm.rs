@@ -1,5 +1,5 @@
 //! A chain as a space: the normalised kinetic-energy metric
-//! `g(p) = D M(q(p)) D` on `[0, 1]^N` (docs/MATH.md section 10.1) and the
+//! `g(p) = D M(q(p)) D` on `[0, 1]^N` (docs/MATH.md section 7.5) and the
 //! tip position as its embedding.
 
 use crate::chain::{Chain, JointKind, MAX_JOINTS};
@@ -25,7 +25,7 @@ pub struct Arm<const N: usize> {
 impl<const N: usize> Arm<N> {
     /// The arm of a chain of exactly `N` movable joints; `label` names it
     /// in messages (e.g. the file). Detects which joints the tensor
-    /// depends on (by sampling, docs/MATH.md section 10.1; never the
+    /// depends on (by sampling, docs/MATH.md section 7.5; never the
     /// first).
     pub fn new(chain: Arc<Chain>, label: impl Into<String>) -> Result<Self, RobotError> {
         if chain.dof() != N {

@@ -1,13 +1,13 @@
 //! A serial chain of rigid bodies and its joint-space mass matrix `M(q)`
-//! (docs/MATH.md section 10).
+//! (docs/MATH.md section 7.5).
 //!
 //! Body `i` is everything rigidly attached after movable joint `i` (the
 //! links joined to its child link by fixed joints, composed into one
 //! inertia); the base (before joint 1) does not move. `M(q)` comes from the
 //! composite-rigid-body algorithm ([`Chain::mass_matrix`], docs/MATH.md
-//! section 10.2) and, independently, from the sum over bodies of
+//! section 7.5) and, independently, from the sum over bodies of
 //! `m_i Jv_i^T Jv_i + Jw_i^T R_i I_i R_i^T Jw_i`
-//! ([`Chain::mass_matrix_by_jacobians`], section 10.1), which the tests
+//! ([`Chain::mass_matrix_by_jacobians`], section 7.5), which the tests
 //! compare.
 
 use crate::pose::{axis_angle, Pose};
@@ -207,7 +207,7 @@ impl Chain {
     }
 
     /// `M(q)` by the composite-rigid-body algorithm in base coordinates
-    /// (docs/MATH.md section 10.2): the spatial inertias of bodies
+    /// (docs/MATH.md section 7.5): the spatial inertias of bodies
     /// `i..n`, summed from the tip, give `M_ij = S_i . (I^c_i S_j)` for
     /// `j <= i`. `out` is `n x n`, row-major.
     pub fn mass_matrix(&self, q: &[f64], out: &mut [f64]) {
@@ -246,7 +246,7 @@ impl Chain {
 
     /// `M(q)` as `sum_i m_i Jv_i^T Jv_i + Jw_i^T R_i I_i R_i^T Jw_i`, the
     /// Jacobians of each body's centre of mass and angular velocity
-    /// (docs/MATH.md section 10.1): the reference the tests hold
+    /// (docs/MATH.md section 7.5): the reference the tests hold
     /// [`Chain::mass_matrix`] to.
     pub fn mass_matrix_by_jacobians(&self, q: &[f64]) -> DMatrix<f64> {
         let n = self.dof();

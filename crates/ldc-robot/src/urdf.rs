@@ -1,4 +1,4 @@
-//! Reading a URDF file into a [`Chain`] (docs/MATH.md section 10.3).
+//! Reading a URDF file into a [`Chain`] (docs/MATH.md section 7.5).
 //!
 //! The XML is checked for well-formedness first (so a malformed file is
 //! reported as `file:line:column`), then read by `urdf-rs`, the Rust
@@ -55,7 +55,8 @@ pub fn parse(text: &str, file: &str, opts: &UrdfOptions) -> Result<Chain, RobotE
         });
     }
     check_xml(text, file)?;
-    let robot = urdf_rs::read_from_string(text).map_err(|e| RobotError::Urdf {
+    let kept = keep_kinematics(text, file)?;
+    let robot = urdf_rs::read_from_string(&kept).map_err(|e| RobotError::Urdf {
         file: file.to_string(),
         reason: e.to_string(),
     })?;
@@ -100,6 +101,47 @@ fn check_xml(text: &str, file: &str) -> Result<(), RobotError> {
         });
     }
     Ok(())
+}
+
+/// The document with only what the metric reads: the `link` elements
+/// with their `inertial`, and the `joint` elements with their URDF
+/// children. Everything else (geometry of any kind, vendor elements inside
+/// links and joints, top-level extensions) is dropped before `urdf-rs`
+/// reads it, so an extension it does not know cannot fail the file.
+fn keep_kinematics(text: &str, file: &str) -> Result<String, RobotError> {
+    const JOINT: [&str; 9] = [
+        "origin",
+        "parent",
+        "child",
+        "axis",
+        "limit",
+        "mimic",
+        "dynamics",
+        "calibration",
+        "safety_controller",
+    ];
+    let mut root: xml::Element = text.parse().map_err(|e| RobotError::Urdf {
+        file: file.to_string(),
+        reason: format!("{e:?}"),
+    })?;
+    if root.name != "robot" {
+        return Err(RobotError::Urdf {
+            file: file.to_string(),
+            reason: format!("the root element is <{}>, not <robot>", root.name),
+        });
+    }
+    let keep = |x: &xml::Xml, names: &[&str]| matches!(x, xml::Xml::ElementNode(k) if names.contains(&k.name.as_str()));
+    root.children.retain(|x| keep(x, &["link", "joint"]));
+    for c in root.children.iter_mut() {
+        if let xml::Xml::ElementNode(e) = c {
+            if e.name == "link" {
+                e.children.retain(|x| keep(x, &["inertial"]));
+            } else {
+                e.children.retain(|x| keep(x, &JOINT));
+            }
+        }
+    }
+    Ok(root.to_string())
 }
 
 /// The link tree of a robot.

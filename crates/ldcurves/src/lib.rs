@@ -77,6 +77,7 @@ pub use ldc_core as core;
 pub use ldc_cube as cube;
 pub use ldc_fair as fairness;
 pub use ldc_metric as metric;
+pub use ldc_robot as robot;
 
 pub mod dynamic;
 pub mod fair;

@@ -6,7 +6,8 @@
 use super::error::{TransportError, MAX_DEGREE, MAX_TRANSPORT_AXES};
 use super::poly;
 use super::table::Tables;
-use super::{Density, TransportOptions};
+use super::tt::{self, TtTables, MAX_TT_AXES};
+use super::{Density, TransportOptions, TransportRoute};
 use crate::FairError;
 use ldc_core::{Meter, Par};
 use nalgebra::SVector;
@@ -111,14 +112,14 @@ pub(crate) fn plan<const D: usize>(
         None => detect_dependence(|u| vec![density.density(u)]),
     };
     let axes: Vec<usize> = order.into_iter().filter(|&i| dep[i]).collect();
-    if axes.len() > MAX_TRANSPORT_AXES {
+    let max = match opts.route {
+        TransportRoute::Tables => MAX_TRANSPORT_AXES,
+        _ => MAX_TT_AXES,
+    };
+    if axes.len() > max {
         let mut depends = axes.clone();
         depends.sort_unstable();
-        return Err(TransportError::TooManyAxes {
-            depends,
-            max: MAX_TRANSPORT_AXES,
-        }
-        .into());
+        return Err(TransportError::TooManyAxes { depends, max }.into());
     }
     Ok(axes)
 }
@@ -327,4 +328,42 @@ pub(crate) fn accuracy<const D: usize>(
         *used += 1;
     }
     Ok((worst, count, negative))
+}
+
+/// The tensor-train tables of the density on `axes` (docs/MATH.md section
+/// 7.4): its values at the points the cross asks for (the other axes at
+/// 1/2), in parallel chunks with budget checks between them.
+pub(crate) fn tensor_train<const D: usize>(
+    density: &impl Density<D>,
+    axes: &[usize],
+    opts: &TransportOptions,
+    meter: &Meter,
+    used: &mut u64,
+) -> Result<(TtTables, f64), FairError> {
+    let mut f = |pts: &[Vec<f64>]| -> Result<Vec<f64>, FairError> {
+        let mut out = vec![0.0; pts.len()];
+        for (ci, chunk) in out.chunks_mut(CHUNK).enumerate() {
+            stop_err(meter, *used, "sampling the density for its tensor train")?;
+            let first = ci * CHUNK;
+            let eval = |(j, o): (usize, &mut f64)| -> Result<(), FairError> {
+                let mut u = SVector::<f64, D>::repeat(0.5);
+                for (&a, &z) in axes.iter().zip(&pts[first + j]) {
+                    u[a] = z;
+                }
+                *o = checked(u.as_slice(), density.density(&u))?;
+                Ok(())
+            };
+            if opts.par.is_parallel() {
+                use rayon::prelude::*;
+                opts.par
+                    .install(|| chunk.par_iter_mut().enumerate().try_for_each(eval))
+                    .map_err(|e| FairError::Numerical(e.to_string()))??;
+            } else {
+                chunk.iter_mut().enumerate().try_for_each(eval)?;
+            }
+            *used += chunk.len() as u64;
+        }
+        Ok(out)
+    };
+    tt::build(&mut f, axes, opts.degree, &opts.tt)
 }

@@ -60,19 +60,22 @@ mod grid;
 mod poly;
 mod speed;
 mod table;
+mod tt;
 mod walk;
 
 pub(crate) use build::detect_dependence;
 pub use error::{GridError, TransportError, MAX_DEGREE, MAX_TRANSPORT_AXES};
 pub use grid::{DensityGrid, CENTRE_TOL};
 pub use speed::{SpeedOptions, SpeedProfile, MAP_BLOCK};
+pub use tt::{TtOptions, TtReport, MAX_TT_AXES};
 pub use walk::Walker;
 
 use crate::FairError;
 use ldc_core::{Budget, Par};
 use ldc_metric::Metric;
 use nalgebra::{SMatrix, SVector};
-use table::Tables;
+use table::{Level, Tables};
+use tt::{TtTables, TtWalker};
 
 /// A non-negative density on `[0,1]^D` (need not integrate to 1).
 ///
@@ -103,6 +106,19 @@ impl<M: Metric<D> + Sync, const D: usize> Density<D> for VolumeDensity<'_, M> {
     }
 }
 
+/// Which tables a transport uses (docs/MATH.md sections 7.1, 7.4).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum TransportRoute {
+    /// Full tables for up to [`MAX_TRANSPORT_AXES`] dependent axes, the
+    /// tensor train beyond (up to [`MAX_TT_AXES`]).
+    #[default]
+    Auto,
+    /// Full tables only.
+    Tables,
+    /// The tensor train (also for few axes, to compare the two).
+    TensorTrain,
+}
+
 /// Options of [`Transport::build`].
 #[derive(Debug, Clone)]
 pub struct TransportOptions {
@@ -128,6 +144,11 @@ pub struct TransportOptions {
     pub budget: Budget,
     /// Threads for the density evaluations (results do not depend on it).
     pub par: Par,
+    /// Full tables or tensor train (default: by the number of axes).
+    pub route: TransportRoute,
+    /// Options of the tensor-train route (its own accuracy target, grid
+    /// and ranks; `degree` is shared).
+    pub tt: TtOptions,
 }
 
 impl Default for TransportOptions {
@@ -142,6 +163,8 @@ impl Default for TransportOptions {
             max_entries: 40_000_000,
             budget: Budget::default(),
             par: Par::Seq,
+            route: TransportRoute::Auto,
+            tt: TtOptions::default(),
         }
     }
 }
@@ -150,7 +173,7 @@ impl Default for TransportOptions {
 /// section 7.1). See the [module docs](self).
 #[derive(Debug, Clone)]
 pub struct Transport<const D: usize> {
-    tables: Tables,
+    route: Route,
     mass: f64,
     accuracy: f64,
     checks: usize,
@@ -177,6 +200,22 @@ impl<const D: usize> Transport<D> {
         let axes = build::plan(density, opts)?;
         let meter = opts.budget.start();
         let mut used = 0u64;
+        let tt = match opts.route {
+            TransportRoute::Auto => axes.len() > MAX_TRANSPORT_AXES,
+            TransportRoute::Tables => false,
+            TransportRoute::TensorTrain => !axes.is_empty(),
+        };
+        if tt {
+            let (tables, mass) = build::tensor_train(density, &axes, opts, &meter, &mut used)?;
+            let accuracy = tables.report.max_error;
+            let checks = tables.report.checks;
+            return Ok(Transport {
+                route: Route::Tt(tables),
+                mass,
+                accuracy,
+                checks,
+            });
+        }
         let mut n = opts.grid;
         let mut last = None;
         while n <= opts.max_grid {
@@ -186,7 +225,7 @@ impl<const D: usize> Transport<D> {
                 build::accuracy(density, &tables, &axes, mass, &meter, &mut used)?;
             if acc <= opts.tol && negative.is_none() {
                 return Ok(Transport {
-                    tables,
+                    route: Route::Tables(tables),
                     mass,
                     accuracy: acc,
                     checks,
@@ -264,7 +303,7 @@ impl<const D: usize> Transport<D> {
         }
         let (tables, mass) = grid.tables(&axes);
         Ok(Transport {
-            tables,
+            route: Route::Tables(tables),
             mass,
             accuracy: 0.0,
             checks: 0,
@@ -290,27 +329,50 @@ impl<const D: usize> Transport<D> {
     /// The axes the map acts on, in transport order (the others are the
     /// identity).
     pub fn axes(&self) -> Vec<usize> {
-        self.tables.levels.iter().map(|l| l.axis).collect()
+        self.route.levels().iter().map(|l| l.axis).collect()
     }
 
     /// Cells per axis of the tables, in transport order.
     pub fn cells(&self) -> Vec<usize> {
-        self.tables.levels.iter().map(|l| l.n).collect()
+        self.route.levels().iter().map(|l| l.n).collect()
     }
 
     /// Numbers held by the tables.
     pub fn table_entries(&self) -> usize {
-        self.tables.entries()
+        match &self.route {
+            Route::Tables(t) => t.entries(),
+            Route::Tt(t) => t.entries(),
+        }
+    }
+
+    /// What the tensor-train route reached (ranks, the error at held-back
+    /// points and the share error it implies); `None` for full tables.
+    pub fn tt_report(&self) -> Option<&TtReport> {
+        match &self.route {
+            Route::Tables(_) => None,
+            Route::Tt(t) => Some(&t.report),
+        }
+    }
+
+    /// `tables` or `tensor-train`.
+    pub fn route_name(&self) -> &'static str {
+        match &self.route {
+            Route::Tables(_) => "tables",
+            Route::Tt(_) => "tensor-train",
+        }
     }
 
     /// An evaluator that reuses each inversion as the start of the next
     /// (for points along a curve).
     pub fn walker(&self) -> TransportWalker<'_, D> {
         TransportWalker {
-            walker: Walker::new(&self.tables),
+            walker: match &self.route {
+                Route::Tables(t) => RouteWalker::Tables(Walker::new(t)),
+                Route::Tt(t) => RouteWalker::Tt(TtWalker::new(t)),
+            },
             axes: self.axes(),
-            y: vec![0.0; self.tables.levels.len()],
-            z: vec![0.0; self.tables.levels.len()],
+            y: vec![0.0; self.route.levels().len()],
+            z: vec![0.0; self.route.levels().len()],
         }
     }
 
@@ -324,7 +386,7 @@ impl<const D: usize> Transport<D> {
     pub fn inverse(&self, u: &SVector<f64, D>) -> Result<SVector<f64, D>, FairError> {
         check_box(u)?;
         let z: Vec<f64> = self.axes().iter().map(|&a| u[a]).collect();
-        let y = self.tables.cdfs(&z);
+        let y = self.route.cdfs(&z);
         let mut out = *u;
         for (&a, v) in self.axes().iter().zip(y) {
             out[a] = v;
@@ -336,7 +398,7 @@ impl<const D: usize> Transport<D> {
     pub fn density(&self, u: &SVector<f64, D>) -> Result<f64, FairError> {
         check_box(u)?;
         let z: Vec<f64> = self.axes().iter().map(|&a| u[a]).collect();
-        Ok(self.tables.density(&z))
+        Ok(self.route.density(&z))
     }
 
     /// `DT(y)`, from the conditional densities (diagonal) and the
@@ -355,7 +417,7 @@ impl<const D: usize> Transport<D> {
         let axes = self.axes();
         let z: Vec<f64> = axes.iter().map(|&a| u[a]).collect();
         let yl: Vec<f64> = axes.iter().map(|&a| y[a]).collect();
-        let jl = self.tables.jacobian(&z, &yl);
+        let jl = self.route.jacobian(&z, &yl);
         let mut j = SMatrix::<f64, D, D>::identity();
         for (l, &a) in axes.iter().enumerate() {
             j[(a, a)] = 0.0;
@@ -372,7 +434,7 @@ impl<const D: usize> Transport<D> {
         let axes = self.axes();
         let z: Vec<f64> = axes.iter().map(|&a| u[a]).collect();
         let yl: Vec<f64> = axes.iter().map(|&a| y[a]).collect();
-        let jl = self.tables.jacobian(&z, &yl);
+        let jl = self.route.jacobian(&z, &yl);
         Ok((0..axes.len()).map(|l| jl[l][l]).product())
     }
 }
@@ -381,7 +443,7 @@ impl<const D: usize> Transport<D> {
 /// nearby points `y`, each inversion starting from the previous one.
 #[derive(Debug, Clone)]
 pub struct TransportWalker<'a, const D: usize> {
-    walker: Walker<'a>,
+    walker: RouteWalker<'a>,
     axes: Vec<usize>,
     y: Vec<f64>,
     z: Vec<f64>,
@@ -394,7 +456,10 @@ impl<const D: usize> TransportWalker<'_, D> {
         for (yl, &a) in self.y.iter_mut().zip(&self.axes) {
             *yl = y[a].clamp(0.0, 1.0);
         }
-        self.walker.map_levels(&self.y, &mut self.z);
+        match &mut self.walker {
+            RouteWalker::Tables(w) => w.map_levels(&self.y, &mut self.z),
+            RouteWalker::Tt(w) => w.map_levels(&self.y, &mut self.z),
+        }
         let mut u = *y;
         for (&zl, &a) in self.z.iter().zip(&self.axes) {
             u[a] = zl;
@@ -404,6 +469,50 @@ impl<const D: usize> TransportWalker<'_, D> {
 
     /// Forget the previous point.
     pub fn reset(&mut self) {
-        self.walker.reset();
+        match &mut self.walker {
+            RouteWalker::Tables(w) => w.reset(),
+            RouteWalker::Tt(w) => w.reset(),
+        }
     }
+}
+
+/// The tables behind a transport: full level tables or a tensor train.
+#[derive(Debug, Clone)]
+enum Route {
+    Tables(Tables),
+    Tt(TtTables),
+}
+
+impl Route {
+    fn levels(&self) -> &[Level] {
+        match self {
+            Route::Tables(t) => &t.levels,
+            Route::Tt(t) => &t.levels,
+        }
+    }
+    fn cdfs(&self, z: &[f64]) -> Vec<f64> {
+        match self {
+            Route::Tables(t) => t.cdfs(z),
+            Route::Tt(t) => t.cdfs(z),
+        }
+    }
+    fn density(&self, z: &[f64]) -> f64 {
+        match self {
+            Route::Tables(t) => t.density(z),
+            Route::Tt(t) => t.density(z),
+        }
+    }
+    fn jacobian(&self, z: &[f64], y: &[f64]) -> Vec<Vec<f64>> {
+        match self {
+            Route::Tables(t) => t.jacobian(z, y),
+            Route::Tt(t) => t.jacobian(z, y),
+        }
+    }
+}
+
+/// The walker of a [`Route`].
+#[derive(Debug, Clone)]
+enum RouteWalker<'a> {
+    Tables(Walker<'a>),
+    Tt(TtWalker<'a>),
 }

@@ -4,3 +4,4 @@
 mod spectral;
 mod support;
 mod transport;
+mod tt;

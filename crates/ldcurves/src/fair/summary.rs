@@ -10,8 +10,10 @@
 //!   refinement checks (`residual` on the check grid, `q_change`, `tail`,
 //!   `min_j`) and the accepted grid;
 //! * time (section 7.1): the transport (tabulated or in closed form), its
-//!   residual and cells, and the speed profile of the time-fair curve
-//!   (`efficiency` = mean / max speed).
+//!   residual and cells, its `route` (`tables`, or `tensor-train` beyond
+//!   four dependent axes, section 7.4, with `tt`: ranks, cells, the error
+//!   at held-back points and the share error it implies), and the speed
+//!   profile of the time-fair curve (`efficiency` = mean / max speed).
 
 use super::{FairCurve, FairCurveError, Fairness, Solver};
 use ldc_fair::{
@@ -122,6 +124,16 @@ fn time_summary<M: Metric<D> + Clone + Sync, const D: usize>(
         "solver": r.solver,
         "axis": Value::Null,
         "transport_axes": curve.transport().map(|t| t.axes()),
+        "route": curve.transport().map(|t| t.route_name()),
+        "tt": curve.transport().and_then(|t| t.tt_report()).map(|t| json!({
+            "ranks": t.ranks,
+            "cells": t.cells,
+            "max_error": t.max_error,
+            "mean_error": t.mean_error,
+            "share_error": t.share_error,
+            "checks": t.checks,
+            "evaluations": t.evaluations,
+        })),
         "cells": r.grid,
         "residual": r.residual,
         "efficiency": r.speed.efficiency,

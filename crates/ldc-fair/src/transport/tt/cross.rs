@@ -41,11 +41,6 @@ impl NodalTt {
         }
         v[0]
     }
-
-    /// Largest rank.
-    pub fn max_rank(&self) -> usize {
-        self.ranks.iter().copied().max().unwrap_or(1)
-    }
 }
 
 /// A small deterministic generator (SplitMix64) for the random indices.

@@ -420,7 +420,7 @@ pub(crate) fn build(
     let mut evaluations = checks as u64;
     let mut cells = opts.grid;
     let mut rank = opts.rank;
-    let mut last = None;
+    let mut last;
     loop {
         let nodes: Vec<Vec<f64>> = (0..m).map(|_| axis_nodes(cells, p)).collect();
         let n: Vec<usize> = nodes.iter().map(Vec::len).collect();
@@ -494,7 +494,7 @@ pub(crate) fn build(
             tables.report.share_error = 0.5 * mean;
             return Ok((tables, mass));
         }
-        last = Some((worst, negative));
+        last = (worst, negative);
         // the interpolation error dominates: refine the grid; else the rank
         // ran out
         if grid_err < 0.25 * worst && cells * 2 <= opts.max_grid {
@@ -504,14 +504,14 @@ pub(crate) fn build(
         break;
     }
     match last {
-        Some((_, Some((point, value, exact)))) => Err(TransportError::NotPositive {
+        (_, Some((point, value, exact))) => Err(TransportError::NotPositive {
             degree: p,
             point,
             value,
             exact,
         }
         .into()),
-        Some((reached, None)) => Err(TransportError::Accuracy {
+        (reached, None) => Err(TransportError::Accuracy {
             reached,
             tol: opts.tol,
             cells,
@@ -519,7 +519,6 @@ pub(crate) fn build(
             checks,
         }
         .into()),
-        None => Err(TransportError::ZeroMass.into()),
     }
 }
 

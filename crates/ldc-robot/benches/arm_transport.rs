@@ -1,0 +1,56 @@
+//! The time-fair transport of a 7-joint arm (docs/MATH.md sections 7.4,
+//! 7.5): building the tensor train of the Panda's volume density with its
+//! last link made symmetric (so it depends on 5 joints), and sampling the
+//! transported curve `T(y(t))` (target: 1 M samples/s per core).
+
+#![allow(clippy::unwrap_used, missing_docs)] // a benchmark: failures should abort loudly
+
+use criterion::{criterion_group, criterion_main, Criterion, Throughput};
+use ldc_core::Par;
+use ldc_cube::{CubeCurve, Direction};
+use ldc_fair::transport::{Transport, TransportOptions};
+use ldc_metric::Metric;
+use ldc_robot::{load, Arm, UrdfOptions};
+use nalgebra::{Matrix3, SVector, Vector3};
+use std::hint::black_box;
+use std::sync::Arc;
+
+fn panda5() -> Arm<7> {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("robots");
+    let mut c = load(&dir.join("panda.urdf"), &UrdfOptions::default()).unwrap();
+    let b = &mut c.bodies[6];
+    let a = 0.5 * (b.inertia[(0, 0)] + b.inertia[(1, 1)]);
+    b.inertia = Matrix3::from_diagonal(&Vector3::new(a, a, b.inertia[(2, 2)]));
+    b.com = Vector3::new(0.0, 0.0, b.com[2]);
+    let arm = Arm::<7>::new(Arc::new(c), "panda5").unwrap();
+    assert_eq!(arm.depends(), &[1, 2, 3, 4, 5]);
+    arm
+}
+
+fn build(c: &mut Criterion) {
+    let arm = panda5();
+    let mut g = c.benchmark_group("arm_transport_build");
+    g.sample_size(10);
+    g.bench_function("panda, 5 dependent joints", |b| {
+        b.iter(|| Transport::from_metric(black_box(&arm), &TransportOptions::default()).unwrap())
+    });
+    g.finish();
+}
+
+fn sample(c: &mut Criterion) {
+    let arm = panda5();
+    let t = Transport::from_metric(&arm, &TransportOptions::default()).unwrap();
+    let curve = CubeCurve::<7>::new(Direction::golden(), arm.boundaries()).unwrap();
+    let n = 1 << 16;
+    let mut out = vec![SVector::<f64, 7>::zeros(); n];
+    let mut g = c.benchmark_group("arm_transport_samples");
+    g.throughput(Throughput::Elements(n as u64));
+    g.sample_size(20);
+    g.bench_function("panda, 5 dependent joints, ds 1e-3", |b| {
+        b.iter(|| t.map_curve(&curve, 1e-3, 0, &mut out, Par::Seq).unwrap())
+    });
+    g.finish();
+}
+
+criterion_group!(benches, build, sample);
+criterion_main!(benches);

@@ -1,0 +1,78 @@
+//! Build the time-fair transport of a shipped arm and report what it
+//! reached: `cargo run --release -p ldc-robot --example arm_transport --
+//! [panda|ur5e|panda5]` (`panda5`: the Panda with its last link made
+//! symmetric about the last axis, so the density depends on 5 joints).
+//! Prints the build time, the peak memory of the process, the TT ranks,
+//! the error at the held-back points and the sampling rate of the curve.
+
+#![allow(clippy::unwrap_used, clippy::expect_used)] // an example: failures abort loudly
+
+use ldc_core::Par;
+use ldc_cube::{CubeCurve, Direction};
+use ldc_fair::transport::{Transport, TransportOptions};
+use ldc_metric::Metric;
+use ldc_robot::{load, Arm, UrdfOptions};
+use nalgebra::SVector;
+use std::sync::Arc;
+use std::time::Instant;
+
+fn peak_mb() -> f64 {
+    let s = std::fs::read_to_string("/proc/self/status").unwrap_or_default();
+    s.lines()
+        .find(|l| l.starts_with("VmHWM"))
+        .and_then(|l| l.split_whitespace().nth(1))
+        .and_then(|v| v.parse::<f64>().ok())
+        .map_or(f64::NAN, |kb| kb / 1024.0)
+}
+
+fn run<const N: usize>(arm: Arm<N>) {
+    println!("{}: depends on joints {:?}", arm.describe(), arm.depends());
+    let t0 = Instant::now();
+    let t = Transport::<N>::from_metric(&arm, &TransportOptions::default()).unwrap();
+    let build = t0.elapsed().as_secs_f64();
+    let rep = t.tt_report();
+    println!(
+        "route {}, built in {build:.2} s, peak memory {:.0} MB, entries {}",
+        t.route_name(),
+        peak_mb(),
+        t.table_entries()
+    );
+    if let Some(r) = rep {
+        println!(
+            "ranks {:?}, cells {}, max error {:.2e}, mean error {:.2e}, share error {:.2e}, {} evaluations",
+            r.ranks, r.cells, r.max_error, r.mean_error, r.share_error, r.evaluations
+        );
+    }
+    let rules = arm.boundaries();
+    let curve = CubeCurve::<N>::new(Direction::golden(), rules).unwrap();
+    let n = 1 << 20;
+    let mut out = vec![SVector::<f64, N>::zeros(); n];
+    let t0 = Instant::now();
+    t.map_curve(&curve, 1e-3, 0, &mut out, Par::Seq).unwrap();
+    let dt = t0.elapsed().as_secs_f64();
+    println!("curve samples: {:.2} M/s on one core", n as f64 / dt / 1e6);
+}
+
+fn main() {
+    let which = std::env::args().nth(1).unwrap_or_else(|| "panda".into());
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("robots");
+    match which.as_str() {
+        "ur5e" => {
+            let c = load(&dir.join("ur5e.urdf"), &UrdfOptions::default()).unwrap();
+            run(Arm::<6>::new(Arc::new(c), "ur5e.urdf").unwrap());
+        }
+        "panda5" => {
+            let mut c = load(&dir.join("panda.urdf"), &UrdfOptions::default()).unwrap();
+            let b = &mut c.bodies[6];
+            let a = 0.5 * (b.inertia[(0, 0)] + b.inertia[(1, 1)]);
+            let zz = b.inertia[(2, 2)];
+            b.inertia = nalgebra::Matrix3::from_diagonal(&nalgebra::Vector3::new(a, a, zz));
+            b.com = nalgebra::Vector3::new(0.0, 0.0, b.com[2]);
+            run(Arm::<7>::new(Arc::new(c), "panda.urdf, symmetric link 7").unwrap());
+        }
+        _ => {
+            let c = load(&dir.join("panda.urdf"), &UrdfOptions::default()).unwrap();
+            run(Arm::<7>::new(Arc::new(c), "panda.urdf").unwrap());
+        }
+    }
+}

@@ -1,0 +1,6 @@
+//! The integration tests of ldc-robot, one test binary with one module per
+//! subject.
+
+mod errors;
+mod metric;
+mod support;
