@@ -49,7 +49,7 @@
   <link name="shoulder_link">
     <inertial>
       <mass value="3.761"/>
-      <origin xyz="0 -0.00193 0.13689" rpy="1.570796327 0 0"/>
+      <origin xyz="0 -0.00193 0.13689" rpy="1.5707963267948966 0 0"/>
       <inertia ixx="0.0070021" ixy="7.3e-07" ixz="-1.053e-05" iyy="0.00648091" iyz="0.00049994" izz="0.00657286"/>
     </inertial>
     <visual>
@@ -61,7 +61,7 @@
     <child link="shoulder_link"/>
     <origin xyz="0 0 0" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-6.283185307" upper="6.283185307" effort="150" velocity="3.14159"/>
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="150" velocity="3.14159"/>
     <dynamics damping="0" friction="0"/>
     <safety_controller soft_lower_limit="-6.133185307" soft_upper_limit="6.133185307" k_position="20" k_velocity="0"/>
   </joint>
@@ -78,9 +78,9 @@
   <joint name="shoulder_lift_joint" type="revolute">
     <parent link="shoulder_link"/>
     <child link="upper_arm_link"/>
-    <origin xyz="0 0 0.1625" rpy="1.570796327 0 0"/>
+    <origin xyz="0 0 0.1625" rpy="1.5707963267948966 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-6.283185307" upper="6.283185307" effort="150" velocity="3.14159"/>
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="150" velocity="3.14159"/>
     <dynamics damping="0" friction="0"/>
     <safety_controller soft_lower_limit="-6.133185307" soft_upper_limit="6.133185307" k_position="20" k_velocity="0"/>
   </joint>
@@ -99,14 +99,14 @@
     <child link="forearm_link"/>
     <origin xyz="-0.425 0 0" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-3.141592654" upper="3.141592654" effort="150" velocity="3.14159"/>
+    <limit lower="-3.141592653589793" upper="3.141592653589793" effort="150" velocity="3.14159"/>
     <dynamics damping="0" friction="0"/>
     <safety_controller soft_lower_limit="-2.991592654" soft_upper_limit="2.991592654" k_position="20" k_velocity="0"/>
   </joint>
   <link name="wrist_1_link">
     <inertial>
       <mass value="1.37"/>
-      <origin xyz="0 -0.01634 0.1315" rpy="1.570796327 0 0"/>
+      <origin xyz="0 -0.01634 0.1315" rpy="1.5707963267948966 0 0"/>
       <inertia ixx="0.00165491" ixy="-2.82e-06" ixz="-4.38e-06" iyy="0.00135962" iyz="0.00010157" izz="0.00126279"/>
     </inertial>
     <visual>
@@ -118,14 +118,14 @@
     <child link="wrist_1_link"/>
     <origin xyz="-0.3922 0 0" rpy="0 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-6.283185307" upper="6.283185307" effort="28" velocity="3.14159"/>
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="28" velocity="3.14159"/>
     <dynamics damping="0" friction="0"/>
     <safety_controller soft_lower_limit="-6.133185307" soft_upper_limit="6.133185307" k_position="20" k_velocity="0"/>
   </joint>
   <link name="wrist_2_link">
     <inertial>
       <mass value="1.3"/>
-      <origin xyz="0 0.01634 0.0979" rpy="-1.570796327 0 0"/>
+      <origin xyz="0 0.01634 0.0979" rpy="-1.5707963267948966 0 0"/>
       <inertia ixx="0.00135617" ixy="-2.74e-06" ixz="4.44e-06" iyy="0.00127827" iyz="-5.048e-05" izz="0.00096614"/>
     </inertial>
     <visual>
@@ -135,9 +135,9 @@
   <joint name="wrist_2_joint" type="revolute">
     <parent link="wrist_1_link"/>
     <child link="wrist_2_link"/>
-    <origin xyz="0 0 0.1333" rpy="1.570796327 0 0"/>
+    <origin xyz="0 0 0.1333" rpy="1.5707963267948966 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-6.283185307" upper="6.283185307" effort="28" velocity="3.14159"/>
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="28" velocity="3.14159"/>
     <dynamics damping="0" friction="0"/>
     <safety_controller soft_lower_limit="-6.133185307" soft_upper_limit="6.133185307" k_position="20" k_velocity="0"/>
   </joint>
@@ -154,9 +154,9 @@
   <joint name="wrist_3_joint" type="revolute">
     <parent link="wrist_2_link"/>
     <child link="wrist_3_link"/>
-    <origin xyz="0 0 0.0997" rpy="-1.570796327 0 0"/>
+    <origin xyz="0 0 0.0997" rpy="-1.5707963267948966 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-6.283185307" upper="6.283185307" effort="28" velocity="3.14159"/>
+    <limit lower="-6.283185307179586" upper="6.283185307179586" effort="28" velocity="3.14159"/>
     <dynamics damping="0" friction="0"/>
     <safety_controller soft_lower_limit="-6.133185307" soft_upper_limit="6.133185307" k_position="20" k_velocity="0"/>
   </joint>

@@ -62,8 +62,8 @@ fn built_in_arms_as_urdf() {
         let (a, b) = (urdf.tensor(&u), builtin.tensor(&u));
         assert!((a - b).amax() < 1e-12 * b.amax(), "{u:?}: {a} {b}");
         // the tip is the end effector
-        let x = urdf.embed(&u);
-        let e = builtin.embed(&u);
+        let x: SVector<f64, 3> = urdf.embed(&u);
+        let e: SVector<f64, 2> = builtin.embed(&u);
         assert!((x[0] - e[0]).abs() < 1e-12 && (x[1] - e[1]).abs() < 1e-12 && x[2].abs() < 1e-15);
     }
     let (l1, l2, t0, t1) = (1.0, 0.7, 0.3, 2.8);
@@ -110,16 +110,16 @@ fn tips_against_the_published_dh_tables() {
     for _ in 0..20 {
         let u = SVector::<f64, 6>::from_fn(|_, _| r.gen::<f64>());
         let q = ur.joint_values(&u);
-        let t = (0..6).fold(Matrix4::identity(), |t, i| t * dh(q[i], d[i], a[i], alpha[i]));
-        let x = ur.embed(&u);
+        let t = (0..6).fold(Matrix4::<f64>::identity(), |t, i| t * dh(q[i], d[i], a[i], alpha[i]));
+        let x: SVector<f64, 3> = ur.embed(&u);
         for k in 0..3 {
             assert!((x[k] - t[(k, 3)]).abs() < 1e-12, "ur5e {k}: {x} {t}");
         }
         let u = SVector::<f64, 7>::from_fn(|_, _| r.gen::<f64>());
         let q = pa.joint_values(&u);
-        let t = (0..7).fold(Matrix4::identity(), |t, i| t * mdh(palpha[i], pa_a[i], q[i], pd[i]))
+        let t = (0..7).fold(Matrix4::<f64>::identity(), |t, i| t * mdh(palpha[i], pa_a[i], q[i], pd[i]))
             * dh(0.0, 0.107, 0.0, 0.0);
-        let x = pa.embed(&u);
+        let x: SVector<f64, 3> = pa.embed(&u);
         for k in 0..3 {
             assert!((x[k] - t[(k, 3)]).abs() < 1e-12, "panda {k}: {x} {t}");
         }

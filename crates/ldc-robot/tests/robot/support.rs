@@ -39,6 +39,11 @@ pub fn arm3_urdf(l: [f64; 3], m: [f64; 3]) -> String {
         let at = if i == 0 { 0.0 } else { l[i - 1] };
         s += &z_joint(&format!("q{}", i + 1), "continuous", names[i], names[i + 1], [at, 0.0, 0.0], None);
     }
+    // the end effector: a frame at the end of link 3
+    s += &format!(
+        r#"<link name="end"/><joint name="tool" type="fixed"><parent link="l3"/><child link="end"/><origin xyz="{} 0 0"/></joint>"#,
+        l[2]
+    );
     s + "</robot>"
 }
 
