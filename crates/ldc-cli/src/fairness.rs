@@ -19,8 +19,8 @@ use crate::args::{
 };
 use crate::output::write_json;
 use crate::CliError;
-use ldcurves::fair::{fairness_summary, SummaryError, SummaryOptions};
-use ldcurves::metric::{Embedding, Metric, Space, SpaceVisitor};
+use ldcurves::fair::{fairness_summary, with_joints, SummaryError, SummaryOptions};
+use ldcurves::metric::{Embedding, Metric, Space, SpaceVisitor, UrdfArm};
 use std::io::Write;
 
 /// Arguments of `ldc fairness`.
@@ -65,14 +65,24 @@ pub enum FairFormat {
 
 /// Run `ldc fairness`.
 pub fn run(args: FairnessArgs, out: &mut dyn Write) -> Result<(), CliError> {
+    let arm = match &args.space {
+        Space::Urdf(a) => Some(a.clone()),
+        _ => None,
+    };
     args.space
-        .visit(Report { args: &args, out })
+        .visit(Report {
+            args: &args,
+            arm: arm.as_ref(),
+            out,
+        })
         .map_err(|e| CliError::usage(format!("--space {}: {e}", args.space)))?
 }
 
 /// The visitor of [`run`]: the report of the typed space.
 struct Report<'a> {
     args: &'a FairnessArgs,
+    /// The arm of a `urdf:FILE` space (its joints go into the report).
+    arm: Option<&'a UrdfArm>,
     out: &'a mut dyn Write,
 }
 
@@ -83,7 +93,7 @@ impl SpaceVisitor for Report<'_> {
     where
         M: Metric<D> + Embedding<D, E> + Clone + Send + Sync + 'static,
     {
-        report::<M, D>(self.args, space, self.out)
+        report::<M, D>(self.args, space, self.arm, self.out)
     }
 
     fn rolled(self) -> Self::Output {
@@ -96,6 +106,7 @@ impl SpaceVisitor for Report<'_> {
 fn report<M: Metric<D> + Clone + Sync, const D: usize>(
     args: &FairnessArgs,
     metric: M,
+    arm: Option<&UrdfArm>,
     out: &mut dyn Write,
 ) -> Result<(), CliError> {
     let a = direction_arg::<D>(args.alpha.as_deref(), args.direction)?
@@ -114,5 +125,9 @@ fn report<M: Metric<D> + Clone + Sync, const D: usize>(
         SummaryError::Curve(e) => fair_curve_error(e),
         e @ SummaryError::Failure(_) => CliError::failure(e.to_string()),
     })?;
+    let report = match arm {
+        Some(a) => with_joints(report, a),
+        None => report,
+    };
     write_json(out, &report)
 }

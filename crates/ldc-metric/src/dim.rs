@@ -20,6 +20,11 @@ pub const MAX_DIM: usize = 16;
 /// every instance is expensive to compile (a metric written in Python).
 pub const MAX_SMALL_DIM: usize = 4;
 
+/// Cap of the arm dispatch `with_dim!(d, D <= 7 => ...)`: the movable
+/// joints of an arm read from a robot description (`urdf:FILE`), the
+/// tensor-train transport's limit (docs/MATH.md section 7.4).
+pub const MAX_ARM_DIM: usize = 7;
+
 /// A run-time dimension the dispatch does not cover.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Error)]
 #[error("dimension {d} is not supported: 1 to {max}")]
@@ -33,7 +38,8 @@ pub struct DimError {
 /// `with_dim!(d, D => expr)`: evaluate `expr` with `const D: usize = d` for
 /// a run-time `d` in `1..=MAX_DIM`, giving `Ok(expr)`, or
 /// `Err(DimError)` otherwise. `with_dim!(d, D <= 4 => expr)` caps at
-/// [`MAX_SMALL_DIM`](crate::dim::MAX_SMALL_DIM).
+/// [`MAX_SMALL_DIM`](crate::dim::MAX_SMALL_DIM), `with_dim!(d, D <= 7 =>
+/// expr)` at [`MAX_ARM_DIM`](crate::dim::MAX_ARM_DIM).
 ///
 /// ```
 /// use ldc_metric::{with_dim, Euclidean, Metric, Boundary};
@@ -49,6 +55,9 @@ pub struct DimError {
 macro_rules! with_dim {
     ($d:expr, $D:ident <= 4 => $body:expr) => {
         $crate::with_dim!(@arms $d, $D, $body, $crate::dim::MAX_SMALL_DIM, 1 2 3 4)
+    };
+    ($d:expr, $D:ident <= 7 => $body:expr) => {
+        $crate::with_dim!(@arms $d, $D, $body, $crate::dim::MAX_ARM_DIM, 1 2 3 4 5 6 7)
     };
     ($d:expr, $D:ident => $body:expr) => {
         $crate::with_dim!(@arms $d, $D, $body, $crate::dim::MAX_DIM,

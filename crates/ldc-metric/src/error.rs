@@ -113,6 +113,9 @@ pub enum MetricError {
         /// What is wrong and what is valid.
         reason: String,
     },
+    /// A URDF file that does not give an arm (`urdf:FILE`).
+    #[error(transparent)]
+    Robot(#[from] ldc_robot::RobotError),
     /// Bad direction or arc length for rolling.
     #[error("{reason}")]
     Direction {

@@ -3,7 +3,8 @@
 
 use crate::rolling::CubeSurface;
 use crate::spaces::{
-    Annulus, Arm2, Arm3, Euclidean, So3Zone, SphereZone, StarAnnulus, Terrain, Torus, CUBE,
+    Annulus, Arm2, Arm3, Euclidean, So3Zone, SphereZone, StarAnnulus, Terrain, Torus, UrdfArm,
+    CUBE,
 };
 use crate::{with_dim, DimError, Embedding, Metric, MetricError};
 use ldc_core::Boundary;
@@ -192,6 +193,12 @@ catalogue! {
     Terrain(Terrain) => |s, v| v.metric::<_, 2, 3>(s),
     /// `star-annulus:r1=..,r2=..,r1cK=..,r1sK=..,r2cK=..,r2sK=..`.
     StarAnnulus(StarAnnulus) => |s, v| v.metric::<_, 2, 2>(s),
+    /// `urdf:FILE[,base=LINK,tip=LINK,armature=A]`: an arm of 1 to 7
+    /// movable joints (its chain checked at parse, so `typed` cannot fail).
+    Urdf(UrdfArm) => |s, v| with_dim!(s.dof(), D <= 7 => match s.typed::<D>() {
+        Ok(arm) => v.metric::<_, D, 3>(arm),
+        Err(_) => return Err(DimError { d: s.dof(), max: crate::dim::MAX_ARM_DIM }),
+    })?,
 }
 
 /// Keys outside an entry's parameters: (canonical name, value).
@@ -301,6 +308,9 @@ impl FromStr for Space {
             name: name.to_string(),
             known: known_names(),
         };
+        if name.eq_ignore_ascii_case(UrdfArm::INFO.name) {
+            return Ok(Space::Urdf(UrdfArm::parse(rest.unwrap_or(""))?));
+        }
         let info = CATALOGUE
             .iter()
             .find(|i| i.name.eq_ignore_ascii_case(name))

@@ -23,20 +23,18 @@
 //!     <axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
 //! </robot>"#;
 //! let chain = parse(urdf, "pendulum.urdf", &UrdfOptions::default()).unwrap();
-//! let arm = Arm::<1>::new(chain.into(), "pendulum.urdf").unwrap();
-//! // m r^2 = 0.5, times the range width 2 squared
-//! let g = arm.tensor(&SVector::from([0.3]));
-//! assert!((g[(0, 0)] - 0.5 * 4.0).abs() < 1e-12);
+//! let mut m = [0.0];
+//! chain.mass_matrix(&[0.3], &mut m);
+//! // m r^2 = 2 * 0.25
+//! assert!((m[0] - 0.5).abs() < 1e-12);
 //! ```
 #![warn(missing_docs)]
 
-mod arm;
 mod chain;
 mod error;
 mod pose;
 mod urdf;
 
-pub use arm::Arm;
 pub use chain::{Body, Chain, Joint, JointKind, MAX_JOINTS};
 pub use error::RobotError;
 pub use pose::{axis_angle, rpy_matrix, Pose};

@@ -18,6 +18,7 @@ mod so3;
 mod star;
 mod surfaces;
 mod terrain;
+mod urdf;
 
 pub use arms::{planar_arm_kinetic_metric, Arm2, Arm3, Arm3Links};
 pub use cube::Euclidean;
@@ -26,6 +27,7 @@ pub use so3::So3Zone;
 pub use star::{Fourier, StarAnnulus, MAX_HARMONIC};
 pub use surfaces::{Annulus, SphereZone, Torus};
 pub use terrain::Terrain;
+pub use urdf::{RobotArm, UrdfArm};
 
 pub(crate) const TAU: f64 = 2.0 * PI;
 

@@ -4,7 +4,8 @@
 
 use crate::support::{arm2_urdf, arm3_urdf, robot};
 use ldc_metric::{Arm2, Arm3, Boundary, Dependence, Embedding, Metric};
-use ldc_robot::{load, parse, Arm, Chain, UrdfOptions};
+use ldc_metric::RobotArm as Arm;
+use ldc_robot::{load, parse, Chain, UrdfOptions};
 use nalgebra::{Matrix4, SVector};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;

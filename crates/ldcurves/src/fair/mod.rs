@@ -43,7 +43,7 @@ pub mod summary;
 pub use odometer::{Odometer, STEPS_PER_UNIT};
 pub use report::{FairnessReport, SpeedSummary};
 pub use rolled::{RolledCurve, RolledCurveBuilder};
-pub use summary::{fairness_summary, SummaryError, SummaryOptions};
+pub use summary::{fairness_summary, with_joints, SummaryError, SummaryOptions};
 
 use ldc_cube::{CubeCurve, CubeError, Direction};
 use ldc_fair::{
@@ -245,7 +245,8 @@ impl<M: Metric<D> + Clone + Sync, const D: usize> FairCurveBuilder<M, D> {
                     Err(FairError::Spectral(
                         e @ (SpectralError::Rejected { .. }
                         | SpectralError::Continuation { .. }
-                        | SpectralError::NotPeriodic { .. }),
+                        | SpectralError::NotPeriodic { .. }
+                        | SpectralError::TooLarge { .. }),
                     )) => Err(FairCurveError::NoLengthFair {
                         space: space.describe(),
                         reason: e.to_string(),

@@ -166,7 +166,8 @@ fn spectral_summary<M: Metric<D> + Clone + Sync, const D: usize>(
         FairError::Spectral(
             e @ (SpectralError::Rejected { .. }
             | SpectralError::Continuation { .. }
-            | SpectralError::NotPeriodic { .. }),
+            | SpectralError::NotPeriodic { .. }
+            | SpectralError::TooLarge { .. }),
         ) => FairCurveError::NoLengthFair {
             space: metric.describe(),
             reason: e.to_string(),
@@ -248,4 +249,43 @@ fn one_coordinate_summary<M: Metric<D> + Clone, const D: usize>(
         "naive_q_max": stats.max,
         "h": h,
     }))
+}
+
+/// A summary with the joints of a robot arm (`urdf:FILE`) added:
+/// `joints` (name, type, lower and upper limit of each movable joint, in
+/// the order of `p1..pn`), `base`, `tip`, and `dependence`: the names of
+/// the joints the density depends on (the transport's axes, detected by
+/// sampling; docs/MATH.md section 7.5).
+pub fn with_joints(mut report: Value, arm: &ldc_metric::UrdfArm) -> Value {
+    let chain = arm.chain();
+    let joints: Vec<Value> = chain
+        .joints
+        .iter()
+        .map(|j| {
+            json!({
+                "name": j.name,
+                "type": j.kind.name(),
+                "lower": j.lower,
+                "upper": j.upper,
+            })
+        })
+        .collect();
+    let dependence: Option<Vec<&str>> = report
+        .get("transport_axes")
+        .and_then(Value::as_array)
+        .map(|axes| {
+            axes.iter()
+                .filter_map(Value::as_u64)
+                .filter_map(|k| chain.joints.get(k as usize).map(|j| j.name.as_str()))
+                .collect()
+        });
+    if let Value::Object(map) = &mut report {
+        map.insert("joints".into(), Value::from(joints));
+        map.insert("base".into(), Value::from(chain.base.clone()));
+        map.insert("tip".into(), Value::from(chain.tip.clone()));
+        if let Some(d) = dependence {
+            map.insert("dependence".into(), json!(d));
+        }
+    }
+    report
 }
