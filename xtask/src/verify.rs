@@ -62,6 +62,9 @@ pub fn main(args: &[String]) -> i32 {
     if run("several") {
         crate::several::run(&mut r, quick);
     }
+    if run("arms") {
+        crate::arms::run(&mut r, quick);
+    }
     let data = run("discrepancy").then(|| crate::discrepancy::run(&mut r, quick, &progress));
     let scatter = if run("scatter") {
         match scatter_claims(&mut r, quick) {
@@ -216,6 +219,7 @@ pub const SECTIONS: &[&str] = &[
     "cube",
     "spaces",
     "several",
+    "arms",
     "discrepancy",
     "scatter",
     "floors",
