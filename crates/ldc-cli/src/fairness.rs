@@ -19,9 +19,8 @@ use crate::args::{
 };
 use crate::output::write_json;
 use crate::CliError;
-use ldcurves::fair::{fairness_summary, SummaryError, SummaryOptions};
-use ldcurves::metric::{Boundary, Euclidean, Metric, Space, MAX_CUBE_DIM};
-use nalgebra::SVector;
+use ldcurves::fair::{fairness_summary, with_joints, SummaryError, SummaryOptions};
+use ldcurves::metric::{Embedding, Metric, Space, SpaceVisitor, UrdfArm};
 use std::io::Write;
 
 /// Arguments of `ldc fairness`.
@@ -66,42 +65,52 @@ pub enum FairFormat {
 
 /// Run `ldc fairness`.
 pub fn run(args: FairnessArgs, out: &mut dyn Write) -> Result<(), CliError> {
-    match &args.space {
-        &Space::Cube { d } => {
-            macro_rules! dispatch {
-                ($($n:literal)*) => {
-                    match d {
-                        $($n => report::<_, $n>(&args, Euclidean::<$n>::new([Boundary::Wrap; $n]), None, out),)*
-                        _ => Err(CliError::usage(format!("--space cube:d={d}: the fairness report supports d = 1 to {MAX_CUBE_DIM}"))),
-                    }
-                };
-            }
-            dispatch!(1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16)
-        }
-        Space::Annulus(s) => report::<_, 2>(&args, *s, Some(s.default_direction()), out),
-        Space::Torus(s) => report::<_, 2>(&args, *s, Some(s.default_direction()), out),
-        Space::SphereZone(s) => report::<_, 2>(&args, *s, Some(s.default_direction()), out),
-        Space::So3Zone(s) => report::<_, 3>(&args, *s, Some(s.default_direction()), out),
-        Space::Arm2(s) => report::<_, 2>(&args, *s, Some(s.default_direction()), out),
-        Space::Arm3(s) => report::<_, 3>(&args, *s, Some(s.default_direction()), out),
-        Space::Terrain(s) => report::<_, 2>(&args, *s, Some(s.default_direction()), out),
-        Space::StarAnnulus(s) => report::<_, 2>(&args, s.clone(), Some(s.default_direction()), out),
-        Space::CubeSurface => Err(CliError::usage(
+    let arm = match &args.space {
+        Space::Urdf(a) => Some(a.clone()),
+        _ => None,
+    };
+    args.space
+        .visit(Report {
+            args: &args,
+            arm: arm.as_ref(),
+            out,
+        })
+        .map_err(|e| CliError::usage(format!("--space {}: {e}", args.space)))?
+}
+
+/// The visitor of [`run`]: the report of the typed space.
+struct Report<'a> {
+    args: &'a FairnessArgs,
+    /// The arm of a `urdf:FILE` space (its joints go into the report).
+    arm: Option<&'a UrdfArm>,
+    out: &'a mut dyn Write,
+}
+
+impl SpaceVisitor for Report<'_> {
+    type Output = Result<(), CliError>;
+
+    fn metric<M, const D: usize, const E: usize>(self, space: M) -> Self::Output
+    where
+        M: Metric<D> + Embedding<D, E> + Clone + Send + Sync + 'static,
+    {
+        report::<M, D>(self.args, space, self.arm, self.out)
+    }
+
+    fn rolled(self) -> Self::Output {
+        Err(CliError::usage(
             "--space cube-surface: the faces are flat and the curve is drawn by rolling, so there is no reparametrisation (Q is constant)",
-        )),
+        ))
     }
 }
 
 fn report<M: Metric<D> + Clone + Sync, const D: usize>(
     args: &FairnessArgs,
     metric: M,
-    default: Option<SVector<f64, D>>,
+    arm: Option<&UrdfArm>,
     out: &mut dyn Write,
 ) -> Result<(), CliError> {
     let a = direction_arg::<D>(args.alpha.as_deref(), args.direction)?
-        .map(|d| *d.vector())
-        .or(default)
-        .unwrap_or_else(|| *ldcurves::cube::Direction::<D>::golden().vector());
+        .map_or_else(|| metric.default_direction(), |d| *d.vector());
     let opts = SummaryOptions {
         grid: args.grid,
         fairness: args.fairness.into(),
@@ -116,5 +125,9 @@ fn report<M: Metric<D> + Clone + Sync, const D: usize>(
         SummaryError::Curve(e) => fair_curve_error(e),
         e @ SummaryError::Failure(_) => CliError::failure(e.to_string()),
     })?;
+    let report = match arm {
+        Some(a) => with_joints(report, a),
+        None => report,
+    };
     write_json(out, &report)
 }

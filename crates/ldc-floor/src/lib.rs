@@ -7,8 +7,10 @@
 //! docs/floorplans.md.
 //!
 //! * [`map`]: [`FloorMap`], free and occupied square cells, read from text
-//!   grids, PGM images and ROS map_server YAML ([`FloorMap::load`]); free
-//!   space must be connected through cell edges.
+//!   grids, images (PGM, PNG, ...) and ROS map_server YAML
+//!   ([`FloorMap::load`]); free space must be connected through cell edges,
+//!   and [`FloorMap::load_with`] inflates obstacles by the robot's radius
+//!   and keeps one component, as SLAM maps need.
 //! * [`billiard`]: [`Billiard`], unit speed, direction `(+-c, +-s)` (the
 //!   golden slope by default), exact reflections by a walk over the cells
 //!   on the unfolded square-tiled surface; the wall-to-wall polyline and
@@ -16,6 +18,9 @@
 //! * [`measure`]: per-cell length shares ([`cell_shares`]) and the exact
 //!   star and extreme discrepancy relative to free space
 //!   ([`domain_discrepancy`]), with the attaining box.
+//! * [`rooms`]: free space cut into regions joined by doors ([`rooms()`]),
+//!   and the room-aware coverage path ([`rooms_path`]): a billiard in
+//!   every region on a rotor-router schedule whose visits track the areas.
 //! * [`plan`]: a boustrophedon ([`boustrophedon`]) by rectangle
 //!   decomposition, covering every free point within the sensor radius.
 //!
@@ -47,6 +52,7 @@ pub mod error;
 pub mod map;
 pub mod measure;
 pub mod plan;
+pub mod rooms;
 
 pub use billiard::{
     Billiard, BilliardOptions, CurvePoint, PolylineIter, SampleIter, Trace, GOLDEN_SLOPE,
@@ -54,11 +60,12 @@ pub use billiard::{
 };
 pub use error::{BilliardError, Component, MapError, MeasureError, PlanError};
 pub use map::{
-    office_map, FloorMap, Occupancy, OfficeOptions, PgmOptions, RosMap, TextOptions, ThresholdMode,
-    MAX_CELLS,
+    office_map, Dropped, FloorMap, ImageOptions, Keep, LoadOptions, Loaded, Occupancy,
+    OfficeOptions, RosMap, TextOptions, ThresholdMode, MAX_CELLS, SNAP,
 };
 pub use measure::{
     cell_shares, domain_discrepancy, local_discrepancy, segment_in_free, Bounds, CellShare,
     CellShares, CurveMeasure, DiscrepancyOptions, DomainDiscrepancy, LocalBox, MAX_CUT_CELLS,
 };
 pub use plan::{boustrophedon, CellRect, Plan, PlanOptions, Sweep, MAX_PASSES};
+pub use rooms::{rooms, rooms_path, Door, Region, RoomOptions, Rooms, RoomsOptions, RoomsPath};

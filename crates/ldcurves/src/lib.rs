@@ -77,12 +77,14 @@ pub use ldc_core as core;
 pub use ldc_cube as cube;
 pub use ldc_fair as fairness;
 pub use ldc_metric as metric;
+pub use ldc_robot as robot;
 
 pub mod dynamic;
 pub mod fair;
 pub use ldc_coverage as coverage;
 pub use ldc_discrepancy as discrepancy;
 pub use ldc_floor as floor;
+pub use ldc_mission as mission;
 
 pub mod boxes;
 

@@ -12,10 +12,12 @@ mod coverage;
 mod curve;
 mod discrepancy;
 mod discrepancy_curve;
+mod discrepancy_qmc;
 mod fair_time;
 mod fairness;
 mod floor;
 mod input;
+mod mission;
 
 use serde_json::Value;
 

@@ -6,16 +6,14 @@
 use super::error::{TransportError, MAX_DEGREE, MAX_TRANSPORT_AXES};
 use super::poly;
 use super::table::Tables;
-use super::{Density, TransportOptions};
+use super::tt::{self, TtTables, MAX_TT_AXES};
+use super::{Density, TransportOptions, TransportRoute};
 use crate::FairError;
 use ldc_core::{Meter, Par};
 use nalgebra::SVector;
 
 /// Density evaluations between two budget checks.
 const CHUNK: usize = 4096;
-/// Relative variation below which a density (or metric) is taken not to
-/// depend on an axis.
-pub(crate) const DEPEND_TOL: f64 = 1e-12;
 
 fn stop_err(meter: &Meter, used: u64, during: &'static str) -> Result<(), FairError> {
     match meter.check(used) {
@@ -38,39 +36,9 @@ pub(crate) fn kronecker<const D: usize>(k: usize) -> SVector<f64, D> {
     })
 }
 
-/// The axes a function of the point depends on, by sampling: at 8 base
-/// points of the Kronecker sequence, each coordinate is set to 7 values
-/// (including 0 and 1); an axis counts when a value changes by more than
-/// `DEPEND_TOL` times the largest value seen. A sampling test, not a proof:
-/// the accuracy check of the transport tables (at points that vary every
-/// coordinate) catches a dependence the sampling missed.
-pub(crate) fn detect_dependence<const D: usize>(
-    f: impl Fn(&SVector<f64, D>) -> Vec<f64>,
-) -> [bool; D] {
-    let mut dep = [false; D];
-    let mut scale = 0.0_f64;
-    let mut spread = [0.0_f64; D];
-    for b in 0..8 {
-        let base = kronecker::<D>(b + 1);
-        let f0 = f(&base);
-        scale = f0.iter().fold(scale, |m, v| m.max(v.abs()));
-        for (axis, sp) in spread.iter_mut().enumerate() {
-            for j in 0..7 {
-                let mut x = base;
-                x[axis] = j as f64 / 6.0;
-                let fx = f(&x);
-                for (a, b) in fx.iter().zip(&f0) {
-                    scale = scale.max(a.abs());
-                    *sp = sp.max((a - b).abs());
-                }
-            }
-        }
-    }
-    for (d, sp) in dep.iter_mut().zip(spread) {
-        *d = sp > DEPEND_TOL * scale || !sp.is_finite();
-    }
-    dep
-}
+/// The axes a function of the point depends on, by sampling
+/// ([`ldc_metric::metric::detect_dependence`]).
+pub(crate) use ldc_metric::metric::detect_dependence;
 
 /// Validate the options; returns the dependent axes in transport order.
 pub(crate) fn plan<const D: usize>(
@@ -144,14 +112,14 @@ pub(crate) fn plan<const D: usize>(
         None => detect_dependence(|u| vec![density.density(u)]),
     };
     let axes: Vec<usize> = order.into_iter().filter(|&i| dep[i]).collect();
-    if axes.len() > MAX_TRANSPORT_AXES {
+    let max = match opts.route {
+        TransportRoute::Tables => MAX_TRANSPORT_AXES,
+        _ => MAX_TT_AXES,
+    };
+    if axes.len() > max {
         let mut depends = axes.clone();
         depends.sort_unstable();
-        return Err(TransportError::TooManyAxes {
-            depends,
-            max: MAX_TRANSPORT_AXES,
-        }
-        .into());
+        return Err(TransportError::TooManyAxes { depends, max }.into());
     }
     Ok(axes)
 }
@@ -360,4 +328,42 @@ pub(crate) fn accuracy<const D: usize>(
         *used += 1;
     }
     Ok((worst, count, negative))
+}
+
+/// The tensor-train tables of the density on `axes` (docs/MATH.md section
+/// 7.4): its values at the points the cross asks for (the other axes at
+/// 1/2), in parallel chunks with budget checks between them.
+pub(crate) fn tensor_train<const D: usize>(
+    density: &impl Density<D>,
+    axes: &[usize],
+    opts: &TransportOptions,
+    meter: &Meter,
+    used: &mut u64,
+) -> Result<(TtTables, f64), FairError> {
+    let mut f = |pts: &[Vec<f64>]| -> Result<Vec<f64>, FairError> {
+        let mut out = vec![0.0; pts.len()];
+        for (ci, chunk) in out.chunks_mut(CHUNK).enumerate() {
+            stop_err(meter, *used, "sampling the density for its tensor train")?;
+            let first = ci * CHUNK;
+            let eval = |(j, o): (usize, &mut f64)| -> Result<(), FairError> {
+                let mut u = SVector::<f64, D>::repeat(0.5);
+                for (&a, &z) in axes.iter().zip(&pts[first + j]) {
+                    u[a] = z;
+                }
+                *o = checked(u.as_slice(), density.density(&u))?;
+                Ok(())
+            };
+            if opts.par.is_parallel() {
+                use rayon::prelude::*;
+                opts.par
+                    .install(|| chunk.par_iter_mut().enumerate().try_for_each(eval))
+                    .map_err(|e| FairError::Numerical(e.to_string()))??;
+            } else {
+                chunk.iter_mut().enumerate().try_for_each(eval)?;
+            }
+            *used += chunk.len() as u64;
+        }
+        Ok(out)
+    };
+    tt::build(&mut f, axes, opts.degree, &opts.tt)
 }

@@ -18,13 +18,16 @@ mod so3;
 mod star;
 mod surfaces;
 mod terrain;
+mod urdf;
 
 pub use arms::{planar_arm_kinetic_metric, Arm2, Arm3, Arm3Links};
 pub use cube::Euclidean;
+pub(crate) use cube::CUBE;
 pub use so3::So3Zone;
 pub use star::{Fourier, StarAnnulus, MAX_HARMONIC};
 pub use surfaces::{Annulus, SphereZone, Torus};
 pub use terrain::Terrain;
+pub use urdf::{RobotArm, UrdfArm};
 
 pub(crate) const TAU: f64 = 2.0 * PI;
 
