@@ -17,6 +17,11 @@ from . import _ldcurves
 ArrayLike = Union[np.ndarray, Sequence[float], Sequence[Sequence[float]]]
 
 
+def _seconds(time_budget: Optional[float]) -> Optional[float]:
+    """A ``time_budget`` as the extension takes it (``None``: no limit)."""
+    return None if time_budget is None else float(time_budget)
+
+
 def _points(sample: ArrayLike, name: str = "sample") -> np.ndarray:
     """An ``(n, d)`` float64 array (no copy when ``sample`` already is one,
     C or Fortran order)."""
@@ -115,7 +120,7 @@ def star_discrepancy(
         _points(sample),
         str(method),
         None if gap is None else float(gap),
-        None if time_budget is None else float(time_budget),
+        _seconds(time_budget),
         None if workers is None else int(workers),
         int(seed),
     )
@@ -148,7 +153,7 @@ def curve_discrepancy(
         _points(points, "points"),
         str(measure),
         float(gap),
-        None if time_budget is None else float(time_budget),
+        _seconds(time_budget),
         None if workers is None else int(workers),
     )
     return Bounds(lower, upper, exact)
@@ -354,7 +359,7 @@ def _space(space: Space, topology=None) -> Space:
     )
 
 
-FAIRNESS_OPTIONS = ("grid", "fairness", "solver", "spectral_grid", "topology")
+FAIRNESS_OPTIONS = ("grid", "fairness", "solver", "spectral_grid", "topology", "time_budget")
 
 
 def fairness(space: Space, alpha: Optional[ArrayLike] = None, **options) -> dict:
@@ -373,7 +378,11 @@ def fairness(space: Space, alpha: Optional[ArrayLike] = None, **options) -> dict
       ``"one-coordinate"`` or ``"spectral"``;
     * ``grid``: intervals of the ``h`` table (default 100);
     * ``spectral_grid``: points per axis of the first spectral grid
-      (default 64 for one coordinate, 32 for several).
+      (default 64 for one coordinate, 32 for several);
+    * ``time_budget``: seconds for the spectral solve or the transport
+      (default ``None``: no limit; the rule of ``ldc fairness --budget``:
+      a number >= 0, ``inf`` for none); when it runs out, a
+      ``RuntimeError``. Ctrl-C stops the solve (``KeyboardInterrupt``).
 
     Every report has ``space``, ``alpha``, ``fairness``, ``solver`` and
     ``axis``. One-coordinate (docs/MATH.md section 4): ``q`` (Q of the
@@ -402,6 +411,7 @@ def fairness(space: Space, alpha: Optional[ArrayLike] = None, **options) -> dict
         str(options.get("fairness", "length")),
         str(options.get("solver", "auto")),
         None if sg is None else int(sg),
+        _seconds(options.get("time_budget")),
     )
     return json.loads(raw)
 
@@ -419,6 +429,7 @@ def fair_curve(
     embedded: bool = False,
     solver: str = "auto",
     topology: Optional[Sequence[str]] = None,
+    time_budget: Optional[float] = None,
 ) -> Union[Tuple[np.ndarray, np.ndarray], Tuple[np.ndarray, np.ndarray, np.ndarray]]:
     """The low-discrepancy curve of ``space`` (a spec of :func:`spaces`, a
     :class:`Metric`, or a bare tensor callable with ``topology``, one
@@ -438,6 +449,7 @@ def fair_curve(
     with ``embedded=True`` the embedding of a built-in space (e.g. the
     torus in 3D; a :class:`Metric` has none). ``cube-surface`` is rolled,
     not reparametrised (its faces are flat: length- and time-fair at once).
+    ``time_budget`` bounds the solve as in :func:`fairness`.
     """
     if fairness not in FAIRNESS:
         raise ValueError(f"fairness = {fairness!r}: one of {', '.join(map(repr, FAIRNESS))}")
@@ -445,7 +457,9 @@ def fair_curve(
     if embedded and isinstance(space, Metric):
         raise ValueError(f"embedded=True: {space.name} is a Metric, which has no embedding; use embedded=False")
     a = None if alpha is None else [float(v) for v in _vector(alpha, "alpha")]
-    t, s, u, x = _ldcurves.fair_curve(space, float(length), float(step), a, fairness, str(solver))
+    t, s, u, x = _ldcurves.fair_curve(
+        space, float(length), float(step), a, fairness, str(solver), _seconds(time_budget)
+    )
     points = x if embedded else u
     return (t, s, points) if fairness == "time" else (s, points)
 
@@ -492,7 +506,7 @@ def coverage(
         None if length is None else float(length),
         int(modes),
         _domain(domain),
-        None if time_budget is None else float(time_budget),
+        _seconds(time_budget),
         int(workers),
     )
     return json.loads(raw)

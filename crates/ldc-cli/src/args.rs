@@ -268,13 +268,9 @@ pub fn par_arg(threads: Option<usize>) -> Result<Par, CliError> {
 /// Most threads `--threads` accepts.
 pub const MAX_THREADS: usize = 1024;
 
-/// `--budget SECONDS` (a number of seconds > 0, or `inf` for no limit).
+/// `--budget SECONDS`: the library's one rule ([`Budget::seconds`]: a
+/// number of seconds >= 0, or `inf` for no limit).
 pub fn budget_arg(seconds: f64) -> Result<Budget, CliError> {
-    if seconds.is_nan() || seconds <= 0.0 {
-        return Err(CliError::usage(format!(
-            "--budget {seconds}: must be a number of seconds > 0 (or inf for no limit)"
-        )));
-    }
     Budget::seconds(seconds).map_err(|e| CliError::usage(format!("--budget: {e}")))
 }
 

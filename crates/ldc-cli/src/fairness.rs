@@ -15,7 +15,7 @@
 //!   `residual` (interpolation error of the density).
 
 use crate::args::{
-    direction_arg, fair_curve_error, parse_space, DirectionArg, FairnessArg, SolverArg,
+    budget_arg, direction_arg, fair_curve_error, parse_space, DirectionArg, FairnessArg, SolverArg,
 };
 use crate::output::write_json;
 use crate::CliError;
@@ -51,6 +51,11 @@ pub struct FairnessArgs {
     /// coordinate, 32 for several).
     #[arg(long, value_name = "N")]
     pub spectral_grid: Option<usize>,
+    /// Time budget in seconds of the spectral solve or the transport
+    /// tables (default `inf`: no limit). When it runs out: exit 1, nothing
+    /// on stdout.
+    #[arg(long, default_value_t = f64::INFINITY)]
+    pub budget: f64,
     /// Output format.
     #[arg(long, value_enum, default_value = "json")]
     pub format: FairFormat,
@@ -105,6 +110,7 @@ fn report<M: Metric<D> + Clone + Sync, const D: usize>(
         fairness: args.fairness.into(),
         solver: args.solver.into(),
         spectral_grid: args.spectral_grid,
+        budget: budget_arg(args.budget)?,
     };
     let report = fairness_summary(&metric, &a, &opts).map_err(|e| match e {
         e @ SummaryError::Grid(_) => CliError::usage(format!("--grid: {e}")),

@@ -88,6 +88,16 @@ impl Budget {
 
     /// A wall-clock limit in seconds, validated: finite and `>= 0`, or
     /// `+inf` for no limit.
+    ///
+    /// This is the one budget rule of the front-ends (`ldc ... --budget S`,
+    /// Python's `time_budget=S`): `S >= 0` seconds for the whole call, `inf`
+    /// (Python: `None`) for no limit, anything else (negative, NaN) bad
+    /// input. `0` stops at the first check. When it runs out, a computation
+    /// with bounds returns the bounds it reached (`exact: false`); one
+    /// without bounds (the L2 family, the ergodic metric) is refused up
+    /// front when the library's cost estimate exceeds the time left; a
+    /// solve with no partial result (the spectral solve, the transport
+    /// tables) is an error naming the budget.
     pub fn seconds(seconds: f64) -> Result<Self, BudgetError> {
         if seconds == f64::INFINITY {
             return Ok(Budget::default());
@@ -194,6 +204,21 @@ impl Meter {
             .map(|d| d.saturating_duration_since(Instant::now()))
     }
 
+    /// The budget left, to hand to the next computation: the time before
+    /// this meter's deadline (no limit if it has none), the same work limit
+    /// and the same cancellation flag (a meter does not know how many of
+    /// its units were used, and units differ between computations: the
+    /// work limit passes unchanged). The one way to pass a budget on; a
+    /// budget rebuilt from the seconds left would drop the work limit and
+    /// the flag.
+    pub fn budget_left(&self) -> Budget {
+        Budget {
+            time: self.remaining(),
+            work: self.work,
+            cancel: self.cancel.clone(),
+        }
+    }
+
     /// A meter for a part of the work: the same cancellation and work
     /// limit, and `fraction` (in `[0, 1]`) of the time left as its time
     /// limit (no limit if this meter has none).
@@ -225,6 +250,29 @@ impl Meter {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn budget_left_keeps_work_and_cancellation() {
+        let flag = Arc::new(AtomicBool::new(false));
+        let b = Budget::time(Duration::from_secs(3600))
+            .with_work(7)
+            .with_cancel(flag.clone());
+        let left = b.start().budget_left();
+        assert_eq!(left.work_limit(), Some(7));
+        let t = left.time_limit().unwrap_or(Duration::ZERO);
+        assert!(
+            t <= Duration::from_secs(3600) && t > Duration::from_secs(3590),
+            "{t:?}"
+        );
+        // the flag is shared: raising it stops a meter of the budget left
+        let m = left.start();
+        assert_eq!(m.check(7), None);
+        assert_eq!(m.check(8), Some(Stop::Work));
+        flag.store(true, Ordering::Relaxed);
+        assert_eq!(m.check(0), Some(Stop::Cancelled));
+        // no time limit stays none
+        assert_eq!(Budget::work(3).start().budget_left().time_limit(), None);
+    }
 
     #[test]
     fn limits() {

@@ -1,8 +1,8 @@
 //! The fairness quantity Q (paper eqs. 23, 27) and its statistics.
 
 use crate::FairError;
-use ldc_metric::metric::determinant;
-use ldc_metric::Metric;
+use ldc_metric::metric::{check_dependence, determinant};
+use ldc_metric::{Dependence, Metric};
 use nalgebra::{SMatrix, SVector};
 
 /// Check a direction: finite, every component non-zero.
@@ -59,6 +59,13 @@ pub struct QStats {
 }
 
 /// Q over the grid `{0, 1/n, ..., 1}^D` of the original parametrisation.
+///
+/// A metric declared [`Dependence::Constant`] (and passing
+/// [`check_dependence`]) has the same tensor at every grid point (to
+/// [`ldc_metric::metric::DEPENDENCE_TOL`] relative), so Q (eq. 27, a
+/// function of the tensor and `a` only) is the same everywhere: its
+/// statistics are those of one point, the origin, `ratio = 1`, without
+/// the `(n + 1)^D` evaluations (a flat cube in 16 dimensions took a minute).
 pub fn q_stats<M: Metric<D>, const D: usize>(
     metric: &M,
     a: &SVector<f64, D>,
@@ -80,6 +87,16 @@ pub fn q_stats<M: Metric<D>, const D: usize>(
             value: n as f64,
             valid: "(grid + 1)^d must be at most 5e7 points",
         })?;
+    if metric.dependence() == Dependence::Constant {
+        check_dependence(metric)?;
+        let q = q_at(metric, &SVector::zeros(), a)?;
+        return Ok(QStats {
+            min: q,
+            max: q,
+            ratio: 1.0,
+            points: total,
+        });
+    }
     let (mut lo, mut hi) = (f64::INFINITY, 0.0_f64);
     for idx in 0..total {
         let mut r = idx;

@@ -5,7 +5,7 @@ use crate::convert::{par, points, value_error, vector};
 use crate::interrupt;
 use ldcurves::core::Dd;
 use ldcurves::discrepancy::l2_update::{l2_iterative, l2_update};
-use ldcurves::discrepancy::{l2_discrepancy, L2Discrepancy, L2Kind};
+use ldcurves::discrepancy::{l2_cost_estimate, l2_discrepancy, L2Discrepancy, L2Kind};
 use numpy::{PyReadonlyArray1, PyReadonlyArray2};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
@@ -24,19 +24,6 @@ fn kind(method: &str) -> PyResult<L2Kind> {
 }
 
 /// `scipy.stats.qmc.discrepancy`: CD, WD, MD squared, L2-star its root.
-/// Estimated seconds of an L2 value on one core: the 2D sweeps (and the
-/// 3D L2-star one) `~1e-7 n log2 n`, the double sum `~0.3 ns` per pair
-/// and coordinate (measured on this workspace's benchmarks).
-fn l2_estimate(kind: L2Kind, n: usize, d: usize) -> f64 {
-    let nf = n as f64;
-    let sweep = d == 2 || (d == 3 && kind == L2Kind::L2Star);
-    if sweep {
-        1e-7 * nf * nf.max(2.0).log2()
-    } else {
-        0.3e-9 * nf * nf * d as f64
-    }
-}
-
 /// `iterative`: the value as if there were `n + 1` points (the starting
 /// value of [`update_discrepancy`]).
 #[pyfunction]
@@ -51,7 +38,8 @@ fn discrepancy(
     let k = kind(method)?;
     let par = par(workers)?;
     let p = points(&sample)?;
-    let estimate = l2_estimate(k, p.n(), p.d());
+    // the library's cost model (what `ldc discrepancy --budget` refuses by)
+    let estimate = l2_cost_estimate(p.n(), p.d(), k, par).as_secs_f64();
     let v = interrupt::run_on_points(py, estimate, p, move |p| {
         if iterative {
             l2_iterative(p, k, par)

@@ -4,7 +4,7 @@
 //! of time, or the naive curve; each row `t, s, p` (and the embedding `x`
 //! of a built-in space), as the columns of `ldc curve --fairness time`.
 
-use crate::convert::value_error;
+use crate::convert::{budget, value_error};
 use crate::fairness::{direction, fair_curve_error, fairness_of, solver_of, space_of};
 use crate::interrupt;
 use crate::user_metric::{self, SpaceArg, UserSpec};
@@ -57,10 +57,12 @@ struct Rows {
 
 /// The rows of the fair curve of `space` at the curve parameters `rs`,
 /// with `embed` appending a point's embedding (`e` numbers).
+#[allow(clippy::too_many_arguments)] // the curve's parts, none of them optional
 fn curve_rows<M: Metric<D> + Clone + Sync, const D: usize>(
     space: M,
     a: SVector<f64, D>,
     kind: Kind,
+    budget: Budget,
     rs: Vec<f64>,
     e: usize,
     embed: impl Fn(&M, &SVector<f64, D>, &mut Vec<f64>),
@@ -70,6 +72,7 @@ fn curve_rows<M: Metric<D> + Clone + Sync, const D: usize>(
         .naive(kind.naive)
         .fairness(kind.fairness)
         .solver(kind.solver)
+        .budget(budget)
         .build()
         .map_err(fair_curve_error)?;
     let n = rs.len();
@@ -96,6 +99,7 @@ fn curve_rows<M: Metric<D> + Clone + Sync, const D: usize>(
 struct Draw<'a> {
     alpha: Option<&'a [f64]>,
     kind: Kind,
+    budget: Budget,
     rs: Vec<f64>,
 }
 
@@ -107,7 +111,7 @@ impl SpaceVisitor for Draw<'_> {
         M: Metric<D> + Embedding<D, E> + Clone + Send + Sync + 'static,
     {
         let a = direction::<D>(self.alpha, Some(space.default_direction()))?;
-        curve_rows(space, a, self.kind, self.rs, E, |m, p, x| {
+        curve_rows(space, a, self.kind, self.budget, self.rs, E, |m, p, x| {
             let y: SVector<f64, E> = m.embed(p);
             x.extend_from_slice(y.as_slice());
         })
@@ -147,14 +151,25 @@ fn rolled_rows(alpha: Option<&[f64]>, kind: Kind, rs: Vec<f64>) -> PyResult<Rows
     })
 }
 
-fn builtin_rows(space: &Space, alpha: Option<&[f64]>, kind: Kind, rs: Vec<f64>) -> PyResult<Rows> {
+fn builtin_rows(
+    space: &Space,
+    alpha: Option<&[f64]>,
+    kind: Kind,
+    budget: Budget,
+    rs: Vec<f64>,
+) -> PyResult<Rows> {
     if matches!(space, Space::Cube { .. }) {
         return Err(PyValueError::new_err(
             "cube: use CubeCurve (its curves are exact polylines)",
         ));
     }
     space
-        .visit(Draw { alpha, kind, rs })
+        .visit(Draw {
+            alpha,
+            kind,
+            budget,
+            rs,
+        })
         .map_err(|e| PyValueError::new_err(format!("{space}: {e}")))?
 }
 
@@ -165,13 +180,14 @@ fn user_rows(
     spec: &UserSpec,
     alpha: Option<Vec<f64>>,
     kind: Kind,
+    limit: Budget,
     rs: Vec<f64>,
 ) -> PyResult<Rows> {
     with_dim!(spec.dim(), D <= 4 => {
         let m = spec.metric::<D>(py)?;
-        user_metric::run(py, m, move |m| {
+        user_metric::run(py, m, limit, move |m, budget| {
             let a = direction::<D>(alpha.as_deref(), None)?;
-            curve_rows(m, a, kind, rs, 0, |_, _, _| {})
+            curve_rows(m, a, kind, budget, rs, 0, |_, _, _| {})
         })
     })
     .map_err(|e| user_metric::dim_error(spec, e))?
@@ -188,9 +204,11 @@ type CurveArrays<'py> = (
 
 /// The fair curve of `space` (a spec or an `ldcurves.Metric`) at curve
 /// parameters `0, step, ...` up to `length`: Riemannian arc length for
-/// `fairness = "length"` or `"naive"`, time for `"time"`.
+/// `fairness = "length"` or `"naive"`, time for `"time"`; the solve within
+/// `time_budget` seconds ([`crate::convert::budget`]), stopped by Ctrl-C.
 #[pyfunction]
-#[pyo3(signature = (space, length, step, alpha = None, fairness = "length", solver = "auto"))]
+#[pyo3(signature = (space, length, step, alpha = None, fairness = "length", solver = "auto", time_budget = None))]
+#[allow(clippy::too_many_arguments)] // the keyword arguments of ldcurves.fair_curve
 fn fair_curve<'py>(
     py: Python<'py>,
     space: SpaceArg,
@@ -199,6 +217,7 @@ fn fair_curve<'py>(
     alpha: Option<Vec<f64>>,
     fairness: &str,
     solver: &str,
+    time_budget: Option<f64>,
 ) -> PyResult<CurveArrays<'py>> {
     let naive = fairness == "naive";
     let kind = Kind {
@@ -211,14 +230,15 @@ fn fair_curve<'py>(
         solver: solver_of(solver)?,
     };
     let rs = lengths(length, step)?;
+    let limit = budget(time_budget)?;
     let r = match space {
         SpaceArg::Spec(text) => {
             let space = space_of(&text)?;
-            interrupt::run(py, Budget::default(), move |_| {
-                builtin_rows(&space, alpha.as_deref(), kind, rs)
+            interrupt::run(py, limit, move |budget| {
+                builtin_rows(&space, alpha.as_deref(), kind, budget, rs)
             })??
         }
-        SpaceArg::User(spec) => user_rows(py, &spec, alpha, kind, rs)?,
+        SpaceArg::User(spec) => user_rows(py, &spec, alpha, kind, limit, rs)?,
     };
     let n = r.t.len();
     let p = PyArray1::from_vec(py, r.p).reshape([n, r.d])?;

@@ -4,21 +4,21 @@
 //! (docs/MATH.md section 4), the pseudo-spectral one (section 7.2) or the
 //! time-fair transport (section 7.1).
 
-use crate::convert::value_error;
+use crate::convert::{budget, value_error};
 use crate::interrupt;
 use crate::user_metric::{self, SpaceArg, UserSpec};
 use ldcurves::metric::with_dim;
 use ldcurves::core::Budget;
 use ldcurves::cube::Direction;
 use ldcurves::fair::{
-    fairness_summary, FairCurveError, Fairness, Solver, SummaryError, SummaryOptions,
+    fairness_summary, FairCurveError, FairnessSummary, Fairness, Solver, SummaryError,
+    SummaryOptions,
 };
 use ldcurves::metric::metric::check_dependence;
 use ldcurves::metric::{Embedding, Metric, Space, SpaceVisitor};
 use nalgebra::SVector;
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
-use serde_json::Value;
 
 /// A built-in space from its spec.
 pub fn space_of(text: &str) -> PyResult<Space> {
@@ -82,7 +82,7 @@ fn report<M: Metric<D> + Clone + Sync, const D: usize>(
     metric: M,
     alpha: Option<&[f64]>,
     o: SummaryOptions,
-) -> PyResult<Value> {
+) -> PyResult<FairnessSummary> {
     let a = direction::<D>(alpha, Some(metric.default_direction()))?;
     check_dependence(&metric).map_err(value_error)?;
     fairness_summary(&metric, &a, &o).map_err(|e| match e {
@@ -104,7 +104,7 @@ struct Report<'a> {
 }
 
 impl SpaceVisitor for Report<'_> {
-    type Output = PyResult<Value>;
+    type Output = PyResult<FairnessSummary>;
 
     fn metric<M, const D: usize, const E: usize>(self, space: M) -> Self::Output
     where
@@ -120,7 +120,7 @@ impl SpaceVisitor for Report<'_> {
     }
 }
 
-fn report_of(space: &Space, alpha: Option<&[f64]>, o: SummaryOptions) -> PyResult<Value> {
+fn report_of(space: &Space, alpha: Option<&[f64]>, o: SummaryOptions) -> PyResult<FairnessSummary> {
     space
         .visit(Report { alpha, o })
         .map_err(|e| PyValueError::new_err(format!("{space}: {e}")))?
@@ -134,18 +134,25 @@ fn user_report(
     spec: &UserSpec,
     alpha: Option<Vec<f64>>,
     o: SummaryOptions,
-) -> PyResult<Value> {
+    limit: Budget,
+) -> PyResult<FairnessSummary> {
     with_dim!(spec.dim(), D <= 4 => {
         let m = spec.metric::<D>(py)?;
-        user_metric::run(py, m, move |m| report(m, alpha.as_deref(), o))
+        user_metric::run(py, m, limit, move |m, budget| {
+            report(m, alpha.as_deref(), SummaryOptions { budget, ..o })
+        })
     })
     .map_err(|e| user_metric::dim_error(spec, e))?
 }
 
 /// `ldc fairness --format json` as a JSON string (the Python layer decodes
-/// it), for a built-in space (a spec) or an `ldcurves.Metric`.
+/// it), for a built-in space (a spec) or an `ldcurves.Metric`, within
+/// `time_budget` seconds ([`crate::convert::budget`], the rule of
+/// `ldc fairness --budget`); Ctrl-C stops the solve (the budget's
+/// cancellation flag).
 #[pyfunction]
-#[pyo3(signature = (space, alpha = None, grid = 100, fairness = "length", solver = "auto", spectral_grid = None))]
+#[pyo3(signature = (space, alpha = None, grid = 100, fairness = "length", solver = "auto", spectral_grid = None, time_budget = None))]
+#[allow(clippy::too_many_arguments)] // the keyword arguments of ldcurves.fairness
 fn fairness(
     py: Python<'_>,
     space: SpaceArg,
@@ -154,23 +161,26 @@ fn fairness(
     fairness: &str,
     solver: &str,
     spectral_grid: Option<usize>,
+    time_budget: Option<f64>,
 ) -> PyResult<String> {
     let o = SummaryOptions {
         grid,
         fairness: fairness_of(fairness)?,
         solver: solver_of(solver)?,
         spectral_grid,
+        budget: Budget::default(),
     };
+    let limit = budget(time_budget)?;
     let v = match space {
         SpaceArg::Spec(text) => {
             let space = space_of(&text)?;
-            interrupt::run(py, Budget::default(), move |_| {
-                report_of(&space, alpha.as_deref(), o)
+            interrupt::run(py, limit, move |budget| {
+                report_of(&space, alpha.as_deref(), SummaryOptions { budget, ..o })
             })??
         }
-        SpaceArg::User(spec) => user_report(py, &spec, alpha, o)?,
+        SpaceArg::User(spec) => user_report(py, &spec, alpha, o, limit)?,
     };
-    Ok(v.to_string())
+    serde_json::to_string(&v).map_err(value_error)
 }
 
 /// Register the functions.

@@ -4,7 +4,7 @@ use ldcurves::core::Budget;
 use ldcurves::discrepancy::PointSet;
 use pyo3::exceptions::PyRuntimeError;
 use pyo3::prelude::*;
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::sync::{mpsc, Arc};
 use std::time::Duration;
 
@@ -12,6 +12,17 @@ use std::time::Duration;
 const POLL: Duration = Duration::from_millis(100);
 /// How long an interrupted kernel may take to stop before it is detached.
 const GRACE: Duration = Duration::from_millis(500);
+
+/// Kernels still running after their caller was interrupted (detached
+/// after [`GRACE`]: they do not check the budget, or not often enough).
+static DETACHED: AtomicUsize = AtomicUsize::new(0);
+
+/// The number of detached kernels still running (`_ldcurves._detached()`:
+/// the tests' proof that a kernel stopped at Ctrl-C instead of running on).
+#[pyfunction]
+pub fn _detached() -> usize {
+    DETACHED.load(Ordering::Relaxed)
+}
 
 /// Estimated seconds below which a kernel runs on the calling thread (GIL
 /// released, no signal checks: Ctrl-C is seen within a second anyway) and
@@ -83,6 +94,14 @@ where
                     py.detach(move || {
                         if rx.recv_timeout(GRACE).is_ok() {
                             let _ = worker.join();
+                        } else {
+                            // counted until the worker ends (its sender drops)
+                            DETACHED.fetch_add(1, Ordering::Relaxed);
+                            std::thread::spawn(move || {
+                                let _ = rx.recv();
+                                let _ = worker.join();
+                                DETACHED.fetch_sub(1, Ordering::Relaxed);
+                            });
                         }
                     });
                     return Err(e);

@@ -34,5 +34,6 @@ fn _ldcurves(m: &Bound<'_, PyModule>) -> PyResult<()> {
     fairness::register(m)?;
     fair_curve::register(m)?;
     coverage::register(m)?;
+    m.add_function(wrap_pyfunction!(interrupt::_detached, m)?)?;
     Ok(())
 }

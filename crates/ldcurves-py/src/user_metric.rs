@@ -110,20 +110,26 @@ impl UserSpec {
 }
 
 /// Run `kernel` on `metric` with [`interrupt::run`] (GIL released, Ctrl-C
-/// checked); the callable's failure, if any, in place of the result. After
-/// an interruption the metric stops calling Python, so the detached kernel
-/// runs out quickly.
-pub fn run<T, F, const D: usize>(py: Python<'_>, metric: PyMetric<D>, kernel: F) -> PyResult<T>
+/// checked) within `budget`, which the kernel gets with the cancellation
+/// flag; the callable's failure, if any, in place of the result. After an
+/// interruption the metric stops calling Python, so a kernel that has not
+/// seen the flag yet runs out quickly.
+pub fn run<T, F, const D: usize>(
+    py: Python<'_>,
+    metric: PyMetric<D>,
+    budget: Budget,
+    kernel: F,
+) -> PyResult<T>
 where
     T: Send + 'static,
-    F: FnOnce(PyMetric<D>) -> PyResult<T> + Send + 'static,
+    F: FnOnce(PyMetric<D>, Budget) -> PyResult<T> + Send + 'static,
 {
     let handle = metric.clone();
     // The worker thread attaches once and detaches at once: it keeps its
     // Python thread state, so each tensor call on it only takes the GIL
     // (without this, every call would create and destroy a thread state).
-    let worker = move |_| Python::attach(|py| py.detach(|| kernel(metric)));
-    match interrupt::run(py, Budget::default(), worker) {
+    let worker = move |b| Python::attach(|py| py.detach(|| kernel(metric, b)));
+    match interrupt::run(py, budget, worker) {
         Ok(r) => handle.result(r),
         Err(e) => {
             handle.stop();

@@ -98,6 +98,11 @@ pub struct CurveArgs {
     /// piecewise constant; time-fair coverage of it.
     #[arg(long, value_name = "FILE")]
     pub density: Option<PathBuf>,
+    /// Time budget in seconds of the fair curve's solve (the spectral
+    /// solve or the transport tables; default `inf`: no limit). When it
+    /// runs out: exit 1, nothing on stdout.
+    #[arg(long, default_value_t = f64::INFINITY)]
+    pub budget: f64,
     /// Output format.
     #[arg(long, value_enum, default_value = "csv")]
     pub format: Format,

@@ -2,7 +2,7 @@
 //! curves sampled at equal Riemannian arc-length steps.
 
 use super::{columns, tick, time_columns, CurveArgs, Rows, MAX_ROWS};
-use crate::args::{direction_arg, fair_curve_error, start_arg};
+use crate::args::{budget_arg, direction_arg, fair_curve_error, start_arg};
 use crate::output::{object, open_out, RowWriter};
 use crate::progress::Progress;
 use crate::CliError;
@@ -138,7 +138,8 @@ where
         .direction(alpha)
         .naive(args.naive)
         .fairness(fairness)
-        .solver(args.solver.into());
+        .solver(args.solver.into())
+        .budget(budget_arg(args.budget)?);
     if let Some(start) = start_arg::<D>(args.start.as_deref())? {
         builder = builder.start(start);
     }

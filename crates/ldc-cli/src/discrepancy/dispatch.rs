@@ -8,8 +8,8 @@ use crate::CliError;
 use ldcurves::core::{Meter, Par};
 use ldcurves::discrepancy::{
     curve_discrepancy, ergodic_cost_estimate, ergodic_points, ergodic_polyline, l2_cost_estimate,
-    l2_discrepancy, star_discrepancy, Budget, CurveMeasure, CurveOptions, DiscrepancyError,
-    ErgodicInput, ErgodicParams, L2Kind, PointSet, Polyline, StarMethod, StarOptions,
+    l2_discrepancy, star_discrepancy, CurveMeasure, CurveOptions, DiscrepancyError, ErgodicInput,
+    ErgodicParams, L2Kind, PointSet, Polyline, StarMethod, StarOptions,
 };
 use std::time::Duration;
 
@@ -30,14 +30,6 @@ fn lib_err(t: &Table, e: DiscrepancyError) -> CliError {
             CliError::failure(e.to_string())
         }
         _ => CliError::usage(format!("{}: {e}", t.source)),
-    }
-}
-
-/// The budget left (the reading took the rest of the time).
-fn remaining(meter: &Meter) -> Budget {
-    match meter.remaining() {
-        Some(t) => Budget::time(t),
-        None => Budget::unlimited(),
     }
 }
 
@@ -130,7 +122,7 @@ fn star_points(
     let opts = StarOptions {
         method,
         gap: args.gap.unwrap_or(STAR_GAP),
-        budget: remaining(meter),
+        budget: meter.budget_left(),
         par,
         seed: args.seed,
         ..StarOptions::default()
@@ -201,7 +193,7 @@ pub fn polyline(
     let opts = CurveOptions {
         gap: args.gap.unwrap_or(CURVE_GAP),
         par,
-        budget: remaining(meter),
+        budget: meter.budget_left(),
     };
     let b = curve_discrepancy(&c, measure, &opts).map_err(|e| lib_err(t, e))?;
     Ok(with_segments(Report::of_bounds(

@@ -100,9 +100,7 @@ pub fn run(
     let progress = Progress::timer(show_progress, budget.time_limit(), args.measure.name());
     let path = read_path(&args.input, args.header, &meter)?;
     let options = DiscrepancyOptions {
-        budget: meter
-            .remaining()
-            .map_or_else(Budget::unlimited, Budget::time),
+        budget: meter.budget_left(),
         par,
     };
     let r = domain_discrepancy(&map, &path.vertices, measure, &options)

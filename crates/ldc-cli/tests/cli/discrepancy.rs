@@ -189,7 +189,13 @@ fn star_points_methods() {
     // the heuristic proves no upper bound but the trivial one
     assert!((crate::num(&o, "upper") - 1.0).abs() < 1e-15);
     assert_eq!(field(&o, "exact"), "false");
+    // the one budget rule (ldc_core::Budget::seconds, as Python's
+    // time_budget): 0 stops at the first check, a negative budget is bad input
     let (c, o, e) = disc(&["--input", &f, "--measure", "star", "--budget", "0"]);
+    assert!(c == 0 && field(&o, "exact") == "false", "{e}");
+    let (lo, up) = (crate::num(&o, "lower"), crate::num(&o, "upper"));
+    assert!((0.0..=1.0).contains(&lo) && lo <= up && up <= 1.0, "{o}");
+    let (c, o, e) = disc(&["--input", &f, "--measure", "star", "--budget=-1"]);
     assert!(c == 2 && o.is_empty() && e.contains("--budget"), "{e}");
 }
 

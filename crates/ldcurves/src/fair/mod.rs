@@ -43,8 +43,12 @@ pub mod summary;
 pub use odometer::{Odometer, STEPS_PER_UNIT};
 pub use report::{FairnessReport, SpeedSummary};
 pub use rolled::{RolledCurve, RolledCurveBuilder};
-pub use summary::{fairness_summary, SummaryError, SummaryOptions};
+pub use summary::{
+    fairness_summary, FairnessSummary, OneCoordinateSummary, SpectralSummary, SummaryDetail,
+    SummaryError, SummaryOptions, TimeSummary,
+};
 
+use ldc_core::Budget;
 use ldc_cube::{CubeCurve, CubeError, Direction};
 use ldc_fair::{
     DensityGrid, FairError, FoldedArc, Reparam, SolveOptions, Spectral, SpectralError,
@@ -156,6 +160,7 @@ pub struct FairCurveBuilder<M, const D: usize> {
     spectral: SpectralOptions,
     transport: TransportOptions,
     closed_form: bool,
+    budget: Option<Budget>,
 }
 
 impl<M: Metric<D> + Clone + Sync, const D: usize> FairCurveBuilder<M, D> {
@@ -219,6 +224,19 @@ impl<M: Metric<D> + Clone + Sync, const D: usize> FairCurveBuilder<M, D> {
         self
     }
 
+    /// Time, work and cancellation of the solve the build runs: the
+    /// spectral Newton steps (docs/MATH.md section 7.2) or the transport's
+    /// tables (section 7.1); the one-coordinate solve and a closed-form map
+    /// take no budget (they are quick). Replaces the budget of
+    /// [`FairCurveBuilder::spectral_options`] and
+    /// [`FairCurveBuilder::transport_options`], whichever is called first.
+    /// Default: unlimited. A budget that runs out is an error (there is no
+    /// partial curve).
+    pub fn budget(mut self, budget: Budget) -> Self {
+        self.budget = Some(budget);
+        self
+    }
+
     /// `true` (default): a time-fair curve uses the space's closed-form map
     /// when it has one ([`Metric::closed_transport`], e.g. the star-convex
     /// annulus) and no target density is given; `false`: always the
@@ -267,13 +285,25 @@ impl<M: Metric<D> + Clone + Sync, const D: usize> FairCurveBuilder<M, D> {
         }
         let t = match &self.density {
             Some(g) => Transport::from_grid(g, &self.transport)?,
-            None => Transport::from_metric(&self.space, &self.transport)?,
+            None => {
+                // a constant tensor (declared, checked by `build`) has a
+                // constant volume density: no axes to detect, the identity
+                let mut opts = self.transport.clone();
+                if opts.depends.is_none() && self.space.dependence() == Dependence::Constant {
+                    opts.depends = Some(vec![]);
+                }
+                Transport::from_metric(&self.space, &opts)?
+            }
         };
         Ok(CubeMap::Transport(t))
     }
 
     /// Check the space and the direction, solve, and build the curve.
-    pub fn build(self) -> Result<FairCurve<M, D>, FairCurveError> {
+    pub fn build(mut self) -> Result<FairCurve<M, D>, FairCurveError> {
+        if let Some(b) = self.budget.take() {
+            self.spectral.budget = b.clone();
+            self.transport.budget = b;
+        }
         check_dependence(&self.space)?;
         if self.density.is_some() && self.fairness != Fairness::Time {
             return Err(FairCurveError::Option {
@@ -382,6 +412,7 @@ impl<M: Metric<D> + Clone + Sync, const D: usize> FairCurve<M, D> {
             spectral: SpectralOptions::default(),
             transport: TransportOptions::default(),
             closed_form: true,
+            budget: None,
         }
     }
 }

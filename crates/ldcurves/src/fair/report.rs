@@ -6,7 +6,8 @@
 use super::map::CubeMap;
 use super::{FairCurve, FairCurveError, Fairness};
 use ldc_fair::FairError;
-use ldc_metric::Metric;
+use ldc_metric::{Boundary, Dependence, Metric};
+use nalgebra::SVector;
 
 /// The speed of the curve per unit time (cube arc length), sampled.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -50,6 +51,26 @@ pub struct FairnessReport {
 }
 
 impl<M: Metric<D> + Clone, const D: usize> FairCurve<M, D> {
+    /// Whether the curve's speed is the same at every time, so its profile
+    /// is one sample: the map is the identity (naive, or a transport that
+    /// acts on no axis: the volume density is constant), the tensor is
+    /// constant (declared, and checked when the curve was built), and the
+    /// velocity's speed does not change when a reflection flips a
+    /// component's sign (every axis wraps, or the tensor is diagonal).
+    fn constant_speed(&self) -> bool {
+        let identity = match &self.map {
+            CubeMap::Identity => true,
+            CubeMap::Transport(t) => t.axes().is_empty(),
+            _ => false,
+        };
+        if !identity || self.space.dependence() != Dependence::Constant {
+            return false;
+        }
+        let g = self.space.tensor(&SVector::zeros());
+        let diagonal = (0..D).all(|i| (0..D).all(|j| i == j || g[(i, j)] == 0.0));
+        diagonal || self.curve.rules().iter().all(|r| *r == Boundary::Wrap)
+    }
+
     /// The fairness report, the speed sampled at `samples` equally spaced
     /// times in `[0, length]`.
     pub fn fairness_report(
@@ -65,14 +86,20 @@ impl<M: Metric<D> + Clone, const D: usize> FairCurve<M, D> {
             }
             .into());
         }
-        let (mut sum, mut max, mut min) = (0.0, 0.0_f64, f64::INFINITY);
-        for i in 0..samples {
-            let v = self.speed_at_cube_arc(length * i as f64 / (samples - 1) as f64);
-            sum += v;
-            max = max.max(v);
-            min = min.min(v);
-        }
-        let mean = sum / samples as f64;
+        let (mean, max, min) = if self.constant_speed() {
+            // every sample is this one (a flat space, an identity map)
+            let v = self.speed_at_cube_arc(0.0);
+            (v, v, v)
+        } else {
+            let (mut sum, mut max, mut min) = (0.0, 0.0_f64, f64::INFINITY);
+            for i in 0..samples {
+                let v = self.speed_at_cube_arc(length * i as f64 / (samples - 1) as f64);
+                sum += v;
+                max = max.max(v);
+                min = min.min(v);
+            }
+            (sum / samples as f64, max, min)
+        };
         let speed = SpeedSummary {
             mean,
             max,

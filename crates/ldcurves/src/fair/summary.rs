@@ -14,13 +14,15 @@
 //!   (`efficiency` = mean / max speed).
 
 use super::{FairCurve, FairCurveError, Fairness, Solver};
+use ldc_core::Budget;
 use ldc_fair::{
-    feasibility, q_stats, FairError, Reparam, SolveOptions, Spectral, SpectralError,
+    feasibility, q_at, q_stats, FairError, Reparam, SolveOptions, Spectral, SpectralError,
     SpectralOptions,
 };
+use ldc_metric::metric::{check_dependence, determinant};
 use ldc_metric::{Dependence, Metric};
 use nalgebra::SVector;
-use serde_json::{json, Value};
+use serde::Serialize;
 use thiserror::Error;
 
 /// Speed samples of the time-fair summary's profile.
@@ -29,7 +31,7 @@ pub const SPEED_SAMPLES: usize = 20_000;
 pub const SPEED_LENGTH: f64 = 200.0;
 
 /// Options of [`fairness_summary`].
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone)]
 pub struct SummaryOptions {
     /// Intervals of the `h` table and of the grid of `Q` statistics per
     /// axis, 1 to 100000 (default 100).
@@ -41,6 +43,10 @@ pub struct SummaryOptions {
     /// Points per axis of the first spectral grid, 4 to 1024 (default 64
     /// for a metric that depends on one coordinate, 32 for several).
     pub spectral_grid: Option<usize>,
+    /// Time, work and cancellation of the spectral solve or the transport
+    /// ([`FairCurveBuilder::budget`](super::FairCurveBuilder::budget);
+    /// default unlimited).
+    pub budget: Budget,
 }
 
 impl Default for SummaryOptions {
@@ -50,8 +56,114 @@ impl Default for SummaryOptions {
             fairness: Fairness::Length,
             solver: Solver::Auto,
             spectral_grid: None,
+            budget: Budget::default(),
         }
     }
+}
+
+/// The fairness summary of a space for one direction (what
+/// `ldc fairness` prints as JSON): the fields every summary has, and those
+/// of its solver, flattened into the same JSON object.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct FairnessSummary {
+    /// The space ([`Metric::describe`]).
+    pub space: String,
+    /// The direction (normalised coordinates).
+    pub alpha: Vec<f64>,
+    /// `length` or `time`.
+    pub fairness: &'static str,
+    /// `one-coordinate`, `spectral`, `transport` or `closed-form`.
+    pub solver: &'static str,
+    /// The deformed axis of a length-fair map (`None` for time-fair).
+    pub axis: Option<usize>,
+    /// The solver's numbers.
+    #[serde(flatten)]
+    pub detail: SummaryDetail,
+}
+
+/// The numbers of one solver (see the module docs).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(untagged)]
+pub enum SummaryDetail {
+    /// The one-coordinate reparametrisation (docs/MATH.md section 4).
+    OneCoordinate(OneCoordinateSummary),
+    /// The spectral length-fair solve (section 7.2).
+    Spectral(SpectralSummary),
+    /// The time-fair map (section 7.1).
+    Time(TimeSummary),
+}
+
+/// [`SummaryDetail::OneCoordinate`].
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct OneCoordinateSummary {
+    /// `Q` of eq. 27 after reparametrisation.
+    pub q: f64,
+    /// The smallest `Q` over the reparametrised axis (the feasibility limit).
+    pub q_min: f64,
+    /// Where `Q` is smallest.
+    pub w_qmin: f64,
+    /// The largest feasible direction ratio.
+    pub max_feasible_ratio: f64,
+    /// Whether a shear removed a cross term first.
+    pub sheared: bool,
+    /// Residual of the solved `h` (the larger of the solver's and a finer check's).
+    pub residual: f64,
+    /// `max / min` of `Q` over the naive parametrisation's grid.
+    pub naive_q_ratio: f64,
+    /// Smallest `Q` over that grid.
+    pub naive_q_min: f64,
+    /// Largest `Q` over that grid.
+    pub naive_q_max: f64,
+    /// `[w, h(w)]` on `grid` intervals.
+    pub h: Vec<[f64; 2]>,
+}
+
+/// [`SummaryDetail::Spectral`].
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SpectralSummary {
+    /// `Q` in section 4's normalisation.
+    pub q: f64,
+    /// `q` of the spectral solve itself.
+    pub q_spectral: f64,
+    /// Residual on the check grid, relative to `|a|_g`.
+    pub residual: f64,
+    /// Points per axis of the accepted grid.
+    pub grid: usize,
+    /// Points per axis of the check grid.
+    pub check_grid: usize,
+    /// `q` on the coarse grid.
+    pub q_coarse: f64,
+    /// Relative change of `q` from the coarse to the accepted grid.
+    pub q_change: f64,
+    /// Largest Fourier coefficient beyond the coarse band.
+    pub tail: f64,
+    /// Smallest Jacobian determinant of the map.
+    pub min_j: f64,
+    /// The axes of the grid.
+    pub grid_axes: Vec<usize>,
+}
+
+/// [`SummaryDetail::Time`].
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct TimeSummary {
+    /// The axes the tabulated transport acts on (`None`: closed form).
+    pub transport_axes: Option<Vec<usize>>,
+    /// Cells per axis of the tables.
+    pub cells: Vec<usize>,
+    /// The map's residual ([`super::FairnessReport::residual`]).
+    pub residual: Option<f64>,
+    /// Mean / max speed.
+    pub efficiency: f64,
+    /// Mean speed.
+    pub mean_speed: f64,
+    /// Largest sampled speed.
+    pub max_speed: f64,
+    /// Smallest sampled speed.
+    pub min_speed: f64,
+    /// Speed samples ([`SPEED_SAMPLES`]).
+    pub speed_samples: usize,
+    /// Time of the profile ([`SPEED_LENGTH`]).
+    pub speed_length: f64,
 }
 
 /// Why a summary could not be made. The first four are bad input (a
@@ -90,13 +202,13 @@ pub fn fairness_summary<M: Metric<D> + Clone + Sync, const D: usize>(
     metric: &M,
     a: &SVector<f64, D>,
     o: &SummaryOptions,
-) -> Result<Value, SummaryError> {
+) -> Result<FairnessSummary, SummaryError> {
     if o.grid == 0 || o.grid > 100_000 {
         return Err(SummaryError::Grid(o.grid));
     }
     let several = metric.dependence() == Dependence::Several;
     match (o.fairness, o.solver) {
-        (Fairness::Time, _) => time_summary(metric, a),
+        (Fairness::Time, _) => time_summary(metric, a, &o.budget),
         (Fairness::Length, Solver::Spectral) => spectral_summary(metric, a, o),
         (Fairness::Length, Solver::Auto) if several => spectral_summary(metric, a, o),
         (Fairness::Length, _) => one_coordinate_summary(metric, a, o.grid),
@@ -107,30 +219,34 @@ pub fn fairness_summary<M: Metric<D> + Clone + Sync, const D: usize>(
 fn time_summary<M: Metric<D> + Clone + Sync, const D: usize>(
     metric: &M,
     a: &SVector<f64, D>,
-) -> Result<Value, SummaryError> {
+    budget: &Budget,
+) -> Result<FairnessSummary, SummaryError> {
     let curve = FairCurve::builder(metric.clone())
         .direction(*a)
         .fairness(Fairness::Time)
+        .budget(budget.clone())
         .build()?;
     let r = curve
         .fairness_report(SPEED_LENGTH, SPEED_SAMPLES)
         .map_err(|e| SummaryError::Failure(format!("speed profile: {e}")))?;
-    Ok(json!({
-        "space": metric.describe(),
-        "alpha": a.as_slice(),
-        "fairness": "time",
-        "solver": r.solver,
-        "axis": Value::Null,
-        "transport_axes": curve.transport().map(|t| t.axes()),
-        "cells": r.grid,
-        "residual": r.residual,
-        "efficiency": r.speed.efficiency,
-        "mean_speed": r.speed.mean,
-        "max_speed": r.speed.max,
-        "min_speed": r.speed.min,
-        "speed_samples": r.speed.samples,
-        "speed_length": SPEED_LENGTH,
-    }))
+    Ok(FairnessSummary {
+        space: metric.describe(),
+        alpha: a.as_slice().to_vec(),
+        fairness: "time",
+        solver: r.solver,
+        axis: None,
+        detail: SummaryDetail::Time(TimeSummary {
+            transport_axes: curve.transport().map(|t| t.axes()),
+            cells: r.grid,
+            residual: r.residual,
+            efficiency: r.speed.efficiency,
+            mean_speed: r.speed.mean,
+            max_speed: r.speed.max,
+            min_speed: r.speed.min,
+            speed_samples: r.speed.samples,
+            speed_length: SPEED_LENGTH,
+        }),
+    })
 }
 
 /// The spectral length-fair solve with its refinement checks.
@@ -138,7 +254,7 @@ fn spectral_summary<M: Metric<D> + Clone + Sync, const D: usize>(
     metric: &M,
     a: &SVector<f64, D>,
     o: &SummaryOptions,
-) -> Result<Value, SummaryError> {
+) -> Result<FairnessSummary, SummaryError> {
     let n = o.spectral_grid.unwrap_or(match metric.dependence() {
         Dependence::Several => 32,
         _ => 64,
@@ -148,6 +264,7 @@ fn spectral_summary<M: Metric<D> + Clone + Sync, const D: usize>(
     }
     let opts = SpectralOptions {
         grid: n,
+        budget: o.budget.clone(),
         ..SpectralOptions::default()
     };
     let s = Spectral::solve(metric, a, &opts).map_err(|e| match e {
@@ -169,23 +286,25 @@ fn spectral_summary<M: Metric<D> + Clone + Sync, const D: usize>(
         e => SummaryError::Failure(format!("spectral solve: {e}")),
     })?;
     let acc = s.acceptance();
-    Ok(json!({
-        "space": metric.describe(),
-        "alpha": a.as_slice(),
-        "fairness": "length",
-        "solver": "spectral",
-        "axis": s.axis(),
-        "q": s.q_section4(),
-        "q_spectral": s.q(),
-        "residual": acc.residual,
-        "grid": s.solution().grid(),
-        "check_grid": acc.check_grid,
-        "q_coarse": acc.q_coarse,
-        "q_change": acc.q_change,
-        "tail": acc.tail,
-        "min_j": acc.min_j,
-        "grid_axes": s.solution().axes(),
-    }))
+    Ok(FairnessSummary {
+        space: metric.describe(),
+        alpha: a.as_slice().to_vec(),
+        fairness: "length",
+        solver: "spectral",
+        axis: Some(s.axis()),
+        detail: SummaryDetail::Spectral(SpectralSummary {
+            q: s.q_section4(),
+            q_spectral: s.q(),
+            residual: acc.residual,
+            grid: s.solution().grid(),
+            check_grid: acc.check_grid,
+            q_coarse: acc.q_coarse,
+            q_change: acc.q_change,
+            tail: acc.tail,
+            min_j: acc.min_j,
+            grid_axes: s.solution().axes().to_vec(),
+        }),
+    })
 }
 
 /// The one-coordinate reparametrisation (docs/MATH.md section 4).
@@ -193,11 +312,14 @@ fn one_coordinate_summary<M: Metric<D> + Clone, const D: usize>(
     metric: &M,
     a: &SVector<f64, D>,
     grid: usize,
-) -> Result<Value, SummaryError> {
+) -> Result<FairnessSummary, SummaryError> {
     let direction = |e: FairError| SummaryError::Direction {
         space: metric.describe(),
         reason: e.to_string(),
     };
+    if let Some(flat) = flat_one_coordinate(metric, a, grid)? {
+        return Ok(flat);
+    }
     // Q-statistics grid: (n + 1)^D points, capped for D >= 3 and within
     // q_stats's limit of 5e7 points.
     let fit = (5e7_f64.powf(1.0 / D as f64).floor() as usize).saturating_sub(1);
@@ -219,21 +341,211 @@ fn one_coordinate_summary<M: Metric<D> + Clone, const D: usize>(
             [w, r.h(w)]
         })
         .collect();
-    Ok(json!({
-        "space": metric.describe(),
-        "fairness": "length",
-        "solver": "one-coordinate",
-        "alpha": a.as_slice(),
-        "axis": r.axis(),
-        "q": r.q(),
-        "q_min": r.q_min(),
-        "w_qmin": feas.w_qmin,
-        "max_feasible_ratio": feas.max_ratio,
-        "sheared": feas.shear,
-        "residual": fine.max(r.residual()),
-        "naive_q_ratio": stats.ratio,
-        "naive_q_min": stats.min,
-        "naive_q_max": stats.max,
-        "h": h,
+    Ok(FairnessSummary {
+        space: metric.describe(),
+        alpha: a.as_slice().to_vec(),
+        fairness: "length",
+        solver: "one-coordinate",
+        axis: Some(r.axis()),
+        detail: SummaryDetail::OneCoordinate(OneCoordinateSummary {
+            q: r.q(),
+            q_min: r.q_min(),
+            w_qmin: feas.w_qmin,
+            max_feasible_ratio: feas.max_ratio,
+            sheared: feas.shear,
+            residual: fine.max(r.residual()),
+            naive_q_ratio: stats.ratio,
+            naive_q_min: stats.min,
+            naive_q_max: stats.max,
+            h,
+        }),
+    })
+}
+
+/// The one-coordinate summary of a flat space in closed form: a constant
+/// tensor (declared and checked) with no cross term between the axis a
+/// constant metric is reparametrised along (`k = D - 1`, as the solver
+/// chooses) and the others, in dimension 2 or more. Then `Q` (eq. 27) is
+/// the same everywhere, so the naive curve is already fair: `h` is the
+/// identity, `q = Q`; with `B = 0` (docs/MATH.md section 4.1)
+/// `q_min = sqrt(C / (P D))` and `K(q_min) = 0`, so `W(q_min) = 0`
+/// (section 4.4) and every ratio is feasible. The solver's long way (a grid
+/// of `(n + 1)^D` points, quadratures in `D` dimensions) took a minute for
+/// the 16-dimensional cube; it gives the same numbers up to its accuracy.
+/// `None` when the space is not of this kind.
+fn flat_one_coordinate<M: Metric<D>, const D: usize>(
+    metric: &M,
+    a: &SVector<f64, D>,
+    grid: usize,
+) -> Result<Option<FairnessSummary>, SummaryError> {
+    if metric.dependence() != Dependence::Constant || D < 2 {
+        return Ok(None);
+    }
+    let direction = |e: FairError| SummaryError::Direction {
+        space: metric.describe(),
+        reason: e.to_string(),
+    };
+    let origin = SVector::<f64, D>::zeros();
+    let q = q_at(metric, &origin, a).map_err(direction)?;
+    check_dependence(metric)
+        .map_err(FairError::from)
+        .map_err(direction)?;
+    let g = metric.tensor(&origin);
+    let k = D - 1;
+    if (0..k).any(|i| g[(i, k)] != 0.0) {
+        return Ok(None);
+    }
+    let p: f64 = a.iter().map(|x| x * x).product();
+    let c = g[(k, k)] * a[k] * a[k];
+    let q_min = (c / (p * determinant(&g))).sqrt();
+    let h = (0..=grid)
+        .map(|i| {
+            let w = i as f64 / grid as f64;
+            [w, w]
+        })
+        .collect();
+    Ok(Some(FairnessSummary {
+        space: metric.describe(),
+        alpha: a.as_slice().to_vec(),
+        fairness: "length",
+        solver: "one-coordinate",
+        axis: Some(k),
+        detail: SummaryDetail::OneCoordinate(OneCoordinateSummary {
+            q,
+            q_min,
+            w_qmin: 0.0,
+            // |a_k| / W(q_min) / |a_others| with W(q_min) = 0
+            max_feasible_ratio: f64::INFINITY,
+            sheared: false,
+            residual: 0.0,
+            naive_q_ratio: 1.0,
+            naive_q_min: q,
+            naive_q_max: q,
+            h,
+        }),
     }))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use ldc_metric::{Boundary, Euclidean, Metric};
+    use nalgebra::SMatrix;
+    use serde_json::{json, Value};
+
+    /// The flat cube, declared to depend on its last axis (true: it depends
+    /// on none; the axis a constant metric is reparametrised along), so the
+    /// summary takes the long way: Q on every grid point.
+    #[derive(Clone)]
+    struct LongWay<const D: usize>(Euclidean<D>);
+
+    impl<const D: usize> Metric<D> for LongWay<D> {
+        fn tensor(&self, u: &SVector<f64, D>) -> SMatrix<f64, D, D> {
+            self.0.tensor(u)
+        }
+        fn boundaries(&self) -> [Boundary; D] {
+            self.0.boundaries()
+        }
+        fn dependence(&self) -> Dependence {
+            Dependence::One(D - 1)
+        }
+        fn describe(&self) -> String {
+            self.0.describe()
+        }
+    }
+
+    /// The summary as `ldc fairness` prints it.
+    fn summary<M: Metric<D> + Clone + Sync, const D: usize>(m: &M) -> Value {
+        let a = m.default_direction();
+        let s = fairness_summary(m, &a, &SummaryOptions::default()).unwrap();
+        serde_json::to_value(s).unwrap()
+    }
+
+    /// Every number of `short` within `tol` (relative to 1 or the value) of
+    /// the same number of `long`, arrays element by element.
+    fn close(short: &Value, long: &Value, tol: f64, key: &str) {
+        match (short, long) {
+            (Value::Array(s), Value::Array(l)) => {
+                assert_eq!(s.len(), l.len(), "{key}");
+                for (s, l) in s.iter().zip(l) {
+                    close(s, l, tol, key);
+                }
+            }
+            (Value::Number(s), Value::Number(l)) => {
+                let (s, l) = (s.as_f64().unwrap(), l.as_f64().unwrap());
+                assert!((s - l).abs() <= tol * l.abs().max(1.0), "{key}: {s} vs {l}");
+            }
+            (s, l) => assert_eq!(s, l, "{key}"),
+        }
+    }
+
+    // A constant metric's report in closed form (one Q evaluation) is the
+    // long way's (Q on the (n + 1)^3 grid, the quadratures of the solver) up
+    // to the solver's accuracy: about 1e-13 observed, 1e-10 asked of it
+    // (docs/MATH.md section 4.3). At q_min, K = q_min^2 P D - C is zero in
+    // exact arithmetic and a few ulps of C after rounding, so the long way's
+    // W(q_min) = sqrt(K / A) is at most ~sqrt(4 eps) ~ 3e-8 (here A = C
+    // within a factor 3), where the closed form has 0 and an unbounded
+    // feasible ratio.
+    #[test]
+    fn a_flat_cube_short_circuits_to_the_long_way() {
+        let cube = Euclidean::<3>::new([Boundary::Wrap; 3]);
+        let (short, long) = (summary(&cube), summary(&LongWay(cube)));
+        let (short, long) = (short.as_object().unwrap(), long.as_object().unwrap());
+        assert_eq!(
+            short.keys().collect::<Vec<_>>(),
+            long.keys().collect::<Vec<_>>()
+        );
+        for (key, l) in long {
+            match key.as_str() {
+                "w_qmin" => assert!(l.as_f64().unwrap() < 1e-7 && short[key] == json!(0.0)),
+                "max_feasible_ratio" => {
+                    assert!(l.as_f64().is_none_or(|r| r > 1e7) && short[key].is_null())
+                }
+                _ => close(&short[key], l, 1e-10, key),
+            }
+        }
+        assert_eq!(short["naive_q_ratio"], json!(1.0));
+        assert_eq!(short["axis"], json!(2));
+    }
+
+    // The time-fair report of a flat space: its speed profile is one
+    // sample; the long way's 20000 samples are all equal, their mean within
+    // rounding of the sum (20000 additions: < 1e-11 relative).
+    #[test]
+    fn a_flat_cube_time_report_is_one_speed() {
+        let cube = Euclidean::<3>::new([Boundary::Reflect; 3]);
+        let opts = SummaryOptions {
+            fairness: Fairness::Time,
+            ..SummaryOptions::default()
+        };
+        let a = cube.default_direction();
+        let report = |m: &dyn Fn() -> FairnessSummary| serde_json::to_value(m()).unwrap();
+        let short = report(&|| fairness_summary(&cube, &a, &opts).unwrap());
+        let long = report(&|| fairness_summary(&LongWay(cube), &a, &opts).unwrap());
+        for (key, l) in long.as_object().unwrap() {
+            close(&short[key], l, 1e-11, key);
+        }
+        // g = I and the identity map: the cube curve's unit speed
+        assert!((short["mean_speed"].as_f64().unwrap() - 1.0).abs() < 1e-15);
+        assert_eq!(short["efficiency"], json!(1.0));
+    }
+
+    // The flat cube in 16 dimensions: Q = |a| / prod |a_i| (eq. 27 with
+    // g = I) everywhere, and h the identity.
+    #[test]
+    fn a_flat_cube_in_16_dimensions_is_the_identity() {
+        let cube = Euclidean::<16>::new([Boundary::Wrap; 16]);
+        let r = summary(&cube);
+        let a = cube.default_direction();
+        let q = a.norm() / a.iter().map(|x| x.abs()).product::<f64>();
+        for key in ["q", "naive_q_min", "naive_q_max"] {
+            let v = r[key].as_f64().unwrap();
+            assert!((v - q).abs() <= 1e-12 * q, "{key}: {v} vs {q}");
+        }
+        for row in r["h"].as_array().unwrap() {
+            let (w, h) = (row[0].as_f64().unwrap(), row[1].as_f64().unwrap());
+            assert!((h - w).abs() < 1e-12, "h({w}) = {h}");
+        }
+    }
 }
