@@ -87,6 +87,37 @@ def test_ctrl_c_raises_keyboard_interrupt():
         timer.cancel()
 
 
+@pytest.mark.parametrize("entry", ["fairness", "fair_curve"])
+def test_ctrl_c_stops_a_spectral_solve(entry):
+    """SIGINT 0.3 s into a spectral solve of a built-in space (the terrain,
+    a metric of two coordinates, on a first grid of 256 points per axis:
+    seconds of Newton steps) raises KeyboardInterrupt within a second, and
+    the solve itself stops: the cancellation flag reaches it, so no kernel
+    is left running on a detached thread (it would be after the 0.5 s
+    grace if the flag were dropped)."""
+    import os
+    import signal
+    import time
+
+    from ldcurves import _ldcurves
+
+    spec = "terrain:amp=0.2"
+    if entry == "fairness":
+        call = lambda: ldcurves.fairness(spec, solver="spectral", spectral_grid=256)
+    else:
+        call = lambda: ldcurves.fair_curve(spec, length=1.0, step=0.5, solver="spectral")
+    timer = threading.Timer(0.3, lambda: os.kill(os.getpid(), signal.SIGINT))
+    start = time.monotonic()
+    timer.start()
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            call()
+    finally:
+        timer.cancel()
+    assert time.monotonic() - start < 1.3
+    assert _ldcurves._detached() == 0
+
+
 @pytest.mark.parametrize("method", ["CD", "WD", "MD", "L2-star"])
 def test_a_c_contiguous_array_read_in_place_equals_its_fortran_copy(method):
     # C order is read in place (no copy), Fortran order, a strided view and

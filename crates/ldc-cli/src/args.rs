@@ -185,10 +185,10 @@ impl From<SolverArg> for ldcurves::fair::Solver {
 pub fn fair_curve_error(e: ldcurves::fair::FairCurveError) -> CliError {
     use ldcurves::fair::FairCurveError as E;
     match e {
-        E::NoLengthFair { space, reason } => CliError::failure(format!(
-            "{space}: no certified length-fair curve ({}); use --fairness time for a time-fair curve (transport, docs/MATH.md section 7.1, exact for any metric)",
-            reason.split("; time-fair").next().unwrap_or(&reason)
+        E::NoLengthFair { space, source } => CliError::failure(format!(
+            "{space}: no certified length-fair curve ({source}); use --fairness time for a time-fair curve (transport, docs/MATH.md section 7.1, exact for any metric)"
         )),
+        e if e.stopped() => CliError::failure(format!("{e}; raise --budget")),
         e @ E::SeveralCoordinates { .. } => CliError::usage(format!("--solver: {e}")),
         E::Fair(ldcurves::fairness::FairError::Transport(t)) => {
             CliError::failure(format!("time-fair transport: {t}"))

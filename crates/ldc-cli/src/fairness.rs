@@ -118,7 +118,10 @@ fn report<M: Metric<D> + Clone + Sync, const D: usize>(
         e @ SummaryError::Direction { .. } => CliError::usage(format!("--alpha: {e}")),
         e @ SummaryError::Solver(_) => CliError::usage(format!("--solver: {e}")),
         SummaryError::Curve(e) => fair_curve_error(e),
-        e @ SummaryError::Failure(_) => CliError::failure(e.to_string()),
+        e if e.stopped() => CliError::failure(format!("{e}; raise --budget")),
+        e @ (SummaryError::Spectral(_) | SummaryError::Solve(_) | SummaryError::Speed(_)) => {
+            CliError::failure(e.to_string())
+        }
     })?;
     write_json(out, &report)
 }

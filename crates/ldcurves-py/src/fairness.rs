@@ -17,7 +17,7 @@ use ldcurves::fair::{
 use ldcurves::metric::metric::check_dependence;
 use ldcurves::metric::{Embedding, Metric, Space, SpaceVisitor};
 use nalgebra::SVector;
-use pyo3::exceptions::PyValueError;
+use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
 
 /// A built-in space from its spec.
@@ -52,10 +52,10 @@ pub fn solver_of(name: &str) -> PyResult<Solver> {
 /// time-fair alternative named as the keyword argument).
 pub fn fair_curve_error(e: FairCurveError) -> PyErr {
     match e {
-        FairCurveError::NoLengthFair { space, reason } => PyValueError::new_err(format!(
-            "{space}: no certified length-fair curve ({}); fairness=\"time\" gives a time-fair curve (transport, docs/MATH.md section 7.1) for any metric",
-            reason.split("; time-fair").next().unwrap_or(&reason)
+        FairCurveError::NoLengthFair { space, source } => PyValueError::new_err(format!(
+            "{space}: no certified length-fair curve ({source}); fairness=\"time\" gives a time-fair curve (transport, docs/MATH.md section 7.1) for any metric"
         )),
+        e if e.stopped() => PyRuntimeError::new_err(format!("{e}; raise time_budget")),
         e => value_error(e),
     }
 }
@@ -93,6 +93,7 @@ fn report<M: Metric<D> + Clone + Sync, const D: usize>(
             PyValueError::new_err(format!("spectral_grid = {n}: 4 to 1024 points per axis"))
         }
         SummaryError::Curve(e) => fair_curve_error(e),
+        e if e.stopped() => PyRuntimeError::new_err(format!("{e}; raise time_budget")),
         e => value_error(e),
     })
 }

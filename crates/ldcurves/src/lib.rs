@@ -79,7 +79,9 @@ pub use ldc_fair as fairness;
 pub use ldc_metric as metric;
 
 pub mod dynamic;
+mod error;
 pub mod fair;
+pub use error::Error;
 pub use ldc_coverage as coverage;
 pub use ldc_discrepancy as discrepancy;
 pub use ldc_floor as floor;

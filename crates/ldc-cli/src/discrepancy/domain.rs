@@ -12,8 +12,9 @@
 //! `x1, x2` of `ldc curve --space grid:FILE`).
 //!
 //! Output: `{"measure", "domain", "map", "n", "d", "value", "lower",
-//! "upper", "exact", "squared", "box"}` (and `"stopped": "time"` when the
-//! budget ran out: then `[lower, upper]` brackets the value), `box` the
+//! "upper", "exact", "squared", "box"}` (and `"stopped"`, the library's
+//! reason, `"time"`, `"work"` or `"cancelled"`, when the computation
+//! stopped early: then `[lower, upper]` brackets the value), `box` the
 //! box attaining `lower`: `lo`, `hi` (map coordinates), `lo_closed`,
 //! `hi_closed` (per axis, whether that side belongs to the box) and
 //! `local`, its signed local discrepancy (positive: more length than
@@ -122,7 +123,7 @@ pub fn run(
         upper: b.upper,
         exact: b.exact,
         squared: false,
-        stopped: (!b.exact).then_some("time"),
+        stopped: b.stopped.map(|s| s.name()),
         attained: r.attained.into(),
     };
     write_json(out, &report)

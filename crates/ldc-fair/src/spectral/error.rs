@@ -3,18 +3,20 @@
 
 use thiserror::Error;
 
-/// Errors of [`crate::spectral`]. Every failure to find (or to trust) a
-/// solution names time-fair transport, which is exact for any metric.
+/// Errors of [`crate::spectral`]. A failure to find (or to trust) a
+/// solution says what was reached; the caller names the alternative
+/// (time-fair transport, exact for any metric: `ldcurves`'s
+/// `FairCurveError::NoLengthFair`, and the front-ends' own hints).
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum SpectralError {
     /// The metric depends on an axis that does not wrap.
-    #[error("the metric depends on axis {} which does not wrap: the spectral length-fair solve needs every axis the metric depends on to be periodic (docs/MATH.md section 7.2); time-fair transport (section 7.1) handles any boundary", axis + 1)]
+    #[error("the metric depends on axis {} which does not wrap: the spectral length-fair solve needs every axis the metric depends on to be periodic (docs/MATH.md section 7.2)", axis + 1)]
     NotPeriodic {
         /// 0-based axis.
         axis: usize,
     },
     /// Continuation from the averaged metric did not reach the metric.
-    #[error("no length-fair deformation found: continuation g_s = (1 - s) gbar + s g stalled at s = {s:.6} on the {grid}^{dims} grid (Newton residual {residual:.3e} of |a|_g at the next step); time-fair transport (docs/MATH.md section 7.1) is exact for any metric")]
+    #[error("no length-fair deformation found: continuation g_s = (1 - s) gbar + s g stalled at s = {s:.6} on the {grid}^{dims} grid (Newton residual {residual:.3e} of |a|_g at the next step)")]
     Continuation {
         /// Points per axis.
         grid: usize,
@@ -26,7 +28,7 @@ pub enum SpectralError {
         residual: f64,
     },
     /// A discrete solution was found but does not hold up under refinement.
-    #[error("the {grid}^{dims} solution (q = {q:.12}) does not hold up under refinement: {reason} (q at twice the grid {q_fine:.12}, residual on the finer grid {residual:.3e} of |a|_g, Fourier tail {tail:.3e}, min J {min_j:.3e}); it is not a solution of the continuous problem; time-fair transport (docs/MATH.md section 7.1) is exact for any metric")]
+    #[error("the {grid}^{dims} solution (q = {q:.12}) does not hold up under refinement: {reason} (q at twice the grid {q_fine:.12}, residual on the finer grid {residual:.3e} of |a|_g, Fourier tail {tail:.3e}, min J {min_j:.3e}); it is not a solution of the continuous problem")]
     Rejected {
         /// Points per axis of the first solve.
         grid: usize,

@@ -81,12 +81,12 @@ pub enum FairCurveError {
     },
     /// No length-fair curve could be certified (the spectral solve failed or
     /// did not hold up under refinement).
-    #[error("{space}: no certified length-fair curve: {reason}; a time-fair curve (Fairness::Time, transport of docs/MATH.md section 7.1) exists for any metric")]
+    #[error("{space}: no certified length-fair curve: {source}; a time-fair curve (Fairness::Time, transport of docs/MATH.md section 7.1) exists for any metric")]
     NoLengthFair {
         /// The space.
         space: String,
         /// What the spectral solve reached.
-        reason: String,
+        source: SpectralError,
     },
     /// An option that does not go with the others.
     #[error("{what}: {reason}")]
@@ -96,6 +96,24 @@ pub enum FairCurveError {
         /// Why not, and what is valid.
         reason: String,
     },
+}
+
+impl FairCurveError {
+    /// Whether the solve stopped at its budget (time, work or
+    /// cancellation, [`FairCurveBuilder::budget`]): a front-end names its
+    /// budget option.
+    pub fn stopped(&self) -> bool {
+        matches!(self, FairCurveError::Fair(e) if stopped(e))
+    }
+}
+
+/// Whether a solve stopped at its budget.
+fn stopped(e: &FairError) -> bool {
+    matches!(
+        e,
+        FairError::Spectral(SpectralError::Budget { .. })
+            | FairError::Transport(ldc_fair::TransportError::Budget { .. })
+    )
 }
 
 /// Which fairness the curve has (docs/MATH.md section 7).
@@ -266,7 +284,7 @@ impl<M: Metric<D> + Clone + Sync, const D: usize> FairCurveBuilder<M, D> {
                         | SpectralError::NotPeriodic { .. }),
                     )) => Err(FairCurveError::NoLengthFair {
                         space: space.describe(),
-                        reason: e.to_string(),
+                        source: e,
                     }),
                     Err(e) => Err(e.into()),
                 }

@@ -166,8 +166,9 @@ pub struct TimeSummary {
     pub speed_length: f64,
 }
 
-/// Why a summary could not be made. The first four are bad input (a
-/// command line exits 2), the last two failures of the computation.
+/// Why a summary could not be made. `Grid`, `SpectralGrid`, `Direction`
+/// and `Solver` are bad input (a command line exits 2), the rest failures
+/// of the computation; each carries its cause.
 #[derive(Debug, Error)]
 pub enum SummaryError {
     /// `grid` out of range.
@@ -177,24 +178,43 @@ pub enum SummaryError {
     #[error("{0} is not valid (4 to 1024 points per axis)")]
     SpectralGrid(usize),
     /// The direction is not valid for the space.
-    #[error("the direction is not valid for {space}: {reason}")]
+    #[error("the direction is not valid for {space}: {source}")]
     Direction {
         /// The space.
         space: String,
         /// Why.
-        reason: String,
+        source: Box<FairError>,
     },
     /// The one-coordinate solver on a metric that depends on several
-    /// coordinates.
-    #[error("{0}")]
-    Solver(String),
+    /// coordinates ([`FairError::NotOneCoordinate`]).
+    #[error(transparent)]
+    Solver(FairError),
     /// The fair curve could not be built (among these: no certified
     /// length-fair curve, [`FairCurveError::NoLengthFair`]).
     #[error(transparent)]
     Curve(#[from] FairCurveError),
-    /// A solve failed.
-    #[error("{0}")]
-    Failure(String),
+    /// The spectral solve failed (among these: its budget ran out,
+    /// [`SpectralError::Budget`]).
+    #[error("spectral solve: {0}")]
+    Spectral(FairError),
+    /// The one-coordinate solve failed.
+    #[error("solving: {0}")]
+    Solve(FairError),
+    /// The speed profile of the time-fair curve failed.
+    #[error("speed profile: {0}")]
+    Speed(FairCurveError),
+}
+
+impl SummaryError {
+    /// Whether the computation stopped at its budget (time, work or
+    /// cancellation): a front-end names its budget option.
+    pub fn stopped(&self) -> bool {
+        match self {
+            SummaryError::Spectral(e) => super::stopped(e),
+            SummaryError::Curve(e) | SummaryError::Speed(e) => e.stopped(),
+            _ => false,
+        }
+    }
 }
 
 /// The summary of `metric` for direction `a` (see the module docs).
@@ -228,7 +248,7 @@ fn time_summary<M: Metric<D> + Clone + Sync, const D: usize>(
         .build()?;
     let r = curve
         .fairness_report(SPEED_LENGTH, SPEED_SAMPLES)
-        .map_err(|e| SummaryError::Failure(format!("speed profile: {e}")))?;
+        .map_err(SummaryError::Speed)?;
     Ok(FairnessSummary {
         space: metric.describe(),
         alpha: a.as_slice().to_vec(),
@@ -274,16 +294,16 @@ fn spectral_summary<M: Metric<D> + Clone + Sync, const D: usize>(
             | SpectralError::NotPeriodic { .. }),
         ) => FairCurveError::NoLengthFair {
             space: metric.describe(),
-            reason: e.to_string(),
+            source: e,
         }
         .into(),
         e @ (FairError::Direction { .. } | FairError::Infeasible { .. }) => {
             SummaryError::Direction {
                 space: metric.describe(),
-                reason: e.to_string(),
+                source: Box::new(e),
             }
         }
-        e => SummaryError::Failure(format!("spectral solve: {e}")),
+        e => SummaryError::Spectral(e),
     })?;
     let acc = s.acceptance();
     Ok(FairnessSummary {
@@ -315,7 +335,7 @@ fn one_coordinate_summary<M: Metric<D> + Clone, const D: usize>(
 ) -> Result<FairnessSummary, SummaryError> {
     let direction = |e: FairError| SummaryError::Direction {
         space: metric.describe(),
-        reason: e.to_string(),
+        source: Box::new(e),
     };
     if let Some(flat) = flat_one_coordinate(metric, a, grid)? {
         return Ok(flat);
@@ -327,12 +347,12 @@ fn one_coordinate_summary<M: Metric<D> + Clone, const D: usize>(
     let n_stats = grid.min(cap).min(fit).max(1);
     let stats = q_stats(metric, a, n_stats).map_err(direction)?;
     let feas = feasibility(metric, a).map_err(|e| match e {
-        FairError::NotOneCoordinate { .. } => SummaryError::Solver(e.to_string()),
+        FairError::NotOneCoordinate { .. } => SummaryError::Solver(e),
         e => direction(e),
     })?;
     let r = Reparam::solve(metric, a, &SolveOptions::default()).map_err(|e| match e {
         e @ FairError::Infeasible { .. } => direction(e),
-        e => SummaryError::Failure(format!("solving: {e}")),
+        e => SummaryError::Solve(e),
     })?;
     let fine = r.residual_on(10 * grid.max(200));
     let h: Vec<[f64; 2]> = (0..=grid)
@@ -383,7 +403,7 @@ fn flat_one_coordinate<M: Metric<D>, const D: usize>(
     }
     let direction = |e: FairError| SummaryError::Direction {
         space: metric.describe(),
-        reason: e.to_string(),
+        source: Box::new(e),
     };
     let origin = SVector::<f64, D>::zeros();
     let q = q_at(metric, &origin, a).map_err(direction)?;
