@@ -430,6 +430,7 @@ def fair_curve(
     solver: str = "auto",
     topology: Optional[Sequence[str]] = None,
     time_budget: Optional[float] = None,
+    spectral_grid: Optional[int] = None,
 ) -> Union[Tuple[np.ndarray, np.ndarray], Tuple[np.ndarray, np.ndarray, np.ndarray]]:
     """The low-discrepancy curve of ``space`` (a spec of :func:`spaces`, a
     :class:`Metric`, or a bare tensor callable with ``topology``, one
@@ -449,7 +450,8 @@ def fair_curve(
     with ``embedded=True`` the embedding of a built-in space (e.g. the
     torus in 3D; a :class:`Metric` has none). ``cube-surface`` is rolled,
     not reparametrised (its faces are flat: length- and time-fair at once).
-    ``time_budget`` bounds the solve as in :func:`fairness`.
+    ``time_budget`` bounds the solve and ``spectral_grid`` sets the first
+    spectral grid, as in :func:`fairness`.
     """
     if fairness not in FAIRNESS:
         raise ValueError(f"fairness = {fairness!r}: one of {', '.join(map(repr, FAIRNESS))}")
@@ -458,7 +460,14 @@ def fair_curve(
         raise ValueError(f"embedded=True: {space.name} is a Metric, which has no embedding; use embedded=False")
     a = None if alpha is None else [float(v) for v in _vector(alpha, "alpha")]
     t, s, u, x = _ldcurves.fair_curve(
-        space, float(length), float(step), a, fairness, str(solver), _seconds(time_budget)
+        space,
+        float(length),
+        float(step),
+        a,
+        fairness,
+        str(solver),
+        _seconds(time_budget),
+        None if spectral_grid is None else int(spectral_grid),
     )
     points = x if embedded else u
     return (t, s, points) if fairness == "time" else (s, points)

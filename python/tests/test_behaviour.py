@@ -105,7 +105,9 @@ def test_ctrl_c_stops_a_spectral_solve(entry):
     if entry == "fairness":
         call = lambda: ldcurves.fairness(spec, solver="spectral", spectral_grid=256)
     else:
-        call = lambda: ldcurves.fair_curve(spec, length=1.0, step=0.5, solver="spectral")
+        call = lambda: ldcurves.fair_curve(spec, length=1.0, step=0.5, solver="spectral", spectral_grid=256)
+    # kernels of earlier tests that do not take the budget may still run
+    before = _ldcurves._detached()
     timer = threading.Timer(0.3, lambda: os.kill(os.getpid(), signal.SIGINT))
     start = time.monotonic()
     timer.start()
@@ -115,7 +117,7 @@ def test_ctrl_c_stops_a_spectral_solve(entry):
     finally:
         timer.cancel()
     assert time.monotonic() - start < 1.3
-    assert _ldcurves._detached() == 0
+    assert _ldcurves._detached() <= before
 
 
 @pytest.mark.parametrize("method", ["CD", "WD", "MD", "L2-star"])

@@ -10,6 +10,7 @@ use crate::interrupt;
 use crate::user_metric::{self, SpaceArg, UserSpec};
 use ldcurves::core::Budget;
 use ldcurves::fair::{FairCurve, Fairness, RolledCurve, Solver};
+use ldcurves::fairness::SpectralOptions;
 use ldcurves::metric::{with_dim, Embedding, Metric, Space, SpaceVisitor};
 use nalgebra::SVector;
 use numpy::{IntoPyArray, PyArray1, PyArray2, PyArrayMethods};
@@ -42,6 +43,8 @@ struct Kind {
     naive: bool,
     fairness: Fairness,
     solver: Solver,
+    /// Points per axis of the first spectral grid (`None`: the library's).
+    spectral_grid: Option<usize>,
 }
 
 /// The rows: time, arc length, parameters (`d` per row), embedding (`e`
@@ -71,7 +74,15 @@ fn curve_rows<M: Metric<D> + Clone + Sync, const D: usize>(
         .direction(a)
         .naive(kind.naive)
         .fairness(kind.fairness)
-        .solver(kind.solver)
+        .solver(kind.solver);
+    let curve = match kind.spectral_grid {
+        Some(grid) => curve.spectral_options(SpectralOptions {
+            grid,
+            ..SpectralOptions::default()
+        }),
+        None => curve,
+    };
+    let curve = curve
         .budget(budget)
         .build()
         .map_err(fair_curve_error)?;
@@ -174,7 +185,7 @@ fn builtin_rows(
 }
 
 /// The rows of a metric written in Python (dimension 1 to
-/// [`user_metric::MAX_USER_DIM`]; no embedding).
+/// [`ldcurves::metric::dim::MAX_SMALL_DIM`]; no embedding).
 fn user_rows(
     py: Python<'_>,
     spec: &UserSpec,
@@ -207,7 +218,7 @@ type CurveArrays<'py> = (
 /// `fairness = "length"` or `"naive"`, time for `"time"`; the solve within
 /// `time_budget` seconds ([`crate::convert::budget`]), stopped by Ctrl-C.
 #[pyfunction]
-#[pyo3(signature = (space, length, step, alpha = None, fairness = "length", solver = "auto", time_budget = None))]
+#[pyo3(signature = (space, length, step, alpha = None, fairness = "length", solver = "auto", time_budget = None, spectral_grid = None))]
 #[allow(clippy::too_many_arguments)] // the keyword arguments of ldcurves.fair_curve
 fn fair_curve<'py>(
     py: Python<'py>,
@@ -218,7 +229,13 @@ fn fair_curve<'py>(
     fairness: &str,
     solver: &str,
     time_budget: Option<f64>,
+    spectral_grid: Option<usize>,
 ) -> PyResult<CurveArrays<'py>> {
+    if let Some(n) = spectral_grid.filter(|n| !(4..=1024).contains(n)) {
+        return Err(PyValueError::new_err(format!(
+            "spectral_grid = {n}: 4 to 1024 points per axis"
+        )));
+    }
     let naive = fairness == "naive";
     let kind = Kind {
         naive,
@@ -228,6 +245,7 @@ fn fair_curve<'py>(
             fairness_of(fairness)?
         },
         solver: solver_of(solver)?,
+        spectral_grid,
     };
     let rs = lengths(length, step)?;
     let limit = budget(time_budget)?;

@@ -128,7 +128,7 @@ fn report_of(space: &Space, alpha: Option<&[f64]>, o: SummaryOptions) -> PyResul
 }
 
 /// The report of a metric written in Python (dimension 1 to
-/// [`user_metric::MAX_USER_DIM`]), solved with the GIL released; each tensor evaluation
+/// [`ldcurves::metric::dim::MAX_SMALL_DIM`]), solved with the GIL released; each tensor evaluation
 /// takes it.
 fn user_report(
     py: Python<'_>,

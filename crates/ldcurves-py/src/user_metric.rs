@@ -27,12 +27,10 @@ use pyo3::prelude::*;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Mutex};
 
-/// Largest dimension of a Python metric (the transport's limit; the
-/// spectral solver's cost grows as `grid^D`): the small cap of the
-/// dimension dispatch, `with_dim!(d, D <= 4 => ...)`.
-pub const MAX_USER_DIM: usize = ldcurves::metric::dim::MAX_SMALL_DIM;
-
-/// A Python metric's dimension outside `1..=MAX_USER_DIM`.
+/// A Python metric's dimension outside `1..=4`: the small cap of the
+/// dimension dispatch (`with_dim!(d, D <= 4 => ...)`,
+/// [`ldcurves::metric::dim::MAX_SMALL_DIM`]: the transport's limit, and
+/// the spectral solver's cost grows as `grid^D`).
 pub fn dim_error(spec: &UserSpec, e: DimError) -> PyErr {
     PyValueError::new_err(format!(
         "{}: {} axes in topology: a Python metric has 1 to {}",

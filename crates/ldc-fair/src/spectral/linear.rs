@@ -163,14 +163,16 @@ impl<'g> Precond<'g> {
 }
 
 /// Restarted GMRES with right preconditioning: returns `x` and the relative
-/// residual reached.
+/// residual reached. `stop` is asked before every iteration (the budget: a
+/// large system's solve takes seconds); when it says so, the residual
+/// returned is NaN.
 pub(crate) fn gmres(
     op: impl Fn(&[f64]) -> Vec<f64>,
     pre: impl Fn(&[f64]) -> Vec<f64>,
     b: &[f64],
     rel_tol: f64,
-    restart: usize,
-    max_iter: usize,
+    (restart, max_iter): (usize, usize),
+    stop: &dyn Fn() -> bool,
 ) -> (Vec<f64>, f64) {
     let n = b.len();
     let norm = |v: &[f64]| v.iter().map(|x| x * x).sum::<f64>().sqrt();
@@ -197,6 +199,9 @@ pub(crate) fn gmres(
         gvec[0] = beta;
         let mut k = 0;
         while k < restart && iters < max_iter {
+            if stop() {
+                return (x, f64::NAN);
+            }
             let zk = pre(&v[k]);
             let mut w = op(&zk);
             z.push(zk);
@@ -289,8 +294,8 @@ mod tests {
                 |v| pre.solve(v),
                 &b,
                 1e-13,
-                60,
-                500,
+                (60, 500),
+                &|| false,
             );
             assert!(rel < 1e-12);
             for (u, v) in xg.iter().zip(&xd) {

@@ -53,7 +53,7 @@ use crate::q::check_direction;
 use crate::transport::detect_dependence;
 use crate::FairError;
 use grid::Grid;
-use ldc_core::Budget;
+use ldc_core::{Budget, Meter};
 use ldc_metric::{Boundary, Metric};
 use nalgebra::{SMatrix, SVector};
 use newton::{continuation, newton, State};
@@ -345,9 +345,9 @@ fn grid_mean<M: Metric<D>, const D: usize>(
 fn problem<'a, M: Metric<D>, const D: usize>(
     metric: &'a M,
     a: &SVector<f64, D>,
-    axes: &[usize],
-    k: usize,
+    (axes, k): (&[usize], usize),
     g: &Grid,
+    meter: &Meter,
 ) -> Problem<'a, M, D> {
     Problem {
         metric,
@@ -355,6 +355,7 @@ fn problem<'a, M: Metric<D>, const D: usize>(
         axes: axes.to_vec(),
         kd: axes.iter().position(|&i| i == k).unwrap_or(0),
         gbar: grid_mean(metric, g, axes),
+        meter: meter.clone(),
     }
 }
 
@@ -367,11 +368,21 @@ pub fn discrete<M: Metric<D>, const D: usize>(
     n: usize,
     opts: &SpectralOptions,
 ) -> Result<Discrete<D>, FairError> {
+    discrete_in(metric, a, n, opts, &opts.budget.start())
+}
+
+/// [`discrete`] within a started budget.
+fn discrete_in<M: Metric<D>, const D: usize>(
+    metric: &M,
+    a: &SVector<f64, D>,
+    n: usize,
+    opts: &SpectralOptions,
+    meter: &Meter,
+) -> Result<Discrete<D>, FairError> {
     let (axes, k) = plan(metric, a, n, opts)?;
     let g = Grid::new(n, axes.len());
-    let pb = problem(metric, a, &axes, k, &g);
-    let meter = opts.budget.start();
-    let (st, out, steps) = continuation(&pb, &g, opts, &meter)?;
+    let pb = problem(metric, a, (&axes, k), &g, meter);
+    let (st, out, steps) = continuation(&pb, &g, opts, meter)?;
     let coef = g.forward(&st.f);
     Ok(Discrete {
         terms: terms(&g, &coef),
@@ -396,7 +407,9 @@ impl<const D: usize> Spectral<D> {
         a: &SVector<f64, D>,
         opts: &SpectralOptions,
     ) -> Result<Self, FairError> {
-        let coarse = discrete(metric, a, opts.grid, opts)?;
+        // one budget for both grids and the refinement check
+        let meter = opts.budget.start();
+        let coarse = discrete_in(metric, a, opts.grid, opts, &meter)?;
         let rejected = |q_fine: f64, residual: f64, tail: f64, min_j: f64, reason: String| {
             FairError::Spectral(SpectralError::Rejected {
                 grid: coarse.grid.n,
@@ -413,8 +426,7 @@ impl<const D: usize> Spectral<D> {
         let n2 = 2 * opts.grid;
         plan(metric, a, n2, opts)?;
         let g2 = Grid::new(n2, axes.len());
-        let pb = problem(metric, a, &axes, k, &g2);
-        let meter = opts.budget.start();
+        let pb = problem(metric, a, (&axes, k), &g2, &meter);
         // Newton from the interpolant of the coarse solution at s = 1.
         let c = coarse.grid.forward(&coarse.f);
         let mut st = State {

@@ -116,9 +116,10 @@ pub(crate) fn newton<M: Metric<D>, const D: usize>(
                 |v| pre.solve(v),
                 &b,
                 tol,
-                opts.gmres_restart,
-                opts.gmres_max,
+                (opts.gmres_restart, opts.gmres_max),
+                &|| meter.interrupted().is_some(),
             );
+            budget(meter, "solving the collocation equations")?;
             (rel.is_finite() && rel < 0.5).then_some(x)
         };
         let Some(x) = x else {

@@ -18,7 +18,9 @@
 //! slows Newton's final digits, not its fixed point).
 
 use super::grid::Grid;
+use super::SpectralError;
 use crate::FairError;
+use ldc_core::Meter;
 use ldc_metric::metric::{check_tensor, determinant};
 use ldc_metric::Metric;
 use nalgebra::{SMatrix, SVector};
@@ -37,7 +39,13 @@ pub(crate) struct Problem<'a, M, const D: usize> {
     pub kd: usize,
     /// The grid mean of `g` (the continuation's start).
     pub gbar: SMatrix<f64, D, D>,
+    /// The solve's budget, asked every [`EVAL_CHECK`] points of an
+    /// evaluation (a fine grid's evaluation takes seconds).
+    pub meter: Meter,
 }
+
+/// Grid points between two budget checks of [`Problem::eval`].
+const EVAL_CHECK: usize = 4096;
 
 /// Residual and linearisation coefficients at one state.
 #[derive(Debug, Clone)]
@@ -135,6 +143,14 @@ impl<M: Metric<D>, const D: usize> Problem<'_, M, D> {
             min_j: f64::INFINITY,
         };
         for i in 0..n {
+            if i % EVAL_CHECK == 0 {
+                if let Some(stop) = self.meter.interrupted() {
+                    return Err(FairError::Spectral(SpectralError::Budget {
+                        stop: stop.name(),
+                        during: "evaluating the collocation equations",
+                    }));
+                }
+            }
             let u = self.phi(g, i, f[i]);
             let gs = self.gbar * (1.0 - s) + self.tensor_checked(&u)? * s;
             let mut v = self.a;
