@@ -192,10 +192,10 @@ impl From<SolverArg> for ldcurves::fair::Solver {
 pub fn fair_curve_error(e: ldcurves::fair::FairCurveError) -> CliError {
     use ldcurves::fair::FairCurveError as E;
     match e {
-        E::NoLengthFair { space, reason } => CliError::failure(format!(
-            "{space}: no certified length-fair curve ({}); use --fairness time for a time-fair curve (transport, docs/MATH.md section 7.1, exact for any metric)",
-            reason.split("; time-fair").next().unwrap_or(&reason)
+        E::NoLengthFair { space, source } => CliError::failure(format!(
+            "{space}: no certified length-fair curve ({source}); use --fairness time for a time-fair curve (transport, docs/MATH.md section 7.1, exact for any metric)"
         )),
+        e if e.stopped() => CliError::failure(format!("{e}; raise --budget")),
         e @ E::SeveralCoordinates { .. } => CliError::usage(format!("--solver: {e}")),
         E::Fair(ldcurves::fairness::FairError::Transport(t)) => {
             CliError::failure(format!("time-fair transport: {t}"))
@@ -280,13 +280,9 @@ pub fn par_arg(threads: Option<usize>) -> Result<Par, CliError> {
 /// Most threads `--threads` accepts.
 pub const MAX_THREADS: usize = 1024;
 
-/// `--budget SECONDS` (a number of seconds > 0, or `inf` for no limit).
+/// `--budget SECONDS`: the library's one rule ([`Budget::seconds`]: a
+/// number of seconds >= 0, or `inf` for no limit).
 pub fn budget_arg(seconds: f64) -> Result<Budget, CliError> {
-    if seconds.is_nan() || seconds <= 0.0 {
-        return Err(CliError::usage(format!(
-            "--budget {seconds}: must be a number of seconds > 0 (or inf for no limit)"
-        )));
-    }
     Budget::seconds(seconds).map_err(|e| CliError::usage(format!("--budget: {e}")))
 }
 

@@ -27,12 +27,10 @@ use pyo3::prelude::*;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Mutex};
 
-/// Largest dimension of a Python metric (the transport's limit; the
-/// spectral solver's cost grows as `grid^D`): the small cap of the
-/// dimension dispatch, `with_dim!(d, D <= 4 => ...)`.
-pub const MAX_USER_DIM: usize = ldcurves::metric::dim::MAX_SMALL_DIM;
-
-/// A Python metric's dimension outside `1..=MAX_USER_DIM`.
+/// A Python metric's dimension outside `1..=4`: the small cap of the
+/// dimension dispatch (`with_dim!(d, D <= 4 => ...)`,
+/// [`ldcurves::metric::dim::MAX_SMALL_DIM`]: the transport's limit, and
+/// the spectral solver's cost grows as `grid^D`).
 pub fn dim_error(spec: &UserSpec, e: DimError) -> PyErr {
     PyValueError::new_err(format!(
         "{}: {} axes in topology: a Python metric has 1 to {}",
@@ -110,20 +108,26 @@ impl UserSpec {
 }
 
 /// Run `kernel` on `metric` with [`interrupt::run`] (GIL released, Ctrl-C
-/// checked); the callable's failure, if any, in place of the result. After
-/// an interruption the metric stops calling Python, so the detached kernel
-/// runs out quickly.
-pub fn run<T, F, const D: usize>(py: Python<'_>, metric: PyMetric<D>, kernel: F) -> PyResult<T>
+/// checked) within `budget`, which the kernel gets with the cancellation
+/// flag; the callable's failure, if any, in place of the result. After an
+/// interruption the metric stops calling Python, so a kernel that has not
+/// seen the flag yet runs out quickly.
+pub fn run<T, F, const D: usize>(
+    py: Python<'_>,
+    metric: PyMetric<D>,
+    budget: Budget,
+    kernel: F,
+) -> PyResult<T>
 where
     T: Send + 'static,
-    F: FnOnce(PyMetric<D>) -> PyResult<T> + Send + 'static,
+    F: FnOnce(PyMetric<D>, Budget) -> PyResult<T> + Send + 'static,
 {
     let handle = metric.clone();
     // The worker thread attaches once and detaches at once: it keeps its
     // Python thread state, so each tensor call on it only takes the GIL
     // (without this, every call would create and destroy a thread state).
-    let worker = move |_| Python::attach(|py| py.detach(|| kernel(metric)));
-    match interrupt::run(py, Budget::default(), worker) {
+    let worker = move |b| Python::attach(|py| py.detach(|| kernel(metric, b)));
+    match interrupt::run(py, budget, worker) {
         Ok(r) => handle.result(r),
         Err(e) => {
             handle.stop();

@@ -104,6 +104,11 @@ pub struct CurveArgs {
     /// `billiard` is the one billiard of the whole plan.
     #[arg(long, value_enum)]
     pub schedule: Option<grid::ScheduleArg>,
+    /// Time budget in seconds of the fair curve's solve (the spectral
+    /// solve or the transport tables; default `inf`: no limit). When it
+    /// runs out: exit 1, nothing on stdout.
+    #[arg(long, default_value_t = f64::INFINITY)]
+    pub budget: f64,
     /// Output format.
     #[arg(long, value_enum, default_value = "csv")]
     pub format: Format,

@@ -196,7 +196,13 @@ fn star_points_methods() {
     assert_eq!(v.to_bits(), lo.to_bits(), "{o}");
     assert_eq!(crate::json(&o)["box"]["local"].as_f64(), Some(v), "{o}");
     assert!(v <= g + 1e-15, "{o}");
+    // the one budget rule (ldc_core::Budget::seconds, as Python's
+    // time_budget): 0 stops at the first check, a negative budget is bad input
     let (c, o, e) = disc(&["--input", &f, "--measure", "star", "--budget", "0"]);
+    assert!(c == 0 && field(&o, "exact") == "false", "{e}");
+    let (lo, up) = (crate::num(&o, "lower"), crate::num(&o, "upper"));
+    assert!((0.0..=1.0).contains(&lo) && lo <= up && up <= 1.0, "{o}");
+    let (c, o, e) = disc(&["--input", &f, "--measure", "star", "--budget=-1"]);
     assert!(c == 2 && o.is_empty() && e.contains("--budget"), "{e}");
 }
 
