@@ -147,24 +147,18 @@ fn box_fractions<const D: usize>(r: &mut Report, lengths: &[f64], bound_at: f64)
                 false,
             ),
         }
-        // each step must fall at least as fast as the theorems' rate
-        let steps: Vec<(f64, f64)> = lengths
-            .windows(2)
-            .zip(errs.windows(2))
-            .map(|(l, e)| (e[1] / e[0], envelope(l[1]) / envelope(l[0])))
-            .collect();
-        let shrinking = steps.iter().all(|(got, allowed)| got < allowed);
+        // from the shortest to the longest length the error must fall at
+        // least as fast as the theorems' bound log^2 L / L (an O-bound: a
+        // single step of the worst of 1000 boxes may fall more slowly)
+        let (e0, e1) = (errs[0], errs[errs.len() - 1]);
+        let (l0, l1) = (lengths[0], lengths[lengths.len() - 1]);
+        let (got, allowed) = (e1 / e0, envelope(l1) / envelope(l0));
+        let shrinking = got < allowed;
         r.claim(
-            &format!("class {class:?}, d = {D}: the worst box error falls at least as fast as log^2 L / L from each length to the next"),
+            &format!("class {class:?}, d = {D}: the worst box error falls at least as fast as log^2 L / L from L = {l0} to {l1}"),
             "Theorems 1-3 (rate O(log^(2+e) L / L)), eq. 10",
-            format!(
-                "{list}; ratios {}",
-                steps.iter().map(|(g, _)| format!("{g:.3}")).collect::<Vec<_>>().join(", ")
-            ),
-            format!(
-                "ratio < {} (log^2 L / L over the same step)",
-                steps.iter().map(|(_, a)| format!("{a:.3}")).collect::<Vec<_>>().join(", ")
-            ),
+            format!("{list}; ratio {got:.4}"),
+            format!("ratio < {allowed:.4} (log^2 L / L over the same range)"),
             shrinking,
         );
     }

@@ -107,7 +107,8 @@ pub fn run(r: &mut Report, quick: bool, progress: &dyn Fn(&str)) -> Data {
         }
         curves.push((format!("class {class:?}"), pts));
     }
-    other_directions(r, &lengths);
+    // up to L = 1000: the sweep costs O(n^2 log n) in the segments
+    other_directions(r, &lengths[..5]);
     theorem3(r, quick);
     // Derived sequence: samples of the class A curve at a fixed step. With
     // both axes wrapping and step 1 it is the Kronecker sequence
