@@ -8,14 +8,16 @@
 #   xtask/mutants.sh fold metric  # some of them
 #
 # The copies live in target/mutants/<name> (from `git archive HEAD`: commit
-# first); they share one target directory (target/mutants/target), so the
-# dependencies build once and each mutant rebuilds only the crates above
-# the fault. The xtask binary is built with the test profile (as in CI).
-# Output: target/mutants/summary.md (mutant, fault, claims that failed).
+# first); they build into the checkout's own target directory (or
+# $CARGO_TARGET_DIR), so the dependencies are those already built and each
+# mutant rebuilds only the workspace crates (their fingerprints differ by
+# path); the xtask binary is built with the test profile (as in CI), which
+# leaves target/debug/xtask as the last mutant's build.
+# Output: target/mutants/summary.txt (a Markdown table: mutant, fault, claims that failed).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 work="$root/target/mutants"
-export CARGO_TARGET_DIR="$work/target"
+export CARGO_TARGET_DIR="${CARGO_TARGET_DIR:-$root/target}"
 mkdir -p "$work"
 
 # name | file | sed expression | the fault in words
@@ -27,7 +29,7 @@ mutants=(
 )
 
 want=("$@")
-summary="$work/summary.md"
+summary="$work/summary.txt"
 {
   echo "# Mutation check of cargo xtask verify --quick"
   echo

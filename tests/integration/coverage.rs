@@ -83,7 +83,10 @@ fn eq15_measured_equals_area() {
     let (s, c) = (phi.sin(), phi.cos());
     let (i1, i2) = chord_integrals(a, b, phi, 20_000);
     let tol = chord_integral_error(phi, 20_000) + 1e-14;
-    assert!((i1 - (a * b / s - b * b * c / (2.0 * s * s))).abs() < tol, "eq. 11: {i1}");
+    assert!(
+        (i1 - (a * b / s - b * b * c / (2.0 * s * s))).abs() < tol,
+        "eq. 11: {i1}"
+    );
     assert!((i2 - b * b / (2.0 * s)).abs() < tol, "eq. 12: {i2}");
     // a wrong closed form is caught: eq. 12 with cos for sin is off by far more
     assert!((i2 - b * b / (2.0 * c)).abs() > 1e3 * tol);

@@ -310,7 +310,10 @@ fn reference_values_regenerate() {
     use ldc_tests::reference::{annulus_closed_form, annulus_max_ratio, OneCoordinate};
     let g = (5f64.sqrt() - 1.0) / 2.0;
     let near = |x: f64, want: f64, what: &str| {
-        assert!((x - want).abs() < 1e-12 * want.abs().max(1.0), "{what}: {x} vs {want}");
+        assert!(
+            (x - want).abs() < 1e-12 * want.abs().max(1.0),
+            "{what}: {x} vs {want}"
+        );
     };
     let t = OneCoordinate::torus(2.0, 1.0, 1.0, g);
     let q = t.q();
@@ -321,21 +324,45 @@ fn reference_values_regenerate() {
     let t2 = OneCoordinate::torus(2.0, 1.0, 1.0, 2f64.sqrt() - 1.0);
     let q2 = t2.q();
     near(q2, 0.3968402868055655, "torus (1, sqrt2 - 1) q");
-    near(t2.h(q2, 0.25), 0.245_004_125_915_844_08, "torus (1, sqrt2 - 1) h(0.25)");
-    near(t.max_feasible_ratio(), 1.347_662_312_362_654_3, "torus largest slope");
+    near(
+        t2.h(q2, 0.25),
+        0.245_004_125_915_844_08,
+        "torus (1, sqrt2 - 1) h(0.25)",
+    );
+    near(
+        t.max_feasible_ratio(),
+        1.347_662_312_362_654_3,
+        "torus largest slope",
+    );
     let a = OneCoordinate::annulus(1.0, 2.0, 0.3, 0.1);
     let qa = a.q();
     near(qa, 3.519_055_296_206_180_7, "annulus q (quadrature)");
-    near(a.h(qa, 0.5), 0.509_470_680_760_970_9, "annulus h(0.5) (quadrature)");
+    near(
+        a.h(qa, 0.5),
+        0.509_470_680_760_970_9,
+        "annulus h(0.5) (quadrature)",
+    );
     let (qc, hc) = annulus_closed_form(1.0, 2.0, 0.3, 0.1, &[0.5]);
     near(qc, 3.519_055_296_206_180_7, "annulus q (closed form)");
-    near(hc[0], 0.509_470_680_760_970_9, "annulus h(0.5) (closed form)");
-    near(annulus_max_ratio(1.0, 2.0), 2.0 * PI / (3f64.sqrt() - PI / 3.0), "annulus limit");
+    near(
+        hc[0],
+        0.509_470_680_760_970_9,
+        "annulus h(0.5) (closed form)",
+    );
+    near(
+        annulus_max_ratio(1.0, 2.0),
+        2.0 * PI / (3f64.sqrt() - PI / 3.0),
+        "annulus limit",
+    );
     assert!((a.max_feasible_ratio() - annulus_max_ratio(1.0, 2.0)).abs() < 1e-9);
     assert!((annulus_max_ratio(1.0, 2.0) - 9.1745).abs() < 5e-5);
     let s = OneCoordinate::sphere_zone(0.2, 0.8, 1.0, 1.0);
     let qs = s.q();
     near(qs, 0.5644342861310907, "sphere q");
     near(s.h(qs, 0.25), 0.254_251_755_340_729_14, "sphere h(0.25)");
-    assert!((s.max_feasible_ratio() - 2.85184).abs() < 5e-6, "sphere limit {}", s.max_feasible_ratio());
+    assert!(
+        (s.max_feasible_ratio() - 2.85184).abs() < 5e-6,
+        "sphere limit {}",
+        s.max_feasible_ratio()
+    );
 }

@@ -3,14 +3,14 @@
 use crate::report::Report;
 use ldc_tests::reference::{chord_integral_error, chord_integrals, fold_reference};
 use ldc_tests::{eq15_average_length, random_boxes};
+use ldcurves::boxes::to_polyline;
 use ldcurves::boxes::{length_in_box, worst_box_error};
-use ldcurves::fairness::measure::Region;
 use ldcurves::cube::{
     best_rational_approximations, Boundary, Class, CubeCurve, Direction, Segment,
 };
-use ldcurves::boxes::to_polyline;
 use ldcurves::discrepancy::curve::{curve_bounds, curve_star_exact_2d, CurveMeasure};
 use ldcurves::discrepancy::{Budget, CurveOptions};
+use ldcurves::fairness::measure::Region;
 use ldcurves::prelude::Par;
 use nalgebra::SVector;
 
@@ -98,7 +98,10 @@ fn box_bound<const D: usize>(segs: &[Segment<D>]) -> Result<(f64, String), Strin
             budget: Budget::unlimited(),
             ..CurveOptions::default()
         };
-        (curve_star_exact_2d(&p, &o).map_err(|e| e.to_string())?, "exact star")
+        (
+            curve_star_exact_2d(&p, &o).map_err(|e| e.to_string())?,
+            "exact star",
+        )
     } else {
         let o = CurveOptions {
             gap: 1e-3,
@@ -334,7 +337,10 @@ pub fn run(r: &mut Report, quick: bool) {
     let mut ok = [true; 2];
     for &(a, b, phi) in &[(0.6, 0.2, 0.5f64), (0.5, 0.2, 0.5), (0.9, 0.1, 0.3)] {
         let (sn, cs) = (phi.sin(), phi.cos());
-        assert!(b / a <= phi.tan() && b < 1.0 - phi.tan(), "the paper's case");
+        assert!(
+            b / a <= phi.tan() && b < 1.0 - phi.tan(),
+            "the paper's case"
+        );
         let (i1, i2) = chord_integrals(a, b, phi, n);
         let (e1, e2) = (
             (i1 - (a * b / sn - b * b * cs / (2.0 * sn * sn))).abs(),
@@ -343,7 +349,9 @@ pub fn run(r: &mut Report, quick: bool) {
         let tol = chord_integral_error(phi, n) + 1e-14;
         ok[0] &= e1 <= tol;
         ok[1] &= e2 <= tol;
-        txt.push(format!("({a}, {b}, {phi}): I1 {e1:.1e}, I2 {e2:.1e} (bound {tol:.1e})"));
+        txt.push(format!(
+            "({a}, {b}, {phi}): I1 {e1:.1e}, I2 {e2:.1e} (bound {tol:.1e})"
+        ));
     }
     r.claim(
         "eq. 11: int_0^1 l_bottom(x) dx = ab / sin phi - b^2 cos phi / (2 sin^2 phi), against the midpoint rule over 20000 clipped chords",

@@ -4,14 +4,14 @@
 
 use crate::plot::{loglog_panel, DrawResult, Figure, Series};
 use crate::report::Report;
+use ldc_tests::reference::fold_reference;
 use ldcurves::boxes::to_polyline;
 use ldcurves::cube::{Class, CubeCurve, Direction};
+use ldcurves::discrepancy::curve::{curve_bounds, CurveMeasure};
 use ldcurves::discrepancy::sequences::{halton, sobol_2d};
 use ldcurves::discrepancy::star::{star_exact, StarOptions};
-use ldcurves::discrepancy::curve::{curve_bounds, CurveMeasure};
 use ldcurves::discrepancy::{curve_star_exact_2d, Budget, CurveOptions, PointSet};
 use ldcurves::prelude::Par;
-use ldc_tests::reference::fold_reference;
 use nalgebra::SVector;
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -184,7 +184,9 @@ fn other_directions(r: &mut Report, lengths: &[f64]) {
         lengths
             .iter()
             .map(|&l| {
-                crate::report::progress(&format!("curve star discrepancy, class A, slope {slope:.6}, L = {l}"));
+                crate::report::progress(&format!(
+                    "curve star discrepancy, class A, slope {slope:.6}, L = {l}"
+                ));
                 let dir = Direction::new(SVector::from([1.0, slope])).expect("valid");
                 let c = CubeCurve::<2>::with_class(dir, Class::A).expect("valid");
                 let segs: Vec<_> = c.polyline(l).expect("valid").collect();
@@ -199,15 +201,24 @@ fn other_directions(r: &mut Report, lengths: &[f64]) {
     };
     let mut txt = Vec::new();
     let mut ks = Vec::new();
-    for (name, slope) in [("sqrt2 - 1", 2f64.sqrt() - 1.0), ("(sqrt3 - 1)/2", (3f64.sqrt() - 1.0) / 2.0)] {
+    for (name, slope) in [
+        ("sqrt2 - 1", 2f64.sqrt() - 1.0),
+        ("(sqrt3 - 1)/2", (3f64.sqrt() - 1.0) / 2.0),
+    ] {
         let pts = run(slope);
         let k = loglog_slope(&pts);
         ks.push(k);
-        txt.push(format!("{name}: k = {k:.3}, D(L max) = {:.2e}", pts.last().expect("L").1));
+        txt.push(format!(
+            "{name}: k = {k:.3}, D(L max) = {:.2e}",
+            pts.last().expect("L").1
+        ));
     }
     let pi = run(std::f64::consts::PI - 3.0);
     let kp = loglog_slope(&pi);
-    txt.push(format!("pi - 3: k = {kp:.3}, D(L max) = {:.2e}", pi.last().expect("L").1));
+    txt.push(format!(
+        "pi - 3: k = {kp:.3}, D(L max) = {:.2e}",
+        pi.last().expect("L").1
+    ));
     r.claim(
         "Theorem 1 beyond the golden direction: class A along the badly approximable slopes sqrt2 - 1 and (sqrt3 - 1)/2 decays like L^k with the golden curve's k; the slope pi - 3 (partial quotient 292) decays more slowly",
         "Theorem 1 (almost every direction), docs/MATH.md 1.7",
@@ -223,7 +234,11 @@ fn other_directions(r: &mut Report, lengths: &[f64]) {
 /// must fall: the upper bound at the longest length below the lower bound
 /// at the shortest.
 fn theorem3(r: &mut Report, quick: bool) {
-    let lengths: &[f64] = if quick { &[30.0, 100.0] } else { &[30.0, 100.0, 300.0] };
+    let lengths: &[f64] = if quick {
+        &[30.0, 100.0]
+    } else {
+        &[30.0, 100.0, 300.0]
+    };
     let c = CubeCurve::<3>::class_c(Direction::golden()).expect("valid");
     let mut out = Vec::new();
     for &l in lengths {
@@ -238,7 +253,13 @@ fn theorem3(r: &mut Report, quick: bool) {
         match curve_bounds(&p, CurveMeasure::Star, &o) {
             Ok(b) => out.push((l, b.lower, b.upper)),
             Err(e) => {
-                r.claim("Theorem 3, d = 3: certified bounds ran", "Theorem 3", e.to_string(), "no error".into(), false);
+                r.claim(
+                    "Theorem 3, d = 3: certified bounds ran",
+                    "Theorem 3",
+                    e.to_string(),
+                    "no error".into(),
+                    false,
+                );
                 return;
             }
         }

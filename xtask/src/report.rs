@@ -214,7 +214,12 @@ impl Report {
                 continue;
             }
             let f = claims.iter().filter(|c| !c.pass).count();
-            let _ = writeln!(s, "\n# {part} ({} of {} claims pass)\n", claims.len() - f, claims.len());
+            let _ = writeln!(
+                s,
+                "\n# {part} ({} of {} claims pass)\n",
+                claims.len() - f,
+                claims.len()
+            );
             let mut current = String::new();
             for c in claims {
                 if c.section != current {

@@ -52,7 +52,11 @@ fn worst<M: Metric<D> + Clone + Sync, const D: usize>(
     ds: f64,
     regions: &[Region<D>],
 ) -> Result<Vec<f64>, String> {
-    crate::report::progress(&format!("{}: volume shares of {} regions", metric.describe(), regions.len()));
+    crate::report::progress(&format!(
+        "{}: volume shares of {} regions",
+        metric.describe(),
+        regions.len()
+    ));
     let opts = ShareOptions {
         rel_tol: 1e-7,
         ..ShareOptions::default()
@@ -60,7 +64,11 @@ fn worst<M: Metric<D> + Clone + Sync, const D: usize>(
     let mut shares: Option<Vec<f64>> = None;
     let mut out = Vec::new();
     for c in curves {
-        crate::report::progress(&format!("{}: {n} samples of the {} curve", metric.describe(), c.solver_name()));
+        crate::report::progress(&format!(
+            "{}: {n} samples of the {} curve",
+            metric.describe(),
+            c.solver_name()
+        ));
         let samples = c.midpoint_samples(n, ds).map_err(|e| e.to_string())?;
         let cmp = match &shares {
             None => compare(metric, &samples, regions, &opts).map_err(|e| e.to_string())?,
@@ -105,7 +113,9 @@ fn claims(r: &mut Report, quick: bool) -> Result<(), String> {
             Ok(b)
         })
         .map_err(|e| e.to_string())?;
-    crate::report::progress(&format!("arm3: time-fair transport, {n} samples of the fair and the naive curve"));
+    crate::report::progress(&format!(
+        "arm3: time-fair transport, {n} samples of the fair and the naive curve"
+    ));
     let fair = FairCurve::builder(arm)
         .fairness(Fairness::Time)
         .build()
@@ -167,7 +177,11 @@ fn claims(r: &mut Report, quick: bool) -> Result<(), String> {
     }
     let q2 = s1 / (m * m) as f64 / 2.0 - s2 / (m * m) as f64 / 2.0;
     let (q, acc, nodes) = match c.spectral() {
-        Some(sp) => (sp.q() / sp_norm(&c), sp.acceptance().residual, sp.table_nodes()),
+        Some(sp) => (
+            sp.q() / sp_norm(&c),
+            sp.acceptance().residual,
+            sp.table_nodes(),
+        ),
         None => (f64::NAN, f64::NAN, None),
     };
     let dev = (q - (1.0 + amp * amp * q2)).abs();
@@ -217,7 +231,9 @@ fn claims(r: &mut Report, quick: bool) -> Result<(), String> {
 /// closed-form map, its time shares of 8 bands against volume shares, and
 /// its agreement with the tabulated transport in the same axis order.
 fn star_annulus(r: &mut Report, n: usize) -> Result<(), String> {
-    crate::report::progress(&format!("star-convex annulus: {n} samples, closed-form and naive"));
+    crate::report::progress(&format!(
+        "star-convex annulus: {n} samples, closed-form and naive"
+    ));
     let star = StarAnnulus::default();
     let build = |closed: bool, naive: bool| {
         let order = TransportOptions {
@@ -282,7 +298,9 @@ fn sp_norm<M: Metric<2> + Clone + Sync>(c: &FairCurve<M, 2>) -> f64 {
 /// shares of 6 bands of the tube angle against their closed form
 /// `p + b/(2 pi a) sin 2 pi p`, the naive curve as the control.
 fn spectral_torus(r: &mut Report, n: usize) -> Result<(), String> {
-    crate::report::progress(&format!("torus posed as several coordinates: spectral solve, {n} samples"));
+    crate::report::progress(&format!(
+        "torus posed as several coordinates: spectral solve, {n} samples"
+    ));
     let space = Several(Torus::default());
     let build = |naive: bool| {
         FairCurve::builder(space.clone())

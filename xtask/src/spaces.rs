@@ -4,13 +4,13 @@
 //! region for the fair and the naive curve.
 
 use crate::report::{share_limit, Report, SHARE_LIMIT_TEXT};
+use ldc_tests::reference::{annulus_closed_form, annulus_max_ratio, OneCoordinate};
 use ldcurves::cube::Direction;
 use ldcurves::fair::{FairCurve, RolledCurve};
 use ldcurves::fairness::measure::{compare, sample_fraction, Comparison, Region, ShareOptions};
 use ldcurves::fairness::{q_stats, Reparam, SolveOptions};
 use ldcurves::metric::{Annulus, Arm2, Embedding, Metric, So3Zone, SphereZone, Torus};
 use nalgebra::SVector;
-use ldc_tests::reference::{annulus_closed_form, annulus_max_ratio, OneCoordinate};
 use std::f64::consts::PI;
 
 /// Length fraction of `region` (samples at equal Riemannian steps,
@@ -76,7 +76,8 @@ fn q_embedded<const D: usize, const E: usize>(
     }
     let g = j.transpose() * j;
     let prod: f64 = a.iter().map(|x| x.abs()).product();
-    (a.transpose() * g * a)[(0, 0)].sqrt() / (ldcurves::metric::metric::determinant(&g).sqrt() * prod)
+    (a.transpose() * g * a)[(0, 0)].sqrt()
+        / (ldcurves::metric::metric::determinant(&g).sqrt() * prod)
 }
 
 /// `max Q / min Q` of [`q_embedded`] over the grid `(i / n)^D`,
@@ -202,7 +203,11 @@ fn space<M, const D: usize, const E: usize>(
         None => {
             // scale a_k to just inside and just outside the limit
             let k = rep.axis();
-            let others = (0..D).filter(|&i| i != k).map(|i| a[i] * a[i]).sum::<f64>().sqrt();
+            let others = (0..D)
+                .filter(|&i| i != k)
+                .map(|i| a[i] * a[i])
+                .sum::<f64>()
+                .sqrt();
             let at = |f: f64| {
                 let mut b = a;
                 b[k] = a[k].signum() * f * ratio * others;
@@ -210,7 +215,9 @@ fn space<M, const D: usize, const E: usize>(
             };
             let (inside, outside) = (at(1.0 - 1e-4), at(1.0 + 1e-4));
             (
-                format!("ratio {ratio:.8}: x(1 - 1e-4) solves: {inside}; x(1 + 1e-4) solves: {outside}"),
+                format!(
+                    "ratio {ratio:.8}: x(1 - 1e-4) solves: {inside}; x(1 + 1e-4) solves: {outside}"
+                ),
                 "inside solves, outside is refused".to_string(),
                 inside && !outside,
             )
@@ -265,8 +272,15 @@ pub fn run(r: &mut Report, quick: bool) {
         l,
         &Refs {
             naive_ratio: Some(q_of_r(a - b) / q_of_r(a + b)),
-            max_ratio: Some((tref.max_feasible_ratio(), "1 / int b sqrt(R^2/(a-b)^2 - 1) / R by quadrature; docs: 1.3476623123626543")),
-            solution: Some((tq, th, "plain quadrature of dw/dh (docs/MATH.md 4.6, eq. 37)")),
+            max_ratio: Some((
+                tref.max_feasible_ratio(),
+                "1 / int b sqrt(R^2/(a-b)^2 - 1) / R by quadrature; docs: 1.3476623123626543",
+            )),
+            solution: Some((
+                tq,
+                th,
+                "plain quadrature of dw/dh (docs/MATH.md 4.6, eq. 37)",
+            )),
             paper: true,
         },
     );
@@ -280,7 +294,9 @@ pub fn run(r: &mut Report, quick: bool) {
         .max((tor.h(0.25) - t2.h(q2, 0.25)).abs());
     // h'(0) = 1 / (dw/dh at h = 0), h'(1) = 1 / (dw/dh at h = 1): the seam
     let hp = 1.0 / t2.dwdh(0.0, q2);
-    let e_seam = (tor.h_prime(0.0) - hp).abs().max((tor.h_prime(1.0) - hp).abs());
+    let e_seam = (tor.h_prime(0.0) - hp)
+        .abs()
+        .max((tor.h_prime(1.0) - hp).abs());
     r.claim(
         "torus, a = (1, sqrt2 - 1): q, h(0.25) and h'(0), h'(1) (the smooth seam of paper 5.3) against plain quadrature of docs/MATH.md 4.6",
         "docs/MATH.md sections 4.5, 4.8, paper 5.3",
@@ -292,7 +308,10 @@ pub fn run(r: &mut Report, quick: bool) {
     let (r0, r1) = (an.r0(), an.r1());
     let aa = SVector::from(ANNULUS_ALPHA);
     let (aq, ah) = annulus_closed_form(r0, r1, aa[0], aa[1], &ws);
-    let (ka, kb) = ((r1 - r0).powi(2) * aa[0] * aa[0], 4.0 * PI * PI * aa[1] * aa[1]);
+    let (ka, kb) = (
+        (r1 - r0).powi(2) * aa[0] * aa[0],
+        4.0 * PI * PI * aa[1] * aa[1],
+    );
     space(
         r,
         "annulus r0=1, r1=2",
@@ -306,8 +325,15 @@ pub fn run(r: &mut Report, quick: bool) {
         l,
         &Refs {
             naive_ratio: Some((ka / (r0 * r0) + kb).sqrt() / (ka / (r1 * r1) + kb).sqrt()),
-            max_ratio: Some((annulus_max_ratio(r0, r1), "2 pi / (sqrt 3 - pi/3), docs/MATH.md 4.6")),
-            solution: Some((aq, [ah[0], ah[1], ah[2]], "closed form w(r) = a1/(2 pi a2) [sigma - arctan sigma] (eqs. 31-33)")),
+            max_ratio: Some((
+                annulus_max_ratio(r0, r1),
+                "2 pi / (sqrt 3 - pi/3), docs/MATH.md 4.6",
+            )),
+            solution: Some((
+                aq,
+                [ah[0], ah[1], ah[2]],
+                "closed form w(r) = a1/(2 pi a2) [sigma - arctan sigma] (eqs. 31-33)",
+            )),
             paper: true,
         },
     );
@@ -328,9 +354,18 @@ pub fn run(r: &mut Report, quick: bool) {
         &move |x: &SVector<f64, 3>| x[2] > cm,
         l,
         &Refs {
-            naive_ratio: Some(q_of_sin((PI * sz.v0()).sin().min((PI * sz.v1()).sin())) / q_of_sin(1.0)),
-            max_ratio: Some((sref.max_feasible_ratio(), "quadrature of eq. 39 at q_min; docs: 2.85184")),
-            solution: Some((sq, sh, "plain quadrature of dw/dh (docs/MATH.md 4.6, eq. 39)")),
+            naive_ratio: Some(
+                q_of_sin((PI * sz.v0()).sin().min((PI * sz.v1()).sin())) / q_of_sin(1.0),
+            ),
+            max_ratio: Some((
+                sref.max_feasible_ratio(),
+                "quadrature of eq. 39 at q_min; docs: 2.85184",
+            )),
+            solution: Some((
+                sq,
+                sh,
+                "plain quadrature of dw/dh (docs/MATH.md 4.6, eq. 39)",
+            )),
             paper: true,
         },
     );

@@ -22,7 +22,10 @@ pub fn main(args: &[String]) -> i32 {
             "--only" => match it.next() {
                 Some(list) => only = Some(list.clone()),
                 None => {
-                    eprintln!("error: --only needs sections (comma-separated: {})", SECTIONS.join(", "));
+                    eprintln!(
+                        "error: --only needs sections (comma-separated: {})",
+                        SECTIONS.join(", ")
+                    );
                     return 2;
                 }
             },
@@ -45,7 +48,10 @@ pub fn main(args: &[String]) -> i32 {
         .flatten()
         .find(|n| !SECTIONS.contains(&n.as_str()))
     {
-        eprintln!("error: unknown section `{bad}` for --only (valid: {})", SECTIONS.join(", "));
+        eprintln!(
+            "error: unknown section `{bad}` for --only (valid: {})",
+            SECTIONS.join(", ")
+        );
         return 2;
     }
     let run = |name: &str| only.as_ref().is_none_or(|o| o.iter().any(|n| n == name));
@@ -223,10 +229,7 @@ pub const SECTIONS: &[&str] = &[
 ];
 
 /// The length-fraction claims of every space (the scatter figure's data).
-fn scatter_claims(
-    r: &mut Report,
-    quick: bool,
-) -> Result<Vec<crate::spaces::SpaceScatter>, String> {
+fn scatter_claims(r: &mut Report, quick: bool) -> Result<Vec<crate::spaces::SpaceScatter>, String> {
     r.section_beyond("Length fraction against area share, every space (figure data)");
     let data = crate::spaces::scatter_data(quick)?;
     for sp in &data {

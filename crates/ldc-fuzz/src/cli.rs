@@ -316,7 +316,11 @@ fn check_bounds(j: &serde_json::Value) -> Result<(), String> {
     }
     let value = j.get("value").filter(|v| !v.is_null());
     let value = match value {
-        Some(v) => Some(v.as_f64().filter(|x| x.is_finite()).ok_or_else(|| format!("bad value in {j}"))?),
+        Some(v) => Some(
+            v.as_f64()
+                .filter(|x| x.is_finite())
+                .ok_or_else(|| format!("bad value in {j}"))?,
+        ),
         None => None,
     };
     if matches!(j["measure"].as_str(), Some("star" | "extreme")) {

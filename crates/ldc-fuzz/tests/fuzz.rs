@@ -61,13 +61,25 @@ fn checks_pass_good_behaviour() {
 /// check directly: the real programs do not misbehave on demand).
 #[test]
 fn checks_fire_on_bad_behaviour() {
-    let disc = |measure: &str| vec!["discrepancy".to_string(), "--measure".into(), measure.into()];
+    let disc = |measure: &str| {
+        vec![
+            "discrepancy".to_string(),
+            "--measure".into(),
+            measure.into(),
+        ]
+    };
     let run = |args: &[String], code: i32, out: &str, err: &str| {
         check_run(args, code, out.as_bytes(), err)
     };
     let star = disc("star");
     // a good report passes
-    assert!(run(&star, 0, r#"{"measure":"star","lower":0.1,"upper":0.2,"value":0.1}"#, "").is_ok());
+    assert!(run(
+        &star,
+        0,
+        r#"{"measure":"star","lower":0.1,"upper":0.2,"value":0.1}"#,
+        ""
+    )
+    .is_ok());
     // crossed, out of [0, 1], NaN (not JSON), a missing upper, a value outside
     for bad in [
         r#"{"measure":"star","lower":0.3,"upper":0.2,"value":0.3}"#,
@@ -81,7 +93,13 @@ fn checks_fire_on_bad_behaviour() {
         assert!(run(&star, 0, bad, "").is_err(), "not caught: {bad}");
     }
     // exit 0 with a message; exit 2 with stdout; exit 2 with no or two lines; a crash
-    assert!(run(&star, 0, r#"{"measure":"star","lower":0.1,"upper":0.2}"#, "warning").is_err());
+    assert!(run(
+        &star,
+        0,
+        r#"{"measure":"star","lower":0.1,"upper":0.2}"#,
+        "warning"
+    )
+    .is_err());
     assert!(run(&star, 2, "partial", "error: bad input").is_err());
     assert!(run(&star, 2, "", "").is_err());
     assert!(run(&star, 2, "", "error: one\ntwo\n").is_err());
@@ -98,7 +116,10 @@ fn checks_fire_on_bad_behaviour() {
     assert!(check_table(text, 2, &[0.1, 0.2, 0.3, 0.4]).is_ok());
     assert!(check_table(text, 2, &[0.1, f64::NAN, 0.3, 0.4]).is_err());
     assert!(check_table(text, 2, &[0.1, 0.2, 0.3]).is_err());
-    assert!(check_table(text, 2, &[0.1, 0.2]).is_ok(), "one line may be a header");
+    assert!(
+        check_table(text, 2, &[0.1, 0.2]).is_ok(),
+        "one line may be a header"
+    );
     assert!(check_table(b"0.1,0.2\n0.3,0.4\n0.5,0.6\n", 2, &[0.1, 0.2]).is_err());
     assert!(check_table(text, 0, &[]).is_err());
     assert!(check_read_error(2, "bad number `abc` on line 1").is_ok());

@@ -12,7 +12,7 @@ use ldc_core::Par;
 use ldc_discrepancy::sequences::halton;
 use ldc_discrepancy::star::{star_bounds, star_exact, StarOptions};
 use ldc_discrepancy::Budget;
-use ldc_discrepancy::{BoxKind, Bounds, PointSet};
+use ldc_discrepancy::{Bounds, BoxKind, PointSet};
 use std::time::Instant;
 
 /// The local discrepancy of the anchored box `[0, r)` (open) or `[0, r]`
@@ -36,7 +36,11 @@ fn local(p: &PointSet, r: &[f64], kind: BoxKind) -> f64 {
 fn check_witness(p: &PointSet, b: &Bounds) {
     let w = b.witness.as_ref().expect("a witness box");
     let l = local(p, &w.corner, w.kind);
-    assert!((l - b.lower).abs() <= 1e-14, "witness recount {l} vs lower {}", b.lower);
+    assert!(
+        (l - b.lower).abs() <= 1e-14,
+        "witness recount {l} vs lower {}",
+        b.lower
+    );
     let mut state = 0x9e37_79b9_7f4a_7c15_u64;
     let mut next = || {
         state ^= state << 13;
@@ -57,7 +61,11 @@ fn check_witness(p: &PointSet, b: &Bounds) {
             .collect();
         for kind in [BoxKind::Open, BoxKind::Closed] {
             let l = local(p, &r, kind);
-            assert!(l <= b.upper + 1e-14, "a random box has {l} > upper {}", b.upper);
+            assert!(
+                l <= b.upper + 1e-14,
+                "a random box has {l} > upper {}",
+                b.upper
+            );
         }
     }
 }
@@ -137,7 +145,11 @@ fn star_bounds_large() {
         );
         assert!(b.lower <= b.upper && b.lower.is_finite() && b.upper.is_finite());
         if b.stopped.is_none() {
-            assert!(b.upper - b.lower <= gap * (1.0 + 1e-12), "reached, but the gap is {}", b.upper - b.lower);
+            assert!(
+                b.upper - b.lower <= gap * (1.0 + 1e-12),
+                "reached, but the gap is {}",
+                b.upper - b.lower
+            );
         }
         check_witness(&p, &b);
         // small enough for the exact algorithm: the bounds bracket it
@@ -148,7 +160,13 @@ fn star_bounds_large() {
                 ..StarOptions::default()
             };
             let e = star_exact(&p, &o).unwrap();
-            assert!(b.lower <= e.lower + 1e-15 && e.lower <= b.upper + 1e-15, "exact {} outside [{}, {}]", e.lower, b.lower, b.upper);
+            assert!(
+                b.lower <= e.lower + 1e-15 && e.lower <= b.upper + 1e-15,
+                "exact {} outside [{}, {}]",
+                e.lower,
+                b.lower,
+                b.upper
+            );
         }
     }
 }

@@ -60,9 +60,9 @@ use ldc_metric::{Boundary, Metric};
 use nalgebra::{SMatrix, SVector};
 use newton::{continuation, newton, State};
 use problem::Problem;
-use table::Table;
 use rustfft::num_complex::Complex64;
 use std::f64::consts::PI;
+use table::Table;
 
 /// Options of [`Spectral::solve`] and [`discrete`].
 #[derive(Debug, Clone)]
