@@ -322,8 +322,62 @@ class Metric:
         """The tensor at ``p``, as a float64 array (unchecked)."""
         return np.asarray(self.tensor(np.asarray(p, dtype=np.float64)), dtype=np.float64)
 
+    @classmethod
+    def from_urdf(
+        cls,
+        path: str,
+        *,
+        base: Optional[str] = None,
+        tip: Optional[str] = None,
+        armature: float = 0.0,
+    ) -> "Metric":
+        """The joint-space kinetic-energy metric of a robot arm read from a
+        URDF file (docs/MATH.md section 7.5, docs/robots.md): the mass
+        matrix ``M(q)`` by the composite-rigid-body algorithm, in normalised
+        coordinates ``g = D M D``, ``D = diag(upper - lower)``. The chain
+        runs from ``base`` (default: the root link) to ``tip`` (default:
+        the end of the one movable path); ``armature`` adds a rotor inertia
+        to every joint. 1 to 7 movable joints. The result goes wherever a
+        space goes, computed in Rust as the spec ``urdf:FILE,...`` (its
+        :attr:`spec`); ``tensor(p)`` evaluates it from Python. Bad files
+        raise ``ValueError`` naming the element and what would be valid::
+
+            >>> arm = ldcurves.Metric.from_urdf("panda.urdf")  # doctest: +SKIP
+            >>> ldcurves.fairness(arm, fairness="time")["dependence"]  # doctest: +SKIP
+        """
+        spec = f"urdf:{path}"
+        for key, value in (("base", base), ("tip", tip)):
+            if value is not None:
+                spec += f",{key}={value}"
+        if armature:
+            spec += f",armature={float(armature)!r}"
+        arm = _ldcurves.UrdfArm(spec)
+        m = cls.__new__(UrdfMetric)
+        m.tensor = lambda p: np.asarray(arm.tensor([float(v) for v in np.asarray(p, dtype=np.float64)]))
+        m.dim = arm.dim
+        m.topology = tuple(arm.topology)
+        m.name = arm.spec
+        deps = arm.depends
+        m.depends = deps[0] if len(deps) == 1 else ("constant" if not deps else "several")
+        m._depends = str(m.depends)
+        m.spec = arm.spec
+        m.joints = [j[0] for j in arm.joints]
+        return m
+
     def __repr__(self) -> str:
         return f"Metric(dim={self.dim}, topology={self.topology}, name={self.name!r}, depends={self.depends!r})"
+
+
+class UrdfMetric(Metric):
+    """A robot arm's metric from :meth:`Metric.from_urdf` (its ``spec``
+    ``urdf:FILE,...`` goes to the Rust solvers; ``joints`` are the movable
+    joints' names)."""
+
+    spec: str
+    joints: List[str]
+
+    def __repr__(self) -> str:
+        return f"Metric.from_urdf({self.spec!r}, dim={self.dim})"
 
 
 Space = Union[str, Metric, Callable[[np.ndarray], ArrayLike]]
@@ -332,6 +386,10 @@ Space = Union[str, Metric, Callable[[np.ndarray], ArrayLike]]
 def _space(space: Space, topology=None) -> Space:
     """A spec string, a Metric, or a bare tensor callable with ``topology``
     (one "wrap" or "reflect" per axis), made a Metric here."""
+    if isinstance(space, UrdfMetric):
+        if topology is not None:
+            raise ValueError(f"topology= is for a tensor callable; {space!r} has its own topology")
+        return space.spec
     if isinstance(space, (Metric, str)):
         if topology is not None:
             raise ValueError(

@@ -1,6 +1,6 @@
 //! Build the time-fair transport of a shipped arm and report what it
 //! reached: `cargo run --release -p ldc-robot --example arm_transport --
-//! [panda|ur5e|panda5]` (`panda5`: the Panda with its last link made
+//! [panda|ur5e|panda5] [TT_TOL]` (`panda5`: the Panda with its last link made
 //! symmetric about the last axis, so the density depends on 5 joints).
 //! Prints the build time, the peak memory of the process, the TT ranks,
 //! the error at the held-back points and the sampling rate of the curve.
@@ -26,14 +26,30 @@ fn peak_mb() -> f64 {
         .map_or(f64::NAN, |kb| kb / 1024.0)
 }
 
+/// CPU seconds of this process so far (user + system, from
+/// /proc/self/stat; the machine may be shared, so wall time is not used).
+fn cpu() -> f64 {
+    let s = std::fs::read_to_string("/proc/self/stat").unwrap_or_default();
+    let after = s.rsplit(')').next().unwrap_or("");
+    let f: Vec<&str> = after.split_whitespace().collect();
+    // fields 14 and 15 of the file (utime, stime) in ticks of 1/100 s
+    let tick = |i: usize| f.get(i).and_then(|v| v.parse::<f64>().ok());
+    tick(11).zip(tick(12)).map_or(f64::NAN, |(u, s)| (u + s) / 100.0)
+}
+
 fn run<const N: usize>(arm: Arm<N>) {
     println!("{}: depends on joints {:?}", arm.describe(), arm.depends());
-    let t0 = Instant::now();
-    let t = Transport::<N>::from_metric(&arm, &TransportOptions::default()).unwrap();
+    let (t0, c0) = (Instant::now(), cpu());
+    let mut opts = TransportOptions::default();
+    if let Some(tol) = std::env::args().nth(2).and_then(|t| t.parse().ok()) {
+        opts.tt.tol = tol;
+    }
+    let t = Transport::<N>::from_metric(&arm, &opts).unwrap();
     let build = t0.elapsed().as_secs_f64();
+    let build_cpu = cpu() - c0;
     let rep = t.tt_report();
     println!(
-        "route {}, built in {build:.2} s, peak memory {:.0} MB, entries {}",
+        "route {}, built in {build_cpu:.2} s CPU ({build:.2} s wall), peak memory {:.0} MB, entries {}",
         t.route_name(),
         peak_mb(),
         t.table_entries()
@@ -46,12 +62,16 @@ fn run<const N: usize>(arm: Arm<N>) {
     }
     let rules = arm.boundaries();
     let curve = CubeCurve::<N>::new(Direction::golden(), rules).unwrap();
-    let n = 1 << 20;
+    let n = 1 << 18;
     let mut out = vec![SVector::<f64, N>::zeros(); n];
-    let t0 = Instant::now();
+    let (t0, c0) = (Instant::now(), cpu());
     t.map_curve(&curve, 1e-3, 0, &mut out, Par::Seq).unwrap();
-    let dt = t0.elapsed().as_secs_f64();
-    println!("curve samples: {:.2} M/s on one core", n as f64 / dt / 1e6);
+    let (dt, dc) = (t0.elapsed().as_secs_f64(), cpu() - c0);
+    println!(
+        "curve samples: {:.2} M/s per CPU second ({:.2} M/s wall)",
+        n as f64 / dc / 1e6,
+        n as f64 / dt / 1e6
+    );
 }
 
 fn main() {

@@ -4,17 +4,14 @@
 //! link: its movable joints (revolute, continuous, prismatic; fixed joints
 //! are composed into their parent) and the rigid body each moves. The
 //! chain's joint-space kinetic-energy metric is the mass matrix `M(q)`
-//! ([`Chain::mass_matrix`], the composite-rigid-body algorithm), and in the
-//! normalised coordinates `p` of the unit box `g = D M D`,
-//! `D = diag(upper - lower)` ([`Arm`], a [`ldc_metric::Metric`]). Its volume
-//! density `sqrt(det g)` is the kinetic-energy volume of joint space: a
-//! time-fair curve on it spends its time in each region of joint space in
-//! proportion to that volume (docs/MATH.md sections 7.1, 10).
+//! ([`Chain::mass_matrix`], the composite-rigid-body algorithm,
+//! docs/MATH.md section 7.5). The crate sits below `ldc-metric`, which
+//! makes a chain a space (`urdf:FILE`, `ldc_metric::RobotArm`: the metric
+//! `g = D M D` on the unit box, `D = diag(upper - lower)`, whose volume
+//! density weighs joint space by its kinetic-energy volume).
 //!
 //! ```
-//! use ldc_robot::{parse, Arm, UrdfOptions};
-//! use ldc_metric::Metric;
-//! use nalgebra::SVector;
+//! use ldc_robot::{parse, UrdfOptions};
 //! let urdf = r#"<robot name="pendulum">
 //!   <link name="base"/>
 //!   <link name="bob"><inertial><mass value="2"/><origin xyz="0.5 0 0"/>

@@ -164,9 +164,17 @@ fn fairness(
     let v = match space {
         SpaceArg::Spec(text) => {
             let space = space_of(&text)?;
-            interrupt::run(py, Budget::default(), move |_| {
+            let arm = match &space {
+                Space::Urdf(a) => Some(a.clone()),
+                _ => None,
+            };
+            let v = interrupt::run(py, Budget::default(), move |_| {
                 report_of(&space, alpha.as_deref(), o)
-            })??
+            })??;
+            match arm {
+                Some(a) => ldcurves::fair::with_joints(v, &a),
+                None => v,
+            }
         }
         SpaceArg::User(spec) => user_report(py, &spec, alpha, o)?,
     };

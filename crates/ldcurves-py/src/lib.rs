@@ -16,6 +16,7 @@ mod discrepancy;
 mod fair_curve;
 mod fairness;
 mod interrupt;
+mod robot;
 mod spaces;
 mod star;
 mod user_metric;
@@ -34,5 +35,6 @@ fn _ldcurves(m: &Bound<'_, PyModule>) -> PyResult<()> {
     fairness::register(m)?;
     fair_curve::register(m)?;
     coverage::register(m)?;
+    robot::register(m)?;
     Ok(())
 }

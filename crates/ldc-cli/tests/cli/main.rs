@@ -16,6 +16,7 @@ mod fair_time;
 mod fairness;
 mod floor;
 mod input;
+mod urdf;
 
 use serde_json::Value;
 

@@ -31,13 +31,24 @@ fn wave_cdf(u: &SVector<f64, 5>) -> SVector<f64, 5> {
     y
 }
 
+/// The tensor-train route at tolerance 1e-6.
+fn tight() -> TransportOptions {
+    TransportOptions {
+        tt: TtOptions {
+            tol: 1e-6,
+            ..TtOptions::default()
+        },
+        ..TransportOptions::default()
+    }
+}
+
 // Five axes go to the tensor train (more than the full tables take); the
 // inverse map is the closed form to 1e-7 (the build's tolerance 1e-6 is
 // on the density: the CDF's error is at most its integral over [0, t],
 // divided by a total near 1), and the map inverts it to rounding.
 #[test]
 fn five_axes_against_the_closed_form() {
-    let t = Transport::<5>::build(&wave5, &TransportOptions::default()).unwrap();
+    let t = Transport::<5>::build(&wave5, &tight()).unwrap();
     assert_eq!(t.route_name(), "tensor-train");
     assert_eq!(t.axes(), vec![0, 1, 2, 3, 4]);
     let rep = t.tt_report().unwrap();
@@ -62,7 +73,7 @@ fn five_axes_against_the_closed_form() {
 // The Jacobian against central differences of the map.
 #[test]
 fn jacobian_against_differences() {
-    let t = Transport::<5>::build(&wave5, &TransportOptions::default()).unwrap();
+    let t = Transport::<5>::build(&wave5, &tight()).unwrap();
     let y = SVector::from([0.21, 0.43, 0.65, 0.37, 0.58]);
     let j = t.jacobian(&y).unwrap();
     let h = 1e-6;

@@ -36,13 +36,14 @@ pub const MAX_TT_AXES: usize = 7;
 #[derive(Debug, Clone, PartialEq)]
 pub struct TtOptions {
     /// Accuracy wanted: `max |rho~ - rho| / mean rho` at the held-back
-    /// points (default 1e-6: the share of any region is then within about
-    /// 1e-6 of its volume share, docs/MATH.md section 7.4).
+    /// points (default 1e-3: the share of any region is then within
+    /// `tol / 2` of its volume share, docs/MATH.md section 7.4; the ranks,
+    /// hence the build and sampling cost, grow as `tol` shrinks).
     pub tol: f64,
     /// Cells per axis of the first grid (default 4; doubled up to
     /// `max_grid` when the interpolation error dominates).
     pub grid: usize,
-    /// Largest cells per axis (default 16).
+    /// Largest cells per axis (default 32).
     pub max_grid: usize,
     /// Rank of the first cross sweep (default 6).
     pub rank: usize,
@@ -57,9 +58,9 @@ pub struct TtOptions {
 impl Default for TtOptions {
     fn default() -> Self {
         TtOptions {
-            tol: 1e-6,
+            tol: 1e-3,
             grid: 4,
-            max_grid: 16,
+            max_grid: 32,
             rank: 6,
             max_rank: 48,
             checks: 4096,
