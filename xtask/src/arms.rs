@@ -22,7 +22,9 @@ const SHIFTS: usize = 4;
 
 /// Run the claims.
 pub fn run(r: &mut Report, quick: bool) {
-    r.section("Robot arms from URDF: time-fair joint-space coverage (docs/MATH.md sections 7.4, 7.5)");
+    r.section(
+        "Robot arms from URDF: time-fair joint-space coverage (docs/MATH.md sections 7.4, 7.5)",
+    );
     let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../crates/ldc-robot/robots");
     let res = load_arm::<6>(&dir, "ur5e")
         .and_then(|a| claims(r, "UR5e", a, quick))
@@ -101,7 +103,9 @@ fn volume_shares<const N: usize>(
         });
         let (mut total, mut inr) = (0.0, vec![0.0; regions.len()]);
         for k in 0..points {
-            let u = SVector::<f64, N>::from_fn(|i, _| (radical(k as u64 + 1, BASES[i]) + shift[i]).fract());
+            let u = SVector::<f64, N>::from_fn(|i, _| {
+                (radical(k as u64 + 1, BASES[i]) + shift[i]).fract()
+            });
             let rho = arm.volume_density(&u);
             total += rho;
             for (acc, reg) in inr.iter_mut().zip(regions) {
@@ -118,17 +122,30 @@ fn volume_shares<const N: usize>(
         .collect();
     let spread = (0..m)
         .map(|j| {
-            let v = per_shift.iter().map(|p| (p[j] - mean[j]).powi(2)).sum::<f64>() / (SHIFTS - 1) as f64;
+            let v = per_shift
+                .iter()
+                .map(|p| (p[j] - mean[j]).powi(2))
+                .sum::<f64>()
+                / (SHIFTS - 1) as f64;
             (v / SHIFTS as f64).sqrt()
         })
         .fold(0.0_f64, f64::max);
     (mean, spread)
 }
 
-fn claims<const N: usize>(r: &mut Report, name: &str, arm: Arm<N>, quick: bool) -> Result<(), String> {
+fn claims<const N: usize>(
+    r: &mut Report,
+    name: &str,
+    arm: Arm<N>,
+    quick: bool,
+) -> Result<(), String> {
     let depends = arm.depends().to_vec();
     let regs = regions::<N>(&depends);
-    let (shares, spread) = volume_shares(&arm, &regs, if quick { QUAD_POINTS / 4 } else { QUAD_POINTS });
+    let (shares, spread) = volume_shares(
+        &arm,
+        &regs,
+        if quick { QUAD_POINTS / 4 } else { QUAD_POINTS },
+    );
     let fair = FairCurve::builder(arm.clone())
         .fairness(Fairness::Time)
         .build()
@@ -150,7 +167,11 @@ fn claims<const N: usize>(r: &mut Report, name: &str, arm: Arm<N>, quick: bool) 
         rep.max_error <= 1e-6,
     );
     // time shares of the curve: samples at equal time steps
-    let (n, ds) = if quick { (1 << 18, 0.05) } else { (1 << 21, 0.05) };
+    let (n, ds) = if quick {
+        (1 << 18, 0.05)
+    } else {
+        (1 << 21, 0.05)
+    };
     let mut out = vec![SVector::<f64, N>::zeros(); n];
     t.map_curve(fair.cube_curve(), ds, 0, &mut out, Par::Seq)
         .map_err(|e| e.to_string())?;
@@ -159,7 +180,9 @@ fn claims<const N: usize>(r: &mut Report, name: &str, arm: Arm<N>, quick: bool) 
     naive_curve
         .fill_samples(ds, 0, &mut ys)
         .map_err(|e| e.to_string())?;
-    let frac = |pts: &[SVector<f64, N>], reg| pts.iter().filter(|u| inside(u, reg)).count() as f64 / n as f64;
+    let frac = |pts: &[SVector<f64, N>], reg| {
+        pts.iter().filter(|u| inside(u, reg)).count() as f64 / n as f64
+    };
     let (mut wf, mut wn) = (0.0_f64, 0.0_f64);
     for (reg, share) in regs.iter().zip(&shares) {
         wf = wf.max((frac(&out, reg) - share).abs());

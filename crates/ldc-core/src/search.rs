@@ -401,7 +401,9 @@ impl Driver<'_> {
         for (bound, e) in batch {
             match e {
                 _ if st.stop == Some(Stop::Work) => st.settled = st.settled.max(bound),
-                Ok(e) if e.work > 0 && limit.is_some_and(|l| st.work.saturating_add(e.work) > l) => {
+                Ok(e)
+                    if e.work > 0 && limit.is_some_and(|l| st.work.saturating_add(e.work) > l) =>
+                {
                     st.stop = Some(Stop::Work);
                     st.settled = st.settled.max(bound);
                 }

@@ -46,8 +46,8 @@ pub use metric::{
 };
 pub use rolling::{roll, CubeSurface, RolledPoint, Roller};
 pub use spaces::{
-    planar_arm_kinetic_metric, Annulus, Arm2, Arm3, Arm3Links, Euclidean, Fourier, So3Zone,
-    RobotArm, SphereZone, StarAnnulus, Terrain, Torus, UrdfArm, MAX_HARMONIC,
+    planar_arm_kinetic_metric, Annulus, Arm2, Arm3, Arm3Links, Euclidean, Fourier, RobotArm,
+    So3Zone, SphereZone, StarAnnulus, Terrain, Torus, UrdfArm, MAX_HARMONIC,
 };
 pub use spec::{BuiltIn, ParamInfo, Space, SpaceInfo, SpaceVisitor, CATALOGUE, MAX_CUBE_DIM};
 

@@ -3,8 +3,7 @@
 
 use crate::rolling::CubeSurface;
 use crate::spaces::{
-    Annulus, Arm2, Arm3, Euclidean, So3Zone, SphereZone, StarAnnulus, Terrain, Torus, UrdfArm,
-    CUBE,
+    Annulus, Arm2, Arm3, Euclidean, So3Zone, SphereZone, StarAnnulus, Terrain, Torus, UrdfArm, CUBE,
 };
 use crate::{with_dim, DimError, Embedding, Metric, MetricError};
 use ldc_core::Boundary;

@@ -34,7 +34,9 @@ fn cpu() -> f64 {
     let f: Vec<&str> = after.split_whitespace().collect();
     // fields 14 and 15 of the file (utime, stime) in ticks of 1/100 s
     let tick = |i: usize| f.get(i).and_then(|v| v.parse::<f64>().ok());
-    tick(11).zip(tick(12)).map_or(f64::NAN, |(u, s)| (u + s) / 100.0)
+    tick(11)
+        .zip(tick(12))
+        .map_or(f64::NAN, |(u, s)| (u + s) / 100.0)
 }
 
 fn run<const N: usize>(arm: Arm<N>) {

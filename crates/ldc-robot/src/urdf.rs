@@ -251,11 +251,16 @@ impl<'a> Tree<'a> {
             .collect();
         match roots.as_slice() {
             [r] => Ok(*r),
-            [] => Err(self.chain_err("no root link (every link is a child): a URDF is a tree".into())),
+            [] => {
+                Err(self.chain_err("no root link (every link is a child): a URDF is a tree".into()))
+            }
             many => Err(self.chain_err(format!(
                 "{} root links ({}): the links are not one tree; give base=LINK,tip=LINK",
                 many.len(),
-                many.iter().map(|&k| self.link_name(k)).collect::<Vec<_>>().join(", ")
+                many.iter()
+                    .map(|&k| self.link_name(k))
+                    .collect::<Vec<_>>()
+                    .join(", ")
             ))),
         }
     }

@@ -24,7 +24,13 @@ fn arm3_file() -> String {
     for i in 0..3 {
         s += &point_link(names[i + 1], m[i], l[i]);
         let at = if i == 0 { 0.0 } else { l[i - 1] };
-        s += &z_joint(&format!("q{}", i + 1), "continuous", names[i], names[i + 1], at);
+        s += &z_joint(
+            &format!("q{}", i + 1),
+            "continuous",
+            names[i],
+            names[i + 1],
+            at,
+        );
     }
     s += r#"<link name="end"/><joint name="tool" type="fixed"><parent link="l3"/><child link="end"/><origin xyz="0.6 0 0"/></joint></robot>"#;
     temp("arm3.urdf", s)
@@ -55,7 +61,12 @@ fn time_fair_report() {
     assert_eq!(v["dependence"], serde_json::json!(["q2", "q3"]));
     let builtin = json(&ok(&["fairness", "--space", "arm3", "--fairness", "time"]));
     let e = |x: &serde_json::Value| x["efficiency"].as_f64().unwrap();
-    assert!((e(&v) - e(&builtin)).abs() < 1e-9, "{} {}", e(&v), e(&builtin));
+    assert!(
+        (e(&v) - e(&builtin)).abs() < 1e-9,
+        "{} {}",
+        e(&v),
+        e(&builtin)
+    );
 }
 
 // Columns t, s, p1..p3, x1..x3; the tip stays within reach in the plane.
@@ -63,7 +74,15 @@ fn time_fair_report() {
 fn time_fair_curve() {
     let spec = format!("urdf:{}", arm3_file());
     let out = ok(&[
-        "curve", "--space", &spec, "--fairness", "time", "--length", "2", "--step", "0.5",
+        "curve",
+        "--space",
+        &spec,
+        "--fairness",
+        "time",
+        "--length",
+        "2",
+        "--step",
+        "0.5",
     ]);
     let (head, rows) = parse_csv(&out);
     assert_eq!(head, ["t", "s", "p1", "p2", "p3", "x1", "x2", "x3"]);
@@ -86,11 +105,29 @@ fn length_fair_is_refused() {
 // Bad files: exit 2, nothing on stdout, the element named.
 #[test]
 fn bad_files() {
-    let missing = refused(&["fairness", "--space", "urdf:no/such.urdf", "--fairness", "time"]);
+    let missing = refused(&[
+        "fairness",
+        "--space",
+        "urdf:no/such.urdf",
+        "--fairness",
+        "time",
+    ]);
     assert!(missing.contains("no/such.urdf"), "{missing}");
-    let bad = temp("bad.urdf", "<robot name=\"r\">\n<link name=\"a\"/>\n<link name=\"b/>\n</robot>\n");
-    let e = refused(&["fairness", "--space", &format!("urdf:{bad}"), "--fairness", "time"]);
-    assert!(e.contains("bad.urdf:") && e.contains("malformed XML"), "{e}");
+    let bad = temp(
+        "bad.urdf",
+        "<robot name=\"r\">\n<link name=\"a\"/>\n<link name=\"b/>\n</robot>\n",
+    );
+    let e = refused(&[
+        "fairness",
+        "--space",
+        &format!("urdf:{bad}"),
+        "--fairness",
+        "time",
+    ]);
+    assert!(
+        e.contains("bad.urdf:") && e.contains("malformed XML"),
+        "{e}"
+    );
     let mimic = temp(
         "mimic.urdf",
         format!(
@@ -100,7 +137,17 @@ fn bad_files() {
             z_joint("j", "continuous", "a", "b", 0.0)
         ),
     );
-    let e = refused(&["curve", "--space", &format!("urdf:{mimic}"), "--fairness", "time", "--length", "1", "--step", "0.5"]);
+    let e = refused(&[
+        "curve",
+        "--space",
+        &format!("urdf:{mimic}"),
+        "--fairness",
+        "time",
+        "--length",
+        "1",
+        "--step",
+        "0.5",
+    ]);
     assert!(e.contains("joint \"m\""), "{e}");
     let e = refused(&["fairness", "--space", &format!("{},tip=nowhere", ur5e())]);
     assert!(e.contains("no such link"), "{e}");

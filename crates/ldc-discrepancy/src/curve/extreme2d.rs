@@ -354,7 +354,12 @@ impl Work {
 }
 
 /// Evaluate a node: (upper bound, attained value).
-fn eval_node(curve: &Polyline, cells: &[Interval], a: (usize, usize), b: (usize, usize)) -> (f64, f64) {
+fn eval_node(
+    curve: &Polyline,
+    cells: &[Interval],
+    a: (usize, usize),
+    b: (usize, usize),
+) -> (f64, f64) {
     let mut ev = Vec::with_capacity(2 * curve.segments() + 2);
     let (ca0, ca1, cb0, cb1) = (cells[a.0], cells[a.1], cells[b.0], cells[b.1]);
     let h_min = (cb0.lo.x - ca1.hi.x).max(0.0);
@@ -1109,9 +1114,9 @@ fn strips<'a>(
     }
     let row_ids: Vec<usize> = (0..cy.len()).filter(|&r| need[r]).collect();
     work.spend(row_ids.len() * curve.segments(), *lower, 1.0)?;
-    let built = work.par.map(row_ids.clone(), |r| {
-        grid_row(curve, &xcuts, &cx, cy[r])
-    });
+    let built = work
+        .par
+        .map(row_ids.clone(), |r| grid_row(curve, &xcuts, &cx, cy[r]));
     let mut rows: Vec<Option<Vec<Grid2>>> = (0..cy.len()).map(|_| None).collect();
     for (r, g) in row_ids.into_iter().zip(built) {
         rows[r] = Some(g);
@@ -1221,7 +1226,12 @@ fn strip_scans(g: &Grid<'_>, ca: Interval, cb: Interval) -> (Vec<(f64, f64)>, Ve
 /// kinks) until few segments cross the corners' cells, then solve exactly.
 /// The pairs (sorted, best first) are the roots, in that order (ties: the
 /// earlier pair first, and every pair before the cells split from it).
-fn search_cells(g: &Grid<'_>, pairs: &[Pair], lower: &mut f64, work: &mut Work) -> Result<(), Halt> {
+fn search_cells(
+    g: &Grid<'_>,
+    pairs: &[Pair],
+    lower: &mut f64,
+    work: &mut Work,
+) -> Result<(), Halt> {
     let roots = pairs
         .iter()
         .map(|&(u, i, j, a, b)| C4 {

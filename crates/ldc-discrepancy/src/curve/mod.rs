@@ -181,7 +181,6 @@ fn check_2d(
     Ok(())
 }
 
-
 fn total_order(a: &f64, b: &f64) -> Ordering {
     a.total_cmp(b)
 }

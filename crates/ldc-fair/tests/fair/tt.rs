@@ -84,7 +84,12 @@ fn jacobian_against_differences() {
         b[k] += h;
         let fd = (t.map(&b).unwrap() - t.map(&a).unwrap()) / (2.0 * h);
         for i in 0..5 {
-            assert!((j[(i, k)] - fd[i]).abs() < 1e-6, "{i} {k}: {} {}", j[(i, k)], fd[i]);
+            assert!(
+                (j[(i, k)] - fd[i]).abs() < 1e-6,
+                "{i} {k}: {} {}",
+                j[(i, k)],
+                fd[i]
+            );
         }
     }
 }
@@ -106,7 +111,10 @@ fn arm3_tensor_train_against_the_tables() {
         ..TransportOptions::default()
     };
     let tt = Transport::<3>::from_metric(&arm, &opts).unwrap();
-    assert_eq!((tables.route_name(), tt.route_name()), ("tables", "tensor-train"));
+    assert_eq!(
+        (tables.route_name(), tt.route_name()),
+        ("tables", "tensor-train")
+    );
     assert_eq!(tables.axes(), tt.axes());
     let mut r = ChaCha8Rng::seed_from_u64(3);
     let mut worst = 0.0_f64;

@@ -7,10 +7,10 @@ use crate::embed::{Embedding, Real};
 use crate::metric::{detect_dependence, Dependence, Metric};
 use crate::spec::{BuiltIn, SpaceInfo};
 use crate::MetricError;
-use std::fmt;
 use ldc_core::Boundary;
 use ldc_robot::{Chain, JointKind, Pose, UrdfOptions, MAX_JOINTS};
 use nalgebra::{SMatrix, SVector};
+use std::fmt;
 use std::path::Path;
 use std::sync::Arc;
 
@@ -43,9 +43,8 @@ impl<const N: usize> RobotArm<N> {
             label: label.into(),
             depends: Vec::new(),
         };
-        let dep: [bool; N] = detect_dependence(|u: &SVector<f64, N>| {
-            arm.tensor(u).iter().copied().collect()
-        });
+        let dep: [bool; N] =
+            detect_dependence(|u: &SVector<f64, N>| arm.tensor(u).iter().copied().collect());
         arm.depends = (0..N).filter(|&i| dep[i]).collect();
         Ok(arm)
     }
@@ -99,11 +98,7 @@ impl<const N: usize> Metric<N> for RobotArm<N> {
     fn describe(&self) -> String {
         format!(
             "urdf {} (robot {}, {} joints {} -> {})",
-            self.label,
-            self.chain.name,
-            N,
-            self.chain.base,
-            self.chain.tip
+            self.label, self.chain.name, N, self.chain.base, self.chain.tip
         )
     }
 }

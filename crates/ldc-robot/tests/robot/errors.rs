@@ -40,12 +40,26 @@ fn missing_file_and_malformed_xml() {
 
 #[test]
 fn chains_without_motion_or_limits() {
-    let e = err(&two_links(r#"<joint name="weld" type="fixed"><parent link="a"/><child link="b"/></joint>"#));
+    let e = err(&two_links(
+        r#"<joint name="weld" type="fixed"><parent link="a"/><child link="b"/></joint>"#,
+    ));
     assert!(e.to_string().contains("no movable joint"), "{e}");
-    let e = err(&two_links(&z_joint("j", "revolute", "a", "b", [0.0; 3], Some((0.5, 0.5)))));
-    assert!(e.to_string().contains("joint \"j\"") && e.to_string().contains("zero width"), "{e}");
+    let e = err(&two_links(&z_joint(
+        "j",
+        "revolute",
+        "a",
+        "b",
+        [0.0; 3],
+        Some((0.5, 0.5)),
+    )));
+    assert!(
+        e.to_string().contains("joint \"j\"") && e.to_string().contains("zero width"),
+        "{e}"
+    );
     // a revolute joint without <limit> has zero width too (and is told about continuous)
-    let e = err(&two_links(&z_joint("j", "revolute", "a", "b", [0.0; 3], None)));
+    let e = err(&two_links(&z_joint(
+        "j", "revolute", "a", "b", [0.0; 3], None,
+    )));
     assert!(e.to_string().contains("continuous"), "{e}");
 }
 
@@ -57,7 +71,10 @@ fn masses_and_inertias() {
         point_link("b", -1.0, [1.0, 0.0, 0.0])
     );
     let e = err(&neg);
-    assert!(e.to_string().contains("link \"b\" inertial") && e.to_string().contains(">= 0"), "{e}");
+    assert!(
+        e.to_string().contains("link \"b\" inertial") && e.to_string().contains(">= 0"),
+        "{e}"
+    );
     let bad = format!(
         r#"<robot name="r"><link name="a"/><link name="b"><inertial><mass value="1"/><inertia ixx="1" ixy="2" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>{j}</robot>"#
     );
@@ -66,7 +83,10 @@ fn masses_and_inertias() {
     // a joint that moves no mass: a massless link, or a point on the axis
     let none = format!(r#"<robot name="r"><link name="a"/><link name="b"/>{j}</robot>"#);
     let e = err(&none);
-    assert!(matches!(&e, RobotError::NoMass { joint, .. } if joint == "j"), "{e}");
+    assert!(
+        matches!(&e, RobotError::NoMass { joint, .. } if joint == "j"),
+        "{e}"
+    );
     assert!(e.to_string().contains("armature"), "{e}");
     let on_axis = format!(
         r#"<robot name="r"><link name="a"/>{}{j}</robot>"#,
@@ -84,7 +104,10 @@ fn masses_and_inertias() {
         armature: -0.1,
         ..UrdfOptions::default()
     };
-    assert!(matches!(parse(&none, "t.urdf", &opts), Err(RobotError::Option { .. })));
+    assert!(matches!(
+        parse(&none, "t.urdf", &opts),
+        Err(RobotError::Option { .. })
+    ));
 }
 
 #[test]
@@ -93,7 +116,10 @@ fn joint_types_that_are_refused() {
         let e = err(&two_links(&format!(
             r#"<joint name="free" type="{kind}"><parent link="a"/><child link="b"/></joint>"#
         )));
-        assert!(matches!(&e, RobotError::JointType { joint, .. } if joint == "free"), "{e}");
+        assert!(
+            matches!(&e, RobotError::JointType { joint, .. } if joint == "free"),
+            "{e}"
+        );
         assert!(e.to_string().contains(kind), "{e}");
     }
     let doc = format!(
@@ -104,7 +130,10 @@ fn joint_types_that_are_refused() {
         r#"<joint name="follower" type="continuous"><parent link="b"/><child link="c"/><origin xyz="1 0 0"/><axis xyz="0 0 1"/><mimic joint="j1" multiplier="1"/></joint>"#,
     );
     let e = err(&doc);
-    assert!(matches!(&e, RobotError::JointType { joint, .. } if joint == "follower"), "{e}");
+    assert!(
+        matches!(&e, RobotError::JointType { joint, .. } if joint == "follower"),
+        "{e}"
+    );
     assert!(e.to_string().contains("j1"), "{e}");
 }
 
@@ -124,7 +153,10 @@ fn branches_need_base_and_tip() {
     );
     let e = err(&doc);
     let msg = e.to_string();
-    assert!(msg.contains("\"left\"") && msg.contains("\"right\"") && msg.contains("base=LINK,tip=LINK"), "{msg}");
+    assert!(
+        msg.contains("\"left\"") && msg.contains("\"right\"") && msg.contains("base=LINK,tip=LINK"),
+        "{msg}"
+    );
     let opts = UrdfOptions {
         tip: Some("left".into()),
         ..UrdfOptions::default()

@@ -3,8 +3,8 @@
 #![allow(clippy::unwrap_used)]
 
 use crate::support::{arm2_urdf, arm3_urdf, robot};
-use ldc_metric::{Arm2, Arm3, Boundary, Dependence, Embedding, Metric};
 use ldc_metric::RobotArm as Arm;
+use ldc_metric::{Arm2, Arm3, Boundary, Dependence, Embedding, Metric};
 use ldc_robot::{load, parse, Chain, UrdfOptions};
 use nalgebra::{Matrix4, SVector};
 use rand::{Rng, SeedableRng};
@@ -68,7 +68,12 @@ fn built_in_arms_as_urdf() {
         assert!((x[0] - e[0]).abs() < 1e-12 && (x[1] - e[1]).abs() < 1e-12 && x[2].abs() < 1e-15);
     }
     let (l1, l2, t0, t1) = (1.0, 0.7, 0.3, 2.8);
-    let c = parse(&arm2_urdf(l1, l2, t0, t1), "arm2.urdf", &UrdfOptions::default()).unwrap();
+    let c = parse(
+        &arm2_urdf(l1, l2, t0, t1),
+        "arm2.urdf",
+        &UrdfOptions::default(),
+    )
+    .unwrap();
     let urdf = Arm::<2>::new(Arc::new(c), "arm2.urdf").unwrap();
     let builtin = Arm2::new(l1, l2, t0, t1).unwrap();
     assert_eq!(urdf.boundaries(), builtin.boundaries());
@@ -86,8 +91,22 @@ fn dh(theta: f64, d: f64, a: f64, alpha: f64) -> Matrix4<f64> {
     let (st, ct) = theta.sin_cos();
     let (sa, ca) = alpha.sin_cos();
     Matrix4::new(
-        ct, -st * ca, st * sa, a * ct, st, ct * ca, -ct * sa, a * st, 0.0, sa, ca, d, 0.0, 0.0,
-        0.0, 1.0,
+        ct,
+        -st * ca,
+        st * sa,
+        a * ct,
+        st,
+        ct * ca,
+        -ct * sa,
+        a * st,
+        0.0,
+        sa,
+        ca,
+        d,
+        0.0,
+        0.0,
+        0.0,
+        1.0,
     )
 }
 
@@ -103,7 +122,8 @@ fn tips_against_the_published_dh_tables() {
     let alpha = [H, 0.0, 0.0, H, -H, 0.0];
     let pa = Arm::<7>::new(Arc::new(chain("panda")), "panda").unwrap();
     // modified DH: Rx(alpha_{i-1}) Tx(a_{i-1}) Rz(theta_i) Tz(d_i)
-    let mdh = |alpha: f64, a: f64, theta: f64, d: f64| dh(0.0, 0.0, a, alpha) * dh(theta, d, 0.0, 0.0);
+    let mdh =
+        |alpha: f64, a: f64, theta: f64, d: f64| dh(0.0, 0.0, a, alpha) * dh(theta, d, 0.0, 0.0);
     let pd = [0.333, 0.0, 0.316, 0.0, 0.384, 0.0, 0.0];
     let palpha = [0.0, -H, H, H, -H, H, H];
     let pa_a = [0.0, 0.0, 0.0, 0.0825, -0.0825, 0.0, 0.088];
@@ -111,15 +131,18 @@ fn tips_against_the_published_dh_tables() {
     for _ in 0..20 {
         let u = SVector::<f64, 6>::from_fn(|_, _| r.gen::<f64>());
         let q = ur.joint_values(&u);
-        let t = (0..6).fold(Matrix4::<f64>::identity(), |t, i| t * dh(q[i], d[i], a[i], alpha[i]));
+        let t = (0..6).fold(Matrix4::<f64>::identity(), |t, i| {
+            t * dh(q[i], d[i], a[i], alpha[i])
+        });
         let x: SVector<f64, 3> = ur.embed(&u);
         for k in 0..3 {
             assert!((x[k] - t[(k, 3)]).abs() < 1e-12, "ur5e {k}: {x} {t}");
         }
         let u = SVector::<f64, 7>::from_fn(|_, _| r.gen::<f64>());
         let q = pa.joint_values(&u);
-        let t = (0..7).fold(Matrix4::<f64>::identity(), |t, i| t * mdh(palpha[i], pa_a[i], q[i], pd[i]))
-            * dh(0.0, 0.107, 0.0, 0.0);
+        let t = (0..7).fold(Matrix4::<f64>::identity(), |t, i| {
+            t * mdh(palpha[i], pa_a[i], q[i], pd[i])
+        }) * dh(0.0, 0.107, 0.0, 0.0);
         let x: SVector<f64, 3> = pa.embed(&u);
         for k in 0..3 {
             assert!((x[k] - t[(k, 3)]).abs() < 1e-12, "panda {k}: {x} {t}");
@@ -140,14 +163,27 @@ fn dependence_and_boundaries() {
     assert!(ldc_metric::check_dependence(&pa).is_ok());
     let ur = Arm::<6>::new(Arc::new(chain("ur5e")), "ur5e").unwrap();
     assert_eq!(ur.depends(), &[1, 2, 3, 4, 5]);
-    assert!(pa.describe().contains("panda_link0 -> panda_link8"), "{}", pa.describe());
-    assert!(ur.describe().contains("world -> tool0"), "{}", ur.describe());
+    assert!(
+        pa.describe().contains("panda_link0 -> panda_link8"),
+        "{}",
+        pa.describe()
+    );
+    assert!(
+        ur.describe().contains("world -> tool0"),
+        "{}",
+        ur.describe()
+    );
     // g = D M D
     let u = SVector::<f64, 6>::repeat(0.3);
     let q = ur.joint_values(&u);
     let m = ur.mass_matrix(&q);
     let g = ur.tensor(&u);
-    let w: Vec<f64> = ur.chain().joints.iter().map(|j| j.upper - j.lower).collect();
+    let w: Vec<f64> = ur
+        .chain()
+        .joints
+        .iter()
+        .map(|j| j.upper - j.lower)
+        .collect();
     for i in 0..6 {
         for j in 0..6 {
             assert!((g[(i, j)] - w[i] * w[j] * m[(i, j)]).abs() < 1e-13 * g.amax());

@@ -19,7 +19,14 @@ pub fn point_link(name: &str, m: f64, xyz: [f64; 3]) -> String {
 }
 
 /// A joint about z between two links, at `xyz` in the parent's frame.
-pub fn z_joint(name: &str, kind: &str, parent: &str, child: &str, xyz: [f64; 3], limits: Option<(f64, f64)>) -> String {
+pub fn z_joint(
+    name: &str,
+    kind: &str,
+    parent: &str,
+    child: &str,
+    xyz: [f64; 3],
+    limits: Option<(f64, f64)>,
+) -> String {
     let limit = limits.map_or(String::new(), |(lo, hi)| {
         format!(r#"<limit lower="{lo}" upper="{hi}" effort="1" velocity="1"/>"#)
     });
@@ -37,7 +44,14 @@ pub fn arm3_urdf(l: [f64; 3], m: [f64; 3]) -> String {
     for i in 0..3 {
         s += &point_link(names[i + 1], m[i], [l[i], 0.0, 0.0]);
         let at = if i == 0 { 0.0 } else { l[i - 1] };
-        s += &z_joint(&format!("q{}", i + 1), "continuous", names[i], names[i + 1], [at, 0.0, 0.0], None);
+        s += &z_joint(
+            &format!("q{}", i + 1),
+            "continuous",
+            names[i],
+            names[i + 1],
+            [at, 0.0, 0.0],
+            None,
+        );
     }
     // the end effector: a frame at the end of link 3
     s += &format!(
@@ -55,6 +69,13 @@ pub fn arm2_urdf(l1: f64, l2: f64, t0: f64, t1: f64) -> String {
         r#"<robot name="arm2"><link name="base"/><link name="upper"/>{}{}{}</robot>"#,
         point_link("fore", 1.0, [l2, 0.0, 0.0]),
         z_joint("shoulder", "continuous", "base", "upper", [0.0; 3], None),
-        z_joint("elbow", "revolute", "upper", "fore", [l1, 0.0, 0.0], Some((t0, t1))),
+        z_joint(
+            "elbow",
+            "revolute",
+            "upper",
+            "fore",
+            [l1, 0.0, 0.0],
+            Some((t0, t1))
+        ),
     )
 }

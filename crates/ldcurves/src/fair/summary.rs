@@ -270,15 +270,16 @@ pub fn with_joints(mut report: Value, arm: &ldc_metric::UrdfArm) -> Value {
             })
         })
         .collect();
-    let dependence: Option<Vec<&str>> = report
-        .get("transport_axes")
-        .and_then(Value::as_array)
-        .map(|axes| {
-            axes.iter()
-                .filter_map(Value::as_u64)
-                .filter_map(|k| chain.joints.get(k as usize).map(|j| j.name.as_str()))
-                .collect()
-        });
+    let dependence: Option<Vec<&str>> =
+        report
+            .get("transport_axes")
+            .and_then(Value::as_array)
+            .map(|axes| {
+                axes.iter()
+                    .filter_map(Value::as_u64)
+                    .filter_map(|k| chain.joints.get(k as usize).map(|j| j.name.as_str()))
+                    .collect()
+            });
     if let Value::Object(map) = &mut report {
         map.insert("joints".into(), Value::from(joints));
         map.insert("base".into(), Value::from(chain.base.clone()));

@@ -213,7 +213,9 @@ impl Cross {
             let q = thin_q(c);
             let rows = maxvol(&q);
             let sub = q.select_rows(rows.iter());
-            let inv = sub.try_inverse().unwrap_or_else(|| DMatrix::identity(rows.len(), rows.len()));
+            let inv = sub
+                .try_inverse()
+                .unwrap_or_else(|| DMatrix::identity(rows.len(), rows.len()));
             let g = &q * inv;
             let k = rows.len();
             let mut core = vec![0.0; ra * nl * k];

@@ -123,7 +123,13 @@ pub(crate) fn axis_nodes(n: usize, p: usize) -> Vec<f64> {
 impl TtTables {
     /// From a nodal tensor train on `n` cells of degree `p` per axis
     /// (normalised to mass 1; returns the mass).
-    pub fn from_nodal(tt: &NodalTt, axes: &[usize], n: usize, p: usize, report: TtReport) -> (Self, f64) {
+    pub fn from_nodal(
+        tt: &NodalTt,
+        axes: &[usize],
+        n: usize,
+        p: usize,
+        report: TtReport,
+    ) -> (Self, f64) {
         let m = tt.n.len();
         let pp = p + 1;
         let h = 1.0 / n as f64;
@@ -160,7 +166,8 @@ impl TtTables {
             for c in 0..n {
                 for (a, ra_v) in r.iter_mut().enumerate() {
                     for k in 0..pp {
-                        let row = &cores[l][((c * ra + a) * pp + k) * rb..((c * ra + a) * pp + k + 1) * rb];
+                        let row = &cores[l]
+                            [((c * ra + a) * pp + k) * rb..((c * ra + a) * pp + k + 1) * rb];
                         let s: f64 = row.iter().zip(&right[l + 1]).map(|(x, y)| x * y).sum();
                         *ra_v += wts[k] * s;
                     }
@@ -175,7 +182,18 @@ impl TtTables {
         }
         right[0][0] = 1.0;
         let levels = (0..m)
-            .map(|l| level_from_core(&cores[l], &right[l + 1], axes[l], n, p, tt.ranks[l], tt.ranks[l + 1], if l == 0 { 1.0 / mass } else { 1.0 }))
+            .map(|l| {
+                level_from_core(
+                    &cores[l],
+                    &right[l + 1],
+                    axes[l],
+                    n,
+                    p,
+                    tt.ranks[l],
+                    tt.ranks[l + 1],
+                    if l == 0 { 1.0 / mass } else { 1.0 },
+                )
+            })
             .collect();
         (
             TtTables {
@@ -401,16 +419,28 @@ pub(crate) fn build(
         .into()
     };
     if p == 0 {
-        return Err(bad("degree", "0".into(), "1..=8 for the tensor-train route"));
+        return Err(bad(
+            "degree",
+            "0".into(),
+            "1..=8 for the tensor-train route",
+        ));
     }
     if !(opts.tol.is_finite() && opts.tol > 0.0) {
         return Err(bad("tt.tol", opts.tol.to_string(), "a finite number > 0"));
     }
     if opts.grid == 0 || opts.max_grid < opts.grid {
-        return Err(bad("tt.grid", format!("{} (max {})", opts.grid, opts.max_grid), "at least 1 and at most tt.max_grid"));
+        return Err(bad(
+            "tt.grid",
+            format!("{} (max {})", opts.grid, opts.max_grid),
+            "at least 1 and at most tt.max_grid",
+        ));
     }
     if opts.rank == 0 || opts.max_rank < opts.rank {
-        return Err(bad("tt.rank", format!("{} (max {})", opts.rank, opts.max_rank), "at least 1 and at most tt.max_rank"));
+        return Err(bad(
+            "tt.rank",
+            format!("{} (max {})", opts.rank, opts.max_rank),
+            "at least 1 and at most tt.max_rank",
+        ));
     }
     let mut rng = Rng::new(opts.seed);
     let checks = opts.checks.max(64);
