@@ -134,9 +134,8 @@ fn report<M: Metric<D> + Clone + Sync, const D: usize>(
             CliError::failure(e.to_string())
         }
     })?;
-    let report = match arm {
-        Some(a) => with_joints(report, a),
-        None => report,
-    };
-    write_json(out, &report)
+    match arm {
+        Some(a) => write_json(out, &with_joints(report, a)),
+        None => write_json(out, &report),
+    }
 }

@@ -175,9 +175,18 @@ fn fairness(
     let v = match space {
         SpaceArg::Spec(text) => {
             let space = space_of(&text)?;
-            interrupt::run(py, limit, move |budget| {
+            let arm = match &space {
+                Space::Urdf(a) => Some(a.clone()),
+                _ => None,
+            };
+            let v = interrupt::run(py, limit, move |budget| {
                 report_of(&space, alpha.as_deref(), SummaryOptions { budget, ..o })
-            })??
+            })??;
+            if let Some(a) = arm {
+                let v = ldcurves::fair::with_joints(v, &a);
+                return serde_json::to_string(&v).map_err(value_error);
+            }
+            v
         }
         SpaceArg::User(spec) => user_report(py, &spec, alpha, o, limit)?,
     };

@@ -16,6 +16,7 @@ mod discrepancy;
 mod fair_curve;
 mod fairness;
 mod interrupt;
+mod robot;
 mod spaces;
 mod star;
 mod user_metric;
@@ -35,5 +36,6 @@ fn _ldcurves(m: &Bound<'_, PyModule>) -> PyResult<()> {
     fair_curve::register(m)?;
     coverage::register(m)?;
     m.add_function(wrap_pyfunction!(interrupt::_detached, m)?)?;
+    robot::register(m)?;
     Ok(())
 }

@@ -18,6 +18,7 @@ mod fairness;
 mod floor;
 mod input;
 mod mission;
+mod urdf;
 
 use serde_json::Value;
 

@@ -36,13 +36,14 @@ pub const MAX_TT_AXES: usize = 7;
 #[derive(Debug, Clone, PartialEq)]
 pub struct TtOptions {
     /// Accuracy wanted: `max |rho~ - rho| / mean rho` at the held-back
-    /// points (default 1e-6: the share of any region is then within about
-    /// 1e-6 of its volume share, docs/MATH.md section 7.4).
+    /// points (default 1e-3: the share of any region is then within
+    /// `tol / 2` of its volume share, docs/MATH.md section 7.4; the ranks,
+    /// hence the build and sampling cost, grow as `tol` shrinks).
     pub tol: f64,
     /// Cells per axis of the first grid (default 4; doubled up to
     /// `max_grid` when the interpolation error dominates).
     pub grid: usize,
-    /// Largest cells per axis (default 16).
+    /// Largest cells per axis (default 32).
     pub max_grid: usize,
     /// Rank of the first cross sweep (default 6).
     pub rank: usize,
@@ -57,9 +58,9 @@ pub struct TtOptions {
 impl Default for TtOptions {
     fn default() -> Self {
         TtOptions {
-            tol: 1e-6,
+            tol: 1e-3,
             grid: 4,
-            max_grid: 16,
+            max_grid: 32,
             rank: 6,
             max_rank: 48,
             checks: 4096,
@@ -122,7 +123,13 @@ pub(crate) fn axis_nodes(n: usize, p: usize) -> Vec<f64> {
 impl TtTables {
     /// From a nodal tensor train on `n` cells of degree `p` per axis
     /// (normalised to mass 1; returns the mass).
-    pub fn from_nodal(tt: &NodalTt, axes: &[usize], n: usize, p: usize, report: TtReport) -> (Self, f64) {
+    pub fn from_nodal(
+        tt: &NodalTt,
+        axes: &[usize],
+        n: usize,
+        p: usize,
+        report: TtReport,
+    ) -> (Self, f64) {
         let m = tt.n.len();
         let pp = p + 1;
         let h = 1.0 / n as f64;
@@ -159,7 +166,8 @@ impl TtTables {
             for c in 0..n {
                 for (a, ra_v) in r.iter_mut().enumerate() {
                     for k in 0..pp {
-                        let row = &cores[l][((c * ra + a) * pp + k) * rb..((c * ra + a) * pp + k + 1) * rb];
+                        let row = &cores[l]
+                            [((c * ra + a) * pp + k) * rb..((c * ra + a) * pp + k + 1) * rb];
                         let s: f64 = row.iter().zip(&right[l + 1]).map(|(x, y)| x * y).sum();
                         *ra_v += wts[k] * s;
                     }
@@ -174,7 +182,18 @@ impl TtTables {
         }
         right[0][0] = 1.0;
         let levels = (0..m)
-            .map(|l| level_from_core(&cores[l], &right[l + 1], axes[l], n, p, tt.ranks[l], tt.ranks[l + 1], if l == 0 { 1.0 / mass } else { 1.0 }))
+            .map(|l| {
+                level_from_core(
+                    &cores[l],
+                    &right[l + 1],
+                    axes[l],
+                    n,
+                    p,
+                    tt.ranks[l],
+                    tt.ranks[l + 1],
+                    if l == 0 { 1.0 / mass } else { 1.0 },
+                )
+            })
             .collect();
         (
             TtTables {
@@ -400,16 +419,28 @@ pub(crate) fn build(
         .into()
     };
     if p == 0 {
-        return Err(bad("degree", "0".into(), "1..=8 for the tensor-train route"));
+        return Err(bad(
+            "degree",
+            "0".into(),
+            "1..=8 for the tensor-train route",
+        ));
     }
     if !(opts.tol.is_finite() && opts.tol > 0.0) {
         return Err(bad("tt.tol", opts.tol.to_string(), "a finite number > 0"));
     }
     if opts.grid == 0 || opts.max_grid < opts.grid {
-        return Err(bad("tt.grid", format!("{} (max {})", opts.grid, opts.max_grid), "at least 1 and at most tt.max_grid"));
+        return Err(bad(
+            "tt.grid",
+            format!("{} (max {})", opts.grid, opts.max_grid),
+            "at least 1 and at most tt.max_grid",
+        ));
     }
     if opts.rank == 0 || opts.max_rank < opts.rank {
-        return Err(bad("tt.rank", format!("{} (max {})", opts.rank, opts.max_rank), "at least 1 and at most tt.max_rank"));
+        return Err(bad(
+            "tt.rank",
+            format!("{} (max {})", opts.rank, opts.max_rank),
+            "at least 1 and at most tt.max_rank",
+        ));
     }
     let mut rng = Rng::new(opts.seed);
     let checks = opts.checks.max(64);
