@@ -87,6 +87,10 @@ pub struct DriveArgs {
     /// Also report the star discrepancy by length and by time (unit square).
     #[arg(long)]
     pub discrepancy: bool,
+    /// End the mission at the corner before the first turn that does not
+    /// fit, instead of refusing the path (the corner is reported).
+    #[arg(long)]
+    pub truncate: bool,
     /// Write to this file instead of stdout.
     #[arg(long, value_name = "FILE")]
     pub out: Option<PathBuf>,
@@ -163,15 +167,16 @@ fn positive(name: &str, v: Option<f64>) -> Result<(), CliError> {
     }
 }
 
-/// The path driven, with the overfly margin applied (0 without).
-fn build(a: &DriveArgs, t: &Table, v: &[[f64; 2]]) -> Result<(DrivePath, f64), CliError> {
+/// The path driven, the overfly margin applied (0 without), and the
+/// number of input vertices it follows (all unless `--truncate` cut it).
+fn build(a: &DriveArgs, t: &Table, v: &[[f64; 2]]) -> Result<(DrivePath, f64, usize), CliError> {
     let shape = TurnShape {
         radius: a.turn_radius,
         sigma: a.sigma,
     };
-    let path = drive(v, &shape).map_err(|e| mission_error(t, e))?;
+    let (path, end) = drive_truncated(v, &shape, a.truncate).map_err(|e| mission_error(t, e))?;
     if a.overfly == OverflyArg::None {
-        return Ok((path, 0.0));
+        return Ok((path, 0.0, end));
     }
     if a.domain.domain != DomainArg::Unit {
         return Err(CliError::usage(
@@ -188,8 +193,28 @@ fn build(a: &DriveArgs, t: &Table, v: &[[f64; 2]]) -> Result<(DrivePath, f64), C
         .iter()
         .map(|p| [-e + (1.0 + 2.0 * e) * p[0], -e + (1.0 + 2.0 * e) * p[1]])
         .collect();
-    let path = drive(&grown, &shape).map_err(|e| mission_error(t, e))?;
-    Ok((path, e))
+    let (path, end) =
+        drive_truncated(&grown, &shape, a.truncate).map_err(|e| mission_error(t, e))?;
+    Ok((path, e, end))
+}
+
+/// [`drive`], or with `truncate` the longest prefix whose turns fit: the
+/// path ends at the vertex of the first turn that does not fit (and again
+/// earlier if the shortened path still does not fit).
+fn drive_truncated(
+    v: &[[f64; 2]],
+    shape: &TurnShape,
+    truncate: bool,
+) -> Result<(DrivePath, usize), MissionError> {
+    let mut end = v.len();
+    loop {
+        match drive(&v[..end], shape) {
+            Err(MissionError::TurnDoesNotFit { row, .. }) if truncate && row >= 1 && row < end => {
+                end = row + 1;
+            }
+            r => return r.map(|p| (p, end)),
+        }
+    }
 }
 
 /// Run `ldc drive`.
@@ -208,7 +233,7 @@ pub fn run(a: DriveArgs, stdout: &mut dyn Write) -> Result<(), CliError> {
         DomainArg::Unit => None,
     };
     let (table, v) = read_polyline(&a.input, a.header)?;
-    let (path, margin) = build(&a, &table, &v)?;
+    let (path, margin, used) = build(&a, &table, &v)?;
     if let Some(m) = &map {
         check_free(&path, m).map_err(|e| mission_error(&table, e))?;
     }
@@ -218,6 +243,9 @@ pub fn run(a: DriveArgs, stdout: &mut dyn Write) -> Result<(), CliError> {
         .map_err(|e| mission_error(&table, e))?;
     let families = wall_families(&path, a.sensor_radius);
     let mut notes = summary(&a, &path, profile.as_ref(), &families, margin);
+    if a.truncate {
+        notes.push(("vertices driven".into(), format!("{used} of {}", v.len())));
+    }
     if a.discrepancy {
         notes.extend(discrepancies(&path, profile.as_ref(), margin)?);
     }
@@ -225,7 +253,11 @@ pub fn run(a: DriveArgs, stdout: &mut dyn Write) -> Result<(), CliError> {
     for (k, v) in &notes {
         writeln!(out, "# {k} = {v}")?;
     }
-    write_rows(&mut *out, &a, &path, profile.as_ref())?;
+    let bbox = match &map {
+        Some(m) => m.bbox(),
+        None => ([-margin, -margin], [1.0 + margin, 1.0 + margin]),
+    };
+    write_rows(&mut *out, &a, &path, profile.as_ref(), bbox)?;
     out.flush()?;
     Ok(())
 }
@@ -321,11 +353,29 @@ fn discrepancies(
     Ok(out)
 }
 
+/// Snap a coordinate within rounding (`1e-9` of the domain's size) outside
+/// the domain's box back onto it: a turn computed from a vertex on a wall
+/// may end a few ulps beyond it, and readers check that rows are inside.
+fn snap(x: [f64; 2], (lo, hi): ([f64; 2], [f64; 2])) -> [f64; 2] {
+    let tol = 1e-9 * (hi[0] - lo[0]).max(hi[1] - lo[1]).max(1.0);
+    let c = |v: f64, l: f64, h: f64| {
+        if (l - tol..l).contains(&v) {
+            l
+        } else if v > h && v <= h + tol {
+            h
+        } else {
+            v
+        }
+    };
+    [c(x[0], lo[0], hi[0]), c(x[1], lo[1], hi[1])]
+}
+
 fn write_rows(
     out: &mut dyn Write,
     a: &DriveArgs,
     path: &DrivePath,
     profile: Option<&Profile>,
+    bbox: ([f64; 2], [f64; 2]),
 ) -> Result<(), CliError> {
     let timed = profile.is_some();
     let names: &[&str] = if timed {
@@ -341,6 +391,8 @@ fn write_rows(
         (None, _) => geometric_rows(path, a.ds),
     };
     for r in &rows {
+        let x = snap(r.x, bbox);
+        let r = &Sample { x, ..*r };
         if timed {
             w.row(&[r.t, r.s, r.x[0], r.x[1], r.heading, r.v, r.kappa])?;
         } else {

@@ -109,7 +109,14 @@ pub fn coverage_by_time(
             valid: "times must be finite and >= 0".into(),
         });
     }
-    let lengths: Vec<f64> = times.iter().map(|&x| timing.length_at(x)).collect();
+    // the rows' `s` is the arc length of the driven curve, the path's own
+    // length that of the chords through its rows (shorter in turns by
+    // about dpsi^2 / 24): the last time maps to the path's end
+    let scale_s = path.length() / timing.s[timing.s.len() - 1].max(f64::MIN_POSITIVE);
+    let lengths: Vec<f64> = times
+        .iter()
+        .map(|&x| (timing.length_at(x) * scale_s).min(path.length()))
+        .collect();
     let scale = 2.0 * options.radius / domain.area();
     let o = CoverageOptions {
         taus: lengths.iter().map(|l| l * scale).collect(),

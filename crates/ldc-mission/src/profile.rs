@@ -271,6 +271,10 @@ pub fn speed_profile(path: &DrivePath, limits: &Limits) -> Result<Profile, Missi
     let mut fwd = vec![0.0; n + 1];
     let mut c = Vec::with_capacity(6);
     for (j, p) in path.pieces.iter().enumerate() {
+        if let Some(cap) = flat_cap(p, limits) {
+            fwd[j + 1] = (fwd[j] + two_a * p.length).min(cap);
+            continue;
+        }
         c.clear();
         inner(p, limits, true, &mut c);
         c.push(Cand {
@@ -288,6 +292,10 @@ pub fn speed_profile(path: &DrivePath, limits: &Limits) -> Result<Profile, Missi
     fwd[n] = 0.0;
     let mut bwd = vec![0.0; n + 1];
     for (j, p) in path.pieces.iter().enumerate().rev() {
+        if let Some(cap) = flat_cap(p, limits) {
+            bwd[j] = (bwd[j + 1] + two_a * p.length).min(cap).min(fwd[j]);
+            continue;
+        }
         c.clear();
         inner(p, limits, false, &mut c);
         c.push(Cand {
@@ -305,10 +313,15 @@ pub fn speed_profile(path: &DrivePath, limits: &Limits) -> Result<Profile, Missi
     let mut spans = Vec::with_capacity(2 * n);
     let mut t = 0.0;
     for (j, p) in path.pieces.iter().enumerate() {
+        let l = p.length;
+        let (qs, qe) = (fwd[j].min(bwd[j]), bwd[j + 1].min(fwd[j + 1]));
+        if let Some(cap) = flat_cap(p, limits) {
+            flat(j, l, cap, (qs, qe), two_a, &mut t, &mut spans);
+            continue;
+        }
         c.clear();
         inner(p, limits, true, &mut c);
         inner(p, limits, false, &mut c);
-        let l = p.length;
         c.push(Cand {
             law: Law::Ramp {
                 u0: 0.0,
@@ -336,6 +349,53 @@ pub fn speed_profile(path: &DrivePath, limits: &Limits) -> Result<Profile, Missi
         total_time: t,
         limits: *limits,
     })
+}
+
+/// The constant limit `c` of a line or an arc (`None` for a clothoid).
+fn flat_cap(p: &crate::geom::Piece, lim: &Limits) -> Option<f64> {
+    (p.sigma == 0.0).then(|| {
+        let v2 = lim.vmax * lim.vmax;
+        if p.kappa == 0.0 {
+            v2
+        } else {
+            v2.min(lim.alat / p.kappa.abs())
+        }
+    })
+}
+
+/// The envelope `min(c, qs + 2a u, qe + 2a (l - u))` of a line or an arc
+/// in closed form: accelerate, cruise, brake (or accelerate, brake).
+fn flat(j: usize, l: f64, c: f64, (qs, qe): (f64, f64), two_a: f64, t: &mut f64, spans: &mut Vec<Span>) {
+    let up = Law::Ramp {
+        u0: 0.0,
+        q0: qs,
+        p: two_a,
+    };
+    let down = Law::Ramp {
+        u0: l,
+        q0: qe,
+        p: -two_a,
+    };
+    let u1 = ((c - qs) / two_a).clamp(0.0, l);
+    let u2 = (l - (c - qe) / two_a).clamp(0.0, l);
+    let parts = if u1 <= u2 {
+        [(0.0, u1, up), (u1, u2, Law::Const(c)), (u2, l, down)]
+    } else {
+        let ux = ((qe - qs + two_a * l) / (2.0 * two_a)).clamp(0.0, l);
+        [(0.0, ux, up), (ux, l, down), (l, l, down)]
+    };
+    for (a, b, law) in parts {
+        if b > a {
+            spans.push(Span {
+                piece: j,
+                u0: a,
+                u1: b,
+                t0: *t,
+                law,
+            });
+            *t += law.time(a, b);
+        }
+    }
 }
 
 /// Offsets in `(0, l)` where two candidate laws cross.

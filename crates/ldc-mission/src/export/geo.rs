@@ -5,7 +5,7 @@
 //! flat-earth scale, so a 10 km mission keeps millimetres.
 
 use crate::error::MissionError;
-use map_3d::{enu2geodetic, geodetic2enu, Ellipsoid};
+use map_3d::{geodetic2enu, Ellipsoid};
 use serde::{Deserialize, Serialize};
 
 /// The geographic position of the map's `(0, 0)`.
@@ -61,19 +61,24 @@ impl Origin {
     }
 
     /// `(lat, lon)` in degrees of the map point `(e, n)`, at the origin's
-    /// altitude: the local tangent-plane point `(e, n, u)` with the `u` that
-    /// puts it at height `alt0` above the ellipsoid (`u ~ -(e^2+n^2)/(2 R)`,
-    /// found by three Newton steps, `d alt / d u = 1 - O(e/R)`;
-    /// docs/missions.md section 7.1). Inverse: [`Origin::to_local`].
+    /// altitude ([`Frame::to_wgs84`]; build the [`Frame`] once for many
+    /// points).
     pub fn to_wgs84(&self, e: f64, n: f64) -> (f64, f64) {
-        let (lat0, lon0, alt0) = (self.lat.to_radians(), self.lon.to_radians(), self.alt0());
-        let mut u = 0.0;
-        let mut at = (0.0, 0.0, 0.0);
-        for _ in 0..4 {
-            at = enu2geodetic(e, n, u, lat0, lon0, alt0, Ellipsoid::WGS84);
-            u -= at.2 - alt0;
+        self.frame().to_wgs84(e, n)
+    }
+
+    /// The local tangent frame at the origin, precomputed.
+    pub fn frame(&self) -> Frame {
+        let (lat0, lon0) = (self.lat.to_radians(), self.lon.to_radians());
+        let (x, y, z) = map_3d::geodetic2ecef(lat0, lon0, self.alt0(), Ellipsoid::WGS84);
+        Frame {
+            ecef0: [x, y, z],
+            sin_lat: lat0.sin(),
+            cos_lat: lat0.cos(),
+            sin_lon: lon0.sin(),
+            cos_lon: lon0.cos(),
+            alt0: self.alt0(),
         }
-        (at.0.to_degrees(), at.1.to_degrees())
     }
 
     /// The map point `(e, n)` of a geographic point (degrees) at the
@@ -94,6 +99,52 @@ impl Origin {
     /// The altitude written for the origin (0 when none was given).
     pub fn altitude(&self) -> f64 {
         self.alt0()
+    }
+}
+
+/// The east-north-up frame at an [`Origin`]: its Earth-centred position
+/// and the sines and cosines of its latitude and longitude.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Frame {
+    ecef0: [f64; 3],
+    sin_lat: f64,
+    cos_lat: f64,
+    sin_lon: f64,
+    cos_lon: f64,
+    alt0: f64,
+}
+
+/// Mean Earth radius (m), for the first guess of the drop below the plane.
+const EARTH_RADIUS: f64 = 6_371_000.0;
+
+impl Frame {
+    /// Earth-centred coordinates of the local point `(e, n, u)` (the
+    /// standard ENU rotation).
+    fn ecef(&self, e: f64, n: f64, u: f64) -> (f64, f64, f64) {
+        let (sf, cf, sl, cl) = (self.sin_lat, self.cos_lat, self.sin_lon, self.cos_lon);
+        let t = cf * u - sf * n;
+        (
+            self.ecef0[0] + cl * t - sl * e,
+            self.ecef0[1] + sl * t + cl * e,
+            self.ecef0[2] + sf * u + cf * n,
+        )
+    }
+
+    /// `(lat, lon)` in degrees of the map point `(e, n)` at the origin's
+    /// altitude: the local point `(e, n, u)` with the `u` that puts it at
+    /// height `alt0` above the ellipsoid. First guess the sphere's drop
+    /// `u = -(e^2+n^2)/(2R)`; one Newton step (`d alt/du = 1 - O((e/R)^2)`)
+    /// leaves an error of about `(d/R)^2` of the guess's, micrometres at
+    /// 10 km (docs/missions.md section 7.1). Inverse: [`Origin::to_local`].
+    pub fn to_wgs84(&self, e: f64, n: f64) -> (f64, f64) {
+        let mut u = -0.5 * (e * e + n * n) / EARTH_RADIUS;
+        let mut at = (0.0, 0.0, 0.0);
+        for _ in 0..2 {
+            let (x, y, z) = self.ecef(e, n, u);
+            at = map_3d::ecef2geodetic(x, y, z, Ellipsoid::WGS84);
+            u -= at.2 - self.alt0;
+        }
+        (at.0.to_degrees(), at.1.to_degrees())
     }
 }
 

@@ -8,6 +8,7 @@
 
 use super::{Origin, Track};
 use crate::error::MissionError;
+use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
 /// Decimal places of longitude and latitude.
@@ -73,11 +74,12 @@ pub fn geojson(
     frame: &str,
 ) -> Result<FeatureCollection, MissionError> {
     track.check()?;
+    let local = origin.frame();
     let coordinates = track
         .x
-        .iter()
+        .par_iter()
         .map(|p| {
-            let (lat, lon) = origin.to_wgs84(p[0], p[1]);
+            let (lat, lon) = local.to_wgs84(p[0], p[1]);
             let mut c = vec![round_to(lon, DECIMALS), round_to(lat, DECIMALS)];
             if let Some(alt) = origin.alt {
                 c.push(round_to(alt, 3));

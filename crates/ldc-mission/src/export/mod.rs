@@ -12,7 +12,7 @@ pub mod nav_path;
 pub mod qgc;
 pub mod wpl;
 
-pub use geo::Origin;
+pub use geo::{Frame, Origin};
 
 use crate::error::MissionError;
 use crate::geom::same;

@@ -225,7 +225,8 @@ pub fn plan(
             }
         )));
     }
-    let geo = |p: [f64; 2]| origin.to_wgs84(p[0], p[1]);
+    let frame = origin.frame();
+    let geo = |p: [f64; 2]| frame.to_wgs84(p[0], p[1]);
     let alt = Some(o.altitude);
     let (lat0, lon0) = geo(track.x[0]);
     let mut items = vec![item(
