@@ -60,7 +60,9 @@ fn mission(c: &mut Criterion) {
     let mut g = c.benchmark_group("mission_1e6_vertices");
     g.sample_size(10).measurement_time(Duration::from_secs(20));
     g.throughput(Throughput::Elements(N as u64));
-    g.bench_function("fillet_time_geojson", |b| b.iter(|| black_box(pipeline(&v))));
+    g.bench_function("fillet_time_geojson", |b| {
+        b.iter(|| black_box(pipeline(&v)))
+    });
     g.finish();
 }
 

@@ -365,7 +365,15 @@ fn flat_cap(p: &crate::geom::Piece, lim: &Limits) -> Option<f64> {
 
 /// The envelope `min(c, qs + 2a u, qe + 2a (l - u))` of a line or an arc
 /// in closed form: accelerate, cruise, brake (or accelerate, brake).
-fn flat(j: usize, l: f64, c: f64, (qs, qe): (f64, f64), two_a: f64, t: &mut f64, spans: &mut Vec<Span>) {
+fn flat(
+    j: usize,
+    l: f64,
+    c: f64,
+    (qs, qe): (f64, f64),
+    two_a: f64,
+    t: &mut f64,
+    spans: &mut Vec<Span>,
+) {
     let up = Law::Ramp {
         u0: 0.0,
         q0: qs,

@@ -6,8 +6,11 @@ use super::*;
 
 const PHI: f64 = 1.618_033_988_749_895;
 
+/// `# key = value` lines.
+type Notes = Vec<(String, String)>;
+
 /// `# key = value` lines and the CSV after them.
-fn notes_and_rows(text: &str) -> (Vec<(String, String)>, Vec<String>, Vec<Vec<f64>>) {
+fn notes_and_rows(text: &str) -> (Notes, Vec<String>, Vec<Vec<f64>>) {
     let notes = text
         .lines()
         .filter_map(|l| l.strip_prefix("# "))
@@ -116,7 +119,7 @@ fn overfly_moves_the_band_outside_the_square() {
         .filter(|q| q[4] != 0.0)
         .map(|q| q[1])
         .fold(f64::INFINITY, f64::min);
-    assert!(min_x >= 0.005 - 1e-12 && min_x < 0.005 + 3.2e-6, "{min_x}");
+    assert!((0.005 - 1e-12..0.005 + 3.2e-6).contains(&min_x), "{min_x}");
     assert!(refused(&[
         "drive",
         "--input",
@@ -281,7 +284,7 @@ fn split_among_robots_and_batteries() {
         "split", "--input", &input, "--robots", "3", "--radius", "0.05",
     ]));
     let d = r["closest_approach"]["distance"].as_f64().unwrap();
-    assert!(d >= 0.0 && d < 1.5);
+    assert!((0.0..1.5).contains(&d));
     assert_eq!(r["pieces"].as_array().unwrap().len(), 3);
     let u = r["union_coverage"].as_f64().unwrap();
     for p in r["pieces"].as_array().unwrap() {
