@@ -33,7 +33,9 @@ fn main() {
             l,
             &RoomsOptions {
                 width: width.map(|w| w * r),
-                near: std::env::var("NEAR").ok().map(|v| v.parse::<f64>().unwrap() * r),
+                near: std::env::var("NEAR")
+                    .ok()
+                    .map(|v| v.parse::<f64>().unwrap() * r),
                 direction: std::env::var("GOLDEN")
                     .ok()
                     .map(|_| [1.0, ldc_floor::GOLDEN_SLOPE]),

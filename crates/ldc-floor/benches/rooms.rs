@@ -34,7 +34,9 @@ fn load_decompose_walk(c: &mut Criterion) {
     g.sample_size(10).measurement_time(Duration::from_secs(20));
     g.bench_function("load_decompose_start", |b| {
         b.iter(|| {
-            let m = FloorMap::load_with(&path, &LoadOptions::default()).unwrap().map;
+            let m = FloorMap::load_with(&path, &LoadOptions::default())
+                .unwrap()
+                .map;
             let p = rooms_path(&m, 2000.0, &RoomsOptions::default()).unwrap();
             black_box(p.vertices.len())
         })

@@ -146,7 +146,7 @@ mod tests {
                     x = x
                         .wrapping_mul(6364136223846793005)
                         .wrapping_add(1442695040888963407);
-                    (x >> 33) % 7 != 0
+                    !(x >> 33).is_multiple_of(7)
                 })
                 .collect();
             assert_eq!(

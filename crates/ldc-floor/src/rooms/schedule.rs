@@ -33,7 +33,7 @@ use crate::FloorMap;
 use std::collections::VecDeque;
 
 /// Options of [`rooms_path`].
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct RoomsOptions {
     /// The decomposition.
     pub rooms: RoomOptions,
@@ -51,17 +51,6 @@ pub struct RoomsOptions {
     pub near: Option<f64>,
 }
 
-impl Default for RoomsOptions {
-    fn default() -> Self {
-        RoomsOptions {
-            rooms: RoomOptions::default(),
-            start: None,
-            direction: None,
-            width: None,
-            near: None,
-        }
-    }
-}
 
 /// One visit of the walk to a region.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -261,7 +250,7 @@ impl Transits<'_> {
 
     /// The path from `x` (in region `door.regions[side]`) to the door
     /// point, string-pulled; `x` first, the door point last.
-    fn to_door(&mut self, x: [f64; 2], door: usize, side: usize) -> Vec<[f64; 2]> {
+    fn door_path(&mut self, x: [f64; 2], door: usize, side: usize) -> Vec<[f64; 2]> {
         let (map, rooms) = (self.map, self.rooms);
         let (nx, _) = map.size();
         let region = rooms.doors[door].regions[side] as u32;
@@ -511,7 +500,7 @@ pub fn rooms_path(
         }
         // walk in: from the door to where the billiard stopped
         if let Some((door, side)) = entry {
-            let mut path = transits.to_door(cursors[region].at, door, side);
+            let mut path = transits.door_path(cursors[region].at, door, side);
             path.reverse();
             spent[region] += push(&mut xs, &path[1..], &mut s_total);
         }
@@ -546,7 +535,7 @@ pub fn rooms_path(
         pts.clear();
         cursors[region].advance_near(d.point, near, quota, &mut pts);
         spent[region] += push(&mut xs, &pts, &mut s_total);
-        let out = transits.to_door(cursors[region].at, door, side);
+        let out = transits.door_path(cursors[region].at, door, side);
         spent[region] += push(&mut xs, &out[1..], &mut s_total);
         visits.push(Visit {
             region,
