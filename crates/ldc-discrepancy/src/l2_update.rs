@@ -17,6 +17,11 @@
 //! ```text
 //! D^2(m) = D'^2 - (c/m) P(y) + (2 sum_i Q(x_i, y) + Q(y, y)) / m^2.
 //! ```
+//!
+//! (`c = 2` in the form of docs/qmc.md eq. (1).) Where `P` does not depend
+//! on the point (wrap-around, periodic) the single sum `n P` is part of the
+//! constant, as in scipy's WD: `D'^2 = (C - 2 P) + S2 / m^2`, and the update
+//! has no single term.
 
 use crate::l2::{
     by_kind, l2_evaluate, pair_value, CenteredF, L2Discrepancy, L2Kind, L2Method, MixtureF,
@@ -25,6 +30,14 @@ use crate::l2::{
 use crate::{DiscrepancyError, PointSet};
 use ldc_core::sum::DdSum;
 use ldc_core::{Dd, Par};
+
+/// `P` of the kernels whose single term does not depend on the point
+/// (wrap-around, periodic), `None` for the others.
+fn constant_single(spec: &Spec) -> Option<Dd> {
+    spec.kind
+        .shift_invariant()
+        .then(|| spec.single(&vec![0.0; spec.d]))
+}
 
 /// `S1 = sum_i P(x_i)` in double-double.
 fn single_sum(spec: &Spec, points: &PointSet) -> Dd {
@@ -67,8 +80,12 @@ pub fn l2_iterative_weighted(
 ) -> Result<L2Discrepancy, DiscrepancyError> {
     let spec = Spec::new(kind, weights, points.d())?;
     let full = l2_evaluate(points, kind, weights, L2Method::Auto, par)?;
-    let c = spec.constant();
-    let s1 = single_sum(&spec, points).scale(2.0);
+    let (c, s1) = match constant_single(&spec) {
+        // scipy's convention for WD: the constant single term is folded
+        // into C (then the iterative value is C' + S2 / m^2)
+        Some(p) => (spec.constant() - p.scale(2.0), Dd::ZERO),
+        None => (spec.constant(), single_sum(&spec, points).scale(2.0)),
+    };
     let n = Dd::from(points.n() as f64);
     let m = n + Dd::ONE;
     // S2 / n^2 from D^2(n), then divided by m^2 instead.
@@ -134,7 +151,11 @@ pub fn l2_update_weighted(
     let cross = by_kind!(kind, cross_sum(&spec, points, &y));
     let m = Dd::from((points.n() + 1) as f64);
     let pairs = cross.scale(2.0) + spec.diag(x_new);
-    let squared_dd = initial.squared_dd - spec.single(x_new).scale(2.0) / m + pairs / (m * m);
+    let single = match constant_single(&spec) {
+        Some(_) => Dd::ZERO, // folded into the constant ([`l2_iterative`])
+        None => spec.single(x_new).scale(2.0) / m,
+    };
+    let squared_dd = initial.squared_dd - single + pairs / (m * m);
     Ok(L2Discrepancy { kind, squared_dd })
 }
 

@@ -18,6 +18,16 @@
 //! that ran) and `"box"` (the attaining box: `corner`, `kind` open/closed,
 //! `count`, `volume`, `local`).
 //!
+//! The L2 family (`--measure l2-star|centered|wrap-around|mixture|
+//! unanchored|symmetric|periodic`, `--alpha 2|4|6` for periodic; see
+//! docs/qmc.md) adds `"method"` (the algorithm that ran) and takes
+//! `--weights g1,...,gd` (product weights; with `--order-weights`, POD
+//! weights; then `"weights"` is printed), `--exact` (the double sum summed
+//! exactly), `--prefix` (adds `"prefix"`: the value of every prefix of the
+//! rows) and `--block I,J --blocks B --partial-out P` (only the exact
+//! partial of one block pair, for a scheduler; `ldc combine` merges them:
+//! [`combine`]).
+//!
 //! `--domain grid:FILE` measures a path on a floor plan instead, relative
 //! to its free area (`--as polyline`, `--measure star|extreme`, the path in
 //! map coordinates; see [`domain`]).

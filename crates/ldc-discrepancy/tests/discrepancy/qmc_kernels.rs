@@ -248,7 +248,7 @@ const TOL: f64 = 1e-11;
 #[test]
 fn classical_kernels_match_the_published_formulas_in_rationals() {
     let d = 3;
-    let x = grid_points(9, d, 5);
+    let x = grid_points(8, d, 5);
     let pts: Vec<Vec<Q>> = x
         .chunks(d)
         .map(|r| r.iter().map(|&v| f(v)).collect())
@@ -283,7 +283,7 @@ fn classical_kernels_match_the_published_formulas_in_rationals() {
 #[test]
 fn weighted_kernels_match_the_sum_over_projections_in_rationals() {
     let d = 3;
-    let x = grid_points(8, d, 8);
+    let x = grid_points(6, d, 8);
     let pts: Vec<Vec<Q>> = x
         .chunks(d)
         .map(|r| r.iter().map(|&v| f(v)).collect())

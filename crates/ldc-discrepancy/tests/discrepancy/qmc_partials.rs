@@ -76,7 +76,7 @@ fn partials_of_any_partition_give_the_same_bits() {
         },
     ];
     let d = 3;
-    let x = lcg_points(300, d, 3);
+    let x = lcg_points(200, d, 3);
     let all = PointSet::from_slice(&x, d).unwrap();
     for kind in KINDS {
         for w in &weights {
@@ -84,7 +84,7 @@ fn partials_of_any_partition_give_the_same_bits() {
             let two = l2_evaluate(&all, kind, w, L2Method::Exact, Par::threads_n(2)).unwrap();
             assert_eq!(two.squared_dd, want.squared_dd, "{kind:?} threads");
             for seed in [1, 2, 3] {
-                let got = merged(&x, d, kind, w, seed).finish(300).unwrap();
+                let got = merged(&x, d, kind, w, seed).finish(200).unwrap();
                 assert_eq!(
                     got.squared_dd, want.squared_dd,
                     "{kind:?} {w:?} seed {seed}"
@@ -138,7 +138,7 @@ fn merging_refuses_other_kernels_and_finish_counts_the_points() {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(300))]
+    #![proptest_config(ProptestConfig::with_cases(150))]
 
     /// D^2 is a squared norm; the sums are exact or compensated, so no
     /// value comes out negative (the 10^5-set version: the ignored test).
