@@ -24,7 +24,8 @@ from ._api import ArrayLike, _weights
 
 
 def _check(block: np.ndarray, index: int, offset: int) -> np.ndarray:
-    a = np.ascontiguousarray(block, dtype=np.float64)
+    # a block unpickled on a worker may be unaligned: copy it then
+    a = np.require(block, dtype=np.float64, requirements=["C", "A"])
     bad = ~np.isfinite(a) | (a < 0.0) | (a > 1.0)
     if bad.any():
         r, c = (int(v) for v in np.argwhere(bad)[0])
