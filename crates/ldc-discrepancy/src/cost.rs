@@ -23,7 +23,10 @@ use std::time::Duration;
 /// measured 2.1e-10 for centered, 1.0e-10 for L2-star at n = 4000, d = 6).
 pub const L2_PAIR_RATE: f64 = 3.0e-10;
 /// Seconds per pair of the exact pair loop beyond its coordinates' factors
-/// (the superaccumulator's addition; measured 1.9e-9 at n = 4000, d = 6).
+/// (the superaccumulator's addition): the exact loop measured 4.2 times the
+/// compensated double sum at n = 16384, d = 5 (the `qmc_n16384_d5` bench),
+/// about 4.4e-9 s per pair at the measured 2.1e-10 per pair and coordinate,
+/// of which the factors are 1.5e-9 at [`L2_PAIR_RATE`].
 pub const L2_EXACT_PAIR_RATE: f64 = 3.0e-9;
 /// Seconds per `n log2 n` of the 2D L2-star sweep (measured 1.7e-8 at
 /// n = 400000).
