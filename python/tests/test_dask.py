@@ -1,6 +1,8 @@
-"""ldcurves.dask on a real dask.distributed LocalCluster with worker
-processes: 1 and 2 workers and two chunkings give the same bits, equal to
-the in-memory exact value. Skipped cleanly without dask."""
+"""ldcurves.dask on a real dask.distributed LocalCluster with two worker
+processes: both workers, one worker (the tasks restricted to it) and two
+chunkings give the same bits, equal to the in-memory exact value. One
+cluster for the module (starting one costs seconds). Skipped cleanly
+without dask."""
 
 import numpy as np
 import pytest
@@ -12,11 +14,9 @@ import ldcurves  # noqa: E402
 import ldcurves.dask as ldask  # noqa: E402
 
 
-@pytest.fixture(scope="module", params=[1, 2], ids=["1worker", "2workers"])
-def client(request):
-    cluster = distributed.LocalCluster(
-        n_workers=request.param, threads_per_worker=1, processes=True, dashboard_address=None
-    )
+@pytest.fixture(scope="module")
+def client():
+    cluster = distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None)
     c = distributed.Client(cluster)
     yield c
     c.close()
@@ -30,6 +30,9 @@ def test_chunkings_and_workers_give_the_in_memory_bits(client, method):
     for chunks in (100, 250):
         got = ldask.discrepancy(da.from_array(x, chunks=(chunks, 4)), method=method)
         assert got == want, (chunks, got, want)
+    one = sorted(client.scheduler_info()["workers"])[0]
+    lazy = ldask.discrepancy(da.from_array(x, chunks=(150, 4)), method=method, compute=False)
+    assert client.compute(lazy, workers=[one]).result() == want
     # and weights travel with the tasks
     w = [1.0, 0.5, 0.25, 0.125]
     got = ldask.discrepancy(da.from_array(x, chunks=(200, 4)), method=method, weights=w)
