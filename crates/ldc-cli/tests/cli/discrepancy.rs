@@ -330,5 +330,9 @@ fn polyline_time_budget() {
         "--budget",
         "0",
     ]);
+    // the one budget rule (ldc_core::Budget::seconds): 0 stops at once
+    assert!(c == 0 && field(&o, "exact") == "false", "{e}");
+    assert_eq!(field(&o, "stopped"), "time");
+    let (c, o, e) = disc(&["--input", &f, "--measure", "star", "--budget=nan"]);
     assert!(c == 2 && o.is_empty() && e.contains("--budget"), "{e}");
 }
