@@ -7,17 +7,21 @@
 #   xtask/mutants.sh              # every mutant
 #   xtask/mutants.sh fold metric  # some of them
 #
-# The copies live in target/mutants/<name> (from `git archive HEAD`: commit
-# first); they build into the checkout's own target directory (or
-# $CARGO_TARGET_DIR), so the dependencies are those already built and each
-# mutant rebuilds only the workspace crates (their fingerprints differ by
-# path); the xtask binary is built with the test profile (as in CI), which
-# leaves target/debug/xtask as the last mutant's build.
+# Every mutant is applied to a fresh copy at one path, target/mutants/tree
+# (from `git archive HEAD`: commit first), built into its own target
+# directory target/mutants/target (or $CARGO_TARGET_DIR; the first mutant
+# builds the dependencies). Never share the checkout's target directory or
+# use one copy path per mutant: cargo's fingerprints of workspace crates do
+# not depend on the checkout's path, so a crate mutated in one copy would be
+# taken as fresh in another. The archive's files carry the commit's time, so
+# every file some mutant changes is touched after each extraction (the
+# crates holding them rebuild for every mutant). The xtask binary is built
+# with the test profile (as in CI).
 # Output: target/mutants/summary.txt (a Markdown table: mutant, fault, claims that failed).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 work="$root/target/mutants"
-export CARGO_TARGET_DIR="${CARGO_TARGET_DIR:-$root/target}"
+export CARGO_TARGET_DIR="${CARGO_TARGET_DIR:-$work/target}"
 mkdir -p "$work"
 
 # name | file | sed expression | the fault in words
@@ -44,10 +48,13 @@ for m in "${mutants[@]}"; do
   if [ "${#want[@]}" -gt 0 ] && ! printf '%s\n' "${want[@]}" | grep -qx "$name"; then
     continue
   fi
-  dir="$work/$name"
+  dir="$work/tree"
   rm -rf "$dir"
   mkdir -p "$dir"
   git -C "$root" archive HEAD | tar -x -C "$dir"
+  for other in "${mutants[@]}"; do
+    touch "$dir/$(cut -d'|' -f2 <<<"$other")"
+  done
   before=$(md5sum "$dir/$file")
   sed -i "$expr" "$dir/$file"
   if [ "$before" = "$(md5sum "$dir/$file")" ]; then
