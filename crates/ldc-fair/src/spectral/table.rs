@@ -35,6 +35,10 @@ const MAX_AXES: usize = 8;
 /// Check points per table (a Kronecker sequence, between the nodes).
 const CHECKS: usize = 64;
 
+/// The exact interpolant: `f` and its gradient over the grid axes at a
+/// point of `[0,1)^m`.
+pub(crate) type Exact<'a> = &'a dyn Fn(&[f64]) -> (f64, Vec<f64>);
+
 /// `f` and `grad f` on the `M^m` grid, interleaved per node.
 #[derive(Debug, Clone)]
 pub(crate) struct Table {
@@ -49,11 +53,7 @@ impl Table {
     /// `None` if no table within the size limit meets [`TABLE_TOL`] against
     /// `exact` (`f` and the gradient over the grid axes at a point of
     /// `[0,1)^m`).
-    pub fn build(
-        grid: &Grid,
-        coef: &[Complex64],
-        exact: &dyn Fn(&[f64]) -> (f64, Vec<f64>),
-    ) -> Option<Table> {
+    pub fn build(grid: &Grid, coef: &[Complex64], exact: Exact<'_>) -> Option<Table> {
         let m = grid.m;
         if m > MAX_AXES {
             return None;
@@ -92,7 +92,7 @@ impl Table {
     }
 
     /// Largest deviation from `exact` at the check points.
-    fn deviation(&self, exact: &dyn Fn(&[f64]) -> (f64, Vec<f64>)) -> f64 {
+    fn deviation(&self, exact: Exact<'_>) -> f64 {
         let mut worst = 0.0_f64;
         let mut y = vec![0.0; self.m];
         let mut out = vec![0.0; self.m + 1];
