@@ -215,8 +215,8 @@ impl Chain {
         let f = self.frames(q);
         // Motion subspaces S_i = (w, v) at the base origin.
         let mut s = [(Vector3::zeros(), Vector3::zeros()); MAX_JOINTS];
-        for i in 0..n {
-            s[i] = match self.joints[i].kind {
+        for (i, (si, j)) in s.iter_mut().zip(&self.joints).enumerate() {
+            *si = match j.kind {
                 JointKind::Prismatic => (Vector3::zeros(), f.z[i]),
                 _ => (f.z[i], f.o[i].cross(&f.z[i])),
             };

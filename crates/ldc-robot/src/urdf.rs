@@ -538,7 +538,7 @@ fn check_mass(chain: &Chain, file: &str) -> Result<(), RobotError> {
         for (i, j) in chain.joints.iter().enumerate() {
             let d = m[i * n + i];
             // below rounding of the largest entry: no mass moves
-            if !(d > 1e-13 * scale) {
+            if d.is_nan() || d <= 1e-13 * scale {
                 return Err(RobotError::NoMass {
                     file: file.to_string(),
                     joint: j.name.clone(),

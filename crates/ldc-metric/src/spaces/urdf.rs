@@ -114,6 +114,7 @@ fn lift<T: Real>(x: &Pose) -> GenPose<T> {
     )
 }
 
+#[allow(clippy::needless_range_loop)] // 3x3 products read clearer indexed
 fn compose<T: Real>(a: &GenPose<T>, b: &GenPose<T>) -> GenPose<T> {
     let zero = <T as From<f64>>::from(0.0);
     let mut r = [[zero; 3]; 3];
@@ -130,6 +131,7 @@ fn compose<T: Real>(a: &GenPose<T>, b: &GenPose<T>) -> GenPose<T> {
 }
 
 /// The motion of a joint at a generic `q` (Rodrigues).
+#[allow(clippy::needless_range_loop)] // 3x3 entries read clearer indexed
 fn motion<T: Real>(j: &ldc_robot::Joint, q: T) -> GenPose<T> {
     let k = |v: f64| <T as From<f64>>::from(v);
     let a = [j.axis[0], j.axis[1], j.axis[2]];

@@ -398,13 +398,16 @@ fn level_from_core(
     }
 }
 
+/// The density at a batch of points (level coordinates).
+pub(crate) type PointSampler<'a> = dyn FnMut(&[Vec<f64>]) -> Result<Vec<f64>, FairError> + 'a;
+
 /// Build the tensor-train tables of `f` (a density on the level
 /// coordinates `z in [0,1]^m`, evaluated in batches) with degree `p`:
 /// cross sweeps with growing rank until the nodal tensor train holds at
 /// random grid points, rounding, then the error at held-back random points
 /// of the box; the grid is refined while the interpolation error dominates.
 pub(crate) fn build(
-    f: &mut dyn FnMut(&[Vec<f64>]) -> Result<Vec<f64>, FairError>,
+    f: &mut PointSampler<'_>,
     axes: &[usize],
     p: usize,
     opts: &TtOptions,
