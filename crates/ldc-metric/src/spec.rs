@@ -49,6 +49,11 @@ pub struct SpaceInfo {
 impl SpaceInfo {
     /// `depends` in words, e.g. `"p2"` or `"p2, p3"` or `"none (constant)"`.
     pub fn depends_text(&self) -> String {
+        if self.dim == "n" {
+            // a space read from a file (urdf): its dimension and dependence
+            // are the file's
+            return "detected for each file (never p1; ldc fairness reports it)".to_string();
+        }
         if self.depends.is_empty() {
             "none (constant)".to_string()
         } else {
