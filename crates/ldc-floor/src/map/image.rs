@@ -149,6 +149,18 @@ pub(super) fn free_mask(
     // trinary mode averages alpha in with the colour channels (map_server)
     let mean_alpha = color.has_alpha() && occupancy.mode == ThresholdMode::Trinary;
     let n = if rgb { 3.0 } else { 1.0 } + if mean_alpha { 1.0 } else { 0.0 };
+    if let DynamicImage::ImageLuma8(g) = &img {
+        // the common case (ROS map_saver's PGM, a grey PNG): no conversion
+        let mut free = vec![false; nx * ny];
+        let table: Vec<bool> = (0..=255u32).map(|v| occupancy.is_free(v, 255)).collect();
+        for (r, row) in g.as_raw().chunks_exact(nx).enumerate() {
+            let j = ny - 1 - r;
+            for (f, &v) in free[j * nx..(j + 1) * nx].iter_mut().zip(row) {
+                *f = table[usize::from(v)];
+            }
+        }
+        return Ok((nx, ny, free));
+    }
     let px = img.to_rgba16();
     let mut free = vec![false; nx * ny];
     for (x, y, p) in px.enumerate_pixels() {

@@ -115,7 +115,10 @@ impl FloorMap {
         // sizes, cell and origin checked first (on the full mask, no
         // connectivity needed for that)
         let probe = FloorMap::unchecked(origin, cell, nx, ny, free.clone())?;
-        let comps = components(&probe).1;
+        let (label, comps) = components(&probe);
+        if comps.is_empty() {
+            return Err(MapError::NoFreeCell);
+        }
         let kept = match keep {
             Keep::Largest => 0,
             Keep::Containing(p) => {
@@ -125,7 +128,6 @@ impl FloorMap {
                         at: probe.fmt_point(p),
                         what: "outside the map",
                     })?;
-                let label = probe.labels();
                 let hit = ci
                     .iter()
                     .flat_map(|&i| cj.iter().map(move |&j| (i, j)))
@@ -144,7 +146,6 @@ impl FloorMap {
         };
         let mut dropped = Dropped::default();
         if comps.len() > 1 {
-            let label = probe.labels();
             let keep_label = comps[kept].label;
             for (f, &l) in free.iter_mut().zip(&label) {
                 if *f && l != keep_label {
@@ -154,7 +155,12 @@ impl FloorMap {
             }
             dropped.components = comps.len() - 1;
         }
-        Ok((FloorMap::new(origin, cell, nx, ny, free)?, dropped))
+        // what is left is the kept component: connected by construction
+        let map = FloorMap::unchecked(origin, cell, nx, ny, free)?;
+        if map.free_cells() == 0 {
+            return Err(MapError::NoFreeCell);
+        }
+        Ok((map, dropped))
     }
 
     /// Read a map file (the reader chosen by the file name as in

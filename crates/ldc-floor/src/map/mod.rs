@@ -142,11 +142,6 @@ impl FloorMap {
         })
     }
 
-    /// The component label of every cell (`u32::MAX` for occupied cells).
-    pub(crate) fn labels(&self) -> Vec<u32> {
-        components::components(self).0
-    }
-
     /// The cells whose closure holds `p` within [`SNAP`] (module docs):
     /// per axis one index, or two on a grid line; `None` outside the map.
     pub fn closure_cells(&self, p: [f64; 2]) -> Option<([i64; 2], [i64; 2])> {

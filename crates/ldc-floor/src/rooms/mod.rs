@@ -156,12 +156,26 @@ pub fn rooms(map: &FloorMap, options: &RoomOptions) -> Rooms {
     let mask = map.mask();
     let d2 = clearance2(nx, ny, mask);
     let d: Vec<f64> = d2.iter().map(|v| v.sqrt()).collect();
-    let mut order: Vec<u32> = (0..nx * ny)
-        .filter(|&c| mask[c])
-        .map(|c| c as u32)
-        .collect();
-    // from the largest clearance down (squared clearances are integers)
-    order.sort_unstable_by_key(|&c| (std::cmp::Reverse(d2[c as usize] as u64), c));
+    // from the largest clearance down: a counting sort by the squared
+    // clearance (an integer), cells of one value in index order
+    let top = d2.iter().copied().fold(0.0f64, f64::max) as usize;
+    let mut count = vec![0u32; top + 2];
+    for c in 0..nx * ny {
+        if mask[c] {
+            count[top - d2[c] as usize + 1] += 1;
+        }
+    }
+    for k in 1..count.len() {
+        count[k] += count[k - 1];
+    }
+    let mut order = vec![0u32; count[top + 1] as usize];
+    for c in 0..nx * ny {
+        if mask[c] {
+            let k = &mut count[top - d2[c] as usize];
+            order[*k as usize] = c as u32;
+            *k += 1;
+        }
+    }
     let mut f = Forest {
         parent: (0..(nx * ny) as u32).collect(),
         peak: d.clone(),

@@ -51,7 +51,6 @@ pub struct RoomsOptions {
     pub near: Option<f64>,
 }
 
-
 /// One visit of the walk to a region.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Visit {
