@@ -436,7 +436,8 @@ fn random_walk_and_smc_need_a_length_and_follow_the_seed() {
         &format!("grid:{}", temp("cov-base-map.txt", "..\n")),
     ]);
     assert!(e.contains("--domain"), "{e}");
-    let e = refused(&[
+    // a planned pattern shorter than --length is given whole
+    let out = ok(&[
         "baseline",
         "--pattern",
         "hilbert",
@@ -445,7 +446,16 @@ fn random_walk_and_smc_need_a_length_and_follow_the_seed() {
         "--length",
         "1e9",
     ]);
-    assert!(e.contains("--length"), "{e}");
+    let last: f64 = out
+        .lines()
+        .last()
+        .unwrap()
+        .split(',')
+        .next()
+        .unwrap()
+        .parse()
+        .unwrap();
+    assert!(last > 1.0 && last < 1e9, "{last}");
 }
 
 #[test]

@@ -67,7 +67,16 @@ fn billiard_rows_are_the_librarys_on_the_shipped_maps() {
         let space = format!("grid:{file}");
         let map = FloorMap::load(std::path::Path::new(&file)).unwrap();
         let b = Billiard::new(&map, &BilliardOptions::default()).unwrap();
-        let out = ok(&["curve", "--space", &space, "--length", "2000", "--polyline"]);
+        let out = ok(&[
+            "curve",
+            "--schedule",
+            "billiard",
+            "--space",
+            &space,
+            "--length",
+            "2000",
+            "--polyline",
+        ]);
         let (h, rows) = parse_csv(&out);
         assert_eq!(h, ["s", "p1", "p2", "x1", "x2"]);
         assert_rows(
@@ -76,7 +85,15 @@ fn billiard_rows_are_the_librarys_on_the_shipped_maps() {
             &map,
         );
         let out = ok(&[
-            "curve", "--space", &space, "--length", "300", "--step", "0.37",
+            "curve",
+            "--schedule",
+            "billiard",
+            "--space",
+            &space,
+            "--length",
+            "300",
+            "--step",
+            "0.37",
         ]);
         let lib: Vec<_> = b.samples(0.37, 300.0).unwrap().collect();
         assert_rows(&parse_csv(&out).1, &lib, &map);
@@ -405,7 +422,8 @@ fn domain_discrepancy_box_evaluates_to_its_value_and_beats_brute_force() {
 #[test]
 fn bad_maps_starts_and_arguments_are_refused() {
     let two_rooms = temp("floor-two-rooms.txt", "..#..\n..#..\n");
-    let e = refused(&[
+    // two components: the largest (or the one holding --start) is kept
+    let out = ok(&[
         "curve",
         "--space",
         &format!("grid:{two_rooms}"),
@@ -413,10 +431,18 @@ fn bad_maps_starts_and_arguments_are_refused() {
         "5",
         "--polyline",
     ]);
-    assert!(
-        e.contains("2 components") && e.contains("4 cells, e.g. column 0, row 0"),
-        "{e}"
-    );
+    assert!(out.lines().count() > 2, "{out}");
+    let e = refused(&[
+        "curve",
+        "--space",
+        &format!("grid:{two_rooms}"),
+        "--length",
+        "5",
+        "--polyline",
+        "--start",
+        "2.5,0.5",
+    ]);
+    assert!(e.contains("--start") && e.contains("occupied"), "{e}");
     let e = refused(&[
         "floor-shares",
         "--input",
@@ -570,6 +596,8 @@ fn ros_yaml_maps_place_the_billiard_and_refuse_cell() {
     let space = format!("grid:{yaml}");
     let rows = parse_csv(&ok(&[
         "curve",
+        "--schedule",
+        "billiard",
         "--space",
         &space,
         "--length",
@@ -587,6 +615,8 @@ fn ros_yaml_maps_place_the_billiard_and_refuse_cell() {
     }
     let e = refused(&[
         "curve",
+        "--schedule",
+        "billiard",
         "--space",
         &space,
         "--cell",
@@ -755,7 +785,10 @@ fn boustrophedon_of_the_unit_square_and_truncation() {
         "{:?}",
         w[5]
     );
-    for bad in [["--length", "6"], ["--length", "-1"]] {
+    // longer than the plan (5.8): the whole plan, as the benchmark tables
+    let whole = boustrophedon(&unit, "unit", 0.1, &["--length", "6"]);
+    assert_eq!(whole, boustrophedon(&unit, "unit", 0.1, &[]));
+    for bad in [["--length", "-1"]] {
         let bad = [format!("{}={}", bad[0], bad[1])];
         let bad: Vec<&str> = bad.iter().map(String::as_str).collect();
         let args = [
