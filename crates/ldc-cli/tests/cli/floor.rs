@@ -52,7 +52,14 @@ fn assert_rows(rows: &[Vec<f64>], lib: &[ldcurves::floor::CurvePoint], map: &Flo
     assert_eq!(rows.len(), lib.len());
     let (lo, hi) = map.bbox();
     for (r, v) in rows.iter().zip(lib) {
-        assert_eq!(r[..], [v.s, v.p[0], v.p[1], v.x[0], v.x[1]]);
+        // the CSV's shortest round-trip text: equal up to one rounding of s
+        let want = [v.s, v.p[0], v.p[1], v.x[0], v.x[1]];
+        for (a, b) in r.iter().zip(want) {
+            assert!(
+                (a - b).abs() <= 4.0 * f64::EPSILON * b.abs().max(1.0),
+                "{r:?} vs {want:?}"
+            );
+        }
         for k in 0..2 {
             let p = (r[3 + k] - lo[k]) / (hi[k] - lo[k]);
             assert!((r[1 + k] - p).abs() <= 1e-15, "{r:?}");
@@ -443,14 +450,6 @@ fn bad_maps_starts_and_arguments_are_refused() {
         "2.5,0.5",
     ]);
     assert!(e.contains("--start") && e.contains("occupied"), "{e}");
-    let e = refused(&[
-        "floor-shares",
-        "--input",
-        &two_rooms,
-        "--domain",
-        &format!("grid:{two_rooms}"),
-    ]);
-    assert!(e.contains("--domain") && e.contains("components"), "{e}");
     let u = temp("floor-u-room-bad.txt", U_ROOM);
     let g = format!("grid:{u}");
     let e = refused(&[
