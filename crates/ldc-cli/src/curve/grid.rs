@@ -127,6 +127,14 @@ pub fn run(
             write_rows(args, object(meta), points, length, progress, stdout)
         }
         ScheduleArg::Rooms => {
+            // the start as the billiard's: in the interior of free space
+            if start.is_some() {
+                let o = BilliardOptions {
+                    start,
+                    ..BilliardOptions::default()
+                };
+                Billiard::new(&map, &o).map_err(billiard_err)?;
+            }
             let o = RoomsOptions {
                 start,
                 direction: direction(args, true)?,
