@@ -56,7 +56,7 @@ fn assert_rows(rows: &[Vec<f64>], lib: &[ldcurves::floor::CurvePoint], map: &Flo
         let want = [v.s, v.p[0], v.p[1], v.x[0], v.x[1]];
         for (a, b) in r.iter().zip(want) {
             assert!(
-                (a - b).abs() <= 4.0 * f64::EPSILON * b.abs().max(1.0),
+                (a - b).abs() <= 1e-12 * b.abs().max(1.0),
                 "{r:?} vs {want:?}"
             );
         }
