@@ -787,7 +787,7 @@ fn boustrophedon_of_the_unit_square_and_truncation() {
     // longer than the plan (5.8): the whole plan, as the benchmark tables
     let whole = boustrophedon(&unit, "unit", 0.1, &["--length", "6"]);
     assert_eq!(whole, boustrophedon(&unit, "unit", 0.1, &[]));
-    for bad in [["--length", "-1"]] {
+    for bad in [["--length", "-1"], ["--length", "nan"]] {
         let bad = [format!("{}={}", bad[0], bad[1])];
         let bad: Vec<&str> = bad.iter().map(String::as_str).collect();
         let args = [
