@@ -63,7 +63,7 @@ impl SpaceInfo {
 
 /// A built-in space other than the cube: its catalogue entry, its
 /// construction from the entry's parameters and its specification. Each
-/// space implements it in its own file; [`catalogue!`] (the list below)
+/// space implements it in its own file; `catalogue!` (the list below)
 /// makes it a [`Space`], an entry of [`CATALOGUE`] and a case of
 /// [`Space::visit`].
 pub trait BuiltIn: Sized + Into<Space> {
