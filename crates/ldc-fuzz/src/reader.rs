@@ -112,7 +112,7 @@ pub fn check_reader(bytes: &[u8], header: HeaderArg) -> Result<(), String> {
 /// coordinates, whole rows, finite values, and (text input) a row per data
 /// line or per data line less a header.
 pub fn check_table(bytes: &[u8], d: usize, data: &[f64]) -> Result<(), String> {
-    if d == 0 || data.len() % d != 0 || data.is_empty() {
+    if d == 0 || !data.len().is_multiple_of(d) || data.is_empty() {
         return Err(format!("a table of {} values in d = {d}", data.len()));
     }
     if let Some(v) = data.iter().find(|v| !v.is_finite()) {
