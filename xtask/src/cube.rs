@@ -133,7 +133,10 @@ fn box_fractions<const D: usize>(r: &mut Report, lengths: &[f64], bound_at: f64)
             .map(|(l, e)| format!("L={l:e}: {e:.2e}"))
             .collect::<Vec<_>>()
             .join("; ");
-        let k = lengths.iter().position(|&l| l == bound_at).unwrap_or(0);
+        let k = lengths
+            .iter()
+            .position(|&l| l.to_bits() == bound_at.to_bits())
+            .unwrap_or(0);
         match box_bound(&segments(&c, bound_at)) {
             Ok((bound, what)) => r.claim(
                 &format!("class {class:?}, d = {D}: worst |l/L - vol| over 1000 random boxes at L = {bound_at:e} is within 2^d times the curve's star discrepancy (every box is a signed sum of 2^d anchored ones)"),

@@ -1,3 +1,4 @@
+#![allow(clippy::panic)]
 //! Large star-discrepancy cases: `#[ignore]`d (minutes in debug builds,
 //! kept out of `cargo test` and CI). Run them with
 //! `cargo test --release -p ldc-discrepancy --test discrepancy -- --ignored --nocapture star_large`
@@ -34,7 +35,9 @@ fn local(p: &PointSet, r: &[f64], kind: BoxKind) -> f64 {
 /// kinds, and the corners snapped to point coordinates) give no more than
 /// `upper`.
 fn check_witness(p: &PointSet, b: &Bounds) {
-    let w = b.witness.as_ref().expect("a witness box");
+    let Some(w) = b.witness.as_ref() else {
+        panic!("no witness box: {b:?}");
+    };
     let l = local(p, &w.corner, w.kind);
     assert!(
         (l - b.lower).abs() <= 1e-14,
@@ -104,7 +107,10 @@ fn star_exact_large() {
                 r.witness.as_ref().map(|w| &w.corner),
                 t.elapsed().as_secs_f64()
             );
-            assert!(r.exact && r.lower == r.upper, "no budget: exact");
+            assert!(
+                r.exact && r.lower.to_bits() == r.upper.to_bits(),
+                "no budget: exact"
+            );
             check_witness(&p, &r);
             values.push(r.lower.to_bits());
         }
