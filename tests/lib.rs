@@ -3,7 +3,7 @@
 //! both): seeded random boxes, the measured form of the paper's eq. 15,
 //! independent checks of paths on floor plans ([`floor`]), and independent
 //! references (exact folds, chord integrals, the paper's examples by
-//! quadrature of their closed forms: [`reference`]).
+//! quadrature of their closed forms: [`mod@reference`]).
 
 pub mod floor;
 pub mod reference;

@@ -18,7 +18,7 @@
 //! * [`measure`]: per-cell length shares ([`cell_shares`]) and the exact
 //!   star and extreme discrepancy relative to free space
 //!   ([`domain_discrepancy`]), with the attaining box.
-//! * [`rooms`]: free space cut into regions joined by doors ([`rooms()`]),
+//! * [`mod@rooms`]: free space cut into regions joined by doors ([`rooms()`]),
 //!   and the room-aware coverage path ([`rooms_path`]): a billiard in
 //!   every region on a rotor-router schedule whose visits track the areas.
 //! * [`plan`]: a boustrophedon ([`boustrophedon`]) by rectangle
