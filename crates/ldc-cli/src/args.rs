@@ -298,9 +298,12 @@ mod tests {
         assert_eq!(parse_list("--alpha", "1, 2.5", 2).unwrap(), vec![1.0, 2.5]);
         assert!(par_arg(Some(0)).is_err());
         assert_eq!(par_arg(Some(1)).unwrap(), Par::Seq);
-        for bad in [0.0, -1.0, f64::NAN] {
+        // the one rule (Budget::seconds): >= 0, inf for none; 0 is valid
+        // (stop at the first check), a negative or NaN budget is not
+        for bad in [-1.0, -0.5, f64::NAN] {
             assert_eq!(budget_arg(bad).unwrap_err().code, 2, "{bad}");
         }
+        assert!(budget_arg(0.0).is_ok());
         assert!(budget_arg(f64::INFINITY).unwrap().time_limit().is_none());
         assert!(direction_arg::<2>(Some("1,0"), None).is_err());
         assert!(direction_arg::<2>(None, None).unwrap().is_none());

@@ -121,6 +121,11 @@ fn checks_name_the_point() {
 #[test]
 fn specs_parse_validate_and_round_trip() {
     for info in CATALOGUE {
+        // `urdf:FILE` names a file (its specs are tested with real files
+        // in ldc-robot's and the CLI's tests)
+        if info.name == "urdf" {
+            continue;
+        }
         let s: Space = info.name.parse().unwrap();
         assert_eq!(s.info().name, info.name);
         let again: Space = s.to_string().parse().unwrap();
@@ -500,6 +505,11 @@ impl crate::SpaceVisitor for VaryingAxes {
 #[test]
 fn catalogue_depends_matches_the_metrics() {
     for info in CATALOGUE {
+        // `urdf:FILE` names a file (its specs are tested with real files
+        // in ldc-robot's and the CLI's tests)
+        if info.name == "urdf" {
+            continue;
+        }
         let s: Space = info.name.parse().unwrap();
         let axes = s.visit(VaryingAxes).unwrap();
         assert_eq!(axes, info.depends, "{}", info.name);

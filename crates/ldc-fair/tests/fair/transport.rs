@@ -590,9 +590,22 @@ fn speed_profile_length_fair_and_terrain() {
 fn typed_errors() {
     let opts = TransportOptions::default();
     let five = |u: &[f64]| 1.0 + u.iter().sum::<f64>();
-    match Transport::<5>::build(&five, &opts).unwrap_err() {
+    // full tables stop at MAX_TRANSPORT_AXES dependent axes ...
+    let tables = TransportOptions {
+        route: TransportRoute::Tables,
+        ..TransportOptions::default()
+    };
+    match Transport::<5>::build(&five, &tables).unwrap_err() {
         FairError::Transport(TransportError::TooManyAxes { depends, max }) => {
-            assert_eq!((depends, max), (vec![0, 1, 2, 3, 4], 4));
+            assert_eq!((depends, max), (vec![0, 1, 2, 3, 4], MAX_TRANSPORT_AXES));
+        }
+        e => panic!("{e}"),
+    }
+    // ... the automatic route (the tensor train beyond them) at MAX_TT_AXES
+    let eight = |u: &[f64]| 1.0 + u.iter().sum::<f64>();
+    match Transport::<8>::build(&eight, &opts).unwrap_err() {
+        FairError::Transport(TransportError::TooManyAxes { depends, max }) => {
+            assert_eq!((depends, max), ((0..8).collect::<Vec<_>>(), MAX_TT_AXES));
         }
         e => panic!("{e}"),
     }
