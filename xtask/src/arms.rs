@@ -163,8 +163,10 @@ fn claims<const N: usize>(
             rep.max_error,
             rep.share_error
         ),
-        "max error <= 1e-6".into(),
-        rep.max_error <= 1e-6,
+        // the build's stopping rule: the relative error at the held-back
+        // points within the tolerance asked (TtOptions::tol, default 1e-3)
+        format!("max error <= tol = {:.0e}", ldcurves::fairness::TtOptions::default().tol),
+        rep.max_error <= ldcurves::fairness::TtOptions::default().tol,
     );
     // time shares of the curve: samples at equal time steps
     let (n, ds) = if quick {
