@@ -104,7 +104,7 @@ def test_shipped_ur5e_joints():
     "doc, message",
     [
         ('<robot name="r"><link name="a"/>', "malformed XML"),
-        ('<robot name="r"><link name="a"/><link name="b"/></robot>', "no movable joint"),
+        ('<robot name="r"><link name="a"/><link name="b"/><joint name="weld" type="fixed"><parent link="a"/><child link="b"/></joint></robot>', "no movable joint"),
         (
             '<robot name="r"><link name="a"/><link name="b"/>'
             + z_joint("j", "continuous", "a", "b", 0.0)
