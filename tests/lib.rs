@@ -66,3 +66,25 @@ pub fn eq15_average_length(a: f64, b: f64, phi: f64, n: usize) -> f64 {
     }
     (bottom * s + left * c) * h
 }
+
+/// The torus with its one-coordinate structure hidden (declared to depend
+/// on several coordinates), so a fair curve must take the spectral
+/// length-fair path of docs/MATH.md section 7.2; its closed-form area
+/// shares are the reference (used by the integration test and by verify).
+#[derive(Debug, Clone)]
+pub struct SeveralTorus(pub ldcurves::metric::Torus);
+
+impl ldcurves::metric::Metric<2> for SeveralTorus {
+    fn tensor(&self, u: &nalgebra::SVector<f64, 2>) -> nalgebra::SMatrix<f64, 2, 2> {
+        self.0.tensor(u)
+    }
+    fn boundaries(&self) -> [ldcurves::metric::Boundary; 2] {
+        self.0.boundaries()
+    }
+    fn dependence(&self) -> ldcurves::metric::Dependence {
+        ldcurves::metric::Dependence::Several
+    }
+    fn describe(&self) -> String {
+        format!("several({})", self.0.describe())
+    }
+}

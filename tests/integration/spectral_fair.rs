@@ -4,39 +4,20 @@
 //! samples at equal Riemannian steps), against the closed-form area shares
 //! of bands of the tube angle; the naive curve is the control that fails.
 
+use ldc_tests::SeveralTorus;
 use ldcurves::fair::FairCurve;
 use ldcurves::fairness::measure::{compare, Region, ShareOptions};
 use ldcurves::fairness::spectral::SpectralOptions;
-use ldcurves::metric::{Boundary, Dependence, Metric, Torus};
-use nalgebra::{SMatrix, SVector};
+use ldcurves::metric::Torus;
+use nalgebra::SVector;
 use std::f64::consts::PI;
-
-/// The torus with its one-coordinate structure hidden: the solver must
-/// take the spectral path.
-#[derive(Debug, Clone)]
-struct Several(Torus);
-
-impl Metric<2> for Several {
-    fn tensor(&self, u: &SVector<f64, 2>) -> SMatrix<f64, 2, 2> {
-        self.0.tensor(u)
-    }
-    fn boundaries(&self) -> [Boundary; 2] {
-        self.0.boundaries()
-    }
-    fn dependence(&self) -> Dependence {
-        Dependence::Several
-    }
-    fn describe(&self) -> String {
-        format!("several({})", self.0.describe())
-    }
-}
 
 /// Worst |length fraction - area share| over 6 bands of the tube angle for
 /// 20,000 samples at equal Riemannian steps 0.05 (length 1000). The share
 /// of `{v < p}` on the torus `a = 2, b = 1` is `p + b/(2 pi a) sin 2 pi p`
 /// (closed form, compared with the quadrature of the shares too).
 fn worst(naive: bool) -> (f64, &'static str) {
-    let space = Several(Torus::default());
+    let space = SeveralTorus(Torus::default());
     let c = FairCurve::builder(space.clone())
         .direction(SVector::from([1.0, (5f64.sqrt() - 1.0) / 2.0]))
         .naive(naive)

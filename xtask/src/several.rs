@@ -4,6 +4,7 @@
 //! star-convex annulus by its closed-form map, a target density's cells; and the data of the arm's figures.
 
 use crate::report::{share_limit, Report, SHARE_LIMIT_TEXT};
+use ldc_tests::SeveralTorus;
 use ldcurves::fair::{FairCurve, Fairness};
 use ldcurves::fairness::measure::{compare, sample_fractions, Comparison, Region, ShareOptions};
 use ldcurves::fairness::spectral::{discrete, SpectralOptions};
@@ -301,7 +302,7 @@ fn spectral_torus(r: &mut Report, n: usize) -> Result<(), String> {
     crate::report::progress(&format!(
         "torus posed as several coordinates: spectral solve, {n} samples"
     ));
-    let space = Several(Torus::default());
+    let space = SeveralTorus(Torus::default());
     let build = |naive: bool| {
         FairCurve::builder(space.clone())
             .direction(SVector::from([1.0, (5f64.sqrt() - 1.0) / 2.0]))
@@ -328,25 +329,6 @@ fn spectral_torus(r: &mut Report, n: usize) -> Result<(), String> {
         fair.solver_name() == "spectral" && wf < limit && wn > limit,
     );
     Ok(())
-}
-
-/// The torus with its one-coordinate structure hidden.
-#[derive(Debug, Clone)]
-struct Several(Torus);
-
-impl Metric<2> for Several {
-    fn tensor(&self, u: &SVector<f64, 2>) -> SMatrix<f64, 2, 2> {
-        self.0.tensor(u)
-    }
-    fn boundaries(&self) -> [Boundary; 2] {
-        self.0.boundaries()
-    }
-    fn dependence(&self) -> Dependence {
-        Dependence::Several
-    }
-    fn describe(&self) -> String {
-        format!("several({})", self.0.describe())
-    }
 }
 
 /// The arm's figure data: speed along the time-fair curve over `[0, t_max]`
