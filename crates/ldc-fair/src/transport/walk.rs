@@ -80,13 +80,26 @@ fn newton_n<const N: usize>(q: &[f64], target: f64, s0: f64) -> f64 {
 
 /// `(p(-1), p(1))` of `p = sum q_j s^j`.
 #[inline(always)]
-fn end_values(q: &[f64]) -> (f64, f64) {
+pub(crate) fn end_values(q: &[f64]) -> (f64, f64) {
     let (mut a, mut b) = (0.0, 0.0);
     for (k, &qk) in q.iter().enumerate() {
         b += qk;
         a += if k % 2 == 0 { qk } else { -qk };
     }
     (a, b)
+}
+
+/// The local coordinate where the cell's CDF piece `p = sum q_j s^j`
+/// reaches `target`, by the line between its end values (Newton's first
+/// guess on a cell entered anew).
+#[inline(always)]
+pub(crate) fn linear_guess(q: &[f64], target: f64) -> f64 {
+    let (a, b) = end_values(q);
+    if b > a {
+        -1.0 + 2.0 * (target - a) / (b - a)
+    } else {
+        0.0
+    }
 }
 
 /// Per-level state of a walk: the cell and local coordinate found last.
@@ -187,13 +200,7 @@ impl<'a> Walker<'a> {
                         st.s
                     }
                 } else {
-                    // Linear guess between the cell's end values.
-                    let (a, b) = end_values(&q[..nk]);
-                    if b > a {
-                        -1.0 + 2.0 * (target - a) / (b - a)
-                    } else {
-                        0.0
-                    }
+                    linear_guess(&q[..nk], target)
                 };
                 (c, newton_cell(&q[..nk], target, s0))
             };

@@ -25,7 +25,7 @@ pub(crate) mod cross;
 use super::error::TransportError;
 use super::poly::{self, MAX_COEF};
 use super::table::{coordinate, locate, Level};
-use super::walk::newton_cell;
+use super::walk::{end_values, linear_guess, newton_cell};
 use crate::FairError;
 use cross::{Cross, NodalTt, Rng};
 
@@ -630,12 +630,7 @@ impl<'a> TtWalker<'a> {
                 let s0 = if st.known && st.cell == c {
                     st.s
                 } else {
-                    let (a, b) = end_values(&q[..nk]);
-                    if b > a {
-                        -1.0 + 2.0 * (target - a) / (b - a)
-                    } else {
-                        0.0
-                    }
+                    linear_guess(&q[..nk], target)
                 };
                 (c, newton_cell(&q[..nk], target, s0))
             };
@@ -651,15 +646,4 @@ impl<'a> TtWalker<'a> {
             }
         }
     }
-}
-
-/// `(p(-1), p(1))` of `p = sum q_j s^j`.
-#[inline(always)]
-fn end_values(q: &[f64]) -> (f64, f64) {
-    let (mut a, mut b) = (0.0, 0.0);
-    for (k, &qk) in q.iter().enumerate() {
-        b += qk;
-        a += if k % 2 == 0 { qk } else { -qk };
-    }
-    (a, b)
 }
