@@ -11,9 +11,6 @@
 //!   paper's three examples (annulus, torus, sphere zone) by plain quadrature
 //!   of the closed forms of docs/MATH.md section 4.6; the generator of the
 //!   reference values of section 4.8.
-//!
-//! (`ldc-cube`'s precision test has its own copy of the fixed-point fold:
-//! it cannot depend on this crate, which depends on the facade.)
 
 use num_bigint::BigInt;
 use num_integer::Integer;

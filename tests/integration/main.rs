@@ -7,6 +7,7 @@
 )]
 
 mod coverage;
+mod cube_precision;
 mod docs_refs;
 mod fair_spaces;
 mod spectral_fair;

@@ -2,4 +2,3 @@
 //! tree) with one module per subject.
 
 mod polyline;
-mod precision;

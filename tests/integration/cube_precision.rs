@@ -1,33 +1,13 @@
-//! Positions against an exact fixed-point reference (2^-256 resolution),
-//! computed with big integers from the very `f64` inputs the curve gets.
-#![allow(clippy::unwrap_used, clippy::float_cmp)] // exact comparisons check bitwise reproducibility
+//! Cube-curve positions against the exact fixed-point fold of
+//! [`ldc_tests::reference::fold_reference`] (2^-256 resolution), computed
+//! with big integers from the very `f64` inputs the curve gets.
+#![allow(clippy::float_cmp)] // exact comparisons check bitwise reproducibility
 
-use ldc_cube::{Boundary, CubeCurve, Direction};
+use ldc_tests::reference::fold_reference;
+use ldcurves::cube::{Boundary, CubeCurve, Direction};
 use nalgebra::SVector;
-use num_bigint::{BigInt, Sign};
-use num_integer::Integer;
-use num_traits::{ToPrimitive, Zero};
 
-const F: u32 = 256;
-
-/// `x * 2^F` exactly (x is a finite f64 with exponent >= -F).
-fn fixed(x: f64) -> BigInt {
-    if x == 0.0 {
-        return BigInt::zero();
-    }
-    let (m, e, sign) = num_traits::float::FloatCore::integer_decode(x);
-    let mut v = BigInt::from(m);
-    let sh = e as i64 + F as i64;
-    assert!(sh >= 0, "value too small for the reference");
-    v <<= sh as usize;
-    if sign < 0 {
-        -v
-    } else {
-        v
-    }
-}
-
-/// Exact reference position of the curve at arc length `s = n * ds` (`n` an integer).
+/// The reference position at `s = n * ds` of the curve from `x0` along `a`.
 fn reference<const D: usize>(
     a: &SVector<f64, D>,
     x0: &SVector<f64, D>,
@@ -35,31 +15,9 @@ fn reference<const D: usize>(
     n: u64,
     ds: f64,
 ) -> [f64; D] {
-    let one = BigInt::from(1) << F as usize;
-    let av: Vec<BigInt> = a.iter().map(|&v| fixed(v)).collect();
-    let n2: BigInt = av.iter().map(|v| v * v).sum();
-    let norm = n2.sqrt(); // scale 2^F, error < 2^-F
-    let s = fixed(ds) * BigInt::from(n); // scale 2^F
-    std::array::from_fn(|i| {
-        let u = (&av[i] << F as usize) / &norm; // scale 2^F
-        let y = fixed(x0[i]) + ((&s * &u) >> F as usize);
-        let r = match rules[i] {
-            Boundary::Wrap => y.mod_floor(&one),
-            Boundary::Reflect => {
-                let two = &one << 1;
-                let r = y.mod_floor(&two);
-                if r > one {
-                    two - r
-                } else {
-                    r
-                }
-            }
-        };
-        debug_assert!(r.sign() != Sign::Minus || r.is_zero());
-        // r / 2^F as f64 (r < 2^(F+1)): shift down to 64 bits first.
-        let top = (&r >> (F as usize - 60)).to_f64().unwrap();
-        top / 2f64.powi(60)
-    })
+    let reflect = rules.map(|r| r == Boundary::Reflect);
+    let p = fold_reference(a.as_slice(), x0.as_slice(), &reflect, n, ds);
+    std::array::from_fn(|i| p[i])
 }
 
 fn wrap_dist(x: f64, y: f64, rule: Boundary) -> f64 {
