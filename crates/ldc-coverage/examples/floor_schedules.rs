@@ -19,7 +19,7 @@ fn chord(v: &[[f64; 2]]) -> Path {
 }
 
 fn main() {
-    let taus = [0.5, 1.0, 1.1, 2.0, 2.9, 2.999];
+    let taus = [0.5, 1.0, 2.0, 2.999];
     let width: Option<f64> = std::env::var("W").ok().map(|v| v.parse().unwrap());
     for file in std::env::args().skip(1) {
         let map = FloorMap::load_with(std::path::Path::new(&file), &LoadOptions::default())
@@ -64,6 +64,57 @@ fn main() {
             }
             println!("length {} of {l}", rp.vertices.last().unwrap().s);
         }
+        if std::env::var("CEIL").is_ok() {
+            // the ceiling of any region schedule: every region's own billiard
+            // (its matched slope, from its deepest cell) at the global tau
+            let mut sum = vec![0.0; 4];
+            for k in 0..rp.rooms.regions.len() {
+                let g = rp.rooms.regions[k];
+                let sub = rp.rooms.region_map(&map, k);
+                let o = BilliardOptions {
+                    direction: rp.directions[k],
+                    start: Some(map.centre(g.deepest.0, g.deepest.1)),
+                };
+                let b = Billiard::new(&sub, &o).unwrap();
+                let lk = 3.0 * g.area / (2.0 * r);
+                let v: Vec<[f64; 2]> = b.polyline(lk).unwrap().map(|v| v.x).collect();
+                let rep = coverage(
+                    &chord(&v),
+                    &Domain::Floor(sub.clone()),
+                    &CoverageOptions {
+                        radius: r,
+                        taus: vec![0.5, 1.0, 2.0, 2.999],
+                        ..Default::default()
+                    },
+                )
+                .unwrap();
+                for (t, c) in rep.coverage.iter().enumerate() {
+                    sum[t] += c.fraction * g.area / map.area();
+                }
+            }
+            println!("  ceiling (regions alone) P = {sum:.3?}");
+        }
+        if std::env::var("DEBUG").is_ok() {
+            // where the length goes up to tau = 0.5, 1: per region, by visit
+            for tau in [0.5, 1.0] {
+                let lt = tau * map.area() / (2.0 * r);
+                let mut per = vec![0.0; rp.rooms.regions.len()];
+                let mut nv = 0;
+                for v in &rp.visits {
+                    let e = v.s[1].min(lt);
+                    if e > v.s[0] {
+                        per[v.region] += e - v.s[0];
+                        nv += 1;
+                    }
+                }
+                let local: Vec<String> = per
+                    .iter()
+                    .zip(&rp.rooms.regions)
+                    .map(|(l, g)| format!("{:.2}", 2.0 * r * l / g.area))
+                    .collect();
+                println!("  tau {tau}: {nv} visits, local tau {}", local.join(" "));
+            }
+        }
         let b = Billiard::new(&map, &BilliardOptions::default()).unwrap();
         let bv: Vec<[f64; 2]> = b.polyline(l).unwrap().map(|v| v.x).collect();
         let plan = baseline(
@@ -75,6 +126,18 @@ fn main() {
             &dom,
         )
         .unwrap();
+        let bounce = baseline(
+            Pattern::RandomBounce,
+            &BaselineOptions {
+                radius: r,
+                length: l,
+                seed: 1,
+                ..Default::default()
+            },
+            &dom,
+        )
+        .unwrap();
+        let l_plan = plan.length();
         println!(
             "{file}: {} regions, {} doors, {} visits",
             rp.rooms.regions.len(),
@@ -85,6 +148,7 @@ fn main() {
             ("rooms", chord(&rv)),
             ("billiard", chord(&bv)),
             ("boustrophedon", plan),
+            ("random-bounce", bounce),
         ] {
             let tau_end = 2.0 * r * path.length() / map.area();
             let t: Vec<f64> = taus.iter().copied().filter(|&t| t <= tau_end).collect();
@@ -94,6 +158,19 @@ fn main() {
                 ..Default::default()
             };
             let rep = coverage(&path, &dom, &o).unwrap();
+            // mean P at a uniform stop in [0, L_plan]: 1 - E[min(T, L)] / L
+            let to_plan = coverage(
+                &path,
+                &dom,
+                &CoverageOptions {
+                    radius: r,
+                    taus: vec![],
+                    length: Some(l_plan.min(path.length())),
+                    ..Default::default()
+                },
+            )
+            .unwrap();
+            let mean_p = 1.0 - to_plan.expected_detection_length / l_plan;
             let p: Vec<String> = rep
                 .coverage
                 .iter()
@@ -102,7 +179,7 @@ fn main() {
             let pts: Vec<[f64; 2]> = path.points().to_vec();
             let w = cell_shares(&map, &pts).unwrap().worst_relative_error();
             println!(
-                "  {name:14} P = {}  E[T] = {:.0}  worst cell error {w:.3}",
+                "  {name:14} P = {}  E[T] = {:.0}  mean P to plan end {mean_p:.3}  worst cell error {w:.3}",
                 p.join(" "),
                 rep.expected_detection_length
             );

@@ -18,10 +18,12 @@
 //! clearance.
 
 mod schedule;
+mod tour;
 
 pub use schedule::{
     auto_direction, direction_for, max_partial_quotient, rooms_path, RoomsOptions, RoomsPath, Visit,
 };
+pub use tour::{tour, Step};
 
 use crate::map::distance::clearance2;
 use crate::plan::CellRect;

@@ -1,22 +1,28 @@
 //! The room-aware coverage path (docs/floorplans.md, "Rooms"): a billiard
-//! in every region, resumed where it stopped, and a rotor-router walk on
-//! the region graph that decides which region comes next.
+//! in every region, resumed where it stopped, and a closed depth-first tour
+//! of the region graph, repeated, that decides which region comes next.
 //!
 //! * **Schedule.** The region graph has the regions as vertices and one
-//!   edge per door. Each region has a rotor: its doors in the cyclic order
-//!   of their angle around the region's deepest cell. On leaving a region
-//!   the walk takes the door the rotor points at and advances the rotor
-//!   (Priezzhev et al.'s rotor-router; Cooper and Spencer, Holroyd and
-//!   Propp): the number of visits to region `v` after `t` moves stays
-//!   within a constant (depending on the graph only) of `t deg(v) / 2|E|`,
-//!   where a random walk drifts like `sqrt(t)`.
-//! * **Quota.** A visit to `v` owes `q_v = area_v / (deg(v) w)` of length
+//!   edge per door. The walk repeats one closed tour of it
+//!   ([`super::tour()`]): depth first from the start region, leaving each
+//!   region by the nearest door to an unvisited region, back through the
+//!   door it came in by when there is none. One round takes every door of
+//!   the spanning tree once each way (`2 (n - 1)` moves for `n` regions), a
+//!   region of tree degree `k` is visited `k` times per round, and a visit
+//!   re-enters a region through the door the walk left it by, where the
+//!   region's billiard stopped (see Transits), so walks in are short.
+//! * **Quota.** A visit to `v` owes `q_v = area_v / (k_v w)` of length
 //!   (`w` = [`RoomsOptions::width`]), so that `visits * q_v` is
 //!   proportional to the area. Whatever a visit spends in the region (the
 //!   walk in from the door, the billiard, the walk out) is booked against
 //!   the region's running total; the billiard gets the rest of what the
 //!   region is owed, so the length in each region stays within one quota
-//!   and one transit of its share at every moment.
+//!   and one transit of its share at every moment, as long as no region's
+//!   transits in a round exceed its round quota `area_v / w` (a corridor
+//!   that every round crosses many times can: it then gets more than its
+//!   share, docs/floorplans.md, "Rooms").
+//! * **Starts.** Each region's billiard starts in the region's corner cell
+//!   nearest to where the walk first enters it.
 //! * **Transits.** From a door to the billiard's resume point and from its
 //!   stop to the next door: the breadth-first path through the region's
 //!   cells, shortened by string pulling (every straight piece checked in
@@ -25,6 +31,7 @@
 //!   most one more quota), so the walk out is short, and in a room with one
 //!   door so is the walk in of the next visit.
 
+use super::tour::tour;
 use super::{rooms, Door, RoomOptions, Rooms};
 use crate::billiard::{Billiard, BilliardOptions, CurvePoint, PolylineIter, GOLDEN_SLOPE};
 use crate::error::BilliardError;
@@ -37,14 +44,14 @@ use std::collections::VecDeque;
 pub struct RoomsOptions {
     /// The decomposition.
     pub rooms: RoomOptions,
-    /// Start (map coordinates; default: the deepest cell of the region
-    /// holding the free cell nearest the lower-left corner).
+    /// Start (map coordinates; default: the free cell nearest the lower-left
+    /// corner).
     pub start: Option<[f64; 2]>,
     /// `Some(d)`: every region's billiard has direction `d`; `None`: the
     /// slope matched to each region ([`auto_direction`]).
     pub direction: Option<[f64; 2]>,
     /// A visit's quota is `area / (doors * width)` (map units; default 3
-    /// cells): one round of the rotor walk covers the plan `width` apart.
+    /// cells): one round of the tour covers the plan `width` apart.
     pub width: Option<f64>,
     /// After its quota the billiard goes on until it is this close to the
     /// next door (map units; default two cells).
@@ -396,10 +403,39 @@ pub fn rooms_path(
             })?,
         None => rooms.region_of(fi, fj).unwrap_or(0),
     };
+    // every region's billiard starts in the corner cell of the region
+    // nearest to where the walk first reaches it (the door cell it is first
+    // entered by; for the start region, the start): a billiard started in a
+    // corner cell unfolds into four nearly coincident lines on the torus,
+    // one from the centre into four lines offset by half the torus, which
+    // overlap (docs/floorplans.md, "Rooms")
+    let (si, sj) = options
+        .start
+        .and_then(|p| map.closure_cells(p))
+        .map(|(ci, cj)| (ci[0].max(0) as usize, cj[0].max(0) as usize))
+        .unwrap_or((fi, fj));
+    let start_corner = corner_near(&rooms, start_region, (si, sj));
+    let start_at = options
+        .start
+        .unwrap_or_else(|| map.centre(start_corner.0, start_corner.1));
+    let steps = tour(&rooms, start_region, start_at);
+    let mut first_cell: Vec<Option<(usize, usize)>> = vec![None; n];
+    first_cell[start_region] = Some(start_corner);
+    for st in &steps {
+        let d = rooms.doors[st.door];
+        let side = usize::from(d.regions[0] == st.region);
+        let u = d.regions[side];
+        if first_cell[u].is_none() {
+            first_cell[u] = Some(corner_near(&rooms, u, d.cells[side]));
+        }
+    }
     let mut billiards = Vec::with_capacity(n);
     for r in 0..n {
         let g = rooms.regions[r];
-        let deepest = map.centre(g.deepest.0, g.deepest.1);
+        let deepest = match first_cell[r] {
+            Some((i, j)) => map.centre(i, j),
+            None => map.centre(g.deepest.0, g.deepest.1),
+        };
         let mut o = BilliardOptions {
             direction: directions[r],
             start: Some(deepest),
@@ -431,28 +467,18 @@ pub fn rooms_path(
             s: 0.0,
         });
     }
-    // rotors: doors by angle around the deepest cell
-    let rotors: Vec<Vec<usize>> = (0..n)
-        .map(|r| {
-            let c = map.centre(rooms.regions[r].deepest.0, rooms.regions[r].deepest.1);
-            let mut ds = rooms.doors_of(r);
-            ds.sort_by(|&a, &b| {
-                let ang = |k: usize| {
-                    let p = rooms.doors[k].point;
-                    (p[1] - c[1]).atan2(p[0] - c[0])
-                };
-                ang(a).total_cmp(&ang(b))
-            });
-            ds
-        })
-        .collect();
-    let mut rotor = vec![0usize; n];
+    // how often the tour is in each region: a visit's share of its quota
+    let mut occurs = vec![0usize; n];
+    for st in &steps {
+        occurs[st.region] += 1;
+    }
+    let mut step = 0usize;
     let mut transits = Transits {
         map,
         rooms: &rooms,
         fields: Default::default(),
     };
-    let mut xs: Vec<[f64; 2]> = vec![options.start.unwrap_or(cursors[start_region].at)];
+    let mut xs: Vec<[f64; 2]> = vec![cursors[start_region].at];
     let mut s_total = 0.0;
     let mut spent = vec![0.0f64; n];
     let mut owed = vec![0.0f64; n];
@@ -474,11 +500,10 @@ pub fn rooms_path(
     };
     while s_total < length {
         let s0 = s_total;
-        let deg = rotors[region].len();
         let area = rooms.regions[region].area;
-        let quota = area / (deg.max(1) as f64 * width);
+        let quota = area / (occurs[region].max(1) as f64 * width);
         owed[region] += quota;
-        let door = rotors[region].get(rotor[region]).copied();
+        let door = steps.get(step).map(|st| st.door);
         // a region owed no more than a transit is crossed door to door
         if let (Some((din, sin)), Some(dout)) = (entry, door) {
             let through = dist(rooms.doors[din].point, rooms.doors[dout].point);
@@ -486,7 +511,7 @@ pub fn rooms_path(
                 let side = usize::from(rooms.doors[dout].regions[1] == region);
                 let path = transits.between(din, sin, dout, side);
                 spent[region] += push(&mut xs, &path[1..], &mut s_total);
-                rotor[region] = (rotor[region] + 1) % deg;
+                step = (step + 1) % steps.len();
                 visits.push(Visit {
                     region,
                     s: [s0, s_total],
@@ -503,7 +528,8 @@ pub fn rooms_path(
             path.reverse();
             spent[region] += push(&mut xs, &path[1..], &mut s_total);
         }
-        if deg == 0 {
+        let Some(door) = door else {
+            // one region: its billiard alone
             let mut pts = Vec::new();
             cursors[region].advance(length - s_total, &mut pts);
             push(&mut xs, &pts, &mut s_total);
@@ -512,9 +538,8 @@ pub fn rooms_path(
                 s: [s0, s_total],
             });
             break;
-        }
-        let Some(door) = door else { break };
-        rotor[region] = (rotor[region] + 1) % deg;
+        };
+        step = (step + 1) % steps.len();
         let d = rooms.doors[door];
         let side = usize::from(d.regions[1] == region);
         // the billiard: what the region is still owed, then on to the door
@@ -540,9 +565,8 @@ pub fn rooms_path(
             region,
             s: [s0, s_total],
         });
-        let next = d.regions[1 - side];
         entry = Some((door, 1 - side));
-        region = next;
+        region = d.regions[1 - side];
     }
     let vertices = to_curve(map, &xs, length);
     Ok(RoomsPath {
@@ -551,6 +575,32 @@ pub fn rooms_path(
         rooms,
         directions,
     })
+}
+
+/// The corner cell of region `r` nearest to cell `c` (squared distance in
+/// cells; ties: the first in row-major order): a cell of the region whose
+/// neighbours on one horizontal and one vertical side are not in it.
+fn corner_near(rooms: &Rooms, r: usize, c: (usize, usize)) -> (usize, usize) {
+    let g = rooms.regions[r];
+    let inside =
+        |i: i64, j: i64| i >= 0 && j >= 0 && rooms.region_of(i as usize, j as usize) == Some(r);
+    let mut best = (u64::MAX, g.deepest);
+    for j in g.bbox.j0..g.bbox.j1 {
+        for i in g.bbox.i0..g.bbox.i1 {
+            let (x, y) = (i as i64, j as i64);
+            if !inside(x, y) {
+                continue;
+            }
+            let open_x = [inside(x - 1, y), inside(x + 1, y)];
+            let open_y = [inside(x, y - 1), inside(x, y + 1)];
+            let corner = open_x.iter().any(|o| !o) && open_y.iter().any(|o| !o);
+            let d = (x - c.0 as i64).pow(2) as u64 + (y - c.1 as i64).pow(2) as u64;
+            if corner && d < best.0 {
+                best = (d, (i, j));
+            }
+        }
+    }
+    best.1
 }
 
 /// Vertices with arc length, cut at `length` (the last one interpolated).

@@ -108,33 +108,69 @@ fn the_rooms_path_stays_in_free_space_and_tracks_the_areas() {
 }
 
 #[test]
-fn rotor_router_visits_stay_within_a_constant_of_the_degrees() {
-    // Holroyd and Propp: visits to v after t moves are t deg(v) / 2|E|
-    // up to a constant of the graph; a random walk's error grows like
-    // sqrt(t). Check the rotor walk's error stays below the number of
-    // edges at every prefix, on a path twice as long as its first.
+fn the_tour_is_a_closed_depth_first_walk_through_every_region() {
     let m = office();
-    let p = rooms_path(&m, 4.0 * m.area(), &RoomsOptions::default()).unwrap();
+    let r = rooms(&m, &RoomOptions::default());
+    let n = r.regions.len();
+    let t = tour(
+        &r,
+        0,
+        m.centre(r.regions[0].deepest.0, r.regions[0].deepest.1),
+    );
+    // a spanning tree's edges, each once each way
+    assert_eq!(t.len(), 2 * (n - 1));
+    let mut seen = vec![false; n];
+    let mut used = std::collections::BTreeMap::<usize, usize>::new();
+    for (k, st) in t.iter().enumerate() {
+        seen[st.region] = true;
+        *used.entry(st.door).or_default() += 1;
+        // the door leaves the step's region into the next step's region
+        let d = r.doors[st.door];
+        assert!(d.regions.contains(&st.region));
+        let into = d.regions[0] + d.regions[1] - st.region;
+        assert_eq!(into, t[(k + 1) % t.len()].region, "step {k}");
+    }
+    assert!(seen.iter().all(|&v| v), "every region is visited");
+    assert_eq!(used.len(), n - 1);
+    assert!(used.values().all(|&c| c == 2));
+}
+
+#[test]
+fn no_region_falls_behind_its_share_by_more_than_a_visit() {
+    // after each visit, a region's length (by clipping, independent of the
+    // schedule's booking) is at least its area share of the length so far
+    // less one round's quota (area / width) and a walk in and out, each at
+    // most the region's bounding-box half-perimeter (a monotone staircase
+    // path inside an orthogonally convex room: the office's rooms are
+    // rectangles with nooks).
+    let m = office();
+    let h = m.cell();
+    let w = 3.0 * h;
+    let l = 2.0 * m.area();
+    let p = rooms_path(&m, l, &RoomsOptions::default()).unwrap();
     let r = &p.rooms;
-    let e = r.doors.len() as f64;
-    let deg: Vec<f64> = (0..r.regions.len())
-        .map(|k| r.doors_of(k).len() as f64)
-        .collect();
-    let mut count = vec![0.0; deg.len()];
+    let x: Vec<[f64; 2]> = p.vertices.iter().map(|v| v.x).collect();
+    let mut k = 0;
     let mut worst: f64 = 0.0;
-    for (t, v) in p.visits.iter().enumerate() {
-        count[v.region] += 1.0;
-        let t = (t + 1) as f64;
-        for k in 0..deg.len() {
-            worst = worst.max((count[k] - t * deg[k] / (2.0 * e)).abs());
+    let mut checked = 0;
+    for v in &p.visits {
+        while k + 1 < p.vertices.len() && p.vertices[k + 1].s <= v.s[1] {
+            k += 1;
+        }
+        if k < 1 {
+            continue;
+        }
+        checked += 1;
+        let lens = region_lengths(&m, r, &x[..=k]);
+        let s = p.vertices[k].s;
+        for (g, len) in r.regions.iter().zip(&lens) {
+            let walk = (g.bbox.width() + g.bbox.height()) as f64 * h;
+            let slack = g.area / w + 2.0 * walk;
+            worst = worst.max((s * g.area / m.area() - len) / slack);
         }
     }
-    assert!(
-        p.visits.len() as f64 > 10.0 * e,
-        "{} visits",
-        p.visits.len()
-    );
-    assert!(worst <= e, "worst visit error {worst} with {e} edges");
+    assert!(checked > 2 * r.regions.len(), "{checked} visits");
+    assert!(worst <= 1.0, "worst shortfall / bound {worst:.3}");
 }
 
 #[test]
