@@ -20,7 +20,7 @@
 //!   ([`domain_discrepancy`]), with the attaining box.
 //! * [`mod@rooms`]: free space cut into regions joined by doors ([`rooms()`]),
 //!   and the room-aware coverage path ([`rooms_path`]): a billiard in
-//!   every region on a rotor-router schedule whose visits track the areas.
+//!   every region on a repeated depth-first tour whose visits track the areas.
 //! * [`plan`]: a boustrophedon ([`boustrophedon`]) by rectangle
 //!   decomposition, covering every free point within the sensor radius.
 //!

@@ -3,7 +3,7 @@
 //!
 //! `--schedule rooms` (the default on grids): free space cut into rooms
 //! joined by doors, a billiard in each room resumed where it stopped, and
-//! a rotor-router walk on the rooms whose visits track their areas
+//! a repeated depth-first tour of the rooms whose visits track their areas
 //! (`ldcurves::floor::rooms`); the rooms' slopes are matched to their
 //! aspects unless `--alpha` or `--direction golden|sqrt-primes` fixes one.
 //! `--schedule billiard`: the one billiard of the whole plan, direction
@@ -47,7 +47,7 @@ fn billiard_err(e: BilliardError) -> CliError {
 /// `--schedule` values.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
 pub enum ScheduleArg {
-    /// Rooms joined by doors, a billiard in each, a rotor-router schedule.
+    /// Rooms joined by doors, a billiard in each, a repeated depth-first tour.
     Rooms,
     /// One billiard of the whole plan.
     Billiard,

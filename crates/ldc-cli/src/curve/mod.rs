@@ -100,7 +100,7 @@ pub struct CurveArgs {
     pub density: Option<PathBuf>,
     /// On a floor plan (`grid:FILE`): `rooms` (the default on grids) cuts
     /// free space into rooms joined by doors and drives a billiard in each
-    /// on a rotor-router schedule whose visits track the rooms' areas;
+    /// on a repeated depth-first tour whose visits track the rooms' areas;
     /// `billiard` is the one billiard of the whole plan.
     #[arg(long, value_enum)]
     pub schedule: Option<grid::ScheduleArg>,

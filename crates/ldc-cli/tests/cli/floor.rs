@@ -819,3 +819,54 @@ fn the_independent_checks_can_fail() {
     // a reflection on the bottom wall passes
     assert_reflects(&map, [1.0, 1.0], [2.0, 0.0], [3.0, 1.0]);
 }
+
+#[test]
+fn bad_ros_maps_exit_2_saying_what_would_be_valid() {
+    // the list: a missing or truncated image, a rotated origin, an
+    // unknown key, an inflation that closes every cell, a one-cell map
+    let pgm = "P2\n4 3\n255\n255 255 255 255\n255 255 255 255\n255 255 255 255\n";
+    temp("floor-bad-ok.pgm", pgm);
+    // the header promises 4 x 3 pixels, the data stops after one row
+    temp("floor-bad-short.pgm", "P5\n4 3\n255\n\u{ff}\u{ff}");
+    temp("floor-bad-one.pgm", "P2\n3 1\n255\n0 255 0\n");
+    let yaml = |name: &str, image: &str, extra: &str| {
+        temp(
+            name,
+            format!("image: {image}\nresolution: 0.05\norigin: [-1.0, 2.0, 0.0]\n{extra}"),
+        )
+    };
+    let cases = [
+        (yaml("floor-bad-missing.yaml", "nowhere.pgm", ""), vec![], "cannot read"),
+        (yaml("floor-bad-short.yaml", "floor-bad-short.pgm", ""), vec![], "map image"),
+        (
+            temp(
+                "floor-bad-yaw.yaml",
+                "image: floor-bad-ok.pgm\nresolution: 0.05\norigin: [-1.0, 2.0, 0.5]\n",
+            ),
+            vec![],
+            "rotated maps are not supported",
+        ),
+        (
+            yaml("floor-bad-key.yaml", "floor-bad-ok.pgm", "colour: red\n"),
+            vec![],
+            "colour",
+        ),
+        (
+            yaml("floor-bad-inflate.yaml", "floor-bad-ok.pgm", ""),
+            vec!["--inflate", "1"],
+            "closes every free cell",
+        ),
+        (
+            yaml("floor-bad-one.yaml", "floor-bad-one.pgm", ""),
+            vec![],
+            "single cell",
+        ),
+    ];
+    for (file, extra, what) in &cases {
+        let space = format!("grid:{file}");
+        let mut args = vec!["curve", "--space", &space, "--length", "1", "--polyline"];
+        args.extend(extra.iter().copied());
+        let e = refused(&args);
+        assert!(e.contains(what), "{file}: {e}");
+    }
+}

@@ -1,6 +1,6 @@
 //! Rooms: free space cut into regions joined by narrow passages (doors),
 //! and the room-aware coverage path that drives a billiard in every region
-//! on a rotor-router schedule (docs/floorplans.md, "Rooms").
+//! on a repeated depth-first tour of the rooms (docs/floorplans.md, "Rooms").
 //!
 //! **Decomposition** ([`rooms`]): a watershed of the clearance (the
 //! distance from each closed free cell to the nearest occupied one, exact,
