@@ -836,8 +836,16 @@ fn bad_ros_maps_exit_2_saying_what_would_be_valid() {
         )
     };
     let cases = [
-        (yaml("floor-bad-missing.yaml", "nowhere.pgm", ""), vec![], "cannot read"),
-        (yaml("floor-bad-short.yaml", "floor-bad-short.pgm", ""), vec![], "map image"),
+        (
+            yaml("floor-bad-missing.yaml", "nowhere.pgm", ""),
+            vec![],
+            "cannot read",
+        ),
+        (
+            yaml("floor-bad-short.yaml", "floor-bad-short.pgm", ""),
+            vec![],
+            "map image",
+        ),
         (
             temp(
                 "floor-bad-yaw.yaml",
