@@ -3,7 +3,9 @@
 //!
 //! Computing it is NP-hard in the dimension, so there are three tools:
 //!
-//! * [`star_exact`]: `d = 1` in closed form, any `d >= 2` by the
+//! * [`star_exact`]: `d = 1` in closed form, `d = 2` by a sweep with a
+//!   kinetic segment tree in `O(n log^2 n)` (docs/qmc.md, "Exact star
+//!   discrepancy in 2D"), any `d >= 3` by the
 //!   Dobkin-Eppstein-Mitchell (DEM) decomposition of the critical grid,
 //!   `O(n^(1 + d/2))`, cells pruned against the best value so far, parallel
 //!   over the first-axis slabs;
@@ -45,7 +47,9 @@ mod bounds;
 mod exact;
 mod heuristic;
 mod input;
+mod kinetic;
 mod rng;
+mod sweep2d;
 
 use crate::{Bounds, BoxWitness, DiscrepancyError, PointSet};
 use input::Pts;
@@ -153,16 +157,27 @@ pub fn star_exact(points: &PointSet, opts: &StarOptions) -> Result<Bounds, Discr
     exact_run(&p, opts.par, &opts.budget.start())
 }
 
-fn exact_run(p: &Pts, par: Par, meter: &Meter) -> Result<Bounds, DiscrepancyError> {
-    const NAME: &str = "exact";
-    let (r, stop) = if p.d == 1 {
-        (exact::exact_1d(p), None)
+/// The name reported as `method` by the exact algorithm for dimension `d`:
+/// `"exact"` (the closed form in 1D, the DEM decomposition for `d >= 3`) or
+/// `"exact-sweep-2d"` (the `O(n log^2 n)` sweep, docs/qmc.md).
+pub fn exact_method_name(d: usize) -> &'static str {
+    if d == 2 {
+        "exact-sweep-2d"
     } else {
-        exact::exact_dem(p, par, meter, 0.0)?
+        "exact"
+    }
+}
+
+fn exact_run(p: &Pts, par: Par, meter: &Meter) -> Result<Bounds, DiscrepancyError> {
+    let name = exact_method_name(p.d);
+    let (r, stop) = match p.d {
+        1 => (exact::exact_1d(p), None),
+        2 => sweep2d::exact_sweep_2d(p, par, meter)?,
+        _ => exact::exact_dem(p, par, meter, 0.0)?,
     };
     let b = match stop {
-        None => Bounds::exact(r.value, NAME),
-        Some(s) => Bounds::stopped(r.value, 1.0, s, NAME),
+        None => Bounds::exact(r.value, name),
+        Some(s) => Bounds::stopped(r.value, 1.0, s, name),
     };
     Ok(b.with_witness(r.attained))
 }
@@ -208,12 +223,19 @@ pub fn star_brute_force(points: &PointSet) -> Result<Bounds, DiscrepancyError> {
     Ok(Bounds::exact(r.value, "brute force").with_witness(r.attained))
 }
 
-/// Estimated seconds of [`star_exact`] on one core: `~2e-9 n^(1 + d/2)`,
-/// calibrated on Halton sets (it prunes less on worse sets).
+/// Seconds per `n log2(n)^2` of the 2D sweep on one core (calibrated on
+/// Halton and random sets of `10^6` and `10^7` points, docs/qmc.md).
+const SWEEP_2D_SECONDS: f64 = 1e-8;
+
+/// Estimated seconds of [`star_exact`] on one core: `~2e-9 n^(1 + d/2)`
+/// for `d >= 3` (the DEM decomposition), calibrated on Halton sets (it
+/// prunes less on worse sets); `~C n log2(n)^2` for the 2D sweep.
 pub fn exact_cost_estimate(n: usize, d: usize) -> f64 {
     let n = n as f64;
+    let lg = n.max(2.0).log2();
     match d {
-        0 | 1 => 1e-8 * n * n.max(2.0).log2(),
+        0 | 1 => 1e-8 * n * lg,
+        2 => SWEEP_2D_SECONDS * n * lg * lg,
         _ => 2e-9 * n.powf(1.0 + d as f64 / 2.0),
     }
 }

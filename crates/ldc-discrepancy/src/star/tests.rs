@@ -353,3 +353,53 @@ proptest! {
         prop_assert_eq!(&b1, &b2);
     }
 }
+
+/// The 2D sweep against the DEM decomposition and brute force: random
+/// sets, tie-heavy grid sets (coordinates 0 and 1 included), Halton, a
+/// point at the origin; the same double (bits), and its box recounted.
+#[test]
+fn sweep_2d_equals_dem_and_brute_force() {
+    let meter = Budget::unlimited().start();
+    let mut sets: Vec<PointSet> = Vec::new();
+    for seed in 0..40 {
+        let n = 1 + (seed as usize * 7) % 37;
+        let levels = [0, 3, 5, 16][seed as usize % 4];
+        sets.push(lcg_points(n, 2, 1000 + seed, levels));
+    }
+    for n in [1, 2, 10, 64, 100] {
+        sets.push(halton(n, 2));
+    }
+    sets.push(PointSet::new(vec![0.0, 0.0, 1.0, 1.0, 0.5, 1.0], 2).unwrap());
+    for p in &sets {
+        let pts = Pts::from_set(p).unwrap();
+        let (s, stop) = sweep2d::exact_sweep_2d(&pts, Par::Seq, &meter).unwrap();
+        assert!(stop.is_none());
+        let (dem, _) = exact::exact_dem(&pts, Par::Seq, &meter, 0.0).unwrap();
+        let brute = exact::brute_force(&pts);
+        assert_eq!(s.value.to_bits(), dem.value.to_bits(), "{p:?}");
+        assert_eq!(s.value.to_bits(), brute.value.to_bits(), "{p:?}");
+        assert_eq!(s.attained.local.to_bits(), s.value.to_bits());
+    }
+}
+
+/// Larger sets (DEM only, brute force is too slow): 2000 random points,
+/// 1500 on a 40 x 40 grid (many equal values), Halton 3000; one thread and two.
+#[test]
+fn sweep_2d_equals_dem_on_larger_sets() {
+    let meter = Budget::unlimited().start();
+    for p in [
+        lcg_points(2000, 2, 7, 0),
+        lcg_points(1500, 2, 8, 40),
+        halton(3000, 2),
+    ] {
+        let pts = Pts::from_set(&p).unwrap();
+        let (dem, _) = exact::exact_dem(&pts, Par::threads_n(2), &meter, 0.0).unwrap();
+        for par in [Par::Seq, Par::threads_n(2)] {
+            let (s, _) = sweep2d::exact_sweep_2d(&pts, par, &meter).unwrap();
+            assert_eq!(s.value.to_bits(), dem.value.to_bits());
+        }
+    }
+    // and through the public entry point, which reports the sweep
+    let r = star_exact(&halton(500, 2), &opts(Par::Seq)).unwrap();
+    assert!(r.exact && r.method == "exact-sweep-2d");
+}
