@@ -76,5 +76,48 @@ fn bounds(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, exact, bounds);
+/// The exact 2D sweep (`O(n log^2 n)`) on Halton and uniform random sets:
+/// `10^5` points by default, `10^6` and `10^7` with `STAR_BENCH_FULL=1`.
+fn sweep_2d(c: &mut Criterion) {
+    let full = std::env::var_os("STAR_BENCH_FULL").is_some();
+    let sizes: &[usize] = if full {
+        &[1_000_000, 10_000_000]
+    } else {
+        &[100_000]
+    };
+    let mut g = c.benchmark_group("star_exact_2d");
+    g.sample_size(10).measurement_time(Duration::from_secs(3));
+    for &n in sizes {
+        let mut state = 0x9e37_79b9_7f4a_7c15_u64;
+        let random: Vec<f64> = (0..2 * n)
+            .map(|_| {
+                state ^= state << 13;
+                state ^= state >> 7;
+                state ^= state << 17;
+                (state >> 11) as f64 / (1u64 << 53) as f64
+            })
+            .collect();
+        let sets = [
+            ("halton", halton(n, 2).unwrap()),
+            ("random", ldc_discrepancy::PointSet::new(random, 2).unwrap()),
+        ];
+        for (name, p) in &sets {
+            for (tn, par) in [("seq", Par::Seq), ("2threads", Par::threads_n(2))] {
+                g.bench_function(format!("{name}_n{n}_{tn}"), |b| {
+                    b.iter(|| {
+                        let o = StarOptions {
+                            par,
+                            budget: ldc_discrepancy::Budget::unlimited(),
+                            ..StarOptions::default()
+                        };
+                        black_box(star_exact(p, &o).unwrap().lower)
+                    })
+                });
+            }
+        }
+    }
+    g.finish();
+}
+
+criterion_group!(benches, exact, bounds, sweep_2d);
 criterion_main!(benches);

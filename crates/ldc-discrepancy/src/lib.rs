@@ -11,6 +11,8 @@
 //! * [`curve`]: star and extreme discrepancy of polylines (paper eq. 8):
 //!   exact star discrepancy in 2D, certified `[lower, upper]` in any `d`.
 //! * `star`: the L-infinity star discrepancy of point sets (eq. 1).
+//! * [`dispersion`]: the covering radius of point sets (exact in 2D,
+//!   certified bounds in any `d`).
 //!
 //! Inputs are validated once: [`PointSet`] (row-major `n x d` in `[0,1]^d`)
 //! and [`Polyline`]; every entry point takes one of them, and every error
@@ -42,6 +44,7 @@
 
 mod cost;
 pub mod curve;
+pub mod dispersion;
 pub mod ergodic;
 mod error;
 pub mod l2;
@@ -57,6 +60,7 @@ pub use curve::{
     curve_bounds, curve_discrepancy, curve_extreme_exact_2d, curve_star_exact_2d, CurveMeasure,
     CurveOptions,
 };
+pub use dispersion::{dispersion, Dispersion, DispersionOptions};
 pub use ergodic::{ergodic_points, ergodic_polyline, ErgodicParams};
 pub use error::DiscrepancyError;
 pub use l2::{

@@ -48,7 +48,7 @@ mod exact;
 mod heuristic;
 mod input;
 mod kinetic;
-mod rng;
+pub(crate) mod rng;
 mod sweep2d;
 
 use crate::{Bounds, BoxWitness, DiscrepancyError, PointSet};
