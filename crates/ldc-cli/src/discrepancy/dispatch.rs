@@ -7,14 +7,16 @@ use crate::input::Table;
 use crate::CliError;
 use ldcurves::core::{Meter, Par};
 use ldcurves::discrepancy::{
-    curve_discrepancy, ergodic_cost_estimate, ergodic_points, ergodic_polyline, star_discrepancy,
-    CurveMeasure, CurveOptions, DiscrepancyError, ErgodicInput, ErgodicParams, PointSet, Polyline,
-    StarMethod, StarOptions,
+    curve_discrepancy, dispersion, ergodic_cost_estimate, ergodic_points, ergodic_polyline,
+    star_discrepancy, CurveMeasure, CurveOptions, DiscrepancyError, DispersionOptions,
+    ErgodicInput, ErgodicParams, PointSet, Polyline, StarMethod, StarOptions,
 };
 use std::time::Duration;
 
 /// Default `--gap` of the star bounds on points.
 const STAR_GAP: f64 = 0.01;
+/// Default `--gap` of the dispersion's bounds (`d >= 3`).
+const DISPERSION_GAP: f64 = 1e-3;
 /// Default `--gap` of certified curve bounds.
 const CURVE_GAP: f64 = 1e-4;
 
@@ -99,6 +101,18 @@ pub fn points(
             Ok(Report::exact("ergodic", n, d, v, sq))
         }
         Measure::Star => star_points(args, t, &p, par, meter),
+        Measure::Dispersion => {
+            let opts = DispersionOptions {
+                gap: args.gap.unwrap_or(DISPERSION_GAP),
+                budget: meter.budget_left(),
+                par,
+            };
+            let r = dispersion(&p, &opts).map_err(|e| lib_err(t, e))?;
+            Ok(Report {
+                point: Some(r.point),
+                ..Report::of_bounds("dispersion", (n, d), &r.bounds)
+            })
+        }
         Measure::Extreme => Err(CliError::usage(
             "--measure extreme is implemented for curves only; use --as polyline",
         )),

@@ -30,6 +30,11 @@
 //! partial of one block pair, for a scheduler; `ldc combine` merges them:
 //! [`combine`]).
 //!
+//! `--measure dispersion` on points (the covering radius: the largest
+//! distance from a point of the cube to the nearest point; exact in 1D and
+//! 2D, certified bounds to `--gap`, default 0.001, beyond) adds `"method"`
+//! and `"point"` (a point of the cube at distance `lower` from the set).
+//!
 //! `--domain grid:FILE` measures a path on a floor plan instead, relative
 //! to its free area (`--as polyline`, `--measure star|extreme`, the path in
 //! map coordinates; see [`domain`]).
@@ -90,6 +95,8 @@ pub enum Measure {
     Periodic,
     /// Mathew-Mezic ergodic metric (points or polylines).
     Ergodic,
+    /// Dispersion (covering radius) of points: exact in 1D and 2D, certified bounds to `--gap` (default 0.001) beyond.
+    Dispersion,
 }
 
 impl Measure {
@@ -106,6 +113,7 @@ impl Measure {
             Measure::Symmetric => "symmetric",
             Measure::Periodic => "periodic",
             Measure::Ergodic => "ergodic",
+            Measure::Dispersion => "dispersion",
         }
     }
 }
@@ -131,7 +139,7 @@ pub enum Format {
 /// `--method` of `--measure star` on points.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
 pub enum StarMethodArg {
-    /// Exact (DEM decomposition).
+    /// Exact (the 2D sweep, the DEM decomposition in d >= 3).
     Exact,
     /// Certified bracketing bounds to `--gap`.
     Bounds,

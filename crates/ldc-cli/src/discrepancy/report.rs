@@ -40,6 +40,9 @@ pub struct Report {
     /// `--prefix`: the value of the first `k` points for `k = 1..n`, in the form of `value`.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub prefix: Option<Vec<f64>>,
+    /// A point of the cube at distance `lower` from the set (dispersion).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub point: Option<Vec<f64>>,
     /// The attaining box (star on points).
     #[serde(rename = "box", skip_serializing_if = "Option::is_none")]
     pub witness: Option<Witness>,
@@ -77,6 +80,7 @@ impl Report {
             method: None,
             weights: None,
             prefix: None,
+            point: None,
             witness: None,
         }
     }

@@ -163,7 +163,7 @@ fn star_points_methods() {
     let f = temp("star.csv", format!("p1,p2\n{g:?},{g:?}\n"));
     let (c, o, e) = disc(&["--input", &f, "--measure", "star"]);
     assert_eq!(c, 0, "{e}");
-    assert_eq!(field(&o, "method"), "exact");
+    assert_eq!(field(&o, "method"), "exact-sweep-2d");
     assert_eq!(field(&o, "exact"), "true");
     let v: f64 = field(&o, "value").parse().unwrap();
     assert!((v - g).abs() < 1e-15);
@@ -342,4 +342,45 @@ fn polyline_time_budget() {
     assert_eq!(field(&o, "stopped"), "time");
     let (c, o, e) = disc(&["--input", &f, "--measure", "star", "--budget=nan"]);
     assert!(c == 2 && o.is_empty() && e.contains("--budget"), "{e}");
+}
+
+/// `--measure dispersion`: the closed forms (one point at the centre of the
+/// square: sqrt(2)/2, of the cube: bounds around sqrt(3)/2), the point
+/// printed at that distance, bad input refused.
+#[test]
+fn dispersion_of_points() {
+    let f = temp("disp2.csv", "x,y\n0.5,0.5\n");
+    let (c, o, e) = disc(&["--input", &f, "--measure", "dispersion"]);
+    assert_eq!(c, 0, "{e}");
+    assert_eq!(field(&o, "method"), "voronoi-2d");
+    assert_eq!(field(&o, "exact"), "true");
+    assert!(
+        (crate::num(&o, "value") - 0.5f64.sqrt()).abs() < 1e-15,
+        "{o}"
+    );
+    let pt = crate::json(&o)["point"].clone();
+    let (a, b) = (pt[0].as_f64().unwrap(), pt[1].as_f64().unwrap());
+    assert!((((a - 0.5).powi(2) + (b - 0.5).powi(2)).sqrt() - 0.5f64.sqrt()).abs() < 1e-15);
+    let f3 = temp("disp3.csv", "0.5,0.5,0.5\n");
+    let (c, o, e) = disc(&["--input", &f3, "--measure", "dispersion", "--gap", "1e-3"]);
+    assert_eq!(c, 0, "{e}");
+    let (lo, up) = (crate::num(&o, "lower"), crate::num(&o, "upper"));
+    let want = 3f64.sqrt() / 2.0;
+    assert!(
+        lo <= want + 1e-15 && want <= up + 1e-15 && up - lo <= 1e-3,
+        "{o}"
+    );
+    assert_eq!(field(&o, "method"), "bounds");
+    let (c, o, e) = disc(&["--input", &f3, "--measure", "dispersion", "--gap", "0"]);
+    assert!(c == 2 && o.is_empty() && e.contains("--gap"), "{e}");
+    let line = temp("disp_line.csv", "0.1,0.1\n0.9,0.9\n");
+    let (c, o, e) = disc(&[
+        "--input",
+        &line,
+        "--measure",
+        "dispersion",
+        "--as",
+        "polyline",
+    ]);
+    assert!(c == 2 && o.is_empty() && e.contains("point sets"), "{e}");
 }

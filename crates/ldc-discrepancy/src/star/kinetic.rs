@@ -22,49 +22,68 @@
 /// `64 * 8e-16 = 5.2e-14`; `1e-12` leaves a factor of 19.
 pub(crate) const SLACK: f64 = 1e-12;
 
-/// The tree. Node `v` covering leaves `[l, r)` has its left child at `v + 1`
-/// and its right child at `v + 2 (mid - l)` (`2 len - 1` nodes).
+/// One node: the winner's intercept and slope, its melt, the addition
+/// pending for the children (already in `k`). 32 bytes, aligned so that a
+/// node never straddles two cache lines.
+#[derive(Clone, Copy, Debug)]
+#[repr(C, align(32))]
+struct Node {
+    /// Intercept of the node's winner, with every addition at or below the node.
+    k: i64,
+    /// Addition pending for the children.
+    lazy: i64,
+    /// Earliest time at which the winner may change.
+    melt: f64,
+    /// Slope of the node's winner.
+    m: f64,
+}
+
+/// Lines per leaf of the tree: a leaf scans its lines (contiguous in
+/// memory) instead of holding four more levels of nodes.
+const BUCKET: usize = 16;
+
+/// The tree. Node `v` covering buckets `[l, r)` has its left child at
+/// `v + 1` and its right child at `v + 2 (mid - l)` (`2 buckets - 1`
+/// nodes); a leaf's pending addition is for its bucket's lines. Slopes must
+/// be distinct: a line is named by its slope.
 pub(crate) struct Kinetic {
     nf: f64,
-    /// Slopes of the lines, by leaf.
-    m: Vec<f64>,
-    /// Intercept of the node's winner, with every addition at or below the node.
+    /// Buckets.
+    nb: usize,
+    /// Intercepts of the lines, without the pending additions of their leaves.
     k: Vec<i64>,
-    /// The node's winner (a leaf index).
-    win: Vec<u32>,
-    /// Earliest time at which the winner may change.
-    melt: Vec<f64>,
-    /// Addition pending for the children (already in `k` of the node).
-    lazy: Vec<i64>,
+    /// Slopes of the lines.
+    m: Vec<f64>,
+    nodes: Vec<Node>,
     t: f64,
 }
 
 impl Kinetic {
-    /// Lines with slopes `m` and intercepts 0 at time `t0`; `n` scales the
-    /// intercepts (`k / n`). `m` must not be empty.
-    pub(crate) fn new(m: Vec<f64>, n: usize, t0: f64) -> Self {
-        let len = m.len();
-        let nodes = 2 * len - 1;
+    /// Lines with distinct slopes `m` and intercepts 0 at time `t0`; `n`
+    /// scales the intercepts (`k / n`). `m` must not be empty.
+    pub(crate) fn new(m: &[f64], n: usize, t0: f64) -> Self {
+        let nb = m.len().div_ceil(BUCKET);
+        let leaf = Node {
+            k: 0,
+            lazy: 0,
+            melt: f64::INFINITY,
+            m: 0.0,
+        };
         let mut tree = Kinetic {
             nf: n as f64,
-            m,
-            k: vec![0; nodes],
-            win: vec![0; nodes],
-            melt: vec![f64::INFINITY; nodes],
-            lazy: vec![0; nodes],
+            nb,
+            k: vec![0; m.len()],
+            m: m.to_vec(),
+            nodes: vec![leaf; 2 * nb - 1],
             t: t0,
         };
-        tree.build(0, 0, len);
+        tree.build(0, 0, nb);
         tree
-    }
-
-    fn len(&self) -> usize {
-        self.m.len()
     }
 
     fn build(&mut self, v: usize, l: usize, r: usize) {
         if r - l == 1 {
-            self.win[v] = l as u32;
+            self.scan(v, l);
             return;
         }
         let mid = (l + r) / 2;
@@ -74,60 +93,109 @@ impl Kinetic {
         self.pull(v, a, b);
     }
 
+    fn lines(&self, bucket: usize) -> std::ops::Range<usize> {
+        bucket * BUCKET..((bucket + 1) * BUCKET).min(self.m.len())
+    }
+
     /// `fl(fl(k / n) - fl(t m))`, the value of a line at the current time.
     #[inline]
-    fn value(&self, k: i64, j: u32) -> f64 {
-        k as f64 / self.nf - self.t * self.m[j as usize]
+    fn value(&self, k: i64, m: f64) -> f64 {
+        k as f64 / self.nf - self.t * m
+    }
+
+    /// The crossing after which a flatter loser `(kl, ml)` overtakes the
+    /// winner `(kw, mw)` (at least the next double after now).
+    #[inline]
+    fn cross(&self, kw: i64, mw: f64, kl: i64, ml: f64) -> f64 {
+        let c = ((kw - kl) as f64 / self.nf) / (mw - ml);
+        c.max(next_up(self.t))
+    }
+
+    /// The winner and melt of leaf `v` from its bucket's lines (its
+    /// pending addition applied to them first).
+    fn scan(&mut self, v: usize, bucket: usize) {
+        let z = std::mem::take(&mut self.nodes[v].lazy);
+        let range = self.lines(bucket);
+        if z != 0 {
+            self.k[range.clone()].iter_mut().for_each(|k| *k += z);
+        }
+        let (ks, ms) = (&self.k[range.clone()], &self.m[range]);
+        let mut w = 0;
+        let mut wv = self.value(ks[0], ms[0]);
+        for j in 1..ks.len() {
+            let v = self.value(ks[j], ms[j]);
+            if v > wv || (v == wv && ms[j] < ms[w]) {
+                (w, wv) = (j, v);
+            }
+        }
+        let mut melt = f64::INFINITY;
+        for j in 0..ks.len() {
+            if ms[j] < ms[w] {
+                melt = melt.min(self.cross(ks[w], ms[w], ks[j], ms[j]));
+            }
+        }
+        self.nodes[v] = Node {
+            k: ks[w],
+            lazy: 0,
+            melt,
+            m: ms[w],
+        };
     }
 
     /// The winner and melt of `v` from its children `a`, `b` (no addition pending).
+    #[inline]
     fn pull(&mut self, v: usize, a: usize, b: usize) {
-        let (ka, wa, kb, wb) = (self.k[a], self.win[a], self.k[b], self.win[b]);
-        let (va, vb) = (self.value(ka, wa), self.value(kb, wb));
-        let (ma, mb) = (self.m[wa as usize], self.m[wb as usize]);
+        let (na, nb) = (self.nodes[a], self.nodes[b]);
+        let (va, vb) = (self.value(na.k, na.m), self.value(nb.k, nb.m));
         // the larger value now; on a tie the flatter line (it stays ahead)
-        let a_wins = va > vb || (va == vb && ma <= mb);
-        let (kw, ww, mw, kl, ml) = if a_wins {
-            (ka, wa, ma, kb, mb)
-        } else {
-            (kb, wb, mb, ka, ma)
-        };
-        let mut melt = self.melt[a].min(self.melt[b]);
-        if ml < mw {
+        let a_wins = va > vb || (va == vb && na.m <= nb.m);
+        let (w, l) = if a_wins { (na, nb) } else { (nb, na) };
+        let mut melt = na.melt.min(nb.melt);
+        if l.m < w.m {
             // the loser falls more slowly: it overtakes at the crossing
-            let cross = ((kw - kl) as f64 / self.nf) / (mw - ml);
-            melt = melt.min(cross.max(next_up(self.t)));
+            melt = melt.min(self.cross(w.k, w.m, l.k, l.m));
         }
-        self.k[v] = kw;
-        self.win[v] = ww;
-        self.melt[v] = melt;
+        let node = &mut self.nodes[v];
+        node.k = w.k;
+        node.m = w.m;
+        node.melt = melt;
     }
 
+    #[inline]
     fn push(&mut self, v: usize, a: usize, b: usize) {
-        let z = self.lazy[v];
+        let z = self.nodes[v].lazy;
         if z != 0 {
             for c in [a, b] {
-                self.k[c] += z;
-                self.lazy[c] += z;
+                self.nodes[c].k += z;
+                self.nodes[c].lazy += z;
             }
-            self.lazy[v] = 0;
+            self.nodes[v].lazy = 0;
         }
     }
 
     /// Add `delta` to the intercepts of lines `lo..hi`.
     pub(crate) fn add(&mut self, lo: usize, hi: usize, delta: i64) {
         if lo < hi {
-            self.add_in(0, 0, self.len(), lo, hi, delta);
+            self.add_in(0, 0, self.nb, lo, hi, delta);
         }
     }
 
     fn add_in(&mut self, v: usize, l: usize, r: usize, lo: usize, hi: usize, delta: i64) {
-        if hi <= l || r <= lo {
+        let (first, last) = (l * BUCKET, (r * BUCKET).min(self.m.len()));
+        if hi <= first || last <= lo {
             return;
         }
-        if lo <= l && r <= hi {
-            self.k[v] += delta;
-            self.lazy[v] += delta;
+        if lo <= first && last <= hi {
+            self.nodes[v].k += delta;
+            self.nodes[v].lazy += delta;
+            return;
+        }
+        if r - l == 1 {
+            let z = std::mem::take(&mut self.nodes[v].lazy);
+            for j in first..last {
+                self.k[j] += z + if (lo..hi).contains(&j) { delta } else { 0 };
+            }
+            self.scan(v, l);
             return;
         }
         let mid = (l + r) / 2;
@@ -142,11 +210,15 @@ impl Kinetic {
     pub(crate) fn advance(&mut self, t: f64) {
         debug_assert!(t >= self.t);
         self.t = t;
-        self.advance_in(0, 0, self.len());
+        self.advance_in(0, 0, self.nb);
     }
 
     fn advance_in(&mut self, v: usize, l: usize, r: usize) {
-        if self.melt[v] > self.t {
+        if self.nodes[v].melt > self.t {
+            return;
+        }
+        if r - l == 1 {
+            self.scan(v, l);
             return;
         }
         let mid = (l + r) / 2;
@@ -157,16 +229,17 @@ impl Kinetic {
         self.pull(v, a, b);
     }
 
-    /// The root's winner and its value now.
-    pub(crate) fn top(&self) -> (u32, f64) {
-        (self.win[0], self.value(self.k[0], self.win[0]))
+    /// The root's winner (its slope) and its value now.
+    pub(crate) fn top(&self) -> (f64, f64) {
+        let n = self.nodes[0];
+        (n.m, self.value(n.k, n.m))
     }
 
-    /// Every line whose value now is above `threshold`, with its value:
-    /// subtrees whose winner trails `threshold` by more than [`SLACK`] hold
-    /// none.
-    pub(crate) fn report(&self, threshold: f64, out: &mut Vec<(u32, f64)>) {
-        self.report_in(0, 0, self.len(), 0, threshold, out);
+    /// Every line whose value now is above `threshold`: its slope and
+    /// value. Subtrees whose winner trails `threshold` by more than
+    /// [`SLACK`] hold none.
+    pub(crate) fn report(&self, threshold: f64, out: &mut Vec<(f64, f64)>) {
+        self.report_in(0, 0, self.nb, 0, threshold, out);
     }
 
     fn report_in(
@@ -176,20 +249,23 @@ impl Kinetic {
         r: usize,
         above: i64,
         threshold: f64,
-        out: &mut Vec<(u32, f64)>,
+        out: &mut Vec<(f64, f64)>,
     ) {
-        let val = self.value(self.k[v] + above, self.win[v]);
+        let n = self.nodes[v];
+        if self.value(n.k + above, n.m) + SLACK < threshold {
+            return;
+        }
+        let above = above + n.lazy;
         if r - l == 1 {
-            if val > threshold {
-                out.push((l as u32, val));
+            for j in self.lines(l) {
+                let val = self.value(self.k[j] + above, self.m[j]);
+                if val > threshold {
+                    out.push((self.m[j], val));
+                }
             }
             return;
         }
-        if val + SLACK < threshold {
-            return;
-        }
         let mid = (l + r) / 2;
-        let above = above + self.lazy[v];
         self.report_in(v + 1, l, mid, above, threshold, out);
         self.report_in(v + 2 * (mid - l), mid, r, above, threshold, out);
     }
@@ -216,10 +292,10 @@ mod tests {
     #[allow(clippy::float_cmp)] // the values are computed by one expression
     fn matches_direct_evaluation() {
         let mut r = Rng::new(5, 1);
-        for len in [1usize, 2, 3, 7, 40] {
+        for len in [1usize, 2, 3, 7, 40, 300] {
             let m: Vec<f64> = (0..len).map(|_| r.uniform() * 2.0 - 1.0).collect();
             let n = 50;
-            let mut tree = Kinetic::new(m.clone(), n, 0.0);
+            let mut tree = Kinetic::new(&m, n, 0.0);
             let mut k = vec![0i64; len];
             let mut t = 0.0;
             for _ in 0..60 {
@@ -238,9 +314,9 @@ mod tests {
                 let thr = best - 0.05;
                 let mut got = Vec::new();
                 tree.report(thr, &mut got);
-                let want: Vec<(u32, f64)> = (0..len)
+                let want: Vec<(f64, f64)> = (0..len)
                     .filter(|&j| vals[j] > thr)
-                    .map(|j| (j as u32, vals[j]))
+                    .map(|j| (m[j], vals[j]))
                     .collect();
                 assert_eq!(got, want);
             }

@@ -225,7 +225,7 @@ pub fn star_brute_force(points: &PointSet) -> Result<Bounds, DiscrepancyError> {
 
 /// Seconds per `n log2(n)^2` of the 2D sweep on one core (calibrated on
 /// Halton and random sets of `10^6` and `10^7` points, docs/qmc.md).
-const SWEEP_2D_SECONDS: f64 = 1e-8;
+const SWEEP_2D_SECONDS: f64 = 6e-9;
 
 /// Estimated seconds of [`star_exact`] on one core: `~2e-9 n^(1 + d/2)`
 /// for `d >= 3` (the DEM decomposition), calibrated on Halton sets (it

@@ -72,13 +72,14 @@ struct Side {
     stop: Option<Stop>,
 }
 
-/// Offer the lines above `best` at the tree's current time `a`.
-fn offer(tree: &Kinetic, b: &[f64], a: f64, best: &mut Side, buf: &mut Vec<(u32, f64)>) {
-    let (w, top) = tree.top();
+/// Offer the lines above `best` at the tree's current time `a`; a line's
+/// slope `m` names its second coordinate `b = sign m`.
+fn offer(tree: &Kinetic, sign: f64, a: f64, best: &mut Side, buf: &mut Vec<(f64, f64)>) {
+    let (m, top) = tree.top();
     if top > best.value {
         *best = Side {
             value: top,
-            corner: [a, b[w as usize]],
+            corner: [a, sign * m],
             stop: None,
         };
     }
@@ -87,17 +88,17 @@ fn offer(tree: &Kinetic, b: &[f64], a: f64, best: &mut Side, buf: &mut Vec<(u32,
     }
     buf.clear();
     tree.report(best.value, buf);
-    for &(j, v) in buf.iter() {
+    for &(m, v) in buf.iter() {
         if v > best.value {
             best.value = v;
-            best.corner = [a, b[j as usize]];
+            best.corner = [a, sign * m];
         }
     }
 }
 
 /// The closed boxes `[0, a] x [0, b]`, `a` a first and `b` a second coordinate.
 fn closed(s: &Sorted, n: usize, meter: &Meter) -> Side {
-    let mut tree = Kinetic::new(s.ys.clone(), n, 0.0);
+    let mut tree = Kinetic::new(&s.ys, n, 0.0);
     let mut best = Side {
         value: f64::NEG_INFINITY,
         corner: [0.0; 2],
@@ -114,7 +115,7 @@ fn closed(s: &Sorted, n: usize, meter: &Meter) -> Side {
             i += 1;
         }
         tree.advance(a);
-        offer(&tree, &s.ys, a, &mut best, &mut buf);
+        offer(&tree, 1.0, a, &mut best, &mut buf);
         round += 1;
         if round % CHECK_EVERY == 0 {
             if let Some(stop) = meter.interrupted() {
@@ -133,7 +134,9 @@ fn open(s: &Sorted, n: usize, meter: &Meter) -> Side {
     if b.last().is_none_or(|&y| y < 1.0) {
         b.push(1.0);
     }
-    let mut tree = Kinetic::new(b.iter().map(|&y| -y).collect(), n, 0.0);
+    let neg: Vec<f64> = b.iter().map(|&y| -y).collect();
+    let mut tree = Kinetic::new(&neg, n, 0.0);
+    drop(neg);
     let mut best = Side {
         value: f64::NEG_INFINITY,
         corner: [0.0; 2],
@@ -146,7 +149,7 @@ fn open(s: &Sorted, n: usize, meter: &Meter) -> Side {
     while i < ev.len() {
         let a = ev[i].0;
         tree.advance(a);
-        offer(&tree, &b, a, &mut best, &mut buf);
+        offer(&tree, -1.0, a, &mut best, &mut buf);
         while i < ev.len() && ev[i].0 == a {
             tree.add(ev[i].1 as usize + 1, len, -1);
             i += 1;
@@ -161,7 +164,7 @@ fn open(s: &Sorted, n: usize, meter: &Meter) -> Side {
     }
     if ev.last().is_none_or(|e| e.0 < 1.0) {
         tree.advance(1.0);
-        offer(&tree, &b, 1.0, &mut best, &mut buf);
+        offer(&tree, -1.0, 1.0, &mut best, &mut buf);
     }
     best
 }
