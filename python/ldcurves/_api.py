@@ -207,6 +207,26 @@ class Bounds:
         return self.lower
 
 
+@dataclass(frozen=True)
+class Dispersion:
+    """The dispersion (covering radius) or certified bounds on it:
+    ``lower <= disp <= upper``, ``exact`` when ``lower == upper``;
+    ``point`` is a point of the cube at distance ``lower`` from the sample,
+    ``method`` what ran (``"closed-form-1d"``, ``"voronoi-2d"``,
+    ``"bounds"``)."""
+
+    lower: float
+    upper: float
+    exact: bool
+    point: np.ndarray
+    method: str
+
+    @property
+    def value(self) -> float:
+        """Exact, or the certified lower bound (the distance of ``point``)."""
+        return self.lower
+
+
 def star_discrepancy(
     sample: ArrayLike,
     *,
@@ -238,6 +258,33 @@ def star_discrepancy(
     )
     box = None if bx is None else StarBox(np.array(bx[0]), bx[1], int(bx[2]), bx[3], bx[4])
     return Bounds(lower, upper, exact, box, method_ran)
+
+
+def dispersion(
+    sample: ArrayLike,
+    *,
+    gap: Optional[float] = None,
+    time_budget: Optional[float] = None,
+    workers: Optional[int] = None,
+) -> Dispersion:
+    """The dispersion (covering radius) of a point set in ``[0, 1]^d``: the
+    largest Euclidean distance from a point of the cube to the nearest
+    sample point.
+
+    Exact in 1D (closed form) and 2D (Voronoi cells clipped to the square,
+    ``method="voronoi-2d"``); certified ``[lower, upper]`` with ``upper -
+    lower <= gap`` (default 0.001) in higher dimensions (``method="bounds"``).
+    ``point`` is a point of the cube at distance ``lower`` from the sample.
+    An expired ``time_budget`` (seconds) returns the bounds reached with
+    ``exact=False``.
+    """
+    method_ran, exact, lower, upper, point = _ldcurves.dispersion(
+        _points(sample),
+        None if gap is None else float(gap),
+        _seconds(time_budget),
+        None if workers is None else int(workers),
+    )
+    return Dispersion(lower, upper, exact, np.array(point), method_ran)
 
 
 def curve_discrepancy(

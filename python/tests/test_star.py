@@ -32,7 +32,7 @@ def test_exact_is_the_brute_force(d, n, seed):
     x = np.random.default_rng(seed * 10 + d).random((n, d))
     want = brute_star(x)
     r = ldcurves.star_discrepancy(x, method="exact")
-    assert r.exact and r.method == "exact"
+    assert r.exact and r.method == ("exact-sweep-2d" if d == 2 else "exact")
     assert r.lower == pytest.approx(want, abs=1e-14)
     assert r.upper == r.lower
     auto = ldcurves.star_discrepancy(x)
@@ -159,3 +159,28 @@ def test_ergodic_of_the_diagonal():
     assert ldcurves.ergodic_metric(pts) == pytest.approx(phi2, rel=1e-6)
     with pytest.raises(ValueError, match="modes"):
         ldcurves.ergodic_metric(diag, modes=0)
+
+
+def test_dispersion_closed_forms_and_grid_bracket():
+    # one point at the centre: half the diagonal; a k x k grid of cell centres: sqrt(2)/(2k)
+    r = ldcurves.dispersion([[0.5, 0.5]])
+    assert r.exact and r.method == "voronoi-2d"
+    assert r.value == pytest.approx(np.sqrt(2) / 2, abs=1e-15)
+    for k in (2, 5):
+        c = (np.arange(k) + 0.5) / k
+        g = np.array([(a, b) for a in c for b in c])
+        assert ldcurves.dispersion(g).value == pytest.approx(np.sqrt(2) / (2 * k), abs=1e-15)
+    # a random set: within the bracket of a dense grid (distance is 1-Lipschitz)
+    x = np.random.default_rng(3).random((9, 2))
+    m = 101
+    u = np.stack(np.meshgrid(np.linspace(0, 1, m), np.linspace(0, 1, m)), -1).reshape(-1, 2)
+    lo = np.sqrt(((u[:, None, :] - x[None]) ** 2).sum(-1)).min(1).max()
+    r = ldcurves.dispersion(x)
+    assert lo <= r.value + 1e-15 and r.value <= lo + np.sqrt(2) / 2 / (m - 1)
+    assert np.sqrt(((x - r.point) ** 2).sum(1)).min() == pytest.approx(r.value, abs=1e-15)
+    # 3D: certified bounds around sqrt(3)/2
+    b = ldcurves.dispersion([[0.5, 0.5, 0.5]], gap=1e-3)
+    assert not b.exact and b.method == "bounds"
+    assert b.lower <= np.sqrt(3) / 2 + 1e-15 <= b.upper + 2e-15 and b.upper - b.lower <= 1e-3
+    with pytest.raises(ValueError, match="gap"):
+        ldcurves.dispersion(x, gap=0.0)

@@ -1,5 +1,6 @@
 //! The L-infinity star discrepancy of point sets (paper eq. 1): exact,
-//! certified bounds or the heuristic, as the library picks or as asked.
+//! certified bounds or the heuristic, as the library picks or as asked;
+//! and the dispersion (covering radius).
 
 use crate::convert::{budget, par, points, value_error};
 use crate::interrupt;
@@ -7,6 +8,7 @@ use ldcurves::core::{Budget, Par};
 use ldcurves::discrepancy::star::{
     star_discrepancy as star_discrepancy_of, StarMethod, StarOptions,
 };
+use ldcurves::discrepancy::dispersion::{dispersion as dispersion_of, DispersionOptions};
 use ldcurves::discrepancy::Bounds;
 use numpy::PyReadonlyArray2;
 use pyo3::exceptions::PyValueError;
@@ -85,8 +87,43 @@ fn star_discrepancy(
     r.map(|b| tuple_of(&b)).map_err(value_error)
 }
 
+/// `(method, exact, lower, upper, point)` of the dispersion.
+pub type DispersionTuple = (&'static str, bool, f64, f64, Vec<f64>);
+
+/// The dispersion (covering radius) of `sample`: exact in 1D and 2D,
+/// certified bounds to `gap` beyond; an expired budget returns the bounds
+/// reached, `exact = False`.
+#[pyfunction]
+#[pyo3(signature = (sample, gap = None, time_budget = None, workers = None))]
+fn dispersion(
+    py: Python<'_>,
+    sample: PyReadonlyArray2<'_, f64>,
+    gap: Option<f64>,
+    time_budget: Option<f64>,
+    workers: Option<i64>,
+) -> PyResult<DispersionTuple> {
+    let defaults = DispersionOptions::default();
+    let limit = budget_over(&defaults.budget, time_budget)?;
+    let mut opts = DispersionOptions {
+        gap: gap.unwrap_or(defaults.gap),
+        par: workers.map(par).transpose()?.unwrap_or(Par::Auto),
+        ..defaults
+    };
+    let p = points(&sample)?.into_owned();
+    let r = interrupt::run(py, limit, move |budget| {
+        opts.budget = budget;
+        dispersion_of(&p, &opts)
+    })?;
+    r.map(|d| {
+        let b = &d.bounds;
+        (b.method, b.exact, b.lower, b.upper, d.point)
+    })
+    .map_err(value_error)
+}
+
 /// Register the functions.
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(star_discrepancy, m)?)?;
+    m.add_function(wrap_pyfunction!(dispersion, m)?)?;
     Ok(())
 }
