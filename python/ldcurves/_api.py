@@ -239,8 +239,9 @@ def star_discrepancy(
     """The L-infinity star discrepancy of a point set (paper eq. 1),
     ``sup_r |#(P in [0, r)) / n - vol [0, r)|``.
 
-    ``method``: ``"exact"`` (closed form in 1D, Dobkin-Eppstein-Mitchell in
-    any ``d``), ``"bounds"`` (certified ``[lower, upper]`` with ``upper -
+    ``method``: ``"exact"`` (closed form in 1D, an ``O(n log^2 n)`` sweep in
+    2D reported as ``"exact-sweep-2d"``, Dobkin-Eppstein-Mitchell in higher
+    ``d``), ``"bounds"`` (certified ``[lower, upper]`` with ``upper -
     lower <= gap``, default 0.01), ``"heuristic"`` (a lower bound by
     threshold accepting, ``upper=1`` (the trivial bound), seeded) or ``"auto"`` (exact when
     its estimated cost fits ``time_budget``, else bounds). ``time_budget``

@@ -29,12 +29,12 @@ fn grid_bounds(p: &PointSet, m: usize) -> (f64, f64) {
             u[k] = idx[k] as f64 * h;
         }
         best = best.max(nearest(p, &u));
-        for k in 0..d {
-            idx[k] += 1;
-            if idx[k] < m {
+        for i in idx.iter_mut() {
+            *i += 1;
+            if *i < m {
                 continue 'outer;
             }
-            idx[k] = 0;
+            *i = 0;
         }
         break;
     }

@@ -7,6 +7,7 @@
 
 use super::{dist2, nearest, Dispersion};
 use crate::{Bounds, DiscrepancyError, PointSet};
+use ldc_core::search::same;
 use ldc_core::{Meter, Par};
 
 /// Points per budget check and per parallel chunk.
@@ -70,7 +71,7 @@ impl<'a> Grid<'a> {
                 }
                 for &j in self.bucket_points(cx as usize, cy as usize) {
                     let xj = self.p.point(j as usize);
-                    if j as usize != i && (xj[0] != xi[0] || xj[1] != xi[1]) {
+                    if j as usize != i && !(same(xj[0], xi[0]) && same(xj[1], xi[1])) {
                         clip(poly, tmp, xi, [xj[0], xj[1]]);
                     }
                 }

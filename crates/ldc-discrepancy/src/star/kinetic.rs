@@ -14,6 +14,8 @@
 //! [`SLACK`] (see [`Kinetic::report`], which finds every line above a
 //! threshold regardless).
 
+use ldc_core::search::same;
+
 /// Bound on how far a node's winner may trail the best value in its subtree.
 ///
 /// Each level adds at most two evaluation errors (`3 * 2^-54` each, for
@@ -124,7 +126,7 @@ impl Kinetic {
         let mut wv = self.value(ks[0], ms[0]);
         for j in 1..ks.len() {
             let v = self.value(ks[j], ms[j]);
-            if v > wv || (v == wv && ms[j] < ms[w]) {
+            if v > wv || (same(v, wv) && ms[j] < ms[w]) {
                 (w, wv) = (j, v);
             }
         }
@@ -148,7 +150,7 @@ impl Kinetic {
         let (na, nb) = (self.nodes[a], self.nodes[b]);
         let (va, vb) = (self.value(na.k, na.m), self.value(nb.k, nb.m));
         // the larger value now; on a tie the flatter line (it stays ahead)
-        let a_wins = va > vb || (va == vb && na.m <= nb.m);
+        let a_wins = va > vb || (same(va, vb) && na.m <= nb.m);
         let (w, l) = if a_wins { (na, nb) } else { (nb, na) };
         let mut melt = na.melt.min(nb.melt);
         if l.m < w.m {

@@ -23,6 +23,7 @@ use super::input::Pts;
 use super::kinetic::{Kinetic, SLACK};
 use super::StarResult;
 use crate::{BoxKind, DiscrepancyError};
+use ldc_core::search::same;
 use ldc_core::{Meter, Par, Stop};
 
 /// Events between two looks at the budget.
@@ -110,7 +111,7 @@ fn closed(s: &Sorted, n: usize, meter: &Meter) -> Side {
     let mut round = 0;
     while i < ev.len() {
         let a = ev[i].0;
-        while i < ev.len() && ev[i].0 == a {
+        while i < ev.len() && same(ev[i].0, a) {
             tree.add(ev[i].1 as usize, len, 1);
             i += 1;
         }
@@ -150,7 +151,7 @@ fn open(s: &Sorted, n: usize, meter: &Meter) -> Side {
         let a = ev[i].0;
         tree.advance(a);
         offer(&tree, -1.0, a, &mut best, &mut buf);
-        while i < ev.len() && ev[i].0 == a {
+        while i < ev.len() && same(ev[i].0, a) {
             tree.add(ev[i].1 as usize + 1, len, -1);
             i += 1;
         }
