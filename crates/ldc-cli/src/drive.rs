@@ -4,6 +4,10 @@
 //! plan every turn is checked against the map. With `--vmax`, `--amax` and
 //! `--alat` the rows carry the time-optimal speed profile: columns
 //! `t,s,x1,x2,heading,v,kappa` (without limits: `s,x1,x2,heading,kappa`).
+//! `--jerk J` adds `|d^2v/dt^2| <= J` by a conservative construction (a
+//! moving average of the acceleration-limited profile under eroded speed
+//! caps, docs/missions.md section 5.1): every limit holds, the time is not
+//! optimal; its rows are at equal time steps.
 //!
 //! Before the rows, `# key = value` comment lines (skipped by the reader of
 //! [`crate::input`] and by `numpy.loadtxt`) give the length, the time, the
@@ -26,8 +30,8 @@ use crate::output::{open_out, Format, RowWriter};
 use crate::CliError;
 use ldcurves::core::Budget;
 use ldcurves::mission::{
-    check_free, drive, overfly_margin, speed_profile, wall_families, DrivePath, Limits,
-    MissionError, Profile, Sample, TurnShape, WallFamily,
+    check_free, drive, jerk_profile, overfly_margin, speed_profile, wall_families, DrivePath,
+    JerkProfile, Limits, MissionError, Profile, Sample, TurnShape, WallFamily,
 };
 use serde_json::Map;
 use std::io::Write;
@@ -77,6 +81,11 @@ pub struct DriveArgs {
     /// Largest lateral acceleration v^2 |kappa|.
     #[arg(long, value_name = "B")]
     pub alat: Option<f64>,
+    /// Largest jerk |d^2v/dt^2| (needs the limits): a conservative
+    /// jerk-limited profile (feasible, not time-optimal; docs/missions.md
+    /// section 5.1), rows at equal time steps.
+    #[arg(long, value_name = "J")]
+    pub jerk: Option<f64>,
     /// Rows at most this far apart along the path (default: the ends of
     /// every piece and span, turns in steps of 0.05 rad).
     #[arg(long, value_name = "D")]
@@ -222,10 +231,16 @@ pub fn run(a: DriveArgs, stdout: &mut dyn Write) -> Result<(), CliError> {
     positive("--sensor-radius", a.sensor_radius)?;
     positive("--ds", a.ds)?;
     positive("--dt", a.dt)?;
+    positive("--jerk", a.jerk)?;
     let lim = limits(&a)?;
     if a.dt.is_some() && lim.is_none() {
         return Err(CliError::usage(
             "--dt: rows at equal time need the limits --vmax, --amax, --alat",
+        ));
+    }
+    if a.jerk.is_some() && lim.is_none() {
+        return Err(CliError::usage(
+            "--jerk: a jerk-limited profile needs the limits --vmax, --amax, --alat too",
         ));
     }
     let map = match &a.domain.domain {
@@ -241,8 +256,23 @@ pub fn run(a: DriveArgs, stdout: &mut dyn Write) -> Result<(), CliError> {
         .map(|l| speed_profile(&path, &l))
         .transpose()
         .map_err(|e| mission_error(&table, e))?;
+    let jerked = match (a.jerk, lim) {
+        (Some(j), Some(l)) => {
+            Some(jerk_profile(&path, &l, j).map_err(|e| mission_error(&table, e))?)
+        }
+        _ => None,
+    };
     let families = wall_families(&path, a.sensor_radius);
     let mut notes = summary(&a, &path, profile.as_ref(), &families, margin);
+    if let (Some(j), Some(p)) = (&jerked, &profile) {
+        notes.retain(|(k, _)| k != "time");
+        notes.push(("time".into(), format!("{:?}", j.total_time)));
+        notes.push((
+            "time without the jerk limit".into(),
+            format!("{:?} (a lower bound of the jerk-limited optimum)", p.total_time),
+        ));
+        notes.push(("jerk window".into(), format!("{:?}", j.window)));
+    }
     if a.truncate {
         notes.push(("vertices driven".into(), format!("{used} of {}", v.len())));
     }
@@ -257,7 +287,10 @@ pub fn run(a: DriveArgs, stdout: &mut dyn Write) -> Result<(), CliError> {
         Some(m) => m.bbox(),
         None => ([-margin, -margin], [1.0 + margin, 1.0 + margin]),
     };
-    write_rows(&mut *out, &a, &path, profile.as_ref(), bbox)?;
+    match &jerked {
+        Some(j) => write_jerk_rows(&mut *out, &a, &path, j, bbox)?,
+        None => write_rows(&mut *out, &a, &path, profile.as_ref(), bbox)?,
+    }
     out.flush()?;
     Ok(())
 }
@@ -398,6 +431,31 @@ fn write_rows(
         } else {
             w.row(&[r.s, r.x[0], r.x[1], r.heading, r.kappa])?;
         }
+    }
+    w.finish()?;
+    Ok(())
+}
+
+/// Rows of a jerk-limited profile at equal time steps: `--dt`, by default
+/// a quarter of the averaging window and at most a heading step of
+/// [`DPSI`] in the sharpest turn at top speed.
+fn write_jerk_rows(
+    out: &mut dyn Write,
+    a: &DriveArgs,
+    path: &DrivePath,
+    j: &JerkProfile,
+    bbox: ([f64; 2], [f64; 2]),
+) -> Result<(), CliError> {
+    let names = ["t", "s", "x1", "x2", "heading", "v", "kappa"];
+    let columns: Vec<String> = names.iter().map(|s| s.to_string()).collect();
+    let mut w = RowWriter::begin(out, Format::Csv, &columns, Map::new())?;
+    let vmax = j.base.limits.vmax;
+    let dt = a
+        .dt
+        .unwrap_or_else(|| (0.25 * j.window).min(DPSI * a.turn_radius / vmax));
+    for r in j.rows_by_time(path, dt) {
+        let x = snap(r.x, bbox);
+        w.row(&[r.t, r.s, x[0], x[1], r.heading, r.v, r.kappa])?;
     }
     w.finish()?;
     Ok(())

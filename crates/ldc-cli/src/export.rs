@@ -216,7 +216,6 @@ pub fn run(a: ExportArgs, stdout: &mut dyn Write) -> Result<(), CliError> {
     let geo = a.format != ExportFormat::NavPath;
     let o = if geo { Some(origin(&a)?) } else { None };
     let track = read_track(&a)?;
-    let usage = |e: ldcurves::mission::MissionError| CliError::usage(format!("--format: {e}"));
     let text = match (a.format, o) {
         (ExportFormat::NavPath, _) => {
             let p = nav_path::nav_path(&track, &a.frame, a.ds)
@@ -224,8 +223,14 @@ pub fn run(a: ExportArgs, stdout: &mut dyn Write) -> Result<(), CliError> {
             nav_path::to_yaml(&p).map_err(|e| CliError::failure(e.to_string()))?
         }
         (ExportFormat::Geojson, Some(o)) => {
-            let fc = geojson::geojson(&track, &o, &a.frame).map_err(usage)?;
-            serde_json::to_string(&fc)? + "\n"
+            // streamed (millions of rows): the track was checked by
+            // read_track, so what can fail here is writing
+            let mut out = std::io::BufWriter::with_capacity(1 << 16, open_out(a.out.as_deref(), stdout)?);
+            geojson::write(&track, &o, &a.frame, &mut out)
+                .map_err(|e| CliError::failure(e.to_string()))?;
+            writeln!(out)?;
+            out.flush()?;
+            return Ok(());
         }
         (f, Some(o)) => {
             let opts = plan_options(&a, &track)?;

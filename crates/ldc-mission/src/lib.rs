@@ -14,7 +14,9 @@
 //!   [`check_free`]: every turn inside the free space of a floor plan;
 //! * [`speed_profile`]: the exact time-optimal speed profile under
 //!   `v <= vmax`, `|dv/dt| <= amax`, `v^2 |kappa| <= alat` ([`Limits`]),
-//!   sampled by length or by time ([`Sample`]);
+//!   sampled by length or by time ([`Sample`]); with a jerk limit
+//!   `|d^2v/dt^2| <= J`, a conservative (feasible, not optimal) profile
+//!   ([`jerk_profile`]);
 //! * [`export`]: `nav_msgs/Path` YAML, GeoJSON, QGroundControl `.plan`
 //!   and QGC WPL 110, with local ENU to WGS 84 on the ellipsoid;
 //! * [`fleet`]: robots at arc offsets along one curve and battery sorties,
@@ -39,6 +41,7 @@ mod error;
 pub mod export;
 pub mod fleet;
 mod geom;
+mod jerk;
 mod profile;
 mod turn;
 mod walls;
@@ -46,6 +49,7 @@ mod walls;
 pub use drive::{drive, Corner, DrivePath, REVERSAL_TOL, STRAIGHT_TOL};
 pub use error::MissionError;
 pub use geom::{angle_diff, Piece};
+pub use jerk::{jerk_profile, JerkProfile};
 pub use profile::{speed_profile, Law, Limits, Profile, Sample, Span};
 pub use turn::{LocalTurn, TurnShape};
 pub use walls::{check_free, overfly_margin, wall_families, WallFamily};

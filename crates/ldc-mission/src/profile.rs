@@ -265,13 +265,32 @@ fn min_at(c: &[Cand], u: f64) -> f64 {
 /// ```
 pub fn speed_profile(path: &DrivePath, limits: &Limits) -> Result<Profile, MissionError> {
     limits.check()?;
+    Ok(profile_with(path, limits, |_, p| flat_cap(p, limits)))
+}
+
+/// The time-optimal profile of `path` from rest to rest under the
+/// acceleration limit and the speed cap `caps[j]` (`v^2`) on piece `j`
+/// in place of its own limit curve (every piece flat; `caps[j]` must not
+/// exceed `vmax^2`): the base of the jerk-limited profile
+/// (docs/missions.md section 5.1).
+pub(crate) fn capped_profile(path: &DrivePath, limits: &Limits, caps: &[f64]) -> Profile {
+    profile_with(path, limits, |j, _| Some(caps[j]))
+}
+
+/// The forward-backward construction (eq. 5.3) with `cap_of(j, piece)` the
+/// constant limit of a flat piece (`None`: a clothoid with its own limit).
+fn profile_with(
+    path: &DrivePath,
+    limits: &Limits,
+    cap_of: impl Fn(usize, &crate::geom::Piece) -> Option<f64>,
+) -> Profile {
     let n = path.pieces.len();
     let two_a = 2.0 * limits.amax;
     // forward pass: q at the start of every piece (eq. 5.3)
     let mut fwd = vec![0.0; n + 1];
     let mut c = Vec::with_capacity(6);
     for (j, p) in path.pieces.iter().enumerate() {
-        if let Some(cap) = flat_cap(p, limits) {
+        if let Some(cap) = cap_of(j, p) {
             fwd[j + 1] = (fwd[j] + two_a * p.length).min(cap);
             continue;
         }
@@ -292,7 +311,7 @@ pub fn speed_profile(path: &DrivePath, limits: &Limits) -> Result<Profile, Missi
     fwd[n] = 0.0;
     let mut bwd = vec![0.0; n + 1];
     for (j, p) in path.pieces.iter().enumerate().rev() {
-        if let Some(cap) = flat_cap(p, limits) {
+        if let Some(cap) = cap_of(j, p) {
             bwd[j] = (bwd[j + 1] + two_a * p.length).min(cap).min(fwd[j]);
             continue;
         }
@@ -315,7 +334,7 @@ pub fn speed_profile(path: &DrivePath, limits: &Limits) -> Result<Profile, Missi
     for (j, p) in path.pieces.iter().enumerate() {
         let l = p.length;
         let (qs, qe) = (fwd[j].min(bwd[j]), bwd[j + 1].min(fwd[j + 1]));
-        if let Some(cap) = flat_cap(p, limits) {
+        if let Some(cap) = cap_of(j, p) {
             flat(j, l, cap, (qs, qe), two_a, &mut t, &mut spans);
             continue;
         }
@@ -344,11 +363,11 @@ pub fn speed_profile(path: &DrivePath, limits: &Limits) -> Result<Profile, Missi
         });
         envelope(&c, j, l, &mut t, &mut spans);
     }
-    Ok(Profile {
+    Profile {
         spans,
         total_time: t,
         limits: *limits,
-    })
+    }
 }
 
 /// The constant limit `c` of a line or an arc (`None` for a clothoid).

@@ -1,11 +1,13 @@
 //! The time-fair transport of a 7-joint arm (docs/MATH.md sections 7.4,
 //! 7.5): building the tensor train of the Panda's volume density with its
-//! last link made symmetric (so it depends on 5 joints), and sampling the
-//! transported curve `T(y(t))` (target: 1 M samples/s per core).
+//! last link made symmetric (so it depends on 5 joints) and of the UR5e's,
+//! and sampling the transported curve `T(y(t))` of those two and of the
+//! shipped Panda (6 dependent joints) (target: 1 M samples/s per core).
 
 #![allow(clippy::unwrap_used, missing_docs)] // a benchmark: failures should abort loudly
 
-use criterion::{criterion_group, criterion_main, Criterion, Throughput};
+use criterion::measurement::WallTime;
+use criterion::{criterion_group, criterion_main, BenchmarkGroup, Criterion, Throughput};
 use ldc_core::Par;
 use ldc_cube::{CubeCurve, Direction};
 use ldc_fair::transport::{Transport, TransportOptions};
@@ -16,9 +18,12 @@ use nalgebra::{Matrix3, SVector, Vector3};
 use std::hint::black_box;
 use std::sync::Arc;
 
+fn robots() -> std::path::PathBuf {
+    std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("robots")
+}
+
 fn panda5() -> Arm<7> {
-    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("robots");
-    let mut c = load(&dir.join("panda.urdf"), &UrdfOptions::default()).unwrap();
+    let mut c = load(&robots().join("panda.urdf"), &UrdfOptions::default()).unwrap();
     let b = &mut c.bodies[6];
     let a = 0.5 * (b.inertia[(0, 0)] + b.inertia[(1, 1)]);
     b.inertia = Matrix3::from_diagonal(&Vector3::new(a, a, b.inertia[(2, 2)]));
@@ -28,28 +33,44 @@ fn panda5() -> Arm<7> {
     arm
 }
 
+fn shipped<const N: usize>(name: &str) -> Arm<N> {
+    let c = load(&robots().join(format!("{name}.urdf")), &UrdfOptions::default()).unwrap();
+    Arm::<N>::new(Arc::new(c), name).unwrap()
+}
+
 fn build(c: &mut Criterion) {
-    let arm = panda5();
     let mut g = c.benchmark_group("arm_transport_build");
     g.sample_size(10);
+    let arm = panda5();
     g.bench_function("panda, 5 dependent joints", |b| {
+        b.iter(|| Transport::from_metric(black_box(&arm), &TransportOptions::default()).unwrap())
+    });
+    let arm = shipped::<6>("ur5e");
+    g.bench_function("ur5e, 5 dependent joints", |b| {
         b.iter(|| Transport::from_metric(black_box(&arm), &TransportOptions::default()).unwrap())
     });
     g.finish();
 }
 
-fn sample(c: &mut Criterion) {
-    let arm = panda5();
-    let t = Transport::from_metric(&arm, &TransportOptions::default()).unwrap();
-    let curve = CubeCurve::<7>::new(Direction::golden(), arm.boundaries()).unwrap();
-    let n = 1 << 16;
-    let mut out = vec![SVector::<f64, 7>::zeros(); n];
-    let mut g = c.benchmark_group("arm_transport_samples");
-    g.throughput(Throughput::Elements(n as u64));
-    g.sample_size(20);
-    g.bench_function("panda, 5 dependent joints, ds 1e-3", |b| {
+fn sample_arm<const N: usize>(g: &mut BenchmarkGroup<'_, WallTime>, name: &str, arm: &Arm<N>) {
+    let t = Transport::from_metric(arm, &TransportOptions::default()).unwrap();
+    let curve = CubeCurve::<N>::new(Direction::golden(), arm.boundaries()).unwrap();
+    let mut out = vec![SVector::<f64, N>::zeros(); SAMPLES];
+    g.bench_function(name, |b| {
         b.iter(|| t.map_curve(&curve, 1e-3, 0, &mut out, Par::Seq).unwrap())
     });
+}
+
+/// Samples per iteration (16 blocks of the walker).
+const SAMPLES: usize = 1 << 16;
+
+fn sample(c: &mut Criterion) {
+    let mut g = c.benchmark_group("arm_transport_samples");
+    g.throughput(Throughput::Elements(SAMPLES as u64));
+    g.sample_size(20);
+    sample_arm(&mut g, "panda, 5 dependent joints, ds 1e-3", &panda5());
+    sample_arm(&mut g, "panda (shipped), 6 dependent joints, ds 1e-3", &shipped::<7>("panda"));
+    sample_arm(&mut g, "ur5e, 5 dependent joints, ds 1e-3", &shipped::<6>("ur5e"));
     g.finish();
 }
 

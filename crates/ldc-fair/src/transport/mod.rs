@@ -451,7 +451,7 @@ pub struct TransportWalker<'a, const D: usize> {
 
 impl<const D: usize> TransportWalker<'_, D> {
     /// `u = T(y)` for `y in [0,1]^D` (coordinates are clamped to the box).
-    #[inline]
+    #[inline(always)]
     pub fn map(&mut self, y: &SVector<f64, D>) -> SVector<f64, D> {
         for (yl, &a) in self.y.iter_mut().zip(&self.axes) {
             *yl = y[a].clamp(0.0, 1.0);

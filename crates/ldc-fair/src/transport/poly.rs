@@ -182,7 +182,7 @@ pub(crate) fn horner3(c: &[f64], s: f64) -> (f64, f64, f64) {
 }
 
 /// `T_0(s) .. T_p(s)` into `out[..=p]`.
-#[inline]
+#[inline(always)]
 pub(crate) fn t_values(s: f64, out: &mut [f64]) {
     out[0] = 1.0;
     if out.len() > 1 {

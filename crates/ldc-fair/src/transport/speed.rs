@@ -3,8 +3,9 @@
 //! `v(t) = |DT(y) y'(t)|_g` with the efficiency `mean v / max v`
 //! (docs/MATH.md section 7.1).
 
-use super::{Transport, TransportError};
+use super::{Transport, TransportError, TransportWalker};
 use crate::FairError;
+use ldc_core::simd::{dispatch, Kernel};
 use ldc_core::{Budget, Par};
 use ldc_cube::CubeCurve;
 use ldc_metric::Metric;
@@ -53,6 +54,31 @@ pub struct SpeedProfile {
     pub samples: usize,
 }
 
+/// One block of [`Transport::map_curve`]: the walker fed the `replay`
+/// points (results dropped), then `out` mapped in place; compiled for the
+/// best instruction set of the CPU (`ldc_core::simd::dispatch`: AVX2 and
+/// fused multiply-add where present; every block of every call takes the
+/// same path, so the samples stay bitwise independent of threads and
+/// splits).
+struct MapBlock<'w, 'o, const D: usize> {
+    walker: TransportWalker<'w, D>,
+    replay: &'o [SVector<f64, D>],
+    out: &'o mut [SVector<f64, D>],
+}
+
+impl<const D: usize> Kernel for MapBlock<'_, '_, D> {
+    type Output = ();
+    #[inline(always)]
+    fn run(mut self) {
+        for y in self.replay {
+            self.walker.map(y);
+        }
+        for y in self.out.iter_mut() {
+            *y = self.walker.map(y);
+        }
+    }
+}
+
 impl<const D: usize> Transport<D> {
     /// `out[i] = T(y(ds (first + i)))` for the unit-cube curve `y`
     /// (samples from [`CubeCurve::fill_samples`]); blocks of [`MAP_BLOCK`]
@@ -74,10 +100,11 @@ impl<const D: usize> Transport<D> {
         let head = head.min(out.len());
         let (a, rest) = out.split_at_mut(head);
         let run = |chunk: &mut [SVector<f64, D>]| {
-            let mut w = self.walker();
-            for y in chunk.iter_mut() {
-                *y = w.map(y);
-            }
+            dispatch(MapBlock {
+                walker: self.walker(),
+                replay: &[],
+                out: chunk,
+            })
         };
         if !a.is_empty() {
             // Replay the block from its aligned start so that the warm
@@ -87,13 +114,11 @@ impl<const D: usize> Transport<D> {
             curve
                 .fill_samples(ds, first - skip as u64, &mut prefix)
                 .map_err(TransportError::from)?;
-            let mut w = self.walker();
-            for y in &prefix {
-                w.map(y);
-            }
-            for y in a.iter_mut() {
-                *y = w.map(y);
-            }
+            dispatch(MapBlock {
+                walker: self.walker(),
+                replay: &prefix,
+                out: a,
+            });
         }
         if par.is_parallel() && rest.len() > MAP_BLOCK {
             use rayon::prelude::*;

@@ -42,27 +42,27 @@ pub(crate) struct Level {
 }
 
 impl Level {
-    #[inline]
+    #[inline(always)]
     fn block(&self, e: usize, c: usize) -> &[f64] {
         let len = self.ncoef * self.nk;
         let off = (e * self.n + c) * len;
         &self.coef[off..off + len]
     }
 
-    #[inline]
+    #[inline(always)]
     fn start_row(&self, e: usize, c: usize) -> &[f64] {
         let off = (e * (self.n + 1) + c) * self.ncoef;
         &self.starts[off..off + self.ncoef]
     }
 
     /// `C_l(z_<l, start of cell c)` for the earlier weights `w`.
-    #[inline]
+    #[inline(always)]
     pub fn start(&self, e: usize, c: usize, w: &[f64]) -> f64 {
         dot(self.start_row(e, c), w)
     }
 
     /// The monomial coefficients in `s_l` of `C_l(z_<l, .)` on cell `c`.
-    #[inline]
+    #[inline(always)]
     pub fn contract(&self, e: usize, c: usize, w: &[f64], out: &mut [f64; MAX_COEF]) {
         let b = self.block(e, c);
         // Fixed block widths unroll and vectorise.
@@ -126,7 +126,7 @@ fn contract_n<const N: usize>(b: &[f64], w: &[f64], out: &mut [f64; MAX_COEF]) {
     out[..N].copy_from_slice(&acc);
 }
 
-#[inline]
+#[inline(always)]
 fn dot(a: &[f64], b: &[f64]) -> f64 {
     a.iter().zip(b).map(|(x, y)| x * y).sum()
 }
@@ -149,7 +149,7 @@ pub(crate) fn locate(n: usize, z: f64) -> (usize, f64) {
 }
 
 /// The level coordinate of cell `c`, local `s`.
-#[inline]
+#[inline(always)]
 pub(crate) fn coordinate(n: usize, c: usize, s: f64) -> f64 {
     ((c as f64 + 0.5 * (1.0 + s)) / n as f64).clamp(0.0, 1.0)
 }

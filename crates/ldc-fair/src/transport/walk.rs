@@ -20,7 +20,7 @@ const STEP_TOL: f64 = 1e-7;
 
 /// Solve `sum q_j s^j = target` for `s in [-1, 1]` (increasing polynomial
 /// on the cell), from `s0`, by Newton safeguarded by bisection.
-#[inline]
+#[inline(always)]
 pub(crate) fn newton_cell(q: &[f64], target: f64, s0: f64) -> f64 {
     match q.len() {
         2 => newton_n::<2>(q, target, s0),
@@ -160,6 +160,7 @@ impl<'a> Walker<'a> {
     }
 
     /// Level coordinates `z` from CDF values `y` (both in level order).
+    #[inline(always)]
     pub(crate) fn map_levels(&mut self, y: &[f64], z: &mut [f64]) {
         let tabs = self.tables;
         let m = tabs.levels.len();

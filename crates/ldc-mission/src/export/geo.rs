@@ -71,6 +71,12 @@ impl Origin {
     pub fn frame(&self) -> Frame {
         let (lat0, lon0) = (self.lat.to_radians(), self.lon.to_radians());
         let (x, y, z) = map_3d::geodetic2ecef(lat0, lon0, self.alt0(), Ellipsoid::WGS84);
+        // radii of curvature of the ellipsoid at the origin: meridian M,
+        // prime vertical N (docs/missions.md section 7.1)
+        let (a, _, _, e2) = Ellipsoid::WGS84.parameters();
+        let w = 1.0 - e2 * lat0.sin().powi(2);
+        let n_radius = a / w.sqrt();
+        let m_radius = a * (1.0 - e2) / (w * w.sqrt());
         Frame {
             ecef0: [x, y, z],
             sin_lat: lat0.sin(),
@@ -78,6 +84,8 @@ impl Origin {
             sin_lon: lon0.sin(),
             cos_lon: lon0.cos(),
             alt0: self.alt0(),
+            inv_2m: 0.5 / (m_radius + self.alt0()),
+            inv_2n: 0.5 / (n_radius + self.alt0()),
         }
     }
 
@@ -112,10 +120,11 @@ pub struct Frame {
     sin_lon: f64,
     cos_lon: f64,
     alt0: f64,
+    /// `1 / (2 (M + h0))` and `1 / (2 (N + h0))`: the drop of the surface
+    /// at height `h0` below its tangent plane, to second order.
+    inv_2m: f64,
+    inv_2n: f64,
 }
-
-/// Mean Earth radius (m), for the first guess of the drop below the plane.
-const EARTH_RADIUS: f64 = 6_371_000.0;
 
 impl Frame {
     /// Earth-centred coordinates of the local point `(e, n, u)` (the
@@ -132,19 +141,28 @@ impl Frame {
 
     /// `(lat, lon)` in degrees of the map point `(e, n)` at the origin's
     /// altitude: the local point `(e, n, u)` with the `u` that puts it at
-    /// height `alt0` above the ellipsoid. First guess the sphere's drop
-    /// `u = -(e^2+n^2)/(2R)`; one Newton step (`d alt/du = 1 - O((e/R)^2)`)
-    /// leaves an error of about `(d/R)^2` of the guess's, micrometres at
-    /// 10 km (docs/missions.md section 7.1). Inverse: [`Origin::to_local`].
+    /// height `alt0` above the ellipsoid, by one Earth-centred to geodetic
+    /// solution (map_3d's `ecef2geodetic`). `u` is the surface's drop below
+    /// its tangent plane to second order, `-(n^2 / (M + h0) + e^2 / (N + h0)) / 2`
+    /// (Euler's theorem with the radii of curvature `M`, `N` at the origin);
+    /// the neglected terms are `O(d^3 e_c^2 / R^2 + d^4 / R^3)`, below a
+    /// millimetre of height at `d = 10 km`, and a height error `du` moves
+    /// the latitude and longitude by only `du d / R` (docs/missions.md
+    /// section 7.1). Inverse: [`Origin::to_local`].
+    #[inline]
     pub fn to_wgs84(&self, e: f64, n: f64) -> (f64, f64) {
-        let mut u = -0.5 * (e * e + n * n) / EARTH_RADIUS;
-        let mut at = (0.0, 0.0, 0.0);
-        for _ in 0..2 {
-            let (x, y, z) = self.ecef(e, n, u);
-            at = map_3d::ecef2geodetic(x, y, z, Ellipsoid::WGS84);
-            u -= at.2 - self.alt0;
-        }
-        (at.0.to_degrees(), at.1.to_degrees())
+        let u = -(n * n * self.inv_2m + e * e * self.inv_2n);
+        let (x, y, z) = self.ecef(e, n, u);
+        let (lat, lon, _) = map_3d::ecef2geodetic(x, y, z, Ellipsoid::WGS84);
+        (lat.to_degrees(), lon.to_degrees())
+    }
+
+    /// Height above the ellipsoid of the point [`Frame::to_wgs84`] places
+    /// for `(e, n)` (the origin's altitude up to the neglected terms).
+    pub fn height(&self, e: f64, n: f64) -> f64 {
+        let u = -(n * n * self.inv_2m + e * e * self.inv_2n);
+        let (x, y, z) = self.ecef(e, n, u);
+        map_3d::ecef2geodetic(x, y, z, Ellipsoid::WGS84).2
     }
 }
 

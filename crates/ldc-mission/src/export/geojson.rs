@@ -10,6 +10,8 @@ use super::{Origin, Track};
 use crate::error::MissionError;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
+use serde_json::ser::{CompactFormatter, Formatter};
+use std::io::Write;
 
 /// Decimal places of longitude and latitude.
 pub const DECIMALS: i32 = 7;
@@ -103,6 +105,101 @@ pub fn geojson(
             },
         }],
     })
+}
+
+/// Positions converted and formatted per parallel task by [`write`].
+const CHUNK: usize = 1 << 14;
+
+/// Write the FeatureCollection of `track` placed at `origin` as compact
+/// JSON to `w`: the same text as `serde_json::to_writer` of
+/// [`geojson`]'s value (tested), streamed without building it (no
+/// per-position vectors; the WGS 84 conversion and the number formatting
+/// run in parallel chunks of [`CHUNK`] rows, written in order, so the
+/// memory beyond the track is a few chunks of text). Pass a buffered
+/// writer; I/O failures come back as [`MissionError::Export`].
+pub fn write<W: Write>(
+    track: &Track,
+    origin: &Origin,
+    frame: &str,
+    w: &mut W,
+) -> Result<(), MissionError> {
+    track.check()?;
+    let io = |e: std::io::Error| MissionError::Export(format!("writing the GeoJSON: {e}"));
+    let local = origin.frame();
+    let alt = origin.alt.map(|a| round_to(a, 3));
+    w.write_all(br#"{"type":"FeatureCollection","features":[{"type":"Feature","geometry":{"type":"LineString","coordinates":["#)
+        .map_err(io)?;
+    write_array(w, track.len(), |k, buf| {
+        let p = track.x[k];
+        let (lat, lon) = local.to_wgs84(p[0], p[1]);
+        buf.push(b'[');
+        number(buf, round_to(lon, DECIMALS));
+        buf.push(b',');
+        number(buf, round_to(lat, DECIMALS));
+        if let Some(a) = alt {
+            buf.push(b',');
+            number(buf, a);
+        }
+        buf.push(b']');
+    })
+    .map_err(io)?;
+    w.write_all(br#"]},"properties":{"name":"ldcurves mission","frame":"#)
+        .map_err(io)?;
+    serde_json::to_writer(&mut *w, frame).map_err(|e| io(e.into()))?;
+    for (key, col) in [("times", &track.t), ("speeds", &track.v)] {
+        if let Some(col) = col {
+            write!(w, r#","{key}":["#).map_err(io)?;
+            write_array(w, col.len(), |k, buf| number(buf, col[k])).map_err(io)?;
+            w.write_all(b"]").map_err(io)?;
+        }
+    }
+    w.write_all(b"}}]}").map_err(io)
+}
+
+/// `x` as serde_json writes it (shortest round-trip digits; `null` when not
+/// finite, which a checked track never has).
+#[inline]
+fn number(buf: &mut Vec<u8>, x: f64) {
+    if x.is_finite() {
+        // writing into a Vec cannot fail
+        let _ = CompactFormatter.write_f64(buf, x);
+    } else {
+        buf.extend_from_slice(b"null");
+    }
+}
+
+/// The elements `0..n`, each formatted by `item`, comma-separated, formatted
+/// in parallel chunks and written in order.
+fn write_array<W: Write + ?Sized>(
+    w: &mut W,
+    n: usize,
+    item: impl Fn(usize, &mut Vec<u8>) + Sync,
+) -> std::io::Result<()> {
+    let per_batch = CHUNK * 4 * rayon::current_num_threads().max(1);
+    let mut start = 0;
+    while start < n {
+        let end = (start + per_batch).min(n);
+        let bufs: Vec<Vec<u8>> = (start..end)
+            .into_par_iter()
+            .step_by(CHUNK)
+            .map(|a| {
+                let b = (a + CHUNK).min(end);
+                let mut buf = Vec::with_capacity((b - a) * 24);
+                for k in a..b {
+                    if k > 0 {
+                        buf.push(b',');
+                    }
+                    item(k, &mut buf);
+                }
+                buf
+            })
+            .collect();
+        for b in &bufs {
+            w.write_all(b)?;
+        }
+        start = end;
+    }
+    Ok(())
 }
 
 impl FeatureCollection {

@@ -276,3 +276,52 @@ fn origins_are_checked() {
         assert!(Origin::parse(bad).is_err(), "{bad}");
     }
 }
+
+// The streamed GeoJSON is the text of the typed FeatureCollection,
+// byte for byte, with and without altitude and times.
+#[test]
+fn streamed_geojson_is_the_typed_documents_text() {
+    let cases = [
+        (ten_km(), Origin::parse(ZURICH).unwrap()),
+        (timed(), Origin::parse("-33.8568,151.2153").unwrap()),
+    ];
+    for (tr, o) in cases {
+        let mut text = Vec::new();
+        geojson::write(&tr, &o, "map \"x\"", &mut text).unwrap();
+        let typed = serde_json::to_string(&geojson::geojson(&tr, &o, "map \"x\"").unwrap()).unwrap();
+        assert!(text == typed.as_bytes(), "the streamed text differs");
+    }
+    let mut bad = ten_km();
+    bad.x[3][0] = f64::NAN;
+    let o = Origin::parse(ZURICH).unwrap();
+    assert!(geojson::write(&bad, &o, "map", &mut Vec::new()).is_err());
+}
+
+// The frame's one Earth-centred solution per point against map_3d's own
+// inverse (geodetic2enu at the origin's altitude): within 1 mm in the
+// plane and in height over 10 km from the origin, at three latitudes
+// (docs/missions.md section 7.1 bounds the neglected terms far below).
+#[test]
+fn frame_against_the_geodesy_crates_inverse_to_a_millimetre() {
+    for origin in ["47.3977,8.5456,488", "-70.5,-120.25,2500", "0.1,179.9"] {
+        let o = Origin::parse(origin).unwrap();
+        let f = o.frame();
+        for k in 0..64 {
+            let a = k as f64 * 0.618_033_988_749_895 * std::f64::consts::TAU;
+            let d = 10_000.0 * ((k % 8) as f64 + 1.0) / 8.0;
+            let (e, n) = (d * a.cos(), d * a.sin());
+            let (lat, lon) = f.to_wgs84(e, n);
+            let (e2, n2, _) = map_3d::geodetic2enu(
+                lat.to_radians(),
+                lon.to_radians(),
+                o.altitude(),
+                o.lat.to_radians(),
+                o.lon.to_radians(),
+                o.altitude(),
+                map_3d::Ellipsoid::WGS84,
+            );
+            assert!((e2 - e).abs() < 1e-3 && (n2 - n).abs() < 1e-3, "{origin} {e} {n}: {e2} {n2}");
+            assert!((f.height(e, n) - o.altitude()).abs() < 1e-3, "{origin} {e} {n}");
+        }
+    }
+}

@@ -136,3 +136,69 @@ fn bad_limits_are_refused() {
         assert!(speed_profile(&p, &Limits { alat: bad, ..LIM }).is_err());
     }
 }
+
+// The jerk-limited profile on a long straight line is the time-optimal
+// double-S move, T = L / vmax + vmax / amax + amax / J (when vmax J >=
+// amax^2 and the cruise lasts longer than amax / J; Biagiotti and
+// Melchiorri 2008, section 3.4): the construction is exact there.
+#[test]
+fn jerk_limited_line_is_the_double_s_move() {
+    let p = drive(
+        &[[0.0, 0.0], [5.0, 0.0]],
+        &TurnShape {
+            radius: 1.0,
+            sigma: None,
+        },
+    )
+    .unwrap();
+    let j = jerk_profile(&p, &LIM, 1.0).unwrap();
+    assert!((j.total_time - (5.0 + 2.0 + 0.5)).abs() < 1e-12, "{}", j.total_time);
+    assert!((j.window - 0.5).abs() < 1e-15);
+    let (s, v, a, _) = j.state(&p, j.total_time);
+    assert!((s - 5.0).abs() < 1e-12 && v == 0.0 && a.abs() < 1e-12);
+}
+
+// Every limit on fine rows of fillets and CC turns: speed, lateral and
+// tangential acceleration (mean dv/dt between rows), jerk (second
+// differences of v, a mean of the jerk), rest at both ends, the position
+// the integral of the speed (Simpson on each step), and the time between
+// the acceleration-only optimum (a lower bound) and that plus the window.
+#[test]
+fn jerk_limited_profile_respects_every_limit() {
+    let v = golden_billiard(40.0, 10.0);
+    let jerk = 0.8;
+    for sigma in [None, Some(5.0)] {
+        let path = drive(&v, &TurnShape { radius: 0.4, sigma }).unwrap();
+        let j = jerk_profile(&path, &LIM, jerk).unwrap();
+        let h = 0.01;
+        let rows = j.rows_by_time(&path, h);
+        check_rows(&rows, 0.4, &LIM);
+        let (first, last) = (rows[0], rows[rows.len() - 1]);
+        assert!(first.v == 0.0 && first.s == 0.0 && last.v == 0.0);
+        assert!((last.s - path.length).abs() < 1e-9 * path.length);
+        for w in rows.windows(3) {
+            if (w[2].t - w[1].t - h).abs() < 1e-12 && (w[1].t - w[0].t - h).abs() < 1e-12 {
+                let jt = (w[2].v - 2.0 * w[1].v + w[0].v) / (h * h);
+                assert!(jt.abs() <= jerk * (1.0 + 1e-6) + 1e-6, "jerk {jt} at t = {}", w[1].t);
+            }
+        }
+        for w in rows.windows(2) {
+            let dt = w[1].t - w[0].t;
+            let mid = j.at_time(&path, 0.5 * (w[0].t + w[1].t)).v;
+            let simpson = dt / 6.0 * (w[0].v + 4.0 * mid + w[1].v);
+            assert!(((w[1].s - w[0].s) - simpson).abs() < 1e-6, "t = {}", w[0].t);
+            let (_, _, a, jt) = j.state(&path, w[0].t);
+            assert!(a.abs() <= LIM.amax + 1e-9 && jt.abs() <= jerk + 1e-9);
+        }
+        let best = speed_profile(&path, &LIM).unwrap().total_time;
+        assert!(j.total_time >= best && j.total_time <= j.base.total_time + j.window + 1e-9);
+    }
+    // a very large jerk limit gives back the acceleration-limited optimum
+    // (fillets: every piece is flat, so the caps erode by vmax amax / J only)
+    let path = drive(&v, &TurnShape { radius: 0.4, sigma: None }).unwrap();
+    let best = speed_profile(&path, &LIM).unwrap().total_time;
+    let j = jerk_profile(&path, &LIM, 1e7).unwrap();
+    assert!((j.total_time - best).abs() < 1e-5 * best, "{} {best}", j.total_time);
+    assert!(jerk_profile(&path, &LIM, 0.0).is_err());
+    assert!(jerk_profile(&path, &LIM, f64::NAN).is_err());
+}

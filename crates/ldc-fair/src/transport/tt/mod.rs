@@ -207,27 +207,23 @@ impl TtTables {
         )
     }
 
-    /// `L_{l+1} = L_l G_l(z_l)` for the cell `c` and local `s` of `z_l`.
-    #[inline]
+    /// `L_{l+1} = L_l G_l(z_l)` for the cell `c` and local `s` of `z_l`
+    /// (`t` the Chebyshev values `T_k(s)`); the degree's block width is a
+    /// compile-time constant so that the sums over `k` unroll.
+    #[inline(always)]
     pub fn advance(&self, l: usize, c: usize, t: &[f64], left: &[f64], out: &mut [f64]) {
         let (ra, rb) = (self.ranks[l], self.ranks[l + 1]);
-        let pp = self.p + 1;
         let core = &self.cores[l];
-        for o in out.iter_mut().take(rb) {
-            *o = 0.0;
-        }
-        for (a, &la) in left.iter().enumerate().take(ra) {
-            if la == 0.0 {
-                continue;
-            }
-            let block = &core[(c * ra + a) * pp * rb..(c * ra + a + 1) * pp * rb];
-            for (k, &tk) in t.iter().enumerate().take(pp) {
-                let w = la * tk;
-                let row = &block[k * rb..(k + 1) * rb];
-                for (o, &g) in out.iter_mut().zip(row) {
-                    *o += w * g;
-                }
-            }
+        match self.p + 1 {
+            2 => advance_n::<2>(core, c, ra, rb, t, left, out),
+            3 => advance_n::<3>(core, c, ra, rb, t, left, out),
+            4 => advance_n::<4>(core, c, ra, rb, t, left, out),
+            5 => advance_n::<5>(core, c, ra, rb, t, left, out),
+            6 => advance_n::<6>(core, c, ra, rb, t, left, out),
+            7 => advance_n::<7>(core, c, ra, rb, t, left, out),
+            8 => advance_n::<8>(core, c, ra, rb, t, left, out),
+            9 => advance_n::<9>(core, c, ra, rb, t, left, out),
+            pp => advance_any(core, c, ra, rb, pp, t, left, out),
         }
     }
 
@@ -340,6 +336,85 @@ impl TtTables {
                 .iter()
                 .map(|l| l.coef.len() + l.starts.len())
                 .sum::<usize>()
+    }
+}
+
+/// `out[b] = sum_a left[a] sum_k t[k] core[c][a][k][b]` for `PP = p + 1`
+/// Chebyshev terms: per `a`, four outputs at a time accumulate all `PP`
+/// rows of the block in registers (the inner loops vectorise).
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn advance_n<const PP: usize>(
+    core: &[f64],
+    c: usize,
+    ra: usize,
+    rb: usize,
+    t: &[f64],
+    left: &[f64],
+    out: &mut [f64],
+) {
+    let out = &mut out[..rb];
+    out.fill(0.0);
+    let mut tk = [0.0; PP];
+    tk.copy_from_slice(&t[..PP]);
+    let width = PP * rb;
+    let blocks = &core[c * ra * width..(c + 1) * ra * width];
+    for (block, &la) in blocks.chunks_exact(width).zip(&left[..ra]) {
+        if la == 0.0 {
+            continue;
+        }
+        let w: [f64; PP] = std::array::from_fn(|k| la * tk[k]);
+        let mut b = 0;
+        while b + 4 <= rb {
+            let mut acc = [0.0; 4];
+            for (k, &wk) in w.iter().enumerate() {
+                let row = &block[k * rb + b..k * rb + b + 4];
+                for i in 0..4 {
+                    acc[i] += wk * row[i];
+                }
+            }
+            for (o, a) in out[b..b + 4].iter_mut().zip(acc) {
+                *o += a;
+            }
+            b += 4;
+        }
+        for (bb, o) in out.iter_mut().enumerate().skip(b) {
+            let mut acc = 0.0;
+            for (k, &wk) in w.iter().enumerate() {
+                acc += wk * block[k * rb + bb];
+            }
+            *o += acc;
+        }
+    }
+}
+
+/// [`advance_n`] for any block width.
+#[allow(clippy::too_many_arguments)]
+fn advance_any(
+    core: &[f64],
+    c: usize,
+    ra: usize,
+    rb: usize,
+    pp: usize,
+    t: &[f64],
+    left: &[f64],
+    out: &mut [f64],
+) {
+    for o in out.iter_mut().take(rb) {
+        *o = 0.0;
+    }
+    for (a, &la) in left.iter().enumerate().take(ra) {
+        if la == 0.0 {
+            continue;
+        }
+        let block = &core[(c * ra + a) * pp * rb..(c * ra + a + 1) * pp * rb];
+        for (k, &tk) in t.iter().enumerate().take(pp) {
+            let w = la * tk;
+            let row = &block[k * rb..(k + 1) * rb];
+            for (o, &g) in out.iter_mut().zip(row) {
+                *o += w * g;
+            }
+        }
     }
 }
 
@@ -556,17 +631,22 @@ pub(crate) fn build(
     }
 }
 
-/// Per-level state of a walk.
+/// Per-level state of a walk: the cell and local coordinate found last and,
+/// while the walk stays in that cell, the two before (for the first guess).
 #[derive(Debug, Clone, Copy)]
 struct State {
     cell: usize,
     s: f64,
-    known: bool,
+    prev: f64,
+    prev2: f64,
+    /// How many of `s`, `prev`, `prev2` are valid (0 to 3).
+    known: u8,
 }
 
 /// `u = T(y)` along a path of nearby points for the tensor-train tables:
 /// each level starts its cell search and Newton iteration where the
-/// previous point ended.
+/// previous point ended (extrapolated from the last three points of the
+/// same cell, as the full tables' walker does).
 #[derive(Debug, Clone)]
 pub(crate) struct TtWalker<'a> {
     tables: &'a TtTables,
@@ -586,7 +666,9 @@ impl<'a> TtWalker<'a> {
                 State {
                     cell: 0,
                     s: 0.0,
-                    known: false
+                    prev: 0.0,
+                    prev2: 0.0,
+                    known: 0,
                 };
                 m
             ],
@@ -597,11 +679,12 @@ impl<'a> TtWalker<'a> {
 
     pub fn reset(&mut self) {
         for s in &mut self.state {
-            s.known = false;
+            s.known = 0;
         }
     }
 
     /// Level coordinates `z` from CDF values `y`.
+    #[inline(always)]
     pub fn map_levels(&mut self, y: &[f64], z: &mut [f64]) {
         let tabs = self.tables;
         let pp = tabs.p + 1;
@@ -627,17 +710,26 @@ impl<'a> TtWalker<'a> {
                     c = lv.find_cell(0, w, target, c);
                     lv.contract(0, c, w, &mut q);
                 }
-                let s0 = if st.known && st.cell == c {
-                    st.s
+                let s0 = if st.known > 0 && st.cell == c {
+                    // the curve is sampled at equal steps: quadratic,
+                    // linear or constant extrapolation
+                    match st.known {
+                        3 => 3.0 * (st.s - st.prev) + st.prev2,
+                        2 => 2.0 * st.s - st.prev,
+                        _ => st.s,
+                    }
                 } else {
                     linear_guess(&q[..nk], target)
                 };
                 (c, newton_cell(&q[..nk], target, s0))
             };
+            let same = st.known > 0 && st.cell == c;
             self.state[l] = State {
                 cell: c,
                 s,
-                known: true,
+                prev: st.s,
+                prev2: st.prev,
+                known: if same { (st.known + 1).min(3) } else { 1 },
             };
             z[l] = coordinate(n, c, s);
             if l + 1 < tabs.levels.len() {
