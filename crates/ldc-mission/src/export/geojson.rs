@@ -126,21 +126,23 @@ pub fn write<W: Write>(
     track.check()?;
     let io = |e: std::io::Error| MissionError::Export(format!("writing the GeoJSON: {e}"));
     let local = origin.frame();
-    let alt = origin.alt.map(|a| round_to(a, 3));
+    // the altitude is the same at every position: its text once
+    let mut tail = Vec::new();
+    if let Some(a) = origin.alt {
+        tail.push(b',');
+        number(&mut tail, round_to(a, 3));
+    }
+    tail.push(b']');
     w.write_all(br#"{"type":"FeatureCollection","features":[{"type":"Feature","geometry":{"type":"LineString","coordinates":["#)
         .map_err(io)?;
     write_array(w, track.len(), |k, buf| {
         let p = track.x[k];
         let (lat, lon) = local.to_wgs84(p[0], p[1]);
         buf.push(b'[');
-        number(buf, round_to(lon, DECIMALS));
+        degrees(buf, lon);
         buf.push(b',');
-        number(buf, round_to(lat, DECIMALS));
-        if let Some(a) = alt {
-            buf.push(b',');
-            number(buf, a);
-        }
-        buf.push(b']');
+        degrees(buf, lat);
+        buf.extend_from_slice(&tail);
     })
     .map_err(io)?;
     w.write_all(br#"]},"properties":{"name":"ldcurves mission","frame":"#)
@@ -154,6 +156,50 @@ pub fn write<W: Write>(
         }
     }
     w.write_all(b"}}]}").map_err(io)
+}
+
+/// `round_to(x, DECIMALS)` as serde_json writes it (tested byte for byte):
+/// for `1e-3 <= |x| < 1e9` the integer `k = round(x 10^7)` (the numerator
+/// of [`round_to`]) with a point before its last seven digits, trailing
+/// zeros dropped but one kept (`47.0`), which is the shortest decimal that
+/// reads back as `k / 10^7`; other values through [`number`].
+#[inline]
+fn degrees(buf: &mut Vec<u8>, x: f64) {
+    let r = round_to(x, DECIMALS);
+    if !(r.abs() >= 1e-3 && r.abs() < 1e9) {
+        number(buf, r);
+        return;
+    }
+    let k = (x * 10f64.powi(DECIMALS)).round();
+    if k < 0.0 {
+        buf.push(b'-');
+    }
+    let k = k.abs() as u64;
+    let (int, mut frac) = (k / 10_000_000, k % 10_000_000);
+    let mut digits = [0u8; 20];
+    let mut n = 0;
+    let mut i = int;
+    loop {
+        digits[n] = b'0' + (i % 10) as u8;
+        n += 1;
+        i /= 10;
+        if i == 0 {
+            break;
+        }
+    }
+    buf.extend(digits[..n].iter().rev());
+    buf.push(b'.');
+    let mut places = 7;
+    while places > 1 && frac % 10 == 0 {
+        frac /= 10;
+        places -= 1;
+    }
+    let mut d = [b'0'; 7];
+    for slot in d[..places].iter_mut().rev() {
+        *slot = b'0' + (frac % 10) as u8;
+        frac /= 10;
+    }
+    buf.extend_from_slice(&d[..places]);
 }
 
 /// `x` as serde_json writes it (shortest round-trip digits; `null` when not

@@ -284,6 +284,8 @@ fn streamed_geojson_is_the_typed_documents_text() {
     let cases = [
         (ten_km(), Origin::parse(ZURICH).unwrap()),
         (timed(), Origin::parse("-33.8568,151.2153").unwrap()),
+        // degrees near and across 0 (the shortest text of tiny values)
+        (ten_km(), Origin::parse("0.0002,-0.0004,-12.5").unwrap()),
     ];
     for (tr, o) in cases {
         let mut text = Vec::new();
