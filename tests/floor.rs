@@ -5,8 +5,8 @@
 //! tests and `cargo xtask verify` check the billiard, the cell shares and
 //! the boustrophedon against them (docs/MATH.md section 9).
 
-use ldcurves::core::geom::segment_box_length;
 use ldcurves::floor::FloorMap;
+use ldcurves::segment_box_length;
 
 /// Distance under which a point counts as on a grid line.
 const ON_LINE: f64 = 1e-9;

@@ -8,8 +8,8 @@
 pub mod floor;
 pub mod reference;
 
-use ldcurves::core::geom::segment_box_length;
-use ldcurves::fairness::measure::Region;
+use ldcurves::fair::measure::Region;
+use ldcurves::segment_box_length;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 

@@ -70,9 +70,10 @@ fn ours_bratu_brent() -> (f64, usize) {
     let problem = ScalarProblem {
         family: |_s| bratu_rhs(1.0),
         init: |s| SVector::<f64, 2>::from([0.0, s]),
-        residual: |y1: &SVector<f64, 2>| y1[0],
+        residual: |_t, y1: &SVector<f64, 2>| y1[0],
         t0: 0.0,
         t1: 1.0,
+        stop: None,
         bracket: (0.0, 2.0),
     };
     let opts = ShootOptions {

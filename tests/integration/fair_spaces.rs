@@ -13,8 +13,8 @@
 //! curves' errors (2e-2 .. 1e-1).
 #![allow(clippy::float_cmp, clippy::panic)] // exact round-trip comparisons are intended in tests
 
+use ldcurves::fair::measure::{compare, sample_fraction, Region, ShareOptions};
 use ldcurves::fair::{FairCurve, RolledCurve};
-use ldcurves::fairness::measure::{compare, sample_fraction, Region, ShareOptions};
 use ldcurves::metric::{Annulus, Arm2, Embedding, Metric, So3Zone, SphereZone, Torus};
 use nalgebra::SVector;
 use std::f64::consts::PI;

@@ -5,9 +5,9 @@
 //! of bands of the tube angle; the naive curve is the control that fails.
 
 use ldc_tests::SeveralTorus;
+use ldcurves::fair::measure::{compare, Region, ShareOptions};
+use ldcurves::fair::spectral::SpectralOptions;
 use ldcurves::fair::FairCurve;
-use ldcurves::fairness::measure::{compare, Region, ShareOptions};
-use ldcurves::fairness::spectral::SpectralOptions;
 use ldcurves::metric::Torus;
 use nalgebra::SVector;
 use std::f64::consts::PI;

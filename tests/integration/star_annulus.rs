@@ -4,8 +4,8 @@
 //! with the curve of the tabulated Knothe-Rosenblatt transport.
 #![allow(clippy::unwrap_used)]
 
+use ldcurves::fair::TransportOptions;
 use ldcurves::fair::{FairCurve, Fairness};
-use ldcurves::fairness::TransportOptions;
 use ldcurves::metric::{Fourier, StarAnnulus};
 use std::f64::consts::TAU;
 

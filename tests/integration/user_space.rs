@@ -7,8 +7,8 @@
 use ldc_tests::random_boxes;
 use ldcurves::boxes::to_polyline;
 use ldcurves::discrepancy::{curve_discrepancy, CurveMeasure, CurveOptions};
+use ldcurves::fair::measure::{compare, volume_share, Region, ShareOptions};
 use ldcurves::fair::{FairCurve, FairCurveError};
-use ldcurves::fairness::measure::{compare, volume_share, Region, ShareOptions};
 use ldcurves::metric::{Boundary, Dependence, Embedding, Metric, MetricError, Real};
 use ldcurves::prelude::Par;
 use nalgebra::{SMatrix, SVector};

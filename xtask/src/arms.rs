@@ -7,11 +7,11 @@
 //! curve's shares; the speed profile.
 
 use crate::report::Report;
-use ldcurves::core::Par;
 use ldcurves::fair::{FairCurve, Fairness};
 use ldcurves::metric::Metric;
 use ldcurves::metric::RobotArm as Arm;
 use ldcurves::robot::{load, UrdfOptions};
+use ldcurves::Par;
 use nalgebra::SVector;
 use std::path::PathBuf;
 use std::sync::Arc;
@@ -165,8 +165,8 @@ fn claims<const N: usize>(
         ),
         // the build's stopping rule: the relative error at the held-back
         // points within the tolerance asked (TtOptions::tol, default 1e-3)
-        format!("max error <= tol = {:.0e}", ldcurves::fairness::TtOptions::default().tol),
-        rep.max_error <= ldcurves::fairness::TtOptions::default().tol,
+        format!("max error <= tol = {:.0e}", ldcurves::fair::TtOptions::default().tol),
+        rep.max_error <= ldcurves::fair::TtOptions::default().tol,
     );
     // time shares of the curve: samples at equal time steps
     let (n, ds) = if quick {

@@ -9,13 +9,13 @@
 
 use crate::discrepancy::loglog_slope;
 use crate::report::Report;
-use ldcurves::core::Par;
 use ldcurves::coverage::{
     baseline, coverage, koopman, BaselineOptions, CoverageOptions, CoverageReport, Domain, Path,
     Pattern,
 };
 use ldcurves::cube::{CubeCurve, Direction};
 use ldcurves::discrepancy::{ergodic_polyline, ErgodicParams, Polyline};
+use ldcurves::Par;
 use std::fmt::Write as _;
 
 const SOURCE: &str = "docs/MATH.md section 8";

@@ -10,7 +10,7 @@ use ldcurves::cube::{
 };
 use ldcurves::discrepancy::curve::{curve_bounds, curve_star_exact_2d, CurveMeasure};
 use ldcurves::discrepancy::{Budget, CurveOptions};
-use ldcurves::fairness::measure::Region;
+use ldcurves::fair::measure::Region;
 use ldcurves::prelude::Par;
 use nalgebra::SVector;
 

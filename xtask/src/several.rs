@@ -5,10 +5,10 @@
 
 use crate::report::{share_limit, Report, SHARE_LIMIT_TEXT};
 use ldc_tests::SeveralTorus;
+use ldcurves::fair::measure::{compare, sample_fractions, Comparison, Region, ShareOptions};
+use ldcurves::fair::spectral::{discrete, SpectralOptions};
+use ldcurves::fair::{DensityGrid, Reparam, SolveOptions, TransportOptions};
 use ldcurves::fair::{FairCurve, Fairness};
-use ldcurves::fairness::measure::{compare, sample_fractions, Comparison, Region, ShareOptions};
-use ldcurves::fairness::spectral::{discrete, SpectralOptions};
-use ldcurves::fairness::{DensityGrid, Reparam, SolveOptions, TransportOptions};
 use ldcurves::metric::{
     Arm3, Boundary, Dependence, Euclidean, Metric, StarAnnulus, Terrain, Torus,
 };

@@ -6,9 +6,9 @@
 use crate::report::{share_limit, Report, SHARE_LIMIT_TEXT};
 use ldc_tests::reference::{annulus_closed_form, annulus_max_ratio, OneCoordinate};
 use ldcurves::cube::Direction;
+use ldcurves::fair::measure::{compare, sample_fraction, Comparison, Region, ShareOptions};
+use ldcurves::fair::{q_stats, Reparam, SolveOptions};
 use ldcurves::fair::{FairCurve, RolledCurve};
-use ldcurves::fairness::measure::{compare, sample_fraction, Comparison, Region, ShareOptions};
-use ldcurves::fairness::{q_stats, Reparam, SolveOptions};
 use ldcurves::metric::{Annulus, Arm2, Embedding, Metric, So3Zone, SphereZone, Torus};
 use nalgebra::SVector;
 use std::f64::consts::PI;
@@ -525,7 +525,7 @@ fn band_scatter<M: Metric<D> + Clone + Sync, const D: usize>(
     nb: usize,
     length: f64,
 ) -> Result<SpaceScatter, String> {
-    let err = |e: ldcurves::fairness::FairError| format!("{name}: {e}");
+    let err = |e: ldcurves::fair::FairError| format!("{name}: {e}");
     let mut regions = Region::<D>::bands(axis, nb).map_err(err)?;
     let half = Region::band(other, 0.0, 0.5).map_err(err)?;
     let halves: Vec<_> = regions.iter().filter_map(|r| r.intersect(&half)).collect();

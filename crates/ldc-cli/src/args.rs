@@ -8,9 +8,9 @@
 //! ([`ldcurves::metric::Space`]) sees the text.
 
 use crate::CliError;
-use ldcurves::core::{Budget, Par};
 use ldcurves::cube::{Direction, DirectionFamily};
 use ldcurves::metric::Space;
+use ldcurves::{Budget, Par};
 use nalgebra::SVector;
 use std::fmt;
 use std::path::PathBuf;
@@ -197,10 +197,10 @@ pub fn fair_curve_error(e: ldcurves::fair::FairCurveError) -> CliError {
         )),
         e if e.stopped() => CliError::failure(format!("{e}; raise --budget")),
         e @ E::SeveralCoordinates { .. } => CliError::usage(format!("--solver: {e}")),
-        E::Fair(ldcurves::fairness::FairError::Transport(t)) => {
+        E::Fair(ldcurves::fair::FairError::Transport(t)) => {
             CliError::failure(format!("time-fair transport: {t}"))
         }
-        E::Fair(ldcurves::fairness::FairError::Spectral(s)) => {
+        E::Fair(ldcurves::fair::FairError::Spectral(s)) => {
             CliError::failure(format!("spectral solve: {s}"))
         }
         e @ E::Metric(_) => CliError::usage(format!("--start: {e}")),

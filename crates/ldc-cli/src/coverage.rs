@@ -33,11 +33,11 @@ use crate::floor::load_map;
 use crate::input::{read_table_as, Coords, HeaderArg, Table};
 use crate::output::{open_out, write_json, Format, RowWriter};
 use crate::CliError;
-use ldcurves::core::Budget;
 use ldcurves::coverage::{
     coverage, coverage_by_time, CoverageError, CoverageOptions, CoverageReport, Domain, Path,
     PathError, Timing,
 };
+use ldcurves::Budget;
 use serde_json::{Map, Value};
 use std::io::Write;
 use std::path::PathBuf;

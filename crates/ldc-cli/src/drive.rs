@@ -20,15 +20,15 @@
 //! reversal, a jump (a repeated `s`), a turn leaving free space.
 
 use crate::args::{DomainArg, DomainArgs};
-use crate::floor::load_map;
+use crate::floor::{arc_length_error, load_map};
 use crate::input::{read_table_as, Coords, HeaderArg, Table};
 use crate::output::{open_out, Format, RowWriter};
 use crate::CliError;
-use ldcurves::core::Budget;
 use ldcurves::mission::{
     check_free, drive, overfly_margin, speed_profile, wall_families, DrivePath, Limits,
     MissionError, Profile, Sample, TurnShape, WallFamily,
 };
+use ldcurves::{curve_jumps, Budget};
 use serde_json::Map;
 use std::io::Write;
 use std::path::PathBuf;
@@ -118,7 +118,8 @@ pub fn read_polyline(
         )));
     }
     if let Some(s) = &t.s {
-        if let Some(k) = (1..s.len()).find(|&k| s[k].total_cmp(&s[k - 1]).is_eq()) {
+        let jumps = curve_jumps(s).map_err(|e| arc_length_error(&t, e))?;
+        if let Some(&k) = jumps.first() {
             return Err(CliError::usage(format!(
                 "{}: a jump (s repeats the previous row's {}): a vehicle cannot follow it; split the path there",
                 t.locate_s(k),

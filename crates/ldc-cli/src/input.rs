@@ -29,7 +29,7 @@
 //! `row r, column c` (1-based).
 
 use crate::CliError;
-use ldcurves::core::Meter;
+use ldcurves::Meter;
 use std::io::BufRead;
 use std::path::Path;
 

@@ -33,6 +33,7 @@ mod budget;
 mod dd;
 pub mod exact;
 mod par;
+mod rows;
 pub mod simd;
 pub mod sum;
 
@@ -42,3 +43,4 @@ pub use dd::{floor_fast, floor_small, round_down_half, split, split_bits, two_pr
 pub mod geom;
 pub mod search;
 pub use par::{Par, ParError};
+pub use rows::{curve_jumps, ArcLengthError};

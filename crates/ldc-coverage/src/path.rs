@@ -12,6 +12,7 @@
 use crate::domain::Domain;
 use crate::error::PathError;
 use ldc_core::sum::DdSum;
+use ldc_core::{curve_jumps, ArcLengthError};
 
 /// One straight piece of a path, with its place along it.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -99,21 +100,31 @@ impl Path {
         if s.len() < 2 {
             return Err(PathError::TooFewRows { rows: s.len() });
         }
-        for (row, (&si, p)) in s.iter().zip(points).enumerate() {
-            for (column, value) in [(0, si), (1, p[0]), (2, p[1])] {
+        // the curve-CSV contract, once (ldc_core::curve_jumps)
+        let jumps = curve_jumps(s).map_err(|e| match e {
+            ArcLengthError::NonFinite { row, value } => PathError::NonFinite {
+                row,
+                column: 0,
+                value,
+            },
+            ArcLengthError::Decreasing {
+                row,
+                previous,
+                value,
+            } => PathError::Decreasing {
+                row,
+                previous,
+                value,
+            },
+        })?;
+        for (row, p) in points.iter().enumerate() {
+            for (column, value) in [(1, p[0]), (2, p[1])] {
                 if !value.is_finite() {
                     return Err(PathError::NonFinite { row, column, value });
                 }
             }
-            if row > 0 && si < s[row - 1] {
-                return Err(PathError::Decreasing {
-                    row,
-                    previous: s[row - 1],
-                    value: si,
-                });
-            }
         }
-        let (segs, length) = build_segments(s, points);
+        let (segs, length) = build_segments(points, &jumps);
         if length <= 0.0 {
             return Err(PathError::ZeroLength);
         }
@@ -210,7 +221,8 @@ impl Path {
 /// The pieces of the rows: positive-length segments, and a point for every
 /// run of rows between jumps that has no length (a sensor that stands still
 /// still covers its disc). Arc length is accumulated in double-double.
-fn build_segments(s: &[f64], points: &[[f64; 2]]) -> (Vec<Segment>, f64) {
+fn build_segments(points: &[[f64; 2]], jumps: &[usize]) -> (Vec<Segment>, f64) {
+    let mut next_jump = jumps.iter().peekable();
     let mut segs = Vec::with_capacity(points.len());
     let mut acc = DdSum::new();
     let (mut joined, mut run_has_length, mut run_start) = (false, false, 0usize);
@@ -224,7 +236,7 @@ fn build_segments(s: &[f64], points: &[[f64; 2]]) -> (Vec<Segment>, f64) {
         row,
     };
     for i in 1..points.len() {
-        if s[i] <= s[i - 1] {
+        if next_jump.next_if_eq(&&i).is_some() {
             // a jump
             if !run_has_length {
                 segs.push(point(run_start, acc.value().to_f64()));

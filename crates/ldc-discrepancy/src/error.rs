@@ -58,6 +58,18 @@ pub enum DiscrepancyError {
         "the polyline has zero total length (at least one segment of positive length is needed)"
     )]
     ZeroLength,
+    /// The arc lengths of a curve's rows break the curve-CSV contract
+    /// ([`ldc_core::curve_jumps`]), or there is not one per row.
+    #[error("{0}")]
+    ArcLength(#[from] ldc_core::ArcLengthError),
+    /// A curve's `s` column and its points have different numbers of rows.
+    #[error("s has {s} values and the points {rows} rows: one arc length per row is needed")]
+    RowsMismatch {
+        /// Values of `s`.
+        s: usize,
+        /// Rows of points.
+        rows: usize,
+    },
     /// A parameter out of its valid range.
     #[error("invalid {name} = {value}: {valid}")]
     InvalidParameter {

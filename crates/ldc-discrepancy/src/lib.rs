@@ -42,9 +42,9 @@
 
 mod cost;
 pub mod curve;
-pub mod ergodic;
+mod ergodic;
 mod error;
-pub mod l2;
+mod l2;
 pub mod l2_update;
 mod points;
 mod polyline;

@@ -62,6 +62,47 @@ impl Polyline {
         Ok(())
     }
 
+    /// The polyline of a curve's rows (row-major, `d` per row) in the
+    /// curve-CSV contract ([`ldc_core::curve_jumps`]): consecutive rows
+    /// joined by a segment, a repeated `s` a jump left open; without `s`
+    /// every consecutive pair is joined. At least one segment of positive
+    /// length.
+    ///
+    /// ```
+    /// use ldc_discrepancy::Polyline;
+    /// let rows = [0.0, 0.5, 1.0, 0.5, 0.0, 0.2, 0.0, 0.7];
+    /// // a jump between the second and third rows: two segments of length 0.5
+    /// let c = Polyline::from_rows(Some(&[0.0, 0.5, 0.5, 1.0]), &rows, 2).unwrap();
+    /// assert_eq!(c.segments(), 2);
+    /// assert!((c.length() - 1.0).abs() < 1e-15);
+    /// ```
+    pub fn from_rows(s: Option<&[f64]>, data: &[f64], d: usize) -> Result<Self, DiscrepancyError> {
+        let mut p = Polyline::new(d)?;
+        if data.len() % d != 0 {
+            return Err(DiscrepancyError::RaggedBuffer { len: data.len(), d });
+        }
+        let n = data.len() / d;
+        let jumps = match s {
+            Some(s) if s.len() != n => {
+                return Err(DiscrepancyError::RowsMismatch {
+                    s: s.len(),
+                    rows: n,
+                })
+            }
+            Some(s) => ldc_core::curve_jumps(s)?,
+            None => Vec::new(),
+        };
+        let mut next_jump = jumps.iter().peekable();
+        for i in 1..n {
+            if next_jump.next_if_eq(&&i).is_some() {
+                continue;
+            }
+            p.push(&data[(i - 1) * d..i * d], &data[i * d..(i + 1) * d], i - 1)?;
+        }
+        p.check_nonempty()?;
+        Ok(p)
+    }
+
     /// The polyline through the points in order (every consecutive pair joined).
     ///
     /// ```

@@ -146,11 +146,6 @@ impl ChebTable {
         let t = ((2.0 * x - p.a - p.b) / (p.b - p.a)).clamp(-1.0, 1.0);
         clenshaw(&p.dc, t) * 2.0 / (p.b - p.a)
     }
-
-    /// Number of panels.
-    pub fn n_panels(&self) -> usize {
-        self.panels.len()
-    }
 }
 
 #[cfg(test)]

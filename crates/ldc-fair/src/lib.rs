@@ -27,12 +27,12 @@
 //! ```
 #![warn(missing_docs)]
 
-pub mod arclength;
-pub mod cheb;
+mod arclength;
+mod cheb;
 mod error;
 pub mod measure;
-pub mod q;
-pub mod solve;
+mod q;
+mod solve;
 pub mod spectral;
 pub mod transport;
 

@@ -12,13 +12,13 @@
 //! independently, by shooting the ODE.
 
 use crate::cheb::ChebTable;
-use crate::q::{check_direction, q_of_tensor};
+use crate::q::check_direction;
 use crate::FairError;
 use ldc_metric::metric::check_dependence;
 use ldc_metric::{Boundary, Dependence, Metric};
 use ldc_ode::{
-    brent_with_values, gauss_kronrod, newton_safe, tanh_sinh, Event, Method, Options, QuadOptions,
-    RootOptions, Solver,
+    brent_with_values, expand_upper, gauss_kronrod, newton_safe, shoot_scalar, tanh_sinh,
+    QuadOptions, RootOptions, ScalarProblem, ShootOptions, Stop,
 };
 use nalgebra::{DMatrix, DVector, SMatrix, SVector};
 use std::collections::BTreeMap;
@@ -61,6 +61,11 @@ pub struct Reduced<M, const D: usize> {
     k: usize,
     shear: bool,
     p: f64,
+    /// The tensor and its determinant of a metric declared (and checked)
+    /// constant: the same at every point, computed once (a flat cube in 16
+    /// dimensions otherwise spends its time on 16 x 16 determinants at
+    /// every quadrature node and residual point).
+    fixed: Option<(SMatrix<f64, D, D>, f64)>,
 }
 
 fn quad_opts() -> QuadOptions {
@@ -86,8 +91,16 @@ impl<M: Metric<D>, const D: usize> Reduced<M, D> {
         shear_rate_of(&g, self.k)
     }
 
+    /// The tensor at `u` and its determinant (once for a constant metric).
+    fn tensor_det(&self, u: &SVector<f64, D>) -> (SMatrix<f64, D, D>, f64) {
+        self.fixed.unwrap_or_else(|| {
+            let g = self.metric.tensor(u);
+            (g, ldc_metric::metric::determinant(&g))
+        })
+    }
+
     fn coef(&self, h: f64) -> Coef {
-        let g = self.metric.tensor(&self.point(h));
+        let (g, det) = self.tensor_det(&self.point(h));
         let k = self.k;
         let a = &self.a;
         let mut aa = 0.0;
@@ -119,7 +132,7 @@ impl<M: Metric<D>, const D: usize> Reduced<M, D> {
             a: aa,
             b: bb,
             c: gkk * a[k] * a[k],
-            d: ldc_metric::metric::determinant(&g),
+            d: det,
         }
     }
 
@@ -171,6 +184,25 @@ fn shear_rate_of<const D: usize>(g: &SMatrix<f64, D, D>, k: usize) -> SVector<f6
         }
     }
     out
+}
+
+/// Q (eq. 27) of the pulled-back tensor `J^T g J` without forming it:
+/// `a^T J^T g J a = v^T g v` with `v = J a`, and `det(J^T g J) = det(J)^2
+/// det g` with `det J = h'` (`J` is the identity but for column `k`, whose
+/// diagonal entry is `h'`); `O(D^2)` instead of two matrix products and a
+/// determinant per point. The same number as
+/// `q_of_tensor(&(jac.transpose() * g * jac), a)` up to rounding.
+pub(crate) fn q_of_pullback<const D: usize>(
+    g: &SMatrix<f64, D, D>,
+    det_g: f64,
+    jac: &SMatrix<f64, D, D>,
+    hp: f64,
+    a: &SVector<f64, D>,
+) -> f64 {
+    let v = jac * a;
+    let speed2 = v.dot(&(g * v));
+    let prod: f64 = a.iter().map(|x| x.abs()).product();
+    speed2.max(0.0).sqrt() / (hp.abs() * det_g.max(0.0).sqrt() * prod)
 }
 
 /// A cumulative table `F(x) = int_0^x f` on `[0, 1]`, node values by
@@ -307,6 +339,7 @@ fn reduce<M: Metric<D> + Clone, const D: usize>(
         k,
         shear: false,
         p,
+        fixed: None,
     };
     // Check the metric along the axis and look for cross terms with k.
     let mut cross = 0.0_f64;
@@ -321,6 +354,9 @@ fn reduce<M: Metric<D> + Clone, const D: usize>(
         }
     }
     red.shear = metric.boundaries()[k] == Boundary::Reflect && cross > 1e-14 * scale;
+    if metric.dependence() == Dependence::Constant {
+        red.fixed = Some(red.tensor_det(&red.point(0.0)));
+    }
     Ok(red)
 }
 
@@ -392,6 +428,40 @@ fn w_total<M: Metric<D>, const D: usize>(
     Ok(s)
 }
 
+/// `q` with `W(q) = 1` (docs/MATH.md section 4.3): `W(q_min) < 1` and `W`
+/// grows without bound, so widening `[q_min, 2 q_min]` to the right
+/// brackets it ([`expand_upper`]); Brent.
+fn solve_q<M: Metric<D>, const D: usize>(
+    red: &Reduced<M, D>,
+    q_min: f64,
+    h_star: f64,
+    w_qmin: f64,
+) -> Result<f64, FairError> {
+    let w = |q: f64| w_total(red, q, h_star).map(|w| w - 1.0).unwrap_or(f64::NAN);
+    let br = expand_upper(w, q_min, w_qmin - 1.0, 2.0 * q_min.max(1e-300), 1.0, 200).map_err(
+        |e| match e {
+            ldc_ode::Error::NoSignChange { .. } => {
+                FairError::Numerical("could not bracket W(q) = 1".into())
+            }
+            e => e.into(),
+        },
+    )?;
+    let root = brent_with_values(
+        w,
+        br.a,
+        br.b,
+        br.fa,
+        br.fb,
+        &RootOptions {
+            xtol: 1e-17 * q_min.max(1e-300),
+            rtol: 4.0 * f64::EPSILON,
+            max_iter: 200,
+        },
+        0,
+    )?;
+    Ok(root.x)
+}
+
 /// Feasibility of direction `a` for `metric` (docs/MATH.md section 4.4).
 pub fn feasibility<M: Metric<D> + Clone, const D: usize>(
     metric: &M,
@@ -448,37 +518,19 @@ impl<M: Metric<D> + Clone, const D: usize> Reparam<M, D> {
             });
         }
         let (q_min, h_star) = (f.q_min, f.h_star);
-        // Bracket W(q) = 1: W(q_min) < 1 and W grows without bound.
-        let mut q_hi = 2.0 * q_min.max(1e-300);
-        let mut w_hi = w_total(&red, q_hi, h_star)?;
-        let mut guard = 0;
-        while w_hi <= 1.0 {
-            q_hi *= 2.0;
-            w_hi = w_total(&red, q_hi, h_star)?;
-            guard += 1;
-            if guard > 200 {
-                return Err(FairError::Numerical("could not bracket W(q) = 1".into()));
-            }
-        }
-        let root = brent_with_values(
-            |q: f64| {
-                w_total(&red, q, h_star)
-                    .map(|w| w - 1.0)
-                    .unwrap_or(f64::NAN)
-            },
-            q_min,
-            q_hi,
-            f.w_qmin - 1.0,
-            w_hi - 1.0,
-            &RootOptions {
-                xtol: 1e-17 * q_min.max(1e-300),
-                rtol: 4.0 * f64::EPSILON,
-                max_iter: 200,
-            },
-            0,
+        // One axis: A = B = 0, so the quadratic is K h'^2 = 0 and Q = 1 =
+        // q_min for every h (eq. 27: sqrt(g a^2) / (sqrt(g) |a|)); the
+        // identity h is chosen (dw/dh = 1).
+        let one_axis = D == 1;
+        let q = if one_axis {
+            q_min
+        } else {
+            solve_q(&red, q_min, h_star, f.w_qmin)?
+        };
+        let w_tab = cumulative_table(
+            |h| if one_axis { 1.0 } else { red.dwdh(h, q) },
+            opts.table_tol,
         )?;
-        let q = root.x;
-        let w_tab = cumulative_table(|h| red.dwdh(h, q), opts.table_tol)?;
         let h_tab = ChebTable::build(0.0, 1.0, opts.table_tol, |_, _, x| {
             x.iter().map(|&w| invert(&w_tab, w)).collect()
         })?;
@@ -589,6 +641,9 @@ impl<M: Metric<D> + Clone, const D: usize> Reparam<M, D> {
     }
     /// `h'(w)` from the quadratic at `h(w)` (exact given `h`).
     pub fn h_prime(&self, w: f64) -> f64 {
+        if D == 1 {
+            return 1.0; // the identity (see Reparam::solve)
+        }
         self.red.hprime(self.h(w), self.q)
     }
     /// The inverse map `w(h)`.
@@ -603,6 +658,9 @@ impl<M: Metric<D> + Clone, const D: usize> Reparam<M, D> {
     }
     /// `dw/dh` at `h` (exact).
     pub fn dw_dh(&self, h: f64) -> f64 {
+        if D == 1 {
+            return 1.0; // the identity (see Reparam::solve)
+        }
         self.red.dwdh(h, self.q)
     }
     /// The shear `s(h)` (zero vector when not sheared; component `k` is 0).
@@ -703,8 +761,8 @@ impl<M: Metric<D> + Clone, const D: usize> Reparam<M, D> {
                 y[k] = w;
                 let hp = self.h_tab.deriv(w);
                 let jac = self.jacobian_with(&y, hp);
-                let g = jac.transpose() * self.red.metric.tensor(&self.to_original(&y)) * jac;
-                let qv = q_of_tensor(&g, &self.red.a);
+                let (g, det) = self.red.tensor_det(&self.to_original(&y));
+                let qv = q_of_pullback(&g, det, &jac, hp, &self.red.a);
                 worst = worst.max((qv - self.q).abs() / self.q);
             }
         }
@@ -712,69 +770,73 @@ impl<M: Metric<D> + Clone, const D: usize> Reparam<M, D> {
     }
 
     /// Solve again by shooting (the paper's method): DOP853 from `h(0) = 0`
-    /// with a terminal event at `h = 1`, Brent on `q` for `h(1) = 1`, then
-    /// the dense output at the points `ws`. Independent of the quadrature
+    /// with a terminal event at `h = 1` (ldc-ode's [`ScalarProblem`] with a
+    /// [`Stop`]), Brent on `q` for `h(1) = 1` ([`shoot_scalar`]) on a
+    /// bracket from just above `q_min` upwards ([`expand_upper`]), then the
+    /// dense output at the points `ws`. Independent of the quadrature
     /// except for `q_min` (which only brackets the root).
     pub fn shoot(&self, ws: &[f64]) -> Result<Shot, FairError> {
         let red = &self.red;
-        let ode = Options::tol(1e-13, 1e-15);
-        let resid = |q: f64| -> Result<f64, FairError> {
-            let f = |_w: f64, y: &SVector<f64, 1>, dy: &mut SVector<f64, 1>| {
-                dy[0] = red.hprime(y[0], q);
-            };
-            let ev = Event::new(|_w: f64, y: &SVector<f64, 1>| y[0] - 1.0).terminal();
-            let s = Solver::new(Method::Dop853, &f, 0.0, SVector::from([0.0]), 1.0, &ode)?
-                .without_dense()
-                .with_event(ev)
-                .run()?;
-            Ok(if s.t < 1.0 { 1.0 - s.t } else { s.y[0] - 1.0 })
+        let problem = ScalarProblem {
+            family: |q: f64| {
+                move |_w: f64, y: &SVector<f64, 1>, dy: &mut SVector<f64, 1>| {
+                    dy[0] = red.hprime(y[0], q);
+                }
+            },
+            init: |_q| SVector::from([0.0]),
+            // reaching h = 1 at w < 1: q is too small, by 1 - w
+            residual: |w: f64, y: &SVector<f64, 1>| if w < 1.0 { 1.0 - w } else { y[0] - 1.0 },
+            t0: 0.0,
+            t1: 1.0,
+            stop: Some(Stop {
+                component: 0,
+                value: 1.0,
+            }),
+            bracket: (f64::NAN, f64::NAN),
         };
-        let mut q_lo = f64::NAN;
-        let mut r_lo = f64::NAN;
+        let mut opts = ShootOptions::tol(1e-13, 1e-15);
+        let mut lower = None;
         for d in [1e-2, 1e-4, 1e-6, 1e-8] {
             let q = self.q_min * (1.0 + d);
-            if let Ok(r) = resid(q) {
+            if let Ok(r) = problem.residual_at(q, &opts) {
                 if r > 0.0 {
-                    q_lo = q;
-                    r_lo = r;
+                    lower = Some((q, r));
                     break;
                 }
             }
         }
-        if !q_lo.is_finite() {
-            return Err(FairError::Numerical(
-                "shooting: no lower bracket above q_min".into(),
-            ));
-        }
-        let mut q_hi = 2.0 * q_lo;
-        let mut r_hi = resid(q_hi)?;
-        let mut guard = 0;
-        while r_hi > 0.0 {
-            q_hi *= 2.0;
-            r_hi = resid(q_hi)?;
-            guard += 1;
-            if guard > 200 {
-                return Err(FairError::Numerical("shooting: could not bracket".into()));
-            }
-        }
-        let root = brent_with_values(
-            |q: f64| resid(q).unwrap_or(f64::NAN),
-            q_lo,
-            q_hi,
-            r_lo,
-            r_hi,
-            &RootOptions {
-                xtol: 1e-16 * q_lo,
-                rtol: 4.0 * f64::EPSILON,
-                max_iter: 200,
-            },
-            0,
-        )?;
-        let q = root.x;
-        let f = |_w: f64, y: &SVector<f64, 1>, dy: &mut SVector<f64, 1>| {
-            dy[0] = red.hprime(y[0], q);
+        let (q_lo, r_lo) = lower
+            .ok_or_else(|| FairError::Numerical("shooting: no lower bracket above q_min".into()))?;
+        // the first failing shot is the error to report, not its NaN
+        let failure = std::cell::Cell::new(None);
+        let resid = |q: f64| {
+            problem.residual_at(q, &opts).unwrap_or_else(|e| {
+                failure.set(Some(e));
+                f64::NAN
+            })
         };
-        let dense = ldc_ode::solve_dense(Method::Dop853, &f, 0.0, SVector::from([0.0]), 1.0, &ode)?;
+        let br = expand_upper(resid, q_lo, r_lo, 2.0 * q_lo, 1.0, 200).map_err(|e| {
+            match (e, failure.take()) {
+                (ldc_ode::Error::NonFiniteValue { .. }, Some(ode)) => ode,
+                (e, _) => e,
+            }
+        })?;
+        opts.root = RootOptions {
+            xtol: 1e-16 * q_lo,
+            rtol: 4.0 * f64::EPSILON,
+            max_iter: 200,
+        };
+        let root = shoot_scalar(
+            &ScalarProblem {
+                bracket: (br.a, br.b),
+                ..problem
+            },
+            &opts,
+        )?;
+        let q = root.s;
+        let f = (problem.family)(q);
+        let dense =
+            ldc_ode::solve_dense(opts.method, &f, 0.0, SVector::from([0.0]), 1.0, &opts.ode)?;
         let h = ws
             .iter()
             .map(|&w| dense.eval(w).map(|v| v[0]))

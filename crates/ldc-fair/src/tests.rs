@@ -290,3 +290,24 @@ fn declared_dependence_is_checked_before_solving() {
     assert!(matches!(e, FairError::NotOneCoordinate { .. }), "{e}");
     assert!(e.to_string().contains("section 7"), "{e}");
 }
+
+/// Q of the pulled-back tensor without forming it (`solve::q_of_pullback`)
+/// against forming it (`q_of_tensor` of `J^T g J`), for a tensor with
+/// cross terms and a sheared Jacobian: the determinant identity
+/// `det(J^T g J) = h'^2 det g` and `v = J a` leave only rounding.
+#[test]
+fn pullback_q_without_the_products() {
+    let g = nalgebra::SMatrix::<f64, 3, 3>::new(2.0, 0.3, -0.2, 0.3, 1.5, 0.4, -0.2, 0.4, 3.0);
+    let a = SVector::from([1.0, 0.7, -0.45]);
+    for (k, hp) in [(2, 0.8), (0, 1.7), (1, 0.3)] {
+        let mut jac = nalgebra::SMatrix::<f64, 3, 3>::identity();
+        jac[(k, k)] = hp;
+        for i in (0..3).filter(|&i| i != k) {
+            jac[(i, k)] = -0.25 * (i as f64 + 1.0) * hp;
+        }
+        let full = q_of_tensor(&(jac.transpose() * g * jac), &a);
+        let det = ldc_metric::metric::determinant(&g);
+        let short = crate::solve::q_of_pullback(&g, det, &jac, hp, &a);
+        assert_relative_eq!(short, full, max_relative = 1e-14);
+    }
+}

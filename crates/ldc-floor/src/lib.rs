@@ -47,11 +47,11 @@
 //! ```
 #![warn(missing_docs)]
 
-pub mod billiard;
-pub mod error;
+mod billiard;
+mod error;
 pub mod map;
 pub mod measure;
-pub mod plan;
+mod plan;
 pub mod rooms;
 
 pub use billiard::{

@@ -2,7 +2,7 @@
 
 use crate::AWKWARD_NUMBERS;
 use ldc_cli::input::{read_bytes, HeaderArg};
-use ldcurves::core::Budget;
+use ldcurves::Budget;
 use proptest::prelude::*;
 
 /// One input for the reader.

@@ -30,12 +30,12 @@
 #![warn(missing_docs)]
 
 pub mod dim;
-pub mod embed;
+mod embed;
 mod error;
 pub mod metric;
-pub mod rolling;
-pub mod spaces;
-pub mod spec;
+mod rolling;
+mod spaces;
+mod spec;
 
 pub use dim::DimError;
 pub use embed::{Embedding, Induced, Real};

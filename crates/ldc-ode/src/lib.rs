@@ -22,23 +22,31 @@
 //!   - [`Solver`]: `step() -> StopReason { Step, Event(t, i), End }`,
 //!     `interpolate(t)` inside the last step, [`Event`]s with [`Crossing`]
 //!     filters, terminal or not.
-//!   - Fixed step: [`rk4`], [`fixed_uniform`], [`fixed_steps`],
-//!     [`fixed_steps_variational`].
 //! * Roots: [`brent`] (one evaluation per iteration), [`expand_bracket`],
-//!   [`newton_safe`], options [`RootOptions`], result [`Root`].
+//!   [`expand_upper`] (one end fixed), [`newton_safe`], options
+//!   [`RootOptions`], result [`Root`].
 //! * Quadrature: [`gauss_kronrod`] (adaptive G7K15 with error estimate),
 //!   [`tanh_sinh`] (integrable end-point singularities), [`gauss_legendre`]
 //!   (nodes and weights of the n-point rule), options
 //!   [`QuadOptions`], result [`Integral`].
-//! * Systems of equations: [`newton`] (damped, optional Broyden updates,
-//!   faer LU), [`NewtonOptions`], [`fd_jacobian`].
-//! * Shooting: [`shoot_scalar`] (bracketed, Brent), [`shoot_newton`] (vector
-//!   unknowns), [`multiple_shooting`] (user node profile), each taking a
-//!   problem ([`ScalarProblem`], [`VectorProblem`], [`MultiProblem`]) and
-//!   [`ShootOptions`] (`Default`, validated once); Jacobians by
-//!   [`Sensitivity::Ind`] (internal numerical differentiation along the
-//!   nominal step sequence) or [`Sensitivity::Variational`].
+//! * Shooting: [`shoot_scalar`] (bracketed, Brent) on a [`ScalarProblem`]
+//!   (optionally ended early by a [`Stop`] event) with [`ShootOptions`]
+//!   (`Default`, validated once); ldc-fair's `Reparam::shoot` solves the
+//!   fairness BVP with it.
 //! * Errors: one typed [`Error`] enum.
+//!
+//! # Feature `bvp` (off by default)
+//!
+//! General boundary value problems, which nothing else in ldcurves uses:
+//! `shoot_newton` (vector unknowns), `multiple_shooting` (user node
+//! profile), their damped Newton `newton` (optional Broyden updates, faer
+//! LU, with `NewtonOptions` and `fd_jacobian`), the fixed-step integrators
+//! `rk4`, `fixed_uniform`, `fixed_steps`, `fixed_steps_variational` that
+//! compute their Jacobians (`Sensitivity::Ind`: internal numerical
+//! differentiation along the nominal step sequence, or
+//! `Sensitivity::Variational`), and `faer` as a dependency. Their tests run
+//! with `cargo test -p ldc-ode --features bvp`; the peer benchmark
+//! (`benches/ode-peers`) turns the feature on.
 //!
 //! # Example: a fairness-type BVP by shooting
 //!
@@ -63,8 +71,11 @@
 // `!(x > 0)` is used on purpose throughout: it also rejects NaN.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
+#[cfg(feature = "bvp")]
+mod bvp;
 mod dop853_coeffs;
 mod error;
+#[cfg(feature = "bvp")]
 mod fixed;
 mod options;
 mod quad;
@@ -74,7 +85,13 @@ mod roots;
 mod system;
 mod tableau;
 
+#[cfg(feature = "bvp")]
+pub use bvp::{
+    multiple_shooting, shoot_newton, MultiProblem, MultiShot, Sensitivity, VectorProblem,
+    VectorShot,
+};
 pub use error::{Error, Result};
+#[cfg(feature = "bvp")]
 pub use fixed::{
     fixed_steps, fixed_steps_variational, fixed_uniform, numeric_jacobian, rk4, FixedMethod,
 };
@@ -86,13 +103,12 @@ pub use rk::{
     Solver, Stats, StopReason,
 };
 pub use roots::{
-    brent, brent_with_values, expand_bracket, newton_safe, Bracket, Root, RootOptions,
+    brent, brent_with_values, expand_bracket, expand_upper, newton_safe, Bracket, Root, RootOptions,
 };
 pub use system::System;
+#[cfg(feature = "bvp")]
 mod newton;
 mod shoot;
+#[cfg(feature = "bvp")]
 pub use newton::{fd_jacobian, newton, NewtonOptions, NewtonResult};
-pub use shoot::{
-    multiple_shooting, shoot_newton, shoot_scalar, MultiProblem, MultiShot, ScalarProblem,
-    ScalarShot, Sensitivity, ShootOptions, VectorProblem, VectorShot,
-};
+pub use shoot::{shoot_scalar, ScalarProblem, ScalarShot, ShootOptions, Stop};

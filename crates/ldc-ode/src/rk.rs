@@ -279,7 +279,7 @@ impl<'a, T: Real, const N: usize, S: System<T, N>> Solver<'a, T, N, S> {
     }
 
     /// Records the accepted step sizes (for internal numerical differentiation
-    /// along the same step sequence, see [`crate::fixed_steps`]).
+    /// along the same step sequence, see `fixed_steps` of the feature `bvp`).
     pub fn record_steps(mut self) -> Self {
         self.record = Some(Vec::new());
         self

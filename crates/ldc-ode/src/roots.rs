@@ -233,13 +233,57 @@ pub struct Bracket<T> {
 
 /// Expands `[a, b]` geometrically (factor 1.6, moving the end with the smaller
 /// `|f|`) until `f` changes sign, at most `max_iter` times.
-#[allow(clippy::explicit_counter_loop)]
 pub fn expand_bracket<T: Real, F: FnMut(T) -> T>(
     mut f: F,
     a: T,
     b: T,
     max_iter: usize,
 ) -> Result<Bracket<T>> {
+    check_initial(a, b)?;
+    let (fa, fb) = (f(a), f(b));
+    let br = Bracket {
+        a,
+        b,
+        fa,
+        fb,
+        evals: 2,
+    };
+    expand_with(f, br, max_iter, |br| br.fa.abs() < br.fb.abs(), T::c(1.6))
+}
+
+/// Expands `[a, b]` to the right only, `b <- b + factor (b - a)`, until `f`
+/// changes sign, at most `max_iter` times; `f(a)` is known as `fa` (not
+/// re-evaluated). For a parameter whose lower end is a limit of validity
+/// (the shooting of ldc-fair's `Reparam::shoot`: `q` just above `q_min`).
+/// `factor` must be finite and above 0.
+pub fn expand_upper<T: Real, F: FnMut(T) -> T>(
+    mut f: F,
+    a: T,
+    fa: T,
+    b: T,
+    factor: T,
+    max_iter: usize,
+) -> Result<Bracket<T>> {
+    check_initial(a, b)?;
+    if !(factor > T::zero()) || !factor.is_finite() {
+        return Err(Error::InvalidOption {
+            name: "factor",
+            value: format!("{}", factor.to_f64()),
+            valid: "finite and > 0",
+        });
+    }
+    let fb = f(b);
+    let br = Bracket {
+        a,
+        b,
+        fa,
+        fb,
+        evals: 1,
+    };
+    expand_with(f, br, max_iter, |_| false, factor)
+}
+
+fn check_initial<T: Real>(a: T, b: T) -> Result<()> {
     if !(a < b) || !a.is_finite() || !b.is_finite() {
         return Err(Error::InvalidInput(format!(
             "initial bracket [{}, {}] must be finite with a < b",
@@ -247,40 +291,42 @@ pub fn expand_bracket<T: Real, F: FnMut(T) -> T>(
             b.to_f64()
         )));
     }
-    let (mut a, mut b) = (a, b);
-    let (mut fa, mut fb) = (f(a), f(b));
-    let mut evals = 2;
-    let factor = T::c(1.6);
+    Ok(())
+}
+
+/// Moves the end `move_left` picks by `factor` times the bracket's width
+/// until the signs at the ends differ (or one is zero).
+fn expand_with<T: Real, F: FnMut(T) -> T>(
+    mut f: F,
+    mut br: Bracket<T>,
+    max_iter: usize,
+    move_left: impl Fn(&Bracket<T>) -> bool,
+    factor: T,
+) -> Result<Bracket<T>> {
     for _ in 0..max_iter {
-        if !fa.is_finite() {
-            return Err(Error::NonFiniteValue { x: a.to_f64() });
+        if !br.fa.is_finite() {
+            return Err(Error::NonFiniteValue { x: br.a.to_f64() });
         }
-        if !fb.is_finite() {
-            return Err(Error::NonFiniteValue { x: b.to_f64() });
+        if !br.fb.is_finite() {
+            return Err(Error::NonFiniteValue { x: br.b.to_f64() });
         }
-        if (fa > T::zero()) != (fb > T::zero()) || fa == T::zero() || fb == T::zero() {
-            return Ok(Bracket {
-                a,
-                b,
-                fa,
-                fb,
-                evals,
-            });
+        if (br.fa > T::zero()) != (br.fb > T::zero()) || br.fa == T::zero() || br.fb == T::zero() {
+            return Ok(br);
         }
-        if fa.abs() < fb.abs() {
-            a += factor * (a - b);
-            fa = f(a);
+        if move_left(&br) {
+            br.a += factor * (br.a - br.b);
+            br.fa = f(br.a);
         } else {
-            b += factor * (b - a);
-            fb = f(b);
+            br.b += factor * (br.b - br.a);
+            br.fb = f(br.b);
         }
-        evals += 1;
+        br.evals += 1;
     }
     Err(Error::NoSignChange {
-        a: a.to_f64(),
-        b: b.to_f64(),
-        fa: fa.to_f64(),
-        fb: fb.to_f64(),
+        a: br.a.to_f64(),
+        b: br.b.to_f64(),
+        fa: br.fa.to_f64(),
+        fb: br.fb.to_f64(),
     })
 }
 

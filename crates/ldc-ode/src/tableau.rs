@@ -101,6 +101,7 @@ pub(crate) static DOP853: Tableau = Tableau {
 };
 
 /// Classic fourth-order Runge-Kutta.
+#[cfg(feature = "bvp")]
 pub(crate) static RK4: Tableau = Tableau {
     c: &[0.0, 0.5, 0.5, 1.0, 1.0],
     a: &[

@@ -47,10 +47,10 @@ pub fn vector(a: &PyReadonlyArray1<'_, f64>) -> Vec<f64> {
 
 /// `workers` as the library's thread choice (scipy's convention: `-1` means
 /// all cores).
-pub fn par(workers: i64) -> PyResult<ldcurves::core::Par> {
+pub fn par(workers: i64) -> PyResult<ldcurves::Par> {
     match workers {
-        -1 => Ok(ldcurves::core::Par::Auto),
-        n if (1..=1024).contains(&n) => Ok(ldcurves::core::Par::threads_n(n as usize)),
+        -1 => Ok(ldcurves::Par::Auto),
+        n if (1..=1024).contains(&n) => Ok(ldcurves::Par::threads_n(n as usize)),
         n => Err(PyValueError::new_err(format!(
             "workers = {n}: a number of threads from 1 to 1024, or -1 for all cores"
         ))),
@@ -58,9 +58,9 @@ pub fn par(workers: i64) -> PyResult<ldcurves::core::Par> {
 }
 
 /// A time budget in seconds (`None`: no limit).
-pub fn budget(seconds: Option<f64>) -> PyResult<ldcurves::core::Budget> {
+pub fn budget(seconds: Option<f64>) -> PyResult<ldcurves::Budget> {
     match seconds {
-        None => Ok(ldcurves::core::Budget::default()),
-        Some(s) => ldcurves::core::Budget::seconds(s).map_err(value_error),
+        None => Ok(ldcurves::Budget::default()),
+        Some(s) => ldcurves::Budget::seconds(s).map_err(value_error),
     }
 }

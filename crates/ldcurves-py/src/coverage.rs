@@ -88,7 +88,7 @@ fn baseline<'py>(
         seed,
         ..BaselineOptions::default()
     };
-    let path = interrupt::run(py, ldcurves::core::Budget::default(), move |budget| {
+    let path = interrupt::run(py, ldcurves::Budget::default(), move |budget| {
         make_baseline(p, &BaselineOptions { budget, ..opts }, &dom)
     })?
     .map_err(value_error)?;

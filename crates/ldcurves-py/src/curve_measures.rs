@@ -4,45 +4,30 @@
 use crate::convert::{self, par, rows, value_error, vector};
 use crate::interrupt;
 use crate::star::budget_over;
-use ldcurves::core::{Budget, Par};
+use ldcurves::{Budget, Par};
 use ldcurves::discrepancy::{
     curve_discrepancy as curve_disc, ergodic_points, ergodic_polyline, CurveMeasure, CurveOptions,
-    ErgodicParams, Polyline,
+    DiscrepancyError, ErgodicParams, Polyline,
 };
+use ldcurves::ArcLengthError;
 use numpy::{PyReadonlyArray1, PyReadonlyArray2};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 
 /// The polyline through the rows of `data` (`d` per row), jumps (equal
-/// `s`) left open; `s` must have one finite, non-decreasing value per row.
+/// `s`) left open; `s` must have one finite, non-decreasing value per row
+/// ([`Polyline::from_rows`], the curve-CSV contract).
 fn polyline_of(s: &[f64], data: &[f64], d: usize) -> PyResult<Polyline> {
-    let n = data.len() / d;
-    if s.len() != n {
-        return Err(PyValueError::new_err(format!(
-            "s has {} values and points {n} rows: one arc length per row is needed",
-            s.len()
-        )));
-    }
-    if let Some(i) = (0..n).find(|&i| !s[i].is_finite() || (i > 0 && s[i] < s[i - 1])) {
-        return Err(PyValueError::new_err(format!(
-            "s[{i}] = {}: arc lengths must be finite and non-decreasing (a repeated value is a jump)",
-            s[i]
-        )));
-    }
-    let mut c = Polyline::new(d).map_err(value_error)?;
-    for i in 1..n {
-        if s[i].to_bits() == s[i - 1].to_bits() {
-            continue; // a jump
-        }
-        c.push(&data[(i - 1) * d..i * d], &data[i * d..(i + 1) * d], i - 1)
-            .map_err(value_error)?;
-    }
-    c.check_nonempty().map_err(|e| {
-        PyValueError::new_err(format!(
-            "{e} ({n} rows; a curve needs two distinct consecutive rows)"
-        ))
-    })?;
-    Ok(c)
+    Polyline::from_rows(Some(s), data, d).map_err(|e| match e {
+        DiscrepancyError::ZeroLength => PyValueError::new_err(format!(
+            "{e} ({} rows; a curve needs two distinct consecutive rows)",
+            data.len() / d.max(1)
+        )),
+        DiscrepancyError::ArcLength(
+            ArcLengthError::NonFinite { row, .. } | ArcLengthError::Decreasing { row, .. },
+        ) => PyValueError::new_err(format!("s[{row}]: {e}")),
+        e => value_error(e),
+    })
 }
 
 /// `(exact, lower, upper)` of the star (`"star"`) or extreme (`"extreme"`)

@@ -3,7 +3,7 @@
 
 use crate::convert::{par, points, value_error, vector};
 use crate::interrupt;
-use ldcurves::core::Dd;
+use ldcurves::Dd;
 use ldcurves::discrepancy::l2_update::{
     l2_iterative_weighted, l2_optimize_swaps, l2_swap_update, l2_update_weighted, SwapSearch,
 };
@@ -11,7 +11,7 @@ use ldcurves::discrepancy::{
     kronecker_prefix, l2_cost_estimate_with, l2_evaluate, l2_prefix, L2Discrepancy, L2Kind,
     L2Method, L2Partial, Weights,
 };
-use ldcurves::core::exact::ExactSum;
+use ldcurves::ExactSum;
 use numpy::{PyArray1, PyArray2, PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
@@ -224,7 +224,7 @@ fn optimize_swaps<'py>(
         seed,
     };
     let v = py
-        .detach(|| l2_optimize_swaps(&mut data, d, kd, &w, search, ldcurves::core::Par::Seq))
+        .detach(|| l2_optimize_swaps(&mut data, d, kd, &w, search, ldcurves::Par::Seq))
         .map_err(value_error)?;
     let out = PyArray1::from_vec(py, data).reshape([n, d])?;
     Ok((out, scipy_form(v)))
@@ -253,8 +253,8 @@ fn _l2_partial(
     let py_ = y.as_ref().map(points).transpose()?;
     let part = py
         .detach(|| match &py_ {
-            None => L2Partial::single_block(&px, k, &w, ldcurves::core::Par::Seq),
-            Some(q) => L2Partial::pair_block(&px, q, k, &w, ldcurves::core::Par::Seq),
+            None => L2Partial::single_block(&px, k, &w, ldcurves::Par::Seq),
+            Some(q) => L2Partial::pair_block(&px, q, k, &w, ldcurves::Par::Seq),
         })
         .map_err(value_error)?;
     let (s1, s2) = part.sums();

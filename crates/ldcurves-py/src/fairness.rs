@@ -8,7 +8,7 @@ use crate::convert::{budget, value_error};
 use crate::interrupt;
 use crate::user_metric::{self, SpaceArg, UserSpec};
 use ldcurves::metric::with_dim;
-use ldcurves::core::Budget;
+use ldcurves::Budget;
 use ldcurves::cube::Direction;
 use ldcurves::fair::{
     fairness_summary, FairCurveError, FairnessSummary, Fairness, Solver, SummaryError,

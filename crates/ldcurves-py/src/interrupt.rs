@@ -1,6 +1,6 @@
 //! Running a kernel without the GIL, interruptible by Ctrl-C.
 
-use ldcurves::core::Budget;
+use ldcurves::Budget;
 use ldcurves::discrepancy::PointSet;
 use pyo3::exceptions::PyRuntimeError;
 use pyo3::prelude::*;

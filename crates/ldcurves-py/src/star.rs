@@ -3,7 +3,7 @@
 
 use crate::convert::{budget, par, points, value_error};
 use crate::interrupt;
-use ldcurves::core::{Budget, Par};
+use ldcurves::{Budget, Par};
 use ldcurves::discrepancy::star::{
     star_discrepancy as star_discrepancy_of, StarMethod, StarOptions,
 };

@@ -17,7 +17,7 @@
 
 use crate::convert::value_error;
 use crate::interrupt;
-use ldcurves::core::Budget;
+use ldcurves::Budget;
 use ldcurves::metric::metric::{check_dependence, check_tensor};
 use ldcurves::metric::{Boundary, Dependence, DimError, Metric, MetricError};
 use nalgebra::{SMatrix, SVector};

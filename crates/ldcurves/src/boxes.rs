@@ -9,7 +9,7 @@
 //! ```
 //! use ldcurves::boxes::{length_in_box, worst_box_error};
 //! use ldcurves::cube::{CubeCurve, Direction};
-//! use ldcurves::fairness::measure::Region;
+//! use ldcurves::fair::measure::Region;
 //! use ldcurves::prelude::Par;
 //! let c = CubeCurve::<2>::class_c(Direction::golden()).unwrap();
 //! let segs: Vec<_> = c.polyline(500.0).unwrap().collect();

@@ -16,10 +16,10 @@ use thiserror::Error;
 #[derive(Debug, Error)]
 #[non_exhaustive]
 pub enum Error {
-    /// A time budget value ([`crate::core::Budget::seconds`]).
+    /// A time budget value ([`crate::Budget::seconds`]).
     #[error(transparent)]
     Budget(#[from] ldc_core::BudgetError),
-    /// A thread count ([`crate::core::Par`]).
+    /// A thread count ([`crate::Par`]).
     #[error(transparent)]
     Par(#[from] ldc_core::ParError),
     /// A boundary rule's name.

@@ -22,7 +22,7 @@
 //! Riemannian arc length and the fairness measure come with it:
 //!
 //! ```
-//! use ldcurves::fairness::measure::{compare, Region, ShareOptions};
+//! use ldcurves::fair::measure::{compare, Region, ShareOptions};
 //! use ldcurves::prelude::*;
 //! use nalgebra::{SMatrix, SVector};
 //! // A tube whose circumference varies along it: g = diag(1, (1 + u1)^2).
@@ -73,9 +73,17 @@
 #[doc = include_str!("../../../README.md")]
 pub struct ReadmeDoctests;
 
-pub use ldc_core as core;
+/// The shared foundations of every crate, by name: run-time budgets
+/// ([`Budget`], [`Meter`], [`Stop`]), thread counts ([`Par`]), boundary
+/// rules ([`Boundary`]), double-double arithmetic ([`Dd`]), exact sums
+/// ([`ExactSum`]) and the length of a segment inside a box
+/// ([`segment_box_length`], the measure of a path's share of a cell), and
+/// the curve-CSV contract ([`curve_jumps`]: a repeated `s` is a jump).
+pub use ldc_core::{
+    curve_jumps, exact::ExactSum, geom::segment_box_length, ArcLengthError, Boundary,
+    BoundaryParseError, Budget, BudgetError, Dd, Meter, Par, ParError, Stop,
+};
 pub use ldc_cube as cube;
-pub use ldc_fair as fairness;
 pub use ldc_metric as metric;
 pub use ldc_robot as robot;
 

@@ -7,7 +7,7 @@
 //! the grid) is a usage error that names the file and what is wrong.
 
 use crate::CliError;
-use ldcurves::fairness::DensityGrid;
+use ldcurves::fair::DensityGrid;
 use std::path::Path;
 
 /// Read and check the density grid of `file` for dimension `d`.

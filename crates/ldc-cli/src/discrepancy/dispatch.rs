@@ -5,12 +5,13 @@ use super::report::Report;
 use super::{DiscrepancyArgs, Form, Measure, StarMethodArg};
 use crate::input::Table;
 use crate::CliError;
-use ldcurves::core::{Meter, Par};
 use ldcurves::discrepancy::{
     curve_discrepancy, ergodic_cost_estimate, ergodic_points, ergodic_polyline, star_discrepancy,
     CurveMeasure, CurveOptions, DiscrepancyError, ErgodicInput, ErgodicParams, PointSet, Polyline,
     StarMethod, StarOptions,
 };
+use ldcurves::ArcLengthError;
+use ldcurves::{Meter, Par};
 use std::time::Duration;
 
 /// Default `--gap` of the star bounds on points.
@@ -153,31 +154,20 @@ fn star_points(
     Ok(Report::of_bounds("star", (p.n(), p.d()), &b))
 }
 
-/// The polyline through the rows, jumps (equal `s`) left open.
+/// The polyline through the rows, jumps (equal `s`) left open
+/// ([`Polyline::from_rows`], the curve-CSV contract).
 fn polyline_of(t: &Table) -> Result<Polyline, CliError> {
-    let d = t.d;
-    let mut c = Polyline::new(d).map_err(|e| lib_err(t, e))?;
-    for i in 1..t.n() {
-        if let Some(s) = &t.s {
-            if s[i].to_bits() == s[i - 1].to_bits() {
-                continue; // a jump
-            }
-        }
-        c.push(
-            &t.data[(i - 1) * d..i * d],
-            &t.data[i * d..(i + 1) * d],
-            i - 1,
-        )
-        .map_err(|e| lib_err(t, e))?;
-    }
-    c.check_nonempty().map_err(|e| {
-        CliError::usage(format!(
+    Polyline::from_rows(t.s.as_deref(), &t.data, t.d).map_err(|e| match e {
+        DiscrepancyError::ZeroLength => CliError::usage(format!(
             "{}: {e} ({} rows read; a polyline needs two distinct consecutive rows)",
             t.source,
             t.n()
-        ))
-    })?;
-    Ok(c)
+        )),
+        DiscrepancyError::ArcLength(
+            ArcLengthError::NonFinite { row, .. } | ArcLengthError::Decreasing { row, .. },
+        ) => CliError::usage(format!("{}: {e}", t.locate_s(row))),
+        e => lib_err(t, e),
+    })
 }
 
 /// Every measure of a polyline.

@@ -7,11 +7,11 @@
 use super::report::Report;
 use super::{DiscrepancyArgs, Measure};
 use crate::CliError;
-use ldcurves::core::{Meter, Par};
 use ldcurves::discrepancy::{
     l2_algorithm, l2_cost_estimate_with, l2_evaluate, l2_prefix, L2Kind, L2Method, L2Partial,
     PointSet, Weights,
 };
+use ldcurves::{Meter, Par};
 use serde_json::{json, Value};
 use std::path::Path;
 

@@ -27,8 +27,8 @@ pub mod shares;
 use crate::args::CellArg;
 use crate::input::{read_table_as, Coords, HeaderArg, Table};
 use crate::CliError;
-use ldcurves::core::Meter;
 use ldcurves::floor::{FloorMap, Keep, LoadOptions, Loaded, MapError, MeasureError, MAX_CELLS};
+use ldcurves::{curve_jumps, ArcLengthError, Meter};
 use std::path::Path;
 
 /// Read the floor plan `grid:FILE` given to the argument `arg`
@@ -165,12 +165,12 @@ pub fn read_path(input: &Path, header: HeaderArg, meter: &Meter) -> Result<MapPa
         )));
     }
     if let Some(s) = &table.s {
-        for i in 1..vertices.len() {
+        for i in curve_jumps(s).map_err(|e| arc_length_error(&table, e))? {
             let moved = vertices[i]
                 .iter()
                 .zip(&vertices[i - 1])
                 .any(|(a, b)| a.to_bits() != b.to_bits());
-            if s[i].to_bits() == s[i - 1].to_bits() && moved {
+            if moved {
                 return Err(CliError::usage(format!(
                     "{}: s repeats the previous row's value at a different point, a jump (the cube's wrap-around); a path on a floor plan is continuous",
                     table.locate_s(i)
@@ -179,6 +179,13 @@ pub fn read_path(input: &Path, header: HeaderArg, meter: &Meter) -> Result<MapPa
         }
     }
     Ok(MapPath { table, vertices })
+}
+
+/// A broken `s` column ([`curve_jumps`]) as a command-line error at its
+/// file position.
+pub fn arc_length_error(t: &Table, e: ArcLengthError) -> CliError {
+    let (ArcLengthError::NonFinite { row, .. } | ArcLengthError::Decreasing { row, .. }) = e;
+    CliError::usage(format!("{}: {e}", t.locate_s(row)))
 }
 
 /// Whether `p` is in the closed free region (the map's one rule for points

@@ -117,7 +117,7 @@ fn reads_ldc_curve_polyline_output() {
         p.push(s.a.as_slice(), s.b.as_slice(), i).unwrap();
     }
     let o = ldcurves::discrepancy::CurveOptions {
-        par: ldcurves::core::Par::Seq,
+        par: ldcurves::Par::Seq,
         ..Default::default()
     };
     let want = ldcurves::discrepancy::curve_star_exact_2d(&p, &o)

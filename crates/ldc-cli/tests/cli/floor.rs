@@ -7,8 +7,8 @@
 
 use crate::{json, ok, parse_csv, refused, temp};
 use ldc_tests::floor::{clipped_cell_lengths, in_free, points_outside, uncovered};
-use ldcurves::core::geom::segment_box_length;
 use ldcurves::floor::{Billiard, BilliardOptions, FloorMap, TextOptions};
+use ldcurves::segment_box_length;
 use serde_json::Value;
 
 /// The shipped plans.

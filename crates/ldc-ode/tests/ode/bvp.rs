@@ -1,5 +1,6 @@
-//! Boundary value problems: Bratu (both branches, fold), Troesch (multiple
-//! shooting), vector Newton and Broyden.
+//! Boundary value problems: Bratu (both branches, fold), a shot ended by a
+//! stop event, and with the feature `bvp` Troesch (multiple shooting),
+//! vector Newton and Broyden.
 
 #![allow(clippy::unwrap_used)] // test helpers outside #[test] functions
 
@@ -19,9 +20,10 @@ fn bratu_shoot(lambda: f64, bracket: (f64, f64)) -> ScalarShot<2> {
     let problem = ScalarProblem {
         family: |_s| bratu(lambda),
         init: |s| V2::from([0.0, s]),
-        residual: |y1: &V2| y1[0],
+        residual: |_t, y1: &V2| y1[0],
         t0: 0.0,
         t1: 1.0,
+        stop: None,
         bracket,
     };
     let opts = ShootOptions {
@@ -73,6 +75,7 @@ fn bratu_both_branches() {
         assert!((theta * (theta / 4.0).tanh() - lo).abs() < 1e-9);
     }
     // same lower branch by vector Newton single shooting, both sensitivities
+    #[cfg(feature = "bvp")]
     for sens in [Sensitivity::Ind, Sensitivity::Variational] {
         let problem = VectorProblem {
             system: &bratu(1.0),
@@ -136,9 +139,10 @@ fn bratu_fold() {
     let problem = ScalarProblem {
         family: |_s| bratu(3.6),
         init: |s| V2::from([0.0, s]),
-        residual: |y1: &V2| y1[0],
+        residual: |_t, y1: &V2| y1[0],
         t0: 0.0,
         t1: 1.0,
+        stop: None,
         bracket: (0.0, 4.0),
     };
     let r = shoot_scalar(&problem, &ShootOptions::tol(1e-12, 1e-12));
@@ -158,6 +162,7 @@ fn bratu_fold() {
             ..
         })
     ));
+    #[cfg(feature = "bvp")]
     let bad_newton = ShootOptions {
         newton: NewtonOptions {
             min_damping: 0.0,
@@ -165,6 +170,7 @@ fn bratu_fold() {
         },
         ..ShootOptions::default()
     };
+    #[cfg(feature = "bvp")]
     assert!(matches!(
         shoot_scalar(&problem, &bad_newton),
         Err(Error::InvalidOption {
@@ -184,6 +190,7 @@ fn bratu_fold() {
     ));
 }
 
+#[cfg(feature = "bvp")]
 fn troesch(mu: f64) -> impl Fn(f64, &V2, &mut V2) {
     move |_t, y, dy| {
         dy[0] = y[1];
@@ -191,6 +198,7 @@ fn troesch(mu: f64) -> impl Fn(f64, &V2, &mut V2) {
     }
 }
 
+#[cfg(feature = "bvp")]
 #[test]
 fn troesch_multiple_shooting() {
     let mu = 5.0;
@@ -243,6 +251,7 @@ fn troesch_multiple_shooting() {
     }
 }
 
+#[cfg(feature = "bvp")]
 #[test]
 fn newton_and_broyden() {
     // Rosenbrock-type system with solution (1, 1)
@@ -302,5 +311,64 @@ fn newton_and_broyden() {
         Err(Error::NewtonNotConverged { .. })
             | Err(Error::SingularJacobian { .. })
             | Err(Error::NonFiniteValue { .. })
+    ));
+}
+
+#[test]
+fn stop_event_and_upper_bracket() {
+    // h' = q (1 + h^2), h(0) = 0 reaches h = 1 at w = pi / (4 q): the shot
+    // stops there when q > pi / 4, so the residual is 1 - t; otherwise
+    // h(1) - 1. Its root is q = pi / 4 (closed form, as in the crate docs).
+    type V1 = SVector<f64, 1>;
+    let problem = ScalarProblem {
+        family: |q: f64| move |_w: f64, h: &V1, dh: &mut V1| dh[0] = q * (1.0 + h[0] * h[0]),
+        init: |_q| V1::from([0.0]),
+        residual: |t: f64, h: &V1| if t < 1.0 { 1.0 - t } else { h[0] - 1.0 },
+        t0: 0.0,
+        t1: 1.0,
+        stop: Some(Stop {
+            component: 0,
+            value: 1.0,
+        }),
+        bracket: (0.1, 0.2),
+    };
+    let opts = ShootOptions {
+        root: RootOptions::xtol(1e-14),
+        ..ShootOptions::tol(1e-13, 1e-15)
+    };
+    // a stopped shot ends where h = 1: q = 2 stops at pi / 8
+    let sol = problem.shot(2.0, &opts).unwrap();
+    assert!(
+        (sol.t - std::f64::consts::PI / 8.0).abs() < 1e-10,
+        "{}",
+        sol.t
+    );
+    // from [0.1, 0.2] (both below pi / 4, residual negative) to the right only
+    let f = |q: f64| problem.residual_at(q, &opts).unwrap_or(f64::NAN);
+    let br = expand_upper(f, 0.1, f(0.1), 0.2, 2.0, 50).unwrap();
+    assert!(br.a == 0.1 && br.fa < 0.0 && br.fb >= 0.0, "{br:?}");
+    assert!(br.b > std::f64::consts::FRAC_PI_4);
+    let r = shoot_scalar(
+        &ScalarProblem {
+            bracket: (br.a, br.b),
+            ..problem
+        },
+        &opts,
+    )
+    .unwrap();
+    assert!((r.s - std::f64::consts::FRAC_PI_4).abs() < 1e-11, "{}", r.s);
+    assert!(r.t_end > 1.0 - 1e-9 && r.residual.abs() < 1e-9, "{r:?}");
+    // a stop component outside the state and a bad factor are typed errors
+    let bad = ScalarProblem {
+        stop: Some(Stop {
+            component: 1,
+            value: 1.0,
+        }),
+        ..problem
+    };
+    assert!(matches!(bad.shot(1.0, &opts), Err(Error::InvalidInput(_))));
+    assert!(matches!(
+        expand_upper(f, 0.1, -1.0, 0.2, 0.0, 5),
+        Err(Error::InvalidOption { name: "factor", .. })
     ));
 }

@@ -108,13 +108,16 @@ fn non_autonomous() {
         }
     }
     // DOP853 integrates a degree-7 polynomial exactly in one step (order 8)
-    let g = |t: f64, _y: &V1, dy: &mut V1| dy[0] = 7.0 * t.powi(6);
-    let y = fixed_uniform(FixedMethod::Dop853, &g, 0.0, V1::from([0.0]), 2.0, 1).unwrap();
-    assert_relative_eq!(y[0], 128.0, max_relative = 1e-14);
-    // and y' = 8 t^7 needs exact quadrature of degree 7: also exact
-    let g = |t: f64, _y: &V1, dy: &mut V1| dy[0] = 8.0 * t.powi(7);
-    let y = fixed_uniform(FixedMethod::Dop853, &g, 0.0, V1::from([0.0]), 2.0, 1).unwrap();
-    assert_relative_eq!(y[0], 256.0, max_relative = 1e-14);
+    #[cfg(feature = "bvp")]
+    {
+        let g = |t: f64, _y: &V1, dy: &mut V1| dy[0] = 7.0 * t.powi(6);
+        let y = fixed_uniform(FixedMethod::Dop853, &g, 0.0, V1::from([0.0]), 2.0, 1).unwrap();
+        assert_relative_eq!(y[0], 128.0, max_relative = 1e-14);
+        // and y' = 8 t^7 needs exact quadrature of degree 7: also exact
+        let g = |t: f64, _y: &V1, dy: &mut V1| dy[0] = 8.0 * t.powi(7);
+        let y = fixed_uniform(FixedMethod::Dop853, &g, 0.0, V1::from([0.0]), 2.0, 1).unwrap();
+        assert_relative_eq!(y[0], 256.0, max_relative = 1e-14);
+    }
 }
 
 fn slope(xs: &[f64], ys: &[f64]) -> f64 {
@@ -126,6 +129,7 @@ fn slope(xs: &[f64], ys: &[f64]) -> f64 {
     sxy / sxx
 }
 
+#[cfg(feature = "bvp")]
 #[test]
 fn observed_orders_fixed_step() {
     // y' = y cos t, y = exp(sin t): non-autonomous and nonlinear in t

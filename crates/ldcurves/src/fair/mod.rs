@@ -1,7 +1,9 @@
 //! Fair curves on spaces: a space (any [`Metric`], built-in or the
 //! caller's own), a map from the unit cube to it and a unit-cube curve with
 //! the space's boundary rules, returned in the original normalised
-//! parameters (and in the embedding, when the space has one).
+//! parameters (and in the embedding, when the space has one). The solvers
+//! they are built from (ldc-fair: [`Reparam`], [`Spectral`], [`Transport`],
+//! the measures of [`measure`]) are re-exported here under their own names.
 //!
 //! Two kinds of fairness ([`Fairness`]):
 //! * **length-fair** (the default): the curve's Riemannian length in a
@@ -34,6 +36,15 @@
 //! assert!(n.reparam().is_none());
 //! ```
 
+// The fairness solvers of ldc-fair, by name: this module is the facade's
+// one name for fair curves and what they are built from.
+pub use ldc_fair::{
+    check_direction, feasibility, measure, q_at, q_of_tensor, q_stats, spectral, transport,
+    Density, DensityGrid, FairError, Feasibility, FoldedArc, QStats, Reparam, Shot, SolveOptions,
+    Spectral, SpectralError, SpectralOptions, SpeedOptions, SpeedProfile, Transport,
+    TransportError, TransportOptions, TransportRoute, TtOptions, TtReport, VolumeDensity,
+};
+
 mod map;
 mod odometer;
 mod report;
@@ -50,10 +61,6 @@ pub use summary::{
 
 use ldc_core::Budget;
 use ldc_cube::{CubeCurve, CubeError, Direction};
-use ldc_fair::{
-    DensityGrid, FairError, FoldedArc, Reparam, SolveOptions, Spectral, SpectralError,
-    SpectralOptions, Transport, TransportOptions,
-};
 use ldc_metric::metric::check_dependence;
 use ldc_metric::{Dependence, Embedding, Metric, MetricError};
 use map::CubeMap;

@@ -18,10 +18,9 @@
 use super::{FairCurve, FairCurveError, Fairness, Solver};
 use ldc_core::Budget;
 use ldc_fair::{
-    feasibility, q_at, q_stats, FairError, Reparam, SolveOptions, Spectral, SpectralError,
+    feasibility, q_stats, FairError, Reparam, SolveOptions, Spectral, SpectralError,
     SpectralOptions,
 };
-use ldc_metric::metric::{check_dependence, determinant};
 use ldc_metric::{Dependence, Metric};
 use nalgebra::SVector;
 use serde::Serialize;
@@ -384,9 +383,6 @@ fn one_coordinate_summary<M: Metric<D> + Clone, const D: usize>(
         space: metric.describe(),
         source: Box::new(e),
     };
-    if let Some(flat) = flat_one_coordinate(metric, a, grid)? {
-        return Ok(flat);
-    }
     // Q-statistics grid: (n + 1)^D points, capped for D >= 3 and within
     // q_stats's limit of 5e7 points.
     let fit = (5e7_f64.powf(1.0 / D as f64).floor() as usize).saturating_sub(1);
@@ -427,70 +423,6 @@ fn one_coordinate_summary<M: Metric<D> + Clone, const D: usize>(
             h,
         }),
     })
-}
-
-/// The one-coordinate summary of a flat space in closed form: a constant
-/// tensor (declared and checked) with no cross term between the axis a
-/// constant metric is reparametrised along (`k = D - 1`, as the solver
-/// chooses) and the others, in dimension 2 or more. Then `Q` (eq. 27) is
-/// the same everywhere, so the naive curve is already fair: `h` is the
-/// identity, `q = Q`; with `B = 0` (docs/MATH.md section 4.1)
-/// `q_min = sqrt(C / (P D))` and `K(q_min) = 0`, so `W(q_min) = 0`
-/// (section 4.4) and every ratio is feasible. The solver's long way (a grid
-/// of `(n + 1)^D` points, quadratures in `D` dimensions) took a minute for
-/// the 16-dimensional cube; it gives the same numbers up to its accuracy.
-/// `None` when the space is not of this kind.
-fn flat_one_coordinate<M: Metric<D>, const D: usize>(
-    metric: &M,
-    a: &SVector<f64, D>,
-    grid: usize,
-) -> Result<Option<FairnessSummary>, SummaryError> {
-    if metric.dependence() != Dependence::Constant || D < 2 {
-        return Ok(None);
-    }
-    let direction = |e: FairError| SummaryError::Direction {
-        space: metric.describe(),
-        source: Box::new(e),
-    };
-    let origin = SVector::<f64, D>::zeros();
-    let q = q_at(metric, &origin, a).map_err(direction)?;
-    check_dependence(metric)
-        .map_err(FairError::from)
-        .map_err(direction)?;
-    let g = metric.tensor(&origin);
-    let k = D - 1;
-    if (0..k).any(|i| g[(i, k)] != 0.0) {
-        return Ok(None);
-    }
-    let p: f64 = a.iter().map(|x| x * x).product();
-    let c = g[(k, k)] * a[k] * a[k];
-    let q_min = (c / (p * determinant(&g))).sqrt();
-    let h = (0..=grid)
-        .map(|i| {
-            let w = i as f64 / grid as f64;
-            [w, w]
-        })
-        .collect();
-    Ok(Some(FairnessSummary {
-        space: metric.describe(),
-        alpha: a.as_slice().to_vec(),
-        fairness: "length",
-        solver: "one-coordinate",
-        axis: Some(k),
-        detail: SummaryDetail::OneCoordinate(OneCoordinateSummary {
-            q,
-            q_min,
-            w_qmin: 0.0,
-            // |a_k| / W(q_min) / |a_others| with W(q_min) = 0
-            max_feasible_ratio: f64::INFINITY,
-            sheared: false,
-            residual: 0.0,
-            naive_q_ratio: 1.0,
-            naive_q_min: q,
-            naive_q_max: q,
-            h,
-        }),
-    }))
 }
 
 /// A fairness summary with the joints of a robot arm (`urdf:FILE`):
@@ -609,14 +541,15 @@ mod tests {
         }
     }
 
-    // A constant metric's report in closed form (one Q evaluation) is the
-    // long way's (Q on the (n + 1)^3 grid, the quadratures of the solver) up
-    // to the solver's accuracy: about 1e-13 observed, 1e-10 asked of it
-    // (docs/MATH.md section 4.3). At q_min, K = q_min^2 P D - C is zero in
-    // exact arithmetic and a few ulps of C after rounding, so the long way's
-    // W(q_min) = sqrt(K / A) is at most ~sqrt(4 eps) ~ 3e-8 (here A = C
-    // within a factor 3), where the closed form has 0 and an unbounded
-    // feasible ratio.
+    // A constant metric's report (declared Constant: Q at one point, the
+    // coefficients of the solver's quadratic computed once) is the long
+    // way's (declared One: Q on the (n + 1)^3 grid, the coefficients at
+    // every quadrature node) up to the solver's accuracy: about 1e-13
+    // observed, 1e-10 asked of it (docs/MATH.md section 4.3). At q_min,
+    // K = q_min^2 P D - C is zero in exact arithmetic and a few ulps of C
+    // after rounding, so either's W(q_min) = sqrt(K / A) is at most
+    // ~sqrt(4 eps) ~ 3e-8 (here A = C within a factor 3), and the feasible
+    // ratio |a_k| / W(q_min) / |a_others| above 1e7 or unbounded.
     #[test]
     fn a_flat_cube_short_circuits_to_the_long_way() {
         let cube = Euclidean::<3>::new([Boundary::Wrap; 3]);
@@ -628,14 +561,23 @@ mod tests {
         );
         for (key, l) in long {
             match key.as_str() {
-                "w_qmin" => assert!(l.as_f64().unwrap() < 1e-7 && short[key] == json!(0.0)),
+                "w_qmin" => {
+                    assert!(l.as_f64().unwrap() < 1e-7 && short[key].as_f64().unwrap() < 1e-7)
+                }
                 "max_feasible_ratio" => {
-                    assert!(l.as_f64().is_none_or(|r| r > 1e7) && short[key].is_null())
+                    for r in [l, &short[key]] {
+                        assert!(r.as_f64().is_none_or(|r| r > 1e7), "{r}");
+                    }
                 }
                 _ => close(&short[key], l, 1e-10, key),
             }
         }
         assert_eq!(short["naive_q_ratio"], json!(1.0));
+        // the identity map, to the tables' accuracy (1e-14 asked)
+        for hw in short["h"].as_array().unwrap() {
+            let (w, h) = (hw[0].as_f64().unwrap(), hw[1].as_f64().unwrap());
+            assert!((h - w).abs() < 1e-12, "h({w}) = {h}");
+        }
         assert_eq!(short["axis"], json!(2));
     }
 
