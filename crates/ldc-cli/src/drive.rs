@@ -269,7 +269,10 @@ pub fn run(a: DriveArgs, stdout: &mut dyn Write) -> Result<(), CliError> {
         notes.push(("time".into(), format!("{:?}", j.total_time)));
         notes.push((
             "time without the jerk limit".into(),
-            format!("{:?} (a lower bound of the jerk-limited optimum)", p.total_time),
+            format!(
+                "{:?} (a lower bound of the jerk-limited optimum)",
+                p.total_time
+            ),
         ));
         notes.push(("jerk window".into(), format!("{:?}", j.window)));
     }
@@ -450,9 +453,8 @@ fn write_jerk_rows(
     let columns: Vec<String> = names.iter().map(|s| s.to_string()).collect();
     let mut w = RowWriter::begin(out, Format::Csv, &columns, Map::new())?;
     let vmax = j.base.limits.vmax;
-    let dt = a
-        .dt
-        .unwrap_or_else(|| (0.25 * j.window).min(DPSI * a.turn_radius / vmax));
+    let dt =
+        a.dt.unwrap_or_else(|| (0.25 * j.window).min(DPSI * a.turn_radius / vmax));
     for r in j.rows_by_time(path, dt) {
         let x = snap(r.x, bbox);
         w.row(&[r.t, r.s, x[0], x[1], r.heading, r.v, r.kappa])?;

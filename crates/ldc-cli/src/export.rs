@@ -225,7 +225,8 @@ pub fn run(a: ExportArgs, stdout: &mut dyn Write) -> Result<(), CliError> {
         (ExportFormat::Geojson, Some(o)) => {
             // streamed (millions of rows): the track was checked by
             // read_track, so what can fail here is writing
-            let mut out = std::io::BufWriter::with_capacity(1 << 16, open_out(a.out.as_deref(), stdout)?);
+            let mut out =
+                std::io::BufWriter::with_capacity(1 << 16, open_out(a.out.as_deref(), stdout)?);
             geojson::write(&track, &o, &a.frame, &mut out)
                 .map_err(|e| CliError::failure(e.to_string()))?;
             writeln!(out)?;

@@ -95,7 +95,9 @@ fn mission(c: &mut Criterion) {
     let mut g = c.benchmark_group("mission_1e6_vertices");
     g.sample_size(10).measurement_time(Duration::from_secs(10));
     g.throughput(Throughput::Elements(N as u64));
-    g.bench_function("1 fillets", |b| b.iter(|| drive(black_box(&v), &shape()).unwrap()));
+    g.bench_function("1 fillets", |b| {
+        b.iter(|| drive(black_box(&v), &shape()).unwrap())
+    });
     g.bench_function("2 profile", |b| {
         b.iter(|| speed_profile(black_box(&path), &limits()).unwrap())
     });

@@ -68,16 +68,30 @@ impl Clock {
 }
 
 fn main() {
-    let threads = std::env::args().nth(1).and_then(|t| t.parse().ok()).unwrap_or(1);
+    let threads = std::env::args()
+        .nth(1)
+        .and_then(|t| t.parse().ok())
+        .unwrap_or(1);
     rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .build_global()
         .unwrap();
     let v = walk();
     let mut clock = Clock::start();
-    let path = drive(&v, &TurnShape { radius: 0.4, sigma: None }).unwrap();
+    let path = drive(
+        &v,
+        &TurnShape {
+            radius: 0.4,
+            sigma: None,
+        },
+    )
+    .unwrap();
     clock.lap("fillets", false);
-    let lim = Limits { vmax: 1.0, amax: 0.5, alat: 0.5 };
+    let lim = Limits {
+        vmax: 1.0,
+        amax: 0.5,
+        alat: 0.5,
+    };
     let prof = speed_profile(&path, &lim).unwrap();
     clock.lap("profile", false);
     let rows = prof.rows_by_length(&path, None, f64::INFINITY);
@@ -100,7 +114,10 @@ fn main() {
     drop(out);
     let bytes = std::fs::metadata(&file).map_or(0, |m| m.len());
     std::fs::remove_file(&file).ok();
-    clock.lap(&format!("GeoJSON text ({} MB, a file)", bytes / 1_000_000), false);
+    clock.lap(
+        &format!("GeoJSON text ({} MB, a file)", bytes / 1_000_000),
+        false,
+    );
     let text = serde_json::to_string(&geojson::geojson(&track, &o, "map").unwrap()).unwrap();
     std::hint::black_box(text.len());
     drop(text);

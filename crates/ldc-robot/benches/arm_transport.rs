@@ -34,7 +34,11 @@ fn panda5() -> Arm<7> {
 }
 
 fn shipped<const N: usize>(name: &str) -> Arm<N> {
-    let c = load(&robots().join(format!("{name}.urdf")), &UrdfOptions::default()).unwrap();
+    let c = load(
+        &robots().join(format!("{name}.urdf")),
+        &UrdfOptions::default(),
+    )
+    .unwrap();
     Arm::<N>::new(Arc::new(c), name).unwrap()
 }
 
@@ -69,8 +73,16 @@ fn sample(c: &mut Criterion) {
     g.throughput(Throughput::Elements(SAMPLES as u64));
     g.sample_size(20);
     sample_arm(&mut g, "panda, 5 dependent joints, ds 1e-3", &panda5());
-    sample_arm(&mut g, "panda (shipped), 6 dependent joints, ds 1e-3", &shipped::<7>("panda"));
-    sample_arm(&mut g, "ur5e, 5 dependent joints, ds 1e-3", &shipped::<6>("ur5e"));
+    sample_arm(
+        &mut g,
+        "panda (shipped), 6 dependent joints, ds 1e-3",
+        &shipped::<7>("panda"),
+    );
+    sample_arm(
+        &mut g,
+        "ur5e, 5 dependent joints, ds 1e-3",
+        &shipped::<6>("ur5e"),
+    );
     g.finish();
 }
 

@@ -290,7 +290,8 @@ fn streamed_geojson_is_the_typed_documents_text() {
     for (tr, o) in cases {
         let mut text = Vec::new();
         geojson::write(&tr, &o, "map \"x\"", &mut text).unwrap();
-        let typed = serde_json::to_string(&geojson::geojson(&tr, &o, "map \"x\"").unwrap()).unwrap();
+        let typed =
+            serde_json::to_string(&geojson::geojson(&tr, &o, "map \"x\"").unwrap()).unwrap();
         assert!(text == typed.as_bytes(), "the streamed text differs");
     }
     let mut bad = ten_km();
@@ -322,8 +323,14 @@ fn frame_against_the_geodesy_crates_inverse_to_a_millimetre() {
                 o.altitude(),
                 map_3d::Ellipsoid::WGS84,
             );
-            assert!((e2 - e).abs() < 1e-3 && (n2 - n).abs() < 1e-3, "{origin} {e} {n}: {e2} {n2}");
-            assert!((f.height(e, n) - o.altitude()).abs() < 1e-3, "{origin} {e} {n}");
+            assert!(
+                (e2 - e).abs() < 1e-3 && (n2 - n).abs() < 1e-3,
+                "{origin} {e} {n}: {e2} {n2}"
+            );
+            assert!(
+                (f.height(e, n) - o.altitude()).abs() < 1e-3,
+                "{origin} {e} {n}"
+            );
         }
     }
 }

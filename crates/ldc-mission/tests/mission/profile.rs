@@ -152,7 +152,11 @@ fn jerk_limited_line_is_the_double_s_move() {
     )
     .unwrap();
     let j = jerk_profile(&p, &LIM, 1.0).unwrap();
-    assert!((j.total_time - (5.0 + 2.0 + 0.5)).abs() < 1e-12, "{}", j.total_time);
+    assert!(
+        (j.total_time - (5.0 + 2.0 + 0.5)).abs() < 1e-12,
+        "{}",
+        j.total_time
+    );
     assert!((j.window - 0.5).abs() < 1e-15);
     let (s, v, a, _) = j.state(&p, j.total_time);
     assert!((s - 5.0).abs() < 1e-12 && v == 0.0 && a.abs() < 1e-12);
@@ -179,7 +183,11 @@ fn jerk_limited_profile_respects_every_limit() {
         for w in rows.windows(3) {
             if (w[2].t - w[1].t - h).abs() < 1e-12 && (w[1].t - w[0].t - h).abs() < 1e-12 {
                 let jt = (w[2].v - 2.0 * w[1].v + w[0].v) / (h * h);
-                assert!(jt.abs() <= jerk * (1.0 + 1e-6) + 1e-6, "jerk {jt} at t = {}", w[1].t);
+                assert!(
+                    jt.abs() <= jerk * (1.0 + 1e-6) + 1e-6,
+                    "jerk {jt} at t = {}",
+                    w[1].t
+                );
             }
         }
         for w in rows.windows(2) {
@@ -195,10 +203,21 @@ fn jerk_limited_profile_respects_every_limit() {
     }
     // a very large jerk limit gives back the acceleration-limited optimum
     // (fillets: every piece is flat, so the caps erode by vmax amax / J only)
-    let path = drive(&v, &TurnShape { radius: 0.4, sigma: None }).unwrap();
+    let path = drive(
+        &v,
+        &TurnShape {
+            radius: 0.4,
+            sigma: None,
+        },
+    )
+    .unwrap();
     let best = speed_profile(&path, &LIM).unwrap().total_time;
     let j = jerk_profile(&path, &LIM, 1e7).unwrap();
-    assert!((j.total_time - best).abs() < 1e-5 * best, "{} {best}", j.total_time);
+    assert!(
+        (j.total_time - best).abs() < 1e-5 * best,
+        "{} {best}",
+        j.total_time
+    );
     assert!(jerk_profile(&path, &LIM, 0.0).is_err());
     assert!(jerk_profile(&path, &LIM, f64::NAN).is_err());
 }
