@@ -70,7 +70,7 @@ impl Polyline {
     ///
     /// ```
     /// use ldc_discrepancy::Polyline;
-    /// let rows = [0.0, 0.5, 1.0, 0.5, 0.0, 0.2, 0.0, 0.7];
+    /// let rows = [0.0, 0.5, 0.5, 0.5, 0.0, 0.2, 0.0, 0.7];
     /// // a jump between the second and third rows: two segments of length 0.5
     /// let c = Polyline::from_rows(Some(&[0.0, 0.5, 0.5, 1.0]), &rows, 2).unwrap();
     /// assert_eq!(c.segments(), 2);
