@@ -4,12 +4,12 @@
 use crate::convert::{self, par, rows, value_error, vector};
 use crate::interrupt;
 use crate::star::budget_over;
-use ldcurves::{Budget, Par};
 use ldcurves::discrepancy::{
     curve_discrepancy as curve_disc, ergodic_points, ergodic_polyline, CurveMeasure, CurveOptions,
     DiscrepancyError, ErgodicParams, Polyline,
 };
 use ldcurves::ArcLengthError;
+use ldcurves::{Budget, Par};
 use numpy::{PyReadonlyArray1, PyReadonlyArray2};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;

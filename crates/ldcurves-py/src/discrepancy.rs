@@ -3,7 +3,6 @@
 
 use crate::convert::{par, points, value_error, vector};
 use crate::interrupt;
-use ldcurves::Dd;
 use ldcurves::discrepancy::l2_update::{
     l2_iterative_weighted, l2_optimize_swaps, l2_swap_update, l2_update_weighted, SwapSearch,
 };
@@ -11,6 +10,7 @@ use ldcurves::discrepancy::{
     kronecker_prefix, l2_cost_estimate_with, l2_evaluate, l2_prefix, L2Discrepancy, L2Kind,
     L2Method, L2Partial, Weights,
 };
+use ldcurves::Dd;
 use ldcurves::ExactSum;
 use numpy::{PyArray1, PyArray2, PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2};
 use pyo3::exceptions::PyValueError;
@@ -66,7 +66,11 @@ fn discrepancy(
     let w = self::weights(weights, order_weights)?;
     let par = par(workers)?;
     let p = points(&sample)?;
-    let m = if exact { L2Method::Exact } else { L2Method::Auto };
+    let m = if exact {
+        L2Method::Exact
+    } else {
+        L2Method::Auto
+    };
     let estimate = l2_cost_estimate_with(p.n(), p.d(), k, &w, m, par).as_secs_f64();
     let v = interrupt::run_on_points(py, estimate, p, move |p| {
         if iterative {
@@ -95,7 +99,8 @@ fn discrepancy_prefix<'py>(
     let w = self::weights(weights, order_weights)?;
     let par = par(workers)?;
     let p = points(&sample)?;
-    let estimate = 2.0 * l2_cost_estimate_with(p.n(), p.d(), k, &w, L2Method::Exact, par).as_secs_f64();
+    let estimate =
+        2.0 * l2_cost_estimate_with(p.n(), p.d(), k, &w, L2Method::Exact, par).as_secs_f64();
     let v = interrupt::run_on_points(py, estimate, p, move |p| l2_prefix(p, k, &w, par))?
         .map_err(value_error)?;
     Ok(PyArray1::from_vec(py, forms(k, &v)))
@@ -137,7 +142,11 @@ fn kronecker_discrepancy<'py>(
 
 /// scipy's value form back to the squared value.
 fn squared_of(k: L2Kind, value: f64) -> L2Discrepancy {
-    let squared = if k.scipy_squared() { value } else { value * value };
+    let squared = if k.scipy_squared() {
+        value
+    } else {
+        value * value
+    };
     L2Discrepancy {
         kind: k,
         squared_dd: Dd::from(squared),

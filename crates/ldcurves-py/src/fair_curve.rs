@@ -8,10 +8,10 @@ use crate::convert::{budget, value_error};
 use crate::fairness::{direction, fair_curve_error, fairness_of, solver_of, space_of};
 use crate::interrupt;
 use crate::user_metric::{self, SpaceArg, UserSpec};
-use ldcurves::Budget;
-use ldcurves::fair::{FairCurve, Fairness, RolledCurve, Solver};
 use ldcurves::fair::SpectralOptions;
+use ldcurves::fair::{FairCurve, Fairness, RolledCurve, Solver};
 use ldcurves::metric::{with_dim, Embedding, Metric, Space, SpaceVisitor};
+use ldcurves::Budget;
 use nalgebra::SVector;
 use numpy::{IntoPyArray, PyArray1, PyArray2, PyArrayMethods};
 use pyo3::exceptions::PyValueError;
@@ -82,10 +82,7 @@ fn curve_rows<M: Metric<D> + Clone + Sync, const D: usize>(
         }),
         None => curve,
     };
-    let curve = curve
-        .budget(budget)
-        .build()
-        .map_err(fair_curve_error)?;
+    let curve = curve.budget(budget).build().map_err(fair_curve_error)?;
     let n = rs.len();
     let mut r = Rows {
         t: Vec::with_capacity(n),

@@ -7,15 +7,15 @@
 use crate::convert::{budget, value_error};
 use crate::interrupt;
 use crate::user_metric::{self, SpaceArg, UserSpec};
-use ldcurves::metric::with_dim;
-use ldcurves::Budget;
 use ldcurves::cube::Direction;
 use ldcurves::fair::{
-    fairness_summary, FairCurveError, FairnessSummary, Fairness, Solver, SummaryError,
+    fairness_summary, FairCurveError, Fairness, FairnessSummary, Solver, SummaryError,
     SummaryOptions,
 };
 use ldcurves::metric::metric::check_dependence;
+use ldcurves::metric::with_dim;
 use ldcurves::metric::{Embedding, Metric, Space, SpaceVisitor};
+use ldcurves::Budget;
 use nalgebra::SVector;
 use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;

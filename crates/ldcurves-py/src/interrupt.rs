@@ -1,7 +1,7 @@
 //! Running a kernel without the GIL, interruptible by Ctrl-C.
 
-use ldcurves::Budget;
 use ldcurves::discrepancy::PointSet;
+use ldcurves::Budget;
 use pyo3::exceptions::PyRuntimeError;
 use pyo3::prelude::*;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};

@@ -28,9 +28,10 @@ impl PyUrdfArm {
                 )))
             }
         };
-        let depends = with_dim!(arm.dof(), D <= 7 => arm.typed::<D>().map(|a| a.depends().to_vec()))
-            .map_err(value_error)?
-            .map_err(value_error)?;
+        let depends =
+            with_dim!(arm.dof(), D <= 7 => arm.typed::<D>().map(|a| a.depends().to_vec()))
+                .map_err(value_error)?
+                .map_err(value_error)?;
         Ok(PyUrdfArm { arm, depends })
     }
 

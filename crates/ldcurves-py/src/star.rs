@@ -4,12 +4,12 @@
 
 use crate::convert::{budget, par, points, value_error};
 use crate::interrupt;
-use ldcurves::{Budget, Par};
+use ldcurves::discrepancy::dispersion::{dispersion as dispersion_of, DispersionOptions};
 use ldcurves::discrepancy::star::{
     star_discrepancy as star_discrepancy_of, StarMethod, StarOptions,
 };
-use ldcurves::discrepancy::dispersion::{dispersion as dispersion_of, DispersionOptions};
 use ldcurves::discrepancy::Bounds;
+use ldcurves::{Budget, Par};
 use numpy::PyReadonlyArray2;
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;

@@ -17,9 +17,9 @@
 
 use crate::convert::value_error;
 use crate::interrupt;
-use ldcurves::Budget;
 use ldcurves::metric::metric::{check_dependence, check_tensor};
 use ldcurves::metric::{Boundary, Dependence, DimError, Metric, MetricError};
+use ldcurves::Budget;
 use nalgebra::{SMatrix, SVector};
 use numpy::{PyArray1, PyReadonlyArray2, PyUntypedArrayMethods};
 use pyo3::exceptions::PyValueError;
