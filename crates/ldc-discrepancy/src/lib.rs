@@ -1,17 +1,17 @@
 //! # ldc-discrepancy: how uniform is a point set or a curve?
 //!
-//! * [`l2`]: the L2 family of point sets (Warnock's L2-star, Hickernell's
+//! * `l2`: the L2 family of point sets (Warnock's L2-star, Hickernell's
 //!   centered, wrap-around and mixture discrepancies) with the definitions of
 //!   `scipy.stats.qmc.discrepancy`, accurate to about `1e-15` relative
 //!   (double-double constants, single sums and reductions; i-j symmetry),
 //!   bitwise independent of the thread count; L2-star in `O(n log n)` (2D)
 //!   and `O(n log^2 n)` (3D).
-//! * [`ergodic`]: the ergodic metric of Mathew and Mezic with the paper's
+//! * `ergodic`: the ergodic metric of Mathew and Mezic with the paper's
 //!   weights, for point sets and (exactly, per segment) for polylines.
 //! * [`curve`]: star and extreme discrepancy of polylines (paper eq. 8):
 //!   exact star discrepancy in 2D, certified `[lower, upper]` in any `d`.
 //! * `star`: the L-infinity star discrepancy of point sets (eq. 1).
-//! * [`dispersion`]: the covering radius of point sets (exact in 2D,
+//! * [`mod@dispersion`]: the covering radius of point sets (exact in 2D,
 //!   certified bounds in any `d`).
 //!
 //! Inputs are validated once: [`PointSet`] (row-major `n x d` in `[0,1]^d`)

@@ -78,7 +78,7 @@ impl Polyline {
     /// ```
     pub fn from_rows(s: Option<&[f64]>, data: &[f64], d: usize) -> Result<Self, DiscrepancyError> {
         let mut p = Polyline::new(d)?;
-        if data.len() % d != 0 {
+        if !data.len().is_multiple_of(d) {
             return Err(DiscrepancyError::RaggedBuffer { len: data.len(), d });
         }
         let n = data.len() / d;

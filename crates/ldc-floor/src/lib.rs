@@ -11,7 +11,7 @@
 //!   ([`FloorMap::load`]); free space must be connected through cell edges,
 //!   and [`FloorMap::load_with`] inflates obstacles by the robot's radius
 //!   and keeps one component, as SLAM maps need.
-//! * [`billiard`]: [`Billiard`], unit speed, direction `(+-c, +-s)` (the
+//! * `billiard`: [`Billiard`], unit speed, direction `(+-c, +-s)` (the
 //!   golden slope by default), exact reflections by a walk over the cells
 //!   on the unfolded square-tiled surface; the wall-to-wall polyline and
 //!   equal-arc-length samples as [`CurvePoint`]s `(s, p, x)`.
@@ -21,7 +21,7 @@
 //! * [`mod@rooms`]: free space cut into regions joined by doors ([`rooms()`]),
 //!   and the room-aware coverage path ([`rooms_path`]): a billiard in
 //!   every region on a repeated depth-first tour whose visits track the areas.
-//! * [`plan`]: a boustrophedon ([`boustrophedon`]) by rectangle
+//! * `plan`: a boustrophedon ([`boustrophedon`]) by rectangle
 //!   decomposition, covering every free point within the sensor radius.
 //!
 //! ```

@@ -21,12 +21,12 @@
 //! assert!("torus:a=1,b=2".parse::<Space>().is_err());
 //! ```
 //!
-//! Modules: [`metric`] (the trait and its checks), [`embed`] (embeddings,
-//! `J^T J`), [`spaces`] (the built-in spaces, among them two whose metrics
+//! Modules: [`metric`] (the trait and its checks), `embed` (embeddings,
+//! `J^T J`), `spaces` (the built-in spaces, among them two whose metrics
 //! depend on several coordinates: the three-link arm [`Arm3`] and the
 //! periodic [`Terrain`]; and the star-convex annulus [`StarAnnulus`] with
-//! its closed-form time-fair map), [`spec`] (parsing and the
-//! catalogue), [`rolling`] (the cube surface by rolling, paper 5.1).
+//! its closed-form time-fair map), `spec` (parsing and the
+//! catalogue), `rolling` (the cube surface by rolling, paper 5.1).
 #![warn(missing_docs)]
 
 pub mod dim;

@@ -114,7 +114,7 @@ const CHUNK: usize = 1 << 14;
 /// JSON to `w`: the same text as `serde_json::to_writer` of
 /// [`geojson`]'s value (tested), streamed without building it (no
 /// per-position vectors; the WGS 84 conversion and the number formatting
-/// run in parallel chunks of [`CHUNK`] rows, written in order, so the
+/// run in parallel chunks of `CHUNK` rows, written in order, so the
 /// memory beyond the track is a few chunks of text). Pass a buffered
 /// writer; I/O failures come back as [`MissionError::Export`].
 pub fn write<W: Write>(

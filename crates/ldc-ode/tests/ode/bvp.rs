@@ -315,6 +315,7 @@ fn newton_and_broyden() {
 }
 
 #[test]
+#[allow(clippy::float_cmp)] // the bracket keeps its lower end exactly: compared bitwise
 fn stop_event_and_upper_bracket() {
     // h' = q (1 + h^2), h(0) = 0 reaches h = 1 at w = pi / (4 q): the shot
     // stops there when q > pi / 4, so the residual is 1 - t; otherwise
