@@ -255,6 +255,26 @@ pub fn direction_arg<const D: usize>(
     })
 }
 
+/// `--alpha` or `--direction` as a direction of run-time dimension `d`,
+/// if given (the library checks its components: [`direction_arg`]'s rule).
+pub fn direction_vec(
+    alpha: Option<&str>,
+    family: Option<DirectionArg>,
+    d: usize,
+) -> Result<Option<Vec<f64>>, CliError> {
+    match (alpha, family) {
+        (Some(a), _) => parse_list("--alpha", a, d).map(Some),
+        (None, Some(DirectionArg::Auto)) => direction_arg::<1>(None, family).map(|_| None),
+        (None, Some(f)) => Ok(Some(ldcurves::dynamic::AnyCubeCurve::family(d, f.into()))),
+        (None, None) => Ok(None),
+    }
+}
+
+/// `--start` as a point of run-time dimension `d`, if given.
+pub fn start_vec(start: Option<&str>, d: usize) -> Result<Option<Vec<f64>>, CliError> {
+    start.map(|s| parse_list("--start", s, d)).transpose()
+}
+
 /// `--start` as a point of dimension `D`, if given.
 pub fn start_arg<const D: usize>(start: Option<&str>) -> Result<Option<SVector<f64, D>>, CliError> {
     start

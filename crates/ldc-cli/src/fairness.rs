@@ -15,12 +15,13 @@
 //!   `residual` (interpolation error of the density).
 
 use crate::args::{
-    budget_arg, direction_arg, fair_curve_error, parse_space, DirectionArg, FairnessArg, SolverArg,
+    budget_arg, direction_vec, fair_curve_error, parse_space, DirectionArg, FairnessArg, SolverArg,
 };
 use crate::output::write_json;
 use crate::CliError;
-use ldcurves::fair::{fairness_summary, with_joints, SummaryError, SummaryOptions};
-use ldcurves::metric::{Embedding, Metric, Space, SpaceVisitor, UrdfArm};
+use ldcurves::dynamic::{any_fairness_summary, AnyFairError};
+use ldcurves::fair::{with_joints, SummaryError, SummaryOptions};
+use ldcurves::metric::Space;
 use std::io::Write;
 
 /// Arguments of `ldc fairness`.
@@ -68,54 +69,16 @@ pub enum FairFormat {
     Json,
 }
 
-/// Run `ldc fairness`.
+/// Run `ldc fairness`: the facade's summary of the space
+/// ([`any_fairness_summary`]), with the joints of a `urdf:FILE` arm.
 pub fn run(args: FairnessArgs, out: &mut dyn Write) -> Result<(), CliError> {
-    let arm = match &args.space {
-        Space::Urdf(a) => Some(a.clone()),
-        _ => None,
-    };
-    args.space
-        .visit(Report {
-            args: &args,
-            arm: arm.as_ref(),
-            out,
-        })
-        .map_err(|e| CliError::usage(format!("--space {}: {e}", args.space)))?
-}
-
-/// The visitor of [`run`]: the report of the typed space.
-struct Report<'a> {
-    args: &'a FairnessArgs,
-    /// The arm of a `urdf:FILE` space (its joints go into the report).
-    arm: Option<&'a UrdfArm>,
-    out: &'a mut dyn Write,
-}
-
-impl SpaceVisitor for Report<'_> {
-    type Output = Result<(), CliError>;
-
-    fn metric<M, const D: usize, const E: usize>(self, space: M) -> Self::Output
-    where
-        M: Metric<D> + Embedding<D, E> + Clone + Send + Sync + 'static,
-    {
-        report::<M, D>(self.args, space, self.arm, self.out)
-    }
-
-    fn rolled(self) -> Self::Output {
-        Err(CliError::usage(
+    if matches!(args.space, Space::CubeSurface(_)) {
+        return Err(CliError::usage(
             "--space cube-surface: the faces are flat and the curve is drawn by rolling, so there is no reparametrisation (Q is constant)",
-        ))
+        ));
     }
-}
-
-fn report<M: Metric<D> + Clone + Sync, const D: usize>(
-    args: &FairnessArgs,
-    metric: M,
-    arm: Option<&UrdfArm>,
-    out: &mut dyn Write,
-) -> Result<(), CliError> {
-    let a = direction_arg::<D>(args.alpha.as_deref(), args.direction)?
-        .map_or_else(|| metric.default_direction(), |d| *d.vector());
+    let d = args.space.dim();
+    let a = direction_vec(args.alpha.as_deref(), args.direction, d)?;
     let opts = SummaryOptions {
         grid: args.grid,
         fairness: args.fairness.into(),
@@ -123,7 +86,21 @@ fn report<M: Metric<D> + Clone + Sync, const D: usize>(
         spectral_grid: args.spectral_grid,
         budget: budget_arg(args.budget)?,
     };
-    let report = fairness_summary(&metric, &a, &opts).map_err(|e| match e {
+    let report = any_fairness_summary(&args.space, a.as_deref(), &opts).map_err(|e| match e {
+        AnyFairError::Summary(e) => summary_error(e),
+        AnyFairError::Curve(e) => fair_curve_error(e),
+        e @ AnyFairError::Direction(_) => CliError::usage(format!("--alpha: {e}")),
+        e => CliError::usage(format!("--space {}: {e}", args.space)),
+    })?;
+    match &args.space {
+        Space::Urdf(arm) => write_json(out, &with_joints(report, arm)),
+        _ => write_json(out, &report),
+    }
+}
+
+/// A summary error in the options' terms.
+fn summary_error(e: SummaryError) -> CliError {
+    match e {
         e @ SummaryError::Grid(_) => CliError::usage(format!("--grid: {e}")),
         e @ SummaryError::SpectralGrid(_) => CliError::usage(format!("--spectral-grid: {e}")),
         e @ SummaryError::Direction { .. } => CliError::usage(format!("--alpha: {e}")),
@@ -133,9 +110,5 @@ fn report<M: Metric<D> + Clone + Sync, const D: usize>(
         e @ (SummaryError::Spectral(_) | SummaryError::Solve(_) | SummaryError::Speed(_)) => {
             CliError::failure(e.to_string())
         }
-    })?;
-    match arm {
-        Some(a) => write_json(out, &with_joints(report, a)),
-        None => write_json(out, &report),
     }
 }

@@ -5,14 +5,13 @@
 //! of a built-in space), as the columns of `ldc curve --fairness time`.
 
 use crate::convert::{budget, value_error};
-use crate::fairness::{direction, fair_curve_error, fairness_of, solver_of, space_of};
+use crate::fairness::{any_fair_error, direction, fairness_of, solver_of, space_of};
 use crate::interrupt;
 use crate::user_metric::{self, SpaceArg, UserSpec};
-use ldcurves::fair::SpectralOptions;
-use ldcurves::fair::{FairCurve, Fairness, RolledCurve, Solver};
-use ldcurves::metric::{with_dim, Embedding, Metric, Space, SpaceVisitor};
+use ldcurves::dynamic::{AnyFairCurve, AnyFairError, AnyFairOptions, AnyMetric};
+use ldcurves::fair::{Fairness, RolledCurve, Solver};
+use ldcurves::metric::{with_dim, Space};
 use ldcurves::Budget;
-use nalgebra::SVector;
 use numpy::{IntoPyArray, PyArray1, PyArray2, PyArrayMethods};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
@@ -58,76 +57,41 @@ struct Rows {
     e: usize,
 }
 
-/// The rows of the fair curve of `space` at the curve parameters `rs`,
-/// with `embed` appending a point's embedding (`e` numbers).
-#[allow(clippy::too_many_arguments)] // the curve's parts, none of them optional
-fn curve_rows<M: Metric<D> + Clone + Sync, const D: usize>(
-    space: M,
-    a: SVector<f64, D>,
-    kind: Kind,
-    budget: Budget,
-    rs: Vec<f64>,
-    e: usize,
-    embed: impl Fn(&M, &SVector<f64, D>, &mut Vec<f64>),
-) -> PyResult<Rows> {
-    let curve = FairCurve::builder(space)
-        .direction(a)
-        .naive(kind.naive)
-        .fairness(kind.fairness)
-        .solver(kind.solver);
-    let curve = match kind.spectral_grid {
-        Some(grid) => curve.spectral_options(SpectralOptions {
-            grid,
-            ..SpectralOptions::default()
-        }),
-        None => curve,
-    };
-    let curve = curve.budget(budget).build().map_err(fair_curve_error)?;
-    let n = rs.len();
+impl Kind {
+    /// The facade's options for this kind, direction `alpha` and `budget`.
+    fn options(self, alpha: Option<Vec<f64>>, budget: Budget) -> AnyFairOptions {
+        AnyFairOptions {
+            direction: alpha,
+            naive: self.naive,
+            fairness: self.fairness,
+            solver: self.solver,
+            spectral_grid: self.spectral_grid,
+            budget,
+            ..AnyFairOptions::default()
+        }
+    }
+}
+
+/// The rows of `curve` at the curve parameters `rs`.
+fn curve_rows(curve: Result<AnyFairCurve, AnyFairError>, rs: Vec<f64>) -> PyResult<Rows> {
+    let curve = curve.map_err(any_fair_error)?;
+    let (n, d, e) = (rs.len(), curve.dim(), curve.embed_dim());
     let mut r = Rows {
         t: Vec::with_capacity(n),
         s: Vec::with_capacity(n),
-        p: Vec::with_capacity(n * D),
+        p: Vec::with_capacity(n * d),
         x: Vec::with_capacity(n * e),
-        d: D,
+        d,
         e,
     };
-    for sample in curve.samples_at(rs) {
+    for sample in curve.samples_at(Box::new(rs.into_iter())) {
         let sample = sample.map_err(value_error)?;
         r.t.push(sample.t);
         r.s.push(sample.s);
-        r.p.extend_from_slice(sample.p.as_slice());
-        embed(curve.space(), &sample.p, &mut r.x);
+        r.p.extend_from_slice(&sample.p);
+        r.x.extend_from_slice(&sample.x);
     }
     Ok(r)
-}
-
-/// The visitor of a built-in space's rows: [`curve_rows`] with its
-/// embedding, or the rolled cube surface.
-struct Draw<'a> {
-    alpha: Option<&'a [f64]>,
-    kind: Kind,
-    budget: Budget,
-    rs: Vec<f64>,
-}
-
-impl SpaceVisitor for Draw<'_> {
-    type Output = PyResult<Rows>;
-
-    fn metric<M, const D: usize, const E: usize>(self, space: M) -> Self::Output
-    where
-        M: Metric<D> + Embedding<D, E> + Clone + Send + Sync + 'static,
-    {
-        let a = direction::<D>(self.alpha, Some(space.default_direction()))?;
-        curve_rows(space, a, self.kind, self.budget, self.rs, E, |m, p, x| {
-            let y: SVector<f64, E> = m.embed(p);
-            x.extend_from_slice(y.as_slice());
-        })
-    }
-
-    fn rolled(self) -> Self::Output {
-        rolled_rows(self.alpha, self.kind, self.rs)
-    }
 }
 
 /// The cube surface, rolled (flat faces: length- and time-fair at once).
@@ -137,7 +101,7 @@ fn rolled_rows(alpha: Option<&[f64]>, kind: Kind, rs: Vec<f64>) -> PyResult<Rows
             "cube-surface: the faces are flat and the curve is drawn by rolling, so it is length- and time-fair at once; use fairness=\"length\"",
         ));
     }
-    let a = direction::<2>(alpha, None)?;
+    let a = direction::<2>(alpha)?;
     let mut curve = RolledCurve::builder()
         .direction([a[0], a[1]])
         .build()
@@ -161,24 +125,21 @@ fn rolled_rows(alpha: Option<&[f64]>, kind: Kind, rs: Vec<f64>) -> PyResult<Rows
 
 fn builtin_rows(
     space: &Space,
-    alpha: Option<&[f64]>,
+    alpha: Option<Vec<f64>>,
     kind: Kind,
     budget: Budget,
     rs: Vec<f64>,
 ) -> PyResult<Rows> {
-    if matches!(space, Space::Cube { .. }) {
-        return Err(PyValueError::new_err(
+    match space {
+        Space::Cube { .. } => Err(PyValueError::new_err(
             "cube: use CubeCurve (its curves are exact polylines)",
-        ));
-    }
-    space
-        .visit(Draw {
-            alpha,
-            kind,
-            budget,
+        )),
+        Space::CubeSurface(_) => rolled_rows(alpha.as_deref(), kind, rs),
+        _ => curve_rows(
+            AnyFairCurve::of_space(space, &kind.options(alpha, budget)),
             rs,
-        })
-        .map_err(|e| PyValueError::new_err(format!("{space}: {e}")))?
+        ),
+    }
 }
 
 /// The rows of a metric written in Python (dimension 1 to
@@ -194,8 +155,8 @@ fn user_rows(
     with_dim!(spec.dim(), D <= 4 => {
         let m = spec.metric::<D>(py)?;
         user_metric::run(py, m, limit, move |m, budget| {
-            let a = direction::<D>(alpha.as_deref(), None)?;
-            curve_rows(m, a, kind, budget, rs, 0, |_, _, _| {})
+            let curve = AnyFairCurve::of_metric(AnyMetric::new(m), &kind.options(alpha, budget));
+            curve_rows(curve, rs)
         })
     })
     .map_err(|e| user_metric::dim_error(spec, e))?
@@ -250,7 +211,7 @@ fn fair_curve<'py>(
         SpaceArg::Spec(text) => {
             let space = space_of(&text)?;
             interrupt::run(py, limit, move |budget| {
-                builtin_rows(&space, alpha.as_deref(), kind, budget, rs)
+                builtin_rows(&space, alpha, kind, budget, rs)
             })??
         }
         SpaceArg::User(spec) => user_rows(py, &spec, alpha, kind, limit, rs)?,

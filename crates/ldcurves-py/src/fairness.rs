@@ -8,13 +8,12 @@ use crate::convert::{budget, value_error};
 use crate::interrupt;
 use crate::user_metric::{self, SpaceArg, UserSpec};
 use ldcurves::cube::Direction;
+use ldcurves::dynamic::{any_fairness_summary, metric_fairness_summary, AnyFairError, AnyMetric};
 use ldcurves::fair::{
-    fairness_summary, FairCurveError, Fairness, FairnessSummary, Solver, SummaryError,
-    SummaryOptions,
+    FairCurveError, Fairness, FairnessSummary, Solver, SummaryError, SummaryOptions,
 };
 use ldcurves::metric::metric::check_dependence;
-use ldcurves::metric::with_dim;
-use ldcurves::metric::{Embedding, Metric, Space, SpaceVisitor};
+use ldcurves::metric::{with_dim, Space};
 use ldcurves::Budget;
 use nalgebra::SVector;
 use pyo3::exceptions::{PyRuntimeError, PyValueError};
@@ -60,32 +59,22 @@ pub fn fair_curve_error(e: FairCurveError) -> PyErr {
     }
 }
 
-/// `alpha` as a direction of dimension `D`, or the default.
-pub fn direction<const D: usize>(
-    alpha: Option<&[f64]>,
-    default: Option<SVector<f64, D>>,
-) -> PyResult<SVector<f64, D>> {
+/// `alpha` as a direction of dimension `D`, or the golden direction.
+pub fn direction<const D: usize>(alpha: Option<&[f64]>) -> PyResult<SVector<f64, D>> {
     match alpha {
         Some(a) if a.len() != D => Err(PyValueError::new_err(format!(
             "alpha has {} components: the space has dimension {D}",
             a.len()
         ))),
         Some(a) => Ok(*Direction::<D>::from_slice(a).map_err(value_error)?.vector()),
-        None => Ok(default.unwrap_or_else(|| *Direction::<D>::golden().vector())),
+        None => Ok(*Direction::<D>::golden().vector()),
     }
 }
 
-/// The report of `ldc fairness` for `metric` (checked: its declared
-/// dependence, every tensor on the check's points): the library's
-/// fairness summary, its errors as `ValueError`.
-fn report<M: Metric<D> + Clone + Sync, const D: usize>(
-    metric: M,
-    alpha: Option<&[f64]>,
-    o: SummaryOptions,
-) -> PyResult<FairnessSummary> {
-    let a = direction::<D>(alpha, Some(metric.default_direction()))?;
-    check_dependence(&metric).map_err(value_error)?;
-    fairness_summary(&metric, &a, &o).map_err(|e| match e {
+/// A summary error in Python's terms (the options named as keyword
+/// arguments).
+fn summary_error(e: SummaryError) -> PyErr {
+    match e {
         SummaryError::Grid(n) => {
             PyValueError::new_err(format!("grid = {n}: 1 to 100000 intervals"))
         }
@@ -95,41 +84,41 @@ fn report<M: Metric<D> + Clone + Sync, const D: usize>(
         SummaryError::Curve(e) => fair_curve_error(e),
         e if e.stopped() => PyRuntimeError::new_err(format!("{e}; raise time_budget")),
         e => value_error(e),
-    })
-}
-
-/// The visitor of a built-in space's report.
-struct Report<'a> {
-    alpha: Option<&'a [f64]>,
-    o: SummaryOptions,
-}
-
-impl SpaceVisitor for Report<'_> {
-    type Output = PyResult<FairnessSummary>;
-
-    fn metric<M, const D: usize, const E: usize>(self, space: M) -> Self::Output
-    where
-        M: Metric<D> + Embedding<D, E> + Clone + Send + Sync + 'static,
-    {
-        report(space, self.alpha, self.o)
-    }
-
-    fn rolled(self) -> Self::Output {
-        Err(PyValueError::new_err(
-            "cube-surface: the faces are flat and the curve is drawn by rolling, so there is no reparametrisation (Q is constant)",
-        ))
     }
 }
 
+/// A run-time fair-curve or summary error in Python's terms.
+pub fn any_fair_error(e: AnyFairError) -> PyErr {
+    match e {
+        AnyFairError::Curve(e) => fair_curve_error(e),
+        AnyFairError::Summary(e) => summary_error(e),
+        AnyFairError::Length {
+            what: "direction",
+            got,
+            d,
+        } => PyValueError::new_err(format!(
+            "alpha has {got} components: the space has dimension {d}"
+        )),
+        e => value_error(e),
+    }
+}
+
+/// The report of a built-in space (the facade's run-time summary).
 fn report_of(space: &Space, alpha: Option<&[f64]>, o: SummaryOptions) -> PyResult<FairnessSummary> {
-    space
-        .visit(Report { alpha, o })
-        .map_err(|e| PyValueError::new_err(format!("{space}: {e}")))?
+    if matches!(space, Space::CubeSurface(_)) {
+        return Err(PyValueError::new_err(
+            "cube-surface: the faces are flat and the curve is drawn by rolling, so there is no reparametrisation (Q is constant)",
+        ));
+    }
+    any_fairness_summary(space, alpha, &o).map_err(|e| match e {
+        e @ AnyFairError::Dim(_) => PyValueError::new_err(format!("{space}: {e}")),
+        e => any_fair_error(e),
+    })
 }
 
 /// The report of a metric written in Python (dimension 1 to
 /// [`ldcurves::metric::dim::MAX_SMALL_DIM`]), solved with the GIL released; each tensor evaluation
-/// takes it.
+/// takes it. The metric's declared dependence is checked first.
 fn user_report(
     py: Python<'_>,
     spec: &UserSpec,
@@ -140,7 +129,10 @@ fn user_report(
     with_dim!(spec.dim(), D <= 4 => {
         let m = spec.metric::<D>(py)?;
         user_metric::run(py, m, limit, move |m, budget| {
-            report(m, alpha.as_deref(), SummaryOptions { budget, ..o })
+            let m = AnyMetric::new(m);
+            check_dependence(&m).map_err(value_error)?;
+            metric_fairness_summary(&m, alpha.as_deref(), &SummaryOptions { budget, ..o })
+                .map_err(any_fair_error)
         })
     })
     .map_err(|e| user_metric::dim_error(spec, e))?

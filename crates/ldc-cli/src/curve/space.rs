@@ -2,14 +2,16 @@
 //! curves sampled at equal Riemannian arc-length steps.
 
 use super::{columns, tick, time_columns, CurveArgs, Rows, MAX_ROWS};
-use crate::args::{budget_arg, direction_arg, fair_curve_error, start_arg};
+use crate::args::{
+    budget_arg, direction_arg, direction_vec, fair_curve_error, start_arg, start_vec,
+};
 use crate::output::{object, open_out, RowWriter};
 use crate::progress::Progress;
 use crate::CliError;
 use ldcurves::cube::{Direction, DirectionFamily};
-use ldcurves::fair::{FairCurve, Fairness, RolledCurve};
-use ldcurves::metric::{Boundary, Embedding, Metric, Space, SpaceVisitor};
-use nalgebra::SVector;
+use ldcurves::dynamic::{AnyFairCurve, AnyFairError, AnyFairOptions};
+use ldcurves::fair::{Fairness, RolledCurve};
+use ldcurves::metric::{Boundary, Space};
 use serde_json::json;
 use std::io::Write;
 
@@ -43,55 +45,19 @@ pub fn run(
             )
         }));
     }
-    let rules = match space {
-        Space::Cube { d } => Some(super::cube::rules_arg(args, *d)?),
-        _ => None,
-    };
-    let draw = Draw {
-        args,
-        rows,
-        progress,
-        out,
-        rules,
-    };
-    space
-        .visit(draw)
-        .map_err(|e| CliError::usage(format!("--space {}: {e}", args.space)))?
-}
-
-/// The visitor of [`run`]: the curve of the typed space.
-struct Draw<'a> {
-    args: &'a CurveArgs,
-    rows: Rows,
-    progress: &'a Progress,
-    out: &'a mut dyn Write,
-    rules: Option<Vec<Boundary>>,
-}
-
-impl SpaceVisitor for Draw<'_> {
-    type Output = Result<(), CliError>;
-
-    fn metric<M, const D: usize, const E: usize>(self, space: M) -> Self::Output
-    where
-        M: Metric<D> + Embedding<D, E> + Clone + Send + Sync + 'static,
-    {
-        space_curve::<M, D, E>(self.args, space, self.rows, self.progress, self.out)
-    }
-
-    fn rolled(self) -> Self::Output {
-        if self.args.fairness.is_some() {
+    if matches!(space, Space::CubeSurface(_)) {
+        if args.fairness.is_some() {
             return Err(CliError::usage(
                 "--fairness: the cube surface is flat on every face and drawn by rolling, so its curve is length- and time-fair at once; leave --fairness out",
             ));
         }
-        surface_curve(self.args, self.rows, self.progress, self.out)
+        return surface_curve(args, rows, progress, out);
     }
-
-    fn cube_rules(&self, d: usize) -> Vec<Boundary> {
-        self.rules
-            .clone()
-            .unwrap_or_else(|| vec![Boundary::Wrap; d])
-    }
+    let cube_rules = match space {
+        Space::Cube { d } => Some(super::cube::rules_arg(args, *d)?),
+        _ => None,
+    };
+    space_curve(args, space, cube_rules, rows, progress, out)
 }
 
 /// Arc lengths of the rows.
@@ -118,55 +84,58 @@ fn row_lengths(rows: Rows, length: f64) -> Result<Box<dyn Iterator<Item = f64>>,
     }
 }
 
-fn space_curve<M, const D: usize, const E: usize>(
+/// The fair (or naive) curve of a metric space, through the facade's
+/// run-time curve ([`AnyFairCurve`]: the one place a space's type meets the
+/// fair-curve machinery).
+fn space_curve(
     args: &CurveArgs,
-    space: M,
+    space: &Space,
+    cube_rules: Option<Vec<Boundary>>,
     rows: Rows,
     progress: &Progress,
     stdout: &mut dyn Write,
-) -> Result<(), CliError>
-where
-    M: Metric<D> + Embedding<D, E> + Clone + Sync,
-{
-    let alpha = direction_arg::<D>(args.alpha.as_deref(), args.direction)?
-        .map_or_else(|| space.default_direction(), |d| *d.vector());
+) -> Result<(), CliError> {
+    let d = space.dim();
     let fairness = match (args.fairness, &args.density) {
         (_, Some(_)) => Fairness::Time,
         (f, None) => f.unwrap_or_default().into(),
     };
-    let mut builder = FairCurve::builder(space.clone())
-        .direction(alpha)
-        .naive(args.naive)
-        .fairness(fairness)
-        .solver(args.solver.into())
-        .budget(budget_arg(args.budget)?);
-    if let Some(start) = start_arg::<D>(args.start.as_deref())? {
-        builder = builder.start(start);
-    }
-    if let Some(file) = &args.density {
-        builder = builder.density(super::density::read(file, D)?);
-    }
-    let curve = builder.build().map_err(fair_curve_error)?;
-    let a = *curve.cube_curve().direction().vector();
-    let rules: Vec<&str> = space.boundaries().iter().map(|t| t.name()).collect();
+    let density = match &args.density {
+        Some(file) => Some(super::density::read(file, d)?),
+        None => None,
+    };
+    let opts = AnyFairOptions {
+        direction: direction_vec(args.alpha.as_deref(), args.direction, d)?,
+        start: start_vec(args.start.as_deref(), d)?,
+        naive: args.naive,
+        fairness,
+        solver: args.solver.into(),
+        spectral_grid: None,
+        density,
+        cube_rules,
+        budget: budget_arg(args.budget)?,
+    };
+    let curve = AnyFairCurve::of_space(space, &opts).map_err(|e| match e {
+        AnyFairError::Curve(e) => fair_curve_error(e),
+        e @ AnyFairError::Direction(_) => CliError::usage(format!("--alpha: {e}")),
+        e => CliError::usage(format!("--space {}: {e}", args.space)),
+    })?;
+    let e = curve.embed_dim();
+    let rules: Vec<&str> = curve.boundaries().iter().map(|t| t.name()).collect();
     let mut meta = object([
         ("space", json!(args.space.to_string())),
-        ("d", json!(D)),
-        ("m", json!(E)),
+        ("d", json!(d)),
+        ("m", json!(e)),
         ("rules", json!(rules)),
-        ("alpha", json!(a.as_slice())),
+        ("alpha", json!(curve.direction())),
         ("length", json!(args.length)),
         ("naive", json!(args.naive)),
         ("fairness", json!(fairness.name())),
         ("solver", json!(curve.solver_name())),
     ]);
-    if let Some(r) = curve.reparam() {
-        meta.insert("axis".into(), json!(r.axis()));
-        meta.insert("q".into(), json!(r.q()));
-    }
-    if let Some(s) = curve.spectral() {
-        meta.insert("axis".into(), json!(s.axis()));
-        meta.insert("q".into(), json!(s.q_section4()));
+    if let Some((axis, q)) = curve.axis_q() {
+        meta.insert("axis".into(), json!(axis));
+        meta.insert("q".into(), json!(q));
     }
     // the last row is computed first: a failure leaves stdout empty
     curve
@@ -174,26 +143,25 @@ where
         .map_err(|e| CliError::failure(format!("sampling at {}: {e}", args.length)))?;
     let time = fairness == Fairness::Time;
     let cols = if time {
-        time_columns(D, E)
+        time_columns(d, e)
     } else {
-        columns(D, E)
+        columns(d, e)
     };
     let lengths = row_lengths(rows, args.length)?;
     let mut out = open_out(args.out.as_deref(), stdout)?;
     let mut w = RowWriter::begin(&mut *out, args.format, &cols, meta)?;
     let first = usize::from(time);
-    let mut row = vec![0.0; 1 + first + D + E];
+    let mut row = vec![0.0; 1 + first + d + e];
     for (k, sample) in (0u64..).zip(curve.samples_at(lengths)) {
         let sample = sample.map_err(|e| CliError::failure(format!("sampling: {e}")))?;
         let r = if time { sample.t } else { sample.s };
         tick(progress, k, r, args.length);
-        let x: SVector<f64, E> = space.embed(&sample.p);
         if time {
             row[0] = sample.t;
         }
         row[first] = sample.s;
-        row[first + 1..=first + D].copy_from_slice(sample.p.as_slice());
-        row[first + 1 + D..].copy_from_slice(x.as_slice());
+        row[first + 1..=first + d].copy_from_slice(&sample.p);
+        row[first + 1 + d..].copy_from_slice(&sample.x);
         w.row(&row)?;
     }
     w.finish()?;

@@ -1,7 +1,9 @@
-//! Unit-cube curves whose dimension is known only at run time (a command
-//! line, a Python call): [`AnyCubeCurve`] dispatches once, at
+//! Curves whose dimension or space is known only at run time (a command
+//! line, a Python call). [`AnyCubeCurve`] dispatches once, at
 //! construction, to a [`CubeCurve<D>`] for `D = 1..=16`, and offers the
-//! curve's operations on slices.
+//! curve's operations on slices; [`AnyFairCurve`] and
+//! [`any_fairness_summary`] do the same for the fair curve of a built-in
+//! [`ldc_metric::Space`] or of an erased metric ([`AnyMetric`]).
 //!
 //! ```
 //! use ldcurves::dynamic::AnyCubeCurve;
@@ -16,6 +18,12 @@
 //! assert!(rows > 10);
 //! ```
 
+mod fair;
+
+pub use fair::{
+    any_fairness_summary, metric_fairness_summary, AnyFairCurve, AnyFairError, AnyFairOptions,
+    AnyMetric, AnySample,
+};
 use ldc_cube::{Boundary, Class, CubeCurve, CubeError, Direction, DirectionFamily};
 use nalgebra::SVector;
 use std::ops::ControlFlow;
