@@ -9,6 +9,7 @@
 mod coverage;
 mod cube_precision;
 mod docs_refs;
+mod dynamic_fair;
 mod fair_spaces;
 mod spectral_fair;
 mod star_annulus;

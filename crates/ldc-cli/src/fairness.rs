@@ -87,8 +87,8 @@ pub fn run(args: FairnessArgs, out: &mut dyn Write) -> Result<(), CliError> {
         budget: budget_arg(args.budget)?,
     };
     let report = any_fairness_summary(&args.space, a.as_deref(), &opts).map_err(|e| match e {
-        AnyFairError::Summary(e) => summary_error(e),
-        AnyFairError::Curve(e) => fair_curve_error(e),
+        AnyFairError::Summary(e) => summary_error(*e),
+        AnyFairError::Curve(e) => fair_curve_error(*e),
         e @ AnyFairError::Direction(_) => CliError::usage(format!("--alpha: {e}")),
         e => CliError::usage(format!("--space {}: {e}", args.space)),
     })?;

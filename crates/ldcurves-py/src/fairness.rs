@@ -90,8 +90,8 @@ fn summary_error(e: SummaryError) -> PyErr {
 /// A run-time fair-curve or summary error in Python's terms.
 pub fn any_fair_error(e: AnyFairError) -> PyErr {
     match e {
-        AnyFairError::Curve(e) => fair_curve_error(e),
-        AnyFairError::Summary(e) => summary_error(e),
+        AnyFairError::Curve(e) => fair_curve_error(*e),
+        AnyFairError::Summary(e) => summary_error(*e),
         AnyFairError::Length {
             what: "direction",
             got,

@@ -116,7 +116,7 @@ fn space_curve(
         budget: budget_arg(args.budget)?,
     };
     let curve = AnyFairCurve::of_space(space, &opts).map_err(|e| match e {
-        AnyFairError::Curve(e) => fair_curve_error(e),
+        AnyFairError::Curve(e) => fair_curve_error(*e),
         e @ AnyFairError::Direction(_) => CliError::usage(format!("--alpha: {e}")),
         e => CliError::usage(format!("--space {}: {e}", args.space)),
     })?;

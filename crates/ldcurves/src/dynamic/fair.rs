@@ -174,10 +174,22 @@ pub enum AnyFairError {
     Direction(CubeError),
     /// The fair curve could not be built or sampled.
     #[error(transparent)]
-    Curve(#[from] FairCurveError),
+    Curve(Box<FairCurveError>),
     /// The summary could not be made.
     #[error(transparent)]
-    Summary(#[from] SummaryError),
+    Summary(Box<SummaryError>),
+}
+
+impl From<FairCurveError> for AnyFairError {
+    fn from(e: FairCurveError) -> Self {
+        AnyFairError::Curve(Box::new(e))
+    }
+}
+
+impl From<SummaryError> for AnyFairError {
+    fn from(e: SummaryError) -> Self {
+        AnyFairError::Summary(Box::new(e))
+    }
 }
 
 /// How [`AnyFairCurve`] draws the curve (the [`FairCurve::builder`]
