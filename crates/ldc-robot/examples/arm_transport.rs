@@ -46,7 +46,10 @@ fn run<const N: usize>(arm: Arm<N>) {
     if let Some(tol) = std::env::args().nth(2).and_then(|t| t.parse().ok()) {
         opts.tt.tol = tol;
     }
-    let t = Transport::<N>::from_metric(&arm, &opts).unwrap();
+    // the erased metric: the transport code is the facade's (built once per
+    // dimension), one indirect call per tensor beside the CRBA's work
+    let erased = ldcurves::dynamic::AnyMetric::<N>::new(arm.clone());
+    let t = Transport::<N>::from_metric(&erased, &opts).unwrap();
     let build = t0.elapsed().as_secs_f64();
     let build_cpu = cpu() - c0;
     let rep = t.tt_report();
