@@ -32,7 +32,8 @@ where
 }
 
 fn any_rows(c: &AnyFairCurve, rs: &[f64]) -> Vec<Vec<f64>> {
-    c.samples_at(Box::new(rs.to_vec().into_iter()))
+    let owned: Vec<f64> = rs.to_vec(); // the rows' iterator is 'static
+    c.samples_at(Box::new(owned.into_iter()))
         .map(|r| {
             let r = r.unwrap();
             [vec![r.t, r.s], r.p, r.x].concat()
@@ -53,7 +54,7 @@ fn the_torus_rows_equal_the_typed_curves() {
         let any = AnyFairCurve::of_space(&space, &o).unwrap();
         let torus = Torus::new(2.0, 1.0).unwrap();
         // without a direction, the facade takes the space's default
-        let typed = FairCurve::builder(torus.clone())
+        let typed = FairCurve::builder(torus)
             .direction(torus.default_direction())
             .fairness(fairness)
             .start(SVector::from([0.1, 0.2]))
