@@ -140,3 +140,45 @@ fn bad_input_is_named() {
     let e = any_fairness_summary(&surface, None, &SummaryOptions::default()).unwrap_err();
     assert!(matches!(e, AnyFairError::Rolled), "{e}");
 }
+
+/// The length fraction of the band `p2 <= 0.4` of `space`'s curve (fair,
+/// or naive), from samples at equal Riemannian steps `ds = 0.02` over
+/// length 2000.
+fn band_fraction(space: &Space, naive: bool) -> f64 {
+    let o = AnyFairOptions {
+        direction: Some(vec![1.0, 3.0]),
+        naive,
+        ..AnyFairOptions::default()
+    };
+    let c = AnyFairCurve::of_space(space, &o).unwrap();
+    let (ds, n) = (0.02, 100_000);
+    let rs = (0..n).map(move |i| (i as f64 + 0.5) * ds);
+    let (mut inside, mut total) = (0usize, 0usize);
+    for r in c.samples_at(Box::new(rs)) {
+        total += 1;
+        inside += usize::from(r.unwrap().p[1] <= 0.4);
+    }
+    inside as f64 / total as f64
+}
+
+/// A space added to the catalogue (the cone frustum: its own file and one
+/// catalogue line) has a fair curve through the run-time path with no
+/// other code: the length fraction of a band along the slant is the
+/// band's closed-form area share (docs/MATH.md section 5.6), and the naive
+/// curve's is not. The tolerance is that of the other spaces' fairness
+/// tests (fair_spaces.rs: `3e-3`, an order of magnitude above the observed
+/// error, 1e-4 here); the naive curve is off by 3.3e-2 along this
+/// direction (along the golden one the cone's naive curve is nearly fair:
+/// its speed is nearly proportional to the radius).
+#[test]
+fn the_cone_is_fair_with_no_code_beyond_its_file() {
+    let space: Space = "cone:r0=1,r1=0.4,h=0.8".parse().unwrap();
+    let Space::Cone(cone) = space.clone() else {
+        unreachable!("cone parses to Space::Cone");
+    };
+    let share = cone.band_share(0.0, 0.4);
+    let fair = band_fraction(&space, false);
+    assert!((fair - share).abs() < 3e-3, "{fair} vs {share}");
+    let naive = band_fraction(&space, true);
+    assert!((naive - share).abs() > 3e-2 / 2.0, "{naive} vs {share}");
+}

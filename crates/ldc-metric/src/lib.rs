@@ -45,10 +45,9 @@ pub use metric::{
     check_dependence, check_point, check_tensor, ClosedTransport, Dependence, Metric,
 };
 pub use rolling::{roll, CubeSurface, RolledPoint, Roller};
-pub use spaces::{
-    planar_arm_kinetic_metric, Annulus, Arm2, Arm3, Arm3Links, Euclidean, Fourier, RobotArm,
-    So3Zone, SphereZone, StarAnnulus, Terrain, Torus, UrdfArm, MAX_HARMONIC,
-};
+// every built-in space's type, as `spaces` lists them (adding a space
+// does not touch this file)
+pub use spaces::*;
 pub use spec::{BuiltIn, ParamInfo, Space, SpaceInfo, SpaceVisitor, CATALOGUE, MAX_CUBE_DIM};
 
 #[cfg(test)]

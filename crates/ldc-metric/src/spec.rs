@@ -2,9 +2,9 @@
 //! built-in spaces (what `ldc spaces` prints).
 
 use crate::rolling::CubeSurface;
-use crate::spaces::{
-    Annulus, Arm2, Arm3, Euclidean, So3Zone, SphereZone, StarAnnulus, Terrain, Torus, UrdfArm, CUBE,
-};
+// every space type the catalogue below names (adding a space adds its line
+// there, not an import here)
+use crate::spaces::*;
 use crate::{with_dim, DimError, Embedding, Metric, MetricError};
 use ldc_core::Boundary;
 use std::fmt;
@@ -195,6 +195,8 @@ catalogue! {
     Arm3(Arm3) => |s, v| v.metric::<_, 3, 2>(s),
     /// `terrain:amp=..`.
     Terrain(Terrain) => |s, v| v.metric::<_, 2, 3>(s),
+    /// `cone:r0=..,r1=..,h=..`.
+    Cone(Cone) => |s, v| v.metric::<_, 2, 3>(s),
     /// `star-annulus:r1=..,r2=..,r1cK=..,r1sK=..,r2cK=..,r2sK=..`.
     StarAnnulus(StarAnnulus) => |s, v| v.metric::<_, 2, 2>(s),
     /// `urdf:FILE[,base=LINK,tip=LINK,armature=A]`: an arm of 1 to 7

@@ -13,6 +13,7 @@ use nalgebra::SVector;
 use std::f64::consts::PI;
 
 mod arms;
+mod cone;
 mod cube;
 mod so3;
 mod star;
@@ -21,6 +22,7 @@ mod terrain;
 mod urdf;
 
 pub use arms::{planar_arm_kinetic_metric, Arm2, Arm3, Arm3Links};
+pub use cone::Cone;
 pub use cube::Euclidean;
 pub(crate) use cube::CUBE;
 pub use so3::So3Zone;
