@@ -62,12 +62,14 @@ impl<const D: usize> Direction<D> {
                 return Err(CubeError::ZeroComponent { axis });
             }
         }
-        // Guard against overflow in |a|^2.
+        // Guard against overflow in |a|^2 and, for the smallest component,
+        // against reciprocals (times to a wall) that overflow.
         let m = a.amax();
-        if !(m * m * D as f64).is_finite() || m < 1e-150 {
+        let lo = a.iter().fold(f64::INFINITY, |l, v| l.min(v.abs()));
+        if !(m * m * D as f64).is_finite() || m < 1e-150 || lo < 1e-150 {
             return Err(CubeError::Argument {
                 what: "direction magnitude",
-                value: m,
+                value: if lo < 1e-150 { lo } else { m },
                 valid: "components must lie between 1e-150 and 1e150 in absolute value",
             });
         }
@@ -133,6 +135,23 @@ impl<const D: usize> Default for Direction<D> {
 mod tests {
     use super::*;
     use approx::assert_relative_eq;
+
+    /// A subnormal component (found by the fuzzer: `--alpha
+    /// 4.9e-324,14.2` made a polyline of NaN) is refused like a huge one;
+    /// the documented range is 1e-150 to 1e150 for every component.
+    #[test]
+    fn every_component_is_in_range() {
+        for a in [[4.9e-324, 14.2], [1e-151, 1.0], [2.2e-308, 5.6]] {
+            assert!(
+                matches!(
+                    Direction::<2>::from_slice(&a),
+                    Err(CubeError::Argument { .. })
+                ),
+                "{a:?}"
+            );
+        }
+        assert!(Direction::<2>::from_slice(&[1e-150, 1.0]).is_ok());
+    }
 
     #[test]
     fn golden_values_match_math_md() {

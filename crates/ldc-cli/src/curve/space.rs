@@ -77,7 +77,7 @@ fn row_lengths(rows: Rows, length: f64) -> Result<Box<dyn Iterator<Item = f64>>,
             if k + 1 == n {
                 length
             } else {
-                length * k as f64 / (n - 1) as f64
+                length * (k as f64 / (n - 1) as f64)
             }
         }))),
         Rows::Polyline => Err(CliError::usage("--polyline is only for the cube")),
