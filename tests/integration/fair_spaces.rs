@@ -212,12 +212,12 @@ fn samples_are_equally_spaced_in_riemannian_length() {
 fn cube_arc_of(c: &FairCurve<Torus, 2>, r: f64) -> f64 {
     // Bisection on the monotone length function (independent of its inverse).
     let (mut lo, mut hi) = (0.0, 1.0);
-    while c.length_at_cube_arc(hi) < r {
+    while c.length_at_cube_arc(hi).unwrap() < r {
         hi *= 2.0;
     }
     for _ in 0..200 {
         let m = 0.5 * (lo + hi);
-        if c.length_at_cube_arc(m) < r {
+        if c.length_at_cube_arc(m).unwrap() < r {
             lo = m;
         } else {
             hi = m;

@@ -48,7 +48,7 @@
 //! and every limit of boxes, and an interval ([`Interval`]) split at `x`
 //! becomes `[lo, x^-]` and `[x^+, hi]` (docs/MATH.md section 2.5).
 
-use crate::{Meter, Par, Stop};
+use crate::{Meter, Par, ParError, Stop};
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 
@@ -310,7 +310,32 @@ impl<N, F> State<N, F> {
     }
 }
 
-impl Driver<'_> {
+impl<'a> Driver<'a> {
+    /// A driver of a search that has spent no work yet.
+    pub fn new(batch: usize, tol: f64, par: Par, meter: &'a Meter) -> Self {
+        Driver {
+            batch,
+            tol,
+            par,
+            meter,
+            work: 0,
+        }
+    }
+
+    /// [`Driver::run`] inside the driver's thread pool ([`Par::install`]).
+    pub fn run_in_pool<P: Problem>(
+        &self,
+        problem: &P,
+        lower: f64,
+        first: Expansion<P::Node, P::Found>,
+    ) -> Result<Outcome<P::Node, P::Found>, ParError>
+    where
+        Expansion<P::Node, P::Found>: Send,
+        Outcome<P::Node, P::Found>: Send,
+    {
+        self.par.install(|| self.run(problem, lower, first))
+    }
+
     /// Run the search from the lower bound `lower` and the expansion `first`
     /// (the roots and whatever their evaluation attained).
     pub fn run<P: Problem>(

@@ -169,7 +169,8 @@ impl<const D: usize> CubeCurve<D> {
         SVector::from_fn(|i, _| self.u[i].to_f64())
     }
 
-    /// Position at arc length `s` (any finite `s`; negative runs backwards).
+    /// Position at arc length `s` (`|s| <=` [`MAX_ARC_LENGTH`], where the
+    /// error bound below holds; negative runs backwards).
     ///
     /// Closed form: `x_i = fold_i(x0_i + s u_i)` with `s u_i` formed exactly
     /// (`two_prod`) and its integer part removed before the small parts are
@@ -332,12 +333,24 @@ impl<const D: usize> CubeCurve<D> {
     }
 }
 
-fn check_length(length: f64) -> Result<(), CubeError> {
-    if !(length.is_finite() && length >= 0.0) {
+/// Longest arc length at which positions keep their accuracy: `2^50`.
+///
+/// [`CubeCurve::position`] forms `s u_i` exactly and folds its integer
+/// part away; the fold's floor is exact for `|s u_i| < 2^51` and the
+/// rounding error `e` of the product stays below `ulp(2^50) / 2 = 2^-3`
+/// (so `e + s lo + x0` remains the small part the fold expects, docs/MATH.md
+/// section 1.4). Beyond, positions lose digits and, past `2^996`, the
+/// product overflows: the iterators refuse such lengths.
+pub const MAX_ARC_LENGTH: f64 = (1u64 << 50) as f64;
+
+/// A curve length the iterators accept: finite, `>= 0` and at most
+/// [`MAX_ARC_LENGTH`].
+pub fn check_length(length: f64) -> Result<(), CubeError> {
+    if !(length.is_finite() && (0.0..=MAX_ARC_LENGTH).contains(&length)) {
         return Err(CubeError::Argument {
             what: "length",
             value: length,
-            valid: "the curve length must be a finite number >= 0",
+            valid: "the curve length must be a finite number from 0 to 2^50 (1.1259e15; positions lose accuracy beyond)",
         });
     }
     Ok(())

@@ -31,7 +31,8 @@ mod error;
 mod rational;
 
 pub use curve::{
-    Class, CubeCurve, Polyline, SampleError, Samples, Segment, MAX_STEPS, SAMPLE_BLOCK,
+    check_length, Class, CubeCurve, Polyline, SampleError, Samples, Segment, MAX_ARC_LENGTH,
+    MAX_STEPS, SAMPLE_BLOCK,
 };
 pub use direction::{generalised_golden, Direction, DirectionFamily};
 pub use error::CubeError;

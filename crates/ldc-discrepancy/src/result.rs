@@ -129,6 +129,16 @@ impl Bounds {
         }
     }
 
+    /// The bounds a search reached: stopped by its budget (`stop`), or run
+    /// to its end (`None`: not exact all the same, `lower < upper` within
+    /// the search's tolerance).
+    pub fn reached(lower: f64, upper: f64, stop: Option<Stop>, method: &'static str) -> Self {
+        match stop {
+            Some(s) => Bounds::stopped(lower, upper, s, method),
+            None => Bounds::new(lower, upper, false, method),
+        }
+    }
+
     /// The same bounds with a witness box.
     pub fn with_witness(self, w: BoxWitness) -> Self {
         Bounds {

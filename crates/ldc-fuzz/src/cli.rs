@@ -88,6 +88,7 @@ fn curve() -> impl Strategy<Value = Vec<Vec<String>>> {
         ],
         switch("--naive"),
         flag("--format", pick(&["csv", "json", "xml"])),
+        budget(),
     )
         .prop_map(|t| {
             vec![
@@ -102,8 +103,20 @@ fn curve() -> impl Strategy<Value = Vec<Vec<String>>> {
                 t.7,
                 t.8,
                 t.9,
+                t.10,
             ]
         })
+}
+
+/// Always a small budget: the default (none) would outlast the watchdog on
+/// inputs whose cost is legitimately large (a fair curve's accumulated
+/// length grows with `--length`); the watchdog catches what ignores it.
+fn budget() -> impl Strategy<Value = Vec<String>> {
+    prop_oneof![
+        6 => pick(&["0.05", "0.2", "0.5", "5"]),
+        1 => pick(&["0", "-1", "nan", "abc", "1e-9"]),
+    ]
+    .prop_map(|b| vec!["--budget".to_string(), b])
 }
 
 fn discrepancy() -> impl Strategy<Value = Vec<Vec<String>>> {
@@ -129,12 +142,7 @@ fn discrepancy() -> impl Strategy<Value = Vec<Vec<String>>> {
             "--method",
             pick(&["exact", "bounds", "heuristic", "auto", "fast"]),
         ),
-        // always a small budget: the default (60 s) would outlast the watchdog
-        prop_oneof![
-            6 => pick(&["0.05", "0.2", "0.5"]),
-            1 => pick(&["0", "-1", "nan", "abc", "1e-9"]),
-        ]
-        .prop_map(|b| vec!["--budget".to_string(), b]),
+        budget(),
         flag("--header", pick(&["auto", "yes", "no", "maybe"])),
     )
         .prop_map(|t| {
@@ -159,8 +167,9 @@ fn fairness() -> impl Strategy<Value = Vec<Vec<String>>> {
         flag("--alpha", list(1..4)),
         flag("--direction", pick(&["golden", "sqrt-primes"])),
         flag("--grid", pick(&["0", "1", "4", "100", "100001", "x"])),
+        budget(),
     )
-        .prop_map(|t| vec![vec!["fairness".to_string()], t.0, t.1, t.2, t.3])
+        .prop_map(|t| vec![vec!["fairness".to_string()], t.0, t.1, t.2, t.3, t.4])
 }
 
 fn noise() -> impl Strategy<Value = Vec<Vec<String>>> {

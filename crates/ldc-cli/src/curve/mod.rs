@@ -38,6 +38,7 @@ use crate::args::{parse_space_arg, CellArg, DirectionArg, FairnessArg, SolverArg
 use crate::output::Format;
 use crate::progress::Progress;
 use crate::CliError;
+use ldcurves::cube::MAX_ARC_LENGTH;
 use ldcurves::metric::Space;
 use std::io::Write;
 use std::path::PathBuf;
@@ -70,7 +71,7 @@ pub struct CurveArgs {
     /// nearest the lower-left corner).
     #[arg(long, allow_hyphen_values = true)]
     pub start: Option<String>,
-    /// Curve length (arc length).
+    /// Curve length (arc length, 0 to 2^50).
     #[arg(long)]
     pub length: f64,
     /// Rows at `s = 0, DS, 2 DS, ...` up to the length.
@@ -104,9 +105,11 @@ pub struct CurveArgs {
     /// `billiard` is the one billiard of the whole plan.
     #[arg(long, value_enum)]
     pub schedule: Option<grid::ScheduleArg>,
-    /// Time budget in seconds of the fair curve's solve (the spectral
-    /// solve or the transport tables; default `inf`: no limit). When it
-    /// runs out: exit 1, nothing on stdout.
+    /// Time budget in seconds of the fair curve: its solve (the spectral
+    /// solve or the transport tables) and the lengths its sampling
+    /// accumulates (default `inf`: no limit). When it runs out: exit 1;
+    /// nothing on stdout if it ran out before the last row (which is
+    /// computed first), the rows so far otherwise.
     #[arg(long, default_value_t = f64::INFINITY)]
     pub budget: f64,
     /// Output format.
@@ -146,9 +149,9 @@ pub const MAX_ROWS: f64 = 1e12;
 impl CurveArgs {
     /// The requested rows, validated.
     pub fn rows(&self) -> Result<Rows, CliError> {
-        if !(self.length.is_finite() && self.length >= 0.0) {
+        if !(self.length.is_finite() && (0.0..=MAX_ARC_LENGTH).contains(&self.length)) {
             return Err(CliError::usage(format!(
-                "--length: {} is not valid (a finite arc length >= 0)",
+                "--length: {} is not valid (a finite arc length from 0 to 2^50 = {MAX_ARC_LENGTH:e}: positions lose accuracy beyond)",
                 self.length
             )));
         }

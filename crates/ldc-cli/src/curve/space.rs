@@ -10,7 +10,7 @@ use crate::progress::Progress;
 use crate::CliError;
 use ldcurves::cube::{Direction, DirectionFamily};
 use ldcurves::dynamic::{AnyFairCurve, AnyFairError, AnyFairOptions};
-use ldcurves::fair::{Fairness, RolledCurve};
+use ldcurves::fair::{FairCurveError, Fairness, RolledCurve};
 use ldcurves::metric::{Boundary, Space};
 use serde_json::json;
 use std::io::Write;
@@ -140,7 +140,7 @@ fn space_curve(
     // the last row is computed first: a failure leaves stdout empty
     curve
         .params(args.length)
-        .map_err(|e| CliError::failure(format!("sampling at {}: {e}", args.length)))?;
+        .map_err(|e| sampling_error(&format!("sampling at {}", args.length), e))?;
     let time = fairness == Fairness::Time;
     let cols = if time {
         time_columns(d, e)
@@ -153,7 +153,7 @@ fn space_curve(
     let first = usize::from(time);
     let mut row = vec![0.0; 1 + first + d + e];
     for (k, sample) in (0u64..).zip(curve.samples_at(lengths)) {
-        let sample = sample.map_err(|e| CliError::failure(format!("sampling: {e}")))?;
+        let sample = sample.map_err(|e| sampling_error("sampling", e))?;
         let r = if time { sample.t } else { sample.s };
         tick(progress, k, r, args.length);
         if time {
@@ -166,6 +166,15 @@ fn space_curve(
     }
     w.finish()?;
     Ok(())
+}
+
+/// A failed sample: the budget (`--budget`, the whole call) or the length.
+fn sampling_error(at: &str, e: FairCurveError) -> CliError {
+    match e {
+        e if e.stopped() => CliError::failure(format!("{at}: {e}; raise --budget")),
+        e @ FairCurveError::Cube(_) => CliError::usage(format!("--length: {e}")),
+        e => CliError::failure(format!("{at}: {e}")),
+    }
 }
 
 fn surface_curve(

@@ -128,23 +128,15 @@ pub(super) fn run(
     let (v, c) = ctx.centre(&root);
     let start = c.clone();
     let first = Expansion::roots(vec![root], 1).with_found(v, c);
-    let driver = Driver {
-        batch: BATCH,
-        tol: opts.gap,
-        par: opts.par,
-        meter,
-        work: 0,
-    };
-    let out = opts
-        .par
-        .install(|| driver.run(&ctx, f64::NEG_INFINITY, first))?;
+    let out = Driver::new(BATCH, opts.gap, opts.par, meter).run_in_pool(
+        &ctx,
+        f64::NEG_INFINITY,
+        first,
+    )?;
     let point = out.found.unwrap_or(start);
     let lower = nearest(p, &point);
     let upper = out.upper.max(lower);
-    let b = match out.stop {
-        None => Bounds::new(lower, upper, false, "bounds"),
-        Some(s) => Bounds::stopped(lower, upper, s, "bounds"),
-    };
+    let b = Bounds::reached(lower, upper, out.stop, "bounds");
     Ok(Dispersion {
         bounds: b.with_work(out.work),
         point,

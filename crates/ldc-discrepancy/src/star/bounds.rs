@@ -615,16 +615,11 @@ pub(crate) fn run(p: &Pts, opts: &StarOptions, meter: &Meter) -> Result<Bounds, 
     ctx.offer(&root, &mut low, &mut scratch);
     let start = low.clone();
     let first = Expansion::roots(vec![root], 1).with_found(low.value, low);
-    let driver = Driver {
-        batch: BATCH,
-        tol: opts.gap,
-        par: opts.par,
-        meter,
-        work: 0,
-    };
-    let out = opts
-        .par
-        .install(|| driver.run(&ctx, f64::NEG_INFINITY, first))?;
+    let out = Driver::new(BATCH, opts.gap, opts.par, meter).run_in_pool(
+        &ctx,
+        f64::NEG_INFINITY,
+        first,
+    )?;
     let (low, upper, cells, stop) = (out.found.unwrap_or(start), out.upper, out.work, out.stop);
     let attained = make_box(p, low.corner, low.kind);
     let lower = attained.local;
@@ -632,10 +627,7 @@ pub(crate) fn run(p: &Pts, opts: &StarOptions, meter: &Meter) -> Result<Bounds, 
     // is recomputed); a discrepancy is at most 1 (the root reaches past 1
     // by an ulp)
     let upper = upper.max(lower).min(1.0);
-    let b = match stop {
-        None => Bounds::new(lower, upper, false, "bounds"),
-        Some(s) => Bounds::stopped(lower, upper, s, "bounds"),
-    };
+    let b = Bounds::reached(lower, upper, stop, "bounds");
     Ok(b.with_witness(attained).with_work(cells))
 }
 

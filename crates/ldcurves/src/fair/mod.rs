@@ -51,7 +51,7 @@ mod report;
 mod rolled;
 pub mod summary;
 
-pub use odometer::{Odometer, STEPS_PER_UNIT};
+pub use odometer::{Odometer, OdometerError, STEPS_PER_UNIT};
 pub use report::{FairnessReport, SpeedSummary};
 pub use rolled::{RolledCurve, RolledCurveBuilder};
 pub use summary::{
@@ -59,8 +59,8 @@ pub use summary::{
     SpectralSummary, SummaryDetail, SummaryError, SummaryOptions, TimeSummary, TtSummary,
 };
 
-use ldc_core::Budget;
-use ldc_cube::{CubeCurve, CubeError, Direction};
+use ldc_core::{Budget, Meter};
+use ldc_cube::{check_length, CubeCurve, CubeError, Direction};
 use ldc_metric::metric::check_dependence;
 use ldc_metric::{Dependence, Embedding, Metric, MetricError};
 use map::CubeMap;
@@ -95,6 +95,11 @@ pub enum FairCurveError {
         /// What the spectral solve reached.
         source: SpectralError,
     },
+    /// The Riemannian length along the curve could not be accumulated (the
+    /// speed vanishes, or the budget ran out: its cost grows with the
+    /// length).
+    #[error(transparent)]
+    Length(#[from] OdometerError),
     /// An option that does not go with the others.
     #[error("{what}: {reason}")]
     Option {
@@ -110,7 +115,11 @@ impl FairCurveError {
     /// cancellation, [`FairCurveBuilder::budget`]): a front-end names its
     /// budget option.
     pub fn stopped(&self) -> bool {
-        matches!(self, FairCurveError::Fair(e) if stopped(e))
+        match self {
+            FairCurveError::Fair(e) => stopped(e),
+            FairCurveError::Length(e) => matches!(e, OdometerError::Stopped { .. }),
+            _ => false,
+        }
     }
 }
 
@@ -326,6 +335,7 @@ impl<M: Metric<D> + Clone + Sync, const D: usize> FairCurveBuilder<M, D> {
 
     /// Check the space and the direction, solve, and build the curve.
     pub fn build(mut self) -> Result<FairCurve<M, D>, FairCurveError> {
+        let meter = self.budget.as_ref().map(Budget::start);
         if let Some(b) = self.budget.take() {
             self.spectral.budget = b.clone();
             self.transport.budget = b;
@@ -373,6 +383,7 @@ impl<M: Metric<D> + Clone + Sync, const D: usize> FairCurveBuilder<M, D> {
             clock,
             axis,
             fairness: self.fairness,
+            meter,
         })
     }
 }
@@ -420,6 +431,9 @@ pub struct FairCurve<M, const D: usize> {
     clock: Clock,
     axis: usize,
     fairness: Fairness,
+    /// The build's budget, started when the build began: it also bounds the
+    /// accumulated lengths of the sampling ([`Odometer::with_meter`]).
+    meter: Option<Meter>,
 }
 
 impl<M: Metric<D> + Clone + Sync, const D: usize> FairCurve<M, D> {
@@ -495,18 +509,20 @@ impl<M: Metric<D> + Clone, const D: usize> FairCurve<M, D> {
         self.axis
     }
 
-    /// An [`Odometer`] of the Riemannian length along the curve.
+    /// An [`Odometer`] of the Riemannian length along the curve, stopping
+    /// when the build's budget ([`FairCurveBuilder::budget`]) runs out.
     pub fn odometer(&self) -> Odometer<impl Fn(f64) -> f64 + '_> {
-        Odometer::new(move |t| self.speed_at_cube_arc(t))
+        Odometer::new(move |t| self.speed_at_cube_arc(t)).with_meter(self.meter.clone())
     }
 
     /// Riemannian length up to cube arc length `s` (exact for the folded
     /// table; accumulated from 0 otherwise, cost proportional to `s`).
-    pub fn length_at_cube_arc(&self, s: f64) -> f64 {
-        match &self.clock {
+    pub fn length_at_cube_arc(&self, s: f64) -> Result<f64, FairCurveError> {
+        check_length(s)?;
+        Ok(match &self.clock {
             Clock::Folded(arc) => arc.length(s),
-            Clock::Accumulated | Clock::Time => self.odometer().length_at(s),
-        }
+            Clock::Accumulated | Clock::Time => self.odometer().length_at(s)?,
+        })
     }
 
     /// Cube arc length at the curve parameter `r` (Riemannian arc length,
@@ -520,16 +536,13 @@ impl<M: Metric<D> + Clone, const D: usize> FairCurve<M, D> {
             }
             .into());
         }
-        match &self.clock {
-            Clock::Folded(arc) => Ok(arc.cube_arc(r)?),
-            Clock::Time => Ok(r),
-            Clock::Accumulated => self.odometer().time_at(r).ok_or_else(|| {
-                FairError::Numerical(format!(
-                    "the speed vanishes along the curve before length {r}"
-                ))
-                .into()
-            }),
-        }
+        let t = match &self.clock {
+            Clock::Folded(arc) => arc.cube_arc(r)?,
+            Clock::Time => r,
+            Clock::Accumulated => self.odometer().time_at(r)?,
+        };
+        check_length(t)?;
+        Ok(t)
     }
 
     /// Riemannian speed per unit cube arc length at cube arc length `s`
@@ -592,15 +605,14 @@ impl<M: Metric<D> + Clone, const D: usize> FairCurve<M, D> {
                 .into());
             }
             let (t, s) = match (&self.clock, self.fairness) {
-                (_, Fairness::Time) => (r, odo.length_at(r)),
-                (Clock::Folded(arc), _) => (arc.cube_arc(r)?, r),
-                _ => {
-                    let t = odo.time_at(r).ok_or_else(|| {
-                        FairError::Numerical(format!("the speed vanishes before length {r}"))
-                    })?;
-                    (t, r)
+                (_, Fairness::Time) => {
+                    check_length(r)?;
+                    (r, odo.length_at(r)?)
                 }
+                (Clock::Folded(arc), _) => (arc.cube_arc(r)?, r),
+                _ => (odo.time_at(r)?, r),
             };
+            check_length(t)?;
             Ok(Sample {
                 t,
                 s,
@@ -631,9 +643,8 @@ impl<M: Metric<D> + Clone, const D: usize> FairCurve<M, D> {
             return (0..n)
                 .map(|i| {
                     let r = (i as f64 + 0.5) * ds;
-                    let t = odo.time_at(r).ok_or_else(|| {
-                        FairError::Numerical(format!("the speed vanishes before length {r}"))
-                    })?;
+                    let t = odo.time_at(r)?;
+                    check_length(t)?;
                     Ok(self.params_at_cube_arc(t))
                 })
                 .collect();
@@ -765,7 +776,9 @@ mod tests {
                 .unwrap();
             for s in [0.3, 7.1, 123.4] {
                 let h = 1e-5;
-                let fd = (c.length_at_cube_arc(s + h) - c.length_at_cube_arc(s - h)) / (2.0 * h);
+                let fd = (c.length_at_cube_arc(s + h).unwrap()
+                    - c.length_at_cube_arc(s - h).unwrap())
+                    / (2.0 * h);
                 let v = c.speed_at_cube_arc(s);
                 assert!(
                     (v - fd).abs() < 1e-6 * v,
@@ -821,13 +834,17 @@ mod tests {
         assert_eq!(c.solver_name(), "none");
         for s in [0.3, 5.1] {
             let h = 1e-4;
-            let fd = (c.length_at_cube_arc(s + h) - c.length_at_cube_arc(s - h)) / (2.0 * h);
+            let fd = (c.length_at_cube_arc(s + h).unwrap() - c.length_at_cube_arc(s - h).unwrap())
+                / (2.0 * h);
             assert!((fd - c.speed_at_cube_arc(s)).abs() < 1e-6, "{s}");
         }
         let rows: Vec<Sample<2>> = c.samples(0.5, 3.0).unwrap().map(|r| r.unwrap()).collect();
         assert_eq!(rows.len(), 7);
         for r in &rows {
-            assert!((c.length_at_cube_arc(r.t) - r.s).abs() < 1e-10, "{r:?}");
+            assert!(
+                (c.length_at_cube_arc(r.t).unwrap() - r.s).abs() < 1e-10,
+                "{r:?}"
+            );
             assert!((c.params(r.s).unwrap() - r.p).norm() < 1e-9);
         }
     }
@@ -849,7 +866,7 @@ mod tests {
         let rows: Vec<Sample<2>> = c.samples(0.25, 2.0).unwrap().map(|r| r.unwrap()).collect();
         for (k, r) in rows.iter().enumerate() {
             assert!((r.t - 0.25 * k as f64).abs() < 1e-15);
-            assert!((c.length_at_cube_arc(r.t) - r.s).abs() < 1e-10);
+            assert!((c.length_at_cube_arc(r.t).unwrap() - r.s).abs() < 1e-10);
         }
         let t = c.transport().unwrap();
         let y = SVector::from([0.3, 0.7]);

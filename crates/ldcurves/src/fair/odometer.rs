@@ -11,8 +11,36 @@
 //! The knots do not depend on where the queries fall, so the same `t`
 //! gives the same length whatever was asked before.
 
+use ldc_core::{Meter, Stop};
+use thiserror::Error;
+
 /// Steps of the quadrature grid per unit cube arc length.
 pub const STEPS_PER_UNIT: f64 = 64.0;
+
+/// Steps between two looks at the budget (about 4 100 speed evaluations,
+/// well under a millisecond).
+const STEPS_PER_CHECK: u64 = 512;
+
+/// Why an [`Odometer`] query has no answer.
+#[derive(Debug, Clone, Copy, PartialEq, Error)]
+pub enum OdometerError {
+    /// The speed is zero over a whole unit of cube arc length before the
+    /// length asked for (no progress).
+    #[error("the speed vanishes along the curve before length {r}")]
+    Stalled {
+        /// The length asked for.
+        r: f64,
+    },
+    /// The budget ran out (or was cancelled) while the length was being
+    /// accumulated: the cost is proportional to the cube arc length.
+    #[error("the budget ran out ({}) accumulating the length at cube arc length {t} (the cost grows with the length)", stop.name())]
+    Stopped {
+        /// The cube arc length reached.
+        t: f64,
+        /// Why.
+        stop: Stop,
+    },
+}
 
 /// Gauss-Legendre nodes and weights on `[-1, 1]`, 8 points.
 const GL8: [(f64, f64); 8] = [
@@ -34,10 +62,12 @@ fn gauss<F: Fn(f64) -> f64>(v: &F, a: f64, b: f64) -> f64 {
 
 /// Accumulated length `s(t) = int_0^t v` of a speed `v >= 0`, queried at
 /// non-decreasing times or lengths (a query behind the current knot starts
-/// again from 0).
+/// again from 0). With a [`Meter`] ([`Odometer::with_meter`]) a long
+/// accumulation stops when the budget runs out.
 #[derive(Debug, Clone)]
 pub struct Odometer<F> {
     speed: F,
+    meter: Option<Meter>,
     h: f64,
     /// Index of the current knot `t_k = k h`.
     k: u64,
@@ -50,9 +80,31 @@ impl<F: Fn(f64) -> f64> Odometer<F> {
     pub fn new(speed: F) -> Self {
         Odometer {
             speed,
+            meter: None,
             h: 1.0 / STEPS_PER_UNIT,
             k: 0,
             s_k: 0.0,
+        }
+    }
+
+    /// The same odometer, stopping when `meter`'s budget runs out.
+    pub fn with_meter(mut self, meter: Option<Meter>) -> Self {
+        self.meter = meter;
+        self
+    }
+
+    /// Err when the budget has run out (looked at every
+    /// [`STEPS_PER_CHECK`] steps).
+    fn check(&self) -> Result<(), OdometerError> {
+        if !self.k.is_multiple_of(STEPS_PER_CHECK) {
+            return Ok(());
+        }
+        match self.meter.as_ref().and_then(Meter::interrupted) {
+            Some(stop) => Err(OdometerError::Stopped {
+                t: self.knot(),
+                stop,
+            }),
+            None => Ok(()),
         }
     }
 
@@ -71,35 +123,37 @@ impl<F: Fn(f64) -> f64> Odometer<F> {
     }
 
     /// `s(t)` for `t >= 0`.
-    pub fn length_at(&mut self, t: f64) -> f64 {
+    pub fn length_at(&mut self, t: f64) -> Result<f64, OdometerError> {
         if t < self.knot() {
             self.k = 0;
             self.s_k = 0.0;
         }
         while self.knot() + self.h <= t {
+            self.check()?;
             self.s_k += self.step_length();
             self.k += 1;
         }
-        self.s_k + gauss(&self.speed, self.knot(), t)
+        Ok(self.s_k + gauss(&self.speed, self.knot(), t))
     }
 
     /// The time `t` with `s(t) = r` (the first, if the speed vanishes on an
-    /// interval), for `r >= 0`; `None` if the speed is zero over a whole
-    /// unit of time (no progress).
-    pub fn time_at(&mut self, r: f64) -> Option<f64> {
+    /// interval), for `r >= 0`; [`OdometerError::Stalled`] if the speed is
+    /// zero over a whole unit of time (no progress).
+    pub fn time_at(&mut self, r: f64) -> Result<f64, OdometerError> {
         if r < self.s_k {
             self.k = 0;
             self.s_k = 0.0;
         }
         let mut idle = 0.0;
         loop {
+            self.check()?;
             let ds = self.step_length();
             if self.s_k + ds >= r {
                 break;
             }
             idle = if ds > 0.0 { 0.0 } else { idle + self.h };
             if idle > 1.0 {
-                return None;
+                return Err(OdometerError::Stalled { r });
             }
             self.s_k += ds;
             self.k += 1;
@@ -123,11 +177,11 @@ impl<F: Fn(f64) -> f64> Odometer<F> {
                 0.5 * (lo + hi)
             };
             if (next - t).abs() <= 1e-15 * (1.0 + t.abs()) || hi - lo <= 1e-15 * (1.0 + t) {
-                return Some(next);
+                return Ok(next);
             }
             t = next;
         }
-        Some(t)
+        Ok(t)
     }
 }
 
@@ -142,16 +196,34 @@ mod tests {
         let exact = |t: f64| 2.0 * t + (1.0 - (3.0 * t).cos()) / 3.0;
         let mut o = Odometer::new(|t: f64| 2.0 + (3.0 * t).sin());
         for t in [0.0, 0.01, 0.4, 3.7, 50.123] {
-            let s = o.length_at(t);
+            let s = o.length_at(t).unwrap();
             assert!((s - exact(t)).abs() < 1e-11 * (1.0 + s), "{t}: {s}");
         }
         // backwards restarts from 0
-        assert!((o.length_at(1.0) - exact(1.0)).abs() < 1e-12);
+        assert!((o.length_at(1.0).unwrap() - exact(1.0)).abs() < 1e-12);
         for r in [0.0, 0.5, 7.25, 99.0] {
             let t = o.time_at(r).unwrap();
             assert!((exact(t) - r).abs() < 1e-11 * (1.0 + r), "{r}: {t}");
         }
         let mut still = Odometer::new(|_t: f64| 0.0);
-        assert!(still.time_at(1.0).is_none());
+        assert_eq!(still.time_at(1.0), Err(OdometerError::Stalled { r: 1.0 }));
+    }
+
+    // A spent budget stops a long accumulation at the first look, and the
+    // same query without a meter runs on.
+    #[test]
+    fn a_spent_budget_stops_the_accumulation() {
+        let spent = ldc_core::Budget::time(std::time::Duration::ZERO).start();
+        let mut o = Odometer::new(|_t: f64| 1.0).with_meter(Some(spent));
+        assert!(matches!(
+            o.length_at(1e9),
+            Err(OdometerError::Stopped {
+                stop: Stop::Time,
+                ..
+            })
+        ));
+        assert!(matches!(o.time_at(1e9), Err(OdometerError::Stopped { .. })));
+        let mut free = Odometer::new(|_t: f64| 1.0);
+        assert!((free.length_at(100.0).unwrap() - 100.0).abs() < 1e-9);
     }
 }

@@ -81,13 +81,8 @@ pub(crate) fn branch_and_bound(
         upper: f64::INFINITY,
     };
     let problem = Cells { model, exact };
-    let driver = Driver {
-        batch: BATCH,
-        tol: if exact { EXACT_TOL } else { gap },
-        par: options.par,
-        meter: &meter,
-        work: 0,
-    };
+    let tol = if exact { EXACT_TOL } else { gap };
+    let driver = Driver::new(BATCH, tol, options.par, &meter);
     let run = || {
         let (a, r) = model.eval(&mut root, exact, 0.0);
         let mut first = Expansion::roots(Vec::new(), 1);

@@ -214,14 +214,8 @@ pub(crate) fn solve(
         bound: search.bound(&r),
         r,
     };
-    let driver = Driver {
-        batch: BATCH,
-        tol: TOL,
-        par,
-        meter,
-        work: 0,
-    };
-    let out = driver.run(&search, lower, Expansion::roots(vec![root], 0));
+    let out =
+        Driver::new(BATCH, TOL, par, meter).run(&search, lower, Expansion::roots(vec![root], 0));
     Solved {
         best: out.found,
         upper: out.upper,
