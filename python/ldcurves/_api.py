@@ -668,8 +668,10 @@ def fair_curve(
     with ``embedded=True`` the embedding of a built-in space (e.g. the
     torus in 3D; a :class:`Metric` has none). ``cube-surface`` is rolled,
     not reparametrised (its faces are flat: length- and time-fair at once).
-    ``time_budget`` bounds the solve and ``spectral_grid`` sets the first
-    spectral grid, as in :func:`fairness`.
+    ``time_budget`` bounds the solve and the lengths the sampling
+    accumulates (their cost grows with ``length`` on a metric of several
+    coordinates; ``RuntimeError`` when it runs out), and ``spectral_grid``
+    sets the first spectral grid, as in :func:`fairness`.
     """
     if fairness not in FAIRNESS:
         raise ValueError(f"fairness = {fairness!r}: one of {', '.join(map(repr, FAIRNESS))}")

@@ -182,3 +182,33 @@ fn the_cone_is_fair_with_no_code_beyond_its_file() {
     let naive = band_fraction(&space, true);
     assert!((naive - share).abs() > 3e-2 / 2.0, "{naive} vs {share}");
 }
+
+// The budget of the build also bounds the length a curve accumulates (its
+// cost grows with the length on a metric of several coordinates, arm3's):
+// a length of 1e11 (hours of quadrature) stops at 0.2 s with the stopped
+// error, and a short one inside the same budget is answered; lengths past
+// 2^50, where positions lose their digits, are refused.
+#[test]
+fn the_budget_bounds_the_sampling() {
+    let space: Space = "arm3".parse().unwrap();
+    let opts = AnyFairOptions {
+        naive: true,
+        budget: ldcurves::Budget::seconds(0.2).unwrap(),
+        ..AnyFairOptions::default()
+    };
+    let c = AnyFairCurve::of_space(&space, &opts).unwrap();
+    assert_eq!(c.params(0.5).unwrap().len(), 3);
+    let started = std::time::Instant::now();
+    let e = c.params(1e11).unwrap_err();
+    assert!(e.stopped(), "{e}");
+    assert!(started.elapsed().as_secs_f64() < 30.0);
+    let unlimited = AnyFairOptions {
+        naive: true,
+        ..AnyFairOptions::default()
+    };
+    let far = AnyFairCurve::of_space(&space, &unlimited).unwrap();
+    assert!(!far.params(2e15).unwrap_err().stopped());
+    let torus: Space = "torus".parse().unwrap();
+    let t = AnyFairCurve::of_space(&torus, &AnyFairOptions::default()).unwrap();
+    assert!(t.params(2e15).is_err() && t.params(1e6).is_ok());
+}

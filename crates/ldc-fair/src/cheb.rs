@@ -95,6 +95,17 @@ impl ChebTable {
     where
         F: FnMut(f64, f64, &[f64]) -> Result<Vec<f64>, FairError>,
     {
+        Self::build_dyn(lo, hi, tol, &mut values)
+    }
+
+    /// [`ChebTable::build`] with the values behind a pointer (compiled
+    /// once, not once per closure).
+    fn build_dyn(
+        lo: f64,
+        hi: f64,
+        tol: f64,
+        values: &mut dyn FnMut(f64, f64, &[f64]) -> Result<Vec<f64>, FairError>,
+    ) -> Result<Self, FairError> {
         let mut panels = Vec::new();
         let mut stack = vec![(lo, hi)];
         while let Some((a, b)) = stack.pop() {

@@ -116,7 +116,7 @@ const WG: [f64; 4] = [
 ];
 
 /// One G7K15 panel on `[a, b]`: (Kronrod value, QUADPACK error estimate).
-fn gk15<F: FnMut(f64) -> f64>(f: &mut F, a: f64, b: f64) -> Result<(f64, f64)> {
+fn gk15(f: &mut dyn FnMut(f64) -> f64, a: f64, b: f64) -> Result<(f64, f64)> {
     let c = 0.5 * (a + b);
     let hl = 0.5 * (b - a);
     let fc = f(c);
@@ -191,9 +191,21 @@ impl Ord for Panel {
 /// let r = gauss_kronrod(|x: f64| x.sin(), 0.0, std::f64::consts::PI, &QuadOptions::default()).unwrap();
 /// assert!((r.value - 2.0).abs() < 1e-13);
 /// ```
-#[allow(clippy::float_cmp)] // `a == b`: an exactly empty interval
 pub fn gauss_kronrod<F: FnMut(f64) -> f64>(
     mut f: F,
+    a: f64,
+    b: f64,
+    opts: &QuadOptions,
+) -> Result<Integral> {
+    gauss_kronrod_dyn(&mut f, a, b, opts)
+}
+
+/// [`gauss_kronrod`] with the integrand behind a pointer: compiled once,
+/// not once per closure (a virtual call per evaluation is small beside an
+/// integrand worth adaptive quadrature).
+#[allow(clippy::float_cmp)] // `a == b`: an exactly empty interval
+fn gauss_kronrod_dyn(
+    f: &mut dyn FnMut(f64) -> f64,
     a: f64,
     b: f64,
     opts: &QuadOptions,
@@ -211,7 +223,7 @@ pub fn gauss_kronrod<F: FnMut(f64) -> f64>(
             evals: 0,
         });
     }
-    let (v, e) = gk15(&mut f, a, b)?;
+    let (v, e) = gk15(f, a, b)?;
     let mut evals = 15;
     let mut heap = BinaryHeap::new();
     heap.push(Panel {
@@ -260,8 +272,8 @@ pub fn gauss_kronrod<F: FnMut(f64) -> f64>(
                 evals,
             });
         }
-        let (v1, e1) = gk15(&mut f, p.a, m)?;
-        let (v2, e2) = gk15(&mut f, m, p.b)?;
+        let (v1, e1) = gk15(f, p.a, m)?;
+        let (v2, e2) = gk15(f, m, p.b)?;
         evals += 30;
         total += v1 + v2 - p.value;
         total_err += e1 + e2 - p.error;

@@ -173,8 +173,9 @@ type CurveArrays<'py> = (
 
 /// The fair curve of `space` (a spec or an `ldcurves.Metric`) at curve
 /// parameters `0, step, ...` up to `length`: Riemannian arc length for
-/// `fairness = "length"` or `"naive"`, time for `"time"`; the solve within
-/// `time_budget` seconds ([`crate::convert::budget`]), stopped by Ctrl-C.
+/// `fairness = "length"` or `"naive"`, time for `"time"`; the solve and the
+/// lengths the sampling accumulates within `time_budget` seconds
+/// ([`crate::convert::budget`]), stopped by Ctrl-C.
 #[pyfunction]
 #[pyo3(signature = (space, length, step, alpha = None, fairness = "length", solver = "auto", time_budget = None, spectral_grid = None))]
 #[allow(clippy::too_many_arguments)] // the keyword arguments of ldcurves.fair_curve

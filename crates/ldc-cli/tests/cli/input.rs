@@ -252,13 +252,65 @@ fn standard_input() {
 #[test]
 fn errors_leave_stdout_empty() {
     let (c, o, e) = run(&[
-        "curve", "--space", "cube:d=2", "--length", "1e300", "--step", "1e-300",
+        "curve", "--space", "cube:d=2", "--length", "1e12", "--step", "1e-6",
     ]);
     assert!(c == 2 && o.is_empty() && e.contains("--step"), "{c} {e}");
     let (c, o, _) = run(&[
         "curve", "--space", "cube:d=2", "--length", "10", "--step", "0.1", "--start", "2,0",
     ]);
     assert!(c == 2 && o.is_empty());
+}
+
+// Past 2^50 the fold of a position loses its digits (docs/MATH.md 1.4):
+// the length is refused up front for every space, not answered with NaN
+// rows; 2^50 itself is accepted.
+#[test]
+fn lengths_beyond_2_pow_50_are_refused() {
+    for space in ["cube:d=2", "torus", "arm3"] {
+        for length in ["1e308", "1.2e15"] {
+            let (c, o, e) = run(&[
+                "curve",
+                "--space",
+                space,
+                "--length",
+                length,
+                "--samples",
+                "3",
+                "--naive",
+            ]);
+            assert!(
+                c == 2 && o.is_empty() && e.contains("--length") && e.contains("2^50"),
+                "{space} {length}: {c} {e}"
+            );
+        }
+    }
+    let (c, o, e) = run(&["curve", "--length", "1125899906842624", "--samples", "3"]);
+    assert_eq!(c, 0, "{e}");
+    assert!(!o.contains("NaN") && o.lines().count() == 4, "{o}");
+}
+
+// The accumulated length of a curve on a metric of several coordinates
+// costs time in proportion to the length: `--budget` (the whole call)
+// stops it with exit 1 and nothing on stdout, where no budget would run
+// for hours (0.3 s of budget against about 1e6 s of work).
+#[test]
+fn the_budget_bounds_the_accumulated_length() {
+    let (c, o, e) = run(&[
+        "curve",
+        "--space",
+        "arm3",
+        "--length",
+        "1e11",
+        "--samples",
+        "3",
+        "--naive",
+        "--budget",
+        "0.3",
+    ]);
+    assert!(
+        c == 1 && o.is_empty() && e.contains("raise --budget"),
+        "{c} {e}"
+    );
 }
 
 #[test]

@@ -276,7 +276,7 @@ fn option(what: &'static str, value: String, valid: &str) -> FairError {
 }
 
 /// Grid axes and deformed axis, checked.
-fn plan<M: Metric<D>, const D: usize>(
+fn plan<M: Metric<D> + ?Sized, const D: usize>(
     metric: &M,
     a: &SVector<f64, D>,
     n: usize,
@@ -332,7 +332,7 @@ fn plan<M: Metric<D>, const D: usize>(
 }
 
 /// The grid mean of the metric.
-fn grid_mean<M: Metric<D>, const D: usize>(
+fn grid_mean<M: Metric<D> + ?Sized, const D: usize>(
     metric: &M,
     g: &Grid,
     axes: &[usize],
@@ -348,7 +348,7 @@ fn grid_mean<M: Metric<D>, const D: usize>(
     sum / g.len as f64
 }
 
-fn problem<'a, M: Metric<D>, const D: usize>(
+fn problem<'a, M: Metric<D> + ?Sized, const D: usize>(
     metric: &'a M,
     a: &SVector<f64, D>,
     (axes, k): (&[usize], usize),
@@ -374,11 +374,12 @@ pub fn discrete<M: Metric<D>, const D: usize>(
     n: usize,
     opts: &SpectralOptions,
 ) -> Result<Discrete<D>, FairError> {
+    let metric: &dyn Metric<D> = metric;
     discrete_in(metric, a, n, opts, &opts.budget.start())
 }
 
 /// [`discrete`] within a started budget.
-fn discrete_in<M: Metric<D>, const D: usize>(
+fn discrete_in<M: Metric<D> + ?Sized, const D: usize>(
     metric: &M,
     a: &SVector<f64, D>,
     n: usize,
@@ -410,6 +411,17 @@ impl<const D: usize> Spectral<D> {
     /// only if it holds up (see the [module docs](self)).
     pub fn solve<M: Metric<D>>(
         metric: &M,
+        a: &SVector<f64, D>,
+        opts: &SpectralOptions,
+    ) -> Result<Self, FairError> {
+        Self::solve_dyn(metric, a, opts)
+    }
+
+    /// [`Spectral::solve`] with the metric behind a pointer: the solver is
+    /// compiled once per dimension, not once per metric type (a virtual
+    /// call per tensor is small beside the collocation's linear algebra).
+    fn solve_dyn(
+        metric: &dyn Metric<D>,
         a: &SVector<f64, D>,
         opts: &SpectralOptions,
     ) -> Result<Self, FairError> {

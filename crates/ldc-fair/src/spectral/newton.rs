@@ -44,7 +44,7 @@ fn budget(meter: &Meter, during: &'static str) -> Result<(), FairError> {
 }
 
 /// Newton at continuation parameter `s` from `st` (updated in place).
-pub(crate) fn newton<M: Metric<D>, const D: usize>(
+pub(crate) fn newton<M: Metric<D> + ?Sized, const D: usize>(
     pb: &Problem<'_, M, D>,
     g: &Grid,
     st: &mut State,
@@ -148,7 +148,7 @@ fn unreachable_outcome() -> Result<Outcome, FairError> {
 /// `s = 1` with adaptive steps; `Err(Continuation)` when a step falls below
 /// `opts.min_step`. Returns the state at `s = 1`, the Newton residual there
 /// and the number of continuation steps.
-pub(crate) fn continuation<M: Metric<D>, const D: usize>(
+pub(crate) fn continuation<M: Metric<D> + ?Sized, const D: usize>(
     pb: &Problem<'_, M, D>,
     g: &Grid,
     opts: &SpectralOptions,

@@ -23,14 +23,14 @@ use crate::FairError;
 use ldc_core::Meter;
 use ldc_metric::metric::{check_tensor, determinant};
 use ldc_metric::Metric;
-use nalgebra::{SMatrix, SVector};
+use nalgebra::{DMatrix, SMatrix, SVector};
 
 /// Step of the central difference for `d g / d u_k`.
 const FD_STEP: f64 = 1e-3;
 
 /// One collocation problem: metric, direction, grid axes, deformed axis.
 #[derive(Debug, Clone)]
-pub(crate) struct Problem<'a, M, const D: usize> {
+pub(crate) struct Problem<'a, M: ?Sized, const D: usize> {
     pub metric: &'a M,
     pub a: SVector<f64, D>,
     /// Original axes of the grid (the axes `f` depends on).
@@ -62,7 +62,7 @@ fn wrap(x: f64) -> f64 {
     x - x.floor()
 }
 
-impl<M: Metric<D>, const D: usize> Problem<'_, M, D> {
+impl<M: Metric<D> + ?Sized, const D: usize> Problem<'_, M, D> {
     /// The deformed (original) axis.
     pub fn k(&self) -> usize {
         self.axes[self.kd]
@@ -164,10 +164,7 @@ impl<M: Metric<D>, const D: usize> Problem<'_, M, D> {
             if jac {
                 let gk = self.tensor_dk(&u) * s;
                 let gk_v = gk * v;
-                let tr = match gs.try_inverse() {
-                    Some(inv) => (inv * gk).trace(),
-                    None => f64::NAN,
-                };
+                let tr = trace_inverse_times(gs.as_slice(), gk.as_slice(), D);
                 e.p[i] = v.dot(&gk_v) / (2.0 * speed) - q * jj * 0.5 * mu * tr;
                 e.c[i] = gv[k] / speed;
                 e.qmu[i] = q * mu;
@@ -181,5 +178,21 @@ impl<M: Metric<D>, const D: usize> Problem<'_, M, D> {
             }
         }
         Ok(e)
+    }
+}
+
+/// `tr(g^-1 g_k)` of `n x n` column-major `g` and `g_k`, NaN when `g` is
+/// singular (the derivative of `log det g`, so of `mu`, along `g_k`).
+///
+/// Not generic in the dimension: nalgebra's inverse unrolls closed forms
+/// up to 4 x 4 into every fixed size it is compiled for (a tenth of the
+/// facade's code at 16 sizes); the dynamic matrix takes the same closed
+/// form or LU branch by its run-time size, so the numbers are the same.
+fn trace_inverse_times(g: &[f64], gk: &[f64], n: usize) -> f64 {
+    match DMatrix::from_column_slice(n, n, g).try_inverse() {
+        Some(inv) => (0..n)
+            .map(|i| (0..n).map(|j| inv[(i, j)] * gk[j + n * i]).sum::<f64>())
+            .sum(),
+        None => f64::NAN,
     }
 }

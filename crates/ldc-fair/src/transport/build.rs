@@ -42,7 +42,7 @@ pub(crate) use ldc_metric::metric::detect_dependence;
 
 /// Validate the options; returns the dependent axes in transport order.
 pub(crate) fn plan<const D: usize>(
-    density: &impl Density<D>,
+    density: &dyn Density<D>,
     opts: &TransportOptions,
 ) -> Result<Vec<usize>, FairError> {
     let opt = |what: &'static str, value: String, valid: &str| -> FairError {
@@ -158,7 +158,7 @@ fn axis_nodes(n: usize, p: usize) -> Vec<f64> {
 /// The density at every node of the tensor grid (level order, last level
 /// fastest), in parallel chunks with budget checks between them.
 fn nodal_values<const D: usize>(
-    density: &impl Density<D>,
+    density: &dyn Density<D>,
     axes: &[usize],
     ns: &[usize],
     p: usize,
@@ -261,7 +261,7 @@ fn cell_coefficients(nodal: &[f64], ns: &[usize], p: usize) -> Vec<f64> {
 
 /// Tables at `ns` cells per level and degree `p`.
 pub(crate) fn tables_at<const D: usize>(
-    density: &impl Density<D>,
+    density: &dyn Density<D>,
     axes: &[usize],
     ns: &[usize],
     opts: &TransportOptions,
@@ -298,7 +298,7 @@ pub(crate) fn tables_at<const D: usize>(
 pub(crate) type Check = (f64, usize, Option<(Vec<f64>, f64, f64)>);
 
 pub(crate) fn accuracy<const D: usize>(
-    density: &impl Density<D>,
+    density: &dyn Density<D>,
     tables: &Tables,
     axes: &[usize],
     mass: f64,
@@ -334,7 +334,7 @@ pub(crate) fn accuracy<const D: usize>(
 /// 7.4): its values at the points the cross asks for (the other axes at
 /// 1/2), in parallel chunks with budget checks between them.
 pub(crate) fn tensor_train<const D: usize>(
-    density: &impl Density<D>,
+    density: &dyn Density<D>,
     axes: &[usize],
     opts: &TransportOptions,
     meter: &Meter,

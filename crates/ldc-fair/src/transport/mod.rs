@@ -197,6 +197,14 @@ impl<const D: usize> Transport<D> {
     /// interpolant is within `opts.tol` of the density, see
     /// [`TransportOptions`]).
     pub fn build(density: &impl Density<D>, opts: &TransportOptions) -> Result<Self, FairError> {
+        Self::build_dyn(density, opts)
+    }
+
+    /// [`Transport::build`] with the density behind a pointer: the tables'
+    /// construction is compiled once per dimension, not once per density
+    /// type (a virtual call per density value is nothing beside the
+    /// interpolation around it).
+    fn build_dyn(density: &dyn Density<D>, opts: &TransportOptions) -> Result<Self, FairError> {
         let axes = build::plan(density, opts)?;
         let meter = opts.budget.start();
         let mut used = 0u64;

@@ -536,6 +536,7 @@ impl<M: Metric<D> + Clone, const D: usize> FairCurve<M, D> {
             }
             .into());
         }
+        check_length(r)?;
         let t = match &self.clock {
             Clock::Folded(arc) => arc.cube_arc(r)?,
             Clock::Time => r,
@@ -604,11 +605,9 @@ impl<M: Metric<D> + Clone, const D: usize> FairCurve<M, D> {
                 }
                 .into());
             }
+            check_length(r)?;
             let (t, s) = match (&self.clock, self.fairness) {
-                (_, Fairness::Time) => {
-                    check_length(r)?;
-                    (r, odo.length_at(r)?)
-                }
+                (_, Fairness::Time) => (r, odo.length_at(r)?),
                 (Clock::Folded(arc), _) => (arc.cube_arc(r)?, r),
                 _ => (odo.time_at(r)?, r),
             };
@@ -643,6 +642,7 @@ impl<M: Metric<D> + Clone, const D: usize> FairCurve<M, D> {
             return (0..n)
                 .map(|i| {
                     let r = (i as f64 + 0.5) * ds;
+                    check_length(r)?;
                     let t = odo.time_at(r)?;
                     check_length(t)?;
                     Ok(self.params_at_cube_arc(t))
