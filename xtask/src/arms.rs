@@ -7,7 +7,7 @@
 //! curve's shares; the speed profile.
 
 use crate::report::Report;
-use ldcurves::fair::{FairCurve, Fairness};
+use ldcurves::fair::Fairness;
 use ldcurves::metric::Metric;
 use ldcurves::metric::RobotArm as Arm;
 use ldcurves::robot::{load, UrdfOptions};
@@ -146,7 +146,7 @@ fn claims<const N: usize>(
         &regs,
         if quick { QUAD_POINTS / 4 } else { QUAD_POINTS },
     );
-    let fair = FairCurve::builder(arm.clone())
+    let fair = crate::spaces::builder(arm.clone())
         .fairness(Fairness::Time)
         .build()
         .map_err(|e| e.to_string())?;

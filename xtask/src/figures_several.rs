@@ -84,12 +84,12 @@ pub struct FigStar {
 impl FigStar {
     /// Both curves on the default `star-annulus` over the time `[0, time]`.
     pub fn new(time: f64) -> Result<Self, String> {
-        use ldcurves::fair::{FairCurve, Fairness};
+        use ldcurves::fair::Fairness;
         use ldcurves::metric::StarAnnulus;
         let star = StarAnnulus::default();
         let mut paths = Vec::new();
         for naive in [false, true] {
-            let c = FairCurve::builder(star.clone())
+            let c = crate::spaces::builder(star.clone())
                 .fairness(Fairness::Time)
                 .naive(naive)
                 .build()

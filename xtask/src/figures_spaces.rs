@@ -10,6 +10,7 @@ use crate::plot::{
     PALETTE,
 };
 use crate::spaces::{curve, fmt_dir, scatter_data, SpaceScatter, ANNULUS_ALPHA, SPHERE_ALPHA};
+use ldcurves::dynamic::AnyMetric;
 use ldcurves::fair::{FairCurve, RolledCurve};
 use ldcurves::metric::{Annulus, Embedding, Metric, SphereZone, Torus};
 use nalgebra::SVector;
@@ -22,19 +23,22 @@ use std::path::{Path, PathBuf};
 type Samples<const D: usize, const E: usize> = Vec<(SVector<f64, D>, SVector<f64, E>)>;
 
 fn samples<M, const D: usize, const E: usize>(
-    c: &FairCurve<M, D>,
+    space: &M,
+    c: &FairCurve<AnyMetric<D>, D>,
     length: f64,
     ds: f64,
     offset: f64,
 ) -> Result<Samples<D, E>, String>
 where
-    M: Metric<D> + Embedding<D, E> + Clone,
+    M: Metric<D> + Embedding<D, E>,
 {
     let n = (length / ds) as usize;
     (0..n)
         .map(|i| {
-            c.point((i as f64 + offset) * ds)
-                .map_err(|e| format!("sampling {}: {e}", c.space().describe()))
+            let p = c
+                .params((i as f64 + offset) * ds)
+                .map_err(|e| format!("sampling {}: {e}", space.describe()))?;
+            Ok((p, space.embed(&p)))
         })
         .collect()
 }
@@ -223,9 +227,9 @@ impl Fig4 {
         let mut frac = Vec::new();
         for naive in [false, true] {
             let c = curve(&s, Some(alpha), naive)?;
-            let xs = samples(&c, length, 0.01, 0.0)?;
+            let xs = samples(&s, &c, length, 0.01, 0.0)?;
             pts.push(xs.iter().map(|(_, x)| (x[0], x[1])).collect::<Vec<_>>());
-            let long = samples(&c, frac_length, 0.02, 0.5)?;
+            let long = samples(&s, &c, frac_length, 0.02, 0.5)?;
             let inside = long.iter().filter(|(_, x)| x[0].hypot(x[1]) < 1.5).count();
             frac.push(inside as f64 / long.len().max(1) as f64);
         }
@@ -305,7 +309,7 @@ impl Fig5 {
     pub fn new(length: f64) -> Result<Self, String> {
         let s = Torus::new(2.0, 1.0).map_err(|e| e.to_string())?;
         let c = curve(&s, None, false)?;
-        let path = samples(&c, length, 0.02, 0.0)?
+        let path = samples(&s, &c, length, 0.02, 0.0)?
             .iter()
             .map(|(_, x)| (x[0], x[1], x[2]))
             .collect();
@@ -393,7 +397,7 @@ impl Fig6 {
         let s = SphereZone::default();
         let alpha = SPHERE_ALPHA;
         let c = curve(&s, Some(alpha), false)?;
-        let path = samples(&c, length, 0.01, 0.0)?
+        let path = samples(&s, &c, length, 0.01, 0.0)?
             .iter()
             .map(|(_, x)| (x[0], x[1], x[2]))
             .collect();

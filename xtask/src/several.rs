@@ -5,6 +5,7 @@
 
 use crate::report::{share_limit, Report, SHARE_LIMIT_TEXT};
 use ldc_tests::SeveralTorus;
+use ldcurves::dynamic::AnyMetric;
 use ldcurves::fair::measure::{compare, sample_fractions, Comparison, Region, ShareOptions};
 use ldcurves::fair::spectral::{discrete, SpectralOptions};
 use ldcurves::fair::{DensityGrid, Reparam, SolveOptions, TransportOptions};
@@ -48,7 +49,7 @@ impl Metric<2> for Pulled {
 /// computed once, to 1e-7 relative (the claims' thresholds are above 1e-4).
 fn worst<M: Metric<D> + Clone + Sync, const D: usize>(
     metric: &M,
-    curves: &[&FairCurve<M, D>],
+    curves: &[&FairCurve<AnyMetric<D>, D>],
     n: usize,
     ds: f64,
     regions: &[Region<D>],
@@ -117,11 +118,11 @@ fn claims(r: &mut Report, quick: bool) -> Result<(), String> {
     crate::report::progress(&format!(
         "arm3: time-fair transport, {n} samples of the fair and the naive curve"
     ));
-    let fair = FairCurve::builder(arm)
+    let fair = crate::spaces::builder(arm)
         .fairness(Fairness::Time)
         .build()
         .map_err(|e| e.to_string())?;
-    let naive = FairCurve::builder(arm)
+    let naive = crate::spaces::builder(arm)
         .fairness(Fairness::Time)
         .naive(true)
         .build()
@@ -141,7 +142,8 @@ fn claims(r: &mut Report, quick: bool) -> Result<(), String> {
     crate::report::progress("pulled-back torus: spectral collocation at N = 32");
     let torus = Torus::default();
     let a = SVector::from([1.0, (5f64.sqrt() - 1.0) / 2.0]);
-    let rt = Reparam::solve(&torus, &a, &SolveOptions::default()).map_err(|e| e.to_string())?;
+    let rt = Reparam::solve(&AnyMetric::new(torus), &a, &SolveOptions::default())
+        .map_err(|e| e.to_string())?;
     let eps = 0.1;
     let d = discrete(&Pulled { torus, eps }, &a, 32, &SpectralOptions::default())
         .map_err(|e| e.to_string())?;
@@ -166,7 +168,9 @@ fn claims(r: &mut Report, quick: bool) -> Result<(), String> {
     crate::report::progress("terrain: certified spectral solve (N = 32 and 64)");
     let amp = 0.01;
     let ter = Terrain::new(amp).map_err(|e| e.to_string())?;
-    let c = FairCurve::builder(ter).build().map_err(|e| e.to_string())?;
+    let c = crate::spaces::builder(ter)
+        .build()
+        .map_err(|e| e.to_string())?;
     let unit = Terrain::new(1.0).map_err(|e| e.to_string())?;
     let ga = c.cube_curve().direction().vector().normalize();
     let (mut s1, mut s2, m) = (0.0, 0.0, 64);
@@ -201,7 +205,7 @@ fn claims(r: &mut Report, quick: bool) -> Result<(), String> {
     let g = DensityGrid::new(vec![3, 2], vec![1.0, 4.0, 7.0, 0.0, 3.0, 6.0])
         .map_err(|e| e.to_string())?;
     let cube = Euclidean::<2>::new([Boundary::Wrap; 2]);
-    let dc = FairCurve::builder(cube)
+    let dc = crate::spaces::builder(cube)
         .fairness(Fairness::Time)
         .density(g.clone())
         .build()
@@ -241,7 +245,7 @@ fn star_annulus(r: &mut Report, n: usize) -> Result<(), String> {
             order: Some(vec![1, 0]),
             ..TransportOptions::default()
         };
-        FairCurve::builder(star.clone())
+        crate::spaces::builder(star.clone())
             .fairness(Fairness::Time)
             .naive(naive)
             .closed_form(closed)
@@ -304,7 +308,7 @@ fn spectral_torus(r: &mut Report, n: usize) -> Result<(), String> {
     ));
     let space = SeveralTorus(Torus::default());
     let build = |naive: bool| {
-        FairCurve::builder(space.clone())
+        crate::spaces::builder(space.clone())
             .direction(SVector::from([1.0, (5f64.sqrt() - 1.0) / 2.0]))
             .naive(naive)
             .spectral_options(SpectralOptions {
@@ -345,7 +349,7 @@ pub struct ArmData {
 /// Compute [`ArmData`].
 pub fn arm_data(quick: bool) -> Result<ArmData, String> {
     let arm = Arm3::default();
-    let c = FairCurve::builder(arm)
+    let c = crate::spaces::builder(arm)
         .fairness(Fairness::Time)
         .build()
         .map_err(|e| e.to_string())?;

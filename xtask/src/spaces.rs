@@ -6,9 +6,10 @@
 use crate::report::{share_limit, Report, SHARE_LIMIT_TEXT};
 use ldc_tests::reference::{annulus_closed_form, annulus_max_ratio, OneCoordinate};
 use ldcurves::cube::Direction;
+use ldcurves::dynamic::AnyMetric;
 use ldcurves::fair::measure::{compare, sample_fraction, Comparison, Region, ShareOptions};
 use ldcurves::fair::{q_stats, Reparam, SolveOptions};
-use ldcurves::fair::{FairCurve, RolledCurve};
+use ldcurves::fair::{FairCurve, FairCurveBuilder, RolledCurve};
 use ldcurves::metric::{Annulus, Arm2, Embedding, Metric, So3Zone, SphereZone, Torus};
 use nalgebra::SVector;
 use std::f64::consts::PI;
@@ -23,9 +24,9 @@ fn fraction<M, const D: usize, const E: usize>(
     region: &dyn Fn(&SVector<f64, E>) -> bool,
 ) -> f64
 where
-    M: Metric<D> + Embedding<D, E> + Clone + Sync,
+    M: Metric<D> + Embedding<D, E> + Clone + Send + Sync + 'static,
 {
-    let c = FairCurve::builder(space.clone())
+    let c = builder(space.clone())
         .direction(a)
         .naive(naive)
         .build()
@@ -117,8 +118,10 @@ fn space<M, const D: usize, const E: usize>(
     length: f64,
     refs: &Refs,
 ) where
-    M: Metric<D> + Embedding<D, E> + Clone + Sync,
+    M: Metric<D> + Embedding<D, E> + Clone + Send + Sync + 'static,
 {
+    // the solves through the erased metric (the facade's instances)
+    let erased = AnyMetric::new(s.clone());
     if refs.paper {
         r.section(&format!(
             "Fair curves: {name} (paper sections 4-5, docs/MATH.md sections 4-5)"
@@ -130,7 +133,7 @@ fn space<M, const D: usize, const E: usize>(
     }
     let grid = if D >= 3 { 48 } else { 400 };
     let st = q_stats(&s, &a, grid).expect("valid");
-    let rep = Reparam::solve(&s, &a, &SolveOptions::default()).expect("feasible");
+    let rep = Reparam::solve(&erased, &a, &SolveOptions::default()).expect("feasible");
     let n_emb = if D >= 3 { 12 } else { 40 };
     // the embedding's Q on the same grid (the stencil reaches 5e-4 past the
     // walls, where the embeddings' formulas still hold)
@@ -211,7 +214,7 @@ fn space<M, const D: usize, const E: usize>(
             let at = |f: f64| {
                 let mut b = a;
                 b[k] = a[k].signum() * f * ratio * others;
-                Reparam::solve(&s, &b, &SolveOptions::default()).is_ok()
+                Reparam::solve(&erased, &b, &SolveOptions::default()).is_ok()
             };
             let (inside, outside) = (at(1.0 - 1e-4), at(1.0 + 1e-4));
             (
@@ -286,7 +289,12 @@ pub fn run(r: &mut Report, quick: bool) {
     );
     // the second torus row of docs/MATH.md 4.8, and h' at the seam
     let a2 = SVector::from([1.0, 2f64.sqrt() - 1.0]);
-    let tor = Reparam::solve(&Torus::default(), &a2, &SolveOptions::default()).expect("feasible");
+    let tor = Reparam::solve(
+        &AnyMetric::new(Torus::default()),
+        &a2,
+        &SolveOptions::default(),
+    )
+    .expect("feasible");
     let t2 = OneCoordinate::torus(a, b, a2[0], a2[1]);
     let q2 = t2.q();
     let e = ((tor.q() - q2) / q2)
@@ -458,14 +466,28 @@ pub(crate) const ANNULUS_ALPHA: [f64; 2] = [5.0, G];
 /// polar angle so the naive curve is visibly unfair; irrational.
 pub(crate) const SPHERE_ALPHA: [f64; 2] = [1.0, 2.449_489_742_783_178];
 
+/// A fair-curve builder on `space` with its type erased ([`AnyMetric`],
+/// which forwards every `Metric` method): the fair-curve machinery is then
+/// the facade's, compiled once per dimension, not again in xtask for every
+/// space type (the same numbers, `tests/integration/dynamic_fair.rs`).
+pub(crate) fn builder<M, const D: usize>(space: M) -> FairCurveBuilder<AnyMetric<D>, D>
+where
+    M: Metric<D> + Send + Sync + 'static,
+{
+    FairCurve::builder(AnyMetric::new(space))
+}
+
 /// The curve on `space` along `alpha` (default: the golden direction).
-pub(crate) fn curve<M: Metric<D> + Clone + Sync, const D: usize>(
+pub(crate) fn curve<M, const D: usize>(
     space: &M,
     alpha: Option<[f64; D]>,
     naive: bool,
-) -> Result<FairCurve<M, D>, String> {
+) -> Result<FairCurve<AnyMetric<D>, D>, String>
+where
+    M: Metric<D> + Clone + Send + Sync + 'static,
+{
     let a = alpha.map_or_else(|| *Direction::<D>::golden().vector(), SVector::from);
-    FairCurve::builder(space.clone())
+    builder(space.clone())
         .direction(a)
         .naive(naive)
         .build()
@@ -515,7 +537,7 @@ impl SpaceScatter {
 /// checks the quadrature (the volume element does not depend on `p[other]`,
 /// so the half-band's share is half the band's).
 #[allow(clippy::too_many_arguments)]
-fn band_scatter<M: Metric<D> + Clone + Sync, const D: usize>(
+fn band_scatter<M: Metric<D> + Clone + Send + Sync + 'static, const D: usize>(
     name: &str,
     space: &M,
     alpha: Option<[f64; D]>,

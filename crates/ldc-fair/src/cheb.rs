@@ -86,6 +86,9 @@ fn clenshaw(c: &[f64], t: f64) -> f64 {
     t * b1 - b2 + c[0]
 }
 
+/// The values of a function at the Lobatto nodes of a panel `[a, b]`.
+type PanelValues<'a> = dyn FnMut(f64, f64, &[f64]) -> Result<Vec<f64>, FairError> + 'a;
+
 impl ChebTable {
     /// Build on `[lo, hi]`: `values(a, b, nodes)` returns the function at
     /// the Lobatto nodes of the panel `[a, b]`; panels are visited left to
@@ -104,7 +107,7 @@ impl ChebTable {
         lo: f64,
         hi: f64,
         tol: f64,
-        values: &mut dyn FnMut(f64, f64, &[f64]) -> Result<Vec<f64>, FairError>,
+        values: &mut PanelValues<'_>,
     ) -> Result<Self, FairError> {
         let mut panels = Vec::new();
         let mut stack = vec![(lo, hi)];
