@@ -5,6 +5,7 @@ use super::{check_2d, same, total_order};
 use crate::{Bounds, DiscrepancyError, Polyline};
 use ldc_core::geom::clip_interval;
 use ldc_core::sum::DdSum;
+use ldc_core::Dd;
 use ldc_core::Par;
 use ldc_core::{Meter, Stop};
 use std::sync::atomic::{AtomicBool, Ordering as AtomicOrdering};
@@ -163,18 +164,21 @@ fn sweep_b(curve: &Polyline, a: f64, open_a: bool) -> f64 {
     ev.sort_by(|x, y| total_order(&x.at, &y.at));
     let mut best = 0.0f64;
     let mut l = DdSum::new();
-    let mut slope = 0.0;
+    // the running slope in double-double: a nearly horizontal segment's
+    // ramp (length over a tiny height) adds a huge slope and removes it at
+    // its end; in f64 the other ramps' slopes would be lost to it
+    let mut slope = Dd::ZERO;
     let mut b = 0.0;
     let mut i = 0;
     // F at b = 0 (closed, before any ramp)
     while i < ev.len() {
         let at = ev[i].at;
-        l.add(slope * (at - b));
+        l.add_dd(slope.scale(at - b));
         b = at;
         let open_val = l.value().to_f64();
         let mut j = i;
         while j < ev.len() && ev[j].at.total_cmp(&at).is_eq() {
-            slope += ev[j].dslope;
+            slope = slope.add_f64(ev[j].dslope);
             l.add(ev[j].step);
             j += 1;
         }
@@ -268,7 +272,9 @@ fn segment_sweeps(curve: &Polyline, par: Par, clock: &Clock<'_>) -> f64 {
         ev.sort_by(|a, b| total_order(&a.0, &b.0));
         let mut best = 0.0f64;
         let mut l = base;
-        let mut slope = slope0;
+        // double-double, as in `sweep_b`: huge slopes of nearly degenerate
+        // pieces come and go
+        let mut slope = Dd::from(slope0);
         let mut t = 0.0;
         let f = |t: f64, lt: f64| {
             let c = corner(t);
@@ -280,16 +286,16 @@ fn segment_sweeps(curve: &Polyline, par: Par, clock: &Clock<'_>) -> f64 {
             let at = ev[i].0;
             // critical point of F on (t, at): d/dt [l/L - cx cy] = 0
             if at > t {
-                let l0 = l.value().to_f64();
-                let tc = (slope / ltot - dx * p[1] - dy * p[0]) / (2.0 * dx * dy);
+                let l0 = l.value();
+                let tc = (slope.to_f64() / ltot - dx * p[1] - dy * p[0]) / (2.0 * dx * dy);
                 if tc > t && tc < at {
-                    best = best.max(f(tc, l0 + slope * (tc - t)));
+                    best = best.max(f(tc, (l0 + slope.scale(tc - t)).to_f64()));
                 }
             }
-            l.add(slope * (at - t));
+            l.add_dd(slope.scale(at - t));
             t = at;
             while i < ev.len() && ev[i].0.total_cmp(&at).is_eq() {
-                slope += ev[i].1;
+                slope = slope.add_f64(ev[i].1);
                 i += 1;
             }
             best = best.max(f(t, l.value().to_f64()));

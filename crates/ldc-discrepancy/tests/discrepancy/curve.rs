@@ -552,3 +552,74 @@ fn time_budget_returns_bounds_in_3d() {
     .unwrap();
     assert_eq!(a, u);
 }
+
+// A fuzz find: vertices 7e-66 and 1e-181 from the wall make nearly
+// vertical segments whose ramps in the sweep have slopes near 1e64; in f64
+// the running slope lost the other ramps to them and the "exact" value was
+// 1.18 (above the 1 no discrepancy exceeds). Moving a vertex by delta
+// changes the length in any box, and the total, by at most 2 delta, so
+// the value must equal the one with those coordinates at 0 to about
+// 4 delta / L + rounding; the certified bracket of the cells algorithm
+// (a second method, stopped early here: its exact run takes half a
+// minute on these cells) must hold it, and a grid of corners stay below.
+#[test]
+fn nearly_vertical_segments_keep_the_sweep_exact() {
+    let tiny = [
+        0.0025968737051150284,
+        0.0,
+        0.6173820422135577,
+        0.013068731356133132,
+        0.40791563719951707,
+        0.0,
+        1.3479948356402652e-181,
+        0.9197919797630955,
+        0.8176388588136163,
+        0.19902210366112327,
+        0.4479742345682724,
+        0.9694077939484197,
+        6.777319866760399e-66,
+        0.30818984190450216,
+        0.0,
+        0.14162907967719623,
+    ];
+    let mut zero = tiny;
+    zero[6] = 0.0;
+    zero[12] = 0.0;
+    let (a, b) = (poly(&tiny, 2), poly(&zero, 2));
+    let (va, vb) = (star2d(&a, Par::Seq), star2d(&b, Par::Seq));
+    assert!(va <= 1.0 && (va - vb).abs() < 1e-13, "{va} vs {vb}");
+    let quick = CurveOptions {
+        budget: Budget::work(200_000),
+        ..opts(1e-4, Par::Seq)
+    };
+    let cells = curve_exact_2d_cells(&a, CurveMeasure::Star, &quick).unwrap();
+    assert!(
+        cells.lower <= va + 1e-12 && va <= cells.upper + 1e-12,
+        "{cells:?} vs {va}"
+    );
+    assert!(grid_lower_2d(&a, 64) <= va + 1e-12);
+}
+
+// The same find for the extreme discrepancy (the strips' scans keep the
+// same kind of running slope): equal to the value with the tiny
+// coordinates at 0 (Lipschitz in the vertices, as above), at most 1.
+#[test]
+fn nearly_vertical_segments_keep_the_strips_exact() {
+    let tiny = [
+        0.4479742345682724,
+        0.9694077939484197,
+        6.777319866760399e-66,
+        0.30818984190450216,
+        0.0,
+        0.14162907967719623,
+    ];
+    let mut zero = tiny;
+    zero[2] = 0.0;
+    let ext = |v: &[f64]| {
+        let b = curve_extreme_exact_2d(&poly(v, 2), &opts(1e-4, Par::Seq)).unwrap();
+        assert!(b.exact, "{b:?}");
+        b.lower
+    };
+    let (va, vb) = (ext(&tiny), ext(&zero));
+    assert!(va <= 1.0 && (va - vb).abs() < 1e-13, "{va} vs {vb}");
+}

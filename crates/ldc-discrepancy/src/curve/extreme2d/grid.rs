@@ -92,20 +92,20 @@ pub(super) fn s_row(curve: &Polyline, ey: Ext, xcuts: &[f64]) -> Vec<f64> {
     ev.sort_unstable_by(|a, b| a.0.total_cmp(&b.0));
     let mut row = Vec::with_capacity(2 * xcuts.len());
     let mut g = DdSum::new();
-    let (mut slope, mut x, mut i) = (0.0f64, 0.0f64, 0usize);
+    let (mut slope, mut x, mut i) = (Dd::ZERO, 0.0f64, 0usize);
     for &c in xcuts {
         while i < ev.len() && ev[i].0 < c && !same(ev[i].0, c) {
-            g.add(slope * (ev[i].0 - x));
+            g.add(ramp(slope, ev[i].0 - x));
             x = ev[i].0;
-            slope += ev[i].1;
+            slope = slope.add_f64(ev[i].1);
             g.add(ev[i].2);
             i += 1;
         }
-        g.add(slope * (c - x));
+        g.add(ramp(slope, c - x));
         x = c;
         row.push(g.value().to_f64());
         while i < ev.len() && same(ev[i].0, c) {
-            slope += ev[i].1;
+            slope = slope.add_f64(ev[i].1);
             g.add(ev[i].2);
             i += 1;
         }

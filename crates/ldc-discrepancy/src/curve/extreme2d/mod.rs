@@ -96,7 +96,16 @@ use crate::{Bounds, DiscrepancyError, Polyline};
 use ldc_core::geom::clip_interval;
 use ldc_core::search::{same, At, Driver, Expansion, Ext, Interval, Outcome, Problem};
 use ldc_core::sum::DdSum;
-use ldc_core::{Meter, Par, Stop};
+use ldc_core::{Dd, Meter, Par, Stop};
+
+/// `slope * d` of a scan's running slope, kept in double-double: a nearly
+/// axis-parallel segment's ramp adds a huge slope (its length over a tiny
+/// extent) and removes it at its end, and in `f64` the other ramps'
+/// slopes would be lost to it (a fuzz find: values above 1).
+#[inline]
+fn ramp(slope: Dd, d: f64) -> f64 {
+    slope.hi * d + slope.lo * d
+}
 
 /// Pruning tolerance (rounding of the bounds).
 const TOL: f64 = 1e-13;

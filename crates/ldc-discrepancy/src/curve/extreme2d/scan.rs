@@ -191,11 +191,11 @@ pub(super) fn scan_rec(
     let (mut best_max, mut best_min) = (0.0f64, 0.0f64);
     let (mut lo_phi, mut hi_phi) = (f64::INFINITY, f64::NEG_INFINITY);
     let mut g = DdSum::new();
-    let (mut slope, mut x) = (0.0f64, 0.0f64);
+    let (mut slope, mut x) = (Dd::ZERO, 0.0f64);
     let mut i = 0;
     while i < ev.len() {
         let at = ev[i].0;
-        g.add(slope * (at - x));
+        g.add(ramp(slope, at - x));
         x = at;
         // cells of x^- and x^+ (cell k = (cuts[k-1], cuts[k]), 0 = {0^-})
         let cells_at = rec.as_ref().map(|(cuts, _)| {
@@ -223,7 +223,7 @@ pub(super) fn scan_rec(
         };
         visit(g.value().to_f64());
         while i < ev.len() && same(ev[i].0, at) {
-            slope += ev[i].1;
+            slope = slope.add_f64(ev[i].1);
             g.add(ev[i].2);
             i += 1;
         }
