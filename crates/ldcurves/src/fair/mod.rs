@@ -265,7 +265,11 @@ impl<M: Metric<D> + Clone + Sync, const D: usize> FairCurveBuilder<M, D> {
     /// [`FairCurveBuilder::spectral_options`] and
     /// [`FairCurveBuilder::transport_options`], whichever is called first.
     /// Default: unlimited. A budget that runs out is an error (there is no
-    /// partial curve).
+    /// partial curve). The same budget, started when the build begins,
+    /// also bounds the lengths the curve's sampling accumulates later
+    /// ([`FairCurve::odometer`]: on a metric of several coordinates their
+    /// cost grows with the length): a curve kept past its deadline answers
+    /// such queries with [`OdometerError::Stopped`].
     pub fn budget(mut self, budget: Budget) -> Self {
         self.budget = Some(budget);
         self
