@@ -553,9 +553,37 @@ fn time_budget_returns_bounds_in_3d() {
     assert_eq!(a, u);
 }
 
-// A fuzz find: vertices 7e-66 and 1e-181 from the wall make nearly
-// vertical segments whose ramps in the sweep have slopes near 1e64; in f64
-// the running slope lost the other ramps to them and the "exact" value was
+/// A fuzz find (seed 42): an 8-vertex polyline with two vertices 1e-181
+/// and 7e-66 from the wall `x = 0`, making nearly vertical segments.
+const NEAR_WALL: [f64; 16] = [
+    0.0025968737051150284,
+    0.0,
+    0.6173820422135577,
+    0.013068731356133132,
+    0.40791563719951707,
+    0.0,
+    1.3479948356402652e-181,
+    0.9197919797630955,
+    0.8176388588136163,
+    0.19902210366112327,
+    0.4479742345682724,
+    0.9694077939484197,
+    6.777319866760399e-66,
+    0.30818984190450216,
+    0.0,
+    0.14162907967719623,
+];
+
+/// [`NEAR_WALL`] with those two coordinates at 0.
+fn at_wall() -> [f64; 16] {
+    let mut z = NEAR_WALL;
+    z[6] = 0.0;
+    z[12] = 0.0;
+    z
+}
+
+// The sweep's ramps of those segments have slopes near 1e64; in f64 the
+// running slope lost the other ramps to them and the "exact" value was
 // 1.18 (above the 1 no discrepancy exceeds). Moving a vertex by delta
 // changes the length in any box, and the total, by at most 2 delta, so
 // the value must equal the one with those coordinates at 0 to about
@@ -564,28 +592,7 @@ fn time_budget_returns_bounds_in_3d() {
 // minute on these cells) must hold it, and a grid of corners stay below.
 #[test]
 fn nearly_vertical_segments_keep_the_sweep_exact() {
-    let tiny = [
-        0.0025968737051150284,
-        0.0,
-        0.6173820422135577,
-        0.013068731356133132,
-        0.40791563719951707,
-        0.0,
-        1.3479948356402652e-181,
-        0.9197919797630955,
-        0.8176388588136163,
-        0.19902210366112327,
-        0.4479742345682724,
-        0.9694077939484197,
-        6.777319866760399e-66,
-        0.30818984190450216,
-        0.0,
-        0.14162907967719623,
-    ];
-    let mut zero = tiny;
-    zero[6] = 0.0;
-    zero[12] = 0.0;
-    let (a, b) = (poly(&tiny, 2), poly(&zero, 2));
+    let (a, b) = (poly(&NEAR_WALL, 2), poly(&at_wall(), 2));
     let (va, vb) = (star2d(&a, Par::Seq), star2d(&b, Par::Seq));
     assert!(va <= 1.0 && (va - vb).abs() < 1e-13, "{va} vs {vb}");
     let quick = CurveOptions {
@@ -601,25 +608,15 @@ fn nearly_vertical_segments_keep_the_sweep_exact() {
 }
 
 // The same find for the extreme discrepancy (the strips' scans keep the
-// same kind of running slope): equal to the value with the tiny
-// coordinates at 0 (Lipschitz in the vertices, as above), at most 1.
+// same kind of running slope), on its last three vertices: equal to the
+// value with the tiny coordinate at 0 (Lipschitz, as above), at most 1.
 #[test]
 fn nearly_vertical_segments_keep_the_strips_exact() {
-    let tiny = [
-        0.4479742345682724,
-        0.9694077939484197,
-        6.777319866760399e-66,
-        0.30818984190450216,
-        0.0,
-        0.14162907967719623,
-    ];
-    let mut zero = tiny;
-    zero[2] = 0.0;
     let ext = |v: &[f64]| {
         let b = curve_extreme_exact_2d(&poly(v, 2), &opts(1e-4, Par::Seq)).unwrap();
         assert!(b.exact, "{b:?}");
         b.lower
     };
-    let (va, vb) = (ext(&tiny), ext(&zero));
+    let (va, vb) = (ext(&NEAR_WALL[10..]), ext(&at_wall()[10..]));
     assert!(va <= 1.0 && (va - vb).abs() < 1e-13, "{va} vs {vb}");
 }
