@@ -38,7 +38,7 @@ use crate::args::{parse_space_arg, CellArg, DirectionArg, FairnessArg, SolverArg
 use crate::output::Format;
 use crate::progress::Progress;
 use crate::CliError;
-use ldcurves::cube::MAX_ARC_LENGTH;
+use ldcurves::cube::{check_length, MAX_ARC_LENGTH};
 use ldcurves::metric::Space;
 use std::io::Write;
 use std::path::PathBuf;
@@ -149,12 +149,13 @@ pub const MAX_ROWS: f64 = 1e12;
 impl CurveArgs {
     /// The requested rows, validated.
     pub fn rows(&self) -> Result<Rows, CliError> {
-        if !(self.length.is_finite() && (0.0..=MAX_ARC_LENGTH).contains(&self.length)) {
-            return Err(CliError::usage(format!(
+        // the cube's own rule (every space's curve is drawn by one)
+        check_length(self.length).map_err(|_| {
+            CliError::usage(format!(
                 "--length: {} is not valid (a finite arc length from 0 to 2^50 = {MAX_ARC_LENGTH:e}: positions lose accuracy beyond)",
                 self.length
-            )));
-        }
+            ))
+        })?;
         if let Some(ds) = self.step {
             if !(ds.is_finite() && ds > 0.0) {
                 return Err(CliError::usage(format!(
