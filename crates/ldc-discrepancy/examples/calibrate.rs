@@ -41,6 +41,8 @@ fn main() {
         (400_000, 2, L2Kind::L2Star),
         (400_000, 2, L2Kind::Mixture),
         (200_000, 3, L2Kind::L2Star),
+        (200_000, 3, L2Kind::Centered),
+        (50_000, 4, L2Kind::Mixture),
     ] {
         let p = halton(n, d).expect("valid");
         let t = time(|| {

@@ -34,9 +34,33 @@ pub const L2_STAR_SWEEP_RATE: f64 = 2.5e-8;
 /// Seconds per `n log2 n` of the 2D moment sweep of centered, wrap-around
 /// and mixture (measured 7.0e-8 for mixture at n = 400000).
 pub const L2_SWEEP_RATE: f64 = 1.0e-7;
-/// Seconds per `n log2(n)^2` of the 3D L2-star divide and conquer
-/// (measured 8.8e-9 at n = 200000).
-pub const L2_CDQ_RATE: f64 = 1.3e-8;
+/// Seconds per lane and level of the orthant expansion of `d = 3, 4`
+/// ([`orthant_ops`]; measured 3.9e-9 for L2-star and 4.5e-9 for centered
+/// at n = 200000, d = 3, and 8.4e-9 for mixture at n = 50000, d = 4, on
+/// 2026-12-24, when the double sum measured 2.2 times its rate above: a
+/// middle value of those, scaled to that machine).
+pub const L2_ORTHANT_RATE: f64 = 3.0e-9;
+
+/// Operations of the orthant expansion (docs/qmc.md section 8) on `n`
+/// points in `d` coordinates of a kernel of `m` basis functions: per point
+/// and subset `S` of the coordinates its `m^(d-|S|) 2^|S|` lanes, times
+/// `log2(n)^(|S|-1)` levels of the divide and conquer where `|S| >= 2`.
+pub(crate) fn orthant_ops(n: usize, d: usize, m: usize) -> f64 {
+    let (nf, lg) = (n as f64, (n as f64).max(2.0).log2());
+    (0..=d)
+        .map(|s| {
+            let subsets = (1..=s).fold(1.0, |c, i| c * (d + 1 - i) as f64 / i as f64);
+            let lanes = (m as f64).powi((d - s) as i32) * 2f64.powi(s as i32);
+            subsets * lanes * lg.powi(s.max(1) as i32 - 1)
+        })
+        .sum::<f64>()
+        * nf
+}
+
+/// Seconds of the `O(n^2 d)` double sum on one thread.
+pub(crate) fn double_sum_seconds(n: usize, d: usize) -> f64 {
+    L2_PAIR_RATE * 0.5 * (n as f64).powi(2) * d as f64
+}
 /// Seconds per coefficient and point of the ergodic metric of a point set
 /// (the product of the point's cosine tables; measured 4.6e-9 at d = 4).
 pub const ERGODIC_POINT_RATE: f64 = 7.0e-9;
@@ -84,11 +108,11 @@ pub fn l2_cost_estimate_with(
     let classical = matches!(weights, Weights::Classical);
     let pod = matches!(weights, Weights::Pod { .. });
     let per_pair = if pod { (d * (d + 1)) as f64 } else { d as f64 };
-    let s = match Algorithm::of(kind, d, method, classical, pod) {
+    let s = match Algorithm::of(kind, n, d, method, classical, pod) {
         Algorithm::StarSweep2d => L2_STAR_SWEEP_RATE * nf * lg,
         Algorithm::PolySweep2d => L2_SWEEP_RATE * nf * lg,
-        Algorithm::StarCdq3d => L2_CDQ_RATE * nf * lg * lg,
-        Algorithm::DoubleSum => L2_PAIR_RATE * 0.5 * nf * nf * d as f64,
+        Algorithm::Orthant(m) => L2_ORTHANT_RATE * orthant_ops(n, d, m),
+        Algorithm::DoubleSum => double_sum_seconds(n, d),
         Algorithm::PairLoop => 0.5 * nf * nf * (L2_PAIR_RATE * per_pair + L2_EXACT_PAIR_RATE),
     };
     seconds(s, par)

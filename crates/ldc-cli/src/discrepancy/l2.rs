@@ -142,7 +142,7 @@ pub fn points(
     let v = l2_evaluate(p, kind, &w, method, par).map_err(err)?;
     let (value, sq) = shown(args, v.squared(), kind);
     Ok(Report {
-        method: Some(l2_algorithm(kind, &w, d, method)),
+        method: Some(l2_algorithm(kind, &w, n, d, method)),
         weights: (w != Weights::Classical).then(|| weights_json(&w)),
         ..Report::exact(name, n, d, value, sq)
     })

@@ -1,5 +1,5 @@
-//! Fixed-point integers (scale `2^100`) and the Fenwick trees, slots, ranks
-//! and orders the exact sweeps are built from.
+//! Fixed-point integers (scale `2^100`), the Fenwick tree and the slots
+//! the exact sweeps are built from.
 
 use super::*;
 
@@ -53,42 +53,44 @@ pub(super) fn from_fix(q: i128) -> Dd {
     Dd::new(hf * S64, mid * S32).add_f64(low * S0)
 }
 
-/// Integer Fenwick tree over ranks, `K` values per node.
-pub(super) struct Fenwick<const K: usize> {
-    pub(super) t: Vec<[i128; K]>,
+/// Integer Fenwick tree over ranks, `k` values per node.
+pub(super) struct Fenwick {
+    t: Vec<i128>,
+    k: usize,
 }
 
-#[allow(clippy::needless_range_loop)]
-impl<const K: usize> Fenwick<K> {
-    pub(super) fn new(n: usize) -> Self {
+impl Fenwick {
+    pub(super) fn new(n: usize, k: usize) -> Self {
         Fenwick {
-            t: vec![[0; K]; n + 1],
+            t: vec![0; (n + 1) * k],
+            k,
         }
     }
-    pub(super) fn add(&mut self, rank: usize, v: &[i128; K], sign: i128) {
-        let mut i = rank + 1;
-        while i < self.t.len() {
-            for k in 0..K {
-                self.t[i][k] += sign * v[k];
+    fn nodes(&self) -> usize {
+        self.t.len() / self.k
+    }
+    pub(super) fn add(&mut self, rank: usize, v: &[i128]) {
+        let (mut i, k) = (rank + 1, self.k);
+        while i < self.nodes() {
+            for (a, b) in self.t[i * k..(i + 1) * k].iter_mut().zip(v) {
+                *a += b;
             }
             i += i & i.wrapping_neg();
         }
     }
     /// Back to all zeros.
     pub(super) fn clear(&mut self) {
-        self.t.fill([0; K]);
+        self.t.fill(0);
     }
-    /// Sum over ranks `0..=rank`.
-    pub(super) fn prefix(&self, rank: usize) -> [i128; K] {
-        let mut s = [0; K];
-        let mut i = rank + 1;
+    /// Adds the sum over ranks `0..=rank` to `out`.
+    pub(super) fn prefix_into(&self, rank: usize, out: &mut [i128]) {
+        let (mut i, k) = (rank + 1, self.k);
         while i > 0 {
-            for k in 0..K {
-                s[k] += self.t[i][k];
+            for (a, b) in out.iter_mut().zip(&self.t[i * k..(i + 1) * k]) {
+                *a += b;
             }
             i -= i & i.wrapping_neg();
         }
-        s
     }
 }
 
@@ -136,45 +138,4 @@ pub(super) fn slots(v: &[f64], parallel: bool) -> (Vec<u32>, Vec<u32>) {
         a = b;
     }
     (slot, last)
-}
-
-/// Ranks of `v` among its sorted distinct values, and their number.
-pub(super) fn ranks(v: &[f64], parallel: bool) -> (Vec<usize>, usize) {
-    let (slot, last) = slots(v, parallel);
-    // Walk the slots in order: a new rank starts after every group end.
-    let n = v.len();
-    let mut at_slot = vec![0usize; n];
-    for (i, &s) in slot.iter().enumerate() {
-        at_slot[s as usize] = i;
-    }
-    let mut dense = vec![0usize; n];
-    let mut r = 0;
-    for (s, &i) in at_slot.iter().enumerate() {
-        dense[i] = r;
-        if last[i] as usize == s {
-            r += 1;
-        }
-    }
-    (dense, r)
-}
-
-/// Indices sorted lexicographically by the coordinates (a total order, so
-/// the result does not depend on the input order).
-pub(super) fn lex_order(points: &PointSet, parallel: bool) -> Vec<usize> {
-    let mut idx: Vec<usize> = (0..points.n()).collect();
-    let cmp = |&a: &usize, &b: &usize| {
-        let (p, q) = (points.point(a), points.point(b));
-        p.iter()
-            .zip(q)
-            .map(|(x, y)| x.total_cmp(y))
-            .find(|o| o.is_ne())
-            .unwrap_or(std::cmp::Ordering::Equal)
-    };
-    if parallel {
-        use rayon::prelude::*;
-        idx.par_sort_by(cmp);
-    } else {
-        idx.sort_by(cmp);
-    }
-    idx
 }

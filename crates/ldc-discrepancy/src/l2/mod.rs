@@ -15,27 +15,31 @@
 //!   the double sum) with compensated lanes per row and double-double row
 //!   totals, reduced in a fixed order: bitwise identical for every thread
 //!   count;
-//! * for L2-star in `d = 2, 3` use an `O(n log^(d-1) n)` sweep (Fenwick tree
+//! * for L2-star in `d = 2` use an `O(n log n)` sweep (Fenwick tree
 //!   over fixed-point integers, exact) instead of the `O(n^2 d)` double sum;
 //! * for the centered, wrap-around and mixture discrepancies in `d = 2` use
 //!   an `O(n log n)` sweep over polynomial moments (the pair factors are
 //!   polynomials in `|x_i - x_j|` and `|x - 1/2|`), fixed-point moments in a
-//!   Fenwick tree and double-double coefficients.
+//!   Fenwick tree and double-double coefficients;
+//! * for all four in `d = 3, 4` the orthant expansion (docs/qmc.md section
+//!   8): dominance sums of fixed-point monomials by divide and conquer,
+//!   `O(n log^(d-1) n)`, where the cost model finds it cheaper.
 
-mod cdq3d;
+mod dominance;
 mod fixed;
 mod kernels;
+mod orthant;
 mod partial;
 mod prefix;
 mod spec;
 mod sweeps;
 
 use crate::{DiscrepancyError, PointSet};
-use cdq3d::*;
 use fixed::*;
 use kernels::*;
 use ldc_core::sum::DdSum;
 use ldc_core::{Dd, Par};
+use orthant::orthant_sum;
 pub use partial::L2Partial;
 pub(crate) use partial::{pair_value, Prepped};
 pub use prefix::{kronecker_prefix, l2_prefix};
@@ -53,8 +57,9 @@ pub(crate) use kernels::{
 /// Algorithm choice for [`l2_evaluate`].
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum L2Method {
-    /// The fast sweep where one exists (classical L2-star in `d = 2, 3`;
-    /// classical centered, wrap-around and mixture in `d = 2`), else the
+    /// The fast sweep where one exists (the classical L2-star, centered,
+    /// wrap-around and mixture kernels in `d = 2`, and in `d = 3, 4` where
+    /// the cost model finds the orthant expansion cheaper), else the
     /// double sum.
     #[default]
     Auto,
@@ -122,10 +127,12 @@ pub fn l2_discrepancy(
 pub(crate) enum Algorithm {
     /// L2-star in 2D: `O(n log n)` sweep.
     StarSweep2d,
-    /// L2-star in 3D: `O(n log^2 n)` divide and conquer.
-    StarCdq3d,
     /// Centered, wrap-around, mixture in 2D: `O(n log n)` moment sweep.
     PolySweep2d,
+    /// L2-star, centered, wrap-around, mixture in 3D and 4D: the orthant
+    /// expansion, `O(n log^(d-1) n)`, for a kernel of this many basis
+    /// functions.
+    Orthant(usize),
     /// `O(n^2 d)` double sum, register-blocked, compensated.
     DoubleSum,
     /// `O(n^2 d)` plain pair loop (exact summation, or POD weights).
@@ -133,18 +140,35 @@ pub(crate) enum Algorithm {
 }
 
 impl Algorithm {
-    /// `classical`: the kernel without weights (the sweeps are written for those).
-    pub(crate) fn of(kind: L2Kind, d: usize, method: L2Method, classical: bool, pod: bool) -> Self {
+    /// `classical`: the kernel without weights (the sweeps are written for
+    /// those). The orthant expansion runs where the cost model
+    /// (`cost.rs`) finds it cheaper than the double sum on `n` points.
+    pub(crate) fn of(
+        kind: L2Kind,
+        n: usize,
+        d: usize,
+        method: L2Method,
+        classical: bool,
+        pod: bool,
+    ) -> Self {
         match (method, kind, d) {
             (L2Method::Exact, _, _) => Algorithm::PairLoop,
             _ if pod => Algorithm::PairLoop,
             (L2Method::DoubleSum, _, _) => Algorithm::DoubleSum,
             _ if !classical => Algorithm::DoubleSum,
             (_, L2Kind::L2Star, 2) => Algorithm::StarSweep2d,
-            (_, L2Kind::L2Star, 3) => Algorithm::StarCdq3d,
             (_, L2Kind::Centered | L2Kind::WrapAround | L2Kind::Mixture, 2) => {
                 Algorithm::PolySweep2d
             }
+            (_, _, 3 | 4) => match orthant_basis(kind) {
+                Some(m)
+                    if crate::cost::L2_ORTHANT_RATE * crate::cost::orthant_ops(n, d, m)
+                        < crate::cost::double_sum_seconds(n, d) =>
+                {
+                    Algorithm::Orthant(m)
+                }
+                _ => Algorithm::DoubleSum,
+            },
             _ => Algorithm::DoubleSum,
         }
     }
@@ -153,8 +177,8 @@ impl Algorithm {
     pub(crate) fn name(self) -> &'static str {
         match self {
             Algorithm::StarSweep2d => "sweep-2d",
-            Algorithm::StarCdq3d => "divide-and-conquer-3d",
             Algorithm::PolySweep2d => "moment-sweep-2d",
+            Algorithm::Orthant(_) => "orthant-expansion",
             Algorithm::DoubleSum => "double-sum",
             Algorithm::PairLoop => "exact-pairs",
         }
@@ -162,12 +186,30 @@ impl Algorithm {
 }
 
 /// The algorithm [`l2_evaluate`] runs for these arguments, by the name the
-/// command line reports (`sweep-2d`, `divide-and-conquer-3d`,
-/// `moment-sweep-2d`, `double-sum`, `exact-pairs`).
-pub fn l2_algorithm(kind: L2Kind, weights: &Weights, d: usize, method: L2Method) -> &'static str {
+/// command line reports (`sweep-2d`, `moment-sweep-2d`,
+/// `orthant-expansion`, `double-sum`, `exact-pairs`) for `n` points in `d`
+/// coordinates.
+pub fn l2_algorithm(
+    kind: L2Kind,
+    weights: &Weights,
+    n: usize,
+    d: usize,
+    method: L2Method,
+) -> &'static str {
     let classical = matches!(weights, Weights::Classical);
     let pod = matches!(weights, Weights::Pod { .. });
-    Algorithm::of(kind, d, method, classical, pod).name()
+    Algorithm::of(kind, n, d, method, classical, pod).name()
+}
+
+/// The number of basis functions of the orthant expansion's pair factor
+/// of `kind` (the `M` of its [`SweepFactor`]), if it has one.
+fn orthant_basis(kind: L2Kind) -> Option<usize> {
+    match kind {
+        L2Kind::L2Star => Some(2),
+        L2Kind::Centered | L2Kind::WrapAround => Some(3),
+        L2Kind::Mixture => Some(4),
+        _ => None,
+    }
 }
 
 /// Largest point count (exclusive) of the exact fixed-point sweeps.
@@ -176,7 +218,7 @@ const MAX_SWEEP_POINTS: usize = 1 << 26;
 /// [`l2_discrepancy`] with an explicit algorithm.
 ///
 /// Errors with [`DiscrepancyError::InvalidParameter`] when a sweep
-/// (`L2Method::Auto` in 2D, and for L2-star in 3D) would get `2^26` points
+/// (`L2Method::Auto` in 2D, and the orthant expansion in 3D and 4D) would get `2^26` points
 /// or more.
 pub fn l2_discrepancy_with(
     points: &PointSet,
@@ -212,7 +254,14 @@ pub fn l2_evaluate(
 ) -> Result<L2Discrepancy, DiscrepancyError> {
     let d = points.d();
     let spec = Spec::new(kind, weights, d)?;
-    let algo = Algorithm::of(kind, d, method, spec.is_classical(), spec.order.is_some());
+    let algo = Algorithm::of(
+        kind,
+        points.n(),
+        d,
+        method,
+        spec.is_classical(),
+        spec.order.is_some(),
+    );
     if algo == Algorithm::PairLoop {
         return if method == L2Method::Exact {
             L2Partial::single_block(points, kind, weights, par)?.finish(points.n())
@@ -225,20 +274,28 @@ pub fn l2_evaluate(
             Ok(L2Discrepancy { kind, squared_dd })
         };
     }
-    let fast = matches!(algo, Algorithm::StarSweep2d | Algorithm::StarCdq3d);
-    let sweep = algo == Algorithm::PolySweep2d;
+    let fast = algo == Algorithm::StarSweep2d;
+    let sweep = matches!(algo, Algorithm::PolySweep2d | Algorithm::Orthant(_));
     // The sweeps sum fixed-point integers (scale 2^100) in i128: exact up to
     // 2^26 points. (The O(n^2 d) double sum would need days there.)
     if (fast || sweep) && points.n() >= MAX_SWEEP_POINTS {
         return Err(DiscrepancyError::InvalidParameter {
             name: "number of points",
             value: points.n().to_string(),
-            valid: "below 2^26 (67108864) for the exact 2D/3D sweeps",
+            valid: "below 2^26 (67108864) for the exact sweeps of d = 2, 3, 4",
         });
     }
     let squared_dd = par.install(|| {
         let parallel = par.is_parallel();
-        let (single, pairs) = if sweep {
+        let (single, pairs) = if let Algorithm::Orthant(_) = algo {
+            let pairs = match kind {
+                L2Kind::L2Star => orthant_sum::<StarS, 2>(points, parallel),
+                L2Kind::Centered => orthant_sum::<CenteredS, 3>(points, parallel),
+                L2Kind::Mixture => orthant_sum::<MixtureS, 4>(points, parallel),
+                _ => orthant_sum::<WrapS, 3>(points, parallel),
+            };
+            (single_sum(points, &spec), pairs)
+        } else if sweep {
             let pairs = match kind {
                 L2Kind::Centered => poly_sweep_2d::<CenteredS, 3, 9, 6>(points, kind, parallel),
                 L2Kind::Mixture => poly_sweep_2d::<MixtureS, 4, 16, 8>(points, kind, parallel),
@@ -246,11 +303,7 @@ pub fn l2_evaluate(
             };
             (single_sum(points, &spec), pairs)
         } else if fast {
-            if d == 2 {
-                l2star_sweep_2d(points, parallel)
-            } else {
-                l2star_cdq_3d(points, parallel)
-            }
+            l2star_sweep_2d(points, parallel)
         } else {
             (
                 single_sum(points, &spec),
@@ -438,6 +491,79 @@ mod tests {
         }
     }
 
+    /// A set in `d` coordinates with tie groups in every coordinate,
+    /// duplicate points and the coordinates 0, 1/2 and 1.
+    fn tied(n: usize, d: usize, seed: u64) -> PointSet<'static> {
+        let mut p = lcg_points(n, d, seed).into_data();
+        for k in 0..d {
+            for i in 0..n / (3 + k) {
+                p[d * ((5 + 2 * k) * i % n) + k] = (i % (4 + k)) as f64 / (3 + k) as f64;
+            }
+        }
+        for i in 0..n / 9 {
+            let (a, b) = (7 * i % n, (7 * i + 3) % n);
+            let src = p[d * a..d * a + d].to_vec();
+            p[d * b..d * b + d].copy_from_slice(&src);
+        }
+        if n > 2 {
+            p[..d].fill(0.0);
+            p[d..2 * d].fill(1.0);
+            p[2 * d] = 0.5;
+        }
+        PointSet::new(p, d).unwrap()
+    }
+
+    #[test]
+    fn orthant_expansion_matches_double_sum() {
+        // 700 points: several levels of the divide and conquer below and
+        // above its pair-by-pair nodes; 6000 in 3D: the blocked sweep of
+        // the subsets of two coordinates (12 lanes, blocks of 5461).
+        for (n, d) in [
+            (1, 3),
+            (2, 4),
+            (13, 3),
+            (200, 4),
+            (700, 3),
+            (700, 4),
+            (6000, 3),
+        ] {
+            let p = tied(n, d, n as u64 + d as u64);
+            for kind in KINDS {
+                if n == 6000 && kind != L2Kind::Centered {
+                    continue;
+                }
+                let fast = match kind {
+                    L2Kind::L2Star => orthant_sum::<StarS, 2>(&p, true),
+                    L2Kind::Centered => orthant_sum::<CenteredS, 3>(&p, false),
+                    L2Kind::Mixture => orthant_sum::<MixtureS, 4>(&p, true),
+                    _ => orthant_sum::<WrapS, 3>(&p, false),
+                };
+                let slow = double_sum(&p, &Spec::classical(kind, d), false);
+                let rel = ((fast - slow) / slow).abs().to_f64();
+                assert!(rel < 1e-15, "{kind:?} n {n} d {d}: double sum rel {rel:e}");
+                let f = l2_discrepancy_with(&p, kind, Par::Seq, L2Method::Auto).unwrap();
+                let s = l2_discrepancy_with(&p, kind, Par::Seq, L2Method::DoubleSum).unwrap();
+                assert_relative_eq!(f.squared(), s.squared(), max_relative = 1e-12);
+            }
+        }
+    }
+
+    #[test]
+    fn orthant_expansion_ignores_the_input_order() {
+        // distinct coordinates: the double sum is the same bits for a
+        // permuted set and any thread count
+        let p = lcg_points(500, 4, 21);
+        let mut rows: Vec<&[f64]> = p.iter().collect();
+        rows.reverse();
+        rows.swap(3, 400);
+        let q = PointSet::new(rows.concat(), 4).unwrap();
+        let a = orthant_sum::<MixtureS, 4>(&p, false);
+        let b = Par::threads_n(2).install(|| orthant_sum::<MixtureS, 4>(&q, true));
+        assert_eq!(a, b.unwrap());
+        let a = orthant_sum::<StarS, 2>(&p, true);
+        assert_eq!(a, orthant_sum::<StarS, 2>(&q, false));
+    }
+
     #[test]
     fn poly_sweep_factors_expand_the_pair_factors() {
         // sum_p A_p(x, s) e_p(x') against the closed forms, both signs.
@@ -462,6 +588,7 @@ mod tests {
             }
         }
         let h = |x: f64| (x - 0.5).abs();
+        check::<StarS, 2>(|x, y| 1.0 - x.max(y));
         check::<WrapS, 3>(|x, y| 1.5 - (x - y).abs() + (x - y) * (x - y));
         check::<CenteredS, 3>(|x, y| 1.0 + 0.5 * h(x) + 0.5 * h(y) - 0.5 * (x - y).abs());
         check::<MixtureS, 4>(|x, y| {
@@ -511,8 +638,9 @@ mod tests {
         let (slot, last) = slots(&ys, false);
         let fy: Vec<i128> = ys.iter().map(|&y| to_fix(y)).collect();
         for block in [1, 3, 4, 64, 1000] {
-            let vals: Vec<[i128; 2]> = fy.iter().map(|&f| [1, f]).collect();
-            let acc = dominance_sums(&slot, &last, &vals, block);
+            let vals: Vec<i128> = fy.iter().flat_map(|&f| [1, f]).collect();
+            let mut acc = vec![0; vals.len()];
+            dominance_sums(&slot, &last, &vals, 2, block, &mut acc);
             for i in 0..ys.len() {
                 let (mut c, mut s) = (0i128, 0i128);
                 for j in 0..i {
@@ -521,7 +649,7 @@ mod tests {
                         s += fy[j];
                     }
                 }
-                assert_eq!(acc[i], [c, s], "block {block}, position {i}");
+                assert_eq!(acc[2 * i..2 * i + 2], [c, s], "block {block}, position {i}");
             }
         }
     }

@@ -21,14 +21,15 @@ pub(super) fn l2star_sweep_2d(points: &PointSet, parallel: bool) -> (Dd, Dd) {
     let ys: Vec<f64> = xy.iter().map(|&k| f64::from_bits(k as u64)).collect();
     let (slot, last) = slots(&ys, parallel);
     let fy: Vec<i128> = ys.iter().map(|&y| to_fix(y)).collect();
-    let vals: Vec<[i128; 2]> = fy.iter().map(|&f| [1, f]).collect();
-    let acc = dominance_sums(&slot, &last, &vals, SLOT_BLOCK);
+    let vals: Vec<i128> = fy.iter().flat_map(|&f| [1, f]).collect();
+    let mut acc = vec![0; vals.len()];
+    dominance_sums(&slot, &last, &vals, 2, SLOT_BLOCK, &mut acc);
     let one = 1i128 << FIX_BITS;
     let (mut tot_c, mut tot_y) = (0i128, 0i128);
     let mut pairs = DdSum::new();
     for (pos, &k) in xy.iter().enumerate() {
         let x = f64::from_bits((k >> 64) as u64);
-        let [c_le, y_le] = acc[pos];
+        let (c_le, y_le) = (acc[2 * pos], acc[2 * pos + 1]);
         let (c_gt, y_gt) = (tot_c - c_le, tot_y - y_le);
         // 2 sum_{j before i} (1 - max(y_i, y_j)) + (1 - y_i), times 2^100.
         let inner = 2 * ((one - fy[pos]) * c_le + c_gt * one - y_gt) + (one - fy[pos]);
@@ -45,31 +46,34 @@ pub(super) fn l2star_sweep_2d(points: &PointSet, parallel: bool) -> (Dd, Dd) {
 /// Slots per cache block of [`dominance_sums`] (its Fenwick tree, 256 KiB, stays in L2).
 pub(super) const SLOT_BLOCK: usize = 8192;
 
-/// For every position `i`: the sum of `vals[j]` over the earlier positions
-/// `j < i` with `slot[j] <= last[i]` (exact integers).
+/// For every position `i`: adds to `acc[i k..(i + 1) k]` the sum of the
+/// `k` values `vals[j k..]` over the earlier positions `j < i` with
+/// `slot[j] <= last[i]` (exact integers).
 ///
 /// The same as one Fenwick sweep over all slots, but cache-blocked: a coarse
-/// tree over blocks of [`SLOT_BLOCK`] slots handles whole blocks, and each
+/// tree over blocks of `block` slots handles whole blocks, and each
 /// block's partial prefix is a second sweep over just the positions that
 /// touch it (events bucketed by a stable counting sort).
-pub(super) fn dominance_sums<const K: usize>(
+pub(super) fn dominance_sums(
     slot: &[u32],
     last: &[u32],
-    vals: &[[i128; K]],
+    vals: &[i128],
+    k: usize,
     block: usize,
-) -> Vec<[i128; K]> {
+    acc: &mut [i128],
+) {
     let n = slot.len();
     let blocks = n.div_ceil(block).max(1);
     let blk = |s: u32| s as usize / block;
+    let val = |i: usize| &vals[i * k..(i + 1) * k];
     // Whole blocks below the query's block, in position order.
-    let mut acc = vec![[0i128; K]; n];
-    let mut coarse = Fenwick::<K>::new(blocks);
+    let mut coarse = Fenwick::new(blocks, k);
     for i in 0..n {
         let b = blk(last[i]);
         if b > 0 {
-            acc[i] = coarse.prefix(b - 1);
+            coarse.prefix_into(b - 1, &mut acc[i * k..(i + 1) * k]);
         }
-        coarse.add(blk(slot[i]), &vals[i], 1);
+        coarse.add(blk(slot[i]), val(i));
     }
     // Bucket queries (by the block of `last`) and insertions (by the block
     // of `slot`); a stable counting sort keeps positions ascending.
@@ -92,7 +96,7 @@ pub(super) fn dominance_sums<const K: usize>(
     };
     let (qs, qv) = bucket(&|i| blk(last[i]));
     let (is, iv) = bucket(&|i| blk(slot[i]));
-    let mut fine = Fenwick::<K>::new(block.min(n));
+    let mut fine = Fenwick::new(block.min(n), k);
     for b in 0..blocks {
         let base = b * block;
         let (queries, inserts) = (&qv[qs[b]..qs[b + 1]], &iv[is[b]..is[b + 1]]);
@@ -101,18 +105,14 @@ pub(super) fn dominance_sums<const K: usize>(
             // Insert everything strictly before the query's position.
             while t < inserts.len() && inserts[t] < q {
                 let j = inserts[t] as usize;
-                fine.add(slot[j] as usize - base, &vals[j], 1);
+                fine.add(slot[j] as usize - base, val(j));
                 t += 1;
             }
             let q = q as usize;
-            let p = fine.prefix(last[q] as usize - base);
-            for (a, v) in acc[q].iter_mut().zip(p) {
-                *a += v;
-            }
+            fine.prefix_into(last[q] as usize - base, &mut acc[q * k..(q + 1) * k]);
         }
         fine.clear();
     }
-    acc
 }
 
 /// One coordinate's pair factor of the centered, wrap-around or mixture
@@ -127,6 +127,24 @@ pub(super) trait SweepFactor<const M: usize> {
     fn coeffs(x: f64, s: f64) -> [Dd; M];
     /// `c` of the only sign-dependent term, `-c s (x - x')`.
     const SLOPE: f64;
+}
+
+/// L2-star: `1 - max(x, x')`, that is `1 - x` for `s = +1` and `1 - x'` for
+/// `s = -1`, in the basis `1, x'` (the sign-dependent part is
+/// `x' - x = -2 (1/2) (x - x')`).
+pub(super) struct StarS;
+impl SweepFactor<2> for StarS {
+    const SLOPE: f64 = 0.5;
+    fn basis(x: f64) -> [Dd; 2] {
+        [Dd::ONE, Dd::from(x)]
+    }
+    fn coeffs(x: f64, s: f64) -> [Dd; 2] {
+        if s > 0.0 {
+            [Dd::ONE - Dd::from(x), Dd::ZERO]
+        } else {
+            [Dd::ONE, Dd::from(-1.0)]
+        }
+    }
 }
 
 /// Wrap-around: `3/2 - s (x - x') + (x - x')^2` in the basis `1, x', x'^2`.
@@ -224,7 +242,7 @@ pub(super) fn poly_sweep_2d<F: SweepFactor<M>, const M: usize, const K: usize, c
     let ys: Vec<f64> = xy.iter().map(|&k| f64::from_bits(k as u64)).collect();
     let (slot, last) = slots(&ys, parallel);
     let bases: Vec<[Dd; M]> = xs.iter().map(|&x| F::basis(x)).collect();
-    let tree_vals: Vec<[i128; L]> = bases
+    let tree_vals: Vec<i128> = bases
         .iter()
         .zip(&ys)
         .map(|(bx, &y)| {
@@ -235,9 +253,12 @@ pub(super) fn poly_sweep_2d<F: SweepFactor<M>, const M: usize, const K: usize, c
             }
             v
         })
-        .collect();
+        .collect::<Vec<[i128; L]>>()
+        .concat();
     // Same tree footprint as the L2-star sweep's.
-    let acc = dominance_sums(&slot, &last, &tree_vals, (SLOT_BLOCK * 2 / L).max(64));
+    let mut acc = vec![0; tree_vals.len()];
+    let block = (SLOT_BLOCK * 2 / L).max(64);
+    dominance_sums(&slot, &last, &tree_vals, L, block, &mut acc);
     let mut tot = [0i128; K];
     let mut pairs = DdSum::new();
     for (pos, (&x, &y)) in xs.iter().zip(&ys).enumerate() {
@@ -249,7 +270,7 @@ pub(super) fn poly_sweep_2d<F: SweepFactor<M>, const M: usize, const K: usize, c
             for (q, &bq) in b.iter().enumerate() {
                 u += bq * from_fix(tot[p * M + q]);
             }
-            let (pp, qp) = (from_fix(acc[pos][p]), from_fix(acc[pos][M + p]));
+            let (pp, qp) = (from_fix(acc[pos * L + p]), from_fix(acc[pos * L + M + p]));
             u -= (pp * Dd::from(y) - qp).scale(2.0 * F::SLOPE);
             inner += ap * u;
         }
