@@ -80,13 +80,14 @@ impl Orders {
 /// For every position `pos` in the order of coordinate `dims[0]`, the
 /// `k` integers `acc[pos * k..]`: the sum of `val(p, out)` over the points
 /// `p` below the point at `pos` in every coordinate of `dims` (`dims`
-/// distinct, two to four of them; `val` is called with positions in the
-/// order of `dims[0]` and adds `k` integers to a zeroed slice).
+/// distinct, two to four of them; `val` is called with ranges of positions
+/// in the order of `dims[0]` and adds their `k` integers each to a zeroed
+/// slice).
 pub(super) fn dominance(
     orders: &Orders,
     dims: &[usize],
     k: usize,
-    val: &(dyn Fn(usize, &mut [i128]) + Sync),
+    val: &(dyn Fn(std::ops::Range<usize>, &mut [i128]) + Sync),
     parallel: bool,
 ) -> Vec<i128> {
     let o0 = &orders.order[dims[0]];
@@ -96,41 +97,53 @@ pub(super) fn dominance(
         .map(|&c| o0.iter().map(|&j| orders.rank[c][j as usize]).collect())
         .collect();
     let mut vals = vec![0i128; n * k];
+    const CHUNK: usize = 1 << 12;
+    let range = |c: usize| c * CHUNK..((c + 1) * CHUNK).min(n);
     if parallel {
         use rayon::prelude::*;
-        vals.par_chunks_mut(k)
+        vals.par_chunks_mut(k * CHUNK)
             .enumerate()
-            .for_each(|(pos, v)| val(pos, v));
+            .for_each(|(c, v)| val(range(c), v));
     } else {
-        vals.chunks_mut(k)
+        vals.chunks_mut(k * CHUNK)
             .enumerate()
-            .for_each(|(pos, v)| val(pos, v));
+            .for_each(|(c, v)| val(range(c), v));
     }
     let side = vec![BOTH; n];
     let problem = Problem {
         keys,
-        vals,
+        vals: &vals,
+        src: None,
         side,
         k,
+        out: None,
     };
     let mut acc = vec![0; n * k];
     problem.solve(&mut acc, parallel);
     acc
 }
 
-/// `side` flags: the point is summed (`INS`), asked (`QRY`) or both.
-const INS: u8 = 1;
-const QRY: u8 = 2;
+/// A point that is summed and asked.
 const BOTH: u8 = INS | QRY;
 
+thread_local! {
+    /// The Fenwick tree of the small sweeps, all zeros between uses.
+    static TREE: std::cell::RefCell<Vec<i128>> = const { std::cell::RefCell::new(Vec::new()) };
+}
+
 /// Points in the order of their first coordinate (position = rank there):
-/// their ranks `0..n` in the other coordinates, `k` values each (zero for
-/// points that are not summed), and sides.
-struct Problem {
+/// their ranks `0..n` in the other coordinates, `k` values each, sides
+/// (`INS`, `QRY` flags), and where their sums go.
+struct Problem<'a> {
     keys: Vec<Vec<u32>>,
-    vals: Vec<i128>,
+    /// The values: point `i`'s are at `src[i]` (or `i`) in `vals`.
+    vals: &'a [i128],
+    src: Option<Vec<u32>>,
     side: Vec<u8>,
     k: usize,
+    /// Where point `i`'s sums go in `acc` (else at `i`); only for problems
+    /// of at most one key.
+    out: Option<Vec<u32>>,
 }
 
 /// `a += b`, lane by lane.
@@ -140,13 +153,20 @@ fn add_to(a: &mut [i128], b: &[i128]) {
     }
 }
 
-impl Problem {
+impl Problem<'_> {
     fn is(&self, i: usize, flag: u8) -> bool {
         self.side[i] & flag != 0
     }
 
     fn val(&self, i: usize) -> &[i128] {
-        &self.vals[i * self.k..(i + 1) * self.k]
+        let s = self.src.as_ref().map_or(i, |src| src[i] as usize);
+        &self.vals[s * self.k..(s + 1) * self.k]
+    }
+
+    /// Point `i`'s sums in `acc`.
+    fn out<'b>(&self, acc: &'b mut [i128], i: usize) -> &'b mut [i128] {
+        let o = self.out.as_ref().map_or(i, |out| out[i] as usize);
+        &mut acc[o * self.k..(o + 1) * self.k]
     }
 
     /// `acc[i] += sum of vals[j]` over summed `j` before asked `i` in
@@ -158,7 +178,7 @@ impl Problem {
                 let mut run = vec![0; k];
                 for i in 0..n {
                     if self.is(i, QRY) {
-                        add_to(&mut acc[i * k..(i + 1) * k], &run);
+                        add_to(self.out(acc, i), &run);
                     }
                     if self.is(i, INS) {
                         add_to(&mut run, self.val(i));
@@ -167,6 +187,7 @@ impl Problem {
             }
             1 => self.sweep(acc),
             m => {
+                debug_assert!(self.out.is_none());
                 let mut ords: Vec<Vec<u32>> = vec![vec![0; n]; m];
                 let mut tmp = vec![0u32; n];
                 let mut slices: Vec<&mut [u32]> = ords.iter_mut().map(|o| &mut o[..]).collect();
@@ -177,32 +198,49 @@ impl Problem {
     }
 
     /// One key: a sweep over the positions with a Fenwick tree over the
-    /// key. (The values of points that are not summed are zero, and the
-    /// sums of points not asked are not read: no flags needed.)
+    /// key.
     fn sweep(&self, acc: &mut [i128]) {
         let (n, k) = (self.side.len(), self.k);
         let key = &self.keys[0];
         // A tree of one block stays in cache; larger ones are blocked.
         let block = (SLOT_BLOCK * 8 / k.max(1)).max(64);
         if n > block {
-            dominance_sums(key, key, &self.vals, k, block, acc);
+            let mut vals = Vec::with_capacity(n * k);
+            (0..n).for_each(|i| vals.extend_from_slice(self.val(i)));
+            let mut sums = vec![0; n * k];
+            dominance_sums(key, key, (&vals, k), block, Some(&self.side), &mut sums);
+            for (i, s) in sums.chunks(k).enumerate().filter(|&(i, _)| self.is(i, QRY)) {
+                add_to(self.out(acc, i), s);
+            }
             return;
         }
-        let mut tree = vec![0i128; (n + 1) * k];
-        for i in 0..n {
-            let mut r = key[i] as usize;
-            while r > 0 {
-                add_to(&mut acc[i * k..(i + 1) * k], &tree[r * k..(r + 1) * k]);
-                r &= r - 1;
+        TREE.with_borrow_mut(|tree| {
+            if tree.len() < (n + 1) * k {
+                tree.resize((n + 1) * k, 0);
             }
-            if self.is(i, INS) {
+            for i in 0..n {
+                let mut r = key[i] as usize;
+                while r > 0 && self.is(i, QRY) {
+                    add_to(self.out(acc, i), &tree[r * k..(r + 1) * k]);
+                    r &= r - 1;
+                }
+                if self.is(i, INS) {
+                    let mut r = key[i] as usize + 1;
+                    while r <= n {
+                        add_to(&mut tree[r * k..(r + 1) * k], self.val(i));
+                        r += r & r.wrapping_neg();
+                    }
+                }
+            }
+            // back to zeros, along the paths that were written
+            for i in (0..n).filter(|&i| self.is(i, INS)) {
                 let mut r = key[i] as usize + 1;
                 while r <= n {
-                    add_to(&mut tree[r * k..(r + 1) * k], self.val(i));
+                    tree[r * k..(r + 1) * k].fill(0);
                     r += r & r.wrapping_neg();
                 }
             }
-        }
+        });
     }
 
     /// Solves the positions `lo..hi` (`acc` and the slices cover them) and
@@ -296,20 +334,28 @@ impl Problem {
                 key
             })
             .collect();
-        let mut vals = vec![0i128; at.len() * k];
-        for (t, &i) in at.iter().enumerate().filter(|&(_, &i)| i < mid) {
-            vals[t * k..(t + 1) * k].copy_from_slice(self.val(i));
-        }
+        let src = at
+            .iter()
+            .map(|&i| self.src.as_ref().map_or(i as u32, |s| s[i]))
+            .collect();
         let side = at
             .iter()
             .map(|&i| if i < mid { INS } else { QRY })
             .collect();
-        let sub = Problem {
+        let mut sub = Problem {
             keys,
-            vals,
+            vals: self.vals,
+            src: Some(src),
             side,
             k,
+            out: None,
         };
+        if sub.keys.len() <= 1 {
+            // sums straight into this node's (the `i - lo` of each point)
+            sub.out = Some(at.iter().map(|&i| (i - lo) as u32).collect());
+            sub.solve(acc, false);
+            return;
+        }
         let mut sums = vec![0i128; at.len() * k];
         sub.solve(&mut sums, false);
         for (t, &i) in at.iter().enumerate().filter(|&(_, &i)| i >= mid) {
@@ -360,9 +406,11 @@ mod tests {
             let of = |x: &[f64]| (x[0].to_bits() % 1000) as i128 - 300;
             for mask in (1..(1usize << d)).filter(|m: &usize| m.count_ones() >= 2) {
                 let dims: Vec<usize> = (0..d).filter(|c| mask >> c & 1 == 1).collect();
-                let val = |pos: usize, out: &mut [i128]| {
-                    for (l, o) in out.iter_mut().enumerate() {
-                        *o = of(orders.row(dims[0], pos)) * (l as i128 + 1);
+                let val = |r: std::ops::Range<usize>, out: &mut [i128]| {
+                    for (pos, o) in r.zip(out.chunks_mut(k)) {
+                        for (l, o) in o.iter_mut().enumerate() {
+                            *o = of(orders.row(dims[0], pos)) * (l as i128 + 1);
+                        }
                     }
                 };
                 for parallel in [false, true] {

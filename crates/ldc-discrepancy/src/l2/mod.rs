@@ -640,7 +640,7 @@ mod tests {
         for block in [1, 3, 4, 64, 1000] {
             let vals: Vec<i128> = fy.iter().flat_map(|&f| [1, f]).collect();
             let mut acc = vec![0; vals.len()];
-            dominance_sums(&slot, &last, &vals, 2, block, &mut acc);
+            dominance_sums(&slot, &last, (&vals, 2), block, None, &mut acc);
             for i in 0..ys.len() {
                 let (mut c, mut s) = (0i128, 0i128);
                 for j in 0..i {

@@ -21,18 +21,16 @@ enum Side {
     Coef,
 }
 
-/// The largest Kronecker product: four coordinates of four entries.
-const MAX_TERMS: usize = 256;
-
 /// One point's Kronecker product over its coordinates (coordinate 0
 /// varies slowest) for the subset `mask`: per coordinate outside `mask`
 /// the basis `e_p(x)` (`Value`) or the coefficients `A_p(x, -1)` (`Coef`),
-/// inside `1, x` or `-2 c x, 2 c`. Returns the number of entries.
+/// inside `1, x` or `-2 c x, 2 c`, into `out` (room for all entries).
+/// Returns the number of entries.
 fn kron<F: SweepFactor<M>, const M: usize>(
     x: &[f64],
     mask: usize,
     side: Side,
-    out: &mut [Dd; MAX_TERMS],
+    out: &mut [Dd],
 ) -> usize {
     out[0] = Dd::ONE;
     let mut len = 1;
@@ -133,20 +131,20 @@ fn orthant_job<F: SweepFactor<M>, const M: usize>(
     let dims: Vec<usize> = (0..d).filter(|k| mask >> k & 1 == 1).collect();
     let first = dims.first().copied().unwrap_or(0);
     let size = M.pow((d - dims.len()) as u32) << dims.len();
-    // the monomials of the point at `pos` (in the order of `first`), added to `out`
-    let add_value = |pos: usize, out: &mut [i128]| {
-        let mut v = [Dd::ZERO; MAX_TERMS];
-        kron::<F, M>(orders.row(first, pos), mask, Side::Value, &mut v);
-        for (o, x) in out.iter_mut().zip(v.iter()) {
+    // the monomials of the point at `pos` (in the order of `first`), added
+    // to `out` (`buf`: room for the Kronecker product)
+    let add_value = |pos: usize, out: &mut [i128], buf: &mut [Dd]| {
+        kron::<F, M>(orders.row(first, pos), mask, Side::Value, buf);
+        for (o, x) in out.iter_mut().zip(buf.iter()) {
             *o += dd_fix(*x);
         }
     };
     // its coefficients dotted with the sums `a`
-    let coef_dot = |pos: usize, a: &[i128]| {
-        let mut c = [Dd::ZERO; MAX_TERMS];
-        kron::<F, M>(orders.row(first, pos), mask, Side::Coef, &mut c);
-        dot(&c[..size], a)
+    let coef_dot = |pos: usize, a: &[i128], buf: &mut [Dd]| {
+        kron::<F, M>(orders.row(first, pos), mask, Side::Coef, buf);
+        dot(&buf[..size], a)
     };
+    let buf = || vec![Dd::ZERO; size];
     let sum_of = |terms: Vec<ExactSum>| {
         terms.iter().fold(ExactSum::new(), |mut s, t| {
             s.merge(t);
@@ -156,8 +154,8 @@ fn orthant_job<F: SweepFactor<M>, const M: usize>(
     // the integer sums of the monomials over each chunk
     let chunk_totals = || {
         chunked(n, parallel, |r| {
-            let mut t = vec![0i128; size];
-            r.for_each(|pos| add_value(pos, &mut t));
+            let (mut t, mut b) = (vec![0i128; size], buf());
+            r.for_each(|pos| add_value(pos, &mut t, &mut b));
             t
         })
     };
@@ -168,8 +166,8 @@ fn orthant_job<F: SweepFactor<M>, const M: usize>(
                 add_to(&mut tot, &t);
             }
             sum_of(chunked(n, parallel, |r| {
-                let mut s = ExactSum::new();
-                r.for_each(|pos| s.add_dd(coef_dot(pos, &tot)));
+                let (mut s, mut b) = (ExactSum::new(), buf());
+                r.for_each(|pos| s.add_dd(coef_dot(pos, &tot, &mut b)));
                 s
             }))
         }
@@ -183,19 +181,27 @@ fn orthant_job<F: SweepFactor<M>, const M: usize>(
             }
             sum_of(chunked(n, parallel, |r| {
                 let (mut s, mut run) = (ExactSum::new(), offsets[r.start / CHUNK].clone());
+                let mut b = buf();
                 for pos in r {
-                    s.add_dd(coef_dot(pos, &run));
-                    add_value(pos, &mut run);
+                    s.add_dd(coef_dot(pos, &run, &mut b));
+                    add_value(pos, &mut run, &mut b);
                 }
                 s
             }))
         }
         _ => {
-            let set = |pos: usize, out: &mut [i128]| add_value(pos, out);
+            let set = |r: std::ops::Range<usize>, out: &mut [i128]| {
+                let mut b = buf();
+                for (pos, o) in r.zip(out.chunks_mut(size)) {
+                    add_value(pos, o, &mut b);
+                }
+            };
             let acc = dominance(orders, &dims, size, &set, parallel);
             sum_of(chunked(n, parallel, |r| {
-                let mut s = ExactSum::new();
-                r.for_each(|pos| s.add_dd(coef_dot(pos, &acc[pos * size..(pos + 1) * size])));
+                let (mut s, mut b) = (ExactSum::new(), buf());
+                for pos in r {
+                    s.add_dd(coef_dot(pos, &acc[pos * size..(pos + 1) * size], &mut b));
+                }
                 s
             }))
         }

@@ -23,7 +23,7 @@ pub(super) fn l2star_sweep_2d(points: &PointSet, parallel: bool) -> (Dd, Dd) {
     let fy: Vec<i128> = ys.iter().map(|&y| to_fix(y)).collect();
     let vals: Vec<i128> = fy.iter().flat_map(|&f| [1, f]).collect();
     let mut acc = vec![0; vals.len()];
-    dominance_sums(&slot, &last, &vals, 2, SLOT_BLOCK, &mut acc);
+    dominance_sums(&slot, &last, (&vals, 2), SLOT_BLOCK, None, &mut acc);
     let one = 1i128 << FIX_BITS;
     let (mut tot_c, mut tot_y) = (0i128, 0i128);
     let mut pairs = DdSum::new();
@@ -46,9 +46,15 @@ pub(super) fn l2star_sweep_2d(points: &PointSet, parallel: bool) -> (Dd, Dd) {
 /// Slots per cache block of [`dominance_sums`] (its Fenwick tree, 256 KiB, stays in L2).
 pub(super) const SLOT_BLOCK: usize = 8192;
 
+/// `side` flags of [`dominance_sums`]: the position is summed (`INS`),
+/// asked (`QRY`) or both.
+pub(super) const INS: u8 = 1;
+pub(super) const QRY: u8 = 2;
+
 /// For every position `i`: adds to `acc[i k..(i + 1) k]` the sum of the
 /// `k` values `vals[j k..]` over the earlier positions `j < i` with
-/// `slot[j] <= last[i]` (exact integers).
+/// `slot[j] <= last[i]` (exact integers). With `side`, only the summed
+/// positions are summed and only the asked ones get their sums.
 ///
 /// The same as one Fenwick sweep over all slots, but cache-blocked: a coarse
 /// tree over blocks of `block` slots handles whole blocks, and each
@@ -57,49 +63,52 @@ pub(super) const SLOT_BLOCK: usize = 8192;
 pub(super) fn dominance_sums(
     slot: &[u32],
     last: &[u32],
-    vals: &[i128],
-    k: usize,
+    (vals, k): (&[i128], usize),
     block: usize,
+    side: Option<&[u8]>,
     acc: &mut [i128],
 ) {
     let n = slot.len();
     let blocks = n.div_ceil(block).max(1);
     let blk = |s: u32| s as usize / block;
     let val = |i: usize| &vals[i * k..(i + 1) * k];
+    let is = |i: usize, flag: u8| side.is_none_or(|s| s[i] & flag != 0);
     // Whole blocks below the query's block, in position order.
     let mut coarse = Fenwick::new(blocks, k);
     for i in 0..n {
         let b = blk(last[i]);
-        if b > 0 {
+        if b > 0 && is(i, QRY) {
             coarse.prefix_into(b - 1, &mut acc[i * k..(i + 1) * k]);
         }
-        coarse.add(blk(slot[i]), val(i));
+        if is(i, INS) {
+            coarse.add(blk(slot[i]), val(i));
+        }
     }
     // Bucket queries (by the block of `last`) and insertions (by the block
     // of `slot`); a stable counting sort keeps positions ascending.
-    let bucket = |key: &dyn Fn(usize) -> usize| -> (Vec<usize>, Vec<u32>) {
+    let bucket = |key: &dyn Fn(usize) -> usize, flag: u8| -> (Vec<usize>, Vec<u32>) {
         let mut start = vec![0usize; blocks + 1];
-        for i in 0..n {
+        for i in (0..n).filter(|&i| is(i, flag)) {
             start[key(i) + 1] += 1;
         }
         for b in 0..blocks {
             start[b + 1] += start[b];
         }
         let mut fill = start.clone();
-        let mut out = vec![0u32; n];
-        for i in 0..n {
+        let mut out = vec![0u32; start[blocks]];
+        for i in (0..n).filter(|&i| is(i, flag)) {
             let b = key(i);
             out[fill[b]] = i as u32;
             fill[b] += 1;
         }
         (start, out)
     };
-    let (qs, qv) = bucket(&|i| blk(last[i]));
-    let (is, iv) = bucket(&|i| blk(slot[i]));
+    let (qs, qv) = bucket(&|i| blk(last[i]), QRY);
+    let (ins_start, iv) = bucket(&|i| blk(slot[i]), INS);
     let mut fine = Fenwick::new(block.min(n), k);
     for b in 0..blocks {
         let base = b * block;
-        let (queries, inserts) = (&qv[qs[b]..qs[b + 1]], &iv[is[b]..is[b + 1]]);
+        let (queries, inserts) = (&qv[qs[b]..qs[b + 1]], &iv[ins_start[b]..ins_start[b + 1]]);
         let mut t = 0;
         for &q in queries {
             // Insert everything strictly before the query's position.
@@ -111,7 +120,9 @@ pub(super) fn dominance_sums(
             let q = q as usize;
             fine.prefix_into(last[q] as usize - base, &mut acc[q * k..(q + 1) * k]);
         }
-        fine.clear();
+        if t > 0 {
+            fine.clear();
+        }
     }
 }
 
@@ -258,7 +269,7 @@ pub(super) fn poly_sweep_2d<F: SweepFactor<M>, const M: usize, const K: usize, c
     // Same tree footprint as the L2-star sweep's.
     let mut acc = vec![0; tree_vals.len()];
     let block = (SLOT_BLOCK * 2 / L).max(64);
-    dominance_sums(&slot, &last, &tree_vals, L, block, &mut acc);
+    dominance_sums(&slot, &last, (&tree_vals, L), block, None, &mut acc);
     let mut tot = [0i128; K];
     let mut pairs = DdSum::new();
     for (pos, (&x, &y)) in xs.iter().zip(&ys).enumerate() {
