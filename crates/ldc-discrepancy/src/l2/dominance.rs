@@ -218,14 +218,14 @@ impl Problem<'_> {
             if tree.len() < (n + 1) * k {
                 tree.resize((n + 1) * k, 0);
             }
-            for i in 0..n {
-                let mut r = key[i] as usize;
+            for (i, &ki) in key.iter().enumerate() {
+                let mut r = ki as usize;
                 while r > 0 && self.is(i, QRY) {
                     add_to(self.out(acc, i), &tree[r * k..(r + 1) * k]);
                     r &= r - 1;
                 }
                 if self.is(i, INS) {
-                    let mut r = key[i] as usize + 1;
+                    let mut r = ki as usize + 1;
                     while r <= n {
                         add_to(&mut tree[r * k..(r + 1) * k], self.val(i));
                         r += r & r.wrapping_neg();
