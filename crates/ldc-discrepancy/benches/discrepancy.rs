@@ -5,7 +5,8 @@
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 use ldc_core::Par;
 use ldc_discrepancy::{
-    kronecker_prefix, l2_discrepancy, l2_evaluate, L2Kind, L2Method, PointSet, Weights,
+    kronecker_prefix, l2_discrepancy, l2_discrepancy_with, l2_evaluate, L2Kind, L2Method, PointSet,
+    Weights,
 };
 use std::time::Duration;
 
@@ -56,6 +57,21 @@ fn l2star_2d_million(c: &mut Criterion) {
                 .squared()
         })
     });
+    // the orthant expansion beside the double sum it replaces (docs/qmc.md
+    // section 8), one thread
+    for (n, d, kind) in [(30_000, 3, L2Kind::Centered), (20_000, 4, L2Kind::Mixture)] {
+        let p = halton(n, d);
+        for method in [L2Method::Auto, L2Method::DoubleSum] {
+            let name = format!("{}d_n{n}_{}_{method:?}", d, kind.scipy_name());
+            g.bench_function(name, |b| {
+                b.iter(|| {
+                    l2_discrepancy_with(&p, kind, Par::Seq, method)
+                        .unwrap()
+                        .squared()
+                })
+            });
+        }
+    }
     g.finish();
 }
 

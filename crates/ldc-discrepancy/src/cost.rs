@@ -35,11 +35,12 @@ pub const L2_STAR_SWEEP_RATE: f64 = 2.5e-8;
 /// and mixture (measured 7.0e-8 for mixture at n = 400000).
 pub const L2_SWEEP_RATE: f64 = 1.0e-7;
 /// Seconds per lane and level of the orthant expansion of `d = 3, 4`
-/// ([`orthant_ops`]; measured 3.9e-9 for L2-star and 4.5e-9 for centered
-/// at n = 200000, d = 3, and 8.4e-9 for mixture at n = 50000, d = 4, on
-/// 2026-12-24, when the double sum measured 2.2 times its rate above: a
-/// middle value of those, scaled to that machine).
-pub const L2_ORTHANT_RATE: f64 = 3.0e-9;
+/// ([`orthant_ops`]), upper-side: measured on one thread 3.9e-9 for
+/// L2-star and 4.5e-9 for centered at n = 200000, d = 3, and 8.4e-9 for
+/// mixture at n = 50000, d = 4 (2026-12-24, when the double sum measured
+/// 2.2 times its rate above), and at n = 10^7, d = 3, L2-star 112 s on two
+/// threads, which is 4.6e-9 of this model's operations per thread.
+pub const L2_ORTHANT_RATE: f64 = 5.0e-9;
 
 /// Operations of the orthant expansion (docs/qmc.md section 8) on `n`
 /// points in `d` coordinates of a kernel of `m` basis functions: per point
