@@ -1,5 +1,5 @@
-//! Offline dominance sums in one to four coordinates (docs/qmc.md section
-//! "The orthant expansion"): for every point `i`, the exact integer sum of
+//! Offline dominance sums in two to four coordinates (docs/qmc.md section
+//! 8, the orthant expansion): for every point `i`, the exact integer sum of
 //! the vectors `v_j` over the points `j` that lie below `i` in each chosen
 //! coordinate.
 //!
@@ -9,10 +9,9 @@
 //! multidimensional divide and conquer (Bentley; CDQ): split the points in
 //! half by the first coordinate, solve both halves, and add the pairs from
 //! the lower half to the upper half as a problem in one coordinate fewer.
-//! Two coordinates are a sweep with a cache-blocked Fenwick tree
-//! (a Fenwick tree; cache-blocked, [`dominance_sums`], when large), one a
-//! running sum, so `m` coordinates cost `O(n log^(m-1) n)` additions of
-//! `K`-vectors.
+//! Two coordinates are a sweep with a Fenwick tree (cache-blocked,
+//! [`dominance_sums`], when large), one a running sum, so `m` coordinates
+//! cost `O(n log^(m-1) n)` additions of `k`-vectors.
 
 use super::*;
 
@@ -20,8 +19,12 @@ use super::*;
 /// by pair.
 const BRUTE: usize = 64;
 
-/// Above this many points the two halves of a node run in parallel.
+/// Above this many points the two halves of a node run in parallel (in
+/// the unit tests fewer, so that small sets take the parallel paths).
+#[cfg(not(test))]
 const PAR_MIN: usize = 1 << 15;
+#[cfg(test)]
+const PAR_MIN: usize = 300;
 
 /// For every coordinate: the points in increasing order (ties in index
 /// order), each point's position in that order, and the points' rows in

@@ -516,8 +516,9 @@ mod tests {
     #[test]
     fn orthant_expansion_matches_double_sum() {
         // 700 points: several levels of the divide and conquer below and
-        // above its pair-by-pair nodes; 6000 in 3D: the blocked sweep of
-        // the subsets of two coordinates (12 lanes, blocks of 5461).
+        // above its pair-by-pair nodes, in parallel, with the lanes in
+        // several passes (the unit tests' small pass memory); 6000 in 3D:
+        // one lane per pass.
         for (n, d) in [
             (1, 3),
             (2, 4),
@@ -637,17 +638,28 @@ mod tests {
             .collect();
         let (slot, last) = slots(&ys, false);
         let fy: Vec<i128> = ys.iter().map(|&y| to_fix(y)).collect();
-        for block in [1, 3, 4, 64, 1000] {
+        // and with sides: summed only, asked only, both
+        let side: Vec<u8> = (0..ys.len())
+            .map(|i| [INS, QRY, INS | QRY][i % 3])
+            .collect();
+        for (block, sides) in [1, 3, 4, 64, 1000]
+            .into_iter()
+            .flat_map(|b| [(b, false), (b, true)])
+        {
             let vals: Vec<i128> = fy.iter().flat_map(|&f| [1, f]).collect();
             let mut acc = vec![0; vals.len()];
-            dominance_sums(&slot, &last, (&vals, 2), block, None, &mut acc);
+            let flags = sides.then_some(&side[..]);
+            dominance_sums(&slot, &last, (&vals, 2), block, flags, &mut acc);
             for i in 0..ys.len() {
                 let (mut c, mut s) = (0i128, 0i128);
                 for j in 0..i {
-                    if ys[j] <= ys[i] {
+                    if ys[j] <= ys[i] && (!sides || side[j] & INS != 0) {
                         c += 1;
                         s += fy[j];
                     }
+                }
+                if sides && side[i] & QRY == 0 {
+                    (c, s) = (0, 0); // not asked: nothing added
                 }
                 assert_eq!(acc[2 * i..2 * i + 2], [c, s], "block {block}, position {i}");
             }

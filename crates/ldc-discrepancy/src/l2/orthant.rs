@@ -102,6 +102,13 @@ fn dot(c: &[Dd], a: &[i128]) -> Dd {
 /// Positions per chunk of the parallel passes.
 const CHUNK: usize = 1 << 14;
 
+/// Memory for the values and sums of one dominance pass (in the unit
+/// tests little, so that small sets take several passes).
+#[cfg(not(test))]
+const PASS_BYTES: usize = 4 << 30;
+#[cfg(test)]
+const PASS_BYTES: usize = 1 << 16;
+
 /// `f` over the chunks of `0..n`, in parallel if asked, in chunk order.
 fn chunked<T: Send>(
     n: usize,
@@ -190,20 +197,34 @@ fn orthant_job<F: SweepFactor<M>, const M: usize>(
             }))
         }
         _ => {
-            let set = |r: std::ops::Range<usize>, out: &mut [i128]| {
-                let mut b = buf();
-                for (pos, o) in r.zip(out.chunks_mut(size)) {
-                    add_value(pos, o, &mut b);
-                }
+            // The lanes in passes whose values and sums (`2 n w` integers)
+            // fit in PASS_BYTES: one pass unless `n` is large.
+            let w = (PASS_BYTES / (32 * n.max(1))).clamp(1, size);
+            let pass = |lanes: std::ops::Range<usize>| {
+                let kk = lanes.len();
+                let set = |r: std::ops::Range<usize>, out: &mut [i128]| {
+                    let (mut b, mut all) = (buf(), vec![0i128; size]);
+                    for (pos, o) in r.zip(out.chunks_mut(kk)) {
+                        all.fill(0);
+                        add_value(pos, &mut all, &mut b);
+                        o.copy_from_slice(&all[lanes.clone()]);
+                    }
+                };
+                let acc = dominance(orders, &dims, kk, &set, parallel);
+                sum_of(chunked(n, parallel, |r| {
+                    let (mut s, mut b) = (ExactSum::new(), buf());
+                    for pos in r {
+                        kron::<F, M>(orders.row(first, pos), mask, Side::Coef, &mut b);
+                        s.add_dd(dot(&b[lanes.clone()], &acc[pos * kk..(pos + 1) * kk]));
+                    }
+                    s
+                }))
             };
-            let acc = dominance(orders, &dims, size, &set, parallel);
-            sum_of(chunked(n, parallel, |r| {
-                let (mut s, mut b) = (ExactSum::new(), buf());
-                for pos in r {
-                    s.add_dd(coef_dot(pos, &acc[pos * size..(pos + 1) * size], &mut b));
-                }
-                s
-            }))
+            sum_of(
+                (0..size.div_ceil(w))
+                    .map(|p| pass(p * w..((p + 1) * w).min(size)))
+                    .collect(),
+            )
         }
     }
 }
