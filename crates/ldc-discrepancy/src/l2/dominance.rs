@@ -48,11 +48,11 @@ impl Orders {
             for (i, &s) in r.iter().enumerate() {
                 o[s as usize] = i as u32;
             }
-            rows.push(
-                o.iter()
-                    .flat_map(|&i| points.point(i as usize).to_vec())
-                    .collect(),
-            );
+            let mut row = Vec::with_capacity(o.len() * d);
+            for &i in &o {
+                row.extend_from_slice(points.point(i as usize));
+            }
+            rows.push(row);
             order.push(o);
             rank.push(r);
         }
@@ -150,7 +150,7 @@ struct Problem<'a> {
 }
 
 /// `a += b`, lane by lane.
-fn add_to(a: &mut [i128], b: &[i128]) {
+pub(super) fn add_to(a: &mut [i128], b: &[i128]) {
     for (x, y) in a.iter_mut().zip(b) {
         *x += y;
     }

@@ -1,6 +1,6 @@
 //! The double sum of a classical L2-star, centered, wrap-around or mixture
 //! discrepancy in `d <= 4` by the orthant expansion (docs/qmc.md section
-//! "The orthant expansion"): `O(n log^(d-1) n)` instead of `O(n^2 d)`.
+//! 8): `O(n log^(d-1) n)` instead of `O(n^2 d)`.
 //!
 //! Each coordinate's pair factor is `q(x, x') = P(x, x') + [x' < x] R(x, x')`
 //! with `P` the polynomial of the side `x' >= x` and
@@ -10,7 +10,7 @@
 //! the partners `x'` each subset's term is a dominance sum over `S` of the
 //! monomials of `x'` times coefficients of `x`.
 
-use super::dominance::{dominance, Orders};
+use super::dominance::{add_to, dominance, Orders};
 use super::*;
 use ldc_core::exact::ExactSum;
 
@@ -146,10 +146,10 @@ fn orthant_job<F: SweepFactor<M>, const M: usize>(
             *o += dd_fix(*x);
         }
     };
-    // its coefficients dotted with the sums `a`
-    let coef_dot = |pos: usize, a: &[i128], buf: &mut [Dd]| {
+    // its coefficients `lanes` dotted with the sums `a` of those lanes
+    let coef_dot = |pos: usize, lanes: std::ops::Range<usize>, a: &[i128], buf: &mut [Dd]| {
         kron::<F, M>(orders.row(first, pos), mask, Side::Coef, buf);
-        dot(&buf[..size], a)
+        dot(&buf[lanes], a)
     };
     let buf = || vec![Dd::ZERO; size];
     let sum_of = |terms: Vec<ExactSum>| {
@@ -174,7 +174,7 @@ fn orthant_job<F: SweepFactor<M>, const M: usize>(
             }
             sum_of(chunked(n, parallel, |r| {
                 let (mut s, mut b) = (ExactSum::new(), buf());
-                r.for_each(|pos| s.add_dd(coef_dot(pos, &tot, &mut b)));
+                r.for_each(|pos| s.add_dd(coef_dot(pos, 0..size, &tot, &mut b)));
                 s
             }))
         }
@@ -190,7 +190,7 @@ fn orthant_job<F: SweepFactor<M>, const M: usize>(
                 let (mut s, mut run) = (ExactSum::new(), offsets[r.start / CHUNK].clone());
                 let mut b = buf();
                 for pos in r {
-                    s.add_dd(coef_dot(pos, &run, &mut b));
+                    s.add_dd(coef_dot(pos, 0..size, &run, &mut b));
                     add_value(pos, &mut run, &mut b);
                 }
                 s
@@ -214,8 +214,8 @@ fn orthant_job<F: SweepFactor<M>, const M: usize>(
                 sum_of(chunked(n, parallel, |r| {
                     let (mut s, mut b) = (ExactSum::new(), buf());
                     for pos in r {
-                        kron::<F, M>(orders.row(first, pos), mask, Side::Coef, &mut b);
-                        s.add_dd(dot(&b[lanes.clone()], &acc[pos * kk..(pos + 1) * kk]));
+                        let a = &acc[pos * kk..(pos + 1) * kk];
+                        s.add_dd(coef_dot(pos, lanes.clone(), a, &mut b));
                     }
                     s
                 }))
@@ -226,12 +226,5 @@ fn orthant_job<F: SweepFactor<M>, const M: usize>(
                     .collect(),
             )
         }
-    }
-}
-
-/// `a += b`, lane by lane.
-fn add_to(a: &mut [i128], b: &[i128]) {
-    for (x, y) in a.iter_mut().zip(b) {
-        *x += y;
     }
 }
