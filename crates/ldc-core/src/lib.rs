@@ -32,7 +32,7 @@ mod boundary;
 mod budget;
 mod dd;
 pub mod exact;
-mod par;
+pub mod par;
 mod rows;
 pub mod simd;
 pub mod sum;

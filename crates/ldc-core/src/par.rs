@@ -1,6 +1,8 @@
 //! Parallelism control passed explicitly by the caller.
 
 use std::num::NonZeroUsize;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::{Mutex, MutexGuard, PoisonError};
 
 /// How many threads a computation may use.
 ///
@@ -56,14 +58,17 @@ impl Par {
         match self {
             Par::Seq | Par::Auto => Ok(f()),
             Par::Rayon(n) => {
-                let pool = rayon::ThreadPoolBuilder::new()
-                    .num_threads(n.get())
-                    .build()
-                    .map_err(|e| ParError {
-                        threads: n.get(),
-                        message: e.to_string(),
-                    })?;
-                Ok(pool.install(f))
+                let mut f = Some(f);
+                let mut out = None;
+                install_erased(n, &mut || {
+                    if let Some(f) = f.take() {
+                        out = Some(f());
+                    }
+                })?;
+                out.ok_or(ParError {
+                    threads: n.get(),
+                    message: "the pool returned without running the task".into(),
+                })
             }
         }
     }
@@ -79,11 +84,132 @@ impl Par {
     /// reduction of them is thread-count independent.
     pub fn map<T: Send, R: Send>(self, v: Vec<T>, f: impl Fn(T) -> R + Sync + Send) -> Vec<R> {
         if self.is_parallel() && v.len() > 1 {
-            use rayon::prelude::*;
-            v.into_par_iter().map(f).collect()
+            let items: Vec<Mutex<Option<T>>> = v.into_iter().map(|t| Mutex::new(Some(t))).collect();
+            map_range(items.len(), |i| lock(&items[i]).take().map(&f))
+                .into_iter()
+                .flatten()
+                .collect()
         } else {
             v.into_iter().map(f).collect()
         }
+    }
+}
+
+// The generic entry points below erase their closures to `dyn` before they
+// reach rayon, so that rayon's job, latch and splitting machinery is
+// compiled once for the workspace, not once per caller and per type (it
+// was half of the generated code of the discrepancy crate, whose kernels
+// are generic over the kernel and the dimension). The per-item cost is one
+// uncontended lock, small beside the work items these are used for
+// (chunks, blocks, search batches, restarts).
+
+/// A poisoned lock still holds its value: a panic in a task reaches the
+/// caller through rayon anyway.
+fn lock<T>(m: &Mutex<T>) -> MutexGuard<'_, T> {
+    m.lock().unwrap_or_else(PoisonError::into_inner)
+}
+
+/// `f(i)` for every `i < n` on the current rayon pool: the one
+/// instantiation of rayon's parallel iterators behind [`map_range`] and
+/// its relatives.
+fn for_each_index(n: usize, f: &(dyn Fn(usize) + Sync)) {
+    use rayon::prelude::*;
+    (0..n).into_par_iter().for_each(f);
+}
+
+/// `f` inside a fresh pool of `n` threads (the one instantiation of
+/// `ThreadPool::install`).
+fn install_erased(n: NonZeroUsize, f: &mut (dyn FnMut() + Send)) -> Result<(), ParError> {
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(n.get())
+        .build()
+        .map_err(|e| ParError {
+            threads: n.get(),
+            message: e.to_string(),
+        })?;
+    pool.install(f);
+    Ok(())
+}
+
+/// The one instantiation of `rayon::join`.
+fn join_erased(a: &mut (dyn FnMut() + Send), b: &mut (dyn FnMut() + Send)) {
+    rayon::join(a, b);
+}
+
+/// `f(0), ..., f(n - 1)` evaluated in parallel on the current rayon pool,
+/// returned in index order (so an ordered reduction of them does not
+/// depend on the thread count).
+pub fn map_range<R: Send>(n: usize, f: impl Fn(usize) -> R + Sync) -> Vec<R> {
+    let slots: Vec<Mutex<Option<R>>> = (0..n).map(|_| Mutex::new(None)).collect();
+    for_each_index(n, &|i| {
+        let r = f(i);
+        *lock(&slots[i]) = Some(r);
+    });
+    // every slot is filled: a task that panicked has re-raised the panic here
+    slots
+        .into_iter()
+        .filter_map(|m| m.into_inner().unwrap_or_else(PoisonError::into_inner))
+        .collect()
+}
+
+/// `f(c, chunk)` for the `c`-th chunk of `chunk` items of `data` (the last
+/// may be shorter), in parallel on the current rayon pool
+/// (`par_chunks_mut(chunk).enumerate().for_each`).
+pub fn for_each_chunk_mut<T: Send>(
+    data: &mut [T],
+    chunk: usize,
+    f: impl Fn(usize, &mut [T]) + Sync,
+) {
+    let chunks: Vec<Mutex<&mut [T]>> = data.chunks_mut(chunk.max(1)).map(Mutex::new).collect();
+    for_each_index(chunks.len(), &|c| f(c, &mut lock(&chunks[c])));
+}
+
+/// `f(i, item)` for every item of `data` in parallel on the current rayon
+/// pool until one fails (`par_iter_mut().enumerate().try_for_each`): `Ok`
+/// if every call succeeded, else the error of the failing call with the
+/// lowest index among those that ran (items after a failure may be
+/// skipped).
+pub fn try_for_each_mut<T: Send, E: Send>(
+    data: &mut [T],
+    f: impl Fn(usize, &mut T) -> Result<(), E> + Sync,
+) -> Result<(), E> {
+    let items: Vec<Mutex<&mut T>> = data.iter_mut().map(Mutex::new).collect();
+    let failed = AtomicBool::new(false);
+    let first: Mutex<Option<(usize, E)>> = Mutex::new(None);
+    for_each_index(items.len(), &|i| {
+        if failed.load(Ordering::Relaxed) {
+            return;
+        }
+        if let Err(e) = f(i, &mut lock(&items[i])) {
+            failed.store(true, Ordering::Relaxed);
+            let mut slot = lock(&first);
+            if slot.as_ref().is_none_or(|(j, _)| i < *j) {
+                *slot = Some((i, e));
+            }
+        }
+    });
+    match first.into_inner().unwrap_or_else(PoisonError::into_inner) {
+        Some((_, e)) => Err(e),
+        None => Ok(()),
+    }
+}
+
+/// `(a(), b())`, the two possibly in parallel on the current rayon pool
+/// (`rayon::join`).
+pub fn join<RA: Send, RB: Send>(
+    a: impl FnOnce() -> RA + Send,
+    b: impl FnOnce() -> RB + Send,
+) -> (RA, RB) {
+    let (mut a, mut b) = (Some(a), Some(b));
+    let (mut ra, mut rb) = (None, None);
+    join_erased(&mut || ra = a.take().map(|a| a()), &mut || {
+        rb = b.take().map(|b| b())
+    });
+    match (ra, rb) {
+        (Some(ra), Some(rb)) => (ra, rb),
+        // rayon::join runs both closures once before it returns (a panic
+        // in either is re-raised above)
+        _ => unreachable!("rayon::join returned without running both closures"),
     }
 }
 
@@ -101,5 +227,44 @@ mod tests {
             .install(rayon::current_num_threads)
             .unwrap();
         assert_eq!(inside, 3);
+    }
+
+    /// The erased helpers against their sequential meaning, on a pool of
+    /// three threads (so that the parallel paths run).
+    #[test]
+    fn erased_helpers_match_the_sequential_loops() {
+        Par::threads_n(3)
+            .install(|| {
+                let f = |i: usize| (i * i) as u64 % 97;
+                let want: Vec<u64> = (0..1000).map(f).collect();
+                assert_eq!(map_range(1000, f), want);
+                assert!(map_range(0, f).is_empty());
+                let v: Vec<String> = (0..50).map(|i| i.to_string()).collect();
+                let lens = Par::threads_n(3).map(v.clone(), |s| s.len());
+                assert_eq!(lens, v.iter().map(String::len).collect::<Vec<_>>());
+
+                let mut data = vec![0usize; 1003];
+                for_each_chunk_mut(&mut data, 10, |c, chunk| {
+                    for (j, x) in chunk.iter_mut().enumerate() {
+                        *x = c * 10 + j;
+                    }
+                });
+                assert_eq!(data, (0..1003).collect::<Vec<_>>());
+
+                let mut ok = vec![1.0f64; 500];
+                let r: Result<(), usize> = try_for_each_mut(&mut ok, |i, x| {
+                    *x += i as f64;
+                    Ok(())
+                });
+                assert!(r.is_ok());
+                assert!(ok.iter().enumerate().all(|(i, &x)| x == 1.0 + i as f64));
+                // every item from 200 on fails: the error is one of theirs
+                let e = try_for_each_mut(&mut ok, |i, _| if i >= 200 { Err(i) } else { Ok(()) });
+                assert!(matches!(e, Err(i) if i >= 200), "{e:?}");
+
+                let (a, b) = join(|| (0..100u64).sum::<u64>(), || "right".to_string());
+                assert_eq!((a, b.as_str()), (4950, "right"));
+            })
+            .unwrap();
     }
 }

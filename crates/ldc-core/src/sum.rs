@@ -61,8 +61,7 @@ where
         s.value()
     };
     let parts: Vec<Dd> = if parallel && chunks > 1 {
-        use rayon::prelude::*;
-        (0..chunks).into_par_iter().map(chunk_sum).collect()
+        crate::par::map_range(chunks, chunk_sum)
     } else {
         (0..chunks).map(chunk_sum).collect()
     };

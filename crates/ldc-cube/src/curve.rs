@@ -262,10 +262,9 @@ impl<const D: usize> CubeCurve<D> {
             return Ok(());
         }
         par.install(|| {
-            use rayon::prelude::*;
-            out.par_chunks_mut(PAR_CHUNK)
-                .enumerate()
-                .for_each(|(c, chunk)| stepper.fill(first + (c * PAR_CHUNK) as u64, chunk));
+            ldc_core::par::for_each_chunk_mut(out, PAR_CHUNK, |c, chunk| {
+                stepper.fill(first + (c * PAR_CHUNK) as u64, chunk)
+            });
         })?;
         Ok(())
     }

@@ -47,8 +47,9 @@ pub fn worst_box_error<const D: usize>(
     }
     let err = |b: &Region<D>| (length_in_box(segments, b) / total - b.lebesgue()).abs();
     let run = || {
-        use rayon::prelude::*;
-        boxes.par_iter().map(err).reduce(|| 0.0, f64::max)
+        ldc_core::par::map_range(boxes.len(), |i| err(&boxes[i]))
+            .into_iter()
+            .fold(0.0, f64::max)
     };
     if par.is_parallel() {
         par.install(run)

@@ -131,8 +131,7 @@ impl Pass<'_> {
         };
         let n = tiles.count();
         let results: Vec<Option<Tally>> = if parallel {
-            use rayon::prelude::*;
-            (0..n).into_par_iter().map(one).collect()
+            ldc_core::par::map_range(n, one)
         } else {
             (0..n).map(one).collect()
         };

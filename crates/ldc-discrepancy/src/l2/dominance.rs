@@ -103,10 +103,7 @@ pub(super) fn dominance(
     const CHUNK: usize = 1 << 12;
     let range = |c: usize| c * CHUNK..((c + 1) * CHUNK).min(n);
     if parallel {
-        use rayon::prelude::*;
-        vals.par_chunks_mut(k * CHUNK)
-            .enumerate()
-            .for_each(|(c, v)| val(range(c), v));
+        ldc_core::par::for_each_chunk_mut(&mut vals, k * CHUNK, |c, v| val(range(c), v));
     } else {
         vals.chunks_mut(k * CHUNK)
             .enumerate()
@@ -269,7 +266,7 @@ impl Problem<'_> {
             let (mut ol, mut or): (Vec<&mut [u32]>, Vec<&mut [u32]>) =
                 ords.iter_mut().map(|o| o.split_at_mut(mid - lo)).unzip();
             if depth > 0 && h >= PAR_MIN {
-                rayon::join(
+                ldc_core::par::join(
                     || self.node(lo, mid, al, &mut ol, tl, depth - 1),
                     || self.node(mid, hi, ar, &mut or, tr, depth - 1),
                 );

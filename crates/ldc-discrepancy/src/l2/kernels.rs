@@ -323,8 +323,7 @@ pub(crate) fn double_sum_with<P: PairFactor>(points: &PointSet, spec: &Spec, par
         s.value()
     };
     let parts: Vec<Dd> = if parallel {
-        use rayon::prelude::*;
-        (0..units).into_par_iter().map(unit).collect()
+        ldc_core::par::map_range(units, unit)
     } else {
         (0..units).map(unit).collect()
     };

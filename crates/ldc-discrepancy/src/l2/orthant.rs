@@ -78,8 +78,7 @@ pub(super) fn orthant_sum<F: SweepFactor<M>, const M: usize>(
     masks.sort_by_key(|&m| (std::cmp::Reverse(m.count_ones()), m));
     let job = |&mask: &usize| orthant_job::<F, M>(&orders, mask, parallel);
     let parts: Vec<ExactSum> = if parallel {
-        use rayon::prelude::*;
-        masks.par_iter().map(job).collect()
+        ldc_core::par::map_range(masks.len(), |i| job(&masks[i]))
     } else {
         masks.iter().map(job).collect()
     };
@@ -117,12 +116,7 @@ fn chunked<T: Send>(
 ) -> Vec<T> {
     let range = |c: usize| c * CHUNK..((c + 1) * CHUNK).min(n);
     if parallel {
-        use rayon::prelude::*;
-        let f = &f;
-        (0..n.div_ceil(CHUNK))
-            .into_par_iter()
-            .map(|c| f(range(c)))
-            .collect()
+        ldc_core::par::map_range(n.div_ceil(CHUNK), |c| f(range(c)))
     } else {
         (0..n.div_ceil(CHUNK)).map(|c| f(range(c))).collect()
     }

@@ -184,8 +184,7 @@ fn reduce<S: Sink>(
     merge: impl Fn(&mut S, S) + Sync,
 ) -> (S, S) {
     let parts: Vec<(S, S)> = if parallel {
-        use rayon::prelude::*;
-        (0..units).into_par_iter().map(&unit).collect()
+        ldc_core::par::map_range(units, &unit)
     } else {
         (0..units).map(&unit).collect()
     };

@@ -62,8 +62,7 @@ fn prefix_with<P: PairFactor>(points: &PointSet, spec: &Spec, parallel: bool) ->
     while start < n {
         let end = (start + BATCH).min(n);
         let rows: Vec<ExactSum> = if parallel {
-            use rayon::prelude::*;
-            (start..end).into_par_iter().map(row).collect()
+            ldc_core::par::map_range(end - start, |i| row(start + i))
         } else {
             (start..end).map(row).collect()
         };

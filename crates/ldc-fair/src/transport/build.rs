@@ -188,8 +188,7 @@ fn nodal_values<const D: usize>(
             Ok(())
         };
         if par.is_parallel() {
-            use rayon::prelude::*;
-            par.install(|| chunk.par_iter_mut().enumerate().try_for_each(eval))
+            par.install(|| ldc_core::par::try_for_each_mut(chunk, |j, o| eval((j, o))))
                 .map_err(|e| FairError::Numerical(e.to_string()))??;
         } else {
             chunk.iter_mut().enumerate().try_for_each(eval)?;
@@ -354,9 +353,8 @@ pub(crate) fn tensor_train<const D: usize>(
                 Ok(())
             };
             if opts.par.is_parallel() {
-                use rayon::prelude::*;
                 opts.par
-                    .install(|| chunk.par_iter_mut().enumerate().try_for_each(eval))
+                    .install(|| ldc_core::par::try_for_each_mut(chunk, |j, o| eval((j, o))))
                     .map_err(|e| FairError::Numerical(e.to_string()))??;
             } else {
                 chunk.iter_mut().enumerate().try_for_each(eval)?;

@@ -121,8 +121,7 @@ impl<const D: usize> Transport<D> {
             });
         }
         if par.is_parallel() && rest.len() > MAP_BLOCK {
-            use rayon::prelude::*;
-            par.install(|| rest.par_chunks_mut(MAP_BLOCK).for_each(run))
+            par.install(|| ldc_core::par::for_each_chunk_mut(rest, MAP_BLOCK, |_, c| run(c)))
                 .map_err(|e| TransportError::Threads(e.to_string()))?;
         } else {
             rest.chunks_mut(MAP_BLOCK).for_each(run);
