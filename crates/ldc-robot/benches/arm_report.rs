@@ -1,11 +1,13 @@
 //! Build the time-fair transport of a shipped arm and report what it
-//! reached: `cargo run --release -p ldc-robot --example arm_transport --
+//! reached: `cargo bench -p ldc-robot --bench arm_report --
 //! [panda|ur5e|panda5] [TT_TOL]` (`panda5`: the Panda with its last link made
 //! symmetric about the last axis, so the density depends on 5 joints).
 //! Prints the build time, the peak memory of the process, the TT ranks,
 //! the error at the held-back points and the sampling rate of the curve.
+//! A benchmark target, not an example, so that `cargo test` does not
+//! compile it (three arms' transports, a quarter of a minute of CI).
 
-#![allow(clippy::unwrap_used, clippy::expect_used)] // an example: failures abort loudly
+#![allow(clippy::unwrap_used, clippy::expect_used)] // a report: failures abort loudly
 
 use ldc_core::Par;
 use ldc_cube::{CubeCurve, Direction};
@@ -39,11 +41,20 @@ fn cpu() -> f64 {
         .map_or(f64::NAN, |(u, s)| (u + s) / 100.0)
 }
 
+/// The command line without the program and without the flags cargo
+/// passes to a benchmark (`--bench`).
+fn args() -> Vec<String> {
+    std::env::args()
+        .skip(1)
+        .filter(|a| !a.starts_with("--"))
+        .collect()
+}
+
 fn run<const N: usize>(arm: Arm<N>) {
     println!("{}: depends on joints {:?}", arm.describe(), arm.depends());
     let (t0, c0) = (Instant::now(), cpu());
     let mut opts = TransportOptions::default();
-    if let Some(tol) = std::env::args().nth(2).and_then(|t| t.parse().ok()) {
+    if let Some(tol) = args().get(1).and_then(|t| t.parse().ok()) {
         opts.tt.tol = tol;
     }
     // the erased metric: the transport code is the facade's (built once per
@@ -80,7 +91,7 @@ fn run<const N: usize>(arm: Arm<N>) {
 }
 
 fn main() {
-    let which = std::env::args().nth(1).unwrap_or_else(|| "panda".into());
+    let which = args().first().cloned().unwrap_or_else(|| "panda".into());
     let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("robots");
     match which.as_str() {
         "ur5e" => {
