@@ -85,10 +85,13 @@ impl Par {
     pub fn map<T: Send, R: Send>(self, v: Vec<T>, f: impl Fn(T) -> R + Sync + Send) -> Vec<R> {
         if self.is_parallel() && v.len() > 1 {
             let items: Vec<Mutex<Option<T>>> = v.into_iter().map(|t| Mutex::new(Some(t))).collect();
-            map_range(items.len(), |i| lock(&items[i]).take().map(&f))
-                .into_iter()
-                .flatten()
-                .collect()
+            map_range(items.len(), |i| {
+                let item = lock(&items[i]).take();
+                item.map(&f)
+            })
+            .into_iter()
+            .flatten()
+            .collect()
         } else {
             v.into_iter().map(f).collect()
         }

@@ -1,5 +1,5 @@
 //! The periodic collocation grid `N^m` on `[0,1)^m` and its Fourier tools
-//! (docs/MATH.md section 7.2): FFTs (rustfft), spectral derivatives,
+//! (docs/MATH.md section 7.2): FFTs (rustfft, planned by ldc-fft), spectral derivatives,
 //! interpolation to finer grids by zero padding, and the projection that
 //! removes the Nyquist modes of an even grid.
 //!
@@ -8,8 +8,7 @@
 //! equation is singular on it; the solver therefore solves for the
 //! non-Nyquist part of the residual and sets the Nyquist part of `f` to 0.
 
-use rustfft::num_complex::Complex64;
-use rustfft::{Fft, FftPlanner};
+use ldc_fft::{Complex64, Fft};
 use std::f64::consts::PI;
 use std::sync::Arc;
 
@@ -31,13 +30,13 @@ impl std::fmt::Debug for Grid {
 
 impl Grid {
     pub fn new(n: usize, m: usize) -> Self {
-        let mut planner = FftPlanner::new();
+        let (fwd, inv) = ldc_fft::plans(n);
         Grid {
             n,
             m,
             len: n.pow(m as u32),
-            fwd: planner.plan_fft_forward(n),
-            inv: planner.plan_fft_inverse(n),
+            fwd,
+            inv,
         }
     }
 

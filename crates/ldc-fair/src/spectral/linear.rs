@@ -13,7 +13,7 @@ use super::grid::Grid;
 use super::problem::Eval;
 use faer::linalg::solvers::Solve;
 use faer::Mat;
-use rustfft::num_complex::Complex64;
+use ldc_fft::Complex64;
 use std::f64::consts::PI;
 
 /// The right-hand side `-(Pi (R - f) + f, mean f)`.

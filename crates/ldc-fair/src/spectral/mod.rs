@@ -56,11 +56,11 @@ use crate::transport::detect_dependence;
 use crate::FairError;
 use grid::Grid;
 use ldc_core::{Budget, Meter};
+use ldc_fft::Complex64;
 use ldc_metric::{Boundary, Metric};
 use nalgebra::{SMatrix, SVector};
 use newton::{continuation, newton, State};
 use problem::Problem;
-use rustfft::num_complex::Complex64;
 use std::f64::consts::PI;
 use table::Table;
 

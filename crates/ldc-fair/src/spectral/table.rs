@@ -15,7 +15,7 @@
 //! with none left the exact interpolant is used).
 
 use super::grid::Grid;
-use rustfft::num_complex::Complex64;
+use ldc_fft::Complex64;
 
 /// Largest deviation of the table from the exact interpolant accepted, in
 /// `f` and in every gradient component. The solution itself is accepted at
