@@ -10,6 +10,7 @@ mod coverage;
 mod cube_precision;
 mod docs_refs;
 mod dynamic_fair;
+mod facade_fair;
 mod fair_spaces;
 mod spectral_fair;
 mod star_annulus;
