@@ -85,7 +85,7 @@ impl Par {
     pub fn map<T: Send, R: Send>(self, v: Vec<T>, f: impl Fn(T) -> R + Sync + Send) -> Vec<R> {
         if self.is_parallel() && v.len() > 1 {
             let items: Vec<Mutex<Option<T>>> = v.into_iter().map(|t| Mutex::new(Some(t))).collect();
-            map_range(items.len(), |i| {
+            map_range(true, items.len(), |i| {
                 let item = lock(&items[i]).take();
                 item.map(&f)
             })
@@ -139,10 +139,14 @@ fn join_erased(a: &mut (dyn FnMut() + Send), b: &mut (dyn FnMut() + Send)) {
     rayon::join(a, b);
 }
 
-/// `f(0), ..., f(n - 1)` evaluated in parallel on the current rayon pool,
-/// returned in index order (so an ordered reduction of them does not
-/// depend on the thread count).
-pub fn map_range<R: Send>(n: usize, f: impl Fn(usize) -> R + Sync) -> Vec<R> {
+/// `f(0), ..., f(n - 1)`, evaluated in parallel on the current rayon pool
+/// when `parallel` (else in order on this thread), returned in index order
+/// either way (so an ordered reduction of them does not depend on the
+/// thread count).
+pub fn map_range<R: Send>(parallel: bool, n: usize, f: impl Fn(usize) -> R + Sync) -> Vec<R> {
+    if !parallel {
+        return (0..n).map(f).collect();
+    }
     let slots: Vec<Mutex<Option<R>>> = (0..n).map(|_| Mutex::new(None)).collect();
     for_each_index(n, &|i| {
         let r = f(i);
@@ -240,8 +244,9 @@ mod tests {
             .install(|| {
                 let f = |i: usize| (i * i) as u64 % 97;
                 let want: Vec<u64> = (0..1000).map(f).collect();
-                assert_eq!(map_range(1000, f), want);
-                assert!(map_range(0, f).is_empty());
+                assert_eq!(map_range(true, 1000, f), want);
+                assert_eq!(map_range(false, 1000, f), want);
+                assert!(map_range(true, 0, f).is_empty());
                 let v: Vec<String> = (0..50).map(|i| i.to_string()).collect();
                 let lens = Par::threads_n(3).map(v.clone(), |s| s.len());
                 assert_eq!(lens, v.iter().map(String::len).collect::<Vec<_>>());

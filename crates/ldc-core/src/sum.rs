@@ -60,11 +60,7 @@ where
         }
         s.value()
     };
-    let parts: Vec<Dd> = if parallel && chunks > 1 {
-        crate::par::map_range(chunks, chunk_sum)
-    } else {
-        (0..chunks).map(chunk_sum).collect()
-    };
+    let parts: Vec<Dd> = crate::par::map_range(parallel && chunks > 1, chunks, chunk_sum);
     let mut total = Dd::ZERO;
     for p in parts {
         total += p;

@@ -47,7 +47,7 @@ pub fn worst_box_error<const D: usize>(
     }
     let err = |b: &Region<D>| (length_in_box(segments, b) / total - b.lebesgue()).abs();
     let run = || {
-        ldc_core::par::map_range(boxes.len(), |i| err(&boxes[i]))
+        ldc_core::par::map_range(true, boxes.len(), |i| err(&boxes[i]))
             .into_iter()
             .fold(0.0, f64::max)
     };

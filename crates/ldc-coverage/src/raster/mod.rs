@@ -130,11 +130,7 @@ impl Pass<'_> {
             Some(tally)
         };
         let n = tiles.count();
-        let results: Vec<Option<Tally>> = if parallel {
-            ldc_core::par::map_range(n, one)
-        } else {
-            (0..n).map(one).collect()
-        };
+        let results: Vec<Option<Tally>> = ldc_core::par::map_range(parallel, n, one);
         let work = work.into_inner();
         let done = results.iter().filter(|r| r.is_some()).count();
         if done < n {

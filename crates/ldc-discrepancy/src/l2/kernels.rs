@@ -322,11 +322,7 @@ pub(crate) fn double_sum_with<P: PairFactor>(points: &PointSet, spec: &Spec, par
         }
         s.value()
     };
-    let parts: Vec<Dd> = if parallel {
-        ldc_core::par::map_range(units, unit)
-    } else {
-        (0..units).map(unit).collect()
-    };
+    let parts: Vec<Dd> = ldc_core::par::map_range(parallel, units, unit);
     let mut total = DdSum::new();
     for p in parts {
         total.add_dd(p);

@@ -77,11 +77,7 @@ pub(super) fn orthant_sum<F: SweepFactor<M>, const M: usize>(
     let mut masks: Vec<usize> = (0..1usize << points.d()).collect();
     masks.sort_by_key(|&m| (std::cmp::Reverse(m.count_ones()), m));
     let job = |&mask: &usize| orthant_job::<F, M>(&orders, mask, parallel);
-    let parts: Vec<ExactSum> = if parallel {
-        ldc_core::par::map_range(masks.len(), |i| job(&masks[i]))
-    } else {
-        masks.iter().map(job).collect()
-    };
+    let parts: Vec<ExactSum> = ldc_core::par::map_range(parallel, masks.len(), |i| job(&masks[i]));
     let mut total = ExactSum::new();
     for p in &parts {
         total.merge(p);
@@ -115,11 +111,7 @@ fn chunked<T: Send>(
     f: impl Fn(std::ops::Range<usize>) -> T + Sync,
 ) -> Vec<T> {
     let range = |c: usize| c * CHUNK..((c + 1) * CHUNK).min(n);
-    if parallel {
-        ldc_core::par::map_range(n.div_ceil(CHUNK), |c| f(range(c)))
-    } else {
-        (0..n.div_ceil(CHUNK)).map(|c| f(range(c))).collect()
-    }
+    ldc_core::par::map_range(parallel, n.div_ceil(CHUNK), |c| f(range(c)))
 }
 
 /// The subset `mask`'s term: `sum_i C(x_i) . sum_{j below i in mask} V(x_j)`.

@@ -183,11 +183,7 @@ fn reduce<S: Sink>(
     unit: impl Fn(usize) -> (S, S) + Sync,
     merge: impl Fn(&mut S, S) + Sync,
 ) -> (S, S) {
-    let parts: Vec<(S, S)> = if parallel {
-        ldc_core::par::map_range(units, &unit)
-    } else {
-        (0..units).map(&unit).collect()
-    };
+    let parts: Vec<(S, S)> = ldc_core::par::map_range(parallel, units, &unit);
     let (mut a, mut b) = (S::default(), S::default());
     for (x, y) in parts {
         merge(&mut a, x);

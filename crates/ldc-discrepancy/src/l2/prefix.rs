@@ -61,11 +61,8 @@ fn prefix_with<P: PairFactor>(points: &PointSet, spec: &Spec, parallel: bool) ->
     let mut start = 0;
     while start < n {
         let end = (start + BATCH).min(n);
-        let rows: Vec<ExactSum> = if parallel {
-            ldc_core::par::map_range(end - start, |i| row(start + i))
-        } else {
-            (start..end).map(row).collect()
-        };
+        let rows: Vec<ExactSum> =
+            ldc_core::par::map_range(parallel, end - start, |i| row(start + i));
         for (i, r) in (start..end).zip(rows) {
             single.add_dd(spec.single(points.point(i)));
             pairs.merge(&r);
