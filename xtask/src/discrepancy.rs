@@ -105,6 +105,15 @@ pub fn run(r: &mut Report, quick: bool, progress: &dyn Fn(&str)) -> Data {
         if class == Class::C {
             koksma_hlawka(r, &pts);
         }
+        // the exact extreme discrepancy costs more than the star sweep (class A
+        // at L = 100: 2.4 s, class C: 5.5 s): shorter curves, the shortest in --quick
+        let ext_max = match (class, quick) {
+            (Class::B, true) | (Class::C, false) => 100.0,
+            (_, true) => 31.6,
+            (_, false) => 316.0,
+        };
+        crate::filling::theorem2_remark(r, class, &pts, ext_max);
+        crate::filling::definition1(r, class, &lengths[..if quick { 2 } else { 3 }]);
         curves.push((format!("class {class:?}"), pts));
     }
     // up to L = 1000: the sweep costs O(n^2 log n) in the segments

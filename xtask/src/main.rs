@@ -10,6 +10,7 @@ mod discrepancy;
 mod figures;
 mod figures_several;
 mod figures_spaces;
+mod filling;
 mod floors;
 mod fuzz;
 mod plot;
