@@ -105,12 +105,12 @@ pub fn run(r: &mut Report, quick: bool, progress: &dyn Fn(&str)) -> Data {
         if class == Class::C {
             koksma_hlawka(r, &pts);
         }
-        // the exact extreme discrepancy costs more than the star sweep (class A
-        // at L = 100: 2.4 s, class C: 5.5 s): shorter curves, the shortest in --quick
-        let ext_max = match (class, quick) {
-            (Class::B, true) | (Class::C, false) => 100.0,
-            (_, true) => 31.6,
-            (_, false) => 316.0,
+        // the exact extreme discrepancy costs more than the star sweep (at
+        // L = 100: class A 1.8 s, B 0.3 s, C 7.7 s; at L = 316: A 115 s, B 18 s)
+        let ext_max = if quick && class != Class::B {
+            31.6
+        } else {
+            100.0
         };
         crate::filling::theorem2_remark(r, class, &pts, ext_max);
         crate::filling::definition1(r, class, &lengths[..if quick { 2 } else { 3 }]);
