@@ -11,11 +11,18 @@ and equals ``ldcurves.discrepancy(x, exact=True)`` of the whole array in
 memory. Blocks are never concatenated; each task holds two blocks. The
 kernels run on one thread inside a task with the GIL released (give the
 workers one thread per core).
+
+Appending rows: ``discrepancy(x, state=True)`` returns a
+:class:`DiscrepancyState` (the value and the merged exact partial of
+``x``); ``update_discrepancy(y, x, state)`` adds the rows ``y`` after
+``x`` with only the new pairs (``x`` blocks against ``y`` blocks, and ``y``
+with itself), and its value has the bits of the whole set computed at once.
 """
 
 from __future__ import annotations
 
-from typing import Optional
+from dataclasses import dataclass
+from typing import Optional, Tuple
 
 import numpy as np
 
@@ -46,6 +53,66 @@ def _combine(parts, n, d, method, w, o, alpha):
     return _ldcurves._l2_combine(list(parts), n, d, method, w, o, alpha)
 
 
+def _state(parts, n, d, method, w, o, alpha):
+    merged = _ldcurves._l2_merge(list(parts), d, method, w, o, alpha)
+    value = _ldcurves._l2_combine([merged], n, d, method, w, o, alpha)
+    return DiscrepancyState(value, n, d, method, w, o, alpha, merged)
+
+
+@dataclass(frozen=True)
+class DiscrepancyState:
+    """The L2 discrepancy of a set of rows with what is needed to append
+    more: ``value`` (scipy's form), ``n`` and ``d``, the kernel (``method``,
+    weights, ``alpha``) and ``partial``, the merged exact partial of every
+    pair of rows (plain Python data, picklable: keep it between sessions)."""
+
+    value: float
+    n: int
+    d: int
+    method: str
+    weights: Optional[list]
+    order_weights: Optional[list]
+    alpha: Optional[int]
+    partial: Tuple
+
+
+def _rows(x, block_rows, name):
+    """``x`` as a dask array chunked along rows only (a numpy array or a
+    list is one block, one row if it is 1-D; ``block_rows`` rechunks)."""
+    import dask.array as da
+
+    if isinstance(x, (np.ndarray, list, tuple)):
+        a = np.asarray(x, dtype=np.float64)
+        a = a.reshape(1, -1) if a.ndim == 1 else a
+        x = da.from_array(a, chunks=a.shape if a.ndim == 2 else -1)
+    if not isinstance(x, da.Array):
+        raise ValueError(f"{name} must be a dask.array (for numpy arrays use ldcurves.discrepancy)")
+    if x.ndim != 2:
+        raise ValueError(f"{name} must be 2-D (n points, d coordinates), got {x.ndim} dimension(s)")
+    if block_rows is not None:
+        if int(block_rows) < 1:
+            raise ValueError(f"block_rows = {block_rows}: a number of rows >= 1")
+        x = x.rechunk((int(block_rows), -1))
+    if len(x.chunks[1]) != 1:
+        raise ValueError(
+            f"{name} is chunked along its second axis ({len(x.chunks[1])} chunks of columns); "
+            f"chunk along rows only: {name}.rechunk({{1: -1}}) or block_rows="
+        )
+    n, d = (int(v) for v in x.shape)
+    if n == 0 or d == 0:
+        raise ValueError(
+            f"{name} has shape ({n}, {d}): at least one point of at least one coordinate is needed"
+        )
+    return x
+
+
+def _blocks(x, first_row, first_block):
+    """``(delayed block, block index, offset of its first row)`` per block;
+    indices and rows count on from ``first_block`` and ``first_row``."""
+    offsets = first_row + np.concatenate([[0], np.cumsum(x.chunks[0])]).astype(int)
+    return [(b, first_block + i, int(offsets[i])) for i, b in enumerate(x.to_delayed().ravel())]
+
+
 def discrepancy(
     x,
     *,
@@ -55,39 +122,78 @@ def discrepancy(
     alpha: Optional[int] = None,
     block_rows: Optional[int] = None,
     compute: bool = True,
+    state: bool = False,
 ):
     """The L2 discrepancy (``method`` and weights as
     :func:`ldcurves.discrepancy`, scipy's output form) of the dask array
     ``x``, ``(n, d)``, chunked along rows only (``block_rows`` rechunks).
-    ``compute=False`` returns the ``dask.delayed`` value instead."""
+    ``state=True`` returns a :class:`DiscrepancyState` for
+    :func:`update_discrepancy` instead of the value; ``compute=False``
+    returns the ``dask.delayed`` result instead."""
     import dask
     import dask.array as da
 
     if not isinstance(x, da.Array):
         raise ValueError("x must be a dask.array (for numpy arrays use ldcurves.discrepancy)")
-    if x.ndim != 2:
-        raise ValueError(f"x must be 2-D (n points, d coordinates), got {x.ndim} dimension(s)")
-    if block_rows is not None:
-        if int(block_rows) < 1:
-            raise ValueError(f"block_rows = {block_rows}: a number of rows >= 1")
-        x = x.rechunk((int(block_rows), -1))
-    if len(x.chunks[1]) != 1:
-        raise ValueError(
-            f"x is chunked along its second axis ({len(x.chunks[1])} chunks of columns); "
-            "chunk along rows only: x.rechunk({1: -1}) or block_rows="
-        )
+    x = _rows(x, block_rows, "x")
     n, d = (int(v) for v in x.shape)
-    if n == 0 or d == 0:
-        raise ValueError(f"an array of shape ({n}, {d}): at least one point of at least one coordinate is needed")
     w, o = _weights(weights, order_weights)
     a = None if alpha is None else int(alpha)
-    blocks = x.to_delayed().ravel()
-    offsets = np.concatenate([[0], np.cumsum(x.chunks[0])]).astype(int)
+    blocks = _blocks(x, 0, 0)
     task = dask.delayed(_partial, pure=True)
     parts = []
-    for i in range(len(blocks)):
-        parts.append(task(blocks[i], None, i, None, int(offsets[i]), 0, method, w, o, a))
-        for j in range(i + 1, len(blocks)):
-            parts.append(task(blocks[i], blocks[j], i, j, int(offsets[i]), int(offsets[j]), method, w, o, a))
-    value = dask.delayed(_combine, pure=True)(parts, n, d, method, w, o, a)
+    for i, (bi, ii, oi) in enumerate(blocks):
+        parts.append(task(bi, None, ii, None, oi, 0, method, w, o, a))
+        for bj, ij, oj in blocks[i + 1 :]:
+            parts.append(task(bi, bj, ii, ij, oi, oj, method, w, o, a))
+    value = dask.delayed(_state if state else _combine, pure=True)(parts, n, d, method, w, o, a)
     return value.compute() if compute else value
+
+
+def update_discrepancy(
+    y,
+    x,
+    state: DiscrepancyState,
+    *,
+    block_rows: Optional[int] = None,
+    compute: bool = True,
+) -> DiscrepancyState:
+    """Append the rows ``y`` (a dask or numpy array, ``(m, d)``) after the
+    rows ``x`` whose :class:`DiscrepancyState` is ``state``: the tasks are
+    the new pairs only (every block of ``x`` against every block of ``y``,
+    and ``y`` with itself), merged exactly into ``state.partial``. The
+    result's ``value`` has the same bits as :func:`discrepancy` of the rows
+    of ``x`` and ``y`` together (and as the in-memory exact value); the
+    kernel is the state's. Errors name the block and the row (rows of ``y``
+    count on from ``n``, its blocks from the number of blocks of ``x``).
+    ``compute=False`` returns the ``dask.delayed`` state."""
+    import dask
+
+    if not isinstance(state, DiscrepancyState):
+        raise ValueError(
+            "state must be the DiscrepancyState of x "
+            "(ldcurves.dask.discrepancy(x, state=True) or a previous update_discrepancy)"
+        )
+    x = _rows(x, None, "x")
+    y = _rows(y, block_rows, "y")
+    (n, d), (m, dy) = ((int(v) for v in x.shape), (int(v) for v in y.shape))
+    if (n, d) != (state.n, state.d):
+        raise ValueError(
+            f"state is of {state.n} points in d = {state.d}, x has shape ({n}, {d}): "
+            "pass the rows the state was computed from"
+        )
+    if dy != d:
+        raise ValueError(f"y has {dy} coordinates per row, x has {d}")
+    k = (state.method, state.weights, state.order_weights, state.alpha)
+    xb = _blocks(x, 0, 0)
+    yb = _blocks(y, n, len(xb))
+    task = dask.delayed(_partial, pure=True)
+    parts = [state.partial]
+    for j, (bj, ij, oj) in enumerate(yb):
+        parts.append(task(bj, None, ij, None, oj, 0, *k))
+        for bl, il, ol in yb[j + 1 :]:
+            parts.append(task(bj, bl, ij, il, oj, ol, *k))
+        for bi, ii, oi in xb:
+            parts.append(task(bi, bj, ii, ij, oi, oj, *k))
+    new = dask.delayed(_state, pure=True)(parts, n + m, d, *k)
+    return new.compute() if compute else new

@@ -49,3 +49,48 @@ def test_bad_blocks_name_the_block_and_row(client):
         ldask.discrepancy(da.from_array(x, chunks=(100, 2)))
     with pytest.raises(ValueError, match="second axis"):
         ldask.discrepancy(da.from_array(np.full((10, 4), 0.5), chunks=(5, 2)))
+
+
+@pytest.mark.parametrize("method", ["CD", "L2-star"])
+def test_appended_blocks_give_the_bits_of_the_whole_set(client, method):
+    """update_discrepancy computes only the new pairs; the value has the
+    bits of the whole set at once (dask and in memory), chained twice, the
+    second time with one numpy row (scipy's update of a single point)."""
+    rng = np.random.default_rng(12)
+    x, y, z = rng.random((400, 3)), rng.random((170, 3)), rng.random(3)
+    xd, yd = da.from_array(x, chunks=(100, 3)), da.from_array(y, chunks=(70, 3))
+    s = ldask.discrepancy(xd, method=method, state=True)
+    assert (s.n, s.d, s.method) == (400, 3, method)
+    assert s.value == ldask.discrepancy(xd, method=method) == ldcurves.discrepancy(x, method=method, exact=True)
+    s2 = ldask.update_discrepancy(yd, xd, s)
+    xy = np.vstack([x, y])
+    assert s2.n == 570
+    assert s2.value == ldcurves.discrepancy(xy, method=method, exact=True)
+    assert s2.value == ldask.discrepancy(da.from_array(xy, chunks=(190, 3)), method=method)
+    s3 = ldask.update_discrepancy(z, da.from_array(xy, chunks=(300, 3)), s2)
+    assert s3.value == ldcurves.discrepancy(np.vstack([xy, z]), method=method, exact=True)
+    # the state pickles (it is plain data) and the kernel travels with it
+    import pickle
+
+    assert pickle.loads(pickle.dumps(s3)) == s3
+    w = [1.0, 0.5, 0.25]
+    sw = ldask.discrepancy(xd, method=method, weights=w, state=True)
+    got = ldask.update_discrepancy(yd, xd, sw).value
+    assert got == ldcurves.discrepancy(xy, method=method, weights=w, exact=True)
+
+
+def test_update_refuses_what_does_not_fit(client):
+    rng = np.random.default_rng(2)
+    x = da.from_array(rng.random((200, 2)), chunks=(100, 2))
+    s = ldask.discrepancy(x, state=True)
+    y = rng.random((90, 2))
+    y[45, 0] = -0.5
+    # the third block (x has blocks 0 and 1), row 245 of the whole set
+    with pytest.raises(ValueError, match=r"block 2: row 245 \(row 45 of the block\), column 0"):
+        ldask.update_discrepancy(y, x, s)
+    with pytest.raises(ValueError, match="state is of 200 points in d = 2, x has shape"):
+        ldask.update_discrepancy(np.full((3, 2), 0.5), x[:150], s)
+    with pytest.raises(ValueError, match="y has 3 coordinates per row, x has 2"):
+        ldask.update_discrepancy(np.full((3, 3), 0.5), x, s)
+    with pytest.raises(ValueError, match="state must be the DiscrepancyState"):
+        ldask.update_discrepancy(np.full((3, 2), 0.5), x, 0.1)

@@ -270,6 +270,23 @@ fn _l2_partial(
     Ok((part.points(), s1.chunks(), s2.chunks()))
 }
 
+/// Merge partials of `_l2_partial` (exact, any order) into one.
+fn merge_parts(parts: &[PartialData], k: L2Kind, w: &Weights, d: usize) -> PyResult<L2Partial> {
+    let sum = |c: &[(usize, i64)]| {
+        ExactSum::from_chunks(c).ok_or_else(|| PyValueError::new_err("not an exact-sum partial"))
+    };
+    let mut total: Option<L2Partial> = None;
+    for (points, s1, s2) in parts {
+        let p = L2Partial::from_parts(k, w.clone(), d, *points, sum(s1)?, sum(s2)?)
+            .map_err(value_error)?;
+        match &mut total {
+            None => total = Some(p),
+            Some(t) => t.merge(&p).map_err(value_error)?,
+        }
+    }
+    total.ok_or_else(|| PyValueError::new_err("no partials to combine"))
+}
+
 /// Merge partials of `_l2_partial` (exact, any order) into the value of
 /// the `n` points in `d` dimensions, scipy's form.
 #[pyfunction]
@@ -286,20 +303,27 @@ fn _l2_combine(
 ) -> PyResult<f64> {
     let k = kind(method, alpha)?;
     let w = self::weights(weights, order_weights)?;
-    let sum = |c: &[(usize, i64)]| {
-        ExactSum::from_chunks(c).ok_or_else(|| PyValueError::new_err("not an exact-sum partial"))
-    };
-    let mut total: Option<L2Partial> = None;
-    for (points, s1, s2) in &parts {
-        let p = L2Partial::from_parts(k, w.clone(), d, *points, sum(s1)?, sum(s2)?)
-            .map_err(value_error)?;
-        match &mut total {
-            None => total = Some(p),
-            Some(t) => t.merge(&p).map_err(value_error)?,
-        }
-    }
-    let total = total.ok_or_else(|| PyValueError::new_err("no partials to combine"))?;
+    let total = merge_parts(&parts, k, &w, d)?;
     Ok(scipy_form(total.finish(n).map_err(value_error)?))
+}
+
+/// Merge partials of `_l2_partial` (exact, any order) into one partial,
+/// the state `ldcurves.dask.update_discrepancy` carries from call to call.
+#[pyfunction]
+#[pyo3(signature = (parts, d, method = "CD", weights = None, order_weights = None, alpha = None))]
+fn _l2_merge(
+    parts: Vec<PartialData>,
+    d: usize,
+    method: &str,
+    weights: Option<Vec<f64>>,
+    order_weights: Option<Vec<f64>>,
+    alpha: Option<u32>,
+) -> PyResult<PartialData> {
+    let k = kind(method, alpha)?;
+    let w = self::weights(weights, order_weights)?;
+    let total = merge_parts(&parts, k, &w, d)?;
+    let (s1, s2) = total.sums();
+    Ok((total.points(), s1.chunks(), s2.chunks()))
 }
 
 /// Seconds of the kernel alone (after the conversion, on this thread):
@@ -324,6 +348,7 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(optimize_swaps, m)?)?;
     m.add_function(wrap_pyfunction!(_l2_partial, m)?)?;
     m.add_function(wrap_pyfunction!(_l2_combine, m)?)?;
+    m.add_function(wrap_pyfunction!(_l2_merge, m)?)?;
     m.add_function(wrap_pyfunction!(_kernel_seconds, m)?)?;
     Ok(())
 }
