@@ -257,6 +257,12 @@ def star_discrepancy(
         None if workers is None else int(workers),
         int(seed),
     )
+    return _star_bounds_of((method_ran, exact, lower, upper, bx))
+
+
+def _star_bounds_of(t) -> Bounds:
+    """The :class:`Bounds` of a star tuple ``(method, exact, lower, upper, box)``."""
+    method_ran, exact, lower, upper, bx = t
     box = None if bx is None else StarBox(np.array(bx[0]), bx[1], int(bx[2]), bx[3], bx[4])
     return Bounds(lower, upper, exact, box, method_ran)
 

@@ -17,6 +17,10 @@ Appending rows: ``discrepancy(x, state=True)`` returns a
 ``x``); ``update_discrepancy(y, x, state)`` adds the rows ``y`` after
 ``x`` with only the new pairs (``x`` blocks against ``y`` blocks, and ``y``
 with itself), and its value has the bits of the whole set computed at once.
+
+The star discrepancy: ``star_bounds(x, gap=...)`` spreads the certified
+bound search over slabs of the corners (one task each, the points gathered
+once), pruned against one heuristic box; the merged bounds are certified.
 """
 
 from __future__ import annotations
@@ -27,7 +31,7 @@ from typing import Optional, Tuple
 import numpy as np
 
 from . import _ldcurves
-from ._api import ArrayLike, _weights
+from ._api import ArrayLike, Bounds, _seconds, _star_bounds_of, _weights
 
 
 def _check(block: np.ndarray, index: int, offset: int) -> np.ndarray:
@@ -197,3 +201,61 @@ def update_discrepancy(
             parts.append(task(bi, bj, ii, ij, oi, oj, *k))
     new = dask.delayed(_state, pure=True)(parts, n + m, d, *k)
     return new.compute() if compute else new
+
+
+def _gather(*blocks):
+    return np.concatenate(blocks, axis=0)
+
+
+def _star_known(points, seed, seconds):
+    return _ldcurves.star_discrepancy(points, "heuristic", None, seconds, 1, int(seed))
+
+
+def _star_part(points, part, parts, known, gap, seconds):
+    return _ldcurves._star_bounds_part(points, part, parts, float(known[2]), gap, seconds)
+
+
+def _star_merge(parts, known):
+    return _ldcurves._star_bounds_merge(list(parts), known)
+
+
+def star_bounds(
+    x,
+    *,
+    gap: float = 0.01,
+    parts: int = 16,
+    seed: int = 0,
+    time_budget: Optional[float] = None,
+    compute: bool = True,
+) -> Bounds:
+    """Certified bounds ``lower <= D* <= upper`` on the star discrepancy of
+    the dask array ``x`` (``(n, d)``, rows chunked), within ``gap`` unless a
+    task's ``time_budget`` (seconds, per task) runs out (then ``stopped``
+    results give ``upper - lower > gap``, never wrong bounds).
+
+    One task gathers the blocks (checked, naming block and row) into the
+    point set, which the scheduler sends once to each worker that needs it;
+    one task finds a box by the heuristic (``seed``); ``parts`` tasks each
+    run the branch and bound of :func:`ldcurves.star_discrepancy`'s
+    ``"bounds"`` over one slab of the corners (the first coordinate cut at
+    its quantiles: slabs tile the corners), pruned against that box; one
+    task merges: the best box found is ``lower`` (its ``box`` attached), the
+    largest slab bound ``upper``. The result depends on ``parts`` and
+    ``seed``, never on the workers or the chunking. ``compute=False``
+    returns the ``dask.delayed`` result."""
+    import dask
+
+    x = _rows(x, None, "x")
+    if not (isinstance(parts, (int, np.integer)) and parts >= 1):
+        raise ValueError(f"parts = {parts!r}: a number of slabs >= 1 (e.g. 4 per worker)")
+    if not (np.isfinite(gap) and gap > 0):
+        raise ValueError(f"gap = {gap!r}: a finite number > 0 (e.g. 0.01)")
+    seconds = _seconds(time_budget)
+    checked = [dask.delayed(_check, pure=True)(b, i, o) for b, i, o in _blocks(x, 0, 0)]
+    points = dask.delayed(_gather, pure=True)(*checked)
+    known = dask.delayed(_star_known, pure=True)(points, seed, seconds)
+    part = dask.delayed(_star_part, pure=True)
+    slabs = [part(points, k, int(parts), known, float(gap), seconds) for k in range(int(parts))]
+    merged = dask.delayed(_star_merge, pure=True)(slabs, known)
+    result = dask.delayed(_star_bounds_of, pure=True)(merged)
+    return result.compute() if compute else result

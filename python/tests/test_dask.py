@@ -94,3 +94,38 @@ def test_update_refuses_what_does_not_fit(client):
         ldask.update_discrepancy(np.full((3, 3), 0.5), x, s)
     with pytest.raises(ValueError, match="state must be the DiscrepancyState"):
         ldask.update_discrepancy(np.full((3, 2), 0.5), x, 0.1)
+
+
+def test_star_bounds_are_certified_and_do_not_depend_on_the_workers(client):
+    """Slabs of the bound search as tasks: the merged bounds bracket the
+    exact value within the gap for every number of slabs, the lower bound
+    is attained by its box (recounted here), and one worker, two workers
+    and another chunking give the same result."""
+    x = np.random.default_rng(9).random((400, 3))
+    exact = ldcurves.star_discrepancy(x, method="exact").lower
+    xd = da.from_array(x, chunks=(150, 3))
+    for parts in (1, 3, 8):
+        b = ldask.star_bounds(xd, gap=0.02, parts=parts)
+        assert b.lower <= exact <= b.upper and b.upper - b.lower <= 0.02 + 1e-12, (parts, b, exact)
+        assert not b.exact and b.method == "bounds"
+        r = b.box.corner
+        inside = np.all(x <= r, axis=1) if b.box.kind == "closed" else np.all(x < r, axis=1)
+        local = inside.mean() - np.prod(r) if b.box.kind == "closed" else np.prod(r) - inside.mean()
+        assert local == pytest.approx(b.lower, abs=1e-15)
+    want = ldask.star_bounds(xd, gap=0.02, parts=5)
+    one = sorted(client.scheduler_info()["workers"])[0]
+    lazy = ldask.star_bounds(da.from_array(x, chunks=(400, 3)), gap=0.02, parts=5, compute=False)
+    got = client.compute(lazy, workers=[one]).result()
+    assert (got.lower, got.upper, tuple(got.box.corner)) == (want.lower, want.upper, tuple(want.box.corner))
+
+
+def test_star_bounds_refuse_bad_input(client):
+    x = np.random.default_rng(3).random((120, 2))
+    x[70, 0] = np.nan
+    with pytest.raises(ValueError, match=r"block 1: row 70 \(row 20 of the block\), column 0"):
+        ldask.star_bounds(da.from_array(x, chunks=(50, 2)))
+    ok = da.from_array(np.full((10, 2), 0.5), chunks=(5, 2))
+    with pytest.raises(ValueError, match="parts = 0"):
+        ldask.star_bounds(ok, parts=0)
+    with pytest.raises(ValueError, match="gap = -1"):
+        ldask.star_bounds(ok, gap=-1)

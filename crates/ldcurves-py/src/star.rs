@@ -6,9 +6,10 @@ use crate::convert::{budget, par, points, value_error};
 use crate::interrupt;
 use ldcurves::discrepancy::dispersion::{dispersion as dispersion_of, DispersionOptions};
 use ldcurves::discrepancy::star::{
-    star_discrepancy as star_discrepancy_of, StarMethod, StarOptions,
+    merge_star_parts, star_bounds_part, star_discrepancy as star_discrepancy_of, StarMethod,
+    StarOptions,
 };
-use ldcurves::discrepancy::Bounds;
+use ldcurves::discrepancy::{Bounds, BoxKind, BoxWitness};
 use ldcurves::{Budget, Par};
 use numpy::PyReadonlyArray2;
 use pyo3::exceptions::PyValueError;
@@ -121,9 +122,89 @@ fn dispersion(
     .map_err(value_error)
 }
 
+/// One slab of the certified star bounds (the task of
+/// `ldcurves.dask.star_bounds`): `part` of `parts`, pruned against
+/// `known` (an actual box's value), one thread.
+#[pyfunction]
+#[pyo3(signature = (sample, part, parts, known, gap = None, time_budget = None))]
+fn _star_bounds_part(
+    py: Python<'_>,
+    sample: PyReadonlyArray2<'_, f64>,
+    part: usize,
+    parts: usize,
+    known: f64,
+    gap: Option<f64>,
+    time_budget: Option<f64>,
+) -> PyResult<StarTuple> {
+    let defaults = StarOptions::default();
+    let limit = budget_over(&defaults.budget, time_budget)?;
+    let mut opts = StarOptions {
+        gap: gap.unwrap_or(STAR_GAP),
+        par: Par::Seq,
+        ..defaults
+    };
+    let p = points(&sample)?.into_owned();
+    let r = interrupt::run(py, limit, move |budget| {
+        opts.budget = budget;
+        star_bounds_part(&p, &opts, part, parts, known)
+    })?;
+    r.map(|b| tuple_of(&b)).map_err(value_error)
+}
+
+/// A [`StarTuple`] as it comes back from Python.
+type StarTupleIn = (
+    String,
+    bool,
+    f64,
+    Option<f64>,
+    Option<(Vec<f64>, String, usize, f64, f64)>,
+);
+
+fn bounds_of((_, exact, lower, upper, bx): StarTupleIn) -> PyResult<Bounds> {
+    let b = Bounds::new(lower, upper.unwrap_or(1.0), exact, "bounds");
+    Ok(match bx {
+        None => b,
+        Some((corner, kind, count, volume, local)) => {
+            let kind = match kind.as_str() {
+                "open" => BoxKind::Open,
+                "closed" => BoxKind::Closed,
+                k => {
+                    return Err(PyValueError::new_err(format!(
+                        "box kind {k:?}: \"open\" or \"closed\""
+                    )))
+                }
+            };
+            b.with_witness(BoxWitness {
+                corner,
+                kind,
+                count,
+                volume,
+                local,
+            })
+        }
+    })
+}
+
+/// The bounds of the whole set from the slabs' (`_star_bounds_part`) and
+/// the known box's.
+#[pyfunction]
+#[pyo3(signature = (parts, known = None))]
+fn _star_bounds_merge(parts: Vec<StarTupleIn>, known: Option<StarTupleIn>) -> PyResult<StarTuple> {
+    let parts = parts
+        .into_iter()
+        .map(bounds_of)
+        .collect::<PyResult<Vec<_>>>()?;
+    let known = known.map(bounds_of).transpose()?;
+    merge_star_parts(&parts, known.as_ref())
+        .map(|b| tuple_of(&b))
+        .map_err(value_error)
+}
+
 /// Register the functions.
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(star_discrepancy, m)?)?;
     m.add_function(wrap_pyfunction!(dispersion, m)?)?;
+    m.add_function(wrap_pyfunction!(_star_bounds_part, m)?)?;
+    m.add_function(wrap_pyfunction!(_star_bounds_merge, m)?)?;
     Ok(())
 }

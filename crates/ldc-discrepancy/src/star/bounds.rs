@@ -592,25 +592,68 @@ pub(crate) fn run(p: &Pts, opts: &StarOptions, meter: &Meter) -> Result<Bounds, 
             kind: r.attained.kind,
         };
     }
+    search(p, opts, meter, (vec![0.0; d], vec![ONE_PLUS; d]), low)
+}
+
+/// The cuts of the first coordinate that split the corners into `parts`
+/// slabs `cuts[k] <= r_0 < cuts[k + 1]` of about equal numbers of points:
+/// `0`, the points' first coordinates at the quantiles `k / parts`, and the
+/// float after 1. Repeated cuts (ties) leave a slab empty.
+fn part_cuts(p: &Pts, parts: usize) -> Vec<f64> {
+    let mut x0: Vec<f64> = (0..p.n).map(|i| p.row(i)[0]).collect();
+    x0.sort_by(f64::total_cmp);
+    let mut cuts = vec![0.0];
+    cuts.extend((1..parts).map(|k| x0[k * p.n / parts].max(0.0)));
+    cuts.push(ONE_PLUS);
+    cuts
+}
+
+/// The certified bounds of the corners `r` in slab `part` of `parts`
+/// ([`part_cuts`]; the slabs tile the corners as the search's own splits
+/// do), pruned against `known` (the value of an actual box: a heuristic's
+/// lower bound). `lower` is the best box found in the slab (its witness;
+/// `0` for an empty slab), `upper` bounds every corner of the slab. The
+/// bounds of the whole set: the largest `lower` (and `known`), the largest
+/// `upper`; each slab stops at `upper <= max(lower, known) + gap`.
+pub(crate) fn run_part(
+    p: &Pts,
+    opts: &StarOptions,
+    meter: &Meter,
+    (part, parts): (usize, usize),
+    known: f64,
+) -> Result<Bounds, DiscrepancyError> {
+    let cuts = part_cuts(p, parts);
+    let (lo, hi) = (cuts[part], cuts[part + 1]);
+    if lo >= hi {
+        return Ok(Bounds::exact(0.0, "bounds"));
+    }
+    let d = p.d;
+    let (mut a, mut b) = (vec![0.0; d], vec![ONE_PLUS; d]);
+    (a[0], b[0]) = (lo, hi);
+    // a slab's own corner (1, .., 1) stands for `known` until a box beats it
+    let low = Low {
+        value: known,
+        corner: vec![1.0; d],
+        kind: BoxKind::Open,
+    };
+    search(p, opts, meter, (a, b), low)
+}
+
+/// The branch and bound from the cell `[a, b)` with the best box `low`.
+fn search(
+    p: &Pts,
+    opts: &StarOptions,
+    meter: &Meter,
+    (a, b): (Vec<f64>, Vec<f64>),
+    mut low: Low,
+) -> Result<Bounds, DiscrepancyError> {
     let ctx = Ctx {
         p,
         nf: p.n as f64,
         gap: opts.gap,
-        slack: 4.0 * (d as f64 + 1.0) * f64::EPSILON,
+        slack: 4.0 * (p.d as f64 + 1.0) * f64::EPSILON,
     };
-    let a = vec![0.0; d];
-    let b = vec![ONE_PLUS; d];
-    // C(0) holds the points at the origin; the others are the boundary set
-    let (at0, pts): (Vec<u32>, Vec<u32>) =
-        (0..p.n as u32).partition(|&i| p.row(i as usize).iter().all(|&x| x <= 0.0));
-    let base = at0.len();
-    let root = Cell {
-        upper: ctx.upper(&a, &b, base, pts.len()),
-        a,
-        b,
-        base,
-        pts,
-    };
+    let root = ctx.cell(a, b);
     let mut scratch = Scratch::default();
     ctx.offer(&root, &mut low, &mut scratch);
     let start = low.clone();
@@ -629,6 +672,32 @@ pub(crate) fn run(p: &Pts, opts: &StarOptions, meter: &Meter) -> Result<Bounds, 
     let upper = upper.max(lower).min(1.0);
     let b = Bounds::reached(lower, upper, stop, "bounds");
     Ok(b.with_witness(attained).with_work(cells))
+}
+
+impl Ctx<'_> {
+    /// The cell `[a, b)` as the search builds it: `C(a)` and the boundary
+    /// set (the root's points at the origin are its `C(0)`).
+    fn cell(&self, a: Vec<f64>, b: Vec<f64>) -> Cell {
+        let p = self.p;
+        let mut base = 0;
+        let mut pts = Vec::new();
+        for i in 0..p.n {
+            let row = p.row(i);
+            if row.iter().zip(&a).all(|(&x, &y)| x <= y) {
+                base += 1;
+            } else if row.iter().zip(&b).all(|(&x, &y)| x < y) {
+                pts.push(i as u32);
+            }
+        }
+        let upper = self.upper(&a, &b, base, pts.len());
+        Cell {
+            a,
+            b,
+            base,
+            pts,
+            upper,
+        }
+    }
 }
 
 #[cfg(test)]
@@ -720,29 +789,6 @@ mod tests {
         best
     }
 
-    /// The cell `[a, b)` as the search builds it: `C(a)` and the boundary set.
-    fn make_cell(ctx: &Ctx<'_>, a: Vec<f64>, b: Vec<f64>) -> Cell {
-        let p = ctx.p;
-        let mut base = 0;
-        let mut pts = Vec::new();
-        for i in 0..p.n {
-            let row = p.row(i);
-            if row.iter().zip(&a).all(|(&x, &y)| x <= y) {
-                base += 1;
-            } else if row.iter().zip(&b).all(|(&x, &y)| x < y) {
-                pts.push(i as u32);
-            }
-        }
-        let upper = ctx.upper(&a, &b, base, pts.len());
-        Cell {
-            a,
-            b,
-            base,
-            pts,
-            upper,
-        }
-    }
-
     /// The cell bounds (volume bound and programme bound) are at least the
     /// brute-force maximum over the cell's corners, equal to it when the
     /// programme calls itself exact; random cells on random small sets,
@@ -797,7 +843,7 @@ mod tests {
                     a[k] = g[i];
                     b[k] = g[j];
                 }
-                let c = make_cell(&ctx, a, b);
+                let c = ctx.cell(a, b);
                 let bf = brute_cell(&p, &c.a, &c.b);
                 assert!(c.upper >= bf, "volume bound {} < {bf}", c.upper);
                 let r = ctx.refine(&c, &unlimited, &mut s);

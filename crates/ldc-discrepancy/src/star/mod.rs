@@ -190,6 +190,77 @@ pub fn star_bounds(points: &PointSet, opts: &StarOptions) -> Result<Bounds, Disc
     bounds::run(&p, opts, &opts.budget.start())
 }
 
+/// One part of [`star_bounds`] for a search spread over processes or
+/// machines (docs/qmc.md section 3, "Star bounds on a cluster"): the
+/// corners `r` are split into `parts` slabs of the first coordinate at its
+/// quantiles over the points, and this searches slab `part` only, pruning
+/// against `known`, the value of an actual box found beforehand (the
+/// heuristic's lower bound, [`star_heuristic`]; `f64::NEG_INFINITY` if
+/// none). `lower` is the best box of the slab (its witness attached),
+/// `upper` bounds every corner of the slab; the bounds of the set are the
+/// largest `lower` (or `known`) and the largest `upper` over the parts
+/// ([`merge_star_parts`]), within `opts.gap` when every part finished.
+/// `opts.warm_start` is not used (the warm start is `known`).
+///
+/// Errors: `part >= parts`, `parts = 0`, or `known` NaN or above 1, as
+/// [`DiscrepancyError::InvalidParameter`]; a gap as [`star_bounds`].
+pub fn star_bounds_part(
+    points: &PointSet,
+    opts: &StarOptions,
+    part: usize,
+    parts: usize,
+    known: f64,
+) -> Result<Bounds, DiscrepancyError> {
+    opts.check_gap()?;
+    if parts == 0 || part >= parts {
+        return Err(DiscrepancyError::InvalidParameter {
+            name: "part",
+            value: format!("{part} of {parts}"),
+            valid: "a part 0 <= part < parts, parts >= 1",
+        });
+    }
+    if known.is_nan() || known > 1.0 {
+        return Err(DiscrepancyError::InvalidParameter {
+            name: "known",
+            value: known.to_string(),
+            valid: "the value of an actual box (at most 1), or -inf",
+        });
+    }
+    let p = Pts::from_set(points)?;
+    bounds::run_part(&p, opts, &opts.budget.start(), (part, parts), known)
+}
+
+/// The bounds of the whole set from its parts ([`star_bounds_part`]) and
+/// the `known` box they were pruned against (`None`: none): `lower` and its
+/// witness from the best part (or `known`), `upper` the largest, never
+/// exact (as [`star_bounds`]), `stopped` the first part's reason, `work`
+/// the sum.
+///
+/// Errors: no parts, as [`DiscrepancyError::InvalidParameter`].
+pub fn merge_star_parts(
+    parts: &[Bounds],
+    known: Option<&Bounds>,
+) -> Result<Bounds, DiscrepancyError> {
+    let Some(first) = parts.first() else {
+        return Err(DiscrepancyError::InvalidParameter {
+            name: "parts",
+            value: "none".into(),
+            valid: "the bounds of every part",
+        });
+    };
+    // the first of the largest (`max_by` would take the last)
+    let best = parts
+        .iter()
+        .chain(known)
+        .fold(first, |b, x| if x.lower > b.lower { x } else { b });
+    let upper = parts.iter().map(|b| b.upper).fold(best.lower, f64::max);
+    let stop = parts.iter().find_map(|b| b.stopped);
+    let work = parts.iter().map(|b| b.work).sum();
+    let mut out = Bounds::reached(best.lower, upper, stop, "bounds").with_work(work);
+    out.witness = best.witness.clone();
+    Ok(out)
+}
+
 /// A lower bound on the star discrepancy by threshold accepting, with the
 /// box attaining it (upper bound: the trivial 1). Reproducible for a given
 /// seed and options, unless the time budget cuts a run short.

@@ -403,3 +403,50 @@ fn sweep_2d_equals_dem_on_larger_sets() {
     let r = star_exact(&halton(500, 2), &opts(Par::Seq)).unwrap();
     assert!(r.exact && r.method == "exact-sweep-2d");
 }
+
+/// The slabs of `star_bounds_part` tile the corners: merged, their bounds
+/// bracket the exact value within the gap, whatever the number of parts,
+/// with no known box, a heuristic's, or the exact value itself as `known`
+/// (the hardest pruning); sets with ties on a coarse grid included (empty
+/// slabs). The witness of the merged lower bound is an actual box.
+#[test]
+fn parts_tile_the_corners_and_merge_to_certified_bounds() {
+    for (seed, levels) in [(3, 0), (8, 0), (5, 6)] {
+        let p = lcg_points(60, 3, seed, levels);
+        let e = exact(&p, Par::Seq).lower;
+        let o = StarOptions {
+            gap: 0.02,
+            par: Par::Seq,
+            budget: Budget::unlimited(),
+            ..StarOptions::default()
+        };
+        let h = star_heuristic(&p, &o).unwrap();
+        for parts in [1, 2, 5, 9] {
+            for known in [None, Some(h.clone()), Some(Bounds::exact(e, "exact"))] {
+                let k = known.as_ref().map_or(f64::NEG_INFINITY, |b| b.lower);
+                let all: Vec<Bounds> = (0..parts)
+                    .map(|i| star_bounds_part(&p, &o, i, parts, k).unwrap())
+                    .collect();
+                let m = merge_star_parts(&all, known.as_ref()).unwrap();
+                assert!(
+                    m.lower <= e + 1e-15 && e <= m.upper + 1e-15,
+                    "{seed} {parts}: {m:?} vs {e}"
+                );
+                assert!(
+                    m.upper - m.lower <= o.gap + 1e-12,
+                    "{seed} {parts}: gap {}",
+                    m.gap()
+                );
+                if let Some(w) = &m.witness {
+                    assert_abs_diff_eq!(w.local, m.lower, epsilon = 1e-15);
+                }
+            }
+        }
+    }
+    let p = lcg_points(10, 2, 1, 0);
+    let o = StarOptions::default();
+    assert!(star_bounds_part(&p, &o, 3, 3, 0.0).is_err());
+    assert!(star_bounds_part(&p, &o, 0, 0, 0.0).is_err());
+    assert!(star_bounds_part(&p, &o, 0, 2, f64::NAN).is_err());
+    assert!(merge_star_parts(&[], None).is_err());
+}
