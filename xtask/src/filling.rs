@@ -174,3 +174,102 @@ pub fn definition1(r: &mut Report, class: Class, lengths: &[f64]) {
         ok && control >= need,
     );
 }
+
+/// `[lower, upper]` of the covering radius, in the surface's normalised
+/// parameters `[0, 1]^2`, of the fair curve `c` up to cube arc length `t`
+/// (the set of points does not depend on the parametrisation), from `n`
+/// samples at equal steps of cube arc: their exact dispersion is an upper
+/// bound, less `delta` (the largest step between consecutive samples,
+/// each coordinate taken modulo 1 across a seam) a lower bound. Also the
+/// witness point of the dispersion.
+fn fair_bracket(c: &Fair, t: f64, n: usize) -> ((f64, f64), [f64; 2]) {
+    let (rows, delta) = fair_samples(c, t, n);
+    let o = DispersionOptions {
+        budget: Budget::unlimited(),
+        ..DispersionOptions::default()
+    };
+    let disp = dispersion(&PointSet::from_rows(&rows).expect("in the square"), &o).expect("2D");
+    let up = disp.bounds.upper;
+    ((up - delta, up), [disp.point[0], disp.point[1]])
+}
+
+type Fair = ldcurves::fair::FairCurve<ldcurves::dynamic::AnyMetric<2>, 2>;
+
+/// `n + 1` samples of `c` at equal steps of cube arc up to `t`, and the
+/// largest step between consecutive ones (each coordinate modulo 1).
+fn fair_samples(c: &Fair, t: f64, n: usize) -> (Vec<[f64; 2]>, f64) {
+    let rows: Vec<[f64; 2]> = (0..=n)
+        .map(|k| {
+            let p = c.params_at_cube_arc(t * k as f64 / n as f64);
+            [p[0], p[1]]
+        })
+        .collect();
+    let wrap = |d: f64| d.abs().min(1.0 - d.abs());
+    let delta = rows
+        .windows(2)
+        .map(|w| wrap(w[1][0] - w[0][0]).hypot(wrap(w[1][1] - w[0][1])))
+        .fold(0.0, f64::max);
+    (rows, delta)
+}
+
+/// Definition 1, condition 1, on a surface: the fair (length-fair) curve
+/// of the torus `a = 2, b = 1` fills it. Its covering radius in the
+/// normalised parameters `(u, v)` ([`fair_bracket`]) must fall at least
+/// like `L^-1/2` (the rule of [`definition1`]); the parametrisation is a
+/// diffeomorphism of the closed square onto the torus, bi-Lipschitz, so
+/// the covering radius on the surface falls at the same rate. The
+/// control: the same surface along the rational direction `(1, 1/2)`,
+/// whose cube curve closes, stops filling.
+pub fn definition1_fair(r: &mut Report, lengths: &[f64]) {
+    use ldcurves::metric::Metric;
+    let torus = ldcurves::metric::Torus::new(2.0, 1.0).expect("valid");
+    let ta = torus.default_direction();
+    // lengths in cube arc (the fair curve's Riemannian speed is constant,
+    // so its length is proportional); the Riemannian length reported
+    let build =
+        |alpha: [f64; 2]| crate::spaces::curve(&torus, Some(alpha), false).expect("feasible");
+    let c = build([ta[0], ta[1]]);
+    // the radius in (u, v) is about 1 / t here: 20 t^2 samples keep delta near 5 % of it
+    let fair: Vec<((f64, f64), f64)> = lengths
+        .iter()
+        .map(|&t| {
+            crate::report::progress(&format!(
+                "covering radius of the torus's fair curve, t = {t}"
+            ));
+            let l = c.length_at_cube_arc(t).expect("valid");
+            (fair_bracket(&c, t, (20.0 * t * t) as usize).0, l)
+        })
+        .collect();
+    let (l0, l1) = (lengths[0], lengths[lengths.len() - 1]);
+    let fall = fair[fair.len() - 1].0 .1 / fair[0].0 .0;
+    let need = (l0 / l1).sqrt();
+    // the control closes after a cube arc of about 2.2: its radius at t0 (the
+    // samples' dispersion, witness x0) against a lower bound at t1, the
+    // distance from x0 to the samples up to t1 less their step
+    let cc = build([1.0, 0.5]);
+    let ((_, c0), x0) = fair_bracket(&cc, l0, 2000);
+    let (rows, delta) = fair_samples(&cc, l1, 20_000);
+    let c1 = rows
+        .iter()
+        .map(|p| (p[0] - x0[0]).hypot(p[1] - x0[1]))
+        .fold(f64::INFINITY, f64::min)
+        - delta;
+    let control = c1 / c0;
+    let txt: Vec<String> = lengths
+        .iter()
+        .zip(&fair)
+        .map(|(t, ((lo, up), l))| {
+            format!(
+                "t={t} (L = {l:.1}): r in [{lo:.3e}, {up:.3e}] (r t = {:.2})",
+                up * t
+            )
+        })
+        .collect();
+    r.claim(
+        "Definition 1 (1) on a surface: the torus's fair curve fills it; its covering radius in the normalised parameters (u, v) falls with the cube arc t (Riemannian length L proportional), the rational direction (1, 1/2) stops filling",
+        "Definition 1, condition 1; docs/MATH.md 2.8",
+        format!("{}; r(t max) / r(t min) <= {fall:.3} (control: >= {control:.3})", txt.join("; ")),
+        format!("0 < lower <= upper at every t; r(t max)/r(t min) < (t min/t max)^(1/2) = {need:.3}; the control's ratio >= that"),
+        fair.iter().all(|&((lo, up), _)| lo > 0.0 && lo <= up) && fall < need && control >= need,
+    );
+}

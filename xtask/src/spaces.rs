@@ -287,6 +287,14 @@ pub fn run(r: &mut Report, quick: bool) {
             paper: true,
         },
     );
+    crate::filling::definition1_fair(
+        r,
+        if quick {
+            &[10.0, 31.6]
+        } else {
+            &[10.0, 31.6, 100.0]
+        },
+    );
     // the second torus row of docs/MATH.md 4.8, and h' at the seam
     let a2 = SVector::from([1.0, 2f64.sqrt() - 1.0]);
     let tor = Reparam::solve(
