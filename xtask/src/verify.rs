@@ -59,52 +59,38 @@ pub fn main(args: &[String]) -> i32 {
     let mut r = Report::default();
     crate::report::start_heartbeat();
     let progress = |m: &str| crate::report::progress(m);
-    if run("cube") {
-        crate::cube::run(&mut r, quick);
-    }
-    if run("spaces") {
-        crate::spaces::run(&mut r, quick);
-    }
-    if run("several") {
-        crate::several::run(&mut r, quick);
-    }
-    if run("arms") {
-        crate::arms::run(&mut r, quick);
-    }
-    let data = run("discrepancy").then(|| crate::discrepancy::run(&mut r, quick, &progress));
-    let scatter = if run("scatter") {
-        match scatter_claims(&mut r, quick) {
-            Ok(s) => Some(s),
-            Err(e) => {
-                eprintln!("error: scatter data failed: {e}");
-                return 1;
-            }
+    let on = |name: &str| run(name).then_some(());
+    let plain: [(&str, Section); 4] = [
+        ("cube", crate::cube::run),
+        ("spaces", crate::spaces::run),
+        ("several", crate::several::run),
+        ("arms", crate::arms::run),
+    ];
+    for (name, section) in plain {
+        if run(name) {
+            guarded(&mut r, name, |r| {
+                section(r, quick);
+                Ok(())
+            });
         }
-    } else {
-        None
-    };
-    let floors = if run("floors") {
-        match crate::floors::run(&mut r, quick, &progress) {
-            Ok(f) => Some(f),
-            Err(e) => {
-                eprintln!("error: floor plans failed: {e}");
-                return 1;
-            }
-        }
-    } else {
-        None
-    };
-    let cov = if run("coverage") {
-        match crate::coverage::run(&mut r, quick, &progress) {
-            Ok(c) => Some(c),
-            Err(e) => {
-                eprintln!("error: coverage benchmark failed: {e}");
-                return 1;
-            }
-        }
-    } else {
-        None
-    };
+    }
+    let data = on("discrepancy").and_then(|()| {
+        guarded(&mut r, "discrepancy", |r| {
+            Ok(crate::discrepancy::run(r, quick, &progress))
+        })
+    });
+    let scatter =
+        on("scatter").and_then(|()| guarded(&mut r, "scatter", |r| scatter_claims(r, quick)));
+    let floors = on("floors").and_then(|()| {
+        guarded(&mut r, "floor plans", |r| {
+            crate::floors::run(r, quick, &progress)
+        })
+    });
+    let cov = on("coverage").and_then(|()| {
+        guarded(&mut r, "coverage benchmark", |r| {
+            crate::coverage::run(r, quick, &progress)
+        })
+    });
     r.end_section();
     let (Some(data), Some(scatter), Some(floors), Some(cov)) = (data, scatter, floors, cov) else {
         // a run of some sections only: no figures (they need every section's data)
@@ -181,6 +167,41 @@ pub fn main(args: &[String]) -> i32 {
         );
     }
     finish(&r, &out, quick, t0)
+}
+
+/// A section without figure data.
+type Section = fn(&mut Report, bool);
+
+/// Run one section: an error or a panic (a library assertion, say) becomes
+/// a failed claim and the other sections still run, so that the report
+/// says which claims a fault breaks (`xtask/mutants.sh`). `None` when the
+/// section did not finish (its figures are then skipped).
+fn guarded<T>(
+    r: &mut Report,
+    name: &str,
+    f: impl FnOnce(&mut Report) -> Result<T, String>,
+) -> Option<T> {
+    let out = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| f(&mut *r)));
+    let why = match out {
+        Ok(Ok(v)) => return Some(v),
+        Ok(Err(e)) => e,
+        Err(p) => {
+            let msg = p
+                .downcast_ref::<String>()
+                .cloned()
+                .or_else(|| p.downcast_ref::<&str>().map(|s| s.to_string()))
+                .unwrap_or_else(|| "a panic".into());
+            format!("panicked: {msg}")
+        }
+    };
+    r.claim(
+        &format!("the {name} section runs to its end"),
+        "verify itself",
+        why,
+        "no error and no panic".into(),
+        false,
+    );
+    None
 }
 
 /// Write the report (with the time of every section), print the summary,
