@@ -266,12 +266,26 @@ fn _l2_partial(
             Some(q) => L2Partial::pair_block(&px, q, k, &w, ldcurves::Par::Seq),
         })
         .map_err(value_error)?;
-    let (s1, s2) = part.sums();
-    Ok((part.points(), s1.chunks(), s2.chunks()))
+    Ok(data_of(&part))
 }
 
-/// Merge partials of `_l2_partial` (exact, any order) into one.
-fn merge_parts(parts: &[PartialData], k: L2Kind, w: &Weights, d: usize) -> PyResult<L2Partial> {
+/// A partial as plain Python data.
+fn data_of(p: &L2Partial) -> PartialData {
+    let (s1, s2) = p.sums();
+    (p.points(), s1.chunks(), s2.chunks())
+}
+
+/// Merge partials of `_l2_partial` (exact, any order) into one, the
+/// kernel named as the Python functions name it.
+fn merged(
+    parts: &[PartialData],
+    d: usize,
+    method: &str,
+    (weights, order_weights): (Option<Vec<f64>>, Option<Vec<f64>>),
+    alpha: Option<u32>,
+) -> PyResult<L2Partial> {
+    let k = kind(method, alpha)?;
+    let w = self::weights(weights, order_weights)?;
     let sum = |c: &[(usize, i64)]| {
         ExactSum::from_chunks(c).ok_or_else(|| PyValueError::new_err("not an exact-sum partial"))
     };
@@ -301,9 +315,7 @@ fn _l2_combine(
     order_weights: Option<Vec<f64>>,
     alpha: Option<u32>,
 ) -> PyResult<f64> {
-    let k = kind(method, alpha)?;
-    let w = self::weights(weights, order_weights)?;
-    let total = merge_parts(&parts, k, &w, d)?;
+    let total = merged(&parts, d, method, (weights, order_weights), alpha)?;
     Ok(scipy_form(total.finish(n).map_err(value_error)?))
 }
 
@@ -319,11 +331,13 @@ fn _l2_merge(
     order_weights: Option<Vec<f64>>,
     alpha: Option<u32>,
 ) -> PyResult<PartialData> {
-    let k = kind(method, alpha)?;
-    let w = self::weights(weights, order_weights)?;
-    let total = merge_parts(&parts, k, &w, d)?;
-    let (s1, s2) = total.sums();
-    Ok((total.points(), s1.chunks(), s2.chunks()))
+    Ok(data_of(&merged(
+        &parts,
+        d,
+        method,
+        (weights, order_weights),
+        alpha,
+    )?))
 }
 
 /// Seconds of the kernel alone (after the conversion, on this thread):
