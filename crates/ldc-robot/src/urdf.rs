@@ -175,7 +175,6 @@ impl<'a> Tree<'a> {
                     "defined twice: link names must be unique".into(),
                 ));
             }
-            check_inertial(l, file)?;
         }
         let mut parent = vec![None; robot.links.len()];
         let mut children = vec![Vec::new(); robot.links.len()];
@@ -366,7 +365,10 @@ impl<'a> Tree<'a> {
                 tip_pose = pose;
             }
             if let Some(b) = body {
+                // only links that move with the chain carry mass into M(q):
+                // their inertials are checked, the others' are not read
                 let l = &self.robot.links[link];
+                check_inertial(l, self.file)?;
                 bodies[b] = bodies[b].merge(&link_body(l).moved(&pose));
             }
             for &j in &self.children[link] {
@@ -485,7 +487,9 @@ fn link_body(l: &urdf_rs::Link) -> Body {
 }
 
 /// Mass `>= 0`, a finite origin, an inertia tensor that is positive
-/// definite (or all zero: a point mass).
+/// definite (or all zero: a point mass). Checked for the links that move
+/// with the chain only: a base link's or another branch's inertial never
+/// enters `M(q)` (real files carry placeholder tensors there).
 fn check_inertial(l: &urdf_rs::Link, file: &str) -> Result<(), RobotError> {
     let err = |reason: String| RobotError::Element {
         file: file.to_string(),

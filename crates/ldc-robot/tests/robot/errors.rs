@@ -80,6 +80,24 @@ fn masses_and_inertias() {
     );
     let e = err(&bad);
     assert!(e.to_string().contains("not positive definite"), "{e}");
+    // the same tensor on the base link, which no joint moves, is not read
+    // (real files carry placeholders there: Unitree's b1-z1 has all six 1e-6)
+    let base_bad = format!(
+        r#"<robot name="r"><link name="a"><inertial><mass value="1"/><inertia ixx="1" ixy="2" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>{}{j}</robot>"#,
+        point_link("b", 1.0, [1.0, 0.0, 0.0])
+    );
+    let good = format!(
+        r#"<robot name="r"><link name="a"/>{}{j}</robot>"#,
+        point_link("b", 1.0, [1.0, 0.0, 0.0])
+    );
+    let (c1, c2) = (
+        parse(&base_bad, "t.urdf", &UrdfOptions::default()).unwrap(),
+        parse(&good, "t.urdf", &UrdfOptions::default()).unwrap(),
+    );
+    let (mut m1, mut m2) = (vec![0.0; 1], vec![0.0; 1]);
+    c1.mass_matrix(&[0.3], &mut m1);
+    c2.mass_matrix(&[0.3], &mut m2);
+    assert_eq!(m1, m2);
     // a joint that moves no mass: a massless link, or a point on the axis
     let none = format!(r#"<robot name="r"><link name="a"/><link name="b"/>{j}</robot>"#);
     let e = err(&none);
