@@ -487,7 +487,7 @@ fn link_body(l: &urdf_rs::Link) -> Body {
 }
 
 /// Mass `>= 0`, a finite origin, an inertia tensor that is positive
-/// definite (or all zero: a point mass). Checked for the links that move
+/// semi-definite (all zero: a point mass; one zero moment: a rod). Checked for the links that move
 /// with the chain only: a base link's or another branch's inertial never
 /// enters `M(q)` (real files carry placeholder tensors there).
 fn check_inertial(l: &urdf_rs::Link, file: &str) -> Result<(), RobotError> {
@@ -519,10 +519,12 @@ fn check_inertial(l: &urdf_rs::Link, file: &str) -> Result<(), RobotError> {
         t.ixx, t.ixy, t.ixz, t.ixy, t.iyy, t.iyz, t.ixz, t.iyz, t.izz,
     );
     let eig = tensor.symmetric_eigenvalues();
-    let min = eig.min();
-    if min <= 0.0 {
+    // a zero principal moment is a slender rod or a thin disc idealised (real
+    // files have them): allowed, M(q) is checked as a whole below; a negative
+    // one beyond rounding is no body
+    if eig.min() < -1e-12 * eig.max().abs() {
         return Err(err(format!(
-            "inertia ixx=\"{}\" ixy=\"{}\" ixz=\"{}\" iyy=\"{}\" iyz=\"{}\" izz=\"{}\" is not positive definite (principal moments {:.6e}, {:.6e}, {:.6e}); valid is a symmetric positive-definite tensor (kg m^2), or all six zero for a point mass",
+            "inertia ixx=\"{}\" ixy=\"{}\" ixz=\"{}\" iyy=\"{}\" iyz=\"{}\" izz=\"{}\" is not positive semi-definite (principal moments {:.6e}, {:.6e}, {:.6e}); valid is a symmetric tensor with principal moments >= 0 (kg m^2), or all six zero for a point mass",
             t.ixx, t.ixy, t.ixz, t.iyy, t.iyz, t.izz, eig[0], eig[1], eig[2]
         )));
     }

@@ -79,7 +79,15 @@ fn masses_and_inertias() {
         r#"<robot name="r"><link name="a"/><link name="b"><inertial><mass value="1"/><inertia ixx="1" ixy="2" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>{j}</robot>"#
     );
     let e = err(&bad);
-    assert!(e.to_string().contains("not positive definite"), "{e}");
+    assert!(e.to_string().contains("not positive semi-definite"), "{e}");
+    // a slender rod along x (no moment about its axis) is a body: it loads
+    let rod = format!(
+        r#"<robot name="r"><link name="a"/><link name="b"><inertial><mass value="1"/><inertia ixx="0" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>{j}</robot>"#
+    );
+    let c = parse(&rod, "t.urdf", &UrdfOptions::default()).unwrap();
+    let mut m = vec![0.0; 1];
+    c.mass_matrix(&[0.2], &mut m);
+    assert!((m[0] - 1.0).abs() < 1e-15, "{m:?}");
     // the same tensor on the base link, which no joint moves, is not read
     // (real files carry placeholders there: Unitree's b1-z1 has all six 1e-6)
     let base_bad = format!(
