@@ -514,8 +514,19 @@ mod npy {
     }
 
     pub(super) fn read(reader: Box<dyn BufRead>, source: String) -> Result<Table, CliError> {
-        let f = NpyFile::new(reader)
-            .map_err(|e| err(&source, format!("not a valid .npy file: {e}")))?;
+        let f = NpyFile::new(reader).map_err(|e| {
+            // npyz reports a bad header with a multi-line parser excerpt that
+            // can quote raw bytes: its first line, printable only
+            let full = e.to_string();
+            let first: String = full.lines().next().unwrap_or("").chars().filter(|c| !c.is_control()).collect();
+            err(
+                &source,
+                format!(
+                    "not a valid .npy file: {} (valid: the magic \\x93NUMPY, a version byte pair and the header dict {{'descr': '<f8', 'fortran_order': False, 'shape': (n, d)}})",
+                    first.split(" -->").next().unwrap_or("").trim().trim_end_matches(':')
+                ),
+            )
+        })?;
         let (n, d) = match *f.shape() {
             [n] => (n, 1),
             [n, d] => (n, d),

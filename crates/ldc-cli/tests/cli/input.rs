@@ -205,6 +205,13 @@ fn npy_in_every_layout() {
             npy("<f8", false, &[3, 2], &c_f64[..20]),
             "cannot read",
         ),
+        // a header that is no Python dict (the fuzz harness's seed 5151):
+        // npyz's multi-line parser excerpt quoting a raw byte, cut to one line
+        (
+            "header.npy",
+            b"\x93NUMPY\x01\x00\x01\x00\x0e\xb1\xa5".to_vec(),
+            "could not parse Python expression: syntax error (valid: the magic",
+        ),
     ] {
         let (c, o, e) = run(&[
             "discrepancy",
@@ -217,6 +224,8 @@ fn npy_in_every_layout() {
             c == 2 && o.is_empty() && e.contains(name) && e.contains(want),
             "{name}: {e}"
         );
+        assert_eq!(e.trim_end().lines().count(), 1, "{name}: {e}");
+        assert!(!e.trim_end().chars().any(char::is_control), "{name}: {e:?}");
     }
 }
 
