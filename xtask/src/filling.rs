@@ -213,28 +213,28 @@ fn fair_samples(c: &Fair, t: f64, n: usize) -> (Vec<[f64; 2]>, f64) {
 }
 
 /// Definition 1, condition 1, on a surface: the fair (length-fair) curve
-/// of the torus `a = 2, b = 1` fills it. Its covering radius in the
+/// of `space` along `ta` (the torus `a = 2, b = 1`, the sphere zone) fills it. Its covering radius in the
 /// normalised parameters `(u, v)` ([`fair_bracket`]) must fall at least
 /// like `L^-1/2` (the rule of [`definition1`]); the parametrisation is a
 /// diffeomorphism of the closed square onto the torus, bi-Lipschitz, so
 /// the covering radius on the surface falls at the same rate. The
 /// control: the same surface along the rational direction `(1, 1/2)`,
 /// whose cube curve closes, stops filling.
-pub fn definition1_fair(r: &mut Report, lengths: &[f64]) {
-    use ldcurves::metric::Metric;
-    let torus = ldcurves::metric::Torus::new(2.0, 1.0).expect("valid");
-    let ta = torus.default_direction();
+pub fn definition1_fair<M>(r: &mut Report, name: &str, space: &M, ta: [f64; 2], lengths: &[f64])
+where
+    M: ldcurves::metric::Metric<2> + Clone + Send + Sync + 'static,
+{
     // lengths in cube arc (the fair curve's Riemannian speed is constant,
     // so its length is proportional); the Riemannian length reported
     let build =
-        |alpha: [f64; 2]| crate::spaces::curve(&torus, Some(alpha), false).expect("feasible");
+        |alpha: [f64; 2]| crate::spaces::curve(space, Some(alpha), false).expect("feasible");
     let c = build([ta[0], ta[1]]);
     // the radius in (u, v) is about 1 / t here: 20 t^2 samples keep delta near 5 % of it
     let fair: Vec<((f64, f64), f64)> = lengths
         .iter()
         .map(|&t| {
             crate::report::progress(&format!(
-                "covering radius of the torus's fair curve, t = {t}"
+                "covering radius of the {name}'s fair curve, t = {t}"
             ));
             let l = c.length_at_cube_arc(t).expect("valid");
             (fair_bracket(&c, t, (20.0 * t * t) as usize).0, l)
@@ -266,7 +266,7 @@ pub fn definition1_fair(r: &mut Report, lengths: &[f64]) {
         })
         .collect();
     r.claim(
-        "Definition 1 (1) on a surface: the torus's fair curve fills it; its covering radius in the normalised parameters (u, v) falls with the cube arc t (Riemannian length L proportional), the rational direction (1, 1/2) stops filling",
+        &format!("Definition 1 (1) on a surface: the {name}'s fair curve fills it; its covering radius in the normalised parameters (u, v) falls with the cube arc t (Riemannian length L proportional), the rational direction (1, 1/2) stops filling"),
         "Definition 1, condition 1; docs/MATH.md 2.8",
         format!("{}; r(t max) / r(t min) <= {fall:.3} (control: >= {control:.3})", txt.join("; ")),
         format!("0 < lower <= upper at every t; r(t max)/r(t min) < (t min/t max)^(1/2) = {need:.3}; the control's ratio >= that"),

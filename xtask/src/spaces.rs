@@ -289,6 +289,9 @@ pub fn run(r: &mut Report, quick: bool) {
     );
     crate::filling::definition1_fair(
         r,
+        "torus",
+        &Torus::new(a, b).expect("valid"),
+        [ta[0], ta[1]],
         if quick {
             &[10.0, 31.6]
         } else {
@@ -383,6 +386,17 @@ pub fn run(r: &mut Report, quick: bool) {
                 "plain quadrature of dw/dh (docs/MATH.md 4.6, eq. 39)",
             )),
             paper: true,
+        },
+    );
+    crate::filling::definition1_fair(
+        r,
+        "sphere zone",
+        &sz,
+        SPHERE_ALPHA,
+        if quick {
+            &[10.0, 31.6]
+        } else {
+            &[10.0, 31.6, 100.0]
         },
     );
     let arm = Arm2::default();
