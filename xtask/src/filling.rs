@@ -95,28 +95,36 @@ fn grid_bracket(segs: &[Segment<2>], g: usize) -> (f64, f64) {
     (gmax, gmax + h * std::f64::consts::FRAC_1_SQRT_2)
 }
 
+/// The exact (Voronoi) dispersion of points of the unit square, and the
+/// point attaining it.
+fn exact_dispersion(rows: &[[f64; 2]]) -> (f64, [f64; 2]) {
+    let o = DispersionOptions {
+        budget: Budget::unlimited(),
+        ..DispersionOptions::default()
+    };
+    let disp = dispersion(&PointSet::from_rows(rows).expect("in the square"), &o).expect("2D");
+    (disp.bounds.upper, [disp.point[0], disp.point[1]])
+}
+
 /// `[lower, upper]` of the covering radius of the curve `c` of length `l`
-/// from samples every `ds` along it: their exact (Voronoi) dispersion is an
-/// upper bound (the samples lie on the curve), less `ds / 2` a lower bound
-/// (every curve point is within `ds / 2` of a sample), and so is the
-/// distance from its witness point to the segments (brute force).
+/// from samples every `ds` along it: their exact dispersion is an upper
+/// bound (the samples lie on the curve), less `ds` a lower bound (every
+/// curve point is within `ds` of a sample: `ds / 2` along the curve, but a
+/// point just before a wrap has its other neighbour across the square),
+/// and so is the distance from its witness point to the segments (brute
+/// force).
 fn sample_bracket(c: &CubeCurve<2>, l: f64, ds: f64, segs: &[Segment<2>]) -> (f64, f64) {
     let n = (l / ds).floor() as usize + 1;
     let mut buf = vec![SVector::<f64, 2>::zeros(); n];
     c.fill_samples(ds, 0, &mut buf).expect("valid step");
     let rows: Vec<[f64; 2]> = buf.iter().map(|p| [p[0], p[1]]).collect();
-    let o = DispersionOptions {
-        budget: Budget::unlimited(),
-        ..DispersionOptions::default()
-    };
-    let disp = dispersion(&PointSet::from_rows(&rows).expect("in the square"), &o).expect("2D");
-    let w = SVector::<f64, 2>::new(disp.point[0], disp.point[1]);
+    let (rs, x) = exact_dispersion(&rows);
+    let w = SVector::<f64, 2>::from(x);
     let dw = segs
         .iter()
         .map(|s| seg_dist(&w, s))
         .fold(f64::INFINITY, f64::min);
-    let rs = disp.bounds.upper;
-    (dw.max(rs - ds / 2.0), rs)
+    (dw.max(rs - ds), rs)
 }
 
 /// Definition 1, condition 1 (`C` is S-filling) for the unit-square
@@ -141,7 +149,7 @@ pub fn definition1(r: &mut Report, class: Class, lengths: &[f64]) {
     for &l in lengths {
         crate::report::progress(&format!("covering radius, class {class:?}, L = {l}"));
         let segs = segments(&c, l);
-        // ds / 2 at most 5 % of the area bound ~ 1/(2L); the grid's h / sqrt 2 about 1/(57 L^(1/2))
+        // ds at most 10 % of the area bound ~ 1/(2L); the grid's h / sqrt 2 about 1/(57 L^(1/2))
         let s = sample_bracket(&c, l, 0.05 / l, &segs);
         let g = grid_bracket(&segs, (40.0 * l.sqrt()).ceil() as usize);
         let (lo, up) = (s.0.max(g.0), s.1.min(g.1));
@@ -184,13 +192,8 @@ pub fn definition1(r: &mut Report, class: Class, lengths: &[f64]) {
 /// witness point of the dispersion.
 fn fair_bracket(c: &Fair, t: f64, n: usize) -> ((f64, f64), [f64; 2]) {
     let (rows, delta) = fair_samples(c, t, n);
-    let o = DispersionOptions {
-        budget: Budget::unlimited(),
-        ..DispersionOptions::default()
-    };
-    let disp = dispersion(&PointSet::from_rows(&rows).expect("in the square"), &o).expect("2D");
-    let up = disp.bounds.upper;
-    ((up - delta, up), [disp.point[0], disp.point[1]])
+    let (up, x) = exact_dispersion(&rows);
+    ((up - delta, up), x)
 }
 
 type Fair = ldcurves::fair::FairCurve<ldcurves::dynamic::AnyMetric<2>, 2>;
@@ -216,7 +219,7 @@ fn fair_samples(c: &Fair, t: f64, n: usize) -> (Vec<[f64; 2]>, f64) {
 /// of `space` along `ta` (the torus `a = 2, b = 1`, the sphere zone) fills it. Its covering radius in the
 /// normalised parameters `(u, v)` ([`fair_bracket`]) must fall at least
 /// like `L^-1/2` (the rule of [`definition1`]); the parametrisation is a
-/// diffeomorphism of the closed square onto the torus, bi-Lipschitz, so
+/// diffeomorphism of the closed square onto the surface, bi-Lipschitz, so
 /// the covering radius on the surface falls at the same rate. The
 /// control: the same surface along the rational direction `(1, 1/2)`,
 /// whose cube curve closes, stops filling.

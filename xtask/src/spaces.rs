@@ -287,16 +287,18 @@ pub fn run(r: &mut Report, quick: bool) {
             paper: true,
         },
     );
+    // cube arc lengths of Definition 1's covering radius on the surfaces
+    let filling: &[f64] = if quick {
+        &[10.0, 31.6]
+    } else {
+        &[10.0, 31.6, 100.0]
+    };
     crate::filling::definition1_fair(
         r,
         "torus",
         &Torus::new(a, b).expect("valid"),
         [ta[0], ta[1]],
-        if quick {
-            &[10.0, 31.6]
-        } else {
-            &[10.0, 31.6, 100.0]
-        },
+        filling,
     );
     // the second torus row of docs/MATH.md 4.8, and h' at the seam
     let a2 = SVector::from([1.0, 2f64.sqrt() - 1.0]);
@@ -388,17 +390,7 @@ pub fn run(r: &mut Report, quick: bool) {
             paper: true,
         },
     );
-    crate::filling::definition1_fair(
-        r,
-        "sphere zone",
-        &sz,
-        SPHERE_ALPHA,
-        if quick {
-            &[10.0, 31.6]
-        } else {
-            &[10.0, 31.6, 100.0]
-        },
-    );
+    crate::filling::definition1_fair(r, "sphere zone", &sz, SPHERE_ALPHA, filling);
     let arm = Arm2::default();
     let (l1, l2) = arm.links();
     let (t0, t1) = arm.zone();

@@ -59,7 +59,6 @@ pub fn main(args: &[String]) -> i32 {
     let mut r = Report::default();
     crate::report::start_heartbeat();
     let progress = |m: &str| crate::report::progress(m);
-    let on = |name: &str| run(name).then_some(());
     let plain: [(&str, Section); 4] = [
         ("cube", crate::cube::run),
         ("spaces", crate::spaces::run),
@@ -74,23 +73,30 @@ pub fn main(args: &[String]) -> i32 {
             });
         }
     }
-    let data = on("discrepancy").and_then(|()| {
-        guarded(&mut r, "discrepancy", |r| {
-            Ok(crate::discrepancy::run(r, quick, &progress))
+    let data = run("discrepancy")
+        .then(|| {
+            guarded(&mut r, "discrepancy", |r| {
+                Ok(crate::discrepancy::run(r, quick, &progress))
+            })
         })
-    });
-    let scatter =
-        on("scatter").and_then(|()| guarded(&mut r, "scatter", |r| scatter_claims(r, quick)));
-    let floors = on("floors").and_then(|()| {
-        guarded(&mut r, "floor plans", |r| {
-            crate::floors::run(r, quick, &progress)
+        .flatten();
+    let scatter = run("scatter")
+        .then(|| guarded(&mut r, "scatter", |r| scatter_claims(r, quick)))
+        .flatten();
+    let floors = run("floors")
+        .then(|| {
+            guarded(&mut r, "floor plans", |r| {
+                crate::floors::run(r, quick, &progress)
+            })
         })
-    });
-    let cov = on("coverage").and_then(|()| {
-        guarded(&mut r, "coverage benchmark", |r| {
-            crate::coverage::run(r, quick, &progress)
+        .flatten();
+    let cov = run("coverage")
+        .then(|| {
+            guarded(&mut r, "coverage benchmark", |r| {
+                crate::coverage::run(r, quick, &progress)
+            })
         })
-    });
+        .flatten();
     r.end_section();
     let (Some(data), Some(scatter), Some(floors), Some(cov)) = (data, scatter, floors, cov) else {
         // a run of some sections only: no figures (they need every section's data)
