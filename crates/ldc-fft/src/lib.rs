@@ -3,7 +3,7 @@
 //!
 //! rustfft's planner is generic over the scalar; the crate that calls it
 //! compiles every algorithm it may choose (the butterflies of every small
-//! prime, the AVX mixed-radix kernels, Bluestein and Rader), more than half
+//! prime, the mixed-radix kernels, Bluestein and Rader), more than half
 //! of the generated code of `ldc-fair`, and a library with unit tests is
 //! compiled twice. Here it is compiled once; callers hold the plans as
 //! `Arc<dyn Fft<f64>>` and run them through the trait object.
@@ -13,8 +13,8 @@ pub use rustfft::Fft;
 use std::sync::Arc;
 
 /// The forward and the inverse (unnormalised) FFT of length `n`, as
-/// rustfft plans them for this CPU (AVX where the CPU has it, else the
-/// scalar algorithms).
+/// rustfft plans them (its scalar algorithms: the workspace builds rustfft
+/// without its SIMD sets, see the workspace `Cargo.toml`).
 pub fn plans(n: usize) -> (Arc<dyn Fft<f64>>, Arc<dyn Fft<f64>>) {
     let mut planner = rustfft::FftPlanner::new();
     (planner.plan_fft_forward(n), planner.plan_fft_inverse(n))
