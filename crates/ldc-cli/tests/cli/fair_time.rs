@@ -102,12 +102,14 @@ fn arm3_time_fair_shares_are_volume_shares() {
 }
 
 // No certified length-fair curve on the 3R arm: exit 1, nothing on stdout,
-// one line on stderr that says so and names --fairness time.
+// one line on stderr that says so and names --fairness time. `curve` on
+// the default grid (its continuation stalls on the 32^2 grid, 2.6 s);
+// `fairness` on the 16^2 grid, where it stalls the same way in 0.2 s.
 #[test]
 fn arm3_length_fair_is_refused_honestly() {
     for args in [
         &["curve", "--space", "arm3", "--length", "2", "--step", "1"][..],
-        &["fairness", "--space", "arm3"],
+        &["fairness", "--space", "arm3", "--spectral-grid", "16"],
     ] {
         let (code, out, err) = run(args);
         assert_eq!(code, 1, "{args:?}: {err}");
