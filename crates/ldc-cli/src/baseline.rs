@@ -239,7 +239,7 @@ fn run_boustrophedon(
         if l > plan.length {
             eprintln!(
                 "note: --length {l}: the plan ends at length {}; the whole plan is given",
-                plan.length
+                map.fmt_length(plan.length)
             );
         }
         points = truncate(points, &map, l);

@@ -120,12 +120,15 @@ pub enum MapError {
         what: String,
     },
     /// Inflation closed every free cell.
-    #[error("inflation by {radius} closes every free cell: the widest clearance of the map is {widest}; give a radius below it (the robot's radius in map units)")]
+    #[error("inflation by {radius} closes every free cell: the widest clearance of the map is {}; give a radius below it (the robot's radius in map units)", crate::map::fmt_at(*.widest, *.decimals))]
     InflatedShut {
         /// The radius given.
         radius: f64,
         /// The largest clearance of a free cell (map units).
         widest: f64,
+        /// Decimals of the map's resolution ([`crate::FloorMap::decimals`]),
+        /// for the message.
+        decimals: usize,
     },
     /// The start that picks the component is not in free space.
     #[error("start {at} is {what}: start in a free cell of the component to keep")]

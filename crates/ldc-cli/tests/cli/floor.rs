@@ -5,7 +5,7 @@
 //! occupancy grid (`ldc_tests::floor`), closed forms, and the unit-square
 //! discrepancy of ldc-discrepancy.
 
-use crate::{json, ok, parse_csv, refused, temp};
+use crate::{json, ok, parse_csv, refused, run, temp};
 use ldc_tests::floor::{clipped_cell_lengths, in_free, points_outside, uncovered};
 use ldcurves::floor::{Billiard, BilliardOptions, FloorMap, TextOptions};
 use ldcurves::segment_box_length;
@@ -828,6 +828,13 @@ fn bad_ros_maps_exit_2_saying_what_would_be_valid() {
     temp("floor-bad-ok.pgm", pgm);
     // the header promises 4 x 3 pixels, the data stops after one row
     temp("floor-bad-short.pgm", "P5\n4 3\n255\n\u{ff}\u{ff}");
+    // 7 x 7 free cells of 0.05: the widest clearance is 3 cells, 3 * 0.05,
+    // which is 0.15000000000000002 in floating point
+    let row = "255 255 255 255 255 255 255\n";
+    temp(
+        "floor-bad-seven.pgm",
+        format!("P2\n7 7\n255\n{}", row.repeat(7)),
+    );
     temp("floor-bad-one.pgm", "P2\n3 1\n255\n0 255 0\n");
     let yaml = |name: &str, image: &str, extra: &str| {
         temp(
@@ -869,6 +876,11 @@ fn bad_ros_maps_exit_2_saying_what_would_be_valid() {
             vec![],
             "single cell",
         ),
+        (
+            yaml("floor-bad-seven.yaml", "floor-bad-seven.pgm", ""),
+            vec!["--inflate", "0.2"],
+            "the widest clearance of the map is 0.15;",
+        ),
     ];
     for (file, extra, what) in &cases {
         let space = format!("grid:{file}");
@@ -876,5 +888,46 @@ fn bad_ros_maps_exit_2_saying_what_would_be_valid() {
         args.extend(extra.iter().copied());
         let e = refused(&args);
         assert!(e.contains(what), "{file}: {e}");
+        assert!(
+            !long_number(&e),
+            "{file}: a number beyond the map's resolution: {e}"
+        );
     }
+}
+
+/// Whether `text` has a number with more than six decimals (positions and
+/// lengths in messages are printed at the map's resolution).
+fn long_number(text: &str) -> bool {
+    text.split(|c: char| !(c.is_ascii_digit() || c == '.'))
+        .any(|w| w.split_once('.').is_some_and(|(_, f)| f.len() > 6))
+}
+
+#[test]
+fn a_plan_asked_for_more_length_is_given_whole_with_its_end_at_the_resolution() {
+    let map = temp("floor-plan-end.txt", "........\n..##....\n........\n");
+    let domain = format!("grid:{map}");
+    let args = [
+        "baseline",
+        "--pattern",
+        "boustrophedon",
+        "--domain",
+        &domain,
+    ];
+    let (code, whole, err) = run(&[&args[..], &["--radius", "0.3"]].concat());
+    assert_eq!(code, 0, "{err}");
+    // the note is the process's stderr (beside the progress output), so the
+    // binary runs here
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_ldc"))
+        .args(args)
+        .args(["--radius", "0.3", "--length", "1000"])
+        .output()
+        .unwrap();
+    let (long, err) = (
+        String::from_utf8(o.stdout).unwrap(),
+        String::from_utf8(o.stderr).unwrap(),
+    );
+    assert!(o.status.success(), "{err}");
+    assert_eq!(whole, long, "the whole plan is given");
+    assert!(err.contains("the whole plan is given"), "{err}");
+    assert!(!long_number(&err), "{err}");
 }

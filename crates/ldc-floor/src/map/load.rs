@@ -95,7 +95,11 @@ impl RawGrid {
         }
         let after = self.free.iter().filter(|&&f| f).count();
         if after == 0 && before > 0 {
-            return Err(MapError::InflatedShut { radius: r, widest });
+            return Err(MapError::InflatedShut {
+                radius: r,
+                widest,
+                decimals: super::decimals_of(self.cell),
+            });
         }
         Ok(before - after)
     }

@@ -39,6 +39,28 @@ pub use text::TextOptions;
 /// Tolerance for points on grid lines, in cell units (module docs).
 pub const SNAP: f64 = 1e-9;
 
+/// `v` with `d` decimals, trailing zeros (and a bare point) dropped, `-0`
+/// as `0` ([`FloorMap::fmt_length`]).
+pub(crate) fn fmt_at(v: f64, d: usize) -> String {
+    let s = format!("{v:.d$}");
+    let s = if s.contains('.') {
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        s
+    };
+    if s == "-0" {
+        "0".to_string()
+    } else {
+        s
+    }
+}
+
+/// Decimals that show a position at the resolution of cells of side
+/// `cell` ([`FloorMap::decimals`]).
+pub(crate) fn decimals_of(cell: f64) -> usize {
+    (20.0 / cell).log10().ceil().clamp(0.0, 15.0) as usize
+}
+
 use crate::error::MapError;
 use std::path::Path;
 
@@ -171,7 +193,7 @@ impl FloorMap {
     /// Decimals that show a position at the map's resolution (a tenth of
     /// a half cell: cell centres and corners exactly).
     pub fn decimals(&self) -> usize {
-        (20.0 / self.cell).log10().ceil().clamp(0.0, 15.0) as usize
+        decimals_of(self.cell)
     }
 
     /// `(x, y)` printed at the map's resolution ([`FloorMap::decimals`],
@@ -183,21 +205,20 @@ impl FloorMap {
     /// assert_eq!(m.fmt_point([-1.0749999999999993, 0.1]), "(-1.075, 0.1)");
     /// ```
     pub fn fmt_point(&self, p: [f64; 2]) -> String {
-        let d = self.decimals();
-        let f = |v: f64| {
-            let s = format!("{v:.d$}");
-            let s = if s.contains('.') {
-                s.trim_end_matches('0').trim_end_matches('.').to_string()
-            } else {
-                s
-            };
-            if s == "-0" {
-                "0".to_string()
-            } else {
-                s
-            }
-        };
-        format!("({}, {})", f(p[0]), f(p[1]))
+        format!("({}, {})", self.fmt_length(p[0]), self.fmt_length(p[1]))
+    }
+
+    /// A coordinate or a length printed at the map's resolution, as
+    /// [`FloorMap::fmt_point`] prints each coordinate.
+    ///
+    /// ```
+    /// use ldc_floor::FloorMap;
+    /// let m = FloorMap::new([0.0, 0.0], 0.05, 4, 2, vec![true; 8]).unwrap();
+    /// assert_eq!(m.fmt_length(1115.0454545454545), "1115.045");
+    /// assert_eq!(m.fmt_length(-0.0001), "0");
+    /// ```
+    pub fn fmt_length(&self, v: f64) -> String {
+        fmt_at(v, self.decimals())
     }
 
     /// Read a map file, choosing the reader by the file name: `.yaml` or

@@ -340,7 +340,8 @@ fn keeping_one_component_and_inflating() {
         g.inflate(1.6).unwrap_err(),
         MapError::InflatedShut {
             radius: 1.6,
-            widest: 1.5
+            widest: 1.5,
+            decimals: 2
         }
     );
 }
