@@ -716,6 +716,7 @@ def coverage(
     domain: str = "unit",
     time_budget: Optional[float] = None,
     workers: int = 1,
+    unknown_radius: Optional[Sequence[float]] = None,
 ) -> dict:
     """Coverage of a path by a sensor of radius ``radius`` (the keys of
     ``ldc coverage --format json``).
@@ -729,7 +730,14 @@ def coverage(
     if the path never covers everything), ``ergodic`` (the ergodic metric,
     ``modes`` per axis; ``None`` on floor plans), ``turns`` and
     ``turning_angle``. Fractions are within 1e-3 (certified raster bounds).
-    ``domain`` is ``"unit"`` or ``"grid:FILE"`` (a floor plan).
+    ``domain`` is ``"unit"`` or ``"grid:FILE"`` (a floor plan). On a floor
+    plan each coverage row also has ``share_error`` (the worst cell's
+    time-share error of the path up to that stop), and the report has the
+    scenarios ``interrupted`` (``horizon``, ``mean_coverage``: the mean
+    coverage at a stop uniform in ``[0, length]``, ``worst_share_error``)
+    and ``unknown_radius`` (``radius``, ``fraction`` for true radii
+    ``F * radius``, ``F`` in ``unknown_radius``, default ``(0.5, 0.2)`` on
+    plans; on the unit square only when given).
     """
     import json
 
@@ -743,6 +751,7 @@ def coverage(
         _domain(domain),
         _seconds(time_budget),
         int(workers),
+        None if unknown_radius is None else [float(f) for f in unknown_radius],
     )
     return json.loads(raw)
 

@@ -98,3 +98,31 @@ def test_curve_sequence_is_a_qmc_engine():
     # it is a low-discrepancy sequence: far better than random points
     x = ldcurves.CurveSequence(2).random(1024)
     assert qmc.discrepancy(x) < 0.2 * qmc.discrepancy(np.random.default_rng(0).random((1024, 2)))
+
+
+def test_floor_plan_share_errors_and_scenarios(tmp_path):
+    # a corridor one unit high and 40 long, swept once along its axis
+    plan = tmp_path / "corridor.txt"
+    plan.write_text("." * 40 + "\n")
+    s = np.array([0.0, 40.0])
+    x = np.array([[0.0, 0.5], [40.0, 0.5]])
+    rep = ldcurves.coverage(s, x, radius=0.5, taus=[0.0, 0.5, 1.0], domain=f"grid:{plan}")
+    errs = [c["share_error"] for c in rep["coverage"]]
+    # nothing yet: 1; half way: 20 cells hold everything, |2 - 1|; the end: fair
+    assert errs[0] == 1.0
+    assert errs[1] == pytest.approx(1.0, abs=1e-12)
+    assert errs[2] == pytest.approx(0.0, abs=1e-12)
+    # a uniform stop: half the band plus the half disc ahead, pi r^2 / 2 / 40
+    want = 0.5 + math.pi * 0.25 / 2 / 40 * (1 - 0.5 / 40)
+    assert rep["interrupted"]["mean_coverage"] == pytest.approx(want, abs=3e-3)
+    assert [u["radius"] for u in rep["unknown_radius"]] == [0.25, 0.1]
+    for u, f in zip(rep["unknown_radius"], [0.5, 0.2]):
+        assert u["fraction"] == pytest.approx(f, abs=3e-3)
+    one = ldcurves.coverage(s, x, radius=0.5, domain=f"grid:{plan}", unknown_radius=[0.7])
+    assert len(one["unknown_radius"]) == 1
+    # the square: no share error, no scenarios unless asked
+    sq = ldcurves.coverage(np.array([0.0, 1.0]), np.array([[0.0, 0.5], [1.0, 0.5]]), radius=0.1)
+    assert all(c["share_error"] is None for c in sq["coverage"])
+    assert "interrupted" not in sq
+    with pytest.raises(ValueError, match="unknown radius"):
+        ldcurves.coverage(s, x, radius=0.5, domain=f"grid:{plan}", unknown_radius=[1.5])

@@ -14,13 +14,19 @@
 //! an error names the file, line and column at fault (exit 2).
 //!
 //! Output (`--format json`, the default): one object `{"length", "radius",
-//! "area", "coverage": [{"tau", "length", "fraction"}, ...],
+//! "area", "coverage": [{"tau", "length", "fraction", "share_error"}, ...],
 //! "expected_detection_length", "uncovered", "cover_length", "ergodic",
 //! "turns", "turning_angle"}` (`cover_length` is `null` when the path never
-//! covers the domain, `ergodic` is `null` on floor plans). `--format csv`
-//! writes the `coverage` rows (`tau,length,fraction`) after `#` comment
-//! lines `# key = value` with the other fields (the reader of [`crate::input`]
-//! and `numpy.loadtxt` skip them).
+//! covers the domain, `ergodic` is `null` on floor plans, `share_error` is
+//! the worst cell's time-share error at the stop on floor plans, `null` on
+//! the square). On floor plans (and on the square with `--unknown-radius`)
+//! the scenarios of docs/coverage.md follow: `"interrupted": {"horizon",
+//! "mean_coverage", "worst_share_error"}` (a stop uniform in `[0, L]`) and
+//! `"unknown_radius": [{"radius", "fraction"}, ...]` (true radii `F R`,
+//! default `F = 0.5, 0.2`). `--format csv` writes the `coverage` rows
+//! (`tau,length,fraction`, and `share_error` on plans) after `#` comment
+//! lines `# key = value` with the other fields (the reader of
+//! [`crate::input`] and `numpy.loadtxt` skip them).
 //!
 //! A timed path (a `t` column, as `ldc drive` writes it with limits) is
 //! also measured against time (docs/missions.md section 8): the report
@@ -34,8 +40,8 @@ use crate::input::{read_table_as, Coords, HeaderArg, Table};
 use crate::output::{open_out, write_json, Format, RowWriter};
 use crate::CliError;
 use ldcurves::coverage::{
-    coverage, coverage_by_time, CoverageError, CoverageOptions, CoverageReport, Domain, Path,
-    PathError, Timing,
+    coverage, coverage_by_time, scenario_fractions, scenarios, CoverageError, CoverageOptions,
+    CoverageReport, Domain, Path, PathError, ReportWithScenarios, Timing,
 };
 use ldcurves::Budget;
 use serde_json::{Map, Value};
@@ -70,6 +76,12 @@ pub struct CoverageArgs {
     /// Modes per axis of the ergodic metric.
     #[arg(long, value_name = "K", default_value_t = 10)]
     pub modes: usize,
+    /// The unknown-radius scenario: the coverage at the whole length with
+    /// true sensor radii `F R` for these fractions `F` in (0, 1],
+    /// comma-separated (default on floor plans: 0.5,0.2; one more raster
+    /// pass each)
+    #[arg(long, value_name = "LIST")]
+    pub unknown_radius: Option<String>,
     /// Where the path lives.
     #[command(flatten)]
     pub domain: DomainArgs,
@@ -97,6 +109,21 @@ pub fn load_domain(d: &DomainArgs) -> Result<Domain, CliError> {
 }
 
 /// `--tau LIST`: comma-separated finite numbers >= 0.
+/// `--unknown-radius`: fractions of the sensor radius in (0, 1].
+fn parse_fractions(text: &str) -> Result<Vec<f64>, CliError> {
+    let f = parse_nonnegative(
+        "--unknown-radius",
+        text,
+        "fractions of --radius in (0, 1], e.g. 0.5,0.2",
+    )?;
+    if let Some(&bad) = f.iter().find(|&&x| !(x > 0.0 && x <= 1.0)) {
+        return Err(CliError::usage(format!(
+            "--unknown-radius: {bad} is not a fraction of --radius in (0, 1] (e.g. 0.5,0.2)"
+        )));
+    }
+    Ok(f)
+}
+
 fn parse_taus(text: &str) -> Result<Vec<f64>, CliError> {
     parse_nonnegative(
         "--tau",
@@ -273,10 +300,28 @@ pub fn run(args: CoverageArgs, stdout: &mut dyn Write) -> Result<(), CliError> {
             (rep, Some((timing.total(), pts)))
         }
     };
-    let mut value = serde_json::to_value(&rep)?;
+    let given = args
+        .unknown_radius
+        .as_deref()
+        .map(parse_fractions)
+        .transpose()?;
+    let scen = scenario_fractions(&domain, given)
+        .map(|f| scenarios(&path, &domain, &o, &rep, &f).map_err(|e| coverage_error(e, &table)))
+        .transpose()?;
+    let mut value = serde_json::to_value(ReportWithScenarios {
+        report: &rep,
+        scenarios: scen.as_ref(),
+    })?;
     if let (Some((total, pts)), Value::Object(m)) = (&by_time, &mut value) {
         m.insert("time".into(), serde_json::json!(total));
         m.insert("coverage_by_time".into(), serde_json::to_value(pts)?);
+    }
+    if let (Some(sc), Value::Object(m)) = (&scen, &mut value) {
+        m.insert("interrupted".into(), serde_json::to_value(sc.interrupted)?);
+        m.insert(
+            "unknown_radius".into(),
+            serde_json::to_value(&sc.unknown_radius)?,
+        );
     }
     let mut out = open_out(args.out.as_deref(), stdout)?;
     match args.format {
@@ -295,10 +340,21 @@ fn write_csv(out: &mut dyn Write, value: &Value, rep: &CoverageReport) -> Result
     for (k, v) in fields.iter().filter(|(k, _)| *k != "coverage") {
         writeln!(out, "# {k} = {v}")?;
     }
-    let columns: Vec<String> = ["tau", "length", "fraction"].map(String::from).into();
+    // the share error on floor plans (where every stop has one)
+    let shares = rep.coverage.iter().all(|c| c.share_error.is_some()) && !rep.coverage.is_empty();
+    let mut columns: Vec<String> = ["tau", "length", "fraction"].map(String::from).into();
+    if shares {
+        columns.push("share_error".into());
+    }
     let mut w = RowWriter::begin(out, Format::Csv, &columns, Map::new())?;
     for c in &rep.coverage {
-        w.row(&[c.tau, c.length, c.fraction])?;
+        let row = [
+            c.tau,
+            c.length,
+            c.fraction,
+            c.share_error.unwrap_or(f64::NAN),
+        ];
+        w.row(&row[..columns.len()])?;
     }
     w.finish()?;
     Ok(())

@@ -56,6 +56,8 @@ pub mod koopman;
 mod path;
 mod raster;
 mod report;
+mod scenarios;
+mod shares;
 mod timed;
 mod turns;
 
@@ -67,6 +69,10 @@ pub use path::Path;
 pub use report::{
     coverage, Accuracy, Bound, CoverBounds, CoverageOptions, CoveragePoint, CoverageReport,
     FAILURE_PROBABILITY, MAX_PIXELS,
+};
+pub use scenarios::{
+    scenario_fractions, scenarios, Interrupted, RadiusPoint, ReportWithScenarios, Scenarios,
+    UNKNOWN_RADII,
 };
 pub use timed::{coverage_by_time, TimePoint, Timing};
 pub use turns::DEFAULT_TURN_THRESHOLD;

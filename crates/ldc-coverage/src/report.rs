@@ -6,6 +6,7 @@ use crate::ergodic::ergodic;
 use crate::error::CoverageError;
 use crate::path::{Path, Segment};
 use crate::raster::{Pass, Tally};
+use crate::shares::share_errors;
 use crate::turns::{turns, DEFAULT_TURN_THRESHOLD};
 use ldc_core::{Budget, Meter, Par};
 use serde::Serialize;
@@ -80,6 +81,10 @@ pub struct CoveragePoint {
     pub length: f64,
     /// `P(L)`.
     pub fraction: f64,
+    /// On a floor plan, the worst cell's time-share error of the first `L`
+    /// of the path: the largest `|share * N - 1|` over the `N` free cells
+    /// (1 at `L = 0`; `None` on the square).
+    pub share_error: Option<f64>,
 }
 
 /// Bounds on one estimated quantity.
@@ -289,10 +294,18 @@ pub fn coverage(
     let par = options.par;
     let (tally, acc) = par.install(|| refine(&segs, domain, options, &plan, &meter, par))??;
     let (n_turns, turning_angle) = turns(&segs, options.turn_threshold);
+    let stops: Vec<f64> = plan.points.iter().map(|p| p.1).collect();
     let shape = Shape {
         ergodic: ergodic(&segs, domain, options.modes, par)?,
         turns: n_turns,
         turning_angle,
+        share_errors: match domain {
+            Domain::Floor(map) => share_errors(map, &segs, &stops)
+                .into_iter()
+                .map(Some)
+                .collect(),
+            _ => vec![None; stops.len()],
+        },
     };
     Ok(assemble(domain, options, &plan, &tally, acc, shape))
 }
@@ -442,6 +455,8 @@ struct Shape {
     ergodic: Option<f64>,
     turns: usize,
     turning_angle: f64,
+    /// At each of the plan's points, in order.
+    share_errors: Vec<Option<f64>>,
 }
 
 fn assemble(
@@ -457,10 +472,12 @@ fn assemble(
     let coverage = plan
         .points
         .iter()
-        .map(|&(tau, length)| CoveragePoint {
+        .zip(&shape.share_errors)
+        .map(|(&(tau, length), &share_error)| CoveragePoint {
             tau,
             length,
             fraction: Tally::reached(&t.est, index(length)) as f64 / n,
+            share_error,
         })
         .collect();
     let reached_end = Tally::reached(&t.est, plan.levels.len() - 1);

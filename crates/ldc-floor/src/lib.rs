@@ -64,8 +64,9 @@ pub use map::{
     OfficeOptions, RosMap, TextOptions, ThresholdMode, MAX_CELLS, SNAP,
 };
 pub use measure::{
-    cell_shares, domain_discrepancy, local_discrepancy, segment_in_free, Bounds, CellShare,
-    CellShares, CurveMeasure, DiscrepancyOptions, DomainDiscrepancy, LocalBox, MAX_CUT_CELLS,
+    cell_shares, cell_shares_runs, domain_discrepancy, local_discrepancy, segment_in_free, Bounds,
+    CellShare, CellShares, CurveMeasure, DiscrepancyOptions, DomainDiscrepancy, LocalBox,
+    MAX_CUT_CELLS,
 };
 pub use plan::{boustrophedon, CellRect, Plan, PlanOptions, Sweep, MAX_PASSES};
 pub use rooms::{rooms, rooms_path, Door, Region, RoomOptions, Rooms, RoomsOptions, RoomsPath};

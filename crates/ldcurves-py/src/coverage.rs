@@ -3,8 +3,8 @@
 use crate::convert::{budget, par, rows, value_error, vector};
 use crate::interrupt;
 use ldc_coverage::{
-    baseline as make_baseline, coverage as measure, BaselineOptions, CoverageOptions, Domain, Path,
-    Pattern,
+    baseline as make_baseline, coverage as measure, scenario_fractions, scenarios, BaselineOptions,
+    CoverageOptions, Domain, Path, Pattern, ReportWithScenarios,
 };
 use ldc_floor::FloorMap;
 use numpy::{IntoPyArray, PyArray1, PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2};
@@ -29,7 +29,7 @@ fn domain(spec: &str) -> PyResult<Domain> {
 /// All coverage measures of a path `(s, points)`: the `ldc coverage` JSON
 /// report as a string (the Python layer decodes it).
 #[pyfunction]
-#[pyo3(signature = (s, points, radius, taus = None, length = None, modes = 10, domain_spec = "unit", time_budget = None, workers = 1))]
+#[pyo3(signature = (s, points, radius, taus = None, length = None, modes = 10, domain_spec = "unit", time_budget = None, workers = 1, unknown_radius = None))]
 #[allow(clippy::too_many_arguments)]
 fn coverage(
     py: Python<'_>,
@@ -42,6 +42,7 @@ fn coverage(
     domain_spec: &str,
     time_budget: Option<f64>,
     workers: i64,
+    unknown_radius: Option<Vec<f64>>,
 ) -> PyResult<String> {
     let (xy, d) = rows(&points)?;
     let path = Path::from_table(&vector(&s), &xy, d).map_err(value_error)?;
@@ -56,11 +57,20 @@ fn coverage(
         ..CoverageOptions::default()
     };
     let b = budget(time_budget)?;
-    let report = interrupt::run(py, b, move |budget| {
-        measure(&path, &dom, &CoverageOptions { budget, ..opts })
+    let (report, scen) = interrupt::run(py, b, move |budget| {
+        let o = CoverageOptions { budget, ..opts };
+        let report = measure(&path, &dom, &o)?;
+        let scen = scenario_fractions(&dom, unknown_radius)
+            .map(|f| scenarios(&path, &dom, &o, &report, &f))
+            .transpose()?;
+        Ok::<_, ldc_coverage::CoverageError>((report, scen))
     })?
     .map_err(value_error)?;
-    serde_json::to_string(&report).map_err(value_error)
+    serde_json::to_string(&ReportWithScenarios {
+        report: &report,
+        scenarios: scen.as_ref(),
+    })
+    .map_err(value_error)
 }
 
 /// A baseline pattern's path: `(s, points)`.

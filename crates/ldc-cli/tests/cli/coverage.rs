@@ -358,6 +358,60 @@ fn coverage_of_a_floor_plan() {
         "{rep}"
     );
     assert_eq!(rep["ergodic"], Value::Null);
+    // the worst cell's share error: tau = L / 8; at L = 4 the bottom and
+    // right sides, (0.5, 1, 1, 1, 0.5) of 4 in five cells and none in
+    // three: 1; at L = 8 a unit in every cell: 0
+    let grid = format!("grid:{map}");
+    let base = ["--input", &f, "--radius", "0.5", "--domain", &grid];
+    let rep = coverage_json(&[&base[..], &["--tau", "0.5,1"]].concat());
+    let errs: Vec<f64> = rep["coverage"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|c| c["share_error"].as_f64().unwrap())
+        .collect();
+    assert!(
+        (errs[0] - 1.0).abs() < 1e-12 && errs[1].abs() < 1e-12,
+        "{errs:?}"
+    );
+    // the scenarios: a stop uniform in [0, L], and the true radius F R
+    // equal to a run at that radius
+    let i = &rep["interrupted"];
+    let e = rep["expected_detection_length"].as_f64().unwrap();
+    assert_eq!(i["horizon"].as_f64(), Some(8.0));
+    assert!((i["mean_coverage"].as_f64().unwrap() - (1.0 - e / 8.0)).abs() < 1e-15);
+    assert_eq!(i["worst_share_error"].as_f64(), Some(errs[0]));
+    let unknown = rep["unknown_radius"].as_array().unwrap();
+    assert_eq!(unknown.len(), 2);
+    for (u, r) in unknown.iter().zip([0.25, 0.1]) {
+        assert_eq!(u["radius"].as_f64(), Some(r));
+        let alone = coverage_json(&["--input", &f, "--radius", &r.to_string(), "--domain", &grid]);
+        let want = 1.0 - alone["uncovered"].as_f64().unwrap();
+        assert_eq!(u["fraction"].as_f64(), Some(want), "radius {r}");
+    }
+    let rep = coverage_json(&[&base[..], &["--unknown-radius", "0.7"]].concat());
+    assert_eq!(rep["unknown_radius"].as_array().unwrap().len(), 1);
+    // CSV: the share error is a column on plans, not on the square
+    let args = [
+        &["coverage"][..],
+        &base[..],
+        &["--tau", "0.5,1", "--format", "csv"],
+    ]
+    .concat();
+    let csv = ok(&args);
+    // past the `# key = value` lines
+    let table: String = csv
+        .lines()
+        .filter(|l| !l.starts_with('#'))
+        .map(|l| format!("{l}\n"))
+        .collect();
+    let (h, rows) = parse_csv(&table);
+    assert_eq!(h, ["tau", "length", "fraction", "share_error"]);
+    assert!((rows[0][3] - 1.0).abs() < 1e-12);
+    for bad in ["0", "1.5", "x"] {
+        let e = refused(&[&["coverage"][..], &base[..], &["--unknown-radius", bad]].concat());
+        assert!(e.contains("--unknown-radius"), "{bad}: {e}");
+    }
 }
 
 /// The rows of `ldc baseline ARGS` (curve contract, p = x on the unit square).

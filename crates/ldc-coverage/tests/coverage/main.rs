@@ -5,4 +5,5 @@ mod baselines;
 mod closed_forms;
 mod floor_plans;
 mod monte_carlo;
+mod plan_stops;
 mod report;

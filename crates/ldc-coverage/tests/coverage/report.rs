@@ -49,7 +49,8 @@ fn json_has_exactly_the_documented_keys() {
     let c = &v["coverage"][0];
     let mut ck: Vec<&str> = c.as_object().unwrap().keys().map(|k| k.as_str()).collect();
     ck.sort_unstable();
-    assert_eq!(ck, ["fraction", "length", "tau"]);
+    assert_eq!(ck, ["fraction", "length", "share_error", "tau"]);
+    assert!(c["share_error"].is_null(), "none on the square");
     // in the order given, with L = tau |Omega| / (2 r)
     assert!((c["tau"].as_f64().unwrap() - 0.5).abs() < 1e-15);
     assert!((c["length"].as_f64().unwrap() - 5.0).abs() < 1e-12);

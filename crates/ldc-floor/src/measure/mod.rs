@@ -25,7 +25,7 @@ mod shares;
 mod star;
 
 pub use path::{segment_in_free, SNAP};
-pub use shares::{cell_shares, CellShare, CellShares};
+pub use shares::{cell_shares, cell_shares_runs, CellShare, CellShares};
 
 pub use ldc_discrepancy::{Bounds, CurveMeasure};
 

@@ -54,7 +54,39 @@ impl CellShares {
 /// assert_eq!(s.worst_relative_error(), 1.0); // 0.5 * 4 - 1
 /// ```
 pub fn cell_shares(map: &FloorMap, vertices: &[[f64; 2]]) -> Result<CellShares, MeasureError> {
-    let path = CellPath::new(map, vertices)?;
+    cell_shares_runs(map, &[vertices])
+}
+
+/// [`cell_shares`] of a path with jumps: the polylines `runs`, one after
+/// the other, their lengths added (a jump between two runs has no
+/// length). Runs without length are skipped; all of them without length is
+/// [`MeasureError::ZeroLength`].
+///
+/// ```
+/// use ldc_floor::{cell_shares_runs, FloorMap, TextOptions};
+/// let m = FloorMap::from_text("..\n", &TextOptions::default()).unwrap();
+/// // a unit in each cell, with a jump between them: fair shares
+/// let s = cell_shares_runs(&m, &[&[[0.0, 0.5], [1.0, 0.5]], &[[1.0, 0.2], [2.0, 0.2]]]).unwrap();
+/// assert_eq!(s.worst_relative_error(), 0.0);
+/// ```
+pub fn cell_shares_runs(map: &FloorMap, runs: &[&[[f64; 2]]]) -> Result<CellShares, MeasureError> {
+    let mut path = CellPath {
+        segs: Vec::new(),
+        total: 0.0,
+    };
+    for run in runs {
+        match CellPath::new(map, run) {
+            Ok(p) => {
+                path.segs.extend(p.segs);
+                path.total += p.total;
+            }
+            Err(MeasureError::ZeroLength) => {}
+            Err(e) => return Err(e),
+        }
+    }
+    if path.segs.is_empty() {
+        return Err(MeasureError::ZeroLength);
+    }
     let (nx, ny) = map.size();
     let mut acc = vec![(0.0f64, 0.0f64); nx * ny];
     let mut add = |c: (i64, i64), v: f64| {
