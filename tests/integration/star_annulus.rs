@@ -54,11 +54,13 @@ fn area_share(a: &StarAnnulus, inside: impl Fn([f64; 2]) -> bool) -> f64 {
 
 #[test]
 fn time_shares_are_area_shares() {
+    // samples every 0.02 of the length 1000 (the closed form's inverse is
+    // a root-finding per sample: 0.005 took 4 s for the same errors)
     let a = lumpy();
     let c = time_fair(&a, true);
     assert_eq!(c.solver_name(), "closed-form");
     let pts: Vec<[f64; 2]> = c
-        .samples(0.005, 1000.0)
+        .samples(0.02, 1000.0)
         .unwrap()
         .map(|s| a.point(&s.unwrap().p))
         .collect();
@@ -68,7 +70,7 @@ fn time_shares_are_area_shares() {
         .build()
         .unwrap();
     let naive_pts: Vec<[f64; 2]> = naive
-        .samples(0.005, 1000.0)
+        .samples(0.02, 1000.0)
         .unwrap()
         .map(|s| a.point(&s.unwrap().p))
         .collect();

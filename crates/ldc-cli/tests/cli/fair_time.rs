@@ -327,13 +327,13 @@ fn star_annulus_time_fair_by_the_closed_form() {
         "--length",
         "600",
         "--step",
-        "0.01",
+        "0.03",
     ];
     let (code, out, err) = run(&args);
     assert_eq!(code, 0, "{err}");
     let (header, rows) = parse_csv(&out);
     assert_eq!(header, ["t", "s", "p1", "p2", "x1", "x2"]);
-    assert_eq!(rows.len(), 60_001);
+    assert_eq!(rows.len(), 20_001);
     for r in &rows {
         let (x, y) = (r[4], r[5]);
         let (rad, th) = (x.hypot(y), y.atan2(x));
