@@ -200,6 +200,9 @@ pub fn fair_curve_error(e: ldcurves::fair::FairCurveError) -> CliError {
         E::Fair(ldcurves::fair::FairError::Transport(t)) => {
             CliError::failure(format!("time-fair transport: {t}"))
         }
+        E::Fair(ldcurves::fair::FairError::Spectral(
+            s @ ldcurves::fair::SpectralError::Option { what: "grid", .. },
+        )) => CliError::usage(format!("--spectral-grid: {s}")),
         E::Fair(ldcurves::fair::FairError::Spectral(s)) => {
             CliError::failure(format!("spectral solve: {s}"))
         }

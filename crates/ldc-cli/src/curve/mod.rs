@@ -94,6 +94,11 @@ pub struct CurveArgs {
     /// The length-fair solver: auto, one-coordinate or spectral.
     #[arg(long, value_enum, default_value = "auto")]
     pub solver: SolverArg,
+    /// Points per axis of the first spectral grid (the accepted solution is
+    /// on twice this grid; default 64 for a metric that depends on one
+    /// coordinate, 32 for several), as for `ldc fairness`.
+    #[arg(long, value_name = "N")]
+    pub spectral_grid: Option<usize>,
     /// A target density on the cube (`--space cube:d=D`): CSV with header
     /// `p1..pd,density`, the cell centres of a regular grid (any order),
     /// piecewise constant; time-fair coverage of it.

@@ -110,7 +110,7 @@ fn space_curve(
         naive: args.naive,
         fairness,
         solver: args.solver.into(),
-        spectral_grid: None,
+        spectral_grid: args.spectral_grid,
         density,
         cube_rules,
         budget: budget_arg(args.budget)?,

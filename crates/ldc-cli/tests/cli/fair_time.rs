@@ -102,16 +102,16 @@ fn arm3_time_fair_shares_are_volume_shares() {
 }
 
 // No certified length-fair curve on the 3R arm: exit 1, nothing on stdout,
-// one line on stderr that says so and names --fairness time. `curve` on
-// the default grid (its continuation stalls on the 32^2 grid, 2.6 s);
-// `fairness` on the 16^2 grid, where it stalls the same way in 0.2 s.
+// one line on stderr that says so and names --fairness time. On the 16^2
+// grid, where the continuation stalls as on the default 32^2 grid (0.2 s,
+// not 2.6 s); a grid below 4 is bad input for both commands.
 #[test]
 fn arm3_length_fair_is_refused_honestly() {
     for args in [
         &["curve", "--space", "arm3", "--length", "2", "--step", "1"][..],
-        &["fairness", "--space", "arm3", "--spectral-grid", "16"],
+        &["fairness", "--space", "arm3"],
     ] {
-        let (code, out, err) = run(args);
+        let (code, out, err) = run(&[args, &["--spectral-grid", "16"]].concat());
         assert_eq!(code, 1, "{args:?}: {err}");
         assert!(out.is_empty(), "{out}");
         assert_eq!(err.lines().count(), 1, "{err}");
@@ -119,6 +119,9 @@ fn arm3_length_fair_is_refused_honestly() {
             err.contains("no certified length-fair") && err.contains("--fairness time"),
             "{err}"
         );
+        let (code, out, err) = run(&[args, &["--spectral-grid", "2"]].concat());
+        assert_eq!((code, out.is_empty()), (2, true), "{args:?}: {err}");
+        assert!(err.contains("--spectral-grid"), "{err}");
     }
 }
 
