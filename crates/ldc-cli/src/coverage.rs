@@ -306,7 +306,15 @@ pub fn run(args: CoverageArgs, stdout: &mut dyn Write) -> Result<(), CliError> {
         .map(parse_fractions)
         .transpose()?;
     let scen = scenario_fractions(&domain, given)
-        .map(|f| scenarios(&path, &domain, &o, &rep, &f).map_err(|e| coverage_error(e, &table)))
+        .map(|f| {
+            scenarios(&path, &domain, &o, &rep, &f).map_err(|e| match e {
+                // the raster of a true radius, not of --radius
+                e @ CoverageError::TooManyPixels { .. } => {
+                    CliError::usage(format!("--unknown-radius: {e}"))
+                }
+                e => coverage_error(e, &table),
+            })
+        })
         .transpose()?;
     let mut value = serde_json::to_value(ReportWithScenarios {
         report: &rep,

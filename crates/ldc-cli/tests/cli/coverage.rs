@@ -408,7 +408,8 @@ fn coverage_of_a_floor_plan() {
     let (h, rows) = parse_csv(&table);
     assert_eq!(h, ["tau", "length", "fraction", "share_error"]);
     assert!((rows[0][3] - 1.0).abs() < 1e-12);
-    for bad in ["0", "1.5", "x"] {
+    // 1e-9: the true radius's raster is too fine (named by the flag, not --radius)
+    for bad in ["0", "1.5", "x", "1e-9"] {
         let e = refused(&[&["coverage"][..], &base[..], &["--unknown-radius", bad]].concat());
         assert!(e.contains("--unknown-radius"), "{bad}: {e}");
     }
