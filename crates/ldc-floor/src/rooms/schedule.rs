@@ -604,21 +604,29 @@ fn corner_near(rooms: &Rooms, r: usize, c: (usize, usize)) -> (usize, usize) {
 }
 
 /// Vertices with arc length, cut at `length` (the last one interpolated).
+/// A vertex that repeats the one before at the resolution of `s` (a
+/// transit ending a rounding away from where the billiard resumes: `s + d
+/// == s`) is left out: in the curve contract a repeated `s` is a jump.
 fn to_curve(map: &FloorMap, xs: &[[f64; 2]], length: f64) -> Vec<CurvePoint> {
-    let mut out = Vec::with_capacity(xs.len());
+    let mut out: Vec<CurvePoint> = Vec::with_capacity(xs.len());
     let mut s = 0.0;
-    for (k, &x) in xs.iter().enumerate() {
-        if k > 0 {
-            let d = dist(xs[k - 1], x);
+    for &x in xs {
+        if let Some(prev) = out.last().map(|v| v.x) {
+            let d = dist(prev, x);
             if s + d >= length {
                 let t = if d > 0.0 { (length - s) / d } else { 1.0 };
-                let q = lerp(xs[k - 1], x, t.clamp(0.0, 1.0));
-                out.push(CurvePoint {
-                    s: length,
-                    p: map.normalise(q),
-                    x: q,
-                });
+                let q = lerp(prev, x, t.clamp(0.0, 1.0));
+                if length > s {
+                    out.push(CurvePoint {
+                        s: length,
+                        p: map.normalise(q),
+                        x: q,
+                    });
+                }
                 return out;
+            }
+            if s + d == s {
+                continue;
             }
             s += d;
         }

@@ -187,3 +187,16 @@ fn matched_slopes_and_partial_quotients() {
     let sq = FloorMap::new([0.0, 0.0], 1.0, 10, 10, vec![true; 100]).unwrap();
     assert_eq!(auto_direction(&sq), [1.0, crate::GOLDEN_SLOPE]);
 }
+
+#[test]
+fn arc_length_strictly_increases_so_no_vertex_reads_as_a_jump() {
+    // at s ~ 1.4e5 on the office a transit ended one rounding away from
+    // where the region's billiard resumed: the same s at two points, which
+    // the curve contract reads as a jump (`ldc floor-shares` refused it)
+    let m = office();
+    let p = rooms_path(&m, 140_000.0, &RoomsOptions::default()).unwrap();
+    for w in p.vertices.windows(2) {
+        assert!(w[1].s > w[0].s, "s repeats at {:?} and {:?}", w[0], w[1]);
+    }
+    assert!((p.vertices.last().unwrap().s - 140_000.0).abs() < 1e-6);
+}
