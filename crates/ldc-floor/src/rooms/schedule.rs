@@ -625,7 +625,7 @@ fn to_curve(map: &FloorMap, xs: &[[f64; 2]], length: f64) -> Vec<CurvePoint> {
                 }
                 return out;
             }
-            if s + d == s {
+            if s + d <= s {
                 continue;
             }
             s += d;
