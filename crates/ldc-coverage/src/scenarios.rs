@@ -1,5 +1,5 @@
 //! The two robot scenarios of the coverage benchmark for one path
-//! (docs/coverage.md, "Scenarios"): an **interrupted mission**, stopped at
+//! (docs/coverage.md, "Floor plans"): an **interrupted mission**, stopped at
 //! a uniformly random length in `[0, L]`, and an **unknown radius**, the
 //! true sensor radius a fraction of the one the path was measured for.
 
