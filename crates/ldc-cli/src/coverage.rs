@@ -108,7 +108,6 @@ pub fn load_domain(d: &DomainArgs) -> Result<Domain, CliError> {
     }
 }
 
-/// `--tau LIST`: comma-separated finite numbers >= 0.
 /// `--unknown-radius`: fractions of the sensor radius in (0, 1].
 fn parse_fractions(text: &str) -> Result<Vec<f64>, CliError> {
     let f = parse_nonnegative(
@@ -124,6 +123,7 @@ fn parse_fractions(text: &str) -> Result<Vec<f64>, CliError> {
     Ok(f)
 }
 
+/// `--tau LIST`: comma-separated finite numbers >= 0.
 fn parse_taus(text: &str) -> Result<Vec<f64>, CliError> {
     parse_nonnegative(
         "--tau",
@@ -324,13 +324,6 @@ pub fn run(args: CoverageArgs, stdout: &mut dyn Write) -> Result<(), CliError> {
         m.insert("time".into(), serde_json::json!(total));
         m.insert("coverage_by_time".into(), serde_json::to_value(pts)?);
     }
-    if let (Some(sc), Value::Object(m)) = (&scen, &mut value) {
-        m.insert("interrupted".into(), serde_json::to_value(sc.interrupted)?);
-        m.insert(
-            "unknown_radius".into(),
-            serde_json::to_value(&sc.unknown_radius)?,
-        );
-    }
     let mut out = open_out(args.out.as_deref(), stdout)?;
     match args.format {
         Format::Json => write_json(&mut *out, &value)?,
@@ -356,13 +349,9 @@ fn write_csv(out: &mut dyn Write, value: &Value, rep: &CoverageReport) -> Result
     }
     let mut w = RowWriter::begin(out, Format::Csv, &columns, Map::new())?;
     for c in &rep.coverage {
-        let row = [
-            c.tau,
-            c.length,
-            c.fraction,
-            c.share_error.unwrap_or(f64::NAN),
-        ];
-        w.row(&row[..columns.len()])?;
+        let mut row = vec![c.tau, c.length, c.fraction];
+        row.extend(c.share_error.filter(|_| shares));
+        w.row(&row)?;
     }
     w.finish()?;
     Ok(())

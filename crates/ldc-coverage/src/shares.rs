@@ -9,9 +9,8 @@ use ldc_floor::{cell_shares_runs, FloorMap};
 
 /// The worst relative share error of the pieces `segs` cut at each length
 /// of `stops`; 1 at a stop with no length yet (every cell still misses its
-/// whole share). `segs` are the
-/// measured path's pieces in order; a piece not `joined` to the one before
-/// starts a new run (a jump has no length).
+/// whole share). `segs` are the measured path's pieces in order; a piece
+/// not `joined` to the one before starts a new run (a jump has no length).
 pub(crate) fn share_errors(map: &FloorMap, segs: &[Segment], stops: &[f64]) -> Vec<f64> {
     stops
         .iter()
