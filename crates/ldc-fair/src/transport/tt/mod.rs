@@ -22,7 +22,7 @@
 
 pub(crate) mod cross;
 
-use super::error::TransportError;
+use super::error::{TransportError, MAX_DEGREE};
 use super::poly::{self, MAX_COEF};
 use super::table::{coordinate, locate, Level};
 use super::walk::{end_values, linear_guess, newton_cell};
@@ -98,8 +98,12 @@ pub(crate) struct TtTables {
     pub p: usize,
     /// One per dependent axis (weights: the entries of `L_l`).
     pub levels: Vec<Level>,
-    /// `[c][a][k][b]`: Chebyshev coefficients of core `l` on cell `c`.
+    /// `[c][a][k][b]`: Chebyshev coefficients of core `l` on cell `c`, each
+    /// row of `b` padded with zeros to `stride[l]` entries (a multiple of
+    /// [`LANES`], so [`advance`](Self::advance) runs on whole blocks).
     pub cores: Vec<Vec<f64>>,
+    /// Row length of `cores[l]`: `ranks[l + 1]` rounded up to [`LANES`].
+    pub stride: Vec<usize>,
     /// TT ranks.
     pub ranks: Vec<usize>,
     /// The build's report.
@@ -195,11 +199,13 @@ impl TtTables {
                 )
             })
             .collect();
+        let (cores, stride) = pad_rows(cores, &tt.ranks);
         (
             TtTables {
                 p,
                 levels,
                 cores,
+                stride,
                 ranks: tt.ranks.clone(),
                 report,
             },
@@ -208,22 +214,23 @@ impl TtTables {
     }
 
     /// `L_{l+1} = L_l G_l(z_l)` for the cell `c` and local `s` of `z_l`
-    /// (`t` the Chebyshev values `T_k(s)`); the degree's block width is a
-    /// compile-time constant so that the sums over `k` unroll.
+    /// (`t` the Chebyshev values `T_k(s)`) into `out[..ranks[l + 1]]`.
     #[inline(always)]
     pub fn advance(&self, l: usize, c: usize, t: &[f64], left: &[f64], out: &mut [f64]) {
-        let (ra, rb) = (self.ranks[l], self.ranks[l + 1]);
-        let core = &self.cores[l];
-        match self.p + 1 {
-            2 => advance_n::<2>(core, c, ra, rb, t, left, out),
-            3 => advance_n::<3>(core, c, ra, rb, t, left, out),
-            4 => advance_n::<4>(core, c, ra, rb, t, left, out),
-            5 => advance_n::<5>(core, c, ra, rb, t, left, out),
-            6 => advance_n::<6>(core, c, ra, rb, t, left, out),
-            7 => advance_n::<7>(core, c, ra, rb, t, left, out),
-            8 => advance_n::<8>(core, c, ra, rb, t, left, out),
-            9 => advance_n::<9>(core, c, ra, rb, t, left, out),
-            pp => advance_any(core, c, ra, rb, pp, t, left, out),
+        let (ra, rb, stride) = (self.ranks[l], self.ranks[l + 1], self.stride[l]);
+        let pp = self.p + 1;
+        let rows = &self.cores[l][c * ra * pp * stride..(c + 1) * ra * pp * stride];
+        let (left, out) = (&left[..ra], &mut out[..rb]);
+        match pp {
+            2 => advance_n::<2>(rows, stride, t, left, out),
+            3 => advance_n::<3>(rows, stride, t, left, out),
+            4 => advance_n::<4>(rows, stride, t, left, out),
+            5 => advance_n::<5>(rows, stride, t, left, out),
+            6 => advance_n::<6>(rows, stride, t, left, out),
+            7 => advance_n::<7>(rows, stride, t, left, out),
+            8 => advance_n::<8>(rows, stride, t, left, out),
+            // p <= MAX_DEGREE (checked when the tables are built)
+            _ => advance_n::<{ MAX_DEGREE + 1 }>(rows, stride, t, left, out),
         }
     }
 
@@ -339,82 +346,93 @@ impl TtTables {
     }
 }
 
-/// `out[b] = sum_a left[a] sum_k t[k] core[c][a][k][b]` for `PP = p + 1`
-/// Chebyshev terms: per `a`, four outputs at a time accumulate all `PP`
-/// rows of the block in registers (the inner loops vectorise).
+/// Lanes of one vector register of `f64` (AVX2): the core rows are padded
+/// to a multiple of it.
+const LANES: usize = 4;
+
+/// The cores with every row of `b` padded with zeros to a multiple of
+/// [`LANES`], and the padded row lengths.
+fn pad_rows(cores: Vec<Vec<f64>>, ranks: &[usize]) -> (Vec<Vec<f64>>, Vec<usize>) {
+    let stride: Vec<usize> = ranks[1..]
+        .iter()
+        .map(|&rb| rb.div_ceil(LANES) * LANES)
+        .collect();
+    let cores = cores
+        .into_iter()
+        .zip(ranks[1..].iter().zip(&stride))
+        .map(|(core, (&rb, &st))| {
+            let mut out = vec![0.0; core.len() / rb * st];
+            for (o, row) in out.chunks_exact_mut(st).zip(core.chunks_exact(rb)) {
+                o[..rb].copy_from_slice(row);
+            }
+            out
+        })
+        .collect();
+    (cores, stride)
+}
+
+/// `out[b] = sum_a left[a] sum_k t[k] rows[a][k][b]` (`rows`: one cell's
+/// `[a][k][b]`, rows of `stride` entries, `t` the `PP = p + 1` Chebyshev
+/// values): blocks of 16, 8 or 4 outputs stay in registers while every row
+/// passes.
 #[inline(always)]
-#[allow(clippy::too_many_arguments)]
 fn advance_n<const PP: usize>(
-    core: &[f64],
-    c: usize,
-    ra: usize,
-    rb: usize,
+    rows: &[f64],
+    stride: usize,
     t: &[f64],
     left: &[f64],
     out: &mut [f64],
 ) {
-    let out = &mut out[..rb];
-    out.fill(0.0);
     let mut tk = [0.0; PP];
     tk.copy_from_slice(&t[..PP]);
-    let width = PP * rb;
-    let blocks = &core[c * ra * width..(c + 1) * ra * width];
-    for (block, &la) in blocks.chunks_exact(width).zip(&left[..ra]) {
-        if la == 0.0 {
-            continue;
-        }
-        let w: [f64; PP] = std::array::from_fn(|k| la * tk[k]);
-        let mut b = 0;
-        while b + 4 <= rb {
-            let mut acc = [0.0; 4];
-            for (k, &wk) in w.iter().enumerate() {
-                let row = &block[k * rb + b..k * rb + b + 4];
-                for i in 0..4 {
-                    acc[i] += wk * row[i];
-                }
-            }
-            for (o, a) in out[b..b + 4].iter_mut().zip(acc) {
-                *o += a;
-            }
-            b += 4;
-        }
-        for (bb, o) in out.iter_mut().enumerate().skip(b) {
-            let mut acc = 0.0;
-            for (k, &wk) in w.iter().enumerate() {
-                acc += wk * block[k * rb + bb];
-            }
-            *o += acc;
+    let mut b = 0;
+    while b < out.len() {
+        let args = (rows, stride, b, &tk, left, &mut *out);
+        if b + 4 * LANES <= stride {
+            advance_block::<PP, { 4 * LANES }>(args);
+            b += 4 * LANES;
+        } else if b + 2 * LANES <= stride {
+            advance_block::<PP, { 2 * LANES }>(args);
+            b += 2 * LANES;
+        } else {
+            advance_block::<PP, LANES>(args);
+            b += LANES;
         }
     }
 }
 
-/// [`advance_n`] for any block width.
-#[allow(clippy::too_many_arguments)]
-fn advance_any(
-    core: &[f64],
-    c: usize,
-    ra: usize,
-    rb: usize,
-    pp: usize,
-    t: &[f64],
-    left: &[f64],
-    out: &mut [f64],
+/// Outputs `b..b + W` (those below `out.len()`) of [`advance_n`], for
+/// `b + W <= stride`. Rows are taken in pairs, the first of each pair into
+/// one set of accumulators and the second into another, so that the
+/// additions overlap; slicing whole rows (`chunks_exact`) lets the
+/// compiler drop the bounds checks.
+#[inline(always)]
+#[allow(clippy::type_complexity)]
+fn advance_block<const PP: usize, const W: usize>(
+    (rows, stride, b, t, left, out): (&[f64], usize, usize, &[f64; PP], &[f64], &mut [f64]),
 ) {
-    for o in out.iter_mut().take(rb) {
-        *o = 0.0;
-    }
-    for (a, &la) in left.iter().enumerate().take(ra) {
-        if la == 0.0 {
-            continue;
-        }
-        let block = &core[(c * ra + a) * pp * rb..(c * ra + a + 1) * pp * rb];
-        for (k, &tk) in t.iter().enumerate().take(pp) {
-            let w = la * tk;
-            let row = &block[k * rb..(k + 1) * rb];
-            for (o, &g) in out.iter_mut().zip(row) {
-                *o += w * g;
+    let (mut even, mut odd) = ([0.0; W], [0.0; W]);
+    let add = |acc: &mut [f64; W], w: f64, row: &[f64]| {
+        if let Some(row) = row[b..].first_chunk::<W>() {
+            for i in 0..W {
+                acc[i] += w * row[i];
             }
         }
+    };
+    for (block, &la) in rows.chunks_exact(PP * stride).zip(left) {
+        let mut pairs = block.chunks_exact(2 * stride);
+        let mut tk = t.chunks_exact(2);
+        for (pair, tt) in pairs.by_ref().zip(tk.by_ref()) {
+            let (r0, r1) = pair.split_at(stride);
+            add(&mut even, la * tt[0], r0);
+            add(&mut odd, la * tt[1], r1);
+        }
+        if let ([t_last], false) = (tk.remainder(), pairs.remainder().is_empty()) {
+            add(&mut even, la * t_last, pairs.remainder());
+        }
+    }
+    for (i, o) in out.iter_mut().skip(b).take(W).enumerate() {
+        *o = even[i] + odd[i];
     }
 }
 
@@ -735,6 +753,70 @@ impl<'a> TtWalker<'a> {
             if l + 1 < tabs.levels.len() {
                 poly::t_values(s, &mut self.t[..pp]);
                 tabs.advance(l, c, &self.t[..pp], w, &mut rest[0]);
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The blocked kernel against the triple sum it computes, for ranks
+    /// below, at and above each block width (1 to 37) and every degree.
+    #[test]
+    fn advance_is_the_triple_sum() {
+        let mut rng = Rng::new(7);
+        for pp in 2..=MAX_DEGREE + 1 {
+            for (ra, rb) in [
+                (1, 1),
+                (3, 2),
+                (5, 4),
+                (2, 7),
+                (6, 13),
+                (4, 16),
+                (17, 29),
+                (9, 37),
+            ] {
+                let core: Vec<f64> = (0..2 * ra * pp * rb).map(|_| rng.uniform() - 0.5).collect();
+                let ranks = [ra, rb];
+                let (padded, stride) = pad_rows(vec![core.clone()], &ranks);
+                let tables = TtTables {
+                    p: pp - 1,
+                    levels: Vec::new(),
+                    cores: padded,
+                    stride,
+                    ranks: ranks.to_vec(),
+                    report: TtReport {
+                        ranks: ranks.to_vec(),
+                        cells: 2,
+                        max_error: 0.0,
+                        mean_error: 0.0,
+                        share_error: 0.0,
+                        checks: 0,
+                        evaluations: 0,
+                    },
+                };
+                let t: Vec<f64> = (0..pp).map(|_| rng.uniform() * 2.0 - 1.0).collect();
+                let left: Vec<f64> = (0..ra).map(|_| rng.uniform()).collect();
+                for c in 0..2 {
+                    let mut out = vec![f64::NAN; rb + 3];
+                    tables.advance(0, c, &t, &left, &mut out);
+                    for b in 0..rb {
+                        let mut want = 0.0;
+                        for a in 0..ra {
+                            for k in 0..pp {
+                                want += left[a] * t[k] * core[((c * ra + a) * pp + k) * rb + b];
+                            }
+                        }
+                        let got = out[b];
+                        assert!(
+                            (got - want).abs() <= 1e-14 * (ra * pp) as f64,
+                            "pp {pp} ranks {ra}x{rb} cell {c} b {b}: {got} vs {want}"
+                        );
+                    }
+                    assert!(out[rb..].iter().all(|v| v.is_nan()), "wrote past rank {rb}");
+                }
             }
         }
     }
