@@ -3,7 +3,9 @@
 //! [panda|ur5e|panda5] [TT_TOL]` (`panda5`: the Panda with its last link made
 //! symmetric about the last axis, so the density depends on 5 joints).
 //! Prints the build time, the peak memory of the process, the TT ranks,
-//! the error at the held-back points and the sampling rate of the curve.
+//! the error at the held-back points and the sampling rate of the curve
+//! (four passes of 2^18 consecutive samples after a first one into the
+//! fresh buffer, reported apart).
 //! A benchmark target, not an example, so that `cargo test` does not
 //! compile it (three arms' transports, a quarter of a minute of CI).
 
@@ -78,15 +80,25 @@ fn run<const N: usize>(arm: Arm<N>) {
     }
     let rules = arm.boundaries();
     let curve = CubeCurve::<N>::new(Direction::golden(), rules).unwrap();
-    let n = 1 << 18;
+    let (n, passes) = (1 << 18, 4);
     let mut out = vec![SVector::<f64, N>::zeros(); n];
-    let (t0, c0) = (Instant::now(), cpu());
+    // one pass first, timed apart: it also touches the buffer's pages (the
+    // kernel's page faults are the allocation's cost, not the sampling's)
+    let c0 = cpu();
     t.map_curve(&curve, 1e-3, 0, &mut out, Par::Seq).unwrap();
+    let first = n as f64 / (cpu() - c0) / 1e6;
+    let (t0, c0) = (Instant::now(), cpu());
+    for k in 1..=passes {
+        t.map_curve(&curve, 1e-3, k * n as u64, &mut out, Par::Seq)
+            .unwrap();
+    }
     let (dt, dc) = (t0.elapsed().as_secs_f64(), cpu() - c0);
+    let total = (passes * n as u64) as f64;
     println!(
-        "curve samples: {:.2} M/s per CPU second ({:.2} M/s wall)",
-        n as f64 / dc / 1e6,
-        n as f64 / dt / 1e6
+        "curve samples: {:.2} M/s per CPU second ({:.2} M/s wall; {passes} x {n} samples; \
+         the first pass into a fresh buffer {first:.2} M/s)",
+        total / dc / 1e6,
+        total / dt / 1e6
     );
 }
 
