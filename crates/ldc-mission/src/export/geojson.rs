@@ -171,35 +171,36 @@ fn degrees(buf: &mut Vec<u8>, x: f64) {
         return;
     }
     let k = (x * 10f64.powi(DECIMALS)).round();
-    if k < 0.0 {
-        buf.push(b'-');
-    }
-    let k = k.abs() as u64;
-    let (int, mut frac) = (k / 10_000_000, k % 10_000_000);
-    let mut digits = [0u8; 20];
-    let mut n = 0;
-    let mut i = int;
-    loop {
-        digits[n] = b'0' + (i % 10) as u8;
-        n += 1;
-        i /= 10;
-        if i == 0 {
-            break;
-        }
-    }
-    buf.extend(digits[..n].iter().rev());
-    buf.push(b'.');
+    // the text is built backwards in a stack buffer and copied once
+    let mut text = [0u8; 32];
+    let mut pos = text.len();
+    let mut put = |c: u8| {
+        pos -= 1;
+        text[pos] = c;
+    };
+    let m = k.abs() as u64;
+    let (mut int, mut frac) = (m / 10_000_000, m % 10_000_000);
     let mut places = 7;
     while places > 1 && frac % 10 == 0 {
         frac /= 10;
         places -= 1;
     }
-    let mut d = [b'0'; 7];
-    for slot in d[..places].iter_mut().rev() {
-        *slot = b'0' + (frac % 10) as u8;
+    for _ in 0..places {
+        put(b'0' + (frac % 10) as u8);
         frac /= 10;
     }
-    buf.extend_from_slice(&d[..places]);
+    put(b'.');
+    loop {
+        put(b'0' + (int % 10) as u8);
+        int /= 10;
+        if int == 0 {
+            break;
+        }
+    }
+    if k < 0.0 {
+        put(b'-');
+    }
+    buf.extend_from_slice(&text[pos..]);
 }
 
 /// `x` as serde_json writes it (shortest round-trip digits; `null` when not
@@ -221,25 +222,23 @@ fn write_array<W: Write + ?Sized>(
     n: usize,
     item: impl Fn(usize, &mut Vec<u8>) + Sync,
 ) -> std::io::Result<()> {
-    let per_batch = CHUNK * 4 * rayon::current_num_threads().max(1);
+    let slots = 4 * rayon::current_num_threads().max(1);
+    // one text buffer per chunk of a batch, kept across batches: their
+    // pages are touched once, not once per chunk
+    let mut bufs: Vec<Vec<u8>> = vec![Vec::new(); slots];
     let mut start = 0;
     while start < n {
-        let end = (start + per_batch).min(n);
-        let bufs: Vec<Vec<u8>> = (start..end)
-            .into_par_iter()
-            .step_by(CHUNK)
-            .map(|a| {
-                let b = (a + CHUNK).min(end);
-                let mut buf = Vec::with_capacity((b - a) * 24);
-                for k in a..b {
-                    if k > 0 {
-                        buf.push(b',');
-                    }
-                    item(k, &mut buf);
+        let end = (start + slots * CHUNK).min(n);
+        bufs.par_iter_mut().enumerate().for_each(|(i, buf)| {
+            buf.clear();
+            let a = start + i * CHUNK;
+            for k in a..(a + CHUNK).min(end) {
+                if k > 0 {
+                    buf.push(b',');
                 }
-                buf
-            })
-            .collect();
+                item(k, buf);
+            }
+        });
         for b in &bufs {
             w.write_all(b)?;
         }
