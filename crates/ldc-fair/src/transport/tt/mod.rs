@@ -22,7 +22,7 @@
 
 pub(crate) mod cross;
 
-use super::error::{TransportError, MAX_DEGREE};
+use super::error::TransportError;
 use super::poly::{self, MAX_COEF};
 use super::table::{coordinate, locate, Level};
 use super::walk::{end_values, linear_guess, newton_cell};
@@ -220,18 +220,7 @@ impl TtTables {
         let (ra, rb, stride) = (self.ranks[l], self.ranks[l + 1], self.stride[l]);
         let pp = self.p + 1;
         let rows = &self.cores[l][c * ra * pp * stride..(c + 1) * ra * pp * stride];
-        let (left, out) = (&left[..ra], &mut out[..rb]);
-        match pp {
-            2 => advance_n::<2>(rows, stride, t, left, out),
-            3 => advance_n::<3>(rows, stride, t, left, out),
-            4 => advance_n::<4>(rows, stride, t, left, out),
-            5 => advance_n::<5>(rows, stride, t, left, out),
-            6 => advance_n::<6>(rows, stride, t, left, out),
-            7 => advance_n::<7>(rows, stride, t, left, out),
-            8 => advance_n::<8>(rows, stride, t, left, out),
-            // p <= MAX_DEGREE (checked when the tables are built)
-            _ => advance_n::<{ MAX_DEGREE + 1 }>(rows, stride, t, left, out),
-        }
+        advance_n(rows, stride, &t[..pp], &left[..ra], &mut out[..rb]);
     }
 
     /// `rho~` (mass 1) at a point in level coordinates.
@@ -372,30 +361,23 @@ fn pad_rows(cores: Vec<Vec<f64>>, ranks: &[usize]) -> (Vec<Vec<f64>>, Vec<usize>
 }
 
 /// `out[b] = sum_a left[a] sum_k t[k] rows[a][k][b]` (`rows`: one cell's
-/// `[a][k][b]`, rows of `stride` entries, `t` the `PP = p + 1` Chebyshev
+/// `[a][k][b]`, rows of `stride` entries, `t` the `p + 1` Chebyshev
 /// values): blocks of 16, 8 or 4 outputs stay in registers while every row
-/// passes.
+/// passes. Only the block width is a compile-time constant: the kernel is
+/// inlined into every walker's SIMD path, so each variant costs build time.
 #[inline(always)]
-fn advance_n<const PP: usize>(
-    rows: &[f64],
-    stride: usize,
-    t: &[f64],
-    left: &[f64],
-    out: &mut [f64],
-) {
-    let mut tk = [0.0; PP];
-    tk.copy_from_slice(&t[..PP]);
+fn advance_n(rows: &[f64], stride: usize, t: &[f64], left: &[f64], out: &mut [f64]) {
     let mut b = 0;
     while b < out.len() {
-        let args = (rows, stride, b, &tk, left, &mut *out);
+        let args = (rows, stride, b, t, left, &mut *out);
         if b + 4 * LANES <= stride {
-            advance_block::<PP, { 4 * LANES }>(args);
+            advance_block::<{ 4 * LANES }>(args);
             b += 4 * LANES;
         } else if b + 2 * LANES <= stride {
-            advance_block::<PP, { 2 * LANES }>(args);
+            advance_block::<{ 2 * LANES }>(args);
             b += 2 * LANES;
         } else {
-            advance_block::<PP, LANES>(args);
+            advance_block::<LANES>(args);
             b += LANES;
         }
     }
@@ -408,8 +390,8 @@ fn advance_n<const PP: usize>(
 /// compiler drop the bounds checks.
 #[inline(always)]
 #[allow(clippy::type_complexity)]
-fn advance_block<const PP: usize, const W: usize>(
-    (rows, stride, b, t, left, out): (&[f64], usize, usize, &[f64; PP], &[f64], &mut [f64]),
+fn advance_block<const W: usize>(
+    (rows, stride, b, t, left, out): (&[f64], usize, usize, &[f64], &[f64], &mut [f64]),
 ) {
     let (mut even, mut odd) = ([0.0; W], [0.0; W]);
     let add = |acc: &mut [f64; W], w: f64, row: &[f64]| {
@@ -419,7 +401,7 @@ fn advance_block<const PP: usize, const W: usize>(
             }
         }
     };
-    for (block, &la) in rows.chunks_exact(PP * stride).zip(left) {
+    for (block, &la) in rows.chunks_exact(t.len() * stride).zip(left) {
         let mut pairs = block.chunks_exact(2 * stride);
         let mut tk = t.chunks_exact(2);
         for (pair, tt) in pairs.by_ref().zip(tk.by_ref()) {
@@ -761,6 +743,7 @@ impl<'a> TtWalker<'a> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::transport::error::MAX_DEGREE;
 
     /// The blocked kernel against the triple sum it computes, for ranks
     /// below, at and above each block width (1 to 37) and every degree.
