@@ -65,17 +65,14 @@ impl Level {
     #[inline(always)]
     pub fn contract(&self, e: usize, c: usize, w: &[f64], out: &mut [f64; MAX_COEF]) {
         let b = self.block(e, c);
-        // Fixed block widths unroll and vectorise.
-        match self.nk {
-            2 => contract_n::<2>(b, w, out),
-            3 => contract_n::<3>(b, w, out),
-            4 => contract_n::<4>(b, w, out),
-            5 => contract_n::<5>(b, w, out),
-            6 => contract_n::<6>(b, w, out),
-            7 => contract_n::<7>(b, w, out),
-            8 => contract_n::<8>(b, w, out),
-            9 => contract_n::<9>(b, w, out),
-            _ => contract_n::<MAX_COEF>(b, w, out),
+        // The default degree's block width (6: eight coefficients) fixed,
+        // so that it unrolls and vectorises; the others at run time (each
+        // variant is inlined into every walker's SIMD path and costs build
+        // time).
+        if self.nk == 8 {
+            contract_n::<8>(b, w, out);
+        } else {
+            contract_any(b, w, self.nk, out);
         }
     }
 
@@ -124,6 +121,18 @@ fn contract_n<const N: usize>(b: &[f64], w: &[f64], out: &mut [f64; MAX_COEF]) {
         }
     }
     out[..N].copy_from_slice(&acc);
+}
+
+/// [`contract_n`] for a block width `nk` known at run time.
+#[inline(always)]
+fn contract_any(b: &[f64], w: &[f64], nk: usize, out: &mut [f64; MAX_COEF]) {
+    let acc = &mut out[..nk];
+    acc.fill(0.0);
+    for (row, &wk) in b.chunks_exact(nk).zip(w) {
+        for (a, r) in acc.iter_mut().zip(row) {
+            *a += wk * r;
+        }
+    }
 }
 
 #[inline(always)]

@@ -22,25 +22,19 @@ const STEP_TOL: f64 = 1e-7;
 /// on the cell), from `s0`, by Newton safeguarded by bisection.
 #[inline(always)]
 pub(crate) fn newton_cell(q: &[f64], target: f64, s0: f64) -> f64 {
-    match q.len() {
-        2 => newton_n::<2>(q, target, s0),
-        3 => newton_n::<3>(q, target, s0),
-        4 => newton_n::<4>(q, target, s0),
-        5 => newton_n::<5>(q, target, s0),
-        6 => newton_n::<6>(q, target, s0),
-        7 => newton_n::<7>(q, target, s0),
-        8 => newton_n::<8>(q, target, s0),
-        9 => newton_n::<9>(q, target, s0),
-        _ => newton_n::<MAX_COEF>(q, target, s0),
+    // The default degree (6: eight coefficients) with the length known to
+    // the compiler, so that Horner's loop unrolls; the others as a slice
+    // (every variant is inlined into every walker's SIMD path, so each
+    // costs build time).
+    match <&[f64; 8]>::try_from(q) {
+        Ok(c) => newton_slice(c, target, s0),
+        Err(_) => newton_slice(q, target, s0),
     }
 }
 
-/// [`newton_cell`] for `N` coefficients.
+/// [`newton_cell`] on the coefficients `q`.
 #[inline(always)]
-fn newton_n<const N: usize>(q: &[f64], target: f64, s0: f64) -> f64 {
-    let mut c = [0.0; N];
-    c.copy_from_slice(&q[..N]);
-    let q = &c;
+fn newton_slice(q: &[f64], target: f64, s0: f64) -> f64 {
     let (mut lo, mut hi) = (-1.0_f64, 1.0_f64);
     let mut s = s0.clamp(-1.0, 1.0);
     for _ in 0..MAX_ITER {
