@@ -459,20 +459,47 @@ pub struct TransportWalker<'a, const D: usize> {
 
 impl<const D: usize> TransportWalker<'_, D> {
     /// `u = T(y)` for `y in [0,1]^D` (coordinates are clamped to the box).
-    #[inline(always)]
     pub fn map(&mut self, y: &SVector<f64, D>) -> SVector<f64, D> {
         for (yl, &a) in self.y.iter_mut().zip(&self.axes) {
             *yl = y[a].clamp(0.0, 1.0);
         }
-        match &mut self.walker {
-            RouteWalker::Tables(w) => w.map_levels(&self.y, &mut self.z),
-            RouteWalker::Tt(w) => w.map_levels(&self.y, &mut self.z),
+        if !self.y.is_empty() {
+            // the walk of map_curve's blocks, so a point maps to the same
+            // bits either way
+            speed::map_levels_block(&mut self.walker, self.y.len(), &[], &self.y, &mut self.z);
         }
         let mut u = *y;
         for (&zl, &a) in self.z.iter().zip(&self.axes) {
             u[a] = zl;
         }
         u
+    }
+
+    /// [`map`](Self::map) for the `replay` points (results dropped), then
+    /// for `out` in place. Only the dependent coordinates are gathered and
+    /// scattered here, per `D`; the walk itself runs in
+    /// [`speed::map_levels_block`], which is not generic, so its SIMD code
+    /// is compiled once rather than once per dimension. Bitwise equal to
+    /// [`map`](Self::map) called point by point in the same code path.
+    pub(crate) fn map_block(&mut self, replay: &[SVector<f64, D>], out: &mut [SVector<f64, D>]) {
+        let m = self.axes.len();
+        if m == 0 {
+            return;
+        }
+        let axes = &self.axes;
+        let gather = |ys: &[SVector<f64, D>]| -> Vec<f64> {
+            ys.iter()
+                .flat_map(|y| axes.iter().map(move |&a| y[a].clamp(0.0, 1.0)))
+                .collect()
+        };
+        let (before, ys) = (gather(replay), gather(out));
+        let mut zs = vec![0.0; ys.len()];
+        speed::map_levels_block(&mut self.walker, m, &before, &ys, &mut zs);
+        for (u, z) in out.iter_mut().zip(zs.chunks_exact(m)) {
+            for (&zl, &a) in z.iter().zip(axes) {
+                u[a] = zl;
+            }
+        }
     }
 
     /// Forget the previous point.
@@ -523,4 +550,15 @@ impl Route {
 enum RouteWalker<'a> {
     Tables(Walker<'a>),
     Tt(TtWalker<'a>),
+}
+
+impl RouteWalker<'_> {
+    /// Level coordinates `z` from CDF values `y`.
+    #[inline(always)]
+    fn map_levels(&mut self, y: &[f64], z: &mut [f64]) {
+        match self {
+            RouteWalker::Tables(w) => w.map_levels(y, z),
+            RouteWalker::Tt(w) => w.map_levels(y, z),
+        }
+    }
 }

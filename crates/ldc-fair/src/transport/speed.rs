@@ -3,7 +3,7 @@
 //! `v(t) = |DT(y) y'(t)|_g` with the efficiency `mean v / max v`
 //! (docs/MATH.md section 7.1).
 
-use super::{Transport, TransportError, TransportWalker};
+use super::{RouteWalker, Transport, TransportError};
 use crate::FairError;
 use ldc_core::simd::{dispatch, Kernel};
 use ldc_core::{Budget, Par};
@@ -54,29 +54,57 @@ pub struct SpeedProfile {
     pub samples: usize,
 }
 
-/// One block of [`Transport::map_curve`]: the walker fed the `replay`
-/// points (results dropped), then `out` mapped in place; compiled for the
-/// best instruction set of the CPU (`ldc_core::simd::dispatch`: AVX2 and
-/// fused multiply-add where present; every block of every call takes the
-/// same path, so the samples stay bitwise independent of threads and
-/// splits).
-struct MapBlock<'w, 'o, const D: usize> {
-    walker: TransportWalker<'w, D>,
-    replay: &'o [SVector<f64, D>],
-    out: &'o mut [SVector<f64, D>],
+/// One block of [`Transport::map_curve`] in level coordinates (`m` per
+/// point): the walker fed the `replay` points (results dropped), then `ys`
+/// mapped into `zs`; compiled for the best instruction set of the CPU
+/// (`ldc_core::simd::dispatch`: AVX2 and fused multiply-add where present;
+/// every block of every call takes the same path, so the samples stay
+/// bitwise independent of threads and splits).
+struct LevelBlock<'w, 'a> {
+    walker: &'w mut RouteWalker<'a>,
+    m: usize,
+    replay: &'w [f64],
+    ys: &'w [f64],
+    zs: &'w mut [f64],
 }
 
-impl<const D: usize> Kernel for MapBlock<'_, '_, D> {
+impl Kernel for LevelBlock<'_, '_> {
     type Output = ();
     #[inline(always)]
-    fn run(mut self) {
-        for y in self.replay {
-            self.walker.map(y);
+    fn run(self) {
+        if !self.replay.is_empty() {
+            let mut scratch = vec![0.0; self.m];
+            for y in self.replay.chunks_exact(self.m) {
+                self.walker.map_levels(y, &mut scratch);
+            }
         }
-        for y in self.out.iter_mut() {
-            *y = self.walker.map(y);
+        for (y, z) in self
+            .ys
+            .chunks_exact(self.m)
+            .zip(self.zs.chunks_exact_mut(self.m))
+        {
+            self.walker.map_levels(y, z);
         }
     }
+}
+
+/// [`LevelBlock`] under [`dispatch`]; not generic, so the walkers' SIMD
+/// code is compiled once (in this crate), whatever the dimensions of the
+/// transports that call it.
+pub(super) fn map_levels_block(
+    walker: &mut RouteWalker<'_>,
+    m: usize,
+    replay: &[f64],
+    ys: &[f64],
+    zs: &mut [f64],
+) {
+    dispatch(LevelBlock {
+        walker,
+        m,
+        replay,
+        ys,
+        zs,
+    });
 }
 
 impl<const D: usize> Transport<D> {
@@ -99,13 +127,7 @@ impl<const D: usize> Transport<D> {
         let head = ((MAP_BLOCK as u64 - first % MAP_BLOCK as u64) % MAP_BLOCK as u64) as usize;
         let head = head.min(out.len());
         let (a, rest) = out.split_at_mut(head);
-        let run = |chunk: &mut [SVector<f64, D>]| {
-            dispatch(MapBlock {
-                walker: self.walker(),
-                replay: &[],
-                out: chunk,
-            })
-        };
+        let run = |chunk: &mut [SVector<f64, D>]| self.walker().map_block(&[], chunk);
         if !a.is_empty() {
             // Replay the block from its aligned start so that the warm
             // starts are those of a call starting there.
@@ -114,11 +136,7 @@ impl<const D: usize> Transport<D> {
             curve
                 .fill_samples(ds, first - skip as u64, &mut prefix)
                 .map_err(TransportError::from)?;
-            dispatch(MapBlock {
-                walker: self.walker(),
-                replay: &prefix,
-                out: a,
-            });
+            self.walker().map_block(&prefix, a);
         }
         if par.is_parallel() && rest.len() > MAP_BLOCK {
             par.install(|| ldc_core::par::for_each_chunk_mut(rest, MAP_BLOCK, |_, c| run(c)))
