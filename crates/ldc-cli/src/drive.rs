@@ -313,7 +313,7 @@ fn summary(
     if let Some(p) = profile {
         n.push(("time".into(), format!("{:?}", p.total_time)));
     }
-    for f in families {
+    for f in families.iter().take(LISTED_FAMILIES) {
         n.push((
             format!("standoff {}", f.name),
             format!(
@@ -328,11 +328,29 @@ fn summary(
             n.push((format!("uncovered band {}", f.name), format!("{b:?}")));
         }
     }
+    if let Some(rest) = families.get(LISTED_FAMILIES..).filter(|r| !r.is_empty()) {
+        let turns: usize = rest.iter().map(|f| f.corners).sum();
+        let least = rest
+            .iter()
+            .map(|f| f.standoff)
+            .fold(f64::INFINITY, f64::min);
+        n.push((
+            "other wall families".into(),
+            format!(
+                "{} more, {turns} turns, smallest standoff {least:?} (turns with this many \
+                 normals are not a billiard's bounces)",
+                rest.len()
+            ),
+        ));
+    }
     if a.overfly == OverflyArg::Auto {
         n.push(("overfly margin".into(), format!("{margin:?}")));
     }
     n
 }
+
+/// Wall families listed one by one in the summary; the rest in one line.
+const LISTED_FAMILIES: usize = 16;
 
 /// Samples for the discrepancies (exact 2D measures, O(n^2 log n)).
 const DISCREPANCY_ROWS: usize = 1500;

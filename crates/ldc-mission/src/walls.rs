@@ -10,6 +10,7 @@ use crate::error::MissionError;
 use crate::geom::Piece;
 use ldc_floor::{segment_in_free, FloorMap};
 use serde::Serialize;
+use std::collections::HashMap;
 
 /// The corners of one wall orientation.
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -33,9 +34,16 @@ pub struct WallFamily {
 /// Normals within this angle (radians) are one family.
 const FAMILY_TOL: f64 = 1e-6;
 
-/// The corners of `path` by wall family, in order of first appearance.
+/// The corners of `path` by wall family, in order of first appearance. A
+/// corner joins the first family whose normal is within [`FAMILY_TOL`] of
+/// its own; the families are found through bins of that width (a match
+/// lies in the corner's bin or a neighbour), so a path whose every turn
+/// has its own normal (a survey path, not a billiard) costs `O(n)`, not
+/// `O(n^2)`.
 pub fn wall_families(path: &DrivePath, sensor: Option<f64>) -> Vec<WallFamily> {
     let mut out: Vec<WallFamily> = Vec::new();
+    let mut angles: Vec<f64> = Vec::new();
+    let mut bins: HashMap<i64, usize> = HashMap::new();
     for c in &path.corners {
         let a = c.normal[1]
             .atan2(c.normal[0])
@@ -45,23 +53,30 @@ pub fn wall_families(path: &DrivePath, sensor: Option<f64>) -> Vec<WallFamily> {
         } else {
             a
         };
-        match out
-            .iter_mut()
-            .find(|f| (f.normal_degrees.to_radians() - a).abs() < FAMILY_TOL)
-        {
-            Some(f) => {
+        let bin = (a / FAMILY_TOL).floor() as i64;
+        let found = (bin - 1..=bin + 1)
+            .filter_map(|b| bins.get(&b).copied())
+            .filter(|&i| (angles[i] - a).abs() < FAMILY_TOL)
+            .min();
+        match found {
+            Some(i) => {
+                let f = &mut out[i];
                 f.corners += 1;
                 f.standoff = f.standoff.min(c.standoff);
                 f.standoff_max = f.standoff_max.max(c.standoff);
             }
-            None => out.push(WallFamily {
-                name: family_name(a),
-                normal_degrees: a.to_degrees(),
-                corners: 1,
-                standoff: c.standoff,
-                standoff_max: c.standoff,
-                uncovered_band: None,
-            }),
+            None => {
+                bins.entry(bin).or_insert(out.len());
+                angles.push(a);
+                out.push(WallFamily {
+                    name: family_name(a),
+                    normal_degrees: a.to_degrees(),
+                    corners: 1,
+                    standoff: c.standoff,
+                    standoff_max: c.standoff,
+                    uncovered_band: None,
+                });
+            }
         }
     }
     for f in &mut out {

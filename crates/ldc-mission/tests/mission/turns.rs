@@ -260,3 +260,80 @@ fn turns_are_checked_against_the_floor_plan() {
     .unwrap();
     check_free(&cc, &map).unwrap();
 }
+
+/// The families of a survey path whose turns all have their own normals,
+/// and of normals a fraction of the tolerance apart, against the
+/// definition (each turn joins the first family within 1e-6 rad), by brute
+/// force over all pairs.
+#[test]
+fn wall_families_match_the_pairwise_definition() {
+    let g = 0.618_033_988_749_895_f64;
+    // 200 turns of a random walk (every normal its own), then 200 among
+    // five headings perturbed by up to 4e-7 rad (their normals merge into
+    // a few families, some across a bin edge)
+    let base = [0.0, 1.0, 2.0, 3.0, 4.0];
+    let heading = |k: usize| -> f64 {
+        if k < 200 {
+            (k as f64 * g).fract() * 6.0
+        } else {
+            base[k % 5] + 8e-7 * ((k as f64 * g * g).fract() - 0.5)
+        }
+    };
+    let mut v = vec![[0.0, 0.0]];
+    for k in 1..400usize {
+        let (p, h) = (v[k - 1], heading(k));
+        v.push([p[0] + 3.0 * h.cos(), p[1] + 3.0 * h.sin()]);
+    }
+    let path = drive(
+        &v,
+        &TurnShape {
+            radius: 0.01,
+            sigma: None,
+        },
+    )
+    .unwrap();
+    let want = families_by_definition(&path);
+    let merged = path.corners.len() - want.len();
+    assert!(want.len() > 100 && merged > 150, "{} families", want.len());
+    same_families(&wall_families(&path, None), &want);
+    // normals jittered by up to 0.3e-6 rad around seven values 2.5e-6
+    // apart: many turns fall in the bin beside their family's
+    let mut jittered = path.clone();
+    for (i, c) in jittered.corners.iter_mut().enumerate() {
+        let a = 0.3 + (i % 7) as f64 * 2.5e-6 + 0.6e-6 * ((i as f64 * g).fract() - 0.5);
+        c.normal = [a.cos(), a.sin()];
+    }
+    let want = families_by_definition(&jittered);
+    assert_eq!(want.len(), 7);
+    same_families(&wall_families(&jittered, None), &want);
+}
+
+/// (angle, turns, smallest standoff) of each family in order of first
+/// appearance: each turn joins the first family within 1e-6 rad.
+fn families_by_definition(path: &DrivePath) -> Vec<(f64, usize, f64)> {
+    let mut want: Vec<(f64, usize, f64)> = Vec::new();
+    for c in &path.corners {
+        let mut a = c.normal[1]
+            .atan2(c.normal[0])
+            .rem_euclid(std::f64::consts::PI);
+        if std::f64::consts::PI - a < 1e-6 {
+            a = 0.0;
+        }
+        match want.iter_mut().find(|f| (f.0 - a).abs() < 1e-6) {
+            Some(f) => {
+                f.1 += 1;
+                f.2 = f.2.min(c.standoff);
+            }
+            None => want.push((a, 1, c.standoff)),
+        }
+    }
+    want
+}
+
+fn same_families(fam: &[WallFamily], want: &[(f64, usize, f64)]) {
+    assert_eq!(fam.len(), want.len());
+    for (f, w) in fam.iter().zip(want) {
+        assert!((f.normal_degrees.to_radians() - w.0).abs() < 1e-12);
+        assert_eq!((f.corners, f.standoff), (w.1, w.2));
+    }
+}
