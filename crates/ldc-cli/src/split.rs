@@ -8,7 +8,9 @@
 //!   continuing where the previous one ended (no overlap needed to resume).
 //!
 //! With `--radius r` every piece's coverage (`ldc coverage`'s final
-//! fraction) and the union's (the whole path's) are reported. One JSON
+//! fraction) and the union's (the whole path's) are reported, and with
+//! `--robots` the fleet's coverage against time (`fleet_coverage`: the
+//! union of the robots' drives so far at ten moments). One JSON
 //! object on stdout; `--pieces PREFIX` also writes each piece as
 //! `PREFIX{k}.csv` (`s,x1,x2`).
 
@@ -58,10 +60,22 @@ pub struct SplitArgs {
 
 /// The final coverage fraction of the polyline `x` with radius `r`.
 fn covered(x: &[[f64; 2]], r: f64, domain: &Domain) -> Result<f64, CliError> {
-    let p = Polyline::new(x.to_vec()).map_err(|e| CliError::usage(format!("--input: {e}")))?;
-    let flat: Vec<f64> = p.x.iter().flat_map(|q| [q[0], q[1]]).collect();
+    covered_runs(&[x.to_vec()], r, domain)
+}
+
+/// The final coverage fraction of the union of the polylines `runs` with
+/// radius `r` (one path whose runs are joined by jumps: a repeated `s`
+/// carries no length, the curve-CSV contract).
+fn covered_runs(runs: &[Vec<[f64; 2]>], r: f64, domain: &Domain) -> Result<f64, CliError> {
+    let (mut s, mut flat) = (Vec::new(), Vec::new());
+    for run in runs.iter().filter(|run| !run.is_empty()) {
+        let p = Polyline::new(run.clone()).map_err(|e| CliError::usage(format!("--input: {e}")))?;
+        let base = s.last().copied().unwrap_or(0.0);
+        s.extend(p.s.iter().map(|v| base + v));
+        flat.extend(p.x.iter().flat_map(|q| [q[0], q[1]]));
+    }
     let path =
-        Path::from_table(&p.s, &flat, 2).map_err(|e| CliError::usage(format!("--input: {e}")))?;
+        Path::from_table(&s, &flat, 2).map_err(|e| CliError::usage(format!("--input: {e}")))?;
     path.check_inside(domain)
         .map_err(|e| CliError::usage(format!("--input: {e}")))?;
     let o = CoverageOptions {
@@ -124,11 +138,34 @@ pub fn run(a: SplitArgs, stdout: &mut dyn Write) -> Result<(), CliError> {
     report["pieces"] = Value::Array(pieces);
     if let Some(r) = a.radius {
         report["union_coverage"] = json!(covered(&p.x, r, &domain)?);
+        if let Some(n) = a.robots {
+            report["fleet_coverage"] = fleet_coverage(&p, n, r, &domain)?;
+        }
     }
     let mut out = open_out(a.out.as_deref(), stdout)?;
     write_json(&mut *out, &report)?;
     out.flush()?;
     Ok(())
+}
+
+/// Moments of the fleet's coverage against time: `j / FLEET_STOPS` of each
+/// robot's drive, `j = 1..=FLEET_STOPS`.
+const FLEET_STOPS: usize = 10;
+
+/// The fleet's coverage against time (docs/missions.md section 6): at
+/// `tau`, the union of every robot's drive so far, `gamma([a_k, a_k +
+/// tau])`; at the last moment it is the whole path's coverage.
+fn fleet_coverage(p: &Polyline, n: usize, r: f64, domain: &Domain) -> Result<Value, CliError> {
+    let starts = offsets(p.length(), n);
+    let dur = p.length() / n as f64;
+    let mut out = Vec::with_capacity(FLEET_STOPS);
+    for j in 1..=FLEET_STOPS {
+        let tau = dur * j as f64 / FLEET_STOPS as f64;
+        let runs: Vec<Vec<[f64; 2]>> = starts.iter().map(|&a| p.cut(a, a + tau)).collect();
+        let cov = covered_runs(&runs, r, domain)?;
+        out.push(json!({"time": tau, "coverage": cov}));
+    }
+    Ok(Value::Array(out))
 }
 
 fn write_piece(name: &str, x: &[[f64; 2]]) -> Result<(), CliError> {

@@ -35,7 +35,7 @@ pub struct WallFamily {
 const FAMILY_TOL: f64 = 1e-6;
 
 /// The corners of `path` by wall family, in order of first appearance. A
-/// corner joins the first family whose normal is within [`FAMILY_TOL`] of
+/// corner joins the first family whose normal is within 1e-6 rad of
 /// its own; the families are found through bins of that width (a match
 /// lies in the corner's bin or a neighbour), so a path whose every turn
 /// has its own normal (a survey path, not a billiard) costs `O(n)`, not

@@ -290,6 +290,23 @@ fn split_among_robots_and_batteries() {
     for p in r["pieces"].as_array().unwrap() {
         assert!(p["coverage"].as_f64().unwrap() <= u + 1e-3);
     }
+    // the fleet against time: grows, and at the end the robots have
+    // driven the whole path between them (computed as three runs with
+    // jumps, against the path in one run)
+    let f = r["fleet_coverage"].as_array().unwrap();
+    assert_eq!(f.len(), 10);
+    let c: Vec<f64> = f.iter().map(|p| p["coverage"].as_f64().unwrap()).collect();
+    assert!(c.windows(2).all(|w| w[0] <= w[1]), "{c:?}");
+    assert_eq!(f[9]["time"], r["length_each"]);
+    assert!((c[9] - u).abs() < 1e-6, "{} against {u}", c[9]);
+    // the first moment: three robots have driven a tenth of a share each,
+    // a thirtieth of the path, which covers less than the pieces do
+    let least = r["pieces"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|p| p["coverage"].as_f64().unwrap());
+    assert!(c[0] > 0.0 && c[0] < least.fold(1.0, f64::min));
     let b = json(&ok(&["split", "--input", &input, "--battery", "4"]));
     assert_eq!(b["sorties"], 3);
     let s = b["pieces"].as_array().unwrap();
