@@ -60,16 +60,16 @@ pub struct SplitArgs {
 
 /// The final coverage fraction of the polyline `x` with radius `r`.
 fn covered(x: &[[f64; 2]], r: f64, domain: &Domain) -> Result<f64, CliError> {
-    covered_runs(&[x.to_vec()], r, domain)
+    covered_runs(vec![x.to_vec()], r, domain)
 }
 
 /// The final coverage fraction of the union of the polylines `runs` with
 /// radius `r` (one path whose runs are joined by jumps: a repeated `s`
 /// carries no length, the curve-CSV contract).
-fn covered_runs(runs: &[Vec<[f64; 2]>], r: f64, domain: &Domain) -> Result<f64, CliError> {
+fn covered_runs(runs: Vec<Vec<[f64; 2]>>, r: f64, domain: &Domain) -> Result<f64, CliError> {
     let (mut s, mut flat) = (Vec::new(), Vec::new());
-    for run in runs.iter().filter(|run| !run.is_empty()) {
-        let p = Polyline::new(run.clone()).map_err(|e| CliError::usage(format!("--input: {e}")))?;
+    for run in runs.into_iter().filter(|run| !run.is_empty()) {
+        let p = Polyline::new(run).map_err(|e| CliError::usage(format!("--input: {e}")))?;
         let base = s.last().copied().unwrap_or(0.0);
         s.extend(p.s.iter().map(|v| base + v));
         flat.extend(p.x.iter().flat_map(|q| [q[0], q[1]]));
@@ -162,7 +162,7 @@ fn fleet_coverage(p: &Polyline, n: usize, r: f64, domain: &Domain) -> Result<Val
     for j in 1..=FLEET_STOPS {
         let tau = dur * j as f64 / FLEET_STOPS as f64;
         let runs: Vec<Vec<[f64; 2]>> = starts.iter().map(|&a| p.cut(a, a + tau)).collect();
-        let cov = covered_runs(&runs, r, domain)?;
+        let cov = covered_runs(runs, r, domain)?;
         out.push(json!({"time": tau, "coverage": cov}));
     }
     Ok(Value::Array(out))

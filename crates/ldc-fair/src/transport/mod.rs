@@ -379,8 +379,8 @@ impl<const D: usize> Transport<D> {
                 Route::Tt(t) => RouteWalker::Tt(TtWalker::new(t)),
             },
             axes: self.axes(),
-            y: vec![0.0; self.route.levels().len()],
-            z: vec![0.0; self.route.levels().len()],
+            y: Vec::new(),
+            z: Vec::new(),
         }
     }
 
@@ -453,6 +453,8 @@ impl<const D: usize> Transport<D> {
 pub struct TransportWalker<'a, const D: usize> {
     walker: RouteWalker<'a>,
     axes: Vec<usize>,
+    /// Scratch: the dependent coordinates of the points being walked, and
+    /// their level coordinates.
     y: Vec<f64>,
     z: Vec<f64>,
 }
@@ -460,46 +462,42 @@ pub struct TransportWalker<'a, const D: usize> {
 impl<const D: usize> TransportWalker<'_, D> {
     /// `u = T(y)` for `y in [0,1]^D` (coordinates are clamped to the box).
     pub fn map(&mut self, y: &SVector<f64, D>) -> SVector<f64, D> {
-        for (yl, &a) in self.y.iter_mut().zip(&self.axes) {
-            *yl = y[a].clamp(0.0, 1.0);
-        }
-        if !self.y.is_empty() {
-            // the walk of map_curve's blocks, so a point maps to the same
-            // bits either way
-            speed::map_levels_block(&mut self.walker, self.y.len(), &[], &self.y, &mut self.z);
-        }
-        let mut u = *y;
-        for (&zl, &a) in self.z.iter().zip(&self.axes) {
-            u[a] = zl;
-        }
-        u
+        let mut u = [*y];
+        self.map_block(&[], &mut u);
+        u[0]
     }
 
     /// [`map`](Self::map) for the `replay` points (results dropped), then
     /// for `out` in place. Only the dependent coordinates are gathered and
     /// scattered here, per `D`; the walk itself runs in
     /// [`speed::map_levels_block`], which is not generic, so its SIMD code
-    /// is compiled once rather than once per dimension. Bitwise equal to
-    /// [`map`](Self::map) called point by point in the same code path.
+    /// is compiled once rather than once per dimension.
     pub(crate) fn map_block(&mut self, replay: &[SVector<f64, D>], out: &mut [SVector<f64, D>]) {
-        let m = self.axes.len();
-        if m == 0 {
+        if self.axes.is_empty() {
             return;
         }
-        let axes = &self.axes;
-        let gather = |ys: &[SVector<f64, D>]| -> Vec<f64> {
-            ys.iter()
-                .flat_map(|y| axes.iter().map(move |&a| y[a].clamp(0.0, 1.0)))
-                .collect()
-        };
-        let (before, ys) = (gather(replay), gather(out));
-        let mut zs = vec![0.0; ys.len()];
-        speed::map_levels_block(&mut self.walker, m, &before, &ys, &mut zs);
-        for (u, z) in out.iter_mut().zip(zs.chunks_exact(m)) {
-            for (&zl, &a) in z.iter().zip(axes) {
+        self.walk(replay);
+        self.walk(out);
+        let m = self.axes.len();
+        for (u, z) in out.iter_mut().zip(self.z.chunks_exact(m)) {
+            for (&zl, &a) in z.iter().zip(&self.axes) {
                 u[a] = zl;
             }
         }
+    }
+
+    /// The dependent coordinates of `ys` (clamped to `[0, 1]`) into `self.y`
+    /// and their level coordinates into `self.z`, walking on from the last
+    /// point.
+    fn walk(&mut self, ys: &[SVector<f64, D>]) {
+        let axes = &self.axes;
+        self.y.clear();
+        self.y.extend(
+            ys.iter()
+                .flat_map(|y| axes.iter().map(move |&a| y[a].clamp(0.0, 1.0))),
+        );
+        self.z.resize(self.y.len(), 0.0);
+        speed::map_levels_block(&mut self.walker, axes.len(), &self.y, &mut self.z);
     }
 
     /// Forget the previous point.

@@ -54,16 +54,15 @@ pub struct SpeedProfile {
     pub samples: usize,
 }
 
-/// One block of [`Transport::map_curve`] in level coordinates (`m` per
-/// point): the walker fed the `replay` points (results dropped), then `ys`
-/// mapped into `zs`; compiled for the best instruction set of the CPU
+/// Points of [`Transport::map_curve`] in level coordinates (`m` per
+/// point): `ys` mapped into `zs`, the walker going on from its last point;
+/// compiled for the best instruction set of the CPU
 /// (`ldc_core::simd::dispatch`: AVX2 and fused multiply-add where present;
-/// every block of every call takes the same path, so the samples stay
+/// every point of every call takes the same path, so the samples stay
 /// bitwise independent of threads and splits).
 struct LevelBlock<'w, 'a> {
     walker: &'w mut RouteWalker<'a>,
     m: usize,
-    replay: &'w [f64],
     ys: &'w [f64],
     zs: &'w mut [f64],
 }
@@ -72,12 +71,6 @@ impl Kernel for LevelBlock<'_, '_> {
     type Output = ();
     #[inline(always)]
     fn run(self) {
-        if !self.replay.is_empty() {
-            let mut scratch = vec![0.0; self.m];
-            for y in self.replay.chunks_exact(self.m) {
-                self.walker.map_levels(y, &mut scratch);
-            }
-        }
         for (y, z) in self
             .ys
             .chunks_exact(self.m)
@@ -88,23 +81,11 @@ impl Kernel for LevelBlock<'_, '_> {
     }
 }
 
-/// [`LevelBlock`] under [`dispatch`]; not generic, so the walkers' SIMD
-/// code is compiled once (in this crate), whatever the dimensions of the
-/// transports that call it.
-pub(super) fn map_levels_block(
-    walker: &mut RouteWalker<'_>,
-    m: usize,
-    replay: &[f64],
-    ys: &[f64],
-    zs: &mut [f64],
-) {
-    dispatch(LevelBlock {
-        walker,
-        m,
-        replay,
-        ys,
-        zs,
-    });
+/// [`LevelBlock`] under [`dispatch`] (`m >= 1`); not generic, so the
+/// walkers' SIMD code is compiled once (in this crate), whatever the
+/// dimensions of the transports that call it.
+pub(super) fn map_levels_block(walker: &mut RouteWalker<'_>, m: usize, ys: &[f64], zs: &mut [f64]) {
+    dispatch(LevelBlock { walker, m, ys, zs });
 }
 
 impl<const D: usize> Transport<D> {
