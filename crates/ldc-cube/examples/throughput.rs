@@ -4,7 +4,7 @@
 //! a 2D class A or C curve; defaults 50e6, 0.001, c, both). Run one part
 //! under `perf stat -e task-clock` for a rate that depends less on the
 //! machine's load (CPU time, not wall time). The benchmark of record is
-//! `cargo bench -p ldc-cube`.
+//! `cargo bench -p ldc-bench --bench cube_curve`.
 #![allow(clippy::expect_used)]
 use ldc_cube::{CubeCurve, Direction};
 use nalgebra::SVector;

@@ -1,4 +1,4 @@
-//! Time each stage of the 10^6-vertex mission of `benches/mission.rs`
+//! Time each stage of the 10^6-vertex mission of `crates/ldc-bench/benches/mission.rs`
 //! (the same input) in CPU seconds of this process and in wall seconds:
 //! `cargo run --release -p ldc-mission --example mission_stages [THREADS]`
 //! (default 1 thread: the goal is per core). CPU time is reported because

@@ -1,7 +1,7 @@
 """Time scipy.stats.qmc.discrepancy on the benchmark sets of benches/discrepancy.rs.
 
-Run from the bench machine right after `cargo bench -p ldc-discrepancy` (same
-load), e.g. `python3 crates/ldc-discrepancy/benches/scipy_timing.py`.
+Run from the bench machine right after `cargo bench -p ldc-bench --bench discrepancy` (same
+load), e.g. `python3 crates/ldc-bench/benches/scipy_timing.py`.
 Prints one line per (method, d): best of 3 wall times, single-threaded
 (workers=1), on the first 16384 unscrambled Halton points.
 """

@@ -1,5 +1,5 @@
 //! Build the time-fair transport of a shipped arm and report what it
-//! reached: `cargo bench -p ldc-robot --bench arm_report --
+//! reached: `cargo bench -p ldc-bench --bench arm_report --
 //! [panda|ur5e|panda5] [TT_TOL]` (`panda5`: the Panda with its last link made
 //! symmetric about the last axis, so the density depends on 5 joints).
 //! Prints the build time, the peak memory of the process, the TT ranks,
@@ -104,7 +104,7 @@ fn run<const N: usize>(arm: Arm<N>) {
 
 fn main() {
     let which = args().first().cloned().unwrap_or_else(|| "panda".into());
-    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("robots");
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../ldc-robot/robots");
     match which.as_str() {
         "ur5e" => {
             let c = load(&dir.join("ur5e.urdf"), &UrdfOptions::default()).unwrap();

@@ -19,7 +19,7 @@ use std::hint::black_box;
 use std::sync::Arc;
 
 fn robots() -> std::path::PathBuf {
-    std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("robots")
+    std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../ldc-robot/robots")
 }
 
 fn panda5() -> Arm<7> {
