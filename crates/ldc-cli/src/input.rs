@@ -209,7 +209,7 @@ fn read_sized(
         .fill_buf()
         .map_err(|e| CliError::usage(format!("{source}: cannot read the input: {e}")))?;
     if head.starts_with(b"\x93NUMPY") {
-        return npy::read(reader, source);
+        return npy::read(reader, source, size);
     }
     text::read(reader, source, header, meter, size)
 }
@@ -505,102 +505,7 @@ mod text {
     }
 }
 
-mod npy {
-    use super::*;
-    use npyz::{DType, NpyFile, Order, TypeChar};
-
-    fn err(source: &str, what: impl std::fmt::Display) -> CliError {
-        CliError::usage(format!("{source}: {what}"))
-    }
-
-    pub(super) fn read(reader: Box<dyn BufRead>, source: String) -> Result<Table, CliError> {
-        let f = NpyFile::new(reader).map_err(|e| {
-            // npyz reports a bad header with a multi-line parser excerpt that
-            // can quote raw bytes: its first line, printable only
-            let full = e.to_string();
-            let first: String = full.lines().next().unwrap_or("").chars().filter(|c| !c.is_control()).collect();
-            err(
-                &source,
-                format!(
-                    "not a valid .npy file: {} (valid: the magic \\x93NUMPY, a version byte pair and the header dict {{'descr': '<f8', 'fortran_order': False, 'shape': (n, d)}})",
-                    first.split(" -->").next().unwrap_or("").trim().trim_end_matches(':')
-                ),
-            )
-        })?;
-        let (n, d) = match *f.shape() {
-            [n] => (n, 1),
-            [n, d] => (n, d),
-            ref s => {
-                return Err(err(
-                    &source,
-                    format!("a .npy array of shape {s:?}: a 1-D array (n points) or a 2-D array (n x d) is needed"),
-                ))
-            }
-        };
-        if n == 0 || d == 0 {
-            return Err(err(
-                &source,
-                format!("an empty .npy array of shape ({n}, {d}): at least one point is needed"),
-            ));
-        }
-        let (n, d) = (
-            usize::try_from(n).map_err(|_| err(&source, "too many rows"))?,
-            usize::try_from(d).map_err(|_| err(&source, "too many columns"))?,
-        );
-        let order = f.order();
-        let float = match f.dtype() {
-            DType::Plain(t) if t.type_char() == TypeChar::Float => t.size_field(),
-            other => {
-                return Err(err(
-                    &source,
-                    format!(
-                        "a .npy array of dtype {}: float64 or float32 is needed",
-                        other.descr()
-                    ),
-                ))
-            }
-        };
-        let flat: Vec<f64> = match float {
-            8 => f.into_vec::<f64>(),
-            4 => f
-                .into_vec::<f32>()
-                .map(|v| v.into_iter().map(f64::from).collect()),
-            b => {
-                return Err(err(
-                    &source,
-                    format!(
-                        "a {}-byte float .npy array: float64 or float32 is needed",
-                        b
-                    ),
-                ))
-            }
-        }
-        .map_err(|e| err(&source, format!("cannot read the .npy data: {e}")))?;
-        let data = match order {
-            Order::C => flat,
-            Order::Fortran => (0..n * d).map(|k| flat[(k % d) * n + k / d]).collect(),
-        };
-        let t = Table {
-            source,
-            d,
-            data,
-            s: None,
-            named: vec![],
-            columns: (1..=d).collect(),
-            s_column: None,
-            lines: vec![],
-            binary: true,
-        };
-        if let Some(k) = t.data.iter().position(|v| !v.is_finite()) {
-            return Err(CliError::usage(format!(
-                "{}: non-finite value {} (every value must be a finite number)",
-                t.locate(k / d, k % d),
-                t.data[k]
-            )));
-        }
-        Ok(t)
-    }
-}
+mod npy;
 
 /// Read everything from a reader (for tests and in-memory input).
 pub fn read_bytes(

@@ -206,11 +206,23 @@ fn npy_in_every_layout() {
             "cannot read",
         ),
         // a header that is no Python dict (the fuzz harness's seed 5151):
-        // npyz's multi-line parser excerpt quoting a raw byte, cut to one line
+        // one line, no raw byte quoted
         (
             "header.npy",
             b"\x93NUMPY\x01\x00\x01\x00\x0e\xb1\xa5".to_vec(),
-            "could not parse Python expression: syntax error (valid: the magic",
+            "not a valid .npy file: the header has no dict at byte 0 (valid: the magic",
+        ),
+        // bytes after the values are not dropped in silence
+        (
+            "long.npy",
+            npy("<f8", false, &[1, 2], &c_f64[..24]),
+            "bytes follow the 2 values",
+        ),
+        // a version numpy never wrote
+        (
+            "v9.npy",
+            b"\x93NUMPY\x09\x00\x00\x00".to_vec(),
+            "format version 9.0",
         ),
     ] {
         let (c, o, e) = run(&[
@@ -351,4 +363,60 @@ fn closed_pipe_ends_quietly() {
         "{status:?}"
     );
     assert!(err.is_empty(), "no message on a closed pipe: {err}");
+}
+
+/// `.npy` files numpy wrote (`tests/cli/npy/make.py`: every layout its
+/// writer produces) give the value of the same points read as text:
+/// exactly for float64, to float32's rounding for float32.
+#[test]
+fn npy_files_numpy_wrote() {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/cli/npy");
+    let at = |f: &str| dir.join(f).display().to_string();
+    let (n0, v0) = n_and_value(&at("points.csv"), &[]);
+    assert_eq!(n0, 5);
+    for (file, tol) in [
+        ("c_f8.npy", 0.0),
+        ("f_f8.npy", 0.0),
+        ("be_f8.npy", 0.0),
+        ("v2.npy", 0.0),
+        ("v3.npy", 0.0),
+        ("c_f4.npy", 1e-6),
+        ("f_be_f4.npy", 1e-6),
+    ] {
+        let (n, v) = n_and_value(&at(file), &[]);
+        assert_eq!(n, 5, "{file}");
+        assert!((v - v0).abs() <= tol, "{file}: {v} vs {v0}");
+    }
+    let (n1, v1) = n_and_value(&at("one_d.csv"), &[]);
+    assert_eq!((n1, n_and_value(&at("one_d.npy"), &[])), (5, (5, v1)));
+    // from a pipe (size unknown: the table grows, Fortran order is
+    // transposed at the end), and cut short there
+    let piped = |bytes: &[u8]| {
+        let mut child = ldc()
+            .args(["discrepancy", "--input", "-", "--measure", "l2-star"])
+            .stdin(Stdio::piped())
+            .stdout(Stdio::piped())
+            .stderr(Stdio::piped())
+            .spawn()
+            .unwrap();
+        child.stdin.take().unwrap().write_all(bytes).unwrap();
+        let out = child.wait_with_output().unwrap();
+        let text = |b: Vec<u8>| String::from_utf8(b).unwrap();
+        (out.status.code(), text(out.stdout), text(out.stderr))
+    };
+    for file in ["f_f8.npy", "c_f8.npy", "f_be_f4.npy"] {
+        let (code, o, e) = piped(&std::fs::read(dir.join(file)).unwrap());
+        assert_eq!(code, Some(0), "{file}: {e}");
+        let v = json(&o)["value"].as_f64().unwrap();
+        assert!(
+            (v - v0).abs() <= 1e-6 * f64::from(file.contains("f4")),
+            "{file}: {v}"
+        );
+    }
+    let f = std::fs::read(dir.join("f_f8.npy")).unwrap();
+    let (code, o, e) = piped(&f[..f.len() - 8]);
+    assert!(
+        code == Some(2) && o.is_empty() && e.contains("ends after 9 of the 10 values"),
+        "{e}"
+    );
 }
