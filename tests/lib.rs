@@ -22,7 +22,7 @@ pub fn random_boxes<const D: usize>(n: usize, seed: u64) -> Vec<Region<D>> {
         .filter_map(|_| {
             let (mut lo, mut hi) = ([0.0; D], [0.0; D]);
             for i in 0..D {
-                let (x, y): (f64, f64) = (rng.gen(), rng.gen());
+                let (x, y): (f64, f64) = (rng.r#gen(), rng.r#gen());
                 lo[i] = x.min(y);
                 hi[i] = x.max(y);
             }

@@ -453,8 +453,15 @@ pub fn tables(q: &Square) -> String {
     let s = &q.s;
     let l_max = s.l_max(1.0);
     let mut t = String::new();
-    let _ = writeln!(t, "Unit square, sensor radius r = {} (tau = 2 r L; patterns planned for r; the random walk, SMC and the curve run to L = {l_max:.0}, tau = 3; a planned pattern stops at its end and keeps its final P). E[T] is E[min(T, L)] over a uniform target, a target never seen counting the path's length L.\n", s.r);
-    let _ = writeln!(t, "| pattern | P(0.5) | P(1) | P(2) | P(3) | E[T] | T_cov | Phi^2(tau 0.5) | Phi^2(tau 2) | turns | L |");
+    let _ = writeln!(
+        t,
+        "Unit square, sensor radius r = {} (tau = 2 r L; patterns planned for r; the random walk, SMC and the curve run to L = {l_max:.0}, tau = 3; a planned pattern stops at its end and keeps its final P). E[T] is E[min(T, L)] over a uniform target, a target never seen counting the path's length L.\n",
+        s.r
+    );
+    let _ = writeln!(
+        t,
+        "| pattern | P(0.5) | P(1) | P(2) | P(3) | E[T] | T_cov | Phi^2(tau 0.5) | Phi^2(tau 2) | turns | L |"
+    );
     let _ = writeln!(t, "|---|---|---|---|---|---|---|---|---|---|---|");
     for run in &q.runs {
         let e = |k: usize| {
@@ -490,7 +497,11 @@ pub fn tables(q: &Square) -> String {
         "| Koopman random, 1 - exp(-tau) | {} | {a:.1} | never | | | | |",
         p(koopman::random)
     );
-    let _ = writeln!(t, "\n**Unknown sensor radius**: every pattern planned for r0 = {}, measured with the true radius r: coverage at the lawnmower's full length L = {:.1}, and the cover length (over the path's length).\n", s.r, q.t_lawn);
+    let _ = writeln!(
+        t,
+        "\n**Unknown sensor radius**: every pattern planned for r0 = {}, measured with the true radius r: coverage at the lawnmower's full length L = {:.1}, and the cover length (over the path's length).\n",
+        s.r, q.t_lawn
+    );
     let radii: Vec<String> = RADIUS_FACTORS
         .iter()
         .map(|f| format!("r = {}", f * s.r))
@@ -511,7 +522,11 @@ pub fn tables(q: &Square) -> String {
             .collect();
         let _ = writeln!(t, "| {} | {} |", run.who.name(), cells.join(" | "));
     }
-    let _ = writeln!(t, "\n**Interrupted mission**: the robot stops at a uniformly random length in [0, {:.1}] (the lawnmower's full sweep at r = {}); over {} equally spaced stops: mean coverage, worst ratio P / min(1, tau) against an exhaustive search, mean and worst ergodic metric Phi^2.\n", q.t_lawn, s.r, s.stops);
+    let _ = writeln!(
+        t,
+        "\n**Interrupted mission**: the robot stops at a uniformly random length in [0, {:.1}] (the lawnmower's full sweep at r = {}); over {} equally spaced stops: mean coverage, worst ratio P / min(1, tau) against an exhaustive search, mean and worst ergodic metric Phi^2.\n",
+        q.t_lawn, s.r, s.stops
+    );
     let _ = writeln!(
         t,
         "| pattern | mean P | worst P / min(1, tau) | mean Phi^2 | worst Phi^2 |"

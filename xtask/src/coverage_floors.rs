@@ -123,7 +123,10 @@ pub fn claims(r: &mut Report, runs: &[FloorRun]) {
 /// The Markdown table of the plans.
 pub fn table(runs: &[FloorRun]) -> String {
     let mut t = String::new();
-    let _ = writeln!(t, "Floor plans of docs/maps (unit cells), sensor radius {RADIUS} cell, tau = 2 r L / |Omega| (the billiard runs to tau = 3; the boustrophedon stops at its end). The ergodic metric is not defined on a plan (docs/coverage.md).\n");
+    let _ = writeln!(
+        t,
+        "Floor plans of docs/maps (unit cells), sensor radius {RADIUS} cell, tau = 2 r L / |Omega| (the billiard runs to tau = 3; the boustrophedon stops at its end). The ergodic metric is not defined on a plan (docs/coverage.md).\n"
+    );
     let _ = writeln!(
         t,
         "| plan | pattern | P(0.5) | P(1) | P(2) | P(3) | E[T] | T_cov | turns | L |"

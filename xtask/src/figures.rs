@@ -70,19 +70,22 @@ impl Figure for Fig2 {
     }
     fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> DrawResult<DB> {
         let measured = eq15_average_length(self.a, self.b, self.phi, 20_000);
-        let mut chart =
-            ChartBuilder::on(root)
-                .caption(
-                    format!(
+        let mut chart = ChartBuilder::on(root)
+            .caption(
+                format!(
                     "eq. 15: slope tan {:.2}, box [0,{}]x[0,{}]: mean length {:.6} vs ab = {:.6}",
-                    self.phi, self.a, self.b, measured, self.a * self.b
+                    self.phi,
+                    self.a,
+                    self.b,
+                    measured,
+                    self.a * self.b
                 ),
-                    ("sans-serif", 16),
-                )
-                .margin(12)
-                .x_label_area_size(35)
-                .y_label_area_size(40)
-                .build_cartesian_2d(0.0..1.0, 0.0..1.0)?;
+                ("sans-serif", 16),
+            )
+            .margin(12)
+            .x_label_area_size(35)
+            .y_label_area_size(40)
+            .build_cartesian_2d(0.0..1.0, 0.0..1.0)?;
         chart
             .configure_mesh()
             .x_desc("x")

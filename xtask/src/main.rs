@@ -28,7 +28,9 @@ fn main() {
         Some("floors") => floors::main(&args[1..]),
         Some("coverage") => coverage::main(&args[1..]),
         _ => {
-            eprintln!("usage: cargo xtask verify [--quick] [--out DIR] | cargo xtask floors [--quick] [--out DIR] | cargo xtask coverage [--quick] [--out DIR] | cargo xtask fuzz [--minutes N] [--seed S]");
+            eprintln!(
+                "usage: cargo xtask verify [--quick] [--out DIR] | cargo xtask floors [--quick] [--out DIR] | cargo xtask coverage [--quick] [--out DIR] | cargo xtask fuzz [--minutes N] [--seed S]"
+            );
             2
         }
     };

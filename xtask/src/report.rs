@@ -25,10 +25,10 @@ const QUIET: Duration = Duration::from_secs(8);
 /// for [`QUIET`] after it).
 pub fn say(line: &str) {
     eprintln!("{line}");
-    if let Ok(mut s) = STATUS.lock() {
-        if let Some(st) = s.as_mut() {
-            st.printed = Instant::now();
-        }
+    if let Ok(mut s) = STATUS.lock()
+        && let Some(st) = s.as_mut()
+    {
+        st.printed = Instant::now();
     }
 }
 
@@ -52,17 +52,16 @@ pub fn progress(task: &str) {
 pub fn start_heartbeat() {
     std::thread::spawn(|| loop {
         std::thread::sleep(Duration::from_millis(500));
-        if let Ok(mut s) = STATUS.lock() {
-            if let Some(st) = s.as_mut() {
-                if st.printed.elapsed() >= QUIET {
-                    eprintln!(
-                        "   .. {}: still running ({:.0} s)",
-                        st.task,
-                        st.started.elapsed().as_secs_f64()
-                    );
-                    st.printed = Instant::now();
-                }
-            }
+        if let Ok(mut s) = STATUS.lock()
+            && let Some(st) = s.as_mut()
+            && st.printed.elapsed() >= QUIET
+        {
+            eprintln!(
+                "   .. {}: still running ({:.0} s)",
+                st.task,
+                st.started.elapsed().as_secs_f64()
+            );
+            st.printed = Instant::now();
         }
     });
 }

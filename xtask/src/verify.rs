@@ -37,7 +37,9 @@ pub fn main(args: &[String]) -> i32 {
                 }
             },
             other => {
-                eprintln!("error: unknown argument `{other}` (valid: --quick, --only SECTIONS, --update-readme-figures, --out DIR)");
+                eprintln!(
+                    "error: unknown argument `{other}` (valid: --quick, --only SECTIONS, --update-readme-figures, --out DIR)"
+                );
                 return 2;
             }
         }
@@ -113,7 +115,14 @@ pub fn main(args: &[String]) -> i32 {
             "Fig. 1: classes A, B, C in the unit square (golden direction, length 9)",
         ),
         (
-            crate::plot::render(&crate::figures::Fig2 { a: 0.6, b: 0.2, phi: 0.5 }, &fig_dir),
+            crate::plot::render(
+                &crate::figures::Fig2 {
+                    a: 0.6,
+                    b: 0.2,
+                    phi: 0.5,
+                },
+                &fig_dir,
+            ),
             "Fig. 2 / eq. 15: lines of slope tan(phi) against the box [0,a]x[0,b]; measured mean common length vs ab",
         ),
         (

@@ -251,7 +251,7 @@ pub fn direction_arg<const D: usize>(
         (None, Some(DirectionArg::Auto)) => {
             return Err(CliError::usage(
                 "--direction auto: a slope matched to the rooms of a floor plan; use it with --space grid:FILE (elsewhere golden or sqrt-primes)",
-            ))
+            ));
         }
         (None, Some(f)) => Some(Direction::<D>::family(f.into())),
         (None, None) => None,

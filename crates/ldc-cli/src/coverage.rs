@@ -276,7 +276,7 @@ pub fn run(args: CoverageArgs, stdout: &mut dyn Write) -> Result<(), CliError> {
             return Err(CliError::usage(format!(
                 "--time: {} has no t column (a timed path, as `ldc drive --vmax V --amax A --alat B` writes it)",
                 table.source
-            )))
+            )));
         }
         None => (
             coverage(&path, &domain, &o).map_err(|e| coverage_error(e, &table))?,
@@ -289,7 +289,10 @@ pub fn run(args: CoverageArgs, stdout: &mut dyn Write) -> Result<(), CliError> {
                 .map(|x| parse_nonnegative("--time", x, "times in seconds, e.g. 10,20,60"))
                 .transpose()?;
             let times = times.unwrap_or_default();
-            let s = table.s.clone().unwrap_or_else(|| chord_lengths(&table.data));
+            let s = table
+                .s
+                .clone()
+                .unwrap_or_else(|| chord_lengths(&table.data));
             let timing = Timing {
                 t,
                 s: &s,

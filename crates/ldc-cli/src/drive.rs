@@ -158,8 +158,7 @@ fn limits(a: &DriveArgs) -> Result<Option<Limits>, CliError> {
         (None, None, None) => Ok(None),
         (Some(vmax), Some(amax), Some(alat)) => {
             let l = Limits { vmax, amax, alat };
-            l.check()
-                .map_err(|e| CliError::usage(format!("--{e}")))?;
+            l.check().map_err(|e| CliError::usage(format!("--{e}")))?;
             Ok(Some(l))
         }
         _ => Err(CliError::usage(

@@ -89,12 +89,12 @@ fn covered_runs(runs: Vec<Vec<[f64; 2]>>, r: f64, domain: &Domain) -> Result<f64
 /// Run `ldc split`.
 pub fn run(a: SplitArgs, stdout: &mut dyn Write) -> Result<(), CliError> {
     let domain = load_domain(&a.domain)?;
-    if let Some(r) = a.radius {
-        if !(r.is_finite() && r > 0.0) {
-            return Err(CliError::usage(format!(
-                "--radius {r}: the sensor radius must be a finite number > 0"
-            )));
-        }
+    if let Some(r) = a.radius
+        && !(r.is_finite() && r > 0.0)
+    {
+        return Err(CliError::usage(format!(
+            "--radius {r}: the sensor radius must be a finite number > 0"
+        )));
     }
     let (t, x) = read_polyline(&a.input, a.header)?;
     let p = Polyline::new(x).map_err(|e| CliError::usage(format!("{}: {e}", t.source)))?;
@@ -122,7 +122,7 @@ pub fn run(a: SplitArgs, stdout: &mut dyn Write) -> Result<(), CliError> {
         _ => {
             return Err(CliError::usage(
                 "give --robots N (robots at arc offsets) or --battery L (consecutive sorties)",
-            ))
+            ));
         }
     };
     let mut pieces = vec![];

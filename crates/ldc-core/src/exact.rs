@@ -192,7 +192,7 @@ impl ExactSum {
         s.chunk
             .iter()
             .enumerate()
-            .filter(|(_, &v)| v != 0)
+            .filter(|&(_, &v)| v != 0)
             .map(|(c, &v)| (c, v))
             .collect()
     }

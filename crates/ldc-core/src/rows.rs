@@ -22,7 +22,9 @@ pub enum ArcLengthError {
         value: f64,
     },
     /// An arc length below the previous row's.
-    #[error("s = {value} is smaller than the previous row's {previous} (arc lengths must be finite and non-decreasing; a repeated s marks a jump)")]
+    #[error(
+        "s = {value} is smaller than the previous row's {previous} (arc lengths must be finite and non-decreasing; a repeated s marks a jump)"
+    )]
     Decreasing {
         /// The row.
         row: usize,

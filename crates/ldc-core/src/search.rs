@@ -445,11 +445,11 @@ impl<'a> Driver<'a> {
             }
         }
         for e in kept.iter_mut().flatten() {
-            if let Some((v, f)) = e.found.take() {
-                if v > st.lower {
-                    st.lower = v;
-                    st.found = Some(f);
-                }
+            if let Some((v, f)) = e.found.take()
+                && v > st.lower
+            {
+                st.lower = v;
+                st.found = Some(f);
             }
         }
         for e in kept {

@@ -98,7 +98,9 @@ fn main() {
         ),
     ];
     let taus = vec![0.25, 0.5, 1.0, 2.0, 3.0];
-    println!("r = {r}, {n} targets; columns: tau, raster, brute force, difference, brute-force sigma, raster bound");
+    println!(
+        "r = {r}, {n} targets; columns: tau, raster, brute force, difference, brute-force sigma, raster bound"
+    );
     for (name, path) in &paths {
         let o = CoverageOptions {
             radius: r,
@@ -112,7 +114,7 @@ fn main() {
             .map(|i| {
                 let mut g = ChaCha8Rng::seed_from_u64(17);
                 g.set_stream(i as u64);
-                first([g.gen::<f64>(), g.gen::<f64>()], path, r)
+                first([g.r#gen::<f64>(), g.r#gen::<f64>()], path, r)
             })
             .collect();
         println!(

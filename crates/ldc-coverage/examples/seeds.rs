@@ -77,7 +77,15 @@ fn main() {
             let m = v.iter().sum::<f64>() / n;
             let sd = (v.iter().map(|x| (x - m) * (x - m)).sum::<f64>() / (n - 1.0)).sqrt();
             let mx = v.iter().fold(0.0f64, |a, x| a.max(x.abs()));
-            println!("{name} tau {:.3}: mean error {:+.1e} (se {:.1e}), sd {:.1e}, largest |error| {:.1e}, reported bound {:.1e}", taus[i], m, sd / n.sqrt(), sd, mx, bound[i]);
+            println!(
+                "{name} tau {:.3}: mean error {:+.1e} (se {:.1e}), sd {:.1e}, largest |error| {:.1e}, reported bound {:.1e}",
+                taus[i],
+                m,
+                sd / n.sqrt(),
+                sd,
+                mx,
+                bound[i]
+            );
         }
     }
 }

@@ -34,7 +34,9 @@ pub enum PathError {
         found: usize,
     },
     /// NaN or an infinity.
-    #[error("row {row}, column {column}: non-finite value {value} (arc lengths and coordinates must be finite)")]
+    #[error(
+        "row {row}, column {column}: non-finite value {value} (arc lengths and coordinates must be finite)"
+    )]
     NonFinite {
         /// The row.
         row: usize,
@@ -44,7 +46,9 @@ pub enum PathError {
         value: f64,
     },
     /// `s` smaller than on the previous row.
-    #[error("row {row}, column 0: s = {value} is smaller than the previous row's {previous} (s must not decrease; a repeated s marks a jump)")]
+    #[error(
+        "row {row}, column 0: s = {value} is smaller than the previous row's {previous} (s must not decrease; a repeated s marks a jump)"
+    )]
     Decreasing {
         /// The row.
         row: usize,
@@ -54,7 +58,9 @@ pub enum PathError {
         value: f64,
     },
     /// Every segment has zero length.
-    #[error("the path has zero length (at least two distinct consecutive points without a jump are needed)")]
+    #[error(
+        "the path has zero length (at least two distinct consecutive points without a jump are needed)"
+    )]
     ZeroLength,
     /// A point outside the domain.
     #[error("row {row}, column {column}: point ({x}, {y}) is outside the domain {domain}")]
@@ -85,7 +91,9 @@ pub enum PathError {
         domain: String,
     },
     /// A requested length beyond the path's end.
-    #[error("length {requested} is beyond the path's end at {available} (ask for at most the path's length)")]
+    #[error(
+        "length {requested} is beyond the path's end at {available} (ask for at most the path's length)"
+    )]
     BeyondEnd {
         /// Requested length.
         requested: f64,
@@ -124,7 +132,9 @@ pub enum CoverageError {
         valid: String,
     },
     /// A normalised length whose arc length is beyond the path's end.
-    #[error("tau = {tau} needs arc length {length} (tau |Omega| / (2 r)), beyond the measured path's length {available}: ask for tau <= {max_tau}")]
+    #[error(
+        "tau = {tau} needs arc length {length} (tau |Omega| / (2 r)), beyond the measured path's length {available}: ask for tau <= {max_tau}"
+    )]
     TauBeyondEnd {
         /// The normalised length.
         tau: f64,
@@ -136,7 +146,9 @@ pub enum CoverageError {
         max_tau: f64,
     },
     /// The raster would need too many pixels.
-    #[error("the raster would need {pixels} pixels of {pixel:e} (more than {max}); use a larger radius or a coarser pixel (docs/coverage.md, section Accuracy)")]
+    #[error(
+        "the raster would need {pixels} pixels of {pixel:e} (more than {max}); use a larger radius or a coarser pixel (docs/coverage.md, section Accuracy)"
+    )]
     TooManyPixels {
         /// Pixels needed.
         pixels: u128,
@@ -179,7 +191,9 @@ pub enum BaselineError {
         valid: String,
     },
     /// The pattern is not defined on this kind of domain (yet).
-    #[error("the {pattern} baseline is defined on rectangles only, not on {domain} (on floor plans: boustrophedon; docs/coverage.md, section Baselines)")]
+    #[error(
+        "the {pattern} baseline is defined on rectangles only, not on {domain} (on floor plans: boustrophedon; docs/coverage.md, section Baselines)"
+    )]
     UnsupportedDomain {
         /// The pattern.
         pattern: &'static str,

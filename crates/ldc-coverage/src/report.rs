@@ -197,10 +197,10 @@ fn plan(path: &Path, domain: &Domain, o: &CoverageOptions) -> Result<Plan, Cover
     if !(o.accuracy.is_finite() && o.accuracy > 0.0) {
         return Err(invalid("accuracy", o.accuracy, "a finite error target > 0"));
     }
-    if let Some(h) = o.pixel {
-        if !(h.is_finite() && h > 0.0) {
-            return Err(invalid("pixel", h, "a finite pixel side > 0"));
-        }
+    if let Some(h) = o.pixel
+        && !(h.is_finite() && h > 0.0)
+    {
+        return Err(invalid("pixel", h, "a finite pixel side > 0"));
     }
     if !(o.turn_threshold.is_finite() && o.turn_threshold >= 0.0) {
         return Err(invalid(
@@ -212,14 +212,14 @@ fn plan(path: &Path, domain: &Domain, o: &CoverageOptions) -> Result<Plan, Cover
     let l_end = match o.length {
         None => path.length(),
         Some(l) if !(l.is_finite() && l > 0.0) => {
-            return Err(invalid("length", l, "a finite arc length > 0"))
+            return Err(invalid("length", l, "a finite arc length > 0"));
         }
         Some(l) if l > path.length() => {
             return Err(crate::PathError::BeyondEnd {
                 requested: l,
                 available: path.length(),
             }
-            .into())
+            .into());
         }
         Some(l) => l,
     };

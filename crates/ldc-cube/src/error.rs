@@ -22,7 +22,9 @@ pub enum CubeError {
         d: usize,
     },
     /// A direction component is zero (the flow would never cover that axis).
-    #[error("direction component {axis} is zero: every component must be non-zero so the flow moves along every axis")]
+    #[error(
+        "direction component {axis} is zero: every component must be non-zero so the flow moves along every axis"
+    )]
     ZeroComponent {
         /// 0-based axis.
         axis: usize,
@@ -62,7 +64,9 @@ pub enum CubeError {
         valid: &'static str,
     },
     /// A rational direction has a zero or unrepresentable component.
-    #[error("rational direction component {axis} is {value}: components must be non-zero integers with |n| < 2^53")]
+    #[error(
+        "rational direction component {axis} is {value}: components must be non-zero integers with |n| < 2^53"
+    )]
     Rational {
         /// 0-based axis.
         axis: usize,

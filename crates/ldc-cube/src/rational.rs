@@ -201,11 +201,11 @@ pub fn best_rational_approximations<const D: usize>(
             err = err.max((v - pi).abs());
             p[i] = pi as i64;
         }
-        if err < best {
-            if let Some(ap) = build(q, p) {
-                best = err;
-                out.push(ap);
-            }
+        if err < best
+            && let Some(ap) = build(q, p)
+        {
+            best = err;
+            out.push(ap);
         }
     }
     Ok(out)

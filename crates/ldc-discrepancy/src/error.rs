@@ -16,7 +16,9 @@ pub enum DiscrepancyError {
     #[error("dimension 0: points need at least one coordinate")]
     ZeroDimension,
     /// A flat row-major buffer whose length is not a multiple of `d`.
-    #[error("a buffer of {len} values cannot hold points of dimension {d} (length must be a multiple of d)")]
+    #[error(
+        "a buffer of {len} values cannot hold points of dimension {d} (length must be a multiple of d)"
+    )]
     RaggedBuffer {
         /// Buffer length.
         len: usize,
@@ -34,7 +36,9 @@ pub enum DiscrepancyError {
         found: usize,
     },
     /// NaN or an infinity.
-    #[error("point {point}, coordinate {coord}: non-finite value {value} (coordinates must be finite numbers in [0, 1])")]
+    #[error(
+        "point {point}, coordinate {coord}: non-finite value {value} (coordinates must be finite numbers in [0, 1])"
+    )]
     NonFinite {
         /// Index of the offending point.
         point: usize,

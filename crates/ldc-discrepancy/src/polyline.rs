@@ -87,7 +87,7 @@ impl Polyline {
                 return Err(DiscrepancyError::RowsMismatch {
                     s: s.len(),
                     rows: n,
-                })
+                });
             }
             Some(s) => ldc_core::curve_jumps(s)?,
             None => Vec::new(),

@@ -12,7 +12,9 @@ pub enum FairError {
         reason: String,
     },
     /// The metric does not depend on a single coordinate.
-    #[error("{space}: the metric depends on several coordinates; the one-coordinate reparametrisation (docs/MATH.md section 4) needs a metric that depends on one coordinate (for several: the spectral length-fair solve, docs/MATH.md section 7.2, or time-fair transport, section 7.1)")]
+    #[error(
+        "{space}: the metric depends on several coordinates; the one-coordinate reparametrisation (docs/MATH.md section 4) needs a metric that depends on one coordinate (for several: the spectral length-fair solve, docs/MATH.md section 7.2, or time-fair transport, section 7.1)"
+    )]
     NotOneCoordinate {
         /// The space.
         space: String,
@@ -42,7 +44,9 @@ pub enum FairError {
         hi: f64,
     },
     /// The first level of a volume quadrature does not fit the budget.
-    #[error("volume quadrature over {axes} varying axes needs {evals} tensor evaluations for its first level, beyond the budget (stopped by {stop}); raise the budget's work limit or use fewer nodes")]
+    #[error(
+        "volume quadrature over {axes} varying axes needs {evals} tensor evaluations for its first level, beyond the budget (stopped by {stop}); raise the budget's work limit or use fewer nodes"
+    )]
     ShareBudget {
         /// Number of axes the density varies along.
         axes: usize,
@@ -52,7 +56,9 @@ pub enum FairError {
         stop: &'static str,
     },
     /// A volume share did not reach its accuracy.
-    #[error("the volume share of region {index} did not reach its accuracy (estimate {value}, error estimate {error:e}, stopped by {stop}); raise the budget or loosen rel_tol")]
+    #[error(
+        "the volume share of region {index} did not reach its accuracy (estimate {value}, error estimate {error:e}, stopped by {stop}); raise the budget or loosen rel_tol"
+    )]
     ShareNotConverged {
         /// Index of the region.
         index: usize,

@@ -329,7 +329,7 @@ fn reduce<M: Metric<D> + Clone, const D: usize>(
         _ => {
             return Err(FairError::NotOneCoordinate {
                 space: metric.describe(),
-            })
+            });
         }
     };
     let p: f64 = a.iter().map(|x| x * x).product();
@@ -798,11 +798,11 @@ impl<M: Metric<D> + Clone, const D: usize> Reparam<M, D> {
         let mut lower = None;
         for d in [1e-2, 1e-4, 1e-6, 1e-8] {
             let q = self.q_min * (1.0 + d);
-            if let Ok(r) = problem.residual_at(q, &opts) {
-                if r > 0.0 {
-                    lower = Some((q, r));
-                    break;
-                }
+            if let Ok(r) = problem.residual_at(q, &opts)
+                && r > 0.0
+            {
+                lower = Some((q, r));
+                break;
             }
         }
         let (q_lo, r_lo) = lower

@@ -52,7 +52,9 @@ pub enum MapError {
         message: String,
     },
     /// A text grid line has a different width from the first line.
-    #[error("text grid line {line} has {found} cells but line 1 has {expected}: every line must have the same width")]
+    #[error(
+        "text grid line {line} has {found} cells but line 1 has {expected}: every line must have the same width"
+    )]
     Ragged {
         /// 1-based line number.
         line: usize,
@@ -62,7 +64,9 @@ pub enum MapError {
         found: usize,
     },
     /// A text grid holds a character other than `.` and `#`.
-    #[error("text grid line {line}, column {column}: unexpected character {found:?} (use '.' for a free cell and '#' for an occupied one)")]
+    #[error(
+        "text grid line {line}, column {column}: unexpected character {found:?} (use '.' for a free cell and '#' for an occupied one)"
+    )]
     Character {
         /// 1-based line number.
         line: usize,
@@ -139,7 +143,9 @@ pub enum MapError {
         what: &'static str,
     },
     /// Free space is a single cell.
-    #[error("free space is a single cell: a floor plan needs at least two free cells (for one square use the unit square domain)")]
+    #[error(
+        "free space is a single cell: a floor plan needs at least two free cells (for one square use the unit square domain)"
+    )]
     OneCell,
     /// A line of the map YAML could not be read.
     #[error("map YAML line {line}: {what}")]
@@ -156,7 +162,9 @@ pub enum MapError {
         key: &'static str,
     },
     /// The map's origin is rotated.
-    #[error("map YAML line {line}: origin yaw {yaw} is not 0: rotated maps are not supported (rotate the image instead)")]
+    #[error(
+        "map YAML line {line}: origin yaw {yaw} is not 0: rotated maps are not supported (rotate the image instead)"
+    )]
     Yaw {
         /// 1-based line number.
         line: usize,
@@ -185,7 +193,9 @@ pub enum BilliardError {
         y: f64,
     },
     /// The start point is outside free space or on a wall.
-    #[error("start ({x}, {y}) is {what}: start in the interior of free space (inside a free cell, or on an edge or corner shared only by free cells)")]
+    #[error(
+        "start ({x}, {y}) is {what}: start in the interior of free space (inside a free cell, or on an edge or corner shared only by free cells)"
+    )]
     StartOutside {
         /// x.
         x: f64,
@@ -211,7 +221,9 @@ pub enum BilliardError {
         max: u64,
     },
     /// The budget ran out.
-    #[error("budget exhausted ({stop}) after {crossings} cell crossings (arc length {reached} of {length})")]
+    #[error(
+        "budget exhausted ({stop}) after {crossings} cell crossings (arc length {reached} of {length})"
+    )]
     Budget {
         /// `time`, `work` or `cancelled`.
         stop: &'static str,

@@ -339,10 +339,10 @@ fn check_bounds(j: &serde_json::Value) -> Result<(), String> {
         if !(upper.is_finite() && lower <= upper && upper <= 1.0) {
             return Err(format!("bounds out of [0, 1] or crossed: {j}"));
         }
-        if let Some(v) = value {
-            if !(lower <= v && v <= upper) {
-                return Err(format!("value {v} outside [lower, upper]: {j}"));
-            }
+        if let Some(v) = value
+            && !(lower <= v && v <= upper)
+        {
+            return Err(format!("value {v} outside [lower, upper]: {j}"));
         }
     }
     Ok(())

@@ -36,7 +36,9 @@ pub enum MetricError {
         j: usize,
     },
     /// The tensor is not positive definite.
-    #[error("metric tensor at {point:?} is not positive definite (Cholesky failed): the space is degenerate there")]
+    #[error(
+        "metric tensor at {point:?} is not positive definite (Cholesky failed): the space is degenerate there"
+    )]
     NotPositiveDefinite {
         /// The point.
         point: Vec<f64>,
@@ -72,7 +74,9 @@ pub enum MetricError {
         valid: String,
     },
     /// Malformed specification.
-    #[error("bad space specification `{spec}`: {reason} (expected NAME[:KEY=VALUE,...], see `ldc spaces`)")]
+    #[error(
+        "bad space specification `{spec}`: {reason} (expected NAME[:KEY=VALUE,...], see `ldc spaces`)"
+    )]
     Spec {
         /// The specification.
         spec: String,

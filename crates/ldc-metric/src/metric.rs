@@ -131,14 +131,14 @@ pub fn check_dependence<M: Metric<D> + ?Sized, const D: usize>(
         Dependence::One(k) => axis != k,
         Dependence::Several => false,
     };
-    if let Dependence::One(k) = declared {
-        if k >= D {
-            return Err(MetricError::DependenceAxis {
-                space: metric.describe(),
-                axis: k,
-                dim: D,
-            });
-        }
+    if let Dependence::One(k) = declared
+        && k >= D
+    {
+        return Err(MetricError::DependenceAxis {
+            space: metric.describe(),
+            axis: k,
+            dim: D,
+        });
     }
     if matches!(declared, Dependence::Several) {
         return Ok(());

@@ -79,14 +79,14 @@ fn check_shape(shape: &TurnShape) -> Result<(), MissionError> {
             valid: "must be a finite number > 0",
         });
     }
-    if let Some(s) = shape.sigma {
-        if !(s.is_finite() && s > 0.0) {
-            return Err(MissionError::InvalidOption {
-                name: "sigma",
-                value: s,
-                valid: "the curvature rate must be a finite number > 0 (1/length^2)",
-            });
-        }
+    if let Some(s) = shape.sigma
+        && !(s.is_finite() && s > 0.0)
+    {
+        return Err(MissionError::InvalidOption {
+            name: "sigma",
+            value: s,
+            valid: "the curvature rate must be a finite number > 0 (1/length^2)",
+        });
     }
     Ok(())
 }

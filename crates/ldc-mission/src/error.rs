@@ -31,7 +31,9 @@ pub enum MissionError {
         value: f64,
     },
     /// The path turns back on itself: no turning radius can follow it.
-    #[error("vertex {row} at ({x}, {y}) is a reversal (the path turns back by {degrees:.6} degrees): a vehicle with a minimum turning radius cannot follow it; remove the reversal or split the path there")]
+    #[error(
+        "vertex {row} at ({x}, {y}) is a reversal (the path turns back by {degrees:.6} degrees): a vehicle with a minimum turning radius cannot follow it; remove the reversal or split the path there"
+    )]
     Reversal {
         /// 0-based input vertex.
         row: usize,
@@ -43,7 +45,9 @@ pub enum MissionError {
         degrees: f64,
     },
     /// A turn does not fit between its neighbours.
-    #[error("the turn at vertex {row} ({x}, {y}) does not fit: it needs {needed} of the segments beside it, which are {available} long; {fits}")]
+    #[error(
+        "the turn at vertex {row} ({x}, {y}) does not fit: it needs {needed} of the segments beside it, which are {available} long; {fits}"
+    )]
     TurnDoesNotFit {
         /// 0-based input vertex of the first corner that does not fit.
         row: usize,
@@ -61,7 +65,9 @@ pub enum MissionError {
         fits: String,
     },
     /// A turn leaves the free space of the floor plan.
-    #[error("the turn at vertex {row} ({x}, {y}) leaves free space near ({px}, {py}); a smaller --turn-radius, or a path that keeps further from the obstacles there")]
+    #[error(
+        "the turn at vertex {row} ({x}, {y}) leaves free space near ({px}, {py}); a smaller --turn-radius, or a path that keeps further from the obstacles there"
+    )]
     LeavesFreeSpace {
         /// 0-based input vertex.
         row: usize,

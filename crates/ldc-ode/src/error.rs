@@ -98,7 +98,9 @@ pub enum Error {
         iteration: usize,
     },
     /// Adaptive quadrature did not reach the tolerance within its budget.
-    #[error("quadrature did not converge: estimate {estimate}, error estimate {error:e} after {evals} evaluations")]
+    #[error(
+        "quadrature did not converge: estimate {estimate}, error estimate {error:e} after {evals} evaluations"
+    )]
     QuadNotConverged {
         /// Best estimate of the integral.
         estimate: f64,

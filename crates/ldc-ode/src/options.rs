@@ -99,19 +99,19 @@ impl<T: Real> Options<T> {
         // Hairer's codes raise tiny rtol to this floor.
         let floor = T::c(10.0) * eps;
         let rtol = rtol.map(|r| if r > T::zero() && r < floor { floor } else { r });
-        if let Some(h0) = self.h0 {
-            if !(h0 > T::zero()) || !h0.is_finite() {
-                return Err(invalid(
-                    "h0",
-                    h0,
-                    "finite and > 0 (the sign follows the direction)",
-                ));
-            }
+        if let Some(h0) = self.h0
+            && (!(h0 > T::zero()) || !h0.is_finite())
+        {
+            return Err(invalid(
+                "h0",
+                h0,
+                "finite and > 0 (the sign follows the direction)",
+            ));
         }
-        if let Some(hm) = self.h_max {
-            if !(hm > T::zero()) {
-                return Err(invalid("h_max", hm, "> 0"));
-            }
+        if let Some(hm) = self.h_max
+            && !(hm > T::zero())
+        {
+            return Err(invalid("h_max", hm, "> 0"));
         }
         if self.max_steps == 0 {
             return Err(Error::InvalidOption {

@@ -873,10 +873,10 @@ pub fn solve_dense<T: Real, const N: usize, S: System<T, N>>(
     let mut segs = Vec::new();
     loop {
         let r = s.step()?;
-        if let Some(seg) = s.dense_segment() {
-            if segs.last().is_none_or(|l: &Segment<T, N>| l.t1 != seg.t1) {
-                segs.push(seg);
-            }
+        if let Some(seg) = s.dense_segment()
+            && segs.last().is_none_or(|l: &Segment<T, N>| l.t1 != seg.t1)
+        {
+            segs.push(seg);
         }
         if let StopReason::End = r {
             break;

@@ -239,7 +239,7 @@ where
             return Err(match (e, failure.take()) {
                 (Error::NonFiniteValue { .. }, Some(ode)) => ode,
                 (e, _) => e,
-            })
+            });
         }
     };
     let y0 = (problem.init)(r.x);

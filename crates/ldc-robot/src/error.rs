@@ -66,7 +66,9 @@ pub enum RobotError {
         reason: String,
     },
     /// A joint moves no mass (a zero column of the mass matrix).
-    #[error("{file}: joint \"{joint}\" moves no mass (M(q) is singular: its diagonal entry is {diagonal:e}); give the links it moves an <inertial>, or give every joint a rotor inertia with armature=A (A > 0, kg m^2 or kg)")]
+    #[error(
+        "{file}: joint \"{joint}\" moves no mass (M(q) is singular: its diagonal entry is {diagonal:e}); give the links it moves an <inertial>, or give every joint a rotor inertia with armature=A (A > 0, kg m^2 or kg)"
+    )]
     NoMass {
         /// The file.
         file: String,
@@ -77,7 +79,9 @@ pub enum RobotError {
     },
     /// The mass matrix is singular (joints that move the same mass the same
     /// way).
-    #[error("{file}: the mass matrix M(q) is singular at q = {q:?} (joints {joints}); give every joint a rotor inertia with armature=A (A > 0)")]
+    #[error(
+        "{file}: the mass matrix M(q) is singular at q = {q:?} (joints {joints}); give every joint a rotor inertia with armature=A (A > 0)"
+    )]
     Singular {
         /// The file.
         file: String,

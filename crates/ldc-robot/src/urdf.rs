@@ -83,7 +83,7 @@ fn check_xml(text: &str, file: &str) -> Result<(), RobotError> {
                     line: e.line as usize,
                     column: e.col as usize,
                     reason: e.msg.to_string(),
-                })
+                });
             }
         }
     }
@@ -412,9 +412,24 @@ impl<'a> Tree<'a> {
             T::Revolute => JointKind::Revolute,
             T::Continuous => JointKind::Continuous,
             T::Prismatic => JointKind::Prismatic,
-            T::Floating => return Err(refuse("floating", "a free body has no joint-space box; valid on the chain: revolute, continuous, prismatic, fixed")),
-            T::Planar => return Err(refuse("planar", "a planar joint has three coordinates without a box; valid on the chain: revolute, continuous, prismatic, fixed (model it as two prismatic and one revolute joint)")),
-            T::Spherical => return Err(refuse("spherical", "valid on the chain: revolute, continuous, prismatic, fixed (model it as three revolute joints)")),
+            T::Floating => {
+                return Err(refuse(
+                    "floating",
+                    "a free body has no joint-space box; valid on the chain: revolute, continuous, prismatic, fixed",
+                ));
+            }
+            T::Planar => {
+                return Err(refuse(
+                    "planar",
+                    "a planar joint has three coordinates without a box; valid on the chain: revolute, continuous, prismatic, fixed (model it as two prismatic and one revolute joint)",
+                ));
+            }
+            T::Spherical => {
+                return Err(refuse(
+                    "spherical",
+                    "valid on the chain: revolute, continuous, prismatic, fixed (model it as three revolute joints)",
+                ));
+            }
         };
         if let Some(m) = &jt.mimic {
             return Err(refuse(

@@ -32,7 +32,7 @@ fn rules_of(d: usize, kind: &str, rules: Option<Vec<String>>) -> PyResult<Vec<Bo
         _ => {
             return Err(PyValueError::new_err(format!(
                 "kind = {kind:?}: \"A\" (every axis wraps), \"B\" (axis 2 reflects) or \"C\" (every axis reflects)"
-            )))
+            )));
         }
     };
     AnyCubeCurve::class_rules(class, d).map_err(value_error)
@@ -48,7 +48,7 @@ fn direction_of(d: usize, name: Option<&str>, values: Option<Vec<f64>>) -> PyRes
         other => {
             return Err(PyValueError::new_err(format!(
                 "direction = {other:?}: \"golden\", \"sqrt-primes\" or an array of {d} non-zero numbers"
-            )))
+            )));
         }
     };
     Ok(AnyCubeCurve::family(d, family))

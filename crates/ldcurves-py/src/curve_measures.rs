@@ -50,7 +50,7 @@ fn curve_discrepancy(
         m => {
             return Err(PyValueError::new_err(format!(
                 "measure = {m:?}: one of \"star\", \"extreme\""
-            )))
+            )));
         }
     };
     let (data, d) = rows(&points)?;

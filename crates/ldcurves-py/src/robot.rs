@@ -25,7 +25,7 @@ impl PyUrdfArm {
             other => {
                 return Err(PyValueError::new_err(format!(
                     "{other} is not a urdf:FILE space"
-                )))
+                )));
             }
         };
         let depends =

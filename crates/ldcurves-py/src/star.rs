@@ -171,7 +171,7 @@ fn bounds_of((_, exact, lower, upper, bx): StarTupleIn) -> PyResult<Bounds> {
                 k => {
                     return Err(PyValueError::new_err(format!(
                         "box kind {k:?}: \"open\" or \"closed\""
-                    )))
+                    )));
                 }
             };
             b.with_witness(BoxWitness {

@@ -99,7 +99,7 @@ impl UserSpec {
                         "{}: depends = {k}: None (detect), \"constant\", \"several\" or an axis 0 to {}",
                         self.name,
                         D - 1
-                    )))
+                    )));
                 }
             },
         };

@@ -28,7 +28,7 @@ pub fn read(file: &Path, d: usize) -> Result<DensityGrid, CliError> {
         None => {
             return Err(CliError::usage(format!(
                 "--density {name}: the file is empty"
-            )))
+            )));
         }
     };
     if header != want {

@@ -212,7 +212,7 @@ pub fn polyline(
             return Err(CliError::usage(format!(
                 "--measure {} is defined for point sets; use --as points (curves: star, extreme, ergodic)",
                 m.name()
-            )))
+            )));
         }
     };
     // the time left bounds the work; no separate cell limit

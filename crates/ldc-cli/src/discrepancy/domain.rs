@@ -93,7 +93,7 @@ pub fn run(
             return Err(CliError::usage(format!(
                 "--measure {}: relative to a floor plan (--domain grid:FILE) star and extreme are defined (for the length in each free cell, see `ldc floor-shares`)",
                 m.name()
-            )))
+            )));
         }
     };
     let map = load_map("--domain", file, args.domain.cell)?;

@@ -229,12 +229,12 @@ pub fn run(
     show_progress: bool,
     out: &mut dyn Write,
 ) -> Result<(), CliError> {
-    if let Some(g) = args.gap {
-        if !(g > 0.0 && g.is_finite()) {
-            return Err(CliError::usage(format!(
-                "--gap {g}: must be a finite number > 0"
-            )));
-        }
+    if let Some(g) = args.gap
+        && !(g > 0.0 && g.is_finite())
+    {
+        return Err(CliError::usage(format!(
+            "--gap {g}: must be a finite number > 0"
+        )));
     }
     let par = par_arg(args.threads)?;
     let budget = budget_arg(args.budget)?;

@@ -47,12 +47,12 @@ pub fn load_map_keeping(
     keep: Keep,
 ) -> Result<FloorMap, CliError> {
     let name = format!("{arg} grid:{}", path.display());
-    if let Some(h) = cell.size {
-        if !(h.is_finite() && h > 0.0) {
-            return Err(CliError::usage(format!(
-                "--cell {h}: the cell size must be a finite number > 0"
-            )));
-        }
+    if let Some(h) = cell.size
+        && !(h.is_finite() && h > 0.0)
+    {
+        return Err(CliError::usage(format!(
+            "--cell {h}: the cell size must be a finite number > 0"
+        )));
     }
     let inflate = cell.inflate.unwrap_or(0.0);
     if !(inflate.is_finite() && inflate >= 0.0) {
@@ -67,18 +67,18 @@ pub fn load_map_keeping(
         Ok(m) if !m.is_file() => {
             return Err(CliError::usage(format!(
                 "{name}: not a regular file (give a text grid, an image such as .pgm or .png, or a ROS map .yaml)"
-            )))
+            )));
         }
         Ok(m) if m.len() > limit => {
             return Err(CliError::usage(format!(
                 "{name}: {} bytes, more than a map of at most {MAX_CELLS} cells needs",
                 m.len()
-            )))
+            )));
         }
         Err(e) => {
             return Err(CliError::usage(format!(
                 "{name}: cannot read the map file: {e} (give a text grid, an image such as .pgm or .png, or a ROS map .yaml)"
-            )))
+            )));
         }
         _ => {}
     }

@@ -208,7 +208,7 @@ fn header(text: &[u8]) -> Result<Header, String> {
             ("fortran_order", Lit::Bool(b)) => fortran = Some(b),
             ("shape", Lit::Tuple(t)) => shape = Some(t),
             ("fortran_order" | "shape", _) => {
-                return Err(format!("the header's '{key}' has the wrong type"))
+                return Err(format!("the header's '{key}' has the wrong type"));
             }
             _ => return Err(format!("the header has the unknown key '{key}'")),
         }
@@ -252,7 +252,7 @@ fn fill(reader: &mut dyn Read, buf: &mut [u8]) -> Result<(), Short> {
                 return Err(Short {
                     got,
                     error: Some(e),
-                })
+                });
             }
         }
     }
@@ -267,7 +267,7 @@ fn float_type(source: &str, descr: &Lit) -> Result<(usize, bool), CliError> {
             return Err(err(
                 source,
                 "a .npy array of a structured dtype: float64 or float32 is needed",
-            ))
+            ));
         }
     };
     let unsupported = || {
@@ -326,7 +326,7 @@ pub(super) fn read(
             return Err(invalid(
                 &source,
                 format!("format version {v}.{} (1.0, 2.0 and 3.0 are read)", pre[7]),
-            ))
+            ));
         }
     };
     if len > MAX_HEADER {
@@ -352,8 +352,10 @@ pub(super) fn read(
         ref s => {
             return Err(err(
                 &source,
-                format!("a .npy array of shape {s:?}: a 1-D array (n points) or a 2-D array (n x d) is needed"),
-            ))
+                format!(
+                    "a .npy array of shape {s:?}: a 1-D array (n points) or a 2-D array (n x d) is needed"
+                ),
+            ));
         }
     };
     if n == 0 || d == 0 {

@@ -82,7 +82,7 @@ fn mc_detection(rows: &[(f64, [f64; 2])], r: f64, n: usize) -> (f64, f64) {
     let mut rng = ChaCha8Rng::seed_from_u64(7);
     let t: Vec<f64> = (0..n)
         .map(|_| {
-            let q = [rng.gen::<f64>(), rng.gen::<f64>()];
+            let q = [rng.r#gen::<f64>(), rng.r#gen::<f64>()];
             first_hit(rows, q, r).unwrap_or(l)
         })
         .collect();
@@ -180,7 +180,7 @@ fn golden_curve_against_monte_carlo(class: &str) {
     let n = 20_000;
     let seen = (0..n)
         .filter(|_| {
-            let q = [rng.gen::<f64>(), rng.gen::<f64>()];
+            let q = [rng.r#gen::<f64>(), rng.r#gen::<f64>()];
             first_hit(&rows, q, r).is_some_and(|t| t <= 10.0)
         })
         .count() as f64

@@ -211,7 +211,9 @@ fn random_rows_3d(name: &str) -> String {
     let mut rng = ChaCha8Rng::seed_from_u64(12345);
     let mut csv = String::from("p1,p2,p3\n");
     for _ in 0..1200 {
-        let row: Vec<String> = (0..3).map(|_| format!("{:?}", rng.gen::<f64>())).collect();
+        let row: Vec<String> = (0..3)
+            .map(|_| format!("{:?}", rng.r#gen::<f64>()))
+            .collect();
         csv.push_str(&row.join(","));
         csv.push('\n');
     }
@@ -302,7 +304,9 @@ fn polyline_time_budget() {
     let mut rng = ChaCha8Rng::seed_from_u64(12345);
     let mut csv = String::from("p1,p2,p3\n");
     for _ in 0..1200 {
-        let row: Vec<String> = (0..3).map(|_| format!("{:?}", rng.gen::<f64>())).collect();
+        let row: Vec<String> = (0..3)
+            .map(|_| format!("{:?}", rng.r#gen::<f64>()))
+            .collect();
         csv.push_str(&row.join(","));
         csv.push('\n');
     }

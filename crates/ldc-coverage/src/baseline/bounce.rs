@@ -83,7 +83,7 @@ fn cast(map: &FloorMap, u: [f64; 2], v: [f64; 2], max: f64) -> f64 {
 /// A heading from `u` that leads into free space, uniform among those.
 fn heading(map: &FloorMap, u: [f64; 2], rng: &mut ChaCha8Rng) -> Option<[f64; 2]> {
     for _ in 0..256 {
-        let th = TAU * rng.gen::<f64>();
+        let th = TAU * rng.r#gen::<f64>();
         let v = [th.cos(), th.sin()];
         if cast(map, u, v, 1.0) > 1e-9 {
             return Some(v);
@@ -121,10 +121,10 @@ pub(crate) fn random_bounce(
         }
         u = q;
         runs += 1;
-        if runs.is_multiple_of(1024) {
-            if let Some(s) = meter.check(runs) {
-                return Err(s);
-            }
+        if runs.is_multiple_of(1024)
+            && let Some(s) = meter.check(runs)
+        {
+            return Err(s);
         }
     }
     Ok(())

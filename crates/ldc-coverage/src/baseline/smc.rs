@@ -171,10 +171,10 @@ pub(crate) fn smc(
         reflect_run(b, rect, heading, step);
         c.integrate(x, [heading[0] / size[0], heading[1] / size[1]], step);
         steps += 1;
-        if steps.is_multiple_of(1024) {
-            if let Some(s) = meter.check(steps) {
-                return Err(s);
-            }
+        if steps.is_multiple_of(1024)
+            && let Some(s) = meter.check(steps)
+        {
+            return Err(s);
         }
     }
     Ok(c)

@@ -23,14 +23,14 @@ pub(crate) fn random_walk(
     let mut runs = 0u64;
     while !b.full() {
         // inverse CDF of Exp(1 / mean); 1 - u is in (0, 1]
-        let len = -mean * (1.0 - rng.gen::<f64>()).ln();
-        let theta = TAU * rng.gen::<f64>();
+        let len = -mean * (1.0 - rng.r#gen::<f64>()).ln();
+        let theta = TAU * rng.r#gen::<f64>();
         reflect_run(b, rect, [theta.cos(), theta.sin()], len);
         runs += 1;
-        if runs.is_multiple_of(1024) {
-            if let Some(s) = meter.check(runs) {
-                return Err(s);
-            }
+        if runs.is_multiple_of(1024)
+            && let Some(s) = meter.check(runs)
+        {
+            return Err(s);
         }
     }
     Ok(())

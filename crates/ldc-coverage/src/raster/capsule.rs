@@ -221,11 +221,11 @@ mod tests {
         // (decreasing in t), an independent computation.
         let mut rng = ChaCha8Rng::seed_from_u64(3);
         for _ in 0..2000 {
-            let a = [rng.gen::<f64>(), rng.gen::<f64>()];
-            let b = [rng.gen::<f64>(), rng.gen::<f64>()];
+            let a = [rng.r#gen::<f64>(), rng.r#gen::<f64>()];
+            let b = [rng.r#gen::<f64>(), rng.r#gen::<f64>()];
             let g = seg(a, b, 2.0);
-            let q = [rng.gen::<f64>(), rng.gen::<f64>()];
-            let rho = 0.3 * rng.gen::<f64>();
+            let q = [rng.r#gen::<f64>(), rng.r#gen::<f64>()];
+            let rho = 0.3 * rng.r#gen::<f64>();
             let got = first_hit(&g, q, rho * rho);
             if dist(&g, q) > rho {
                 assert!(got.is_infinite(), "{got}");
@@ -248,16 +248,16 @@ mod tests {
     fn strip_range_contains_every_capsule_point_and_is_tight() {
         let mut rng = ChaCha8Rng::seed_from_u64(4);
         for _ in 0..300 {
-            let a = [rng.gen::<f64>(), rng.gen::<f64>()];
-            let b = if rng.gen::<f64>() < 0.1 {
+            let a = [rng.r#gen::<f64>(), rng.r#gen::<f64>()];
+            let b = if rng.r#gen::<f64>() < 0.1 {
                 a
             } else {
-                [rng.gen::<f64>(), rng.gen::<f64>()]
+                [rng.r#gen::<f64>(), rng.r#gen::<f64>()]
             };
             let g = seg(a, b, 0.0);
-            let rho = 0.05 + 0.1 * rng.gen::<f64>();
-            let y0 = rng.gen::<f64>() * 1.2 - 0.1;
-            let y1 = y0 + 0.05 * rng.gen::<f64>();
+            let rho = 0.05 + 0.1 * rng.r#gen::<f64>();
+            let y0 = rng.r#gen::<f64>() * 1.2 - 0.1;
+            let y1 = y0 + 0.05 * rng.r#gen::<f64>();
             let range = strip_x_range(&g, rho, y0, y1);
             // sample the strip finely: every capsule point is in the range,
             // and the extreme sampled points come close to its ends

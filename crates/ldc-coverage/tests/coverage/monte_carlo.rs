@@ -157,7 +157,7 @@ fn random_walk_in_a_rectangle() {
     let path = baseline(Pattern::RandomWalk, &b, &d).unwrap();
     let o = opts(0.04, vec![0.1, 0.3, 0.5, 0.8, 1.0]);
     compare("walk", &path, &d, &o, 40_000, |g| {
-        [2.0 * g.gen::<f64>(), g.gen::<f64>()]
+        [2.0 * g.r#gen::<f64>(), g.r#gen::<f64>()]
     });
 }
 
@@ -180,7 +180,7 @@ fn wrapping_curve_with_jumps() {
     let rep = coverage(&path, &Domain::UnitSquare, &o).unwrap();
     assert_eq!(rep.turns, 0);
     compare("class A", &path, &Domain::UnitSquare, &o, 40_000, |g| {
-        [g.gen::<f64>(), g.gen::<f64>()]
+        [g.r#gen::<f64>(), g.r#gen::<f64>()]
     });
 }
 
@@ -206,7 +206,7 @@ fn floor_plan_with_an_obstacle() {
     // the last segment runs up into the free cell (1, 2)
     let o = opts(0.06, vec![0.1, 0.2, 0.3]);
     compare("floor plan", &path, &d, &o, 40_000, |rng| loop {
-        let q = [1.25 * rng.gen::<f64>(), 0.75 * rng.gen::<f64>()];
+        let q = [1.25 * rng.r#gen::<f64>(), 0.75 * rng.r#gen::<f64>()];
         if d.contains(q) {
             break q;
         }

@@ -42,8 +42,7 @@ pub enum L2Kind {
 }
 
 /// The valid method names, for error messages.
-pub const METHOD_NAMES: &str =
-    "one of \"CD\", \"WD\", \"MD\", \"L2-star\", \"L2\" (unanchored), \"S2\" (symmetric), \"periodic\" (alpha = 2, 4 or 6; also \"P2\", \"P4\", \"P6\")";
+pub const METHOD_NAMES: &str = "one of \"CD\", \"WD\", \"MD\", \"L2-star\", \"L2\" (unanchored), \"S2\" (symmetric), \"periodic\" (alpha = 2, 4 or 6; also \"P2\", \"P4\", \"P6\")";
 
 impl L2Kind {
     /// Whether `scipy.stats.qmc.discrepancy` returns the squared value
@@ -88,7 +87,7 @@ impl L2Kind {
                     name: "method",
                     value: format!("{m:?}"),
                     valid: METHOD_NAMES,
-                })
+                });
             }
         };
         match alpha {

@@ -118,11 +118,11 @@ fn closed(s: &Sorted, n: usize, meter: &Meter) -> Side {
         tree.advance(a);
         offer(&tree, 1.0, a, &mut best, &mut buf);
         round += 1;
-        if round % CHECK_EVERY == 0 {
-            if let Some(stop) = meter.interrupted() {
-                best.stop = Some(stop);
-                return best;
-            }
+        if round % CHECK_EVERY == 0
+            && let Some(stop) = meter.interrupted()
+        {
+            best.stop = Some(stop);
+            return best;
         }
     }
     best
@@ -156,11 +156,11 @@ fn open(s: &Sorted, n: usize, meter: &Meter) -> Side {
             i += 1;
         }
         round += 1;
-        if round % CHECK_EVERY == 0 {
-            if let Some(stop) = meter.interrupted() {
-                best.stop = Some(stop);
-                return best;
-            }
+        if round % CHECK_EVERY == 0
+            && let Some(stop) = meter.interrupted()
+        {
+            best.stop = Some(stop);
+            return best;
         }
     }
     if ev.last().is_none_or(|e| e.0 < 1.0) {

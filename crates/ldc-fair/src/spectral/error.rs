@@ -16,7 +16,9 @@ pub enum SpectralError {
         axis: usize,
     },
     /// Continuation from the averaged metric did not reach the metric.
-    #[error("no length-fair deformation found: continuation g_s = (1 - s) gbar + s g stalled at s = {s:.6} on the {grid}^{dims} grid (Newton residual {residual:.3e} of |a|_g at the next step)")]
+    #[error(
+        "no length-fair deformation found: continuation g_s = (1 - s) gbar + s g stalled at s = {s:.6} on the {grid}^{dims} grid (Newton residual {residual:.3e} of |a|_g at the next step)"
+    )]
     Continuation {
         /// Points per axis.
         grid: usize,
@@ -28,7 +30,9 @@ pub enum SpectralError {
         residual: f64,
     },
     /// A discrete solution was found but does not hold up under refinement.
-    #[error("the {grid}^{dims} solution (q = {q:.12}) does not hold up under refinement: {reason} (q at twice the grid {q_fine:.12}, residual on the finer grid {residual:.3e} of |a|_g, Fourier tail {tail:.3e}, min J {min_j:.3e}); it is not a solution of the continuous problem")]
+    #[error(
+        "the {grid}^{dims} solution (q = {q:.12}) does not hold up under refinement: {reason} (q at twice the grid {q_fine:.12}, residual on the finer grid {residual:.3e} of |a|_g, Fourier tail {tail:.3e}, min J {min_j:.3e}); it is not a solution of the continuous problem"
+    )]
     Rejected {
         /// Points per axis of the first solve.
         grid: usize,

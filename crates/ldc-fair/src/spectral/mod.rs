@@ -466,8 +466,10 @@ impl<const D: usize> Spectral<D> {
                         f64::NAN,
                         f64::NAN,
                         f64::NAN,
-                        format!("no solution on the {n2}-grid (Newton from the interpolant fails, continuation stalls at s = {s:.4}, residual {residual:.2e})"),
-                    ))
+                        format!(
+                            "no solution on the {n2}-grid (Newton from the interpolant fails, continuation stalls at s = {s:.4}, residual {residual:.2e})"
+                        ),
+                    ));
                 }
                 Err(e) => return Err(e),
             }

@@ -67,7 +67,7 @@ pub(crate) fn newton<M: Metric<D> + ?Sized, const D: usize>(
                     residual: f64::INFINITY,
                     iterations: it,
                     min_j: f64::NAN,
-                })
+                });
             }
             Err(e) => return Err(e),
         };

@@ -143,13 +143,13 @@ impl<M: Metric<D> + ?Sized, const D: usize> Problem<'_, M, D> {
             min_j: f64::INFINITY,
         };
         for i in 0..n {
-            if i % EVAL_CHECK == 0 {
-                if let Some(stop) = self.meter.interrupted() {
-                    return Err(FairError::Spectral(SpectralError::Budget {
-                        stop: stop.name(),
-                        during: "evaluating the collocation equations",
-                    }));
-                }
+            if i % EVAL_CHECK == 0
+                && let Some(stop) = self.meter.interrupted()
+            {
+                return Err(FairError::Spectral(SpectralError::Budget {
+                    stop: stop.name(),
+                    during: "evaluating the collocation equations",
+                }));
             }
             let u = self.phi(g, i, f[i]);
             let gs = self.gbar * (1.0 - s) + self.tensor_checked(&u)? * s;

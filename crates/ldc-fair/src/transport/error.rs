@@ -22,7 +22,9 @@ pub enum TransportError {
         max: usize,
     },
     /// The density is negative or not finite at a point.
-    #[error("density is {value} at u = {point:?}: a density must be finite and >= 0 everywhere in [0,1]^d")]
+    #[error(
+        "density is {value} at u = {point:?}: a density must be finite and >= 0 everywhere in [0,1]^d"
+    )]
     BadDensity {
         /// The point.
         point: Vec<f64>,
@@ -34,7 +36,9 @@ pub enum TransportError {
     ZeroMass,
     /// The interpolated density is not positive at a point where the
     /// density is (the polynomial dipped below zero).
-    #[error("the degree-{degree} table of the density is {value:e} <= 0 at u = {point:?} where the density is {exact:e}: use degree 1 (piecewise linear, never negative) or a finer grid")]
+    #[error(
+        "the degree-{degree} table of the density is {value:e} <= 0 at u = {point:?} where the density is {exact:e}: use degree 1 (piecewise linear, never negative) or a finer grid"
+    )]
     NotPositive {
         /// Polynomial degree per cell.
         degree: usize,
@@ -46,7 +50,9 @@ pub enum TransportError {
         exact: f64,
     },
     /// The tables did not reach the requested accuracy within the grid limit.
-    #[error("the density tables reach accuracy {reached:.3e} (max |rho_table - rho| / mean rho at {checks} check points) with {cells} cells of degree {degree} per axis, not the requested {tol:.1e}: raise max_grid or the degree, or loosen tol")]
+    #[error(
+        "the density tables reach accuracy {reached:.3e} (max |rho_table - rho| / mean rho at {checks} check points) with {cells} cells of degree {degree} per axis, not the requested {tol:.1e}: raise max_grid or the degree, or loosen tol"
+    )]
     Accuracy {
         /// Accuracy reached on the finest grid tried.
         reached: f64,
@@ -60,7 +66,9 @@ pub enum TransportError {
         checks: usize,
     },
     /// The tables would be too large.
-    #[error("transport tables would hold {entries} numbers (limit {limit}): use fewer cells per axis or a lower degree")]
+    #[error(
+        "transport tables would hold {entries} numbers (limit {limit}): use fewer cells per axis or a lower degree"
+    )]
     TooLarge {
         /// Numbers the tables would hold.
         entries: usize,

@@ -157,14 +157,14 @@ impl<const D: usize> Transport<D> {
         let (mut sum, mut max, mut min) = (0.0, 0.0_f64, f64::INFINITY);
         let den = (opts.samples - 1) as f64;
         for i in 0..opts.samples {
-            if i % 4096 == 0 {
-                if let Some(s) = meter.check(i as u64) {
-                    return Err(TransportError::Budget {
-                        stop: s.name(),
-                        during: "sampling the speed profile",
-                    }
-                    .into());
+            if i % 4096 == 0
+                && let Some(s) = meter.check(i as u64)
+            {
+                return Err(TransportError::Budget {
+                    stop: s.name(),
+                    during: "sampling the speed profile",
                 }
+                .into());
             }
             let t = opts.length * i as f64 / den;
             let y = curve.position(t);

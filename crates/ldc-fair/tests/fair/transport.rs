@@ -24,7 +24,7 @@ fn rng() -> ChaCha8Rng {
 }
 
 fn random_point<const D: usize>(r: &mut ChaCha8Rng) -> SVector<f64, D> {
-    SVector::from_fn(|_, _| r.gen::<f64>())
+    SVector::from_fn(|_, _| r.r#gen::<f64>())
 }
 
 /// A smooth 3D density that depends on every axis.
@@ -91,7 +91,7 @@ fn faces_fixed_and_inverse() {
         assert!((t.inverse(&u).unwrap() - y).amax() < 1e-12);
         // Faces: a coordinate at 0 or 1 stays there.
         let axis = r.gen_range(0..3);
-        y[axis] = if r.gen::<bool>() { 1.0 } else { 0.0 };
+        y[axis] = if r.r#gen::<bool>() { 1.0 } else { 0.0 };
         let u = t.map(&y).unwrap();
         assert_eq!(u[axis], y[axis]);
     }
@@ -194,7 +194,7 @@ fn star_annulus_closed_form() {
     let mut r = rng();
     let h = 1e-6;
     for _ in 0..50 {
-        let y = SVector::from([0.05 + 0.9 * r.gen::<f64>(), 0.05 + 0.9 * r.gen::<f64>()]);
+        let y = SVector::from([0.05 + 0.9 * r.r#gen::<f64>(), 0.05 + 0.9 * r.r#gen::<f64>()]);
         let x = |y: SVector<f64, 2>| SVector::from(s.point(&s.fair_map(&y)));
         let dx1 = (x(y + SVector::from([h, 0.0])) - x(y - SVector::from([h, 0.0]))) / (2.0 * h);
         let dx2 = (x(y + SVector::from([0.0, h])) - x(y - SVector::from([0.0, h]))) / (2.0 * h);
@@ -230,7 +230,7 @@ fn jacobian_matches_finite_differences() {
     let mut r = rng();
     let h = 1e-6;
     for _ in 0..30 {
-        let y = SVector::<f64, 3>::from_fn(|_, _| 0.01 + 0.98 * r.gen::<f64>());
+        let y = SVector::<f64, 3>::from_fn(|_, _| 0.01 + 0.98 * r.r#gen::<f64>());
         let j = t.jacobian(&y).unwrap();
         let mut fd = SMatrix::<f64, 3, 3>::zeros();
         for c in 0..3 {
@@ -325,7 +325,7 @@ fn degree_one_with_zeros() {
     let t = Transport::<2>::build(&rho, &opts).unwrap();
     let mut r = rng();
     for _ in 0..200 {
-        let y = SVector::<f64, 2>::from_fn(|_, _| 0.001 + 0.998 * r.gen::<f64>());
+        let y = SVector::<f64, 2>::from_fn(|_, _| 0.001 + 0.998 * r.r#gen::<f64>());
         let u = t.map(&y).unwrap();
         assert!(u[0] <= 0.5 + 1.0 / 128.0, "{u}");
         assert!((t.inverse(&u).unwrap() - y).amax() < 1e-9);

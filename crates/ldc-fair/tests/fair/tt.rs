@@ -58,7 +58,7 @@ fn five_axes_against_the_closed_form() {
     assert!(rep.ranks.iter().all(|&r| r <= 3), "{rep:?}");
     let mut r = ChaCha8Rng::seed_from_u64(7);
     for _ in 0..200 {
-        let u = SVector::<f64, 5>::from_fn(|_, _| r.gen::<f64>());
+        let u = SVector::<f64, 5>::from_fn(|_, _| r.r#gen::<f64>());
         let y = t.inverse(&u).unwrap();
         assert!((y - wave_cdf(&u)).amax() < 1e-7, "{u:?}");
         let back = t.map(&y).unwrap();
@@ -119,7 +119,7 @@ fn arm3_tensor_train_against_the_tables() {
     let mut r = ChaCha8Rng::seed_from_u64(3);
     let mut worst = 0.0_f64;
     for _ in 0..300 {
-        let y = SVector::<f64, 3>::from_fn(|_, _| r.gen::<f64>());
+        let y = SVector::<f64, 3>::from_fn(|_, _| r.r#gen::<f64>());
         worst = worst.max((tables.map(&y).unwrap() - tt.map(&y).unwrap()).amax());
     }
     assert!(worst < 1e-6, "{worst}");

@@ -102,11 +102,11 @@ fn reflections_match_brute_force_ray_casting() {
                     break (i, j);
                 }
             };
-            let start = [i as f64 + rng.gen::<f64>(), j as f64 + rng.gen::<f64>()];
+            let start = [i as f64 + rng.r#gen::<f64>(), j as f64 + rng.r#gen::<f64>()];
             let a: f64 = rng.gen_range(0.1..3.0);
             let dir = [
-                if rng.gen() { 1.0 } else { -1.0 },
-                if rng.gen() { a } else { -a },
+                if rng.r#gen() { 1.0 } else { -1.0 },
+                if rng.r#gen() { a } else { -a },
             ];
             let b = Billiard::new(&m, &opts(dir, start)).unwrap();
             let got = vertices(&b, 200.0);
@@ -248,8 +248,8 @@ fn corner_rule_is_the_limit_of_shifted_starts() {
             continue;
         };
         let (i, j) = m.first_free_cell();
-        let sx = if rng.gen() { 1.0 } else { -1.0 };
-        let sy = if rng.gen() { 1.0 } else { -1.0 };
+        let sx = if rng.r#gen() { 1.0 } else { -1.0 };
+        let sy = if rng.r#gen() { 1.0 } else { -1.0 };
         let start = [i as f64 + 0.5, j as f64 + 0.5];
         let exact = Billiard::new(&m, &opts([sx, sy], start)).unwrap();
         let eps = 1e-9;

@@ -143,7 +143,7 @@ impl FloorMap {
                         return Err(MapError::StartOutside {
                             at: probe.fmt_point(p),
                             what: "in an occupied cell",
-                        })
+                        });
                     }
                 }
             }

@@ -170,7 +170,7 @@ impl RosMap {
                     return Err(err(
                         line,
                         format!("unknown key `{other}` (the keys are {KEYS})"),
-                    ))
+                    ));
                 }
             }
             seen.push(key);

@@ -92,7 +92,7 @@ pub(super) fn parse(text: &str) -> Result<(usize, usize, Vec<bool>), MapError> {
                         line: r + 1,
                         column: i + 1,
                         found: other,
-                    })
+                    });
                 }
             };
             if i < nx {

@@ -273,14 +273,15 @@ impl CellModel {
                 let p = at(u);
                 let v = self.phi(p[0], p[1]);
                 see(p, v);
-                if let Some((u0, v0)) = prev {
-                    if u > u0 && q != 0.0 {
-                        let b = (v - v0) / (u - u0) - q * (u0 + u);
-                        let uc = -b / (2.0 * q);
-                        if uc > u0 && uc < u {
-                            let pc = at(uc);
-                            see(pc, self.phi(pc[0], pc[1]));
-                        }
+                if let Some((u0, v0)) = prev
+                    && u > u0
+                    && q != 0.0
+                {
+                    let b = (v - v0) / (u - u0) - q * (u0 + u);
+                    let uc = -b / (2.0 * q);
+                    if uc > u0 && uc < u {
+                        let pc = at(uc);
+                        see(pc, self.phi(pc[0], pc[1]));
                     }
                 }
                 prev = Some((u, v));

@@ -44,8 +44,8 @@ fn cell_models_agree_with_direct_evaluation() {
                 assert_eq!(rm.hinges.len(), dm.hinges.len(), "cell ({cx}, {cy})");
                 let (sx, sy) = (p.xs.span(cx), p.ys.span(cy));
                 for _ in 0..4 {
-                    let a = sx.lo.x + rng.gen::<f64>() * (sx.hi.x - sx.lo.x);
-                    let bb = sy.lo.x + rng.gen::<f64>() * (sy.hi.x - sy.lo.x);
+                    let a = sx.lo.x + rng.r#gen::<f64>() * (sx.hi.x - sx.lo.x);
+                    let bb = sy.lo.x + rng.r#gen::<f64>() * (sy.hi.x - sy.lo.x);
                     // interior points: the one-sided flag does not matter
                     let e = |x: f64, s: super::cuts::Span| {
                         if x == s.lo.x {
@@ -95,8 +95,8 @@ fn cell_extremes_bound_dense_samples() {
             let (sx, sy) = (p.xs.span(cx), p.ys.span(cy));
             assert!((m.phi(e.at_max[0], e.at_max[1]) - e.max).abs() < 1e-15);
             for _ in 0..200 {
-                let a = sx.lo.x + rng.gen::<f64>() * (sx.hi.x - sx.lo.x);
-                let b = sy.lo.x + rng.gen::<f64>() * (sy.hi.x - sy.lo.x);
+                let a = sx.lo.x + rng.r#gen::<f64>() * (sx.hi.x - sx.lo.x);
+                let b = sy.lo.x + rng.r#gen::<f64>() * (sy.hi.x - sy.lo.x);
                 let f = m.phi(a, b);
                 assert!(
                     f <= e.max + 1e-14 && f >= e.min - 1e-14,

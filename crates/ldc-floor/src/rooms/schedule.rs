@@ -440,10 +440,10 @@ pub fn rooms_path(
             direction: directions[r],
             start: Some(deepest),
         };
-        if r == start_region {
-            if let Some(p) = options.start {
-                o.start = Some(p);
-            }
+        if r == start_region
+            && let Some(p) = options.start
+        {
+            o.start = Some(p);
         }
         let b = match Billiard::new(&submaps[r], &o) {
             Ok(b) => b,

@@ -113,12 +113,12 @@ fn square_map_agrees_with_ldc_discrepancy_for_any_polyline() {
             if rng.gen_bool(0.3) {
                 p[0] = rng.gen_range(0..=4) as f64;
             }
-            if let Some(q) = v.last().copied() {
-                if rng.gen_bool(0.4) {
-                    // axis-parallel piece
-                    let k = rng.gen_range(0..2);
-                    p[k] = q[k];
-                }
+            if let Some(q) = v.last().copied()
+                && rng.gen_bool(0.4)
+            {
+                // axis-parallel piece
+                let k = rng.gen_range(0..2);
+                p[k] = q[k];
             }
             v.push(p);
         }

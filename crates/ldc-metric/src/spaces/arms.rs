@@ -81,10 +81,26 @@ impl BuiltIn for Arm2 {
         name: "arm2",
         dim: "2",
         params: &[
-            ParamInfo { name: "l1", default: 1.0, meaning: "first link length, > 0" },
-            ParamInfo { name: "l2", default: 0.7, meaning: "second link length, > 0" },
-            ParamInfo { name: "t0", default: 0.3, meaning: "lower elbow angle (radians), 0 < t0 < t1" },
-            ParamInfo { name: "t1", default: 2.8, meaning: "upper elbow angle (radians), t1 < pi" },
+            ParamInfo {
+                name: "l1",
+                default: 1.0,
+                meaning: "first link length, > 0",
+            },
+            ParamInfo {
+                name: "l2",
+                default: 0.7,
+                meaning: "second link length, > 0",
+            },
+            ParamInfo {
+                name: "t0",
+                default: 0.3,
+                meaning: "lower elbow angle (radians), 0 < t0 < t1",
+            },
+            ParamInfo {
+                name: "t1",
+                default: 2.8,
+                meaning: "upper elbow angle (radians), t1 < pi",
+            },
         ],
         about: "planar two-link arm, metric of end-effector motion J^T J, elbow zone (docs/MATH.md section 5.2)",
         parametrisation: "p1: shoulder angle 2 pi p1; p2: elbow angle t0 + (t1 - t0) p2",
@@ -303,12 +319,36 @@ impl BuiltIn for Arm3 {
         name: "arm3",
         dim: "3",
         params: &[
-            ParamInfo { name: "l1", default: 1.0, meaning: "first link length, > 0" },
-            ParamInfo { name: "l2", default: 0.8, meaning: "second link length, > 0" },
-            ParamInfo { name: "l3", default: 0.6, meaning: "third link length, > 0" },
-            ParamInfo { name: "m1", default: 1.0, meaning: "mass at the end of link 1, > 0" },
-            ParamInfo { name: "m2", default: 0.7, meaning: "mass at the end of link 2, > 0" },
-            ParamInfo { name: "m3", default: 0.4, meaning: "mass at the end of link 3, > 0" },
+            ParamInfo {
+                name: "l1",
+                default: 1.0,
+                meaning: "first link length, > 0",
+            },
+            ParamInfo {
+                name: "l2",
+                default: 0.8,
+                meaning: "second link length, > 0",
+            },
+            ParamInfo {
+                name: "l3",
+                default: 0.6,
+                meaning: "third link length, > 0",
+            },
+            ParamInfo {
+                name: "m1",
+                default: 1.0,
+                meaning: "mass at the end of link 1, > 0",
+            },
+            ParamInfo {
+                name: "m2",
+                default: 0.7,
+                meaning: "mass at the end of link 2, > 0",
+            },
+            ParamInfo {
+                name: "m3",
+                default: 0.4,
+                meaning: "mass at the end of link 3, > 0",
+            },
         ],
         about: "planar three-link arm, revolute joints without limits (the torus T^3), kinetic-energy metric of point masses at the link ends (docs/MATH.md section 7.3)",
         parametrisation: "p_i: joint angle q_i = 2 pi p_i (relative to the previous link)",

@@ -98,9 +98,21 @@ impl BuiltIn for Cone {
         name: "cone",
         dim: "2",
         params: &[
-            ParamInfo { name: "r0", default: 1.0, meaning: "radius at height 0, > 0" },
-            ParamInfo { name: "r1", default: 0.5, meaning: "radius at height h, > 0" },
-            ParamInfo { name: "h", default: 1.0, meaning: "height, >= 0 (> 0 when r0 = r1: the cylinder)" },
+            ParamInfo {
+                name: "r0",
+                default: 1.0,
+                meaning: "radius at height 0, > 0",
+            },
+            ParamInfo {
+                name: "r1",
+                default: 0.5,
+                meaning: "radius at height h, > 0",
+            },
+            ParamInfo {
+                name: "h",
+                default: 1.0,
+                meaning: "height, >= 0 (> 0 when r0 = r1: the cylinder)",
+            },
         ],
         about: "lateral surface of a cone frustum between radii r0 (height 0) and r1 (height h), area pi l (r0 + r1) with slant l (docs/MATH.md section 5.6)",
         parametrisation: "p1: azimuth 2 pi p1; p2: along the slant, radius r0 + (r1 - r0) p2, height h p2",

@@ -13,7 +13,11 @@ use nalgebra::{SMatrix, SVector};
 pub(crate) const CUBE: SpaceInfo = SpaceInfo {
     name: "cube",
     dim: "d",
-    params: &[ParamInfo { name: "d", default: 2.0, meaning: "dimension, integer 1..=16" }],
+    params: &[ParamInfo {
+        name: "d",
+        default: 2.0,
+        meaning: "dimension, integer 1..=16",
+    }],
     about: "the unit cube [0,1]^d with the Euclidean metric (paper section 3, Theorem 3)",
     parametrisation: "p_i = x_i",
     embedding: "x_i = p_i (m = d)",

@@ -72,8 +72,16 @@ impl BuiltIn for So3Zone {
         name: "so3-zone",
         dim: "3",
         params: &[
-            ParamInfo { name: "b0", default: 0.3, meaning: "lower tilt (radians), 0 < b0 < b1" },
-            ParamInfo { name: "b1", default: 2.8, meaning: "upper tilt (radians), b1 < pi" },
+            ParamInfo {
+                name: "b0",
+                default: 0.3,
+                meaning: "lower tilt (radians), 0 < b0 < b1",
+            },
+            ParamInfo {
+                name: "b1",
+                default: 2.8,
+                meaning: "upper tilt (radians), b1 < pi",
+            },
         ],
         about: "rotations, ZYZ Euler angles, tilt in a zone; bi-invariant metric, Haar volume (docs/MATH.md section 5.3)",
         parametrisation: "p1: alpha = 2 pi p1; p2: beta = b0 + (b1 - b0) p2; p3: gamma = 2 pi p3",

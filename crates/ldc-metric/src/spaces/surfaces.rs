@@ -58,8 +58,16 @@ impl BuiltIn for Torus {
         name: "torus",
         dim: "2",
         params: &[
-            ParamInfo { name: "a", default: 2.0, meaning: "major radius, > b" },
-            ParamInfo { name: "b", default: 1.0, meaning: "tube radius, > 0" },
+            ParamInfo {
+                name: "a",
+                default: 2.0,
+                meaning: "major radius, > b",
+            },
+            ParamInfo {
+                name: "b",
+                default: 1.0,
+                meaning: "tube radius, > 0",
+            },
         ],
         about: "torus of revolution (paper section 5.3, eq. 37)",
         parametrisation: "p1: angle 2 pi p1 around the main axis; p2: angle 2 pi p2 around the tube",
@@ -276,8 +284,16 @@ impl BuiltIn for SphereZone {
         name: "sphere-zone",
         dim: "2",
         params: &[
-            ParamInfo { name: "v0", default: 0.2, meaning: "lower polar angle in units of pi, 0 < v0 < v1" },
-            ParamInfo { name: "v1", default: 0.8, meaning: "upper polar angle in units of pi, v1 < 1" },
+            ParamInfo {
+                name: "v0",
+                default: 0.2,
+                meaning: "lower polar angle in units of pi, 0 < v0 < v1",
+            },
+            ParamInfo {
+                name: "v1",
+                default: 0.8,
+                meaning: "upper polar angle in units of pi, v1 < 1",
+            },
         ],
         about: "zone of the unit sphere between polar angles pi v0 and pi v1 (paper section 5.4, eq. 38)",
         parametrisation: "p1: azimuth 2 pi p1; p2: polar angle pi (v0 + (v1 - v0) p2)",

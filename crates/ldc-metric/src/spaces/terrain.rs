@@ -77,7 +77,11 @@ impl BuiltIn for Terrain {
     const INFO: SpaceInfo = SpaceInfo {
         name: "terrain",
         dim: "2",
-        params: &[ParamInfo { name: "amp", default: 0.05, meaning: "amplitude A >= 0 (largest slope |grad h| = 12.95 A)" }],
+        params: &[ParamInfo {
+            name: "amp",
+            default: 0.05,
+            meaning: "amplitude A >= 0 (largest slope |grad h| = 12.95 A)",
+        }],
         about: "periodic terrain z = h(x, y) = A (sin 2 pi x cos 2 pi y + 0.5 cos 2 pi (x + 2 y)) over the unit torus, metric I + grad h grad h^T (docs/MATH.md section 7.3)",
         parametrisation: "p1 = x, p2 = y",
         embedding: "(x, y, h(x, y)) in R^3",

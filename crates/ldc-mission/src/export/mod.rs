@@ -90,14 +90,14 @@ impl Track {
                 "row {k}: non-finite coordinate"
             )));
         }
-        if let Some(t) = &self.t {
-            if let Some(k) = (1..n).find(|&k| !t[k].is_finite() || t[k] < t[k - 1]) {
-                return Err(MissionError::BadPath(format!(
-                    "row {k}: t = {} is before the previous row's {} (times must not decrease)",
-                    t[k],
-                    t[k - 1]
-                )));
-            }
+        if let Some(t) = &self.t
+            && let Some(k) = (1..n).find(|&k| !t[k].is_finite() || t[k] < t[k - 1])
+        {
+            return Err(MissionError::BadPath(format!(
+                "row {k}: t = {} is before the previous row's {} (times must not decrease)",
+                t[k],
+                t[k - 1]
+            )));
         }
         Ok(())
     }

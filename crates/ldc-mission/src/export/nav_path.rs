@@ -162,14 +162,14 @@ pub fn resample(track: &Track, ds: Option<f64>) -> Track {
 /// zero for an untimed polyline).
 pub fn nav_path(track: &Track, frame_id: &str, ds: Option<f64>) -> Result<NavPath, MissionError> {
     track.check()?;
-    if let Some(d) = ds {
-        if !(d.is_finite() && d > 0.0) {
-            return Err(MissionError::InvalidOption {
-                name: "ds",
-                value: d,
-                valid: "the pose spacing must be a finite length > 0",
-            });
-        }
+    if let Some(d) = ds
+        && !(d.is_finite() && d > 0.0)
+    {
+        return Err(MissionError::InvalidOption {
+            name: "ds",
+            value: d,
+            valid: "the pose spacing must be a finite length > 0",
+        });
     }
     let r = resample(track, ds);
     let stamp = |k: usize| Time::from_secs(r.t.as_ref().map_or(0.0, |t| t[k]));

@@ -27,7 +27,7 @@ fn crba_against_the_jacobian_sum() {
         let n = c.dof();
         let mut m = vec![0.0; n * n];
         for _ in 0..50 {
-            let p: Vec<f64> = (0..n).map(|_| r.gen::<f64>()).collect();
+            let p: Vec<f64> = (0..n).map(|_| r.r#gen::<f64>()).collect();
             let q = c.joint_values(&p);
             c.mass_matrix(&q[..n], &mut m);
             let reference = c.mass_matrix_by_jacobians(&q[..n]);
@@ -59,7 +59,7 @@ fn built_in_arms_as_urdf() {
     assert_eq!(urdf.depends(), &[1, 2]);
     let mut r = ChaCha8Rng::seed_from_u64(5);
     for _ in 0..100 {
-        let u = SVector::<f64, 3>::from_fn(|_, _| r.gen::<f64>());
+        let u = SVector::<f64, 3>::from_fn(|_, _| r.r#gen::<f64>());
         let (a, b) = (urdf.tensor(&u), builtin.tensor(&u));
         assert!((a - b).amax() < 1e-12 * b.amax(), "{u:?}: {a} {b}");
         // the tip is the end effector
@@ -79,7 +79,7 @@ fn built_in_arms_as_urdf() {
     assert_eq!(urdf.boundaries(), builtin.boundaries());
     assert_eq!(urdf.dependence(), Dependence::One(1));
     for _ in 0..100 {
-        let u = SVector::<f64, 2>::from_fn(|_, _| r.gen::<f64>());
+        let u = SVector::<f64, 2>::from_fn(|_, _| r.r#gen::<f64>());
         let (a, b) = (urdf.tensor(&u), builtin.tensor(&u));
         assert!((a - b).amax() < 1e-12 * b.amax(), "{u:?}: {a} {b}");
     }
@@ -129,7 +129,7 @@ fn tips_against_the_published_dh_tables() {
     let pa_a = [0.0, 0.0, 0.0, 0.0825, -0.0825, 0.0, 0.088];
     let mut r = ChaCha8Rng::seed_from_u64(2);
     for _ in 0..20 {
-        let u = SVector::<f64, 6>::from_fn(|_, _| r.gen::<f64>());
+        let u = SVector::<f64, 6>::from_fn(|_, _| r.r#gen::<f64>());
         let q = ur.joint_values(&u);
         let t = (0..6).fold(Matrix4::<f64>::identity(), |t, i| {
             t * dh(q[i], d[i], a[i], alpha[i])
@@ -138,7 +138,7 @@ fn tips_against_the_published_dh_tables() {
         for k in 0..3 {
             assert!((x[k] - t[(k, 3)]).abs() < 1e-12, "ur5e {k}: {x} {t}");
         }
-        let u = SVector::<f64, 7>::from_fn(|_, _| r.gen::<f64>());
+        let u = SVector::<f64, 7>::from_fn(|_, _| r.r#gen::<f64>());
         let q = pa.joint_values(&u);
         let t = (0..7).fold(Matrix4::<f64>::identity(), |t, i| {
             t * mdh(palpha[i], pa_a[i], q[i], pd[i])

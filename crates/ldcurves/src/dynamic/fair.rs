@@ -153,7 +153,9 @@ impl<const D: usize> Metric<D> for AnyMetric<D> {
 pub enum AnyFairError {
     /// The cube surface has no metric of its own: its curve is drawn by
     /// rolling ([`crate::fair::RolledCurve`]).
-    #[error("the cube surface is flat on every face and drawn by rolling (RolledCurve): it has no fair-curve solve")]
+    #[error(
+        "the cube surface is flat on every face and drawn by rolling (RolledCurve): it has no fair-curve solve"
+    )]
     Rolled,
     /// The space's dimension is outside the dispatch.
     #[error(transparent)]

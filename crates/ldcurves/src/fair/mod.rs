@@ -81,14 +81,18 @@ pub enum FairCurveError {
     Metric(#[from] MetricError),
     /// The metric depends on several coordinates and the one-coordinate
     /// solver was asked for.
-    #[error("{space}: the metric depends on several coordinates, so a length-fair curve by the one-coordinate reparametrisation (docs/MATH.md section 4) does not exist; use the spectral solver for several coordinates (docs/MATH.md section 7.2), or a time-fair curve by transport (section 7.1)")]
+    #[error(
+        "{space}: the metric depends on several coordinates, so a length-fair curve by the one-coordinate reparametrisation (docs/MATH.md section 4) does not exist; use the spectral solver for several coordinates (docs/MATH.md section 7.2), or a time-fair curve by transport (section 7.1)"
+    )]
     SeveralCoordinates {
         /// The space.
         space: String,
     },
     /// No length-fair curve could be certified (the spectral solve failed or
     /// did not hold up under refinement).
-    #[error("{space}: no certified length-fair curve: {source}; a time-fair curve (Fairness::Time, transport of docs/MATH.md section 7.1) exists for any metric")]
+    #[error(
+        "{space}: no certified length-fair curve: {source}; a time-fair curve (Fairness::Time, transport of docs/MATH.md section 7.1) exists for any metric"
+    )]
     NoLengthFair {
         /// The space.
         space: String,

@@ -102,14 +102,13 @@ impl Search<'_> {
     /// The cache slot of the model of cell `key` (built by the first
     /// `get_or_init` on it).
     fn slot(&self, key: Key) -> Arc<OnceLock<CellModel>> {
-        let slot = {
+        {
             let mut c = self.cache.lock().unwrap_or_else(|e| e.into_inner());
             if c.len() >= CACHE && !c.contains_key(&key) {
                 c.clear();
             }
             c.entry(key).or_default().clone()
-        };
-        slot
+        }
     }
 
     /// Solve a leaf (one cell per parameter) exactly.

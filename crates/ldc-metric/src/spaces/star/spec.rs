@@ -11,10 +11,26 @@ impl BuiltIn for StarAnnulus {
         name: "star-annulus",
         dim: "2",
         params: &[
-            ParamInfo { name: "r1", default: 1.0, meaning: "mean a0 of the inner radius R1(th) = a0 + sum_k (a_k cos k th + b_k sin k th); its harmonics are r1cK = a_K and r1sK = b_K, K = 1..=16 (default 0 except r1c3)" },
-            ParamInfo { name: "r2", default: 2.0, meaning: "mean of the outer radius R2(th), harmonics r2cK, r2sK likewise (default 0 except r2s2); 0 < R1(th) < R2(th) at every angle" },
-            ParamInfo { name: "r1c3", default: 0.2, meaning: "cos 3 th coefficient of R1" },
-            ParamInfo { name: "r2s2", default: 0.3, meaning: "sin 2 th coefficient of R2" },
+            ParamInfo {
+                name: "r1",
+                default: 1.0,
+                meaning: "mean a0 of the inner radius R1(th) = a0 + sum_k (a_k cos k th + b_k sin k th); its harmonics are r1cK = a_K and r1sK = b_K, K = 1..=16 (default 0 except r1c3)",
+            },
+            ParamInfo {
+                name: "r2",
+                default: 2.0,
+                meaning: "mean of the outer radius R2(th), harmonics r2cK, r2sK likewise (default 0 except r2s2); 0 < R1(th) < R2(th) at every angle",
+            },
+            ParamInfo {
+                name: "r1c3",
+                default: 0.2,
+                meaning: "cos 3 th coefficient of R1",
+            },
+            ParamInfo {
+                name: "r2s2",
+                default: 0.3,
+                meaning: "sin 2 th coefficient of R2",
+            },
         ],
         about: "region between two star-convex curves R1(th) < r < R2(th) given by Fourier coefficients (paper section 6); time-fair coverage by its closed-form area-preserving map (docs/MATH.md section 7.1)",
         parametrisation: "p1: radius fraction, r = R1 + p1 (R2 - R1); p2: angle th = 2 pi p2",

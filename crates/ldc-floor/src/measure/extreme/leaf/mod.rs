@@ -253,14 +253,15 @@ impl Leaf<'_> {
             let p = self.clamp(&at(t));
             let v = self.f(&p);
             see(p, v);
-            if let Some((ta, va)) = prev {
-                if t > ta && q != 0.0 {
-                    let b = (v - va) / (t - ta) - q * (ta + t);
-                    let tc = -b / (2.0 * q);
-                    if tc > ta && tc < t {
-                        let pc = self.clamp(&at(tc));
-                        see(pc, self.f(&pc));
-                    }
+            if let Some((ta, va)) = prev
+                && t > ta
+                && q != 0.0
+            {
+                let b = (v - va) / (t - ta) - q * (ta + t);
+                let tc = -b / (2.0 * q);
+                if tc > ta && tc < t {
+                    let pc = self.clamp(&at(tc));
+                    see(pc, self.f(&pc));
                 }
             }
             prev = Some((t, v));
