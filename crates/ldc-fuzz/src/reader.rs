@@ -77,6 +77,61 @@ fn table_text_in_unit_cube() -> impl Strategy<Value = String> {
     })
 }
 
+/// A `.npy` file with a well-formed header of random dtype, order, shape
+/// and format version, and values whose count may miss the shape by a few
+/// bytes either way (or a mutated header byte).
+fn npy_file() -> impl Strategy<Value = Vec<u8>> {
+    let descr = prop_oneof![
+        Just("<f8"),
+        Just(">f8"),
+        Just("<f4"),
+        Just(">f4"),
+        Just("=f8"),
+        Just("<i8"),
+        Just("|u1"),
+        Just("<f2"),
+        Just("<c16"),
+        Just("f8"),
+    ];
+    let shape = proptest::collection::vec(0u64..6, 0..4);
+    (
+        descr,
+        any::<bool>(),
+        shape,
+        1u8..4,
+        -9i64..9,
+        any::<(u8, u8)>(),
+        0.0f64..=1.0,
+    )
+        .prop_map(|(descr, fortran, shape, version, extra, (at, byte), v)| {
+            let dims: Vec<String> = shape.iter().map(u64::to_string).collect();
+            let tuple = match dims.len() {
+                1 => format!("({},)", dims[0]),
+                _ => format!("({})", dims.join(", ")),
+            };
+            let fo = if fortran { "True" } else { "False" };
+            let mut dict =
+                format!("{{'descr': '{descr}', 'fortran_order': {fo}, 'shape': {tuple}, }}");
+            dict.push('\n');
+            let mut f = vec![0x93, b'N', b'U', b'M', b'P', b'Y', version, 0];
+            if version == 1 {
+                f.extend_from_slice(&(dict.len() as u16).to_le_bytes());
+            } else {
+                f.extend_from_slice(&(dict.len() as u32).to_le_bytes());
+            }
+            f.extend_from_slice(dict.as_bytes());
+            let count: u64 = shape.iter().product();
+            let bytes = (count as i64 * 8 + extra).max(0) as usize;
+            f.extend(v.to_le_bytes().iter().copied().cycle().take(bytes));
+            // now and then one byte of the header changed
+            if at % 4 == 0 {
+                let i = 8 + usize::from(at) % (f.len() - 8);
+                f[i] = byte;
+            }
+            f
+        })
+}
+
 /// Random bytes, random text, or a random table.
 pub fn reader_case() -> impl Strategy<Value = ReaderCase> {
     let bytes = prop_oneof![
@@ -86,6 +141,7 @@ pub fn reader_case() -> impl Strategy<Value = ReaderCase> {
         4 => table_text().prop_map(String::into_bytes),
         1 => proptest::collection::vec(any::<u8>(), 0..120)
             .prop_map(|mut b| { let mut v = b"\x93NUMPY\x01\x00".to_vec(); v.append(&mut b); v }),
+        2 => npy_file(),
     ];
     (bytes, header_arg()).prop_map(|(bytes, header)| ReaderCase { bytes, header })
 }

@@ -210,7 +210,12 @@ fn header(text: &[u8]) -> Result<Header, String> {
             ("fortran_order" | "shape", _) => {
                 return Err(format!("the header's '{key}' has the wrong type"));
             }
-            _ => return Err(format!("the header has the unknown key '{key}'")),
+            _ => {
+                // a key may hold any byte: escaped, so the message stays one
+                // printable line
+                let key = key.escape_debug();
+                return Err(format!("the header has the unknown key '{key}'"));
+            }
         }
     }
     match (descr, fortran, shape) {
@@ -273,7 +278,10 @@ fn float_type(source: &str, descr: &Lit) -> Result<(usize, bool), CliError> {
     let unsupported = || {
         err(
             source,
-            format!("a .npy array of dtype {text}: float64 or float32 is needed"),
+            format!(
+                "a .npy array of dtype {}: float64 or float32 is needed",
+                text.escape_debug()
+            ),
         )
     };
     let (order, rest) = text.split_at_checked(1).ok_or_else(unsupported)?;
@@ -544,6 +552,10 @@ mod tests {
                 "unknown key 'x'",
             ),
             (
+                b"{'descr': '<f8', 'fo\nrtran_order': False, 'shape': (1,)}",
+                "unknown key 'fo\\nrtran_order'",
+            ),
+            (
                 b"{'descr': '<f8', 'fortran_order': False, 'shape': (1,2}",
                 "')' closing",
             ),
@@ -583,5 +595,8 @@ mod tests {
         for bad in ["<i8", "<f2", "f8", "", "<c16", "<f"] {
             assert!(ok(bad).is_none(), "{bad}");
         }
+        // any byte of the dtype is escaped in the message (one printable line)
+        let e = float_type("f", &Lit::Str("<\nf8".into())).unwrap_err();
+        assert!(e.to_string().contains("dtype <\\nf8:"), "{e}");
     }
 }
