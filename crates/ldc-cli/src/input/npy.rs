@@ -597,6 +597,6 @@ mod tests {
         }
         // any byte of the dtype is escaped in the message (one printable line)
         let e = float_type("f", &Lit::Str("<\nf8".into())).unwrap_err();
-        assert!(e.to_string().contains("dtype <\\nf8:"), "{e}");
+        assert!(e.message.contains("dtype <\\nf8:"), "{}", e.message);
     }
 }
