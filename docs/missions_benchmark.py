@@ -6,8 +6,10 @@ amax = 0.5 m/s^2, alat = 0.5 m/s^2) and measured by `ldc coverage --time`
 with a sensor of radius r: the golden billiard, the lawnmower
 (boustrophedon) and the square spiral in a 20 m x 20 m field, and the
 billiard and the boustrophedon of the floor plans in docs/maps (1 m cells).
-A pattern whose turns do not fit at R is reported with the largest radius
-that fits (the lawnmower's U-turns need 2R <= 2r).
+The lawnmower is planned for the vehicle (`ldc baseline --turn-radius R`:
+its passes in an order whose neighbours are at least 2R apart, docs/missions.md
+section 10). A pattern whose turns stop fitting ends at the corner before
+(`ldc drive --truncate`).
 
     cargo build --release --bin ldc
     python3 docs/missions_benchmark.py [path/to/ldc]   # prints the README's table
@@ -80,11 +82,12 @@ def main():
     code, text, err = ldc("curve", "--space", grid, "--length", "1600", "--polyline")
     assert code == 0, err
     open(bil, "w").write(text)
-    code, text, err = ldc("baseline", "--pattern", "boustrophedon", "--domain", grid, "--radius", str(r))
-    assert code == 0, err
-    open(lm, "w").write(text)
     scaled_spiral(r, 20.0, sp)
     for turn in [0.4, 1.0]:
+        code, text, err = ldc("baseline", "--pattern", "boustrophedon", "--domain", grid, "--radius", str(r),
+                              "--turn-radius", str(turn))
+        assert code == 0, err
+        open(lm, "w").write(text)
         for name, poly in [("golden billiard", bil), ("lawnmower", lm), ("spiral", sp)]:
             print(timed_row("20 m field, r = 0.5", name, poly, grid, r, turn, work))
     for plan in ["pillars", "office"]:

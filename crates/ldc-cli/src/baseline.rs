@@ -133,6 +133,13 @@ pub struct BaselineArgs {
     /// Direction of the boustrophedon's passes.
     #[arg(long, value_enum, default_value = "longest")]
     pub sweep: SweepArg,
+    /// The vehicle's smallest turning radius (map units; boustrophedon
+    /// only): when 2 x this exceeds the pass spacing, the passes of each
+    /// rectangle are visited in a skip order whose consecutive passes are
+    /// at least 2 x this apart, so that `ldc drive --turn-radius` can join
+    /// them by U-turns (docs/missions.md, section 10).
+    #[arg(long, value_name = "RHO")]
+    pub turn_radius: Option<f64>,
     /// Output format.
     #[arg(long, value_enum, default_value = "csv")]
     pub format: Format,
@@ -208,6 +215,10 @@ pub fn run(args: BaselineArgs, stdout: &mut dyn Write) -> Result<(), CliError> {
     };
     match args.pattern {
         PatternArg::Boustrophedon => run_boustrophedon(&args, radius, stdout),
+        _ if args.turn_radius.is_some() => Err(CliError::usage(format!(
+            "--turn-radius: the {} has no pass order to choose; only the boustrophedon takes a turning radius",
+            args.pattern.name()
+        ))),
         _ => run_pattern(&args, radius, stdout),
     }
 }
@@ -220,9 +231,16 @@ fn run_boustrophedon(
     stdout: &mut dyn Write,
 ) -> Result<(), CliError> {
     let map = domain_map(&args.domain)?;
+    let turn_radius = args.turn_radius.unwrap_or(0.0);
+    if !(turn_radius.is_finite() && turn_radius >= 0.0) {
+        return Err(CliError::usage(format!(
+            "--turn-radius {turn_radius}: the turning radius must be a finite number >= 0"
+        )));
+    }
     let o = PlanOptions {
         radius,
         sweep: args.sweep.sweep(),
+        turn_radius,
         ..PlanOptions::default()
     };
     let plan = boustrophedon(&map, &o).map_err(|e| match e {

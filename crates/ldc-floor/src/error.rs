@@ -292,6 +292,12 @@ pub enum PlanError {
         /// The value.
         value: f64,
     },
+    /// The turning radius is not a finite number >= 0.
+    #[error("turning radius {value}: a finite radius >= 0 is needed (0: a point robot)")]
+    TurnRadius {
+        /// The value.
+        value: f64,
+    },
     /// The plan would have too many passes.
     #[error("the plan needs {passes} passes, more than the {max} supported; use a larger radius")]
     TooManyPasses {

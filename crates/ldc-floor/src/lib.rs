@@ -68,5 +68,5 @@ pub use measure::{
     CellShare, CellShares, CurveMeasure, DiscrepancyOptions, DomainDiscrepancy, LocalBox,
     MAX_CUT_CELLS,
 };
-pub use plan::{boustrophedon, CellRect, Plan, PlanOptions, Sweep, MAX_PASSES};
+pub use plan::{boustrophedon, skip_order, CellRect, Plan, PlanOptions, Sweep, MAX_PASSES};
 pub use rooms::{rooms, rooms_path, Door, Region, RoomOptions, Rooms, RoomsOptions, RoomsPath};

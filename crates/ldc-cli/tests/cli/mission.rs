@@ -200,6 +200,85 @@ fn drive_checks_turns_against_a_floor_plan() {
     ]);
 }
 
+/// A lawnmower planned for a turning radius above half its pass spacing
+/// drives to its end under that radius, the plain one is refused at its
+/// first U-turn; the pass order is the only difference.
+#[test]
+fn lawnmower_for_a_turning_radius_drives_to_its_end() {
+    let field = temp("field12.txt", "............\n".repeat(12));
+    let domain = format!("grid:{field}");
+    let plan = |rho: &[&str]| {
+        let mut a = vec![
+            "baseline",
+            "--pattern",
+            "boustrophedon",
+            "--domain",
+            &domain,
+            "--radius",
+            "0.5",
+        ];
+        a.extend_from_slice(rho);
+        let text = ok(&a);
+        let (_, _, rows) = notes_and_rows(&text);
+        (temp(&format!("lm{}.csv", rho.len()), text), rows)
+    };
+    let (plain, plain_rows) = plan(&[]);
+    let (skip, skip_rows) = plan(&["--turn-radius", "1"]);
+    // the same passes (12 of 12 m), in another order: longer steps between
+    let pass_len = |rows: &[Vec<f64>]| rows.windows(2).filter(|w| w[0][4] == w[1][4]).count();
+    assert_eq!((pass_len(&plain_rows), pass_len(&skip_rows)), (12, 12));
+    let drive = |input: &str| {
+        run(&[
+            "drive",
+            "--input",
+            input,
+            "--turn-radius",
+            "1",
+            "--domain",
+            &domain,
+            "--vmax",
+            "1",
+            "--amax",
+            "0.5",
+            "--alat",
+            "0.5",
+        ])
+    };
+    let (code, _, e) = drive(&plain);
+    assert!(code == 2 && e.contains("does not fit"), "{e}");
+    let (code, out, e) = drive(&skip);
+    assert_eq!(code, 0, "{e}");
+    let (_, header, rows) = notes_and_rows(&out);
+    let s = header.iter().position(|h| h == "s").unwrap();
+    let want = skip_rows.last().unwrap()[0];
+    // fillets shorten each U-turn by (4 - pi) rho: 11 U-turns
+    let got = rows.last().unwrap()[s];
+    let fillets = 11.0 * (4.0 - std::f64::consts::PI);
+    assert!(
+        (got - (want - fillets)).abs() < 1e-6,
+        "{got} vs {want} - {fillets}"
+    );
+    let e = refused(&[
+        "baseline",
+        "--pattern",
+        "spiral",
+        "--radius",
+        "0.1",
+        "--turn-radius",
+        "1",
+    ]);
+    assert!(e.contains("only the boustrophedon"), "{e}");
+    let e = refused(&[
+        "baseline",
+        "--pattern",
+        "boustrophedon",
+        "--radius",
+        "0.1",
+        "--turn-radius=-1",
+    ]);
+    assert!(e.contains("--turn-radius -1"), "{e}");
+}
+
 fn timed_path() -> String {
     let input = billiard("12");
     temp(

@@ -56,6 +56,12 @@ pub struct PlanOptions {
     pub sweep: Sweep,
     /// Limits; a unit of work is one rectangle swept.
     pub budget: Budget,
+    /// The vehicle's smallest turning radius `rho` in map units (default 0:
+    /// a point robot). With `2 rho` above the pass spacing a U-turn between
+    /// neighbouring passes does not fit, so each rectangle's passes are
+    /// visited in a skip order whose consecutive passes are at least
+    /// `2 rho` apart ([`skip_order`]).
+    pub turn_radius: f64,
 }
 
 impl Default for PlanOptions {
@@ -64,6 +70,7 @@ impl Default for PlanOptions {
             radius: 0.5,
             sweep: Sweep::Longest,
             budget: Budget::default(),
+            turn_radius: 0.0,
         }
     }
 }
@@ -139,14 +146,19 @@ impl Mower {
         (lo, hi, along)
     }
 
-    fn new(map: &FloorMap, r: &CellRect, sweep: Sweep, radius: f64) -> Mower {
+    fn new(map: &FloorMap, r: &CellRect, sweep: Sweep, radius: f64, turn_radius: f64) -> Mower {
         let (lo, hi, along) = Mower::frame(map, r, sweep);
         let across = 1 - along;
         let t = hi[across] - lo[across];
         let k = passes_for(t, radius);
-        let passes = (0..k)
-            .map(|i| lo[across] + t * (i as f64 + 0.5) / k as f64)
-            .collect();
+        let at = |i: usize| lo[across] + t * (i as f64 + 0.5) / k as f64;
+        // the smallest jump in passes whose offset fits a U-turn: `m`
+        // spacings of `t / k` at least `2 rho` (up to rounding)
+        let spacing = t / k as f64;
+        let jump = (2.0 * turn_radius / spacing * (1.0 - 1e-12))
+            .ceil()
+            .max(1.0) as usize;
+        let passes = skip_order(k as usize, jump).into_iter().map(at).collect();
         Mower {
             lo,
             hi,
@@ -181,6 +193,33 @@ impl Mower {
             out.push(point(self.along, ends[side], c));
         }
     }
+}
+
+/// An order of the passes `0..n` in which consecutive passes are at least
+/// `m` apart (docs/missions.md, section 10): blocks of `2m` passes, the last
+/// one taking the rest (`2m` to `4m - 1` passes), each visited by residue
+/// classes, `m - 1, 2m - 1, ..., m - 2, 2m - 2, ..., 0, m, ...` from its
+/// first pass. Inside a class the step is `m`; from the top of one class to
+/// the bottom of the next it is at least `m + 1`; from the last pass of a
+/// block (its class 0, at least `m` above the block's start) to the first
+/// of the next (`m - 1` above that block's start) at least `m`. With
+/// `m = 1`, or fewer than `2m` passes, the plain order `0..n` (no such
+/// order exists for `2 <= n < 2m`: a pass `i` with `n - m <= i <= m - 1` is
+/// less than `m` from every other; the caller's U-turns then do not fit).
+pub fn skip_order(n: usize, m: usize) -> Vec<usize> {
+    if m <= 1 || n < 2 * m {
+        return (0..n).collect();
+    }
+    let blocks = n / (2 * m);
+    let mut out = Vec::with_capacity(n);
+    for b in 0..blocks {
+        let base = b * 2 * m;
+        let size = if b + 1 == blocks { n - base } else { 2 * m };
+        for class in (0..m).rev() {
+            out.extend((class..size).step_by(m).map(|k| base + k));
+        }
+    }
+    out
 }
 
 fn passes_for(t: f64, radius: f64) -> u64 {
@@ -237,6 +276,10 @@ pub fn boustrophedon(map: &FloorMap, options: &PlanOptions) -> Result<Plan, Plan
     if !(radius.is_finite() && radius > 0.0) {
         return Err(PlanError::Radius { value: radius });
     }
+    let rho = options.turn_radius;
+    if !(rho.is_finite() && rho >= 0.0) {
+        return Err(PlanError::TurnRadius { value: rho });
+    }
     let rects = decompose::decompose(map, options.sweep != Sweep::Vertical);
     let passes = rects.iter().fold(0u64, |n, r| {
         let (lo, hi, along) = Mower::frame(map, r, options.sweep);
@@ -250,7 +293,7 @@ pub fn boustrophedon(map: &FloorMap, options: &PlanOptions) -> Result<Plan, Plan
     }
     let mowers: Vec<Mower> = rects
         .iter()
-        .map(|r| Mower::new(map, r, options.sweep, radius))
+        .map(|r| Mower::new(map, r, options.sweep, radius, options.turn_radius))
         .collect();
     let starts = start_cells(map, &mowers);
     let meter = options.budget.start();

@@ -255,3 +255,102 @@ fn plan_errors() {
         Err(PlanError::Budget { .. })
     ));
 }
+
+/// Every permutation of `0..n` (Heap's algorithm), for the brute force.
+fn permutations(n: usize) -> Vec<Vec<usize>> {
+    fn heap(k: usize, a: &mut Vec<usize>, out: &mut Vec<Vec<usize>>) {
+        if k <= 1 {
+            out.push(a.clone());
+            return;
+        }
+        for i in 0..k {
+            heap(k - 1, a, out);
+            let j = if k % 2 == 0 { i } else { 0 };
+            a.swap(j, k - 1);
+        }
+    }
+    let mut out = Vec::new();
+    heap(n, &mut (0..n).collect(), &mut out);
+    out
+}
+
+/// The skip order is a permutation whose steps are all at least `m`; for
+/// `2 <= n < 2m` a brute force over every permutation finds none (so the
+/// plain order there is no loss).
+#[test]
+fn skip_order_steps_at_least_m() {
+    let steps_ok = |o: &[usize], m: usize| o.windows(2).all(|w| w[0].abs_diff(w[1]) >= m);
+    for m in 1..7 {
+        for n in 0..50 {
+            let o = skip_order(n, m);
+            let mut sorted = o.clone();
+            sorted.sort_unstable();
+            assert_eq!(sorted, (0..n).collect::<Vec<_>>(), "n {n} m {m}");
+            if m == 1 || n >= 2 * m {
+                assert!(steps_ok(&o, m), "n {n} m {m}: {o:?}");
+            }
+        }
+    }
+    for m in 2..5 {
+        for n in 2..(2 * m).min(8) {
+            assert!(
+                !permutations(n).iter().any(|p| steps_ok(p, m)),
+                "n {n} m {m}"
+            );
+        }
+    }
+    // the documented example: blocks of 2m = 4 by residue classes
+    assert_eq!(skip_order(8, 2), [1, 3, 0, 2, 5, 7, 4, 6]);
+    // the last block takes the rest
+    assert_eq!(skip_order(7, 2), [1, 3, 5, 0, 2, 4, 6]);
+}
+
+/// With a turning radius the passes of a rectangle are the same lines in
+/// another order, consecutive ones at least `2 rho` apart; the length
+/// grows only by the longer steps along the walls.
+#[test]
+fn turn_radius_orders_the_passes() {
+    let m = map(&"....................\n".repeat(20));
+    let pass_y = |p: &Plan| -> Vec<f64> { p.vertices.iter().step_by(2).map(|v| v[1]).collect() };
+    let plain = boustrophedon(
+        &m,
+        &PlanOptions {
+            radius: 0.5,
+            sweep: Sweep::Horizontal,
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    for rho in [0.0, 0.4, 0.5, 1.0, 1.3, 2.5] {
+        let o = PlanOptions {
+            radius: 0.5,
+            sweep: Sweep::Horizontal,
+            turn_radius: rho,
+            ..Default::default()
+        };
+        let p = boustrophedon(&m, &o).unwrap();
+        let ys = pass_y(&p);
+        assert_eq!(ys.len(), 20, "rho {rho}");
+        for w in ys.windows(2) {
+            assert!(
+                (w[0] - w[1]).abs() >= (2.0 * rho).max(1.0) - 1e-12,
+                "rho {rho}: {ys:?}"
+            );
+        }
+        let (mut a, mut b) = (ys.clone(), pass_y(&plain));
+        a.sort_by(f64::total_cmp);
+        b.sort_by(f64::total_cmp);
+        assert_eq!(a, b, "rho {rho}");
+        // 20 passes of 20, and the steps between them along the walls
+        let steps: f64 = ys.windows(2).map(|w| (w[0] - w[1]).abs()).sum();
+        assert!((p.length - (400.0 + steps)).abs() < 1e-9, "rho {rho}");
+    }
+    let o = PlanOptions {
+        turn_radius: f64::NAN,
+        ..Default::default()
+    };
+    assert!(matches!(
+        boustrophedon(&m, &o),
+        Err(PlanError::TurnRadius { .. })
+    ));
+}
