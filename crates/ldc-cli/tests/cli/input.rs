@@ -245,28 +245,29 @@ fn ldc() -> Command {
     Command::new(env!("CARGO_BIN_EXE_ldc"))
 }
 
-#[test]
-fn standard_input() {
+/// `ldc ARGS` with `bytes` on standard input: exit code, stdout, stderr.
+fn piped(args: &[&str], bytes: &[u8]) -> (Option<i32>, String, String) {
     let mut child = ldc()
-        .args(["discrepancy", "--input", "-", "--measure", "l2-star"])
+        .args(args)
         .stdin(Stdio::piped())
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())
         .spawn()
         .unwrap();
-    child
-        .stdin
-        .take()
-        .unwrap()
-        .write_all(b"0.1 0.2\n0.3 0.4\n0.9 0.05\n")
-        .unwrap();
+    child.stdin.take().unwrap().write_all(bytes).unwrap();
     let out = child.wait_with_output().unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
+    let text = |b: Vec<u8>| String::from_utf8(b).unwrap();
+    (out.status.code(), text(out.stdout), text(out.stderr))
+}
+
+#[test]
+fn standard_input() {
+    let (code, out, err) = piped(
+        &["discrepancy", "--input", "-", "--measure", "l2-star"],
+        b"0.1 0.2\n0.3 0.4\n0.9 0.05\n",
     );
-    let j = json(&String::from_utf8(out.stdout).unwrap());
+    assert_eq!(code, Some(0), "{err}");
+    let j = json(&out);
     assert_eq!(j["n"], 3);
 }
 
@@ -392,17 +393,10 @@ fn npy_files_numpy_wrote() {
     // from a pipe (size unknown: the table grows, Fortran order is
     // transposed at the end), and cut short there
     let piped = |bytes: &[u8]| {
-        let mut child = ldc()
-            .args(["discrepancy", "--input", "-", "--measure", "l2-star"])
-            .stdin(Stdio::piped())
-            .stdout(Stdio::piped())
-            .stderr(Stdio::piped())
-            .spawn()
-            .unwrap();
-        child.stdin.take().unwrap().write_all(bytes).unwrap();
-        let out = child.wait_with_output().unwrap();
-        let text = |b: Vec<u8>| String::from_utf8(b).unwrap();
-        (out.status.code(), text(out.stdout), text(out.stderr))
+        piped(
+            &["discrepancy", "--input", "-", "--measure", "l2-star"],
+            bytes,
+        )
     };
     for file in ["f_f8.npy", "c_f8.npy", "f_be_f4.npy"] {
         let (code, o, e) = piped(&std::fs::read(dir.join(file)).unwrap());

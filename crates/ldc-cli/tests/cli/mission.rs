@@ -6,6 +6,9 @@ use super::*;
 
 const PHI: f64 = 1.618_033_988_749_895;
 
+/// The README's vehicle limits (`vmax`, `amax`, `alat`).
+const LIMITS: [&str; 6] = ["--vmax", "1", "--amax", "0.5", "--alat", "0.5"];
+
 /// `# key = value` lines.
 type Notes = Vec<(String, String)>;
 
@@ -228,7 +231,7 @@ fn lawnmower_for_a_turning_radius_drives_to_its_end() {
     let pass_len = |rows: &[Vec<f64>]| rows.windows(2).filter(|w| w[0][4] == w[1][4]).count();
     assert_eq!((pass_len(&plain_rows), pass_len(&skip_rows)), (12, 12));
     let drive = |input: &str| {
-        run(&[
+        let mut a = vec![
             "drive",
             "--input",
             input,
@@ -236,13 +239,9 @@ fn lawnmower_for_a_turning_radius_drives_to_its_end() {
             "1",
             "--domain",
             &domain,
-            "--vmax",
-            "1",
-            "--amax",
-            "0.5",
-            "--alat",
-            "0.5",
-        ])
+        ];
+        a.extend_from_slice(&LIMITS);
+        run(&a)
     };
     let (code, _, e) = drive(&plain);
     assert!(code == 2 && e.contains("does not fit"), "{e}");
