@@ -177,7 +177,8 @@ pub fn read_table_as(
         (Box::new(r), None)
     } else {
         let f = std::fs::File::open(path).map_err(open_err)?;
-        let size = f.metadata().ok().map(|m| m.len());
+        // the size of a regular file only: a pipe or FIFO (`<(...)`) reports 0
+        let size = f.metadata().ok().filter(|m| m.is_file()).map(|m| m.len());
         (
             Box::new(std::io::BufReader::with_capacity(1 << 16, f)),
             size,

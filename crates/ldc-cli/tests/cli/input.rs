@@ -407,6 +407,18 @@ fn npy_files_numpy_wrote() {
             "{file}: {v}"
         );
     }
+    // a FIFO (as `<(cat f.npy)` gives) is a stream, not a file of size 0
+    let fifo = std::env::temp_dir().join(format!("ldc-npy-fifo-{}", std::process::id()));
+    let made = std::process::Command::new("mkfifo").arg(&fifo).status();
+    if made.is_ok_and(|s| s.success()) {
+        let bytes = std::fs::read(dir.join("f_f8.npy")).unwrap();
+        let path = fifo.clone();
+        let writer = std::thread::spawn(move || std::fs::write(path, bytes).unwrap());
+        let (n, v) = n_and_value(&fifo.display().to_string(), &[]);
+        writer.join().unwrap();
+        assert_eq!((n, v), (5, v0), "through a FIFO");
+        std::fs::remove_file(&fifo).unwrap();
+    }
     let f = std::fs::read(dir.join("f_f8.npy")).unwrap();
     let (code, o, e) = piped(&f[..f.len() - 8]);
     assert!(
