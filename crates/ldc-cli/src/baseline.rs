@@ -232,11 +232,6 @@ fn run_boustrophedon(
 ) -> Result<(), CliError> {
     let map = domain_map(&args.domain)?;
     let turn_radius = args.turn_radius.unwrap_or(0.0);
-    if !(turn_radius.is_finite() && turn_radius >= 0.0) {
-        return Err(CliError::usage(format!(
-            "--turn-radius {turn_radius}: the turning radius must be a finite number >= 0"
-        )));
-    }
     let o = PlanOptions {
         radius,
         sweep: args.sweep.sweep(),
@@ -245,6 +240,9 @@ fn run_boustrophedon(
     };
     let plan = boustrophedon(&map, &o).map_err(|e| match e {
         PlanError::Budget { .. } => CliError::failure(format!("the plan: {e}")),
+        PlanError::TurnRadius { .. } => {
+            CliError::usage(format!("--turn-radius {turn_radius}: {e}"))
+        }
         e => CliError::usage(format!("--radius {radius}: {e}")),
     })?;
     let mut points: Vec<CurvePoint> = plan.curve_points(&map).collect();

@@ -317,19 +317,10 @@ pub(super) fn read(
     if &pre[..6] != b"\x93NUMPY" {
         return Err(invalid(&source, "no magic string"));
     }
-    let len = match pre[6] {
-        1 => {
-            let mut b = [0u8; 2];
-            fill(&mut reader, &mut b)
-                .map_err(|e| invalid(&source, e.say("it ends inside the header length".into())))?;
-            usize::from(u16::from_le_bytes(b))
-        }
-        2 | 3 => {
-            let mut b = [0u8; 4];
-            fill(&mut reader, &mut b)
-                .map_err(|e| invalid(&source, e.say("it ends inside the header length".into())))?;
-            u32::from_le_bytes(b) as usize
-        }
+    // the header's length: 2 bytes in version 1, 4 in versions 2 and 3
+    let field = match pre[6] {
+        1 => 2,
+        2 | 3 => 4,
         v => {
             return Err(invalid(
                 &source,
@@ -337,6 +328,10 @@ pub(super) fn read(
             ));
         }
     };
+    let mut b = [0u8; 4];
+    fill(&mut reader, &mut b[..field])
+        .map_err(|e| invalid(&source, e.say("it ends inside the header length".into())))?;
+    let len = u32::from_le_bytes(b) as usize;
     if len > MAX_HEADER {
         return Err(invalid(
             &source,
@@ -391,7 +386,7 @@ pub(super) fn read(
     // a file's size must be that of its header and values: checked before
     // the values are allocated, so a header cannot ask for more memory
     // than the file holds
-    let start = 8 + if pre[6] == 1 { 2 } else { 4 } + len as u64;
+    let start = (8 + field + len) as u64;
     let known = size.is_some();
     if let Some(size) = size {
         let want = start + (total * width) as u64;
