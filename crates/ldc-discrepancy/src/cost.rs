@@ -28,12 +28,14 @@ pub const L2_PAIR_RATE: f64 = 3.0e-10;
 /// about 4.4e-9 s per pair at the measured 2.1e-10 per pair and coordinate,
 /// of which the factors are 1.5e-9 at [`L2_PAIR_RATE`].
 pub const L2_EXACT_PAIR_RATE: f64 = 3.0e-9;
-/// Seconds per `n log2 n` of the 2D L2-star sweep (measured 1.7e-8 at
-/// n = 400000).
-pub const L2_STAR_SWEEP_RATE: f64 = 2.5e-8;
-/// Seconds per `n log2 n` of the 2D moment sweep of centered, wrap-around
-/// and mixture (measured 7.0e-8 for mixture at n = 400000).
-pub const L2_SWEEP_RATE: f64 = 1.0e-7;
+/// Seconds per `n log2 n` of the 2D L2-star sweep (the merge sort of
+/// docs/qmc.md section 9; measured on one thread 4.4e-8 at n = 400000,
+/// 2026-12-25).
+pub const L2_STAR_SWEEP_RATE: f64 = 5.0e-8;
+/// Seconds per `n log2 n` of the 2D sweep of centered, wrap-around and
+/// mixture (measured on one thread for mixture, the slowest: 1.03e-7 at
+/// n = 400000 and 1.05e-7 at n = 10^7, 2026-12-25; centered 5.8e-8).
+pub const L2_SWEEP_RATE: f64 = 1.2e-7;
 /// Seconds per lane and level of the orthant expansion of `d = 3, 4`
 /// ([`orthant_ops`]), upper-side: measured on one thread 3.9e-9 for
 /// L2-star and 4.5e-9 for centered at n = 200000, d = 3, and 8.4e-9 for

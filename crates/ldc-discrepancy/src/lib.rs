@@ -64,8 +64,9 @@ pub use dispersion::{dispersion, Dispersion, DispersionOptions};
 pub use ergodic::{ergodic_points, ergodic_polyline, ErgodicParams};
 pub use error::DiscrepancyError;
 pub use l2::{
-    kronecker_prefix, l2_algorithm, l2_discrepancy, l2_discrepancy_with, l2_evaluate, l2_prefix,
-    L2Discrepancy, L2Kind, L2Method, L2Partial, Weights, METHOD_NAMES,
+    kronecker_prefix, l2_algorithm, l2_discrepancy, l2_discrepancy_with, l2_evaluate,
+    l2_evaluate_in_place, l2_prefix, L2Discrepancy, L2Kind, L2Method, L2Partial, Weights,
+    METHOD_NAMES,
 };
 pub use ldc_core::{Budget, Stop};
 pub use points::PointSet;

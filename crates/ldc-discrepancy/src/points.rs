@@ -122,6 +122,21 @@ impl<'a> PointSet<'a> {
         self.iter().map(|p| p[k]).collect()
     }
 
+    /// The same points, borrowing this set's buffer.
+    pub(crate) fn view(&self) -> PointSet<'_> {
+        PointSet {
+            data: Cow::Borrowed(&self.data),
+            n: self.n,
+            d: self.d,
+        }
+    }
+
+    /// The row-major buffer, to reorder rows (a copy first if it was
+    /// borrowed). Reordering keeps every row in the cube.
+    pub(crate) fn rows_mut(&mut self) -> &mut [f64] {
+        self.data.to_mut()
+    }
+
     /// Give the buffer back (a copy if it was borrowed).
     pub fn into_data(self) -> Vec<f64> {
         self.data.into_owned()

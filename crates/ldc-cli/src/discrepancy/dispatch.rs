@@ -81,10 +81,10 @@ pub fn points(
     // the coordinates move into the point set (no copy of a large input)
     let data = std::mem::take(&mut table.data);
     let t = &table;
-    let p = PointSet::new(data, t.d).map_err(|e| lib_err(t, e))?;
+    let mut p = PointSet::new(data, t.d).map_err(|e| lib_err(t, e))?;
     let (n, d) = (p.n(), p.d());
     if let Some(kind) = super::l2::kind_of(args)? {
-        return super::l2::points(args, kind, &p, par, meter, &|e| lib_err(t, e));
+        return super::l2::points(args, kind, &mut p, par, meter, &|e| lib_err(t, e));
     }
     if args.prefix || args.exact || args.weights.is_some() || args.order_weights.is_some() {
         return Err(CliError::usage(format!(

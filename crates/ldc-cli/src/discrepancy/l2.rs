@@ -8,8 +8,8 @@ use super::report::Report;
 use super::{DiscrepancyArgs, Measure};
 use crate::CliError;
 use ldcurves::discrepancy::{
-    l2_algorithm, l2_cost_estimate_with, l2_evaluate, l2_prefix, L2Kind, L2Method, L2Partial,
-    PointSet, Weights,
+    l2_algorithm, l2_cost_estimate_with, l2_evaluate_in_place, l2_prefix, L2Kind, L2Method,
+    L2Partial, PointSet, Weights,
 };
 use ldcurves::{Meter, Par};
 use serde_json::{json, Value};
@@ -105,7 +105,7 @@ fn shown(args: &DiscrepancyArgs, squared: f64, kind: L2Kind) -> (f64, bool) {
 pub fn points(
     args: &DiscrepancyArgs,
     kind: L2Kind,
-    p: &PointSet,
+    p: &mut PointSet,
     par: Par,
     meter: &Meter,
     err: &dyn Fn(ldcurves::discrepancy::DiscrepancyError) -> CliError,
@@ -139,7 +139,8 @@ pub fn points(
             ..Report::exact(name, n, d, v, sq)
         });
     }
-    let v = l2_evaluate(p, kind, &w, method, par).map_err(err)?;
+    // the rows may be reordered: a 2D sweep sorts them, not a copy
+    let v = l2_evaluate_in_place(p, kind, &w, method, par).map_err(err)?;
     let (value, sq) = shown(args, v.squared(), kind);
     Ok(Report {
         method: Some(l2_algorithm(kind, &w, n, d, method)),

@@ -15,12 +15,11 @@
 //!   the double sum) with compensated lanes per row and double-double row
 //!   totals, reduced in a fixed order: bitwise identical for every thread
 //!   count;
-//! * for L2-star in `d = 2` use an `O(n log n)` sweep (Fenwick tree
-//!   over fixed-point integers, exact) instead of the `O(n^2 d)` double sum;
-//! * for the centered, wrap-around and mixture discrepancies in `d = 2` use
-//!   an `O(n log n)` sweep over polynomial moments (the pair factors are
-//!   polynomials in `|x_i - x_j|` and `|x - 1/2|`), fixed-point moments in a
-//!   Fenwick tree and double-double coefficients;
+//! * for L2-star, centered, wrap-around and mixture in `d = 2` use an
+//!   `O(n log n)` sweep over polynomial moments (the pair factors are
+//!   polynomials in `|x_i - x_j|` and `|x - 1/2|`): fixed-point moments
+//!   summed inside a merge sort of the rows, double-double coefficients
+//!   (docs/qmc.md section 9);
 //! * for all four in `d = 3, 4` the orthant expansion (docs/qmc.md section
 //!   8): dominance sums of fixed-point monomials by divide and conquer,
 //!   `O(n log^(d-1) n)`, where the cost model finds it cheaper.
@@ -32,6 +31,7 @@ mod orthant;
 mod partial;
 mod prefix;
 mod spec;
+mod sweep2d;
 mod sweeps;
 
 use crate::{DiscrepancyError, PointSet};
@@ -46,6 +46,7 @@ pub use prefix::{kronecker_prefix, l2_prefix};
 pub(crate) use spec::Spec;
 use spec::*;
 pub use spec::{L2Kind, Weights, METHOD_NAMES};
+use sweep2d::sweep_2d;
 use sweeps::*;
 
 /// Call `$f::<P>(...)` with the pair factor of a kind (for the update code).
@@ -252,6 +253,47 @@ pub fn l2_evaluate(
     method: L2Method,
     par: Par,
 ) -> Result<L2Discrepancy, DiscrepancyError> {
+    evaluate(&mut points.view(), kind, weights, method, par)
+}
+
+/// [`l2_evaluate`], free to reorder the rows of `points` (the
+/// discrepancy does not depend on their order; the value is the same bits).
+/// In 2D the sweep then sorts the caller's rows instead of a copy of them:
+/// its memory beyond the points is half of theirs, not one and a half
+/// times. The command line's `ldc discrepancy` calls it.
+///
+/// ```
+/// use ldc_core::Par;
+/// use ldc_discrepancy::{l2_evaluate, l2_evaluate_in_place, L2Kind, L2Method, PointSet, Weights};
+/// let mut p = PointSet::new(vec![0.9, 0.1, 0.2, 0.7, 0.5, 0.4], 2).unwrap();
+/// let w = Weights::Classical;
+/// let a = l2_evaluate(&p, L2Kind::Centered, &w, L2Method::Auto, Par::Seq).unwrap();
+/// let b = l2_evaluate_in_place(&mut p, L2Kind::Centered, &w, L2Method::Auto, Par::Seq).unwrap();
+/// assert_eq!(a.squared(), b.squared());
+/// // the same three rows, perhaps in another order
+/// let mut rows: Vec<&[f64]> = p.iter().collect();
+/// rows.sort_by(|a, b| a[0].total_cmp(&b[0]));
+/// assert_eq!(rows, [&[0.2, 0.7][..], &[0.5, 0.4], &[0.9, 0.1]]);
+/// ```
+pub fn l2_evaluate_in_place(
+    points: &mut PointSet,
+    kind: L2Kind,
+    weights: &Weights,
+    method: L2Method,
+    par: Par,
+) -> Result<L2Discrepancy, DiscrepancyError> {
+    evaluate(points, kind, weights, method, par)
+}
+
+/// The body of [`l2_evaluate`]; only the 2D sweep writes to `points`
+/// (a borrowed buffer is copied on that write).
+fn evaluate(
+    points: &mut PointSet,
+    kind: L2Kind,
+    weights: &Weights,
+    method: L2Method,
+    par: Par,
+) -> Result<L2Discrepancy, DiscrepancyError> {
     let d = points.d();
     let spec = Spec::new(kind, weights, d)?;
     let algo = Algorithm::of(
@@ -274,11 +316,13 @@ pub fn l2_evaluate(
             Ok(L2Discrepancy { kind, squared_dd })
         };
     }
-    let fast = algo == Algorithm::StarSweep2d;
-    let sweep = matches!(algo, Algorithm::PolySweep2d | Algorithm::Orthant(_));
+    let sweep = matches!(
+        algo,
+        Algorithm::StarSweep2d | Algorithm::PolySweep2d | Algorithm::Orthant(_)
+    );
     // The sweeps sum fixed-point integers (scale 2^100) in i128: exact up to
     // 2^26 points. (The O(n^2 d) double sum would need days there.)
-    if (fast || sweep) && points.n() >= MAX_SWEEP_POINTS {
+    if sweep && points.n() >= MAX_SWEEP_POINTS {
         return Err(DiscrepancyError::InvalidParameter {
             name: "number of points",
             value: points.n().to_string(),
@@ -287,29 +331,27 @@ pub fn l2_evaluate(
     }
     let squared_dd = par.install(|| {
         let parallel = par.is_parallel();
-        let (single, pairs) = if let Algorithm::Orthant(_) = algo {
-            let pairs = match kind {
+        let pairs = match algo {
+            Algorithm::Orthant(_) => match kind {
                 L2Kind::L2Star => orthant_sum::<StarS, 2>(points, parallel),
                 L2Kind::Centered => orthant_sum::<CenteredS, 3>(points, parallel),
                 L2Kind::Mixture => orthant_sum::<MixtureS, 4>(points, parallel),
                 _ => orthant_sum::<WrapS, 3>(points, parallel),
-            };
-            (single_sum(points, &spec), pairs)
-        } else if sweep {
-            let pairs = match kind {
-                L2Kind::Centered => poly_sweep_2d::<CenteredS, 3, 9, 6>(points, kind, parallel),
-                L2Kind::Mixture => poly_sweep_2d::<MixtureS, 4, 16, 8>(points, kind, parallel),
-                _ => poly_sweep_2d::<WrapS, 3, 9, 6>(points, kind, parallel),
-            };
-            (single_sum(points, &spec), pairs)
-        } else if fast {
-            l2star_sweep_2d(points, parallel)
-        } else {
-            (
-                single_sum(points, &spec),
-                double_sum(points, &spec, parallel),
-            )
+            },
+            Algorithm::StarSweep2d | Algorithm::PolySweep2d => {
+                let rows = points.rows_mut();
+                match kind {
+                    L2Kind::L2Star => sweep_2d::<StarS, 2>(rows, parallel),
+                    L2Kind::Centered => sweep_2d::<CenteredS, 3>(rows, parallel),
+                    L2Kind::Mixture => sweep_2d::<MixtureS, 4>(rows, parallel),
+                    _ => sweep_2d::<WrapS, 3>(rows, parallel),
+                }
+            }
+            _ => double_sum(points, &spec, parallel),
         };
+        // after the 2D sweep sorted the rows (the caller's or a copy): the
+        // same bits for every order of the rows, in place or not
+        let single = single_sum(points, &spec);
         spec.finish(points.n(), single, pairs)
     })?;
     Ok(L2Discrepancy { kind, squared_dd })
@@ -433,7 +475,7 @@ mod tests {
     }
 
     #[test]
-    fn sweep_2d_over_several_slot_blocks_matches_double_sum() {
+    fn sweep_2d_with_tie_groups_matches_double_sum() {
         let mut p = lcg_points(SLOT_BLOCK + 900, 2, 5).into_data();
         for i in 0..400 {
             p[2 * i + 1] = (i % 5) as f64 / 4.0; // tie groups of y
@@ -467,26 +509,71 @@ mod tests {
     }
 
     #[test]
-    fn poly_sweeps_match_double_sum() {
-        // 3000 points: several blocks of the moment trees (2730 and 2048 slots).
+    fn sweeps_2d_match_double_sum() {
+        // 3000 points: several levels of the merge sort above its insertion
+        // runs, in parallel above 100 rows (in the unit tests).
         for (n, seed) in [(1, 1), (2, 2), (13, 3), (300, 4), (3000, 5)] {
             let p = if n < 5 {
                 lcg_points(n, 2, seed)
             } else {
                 tied_2d(n, seed)
             };
-            for kind in [L2Kind::Centered, L2Kind::WrapAround, L2Kind::Mixture] {
-                let fast = match kind {
-                    L2Kind::Centered => poly_sweep_2d::<CenteredS, 3, 9, 6>(&p, kind, false),
-                    L2Kind::Mixture => poly_sweep_2d::<MixtureS, 4, 16, 8>(&p, kind, false),
-                    _ => poly_sweep_2d::<WrapS, 3, 9, 6>(&p, kind, false),
-                };
+            for kind in KINDS {
+                let mut fast = [Dd::ZERO; 2];
+                for (f, parallel) in fast.iter_mut().zip([false, true]) {
+                    let mut rows = p.data().to_vec();
+                    *f = match kind {
+                        L2Kind::L2Star => sweep_2d::<StarS, 2>(&mut rows, parallel),
+                        L2Kind::Centered => sweep_2d::<CenteredS, 3>(&mut rows, parallel),
+                        L2Kind::Mixture => sweep_2d::<MixtureS, 4>(&mut rows, parallel),
+                        _ => sweep_2d::<WrapS, 3>(&mut rows, parallel),
+                    };
+                }
+                assert_eq!(fast[0], fast[1], "{kind:?} n {n}: threads changed the bits");
                 let slow = double_sum(&p, &Spec::classical(kind, 2), false);
-                let rel = ((fast - slow) / slow).abs().to_f64();
+                let rel = ((fast[0] - slow) / slow).abs().to_f64();
                 assert!(rel < 1e-15, "{kind:?} n {n}: double sum rel {rel:e}");
                 let f = l2_discrepancy_with(&p, kind, Par::Seq, L2Method::Auto).unwrap();
                 let s = l2_discrepancy_with(&p, kind, Par::Seq, L2Method::DoubleSum).unwrap();
                 assert_relative_eq!(f.squared(), s.squared(), max_relative = 1e-12);
+            }
+        }
+    }
+
+    /// The 2D sweep sorts the rows itself: any order of the input rows,
+    /// and sorting the caller's rows in place, give the same bits, on one
+    /// thread and on two.
+    #[test]
+    fn sweep_2d_same_bits_for_any_row_order_in_place_or_not() {
+        let p = tied_2d(2000, 8);
+        let mut rows: Vec<[f64; 2]> = p.iter().map(|r| [r[0], r[1]]).collect();
+        rows.reverse();
+        rows.rotate_left(777);
+        let shuffled = PointSet::new(rows.concat(), 2).unwrap();
+        for kind in KINDS {
+            let w = Weights::Classical;
+            let want = l2_evaluate(&p, kind, &w, L2Method::Auto, Par::Seq).unwrap();
+            for par in [Par::Seq, Par::threads_n(2)] {
+                let got = l2_evaluate(&shuffled, kind, &w, L2Method::Auto, par).unwrap();
+                assert_eq!(got.squared_dd, want.squared_dd, "{kind:?} {par:?}");
+                let mut own = shuffled.clone();
+                let got = l2_evaluate_in_place(&mut own, kind, &w, L2Method::Auto, par).unwrap();
+                assert_eq!(got.squared_dd, want.squared_dd, "{kind:?} {par:?} in place");
+                // the same rows, sorted by y, in place
+                assert_ne!(own, shuffled);
+                assert!(own
+                    .iter()
+                    .zip(own.iter().skip(1))
+                    .all(|(a, b)| a[1] <= b[1]));
+                let mut a: Vec<[u64; 2]> = own
+                    .iter()
+                    .map(|r| [r[0].to_bits(), r[1].to_bits()])
+                    .collect();
+                let mut b: Vec<[u64; 2]> =
+                    p.iter().map(|r| [r[0].to_bits(), r[1].to_bits()]).collect();
+                a.sort_unstable();
+                b.sort_unstable();
+                assert_eq!(a, b, "in place lost or changed a row");
             }
         }
     }

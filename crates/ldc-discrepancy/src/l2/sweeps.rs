@@ -1,47 +1,8 @@
-//! The `O(n log n)` 2D sweeps: L2-star by dominance counts, and the
-//! centered, wrap-around and mixture discrepancies by polynomial moments
-//! (docs/MATH.md section 2.2).
+//! The pieces of the exact sweeps: the kernels' pair factors as
+//! polynomials in a basis of the partner's coordinate (docs/MATH.md section
+//! 2.2), and the cache-blocked dominance sums of the orthant expansion.
 
 use super::*;
-
-/// L2-star in 2D: single sum and full double sum `sum_ij (1 - max x)(1 - max y)`
-/// by a sweep in `x` with a Fenwick tree over `y` slots (`O(n log n)`).
-///
-/// For `j` before `i` in `x` order, `1 - max(x_i, x_j) = 1 - x_i` and
-/// `sum_j (1 - max(y_i, y_j)) = (1 - y_i) #{y_j <= y_i} + sum_{y_j > y_i} (1 - y_j)`;
-/// the counts and the sums of `y_j` are exact fixed-point integers, and so is
-/// the whole inner sum (plus the diagonal term's `1 - y_i`).
-pub(super) fn l2star_sweep_2d(points: &PointSet, parallel: bool) -> (Dd, Dd) {
-    // Lexicographic (x, y) order: the keys carry both coordinates.
-    let mut xy: Vec<u128> = points
-        .iter()
-        .map(|p| (u128::from(key(p[0])) << 64) | u128::from(key(p[1])))
-        .collect();
-    sort_keys(&mut xy, parallel);
-    let ys: Vec<f64> = xy.iter().map(|&k| f64::from_bits(k as u64)).collect();
-    let (slot, last) = slots(&ys, parallel);
-    let fy: Vec<i128> = ys.iter().map(|&y| to_fix(y)).collect();
-    let vals: Vec<i128> = fy.iter().flat_map(|&f| [1, f]).collect();
-    let mut acc = vec![0; vals.len()];
-    dominance_sums(&slot, &last, (&vals, 2), SLOT_BLOCK, None, &mut acc);
-    let one = 1i128 << FIX_BITS;
-    let (mut tot_c, mut tot_y) = (0i128, 0i128);
-    let mut pairs = DdSum::new();
-    for (pos, &k) in xy.iter().enumerate() {
-        let x = f64::from_bits((k >> 64) as u64);
-        let (c_le, y_le) = (acc[2 * pos], acc[2 * pos + 1]);
-        let (c_gt, y_gt) = (tot_c - c_le, tot_y - y_le);
-        // 2 sum_{j before i} (1 - max(y_i, y_j)) + (1 - y_i), times 2^100.
-        let inner = 2 * ((one - fy[pos]) * c_le + c_gt * one - y_gt) + (one - fy[pos]);
-        pairs.add_dd((Dd::ONE - Dd::from(x)) * from_fix(inner));
-        tot_c += 1;
-        tot_y += fy[pos];
-    }
-    (
-        single_sum(points, &Spec::classical(L2Kind::L2Star, 2)),
-        pairs.value(),
-    )
-}
 
 /// Slots per cache block of [`dominance_sums`] (its Fenwick tree, 256 KiB, stays in L2).
 pub(super) const SLOT_BLOCK: usize = 8192;
@@ -138,6 +99,8 @@ pub(super) trait SweepFactor<const M: usize> {
     fn coeffs(x: f64, s: f64) -> [Dd; M];
     /// `c` of the only sign-dependent term, `-c s (x - x')`.
     const SLOPE: f64;
+    /// The kernel (for its diagonal terms).
+    const KIND: L2Kind;
 }
 
 /// L2-star: `1 - max(x, x')`, that is `1 - x` for `s = +1` and `1 - x'` for
@@ -145,6 +108,7 @@ pub(super) trait SweepFactor<const M: usize> {
 /// `x' - x = -2 (1/2) (x - x')`).
 pub(super) struct StarS;
 impl SweepFactor<2> for StarS {
+    const KIND: L2Kind = L2Kind::L2Star;
     const SLOPE: f64 = 0.5;
     fn basis(x: f64) -> [Dd; 2] {
         [Dd::ONE, Dd::from(x)]
@@ -161,6 +125,7 @@ impl SweepFactor<2> for StarS {
 /// Wrap-around: `3/2 - s (x - x') + (x - x')^2` in the basis `1, x', x'^2`.
 pub(super) struct WrapS;
 impl SweepFactor<3> for WrapS {
+    const KIND: L2Kind = L2Kind::WrapAround;
     const SLOPE: f64 = 1.0;
     fn basis(x: f64) -> [Dd; 3] {
         [Dd::ONE, Dd::from(x), Dd::mul_f64(x, x)]
@@ -178,6 +143,7 @@ impl SweepFactor<3> for WrapS {
 /// (`a = |x - 1/2|`).
 pub(super) struct CenteredS;
 impl SweepFactor<3> for CenteredS {
+    const KIND: L2Kind = L2Kind::Centered;
     const SLOPE: f64 = 0.5;
     fn basis(x: f64) -> [Dd; 3] {
         [Dd::ONE, dist_half(x), Dd::from(x)]
@@ -195,6 +161,7 @@ impl SweepFactor<3> for CenteredS {
 /// basis `1, a', x', x'^2`.
 pub(super) struct MixtureS;
 impl SweepFactor<4> for MixtureS {
+    const KIND: L2Kind = L2Kind::Mixture;
     const SLOPE: f64 = 0.75;
     fn basis(x: f64) -> [Dd; 4] {
         [Dd::ONE, dist_half(x), Dd::from(x), Dd::mul_f64(x, x)]
@@ -214,84 +181,4 @@ impl SweepFactor<4> for MixtureS {
 /// error below `2^-99`).
 pub(super) fn dd_fix(v: Dd) -> i128 {
     to_fix(v.hi) + to_fix(v.lo)
-}
-
-/// The full double sum `sum_ij q(x_i, x_j)` of the centered, wrap-around or
-/// mixture discrepancy in 2D by a sweep in `x` with a Fenwick tree over `y`
-/// slots (`O(n M log n)`; `K = M^2`, `L = 2 M`).
-///
-/// For `j` before `i` in `x` order `|x_i - x_j| = x_i - x_j`; the `y` factor
-/// with `s = -1` is right for `y_j >= y_i`, and for `y_j <= y_i` (ties
-/// either way) the `s = +1` factor is that minus `2 c (y_i - y_j)`. So
-///
-/// ```text
-/// sum_{j before i} q = sum_pq A_p(x_i, +1) B_q(y_i, -1) T_pq
-///                      - 2 c sum_p A_p(x_i, +1) (y_i P_p - Q_p)
-/// ```
-///
-/// with `T_pq = sum e_p(x_j) e_q(y_j)` over all `j` before `i` (a running
-/// total) and `P_p = sum e_p(x_j)`, `Q_p = sum e_p(x_j) y_j` over those with
-/// `y_j <= y_i` (from the tree). The moments are fixed-point integers (exact
-/// sums of values rounded to `2^-100`), the coefficients double-double; the
-/// cancellation between the expanded terms costs a few bits of the ~100.
-pub(super) fn poly_sweep_2d<F: SweepFactor<M>, const M: usize, const K: usize, const L: usize>(
-    points: &PointSet,
-    kind: L2Kind,
-    parallel: bool,
-) -> Dd {
-    debug_assert!(K == M * M && L == 2 * M);
-    let spec = Spec::classical(kind, 2);
-    let mut xy: Vec<u128> = points
-        .iter()
-        .map(|p| (u128::from(key(p[0])) << 64) | u128::from(key(p[1])))
-        .collect();
-    sort_keys(&mut xy, parallel);
-    let xs: Vec<f64> = xy
-        .iter()
-        .map(|&k| f64::from_bits((k >> 64) as u64))
-        .collect();
-    let ys: Vec<f64> = xy.iter().map(|&k| f64::from_bits(k as u64)).collect();
-    let (slot, last) = slots(&ys, parallel);
-    let bases: Vec<[Dd; M]> = xs.iter().map(|&x| F::basis(x)).collect();
-    let tree_vals: Vec<i128> = bases
-        .iter()
-        .zip(&ys)
-        .map(|(bx, &y)| {
-            let mut v = [0i128; L];
-            for (p, &e) in bx.iter().enumerate() {
-                v[p] = dd_fix(e);
-                v[M + p] = dd_fix(e * Dd::from(y));
-            }
-            v
-        })
-        .collect::<Vec<[i128; L]>>()
-        .concat();
-    // Same tree footprint as the L2-star sweep's.
-    let mut acc = vec![0; tree_vals.len()];
-    let block = (SLOT_BLOCK * 2 / L).max(64);
-    dominance_sums(&slot, &last, (&tree_vals, L), block, None, &mut acc);
-    let mut tot = [0i128; K];
-    let mut pairs = DdSum::new();
-    for (pos, (&x, &y)) in xs.iter().zip(&ys).enumerate() {
-        let a = F::coeffs(x, 1.0);
-        let b = F::coeffs(y, -1.0);
-        let mut inner = Dd::ZERO;
-        for (p, &ap) in a.iter().enumerate() {
-            let mut u = Dd::ZERO;
-            for (q, &bq) in b.iter().enumerate() {
-                u += bq * from_fix(tot[p * M + q]);
-            }
-            let (pp, qp) = (from_fix(acc[pos * L + p]), from_fix(acc[pos * L + M + p]));
-            u -= (pp * Dd::from(y) - qp).scale(2.0 * F::SLOPE);
-            inner += ap * u;
-        }
-        pairs.add_dd(inner.scale(2.0) + spec.diag(&[x, y]));
-        let by = F::basis(y);
-        for (p, &ex) in bases[pos].iter().enumerate() {
-            for (q, &ey) in by.iter().enumerate() {
-                tot[p * M + q] += dd_fix(ex * ey);
-            }
-        }
-    }
-    pairs.value()
 }
