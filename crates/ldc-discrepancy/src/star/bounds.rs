@@ -95,7 +95,7 @@ struct Scratch {
     corner: Vec<f64>,
     /// Per axis: the one-axis points plus the multi points assigned to it.
     assigned: Vec<Vec<f64>>,
-    /// Rows of the bound-only programme ([`super::exact::programme`]).
+    /// Rows of the bound-only programme ([`super::exact::programme_sides`]).
     rows: Rows,
 }
 

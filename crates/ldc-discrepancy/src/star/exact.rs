@@ -132,6 +132,17 @@ struct Slab {
     rem_hi: usize,
 }
 
+/// One level's buffers: its forced points, and the points below its
+/// current slab sorted on the next axis (the next level's `rem`), with
+/// room to merge new ones in.
+#[derive(Clone, Default)]
+struct Lv {
+    forced: Vec<u32>,
+    below: Vec<u32>,
+    fresh: Vec<u32>,
+    tmp: Vec<u32>,
+}
+
 /// Thread-local best: value and box, found in sequential order.
 struct Local {
     value: f64,
@@ -146,7 +157,7 @@ struct CellScratch {
     rows: Rows,
 }
 
-/// The rows of [`programme`]: after it, `small[j]` is the smallest volume of
+/// The rows of [`programme_sides`]: after it, `small[j]` is the smallest volume of
 /// a corner in the cell holding `j` more points in the closed box, `big[j]`
 /// the biggest volume holding `j` more points in the open box.
 #[derive(Default)]
@@ -157,10 +168,8 @@ pub(crate) struct Rows {
     big2: Vec<f64>,
 }
 
-/// DEM's cell programme in rolling rows (no choices kept, so it
-/// vectorises): over the cell `[lower, upper]` whose inner points lie above
-/// `lower` on one axis only, `coords[k]` holding their sorted coordinates on
-/// axis `k`. Fills `rows` for counts `0..=total` and returns `total`.
+/// [`programme_sides`] for both sides, never stopped.
+#[cfg(test)]
 pub(crate) fn programme(
     coords: &[Vec<f64>],
     lower: &[f64],
@@ -175,12 +184,52 @@ pub(crate) fn programme(
 /// point costs a row of up to `total` products).
 const STOP_EVERY: usize = 256;
 
-/// [`programme`] for the closed side (`rows.small`, when `SMALL`) and the
-/// open side (`rows.big`, when `BIG`) only; the other row is left unset.
+/// DEM's cell programme in rolling rows (no choices kept, so it
+/// vectorises): over the cell `[lower, upper]` whose inner points lie above
+/// `lower` on one axis only, `coords[k]` holding their sorted coordinates on
+/// axis `k`. Fills `rows` for counts `0..=total` and returns `total`: the
+/// closed side (`rows.small`) when `SMALL`, the open side (`rows.big`)
+/// when `BIG`; a side not asked for is left unset.
 /// `stop` is asked every [`STOP_EVERY`] points (a cell of `K` points costs
 /// about `K^2 / d` products: seconds for `K = 10^5`); `None` when it said
 /// stop, the rows then unusable.
 pub(crate) fn programme_sides<const SMALL: bool, const BIG: bool>(
+    coords: &[Vec<f64>],
+    lower: &[f64],
+    upper: &[f64],
+    rows: &mut Rows,
+    stop: &dyn Fn() -> bool,
+) -> Option<usize> {
+    // its min and max rows vectorise: 4 lanes where the CPU has AVX2
+    ldc_core::simd::dispatch(Programme::<SMALL, BIG> {
+        coords,
+        lower,
+        upper,
+        rows,
+        stop,
+    })
+}
+
+/// The arguments of [`programme_sides`], run as a [`ldc_core::simd::Kernel`].
+struct Programme<'a, const SMALL: bool, const BIG: bool> {
+    coords: &'a [Vec<f64>],
+    lower: &'a [f64],
+    upper: &'a [f64],
+    rows: &'a mut Rows,
+    stop: &'a dyn Fn() -> bool,
+}
+
+impl<const SMALL: bool, const BIG: bool> ldc_core::simd::Kernel for Programme<'_, SMALL, BIG> {
+    type Output = Option<usize>;
+    #[inline(always)]
+    fn run(self) -> Option<usize> {
+        programme_body::<SMALL, BIG>(self.coords, self.lower, self.upper, self.rows, self.stop)
+    }
+}
+
+/// The body of [`programme_sides`] (inlined into each instruction set's copy).
+#[inline(always)]
+fn programme_body<const SMALL: bool, const BIG: bool>(
     coords: &[Vec<f64>],
     lower: &[f64],
     upper: &[f64],
@@ -234,7 +283,10 @@ pub(crate) fn programme_sides<const SMALL: bool, const BIG: bool>(
                     return None;
                 }
                 for (o, &v) in small2[j + 1..=j + 1 + maxp].iter_mut().zip(smallp) {
-                    *o = o.min(v * c);
+                    // a select, not `f64::min` (whose NaN rule costs a
+                    // blend): the rows hold no NaN
+                    let p = v * c;
+                    *o = if p < *o { p } else { *o };
                 }
             }
             std::mem::swap(small, small2);
@@ -247,7 +299,8 @@ pub(crate) fn programme_sides<const SMALL: bool, const BIG: bool>(
                     return None;
                 }
                 for (o, &b) in big2[j..=j + maxp].iter_mut().zip(bigp) {
-                    *o = o.max(b * c);
+                    let p = b * c;
+                    *o = if p > *o { p } else { *o };
                 }
             }
             let add = ci.len();
@@ -264,8 +317,17 @@ pub(crate) fn programme_sides<const SMALL: bool, const BIG: bool>(
     Some(maxp)
 }
 
+/// Slack of the cells' pruning: a cell is skipped when its bound is below
+/// the best value so far by more than this (a few units in the last place
+/// of values at most 1: the bounds' products round differently from the
+/// programme's, and no cell is lost to that).
+const SLACK: f64 = 1e-15;
+
 struct Dem<'a> {
     p: &'a Pts,
+    /// The coordinates by axis (`cols[k][i]`): the sorts on one axis read
+    /// one contiguous column, in cache, not every `d`-th number.
+    cols: Vec<Vec<f64>>,
     nf: f64,
     threshold: f64,
     /// Best value found by any thread, as `f64` bits (values compared here
@@ -277,7 +339,7 @@ struct Dem<'a> {
 
 impl Dem<'_> {
     fn coord(&self, i: u32, k: usize) -> f64 {
-        self.p.x[i as usize * self.p.d + k]
+        self.cols[k][i as usize]
     }
 
     fn global(&self) -> f64 {
@@ -351,15 +413,47 @@ impl Dem<'_> {
     }
 
     fn sort_on(&self, v: &mut [u32], k: usize) {
-        v.sort_unstable_by(|&a, &b| self.coord(a, k).total_cmp(&self.coord(b, k)));
+        // the bits of a non-negative double order like its value (and
+        // integer keys sort faster than `total_cmp`)
+        v.sort_unstable_by_key(|&a| self.coord(a, k).to_bits());
     }
 
-    /// Recursive level: `bufs[0]` holds this level's forced points.
+    /// Adds `new` (any order) to `lv.below`, kept sorted on axis `k`.
+    fn extend_sorted(&self, lv: &mut Lv, new: &[u32], k: usize) {
+        if new.is_empty() {
+            return;
+        }
+        lv.fresh.clear();
+        lv.fresh.extend_from_slice(new);
+        self.sort_on(&mut lv.fresh, k);
+        let key = |i: u32| self.coord(i, k).to_bits();
+        lv.tmp.clear();
+        let (mut a, mut b) = (0, 0);
+        let (below, fresh) = (&lv.below, &lv.fresh);
+        while a < below.len() && b < fresh.len() {
+            if key(below[a]) <= key(fresh[b]) {
+                lv.tmp.push(below[a]);
+                a += 1;
+            } else {
+                lv.tmp.push(fresh[b]);
+                b += 1;
+            }
+        }
+        lv.tmp.extend_from_slice(&below[a..]);
+        lv.tmp.extend_from_slice(&fresh[b..]);
+        std::mem::swap(&mut lv.below, &mut lv.tmp);
+    }
+
+    /// Recursive level on axis `cdim`: `rem` (sorted on `cdim`) lie below
+    /// the cells on the axes before, `lv[0].forced` are this level's forced
+    /// points. Each slab's `rem` is a prefix of this level's, which grows
+    /// slab by slab: it is kept sorted on the next axis by merging in the
+    /// new points (`lv[0].below`), not sorted again for every slab.
     #[allow(clippy::too_many_arguments)]
     fn level(
         &self,
-        rem: &mut [u32],
-        bufs: &mut [Vec<u32>],
+        rem: &[u32],
+        lv: &mut [Lv],
         cdim: usize,
         lower: &mut [f64],
         upper: &mut [f64],
@@ -367,10 +461,6 @@ impl Dem<'_> {
         scratch: &mut CellScratch,
     ) {
         let d = self.p.d;
-        if cdim == d {
-            self.cell(rem.len(), &bufs[0], lower, upper, local, scratch);
-            return;
-        }
         // Once expired, unwind at once (every level, every thread); the
         // clock itself is read once per innermost level.
         if self.expired.load(Ordering::Relaxed) {
@@ -380,27 +470,28 @@ impl Dem<'_> {
             self.expired.store(true, Ordering::Relaxed);
             return;
         }
-        let (this, rest) = bufs.split_at_mut(1);
-        let forced = &mut this[0];
-        self.sort_on(rem, cdim);
-        self.sort_on(forced, cdim);
-        let slabs = self.slabs(rem, forced, cdim);
+        let Some((this, rest)) = lv.split_first_mut() else {
+            return;
+        };
+        self.sort_on(&mut this.forced, cdim);
+        let slabs = self.slabs(rem, &this.forced, cdim);
+        this.below.clear();
+        let mut have = 0;
         for s in slabs {
-            let next = &mut rest[0];
+            let next = &mut rest[0].forced;
             next.clear();
-            next.extend_from_slice(&forced[..s.nforced]);
+            next.extend_from_slice(&this.forced[..s.nforced]);
             next.extend_from_slice(&rem[s.nrem..s.rem_hi]);
             lower[cdim] = s.low;
             upper[cdim] = s.high;
-            self.level(
-                &mut rem[..s.nrem],
-                rest,
-                cdim + 1,
-                lower,
-                upper,
-                local,
-                scratch,
-            );
+            if cdim + 1 == d {
+                // the last axis: the slabs are the cells
+                self.cell(s.nrem, &rest[0].forced, lower, upper, local, scratch);
+                continue;
+            }
+            self.extend_sorted(this, &rem[have..s.nrem], cdim + 1);
+            have = s.nrem;
+            self.level(&this.below, rest, cdim + 1, lower, upper, local, scratch);
         }
     }
 
@@ -420,7 +511,7 @@ impl Dem<'_> {
         let vol_lo = volume(lower);
         let vol_hi = volume(upper);
         let bound = (vol_hi - nrem as f64 / nf).max((nrem + forced.len()) as f64 / nf - vol_lo);
-        let floor = self.global().max(local.value);
+        let floor = self.global().max(local.value) - SLACK;
         if bound < floor {
             return;
         }
@@ -452,15 +543,40 @@ impl Dem<'_> {
                 None => rem += 1,
             }
         }
-        for c in s.coords.iter_mut() {
-            c.sort_unstable_by(f64::total_cmp);
+        // Each side's bound, now that the cell's points are known: a closed
+        // box holds at most all of them and has at least the volume of
+        // `lower`, an open one holds at least `rem` and at most `upper`'s
+        // volume. Only a side that may beat the best so far is computed.
+        let total: usize = s.coords.iter().map(Vec::len).sum();
+        let closed = (rem + total) as f64 / nf - vol_lo >= floor;
+        let open = vol_hi - rem as f64 / nf >= floor;
+        if !closed && !open {
+            return;
         }
-        let maxp = programme(&s.coords, lower, upper, &mut s.rows);
-        let (small, big) = (&s.rows.small, &s.rows.big);
+        for c in s.coords.iter_mut() {
+            // all above `lower >= 0`: the bits order like the values
+            c.sort_unstable_by_key(|x| x.to_bits());
+        }
+        let (co, lo, up, rows, never) = (&s.coords, lower, upper, &mut s.rows, &|| false);
+        let maxp = match (closed, open) {
+            (true, true) => programme_sides::<true, true>(co, lo, up, rows, never),
+            (true, false) => programme_sides::<true, false>(co, lo, up, rows, never),
+            _ => programme_sides::<false, true>(co, lo, up, rows, never),
+        }
+        .unwrap_or(0);
         let mut best = f64::NEG_INFINITY;
-        for j in 0..=maxp {
-            let cnt = (rem + j) as f64 / nf;
-            best = best.max(cnt - small[j]).max(big[j] - cnt);
+        // selects, not `f64::max` (no NaN here)
+        if closed {
+            for (j, &v) in s.rows.small[..=maxp].iter().enumerate() {
+                let a = (rem + j) as f64 / nf - v;
+                best = if a > best { a } else { best };
+            }
+        }
+        if open {
+            for (j, &v) in s.rows.big[..=maxp].iter().enumerate() {
+                let b = v - (rem + j) as f64 / nf;
+                best = if b > best { b } else { best };
+            }
         }
         if best > local.value {
             let (corner, kind) = self.cell_box(rem, lower, upper, &s.coords, best);
@@ -501,7 +617,7 @@ impl Dem<'_> {
     }
 }
 
-/// [`programme`] with its choices kept, to recover the corner of an entry:
+/// [`programme_sides`] with its choices kept, to recover the corner of an entry:
 /// per axis and count, (value, coordinate chosen on the axis, count before it).
 pub(crate) struct Choices {
     small: Vec<Vec<(f64, f64, usize)>>,
@@ -510,7 +626,7 @@ pub(crate) struct Choices {
 }
 
 impl Choices {
-    /// The tables over the cell `[lower, upper]` (as for [`programme`]).
+    /// The tables over the cell `[lower, upper]` (as for [`programme_sides`]).
     #[allow(clippy::needless_range_loop)] // tables indexed by axis and by count
     pub(crate) fn new(coords: &[Vec<f64>], lower: &[f64], upper: &[f64]) -> Self {
         let d = coords.len();
@@ -599,6 +715,10 @@ pub(crate) fn exact_dem(
     let expired = AtomicBool::new(false);
     let dem = Dem {
         p,
+        // `+ 0.0`: a `-0` becomes `+0`, so that the bits order like the values
+        cols: (0..d)
+            .map(|k| (0..p.n).map(|i| p.c(i, k) + 0.0).collect())
+            .collect(),
         nf: p.n as f64,
         threshold: (p.n as f64).sqrt(),
         best: &best,
@@ -610,8 +730,9 @@ pub(crate) fn exact_dem(
     let slabs = dem.slabs(&order, &[], 0);
     let run = |s: &Slab| -> Local {
         let mut rem: Vec<u32> = order[..s.nrem].to_vec();
-        let mut bufs = vec![Vec::new(); d + 1];
-        bufs[1].extend_from_slice(&order[s.nrem..s.rem_hi]);
+        dem.sort_on(&mut rem, 1);
+        let mut lvs = vec![Lv::default(); d + 1];
+        lvs[1].forced.extend_from_slice(&order[s.nrem..s.rem_hi]);
         let mut lower = vec![0.0; d];
         let mut upper = vec![1.0; d];
         lower[0] = s.low;
@@ -623,8 +744,8 @@ pub(crate) fn exact_dem(
         };
         let mut scratch = CellScratch::default();
         dem.level(
-            &mut rem,
-            &mut bufs[1..],
+            &rem,
+            &mut lvs[1..],
             1,
             &mut lower,
             &mut upper,
