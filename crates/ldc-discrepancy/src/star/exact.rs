@@ -166,6 +166,65 @@ pub(crate) struct Rows {
     pub(crate) big: Vec<f64>,
     small2: Vec<f64>,
     big2: Vec<f64>,
+    /// A row with a margin of neutral entries ([`fold_products`]).
+    pad: Vec<f64>,
+}
+
+/// Coordinates per pass of [`fold_products`].
+const FOLD: usize = 4;
+
+/// One axis of the programme: `out[j + t] = min (MIN) or max of itself and
+/// `row[t] * cs[j]` over all `j`, `t`. The coordinates go [`FOLD`] at a
+/// time, so that each output entry is loaded and stored once per pass, not
+/// once per coordinate: entry `u` of a pass takes `row[u - b] * cs[j + b]`,
+/// from `pad`, the row with `FOLD - 1` neutral entries (`+inf` for a
+/// minimum, `-inf` for a maximum; the coordinates are positive) on each
+/// side. Selects, not `f64::min` (whose NaN rule costs a blend): the rows
+/// hold no NaN. `stop` is asked every [`STOP_EVERY`] coordinates.
+#[inline(always)]
+fn fold_products<const MIN: bool>(
+    row: &[f64],
+    cs: &[f64],
+    out: &mut [f64],
+    pad: &mut Vec<f64>,
+    stop: &dyn Fn() -> bool,
+) -> Option<()> {
+    let better = |p: f64, o: f64| if MIN { p < o } else { p > o };
+    let pick = |p: f64, o: f64| if better(p, o) { p } else { o };
+    let neutral = if MIN {
+        f64::INFINITY
+    } else {
+        f64::NEG_INFINITY
+    };
+    let m = row.len();
+    pad.clear();
+    pad.resize(FOLD - 1, neutral);
+    pad.extend_from_slice(row);
+    pad.resize(m + 2 * (FOLD - 1), neutral);
+    let mut asked = 0;
+    let mut j = 0;
+    while j + FOLD <= cs.len() {
+        asked += FOLD;
+        if asked >= STOP_EVERY {
+            asked = 0;
+            if stop() {
+                return None;
+            }
+        }
+        let [c0, c1, c2, c3] = [cs[j], cs[j + 1], cs[j + 2], cs[j + 3]];
+        let lanes = pad[3..].iter().zip(&pad[2..]).zip(&pad[1..]).zip(&pad[..]);
+        for (o, (((&a, &b), &c), &d)) in out[j..j + m + FOLD - 1].iter_mut().zip(lanes) {
+            let p = pick(pick(a * c0, b * c1), pick(c * c2, d * c3));
+            *o = pick(p, *o);
+        }
+        j += FOLD;
+    }
+    for (j, &c) in cs.iter().enumerate().skip(j) {
+        for (o, &v) in out[j..j + m].iter_mut().zip(row) {
+            *o = pick(v * c, *o);
+        }
+    }
+    Some(())
 }
 
 /// [`programme_sides`] for both sides, never stopped.
@@ -243,6 +302,7 @@ fn programme_body<const SMALL: bool, const BIG: bool>(
         big,
         small2,
         big2,
+        pad,
     } = rows;
     if SMALL {
         for v in [&mut *small, &mut *small2] {
@@ -277,32 +337,14 @@ fn programme_body<const SMALL: bool, const BIG: bool>(
             for j in 0..=maxp {
                 small2[j] = small[j] * lower[i];
             }
-            let smallp = &small[..=maxp];
-            for (j, &c) in ci.iter().enumerate() {
-                if j % STOP_EVERY == STOP_EVERY - 1 && stop() {
-                    return None;
-                }
-                for (o, &v) in small2[j + 1..=j + 1 + maxp].iter_mut().zip(smallp) {
-                    // a select, not `f64::min` (whose NaN rule costs a
-                    // blend): the rows hold no NaN
-                    let p = v * c;
-                    *o = if p < *o { p } else { *o };
-                }
-            }
+            // entry `j + 1 + t` may take coordinate `j` over entry `t`
+            fold_products::<true>(&small[..=maxp], ci, &mut small2[1..], pad, stop)?;
             std::mem::swap(small, small2);
         }
         if BIG {
             big2[..=maxp + ci.len()].fill(f64::NEG_INFINITY);
-            let bigp = &big[..=maxp];
-            for (j, &c) in ci.iter().enumerate() {
-                if j % STOP_EVERY == STOP_EVERY - 1 && stop() {
-                    return None;
-                }
-                for (o, &b) in big2[j..=j + maxp].iter_mut().zip(bigp) {
-                    let p = b * c;
-                    *o = if p > *o { p } else { *o };
-                }
-            }
+            // entry `j + t` may take coordinate `j` over entry `t`
+            fold_products::<false>(&big[..=maxp], ci, &mut big2[..], pad, stop)?;
             let add = ci.len();
             for k in 0..=maxp {
                 let b = big[k] * upper[i];

@@ -450,3 +450,49 @@ fn parts_tile_the_corners_and_merge_to_certified_bounds() {
     assert!(star_bounds_part(&p, &o, 0, 2, f64::NAN).is_err());
     assert!(merge_star_parts(&[], None).is_err());
 }
+
+/// The rolling rows of the cell programme (four coordinates a pass, and
+/// the rest one by one) against the tables with their choices kept
+/// (`Choices`, one coordinate at a time, an independent loop): the same
+/// minima and maxima of the same products, so the same bits, for every
+/// count of coordinates per axis from 0 to 9, each side alone and both.
+#[test]
+fn programme_rows_equal_the_choices_tables() {
+    use exact::{programme_sides, Choices, Rows};
+    let mut r = rng::Rng::new(5, 17);
+    for case in 0..300 {
+        let d = 2 + case % 4;
+        let lower: Vec<f64> = (0..d).map(|_| 0.3 * r.uniform()).collect();
+        let upper: Vec<f64> = lower.iter().map(|&l| l + 0.1 + 0.5 * r.uniform()).collect();
+        let coords: Vec<Vec<f64>> = (0..d)
+            .map(|k| {
+                let mut v: Vec<f64> = (0..r.below(10))
+                    .map(|_| lower[k] + (upper[k] - lower[k]) * (0.01 + 0.98 * r.uniform()))
+                    .collect();
+                v.sort_unstable_by(f64::total_cmp);
+                v
+            })
+            .collect();
+        let t = Choices::new(&coords, &lower, &upper);
+        let mut rows = Rows::default();
+        let total = programme_sides::<true, true>(&coords, &lower, &upper, &mut rows, &|| false);
+        assert_eq!(total, Some(t.total()));
+        for j in 0..=t.total() {
+            assert_eq!(
+                rows.small[j].to_bits(),
+                t.small(j).to_bits(),
+                "case {case} small {j}"
+            );
+            assert_eq!(
+                rows.big[j].to_bits(),
+                t.big(j).to_bits(),
+                "case {case} big {j}"
+            );
+        }
+        let mut one = Rows::default();
+        programme_sides::<true, false>(&coords, &lower, &upper, &mut one, &|| false).unwrap();
+        assert_eq!(one.small[..=t.total()], rows.small[..=t.total()]);
+        programme_sides::<false, true>(&coords, &lower, &upper, &mut one, &|| false).unwrap();
+        assert_eq!(one.big[..=t.total()], rows.big[..=t.total()]);
+    }
+}
