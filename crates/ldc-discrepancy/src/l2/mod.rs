@@ -253,7 +253,8 @@ pub fn l2_evaluate(
     method: L2Method,
     par: Par,
 ) -> Result<L2Discrepancy, DiscrepancyError> {
-    evaluate(&mut points.view(), kind, weights, method, par)
+    // only the 2D sweep writes to the rows: the borrowed view is copied then
+    l2_evaluate_in_place(&mut points.view(), kind, weights, method, par)
 }
 
 /// [`l2_evaluate`], free to reorder the rows of `points` (the
@@ -276,18 +277,6 @@ pub fn l2_evaluate(
 /// assert_eq!(rows, [&[0.2, 0.7][..], &[0.5, 0.4], &[0.9, 0.1]]);
 /// ```
 pub fn l2_evaluate_in_place(
-    points: &mut PointSet,
-    kind: L2Kind,
-    weights: &Weights,
-    method: L2Method,
-    par: Par,
-) -> Result<L2Discrepancy, DiscrepancyError> {
-    evaluate(points, kind, weights, method, par)
-}
-
-/// The body of [`l2_evaluate`]; only the 2D sweep writes to `points`
-/// (a borrowed buffer is copied on that write).
-fn evaluate(
     points: &mut PointSet,
     kind: L2Kind,
     weights: &Weights,
