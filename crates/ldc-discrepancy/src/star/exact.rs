@@ -520,17 +520,19 @@ impl Dem<'_> {
         this.below.clear();
         let mut have = 0;
         for s in slabs {
+            lower[cdim] = s.low;
+            upper[cdim] = s.high;
+            if cdim + 1 == d {
+                // the last axis: the slabs are the cells, and the points of
+                // `rem` inside the slab are inside the cell on this axis only
+                let (forced, inner) = (&this.forced[..s.nforced], &rem[s.nrem..s.rem_hi]);
+                self.cell(s.nrem, forced, inner, lower, upper, local, scratch);
+                continue;
+            }
             let next = &mut rest[0].forced;
             next.clear();
             next.extend_from_slice(&this.forced[..s.nforced]);
             next.extend_from_slice(&rem[s.nrem..s.rem_hi]);
-            lower[cdim] = s.low;
-            upper[cdim] = s.high;
-            if cdim + 1 == d {
-                // the last axis: the slabs are the cells
-                self.cell(s.nrem, &rest[0].forced, lower, upper, local, scratch);
-                continue;
-            }
             self.extend_sorted(this, &rem[have..s.nrem], cdim + 1);
             have = s.nrem;
             self.level(&this.below, rest, cdim + 1, lower, upper, local, scratch);
@@ -538,11 +540,16 @@ impl Dem<'_> {
     }
 
     /// Evaluate one cell: `nrem` points lie in every box with corner in the
-    /// cell, the `forced` points are inside the cell on at most one axis.
+    /// cell, the `forced` points are inside the cell on at most one axis,
+    /// and the `inner` points (sorted on the last axis) are known to lie
+    /// below the cell on every axis but the last and inside it on the last,
+    /// so they need no classification.
+    #[allow(clippy::too_many_arguments)]
     fn cell(
         &self,
         nrem: usize,
         forced: &[u32],
+        inner: &[u32],
         lower: &[f64],
         upper: &[f64],
         local: &mut Local,
@@ -552,7 +559,8 @@ impl Dem<'_> {
         let nf = self.nf;
         let vol_lo = volume(lower);
         let vol_hi = volume(upper);
-        let bound = (vol_hi - nrem as f64 / nf).max((nrem + forced.len()) as f64 / nf - vol_lo);
+        let most = nrem + forced.len() + inner.len();
+        let bound = (vol_hi - nrem as f64 / nf).max(most as f64 / nf - vol_lo);
         let floor = self.global().max(local.value) - SLACK;
         if bound < floor {
             return;
@@ -585,6 +593,7 @@ impl Dem<'_> {
                 None => rem += 1,
             }
         }
+        s.coords[d - 1].extend(inner.iter().map(|&i| self.coord(i, d - 1)));
         // Each side's bound, now that the cell's points are known: a closed
         // box holds at most all of them and has at least the volume of
         // `lower`, an open one holds at least `rem` and at most `upper`'s
