@@ -46,7 +46,7 @@ pub use prefix::{kronecker_prefix, l2_prefix};
 pub(crate) use spec::Spec;
 use spec::*;
 pub use spec::{L2Kind, Weights, METHOD_NAMES};
-use sweep2d::sweep_2d;
+use sweep2d::sweep_2d_of;
 use sweeps::*;
 
 /// Call `$f::<P>(...)` with the pair factor of a kind (for the update code).
@@ -328,13 +328,7 @@ pub fn l2_evaluate_in_place(
                 _ => orthant_sum::<WrapS, 3>(points, parallel),
             },
             Algorithm::StarSweep2d | Algorithm::PolySweep2d => {
-                let rows = points.rows_mut();
-                match kind {
-                    L2Kind::L2Star => sweep_2d::<StarS, 2>(rows, parallel),
-                    L2Kind::Centered => sweep_2d::<CenteredS, 3>(rows, parallel),
-                    L2Kind::Mixture => sweep_2d::<MixtureS, 4>(rows, parallel),
-                    _ => sweep_2d::<WrapS, 3>(rows, parallel),
-                }
+                sweep_2d_of(kind, points.rows_mut(), parallel)
             }
             _ => double_sum(points, &spec, parallel),
         };
@@ -499,8 +493,8 @@ mod tests {
 
     #[test]
     fn sweeps_2d_match_double_sum() {
-        // 3000 points: several levels of the merge sort above its insertion
-        // runs, in parallel above 100 rows (in the unit tests).
+        // 3000 points: several levels of the merge sort above its leaves
+        // (40 rows in the unit tests), in parallel above 100 rows.
         for (n, seed) in [(1, 1), (2, 2), (13, 3), (300, 4), (3000, 5)] {
             let p = if n < 5 {
                 lcg_points(n, 2, seed)
@@ -510,13 +504,7 @@ mod tests {
             for kind in KINDS {
                 let mut fast = [Dd::ZERO; 2];
                 for (f, parallel) in fast.iter_mut().zip([false, true]) {
-                    let mut rows = p.data().to_vec();
-                    *f = match kind {
-                        L2Kind::L2Star => sweep_2d::<StarS, 2>(&mut rows, parallel),
-                        L2Kind::Centered => sweep_2d::<CenteredS, 3>(&mut rows, parallel),
-                        L2Kind::Mixture => sweep_2d::<MixtureS, 4>(&mut rows, parallel),
-                        _ => sweep_2d::<WrapS, 3>(&mut rows, parallel),
-                    };
+                    *f = sweep_2d_of(kind, &mut p.data().to_vec(), parallel);
                 }
                 assert_eq!(fast[0], fast[1], "{kind:?} n {n}: threads changed the bits");
                 let slow = double_sum(&p, &Spec::classical(kind, 2), false);

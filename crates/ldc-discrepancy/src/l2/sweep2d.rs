@@ -67,6 +67,17 @@ pub(super) fn sweep_2d<F: SweepFactor<M>, const M: usize>(rows: &mut [f64], para
     ordered + corrections.scale(-4.0 * F::SLOPE)
 }
 
+/// [`sweep_2d`] with the pair factor of `kind` (a kernel with a sweep:
+/// L2-star, centered, wrap-around, mixture).
+pub(super) fn sweep_2d_of(kind: L2Kind, rows: &mut [f64], parallel: bool) -> Dd {
+    match kind {
+        L2Kind::L2Star => sweep_2d::<StarS, 2>(rows, parallel),
+        L2Kind::Centered => sweep_2d::<CenteredS, 3>(rows, parallel),
+        L2Kind::Mixture => sweep_2d::<MixtureS, 4>(rows, parallel),
+        _ => sweep_2d::<WrapS, 3>(rows, parallel),
+    }
+}
+
 /// Rows per chunk of the pass in `x` order (fixed, so that the sum's
 /// rounding does not depend on the threads).
 const CHUNK: usize = 1 << 16;
