@@ -39,7 +39,7 @@ pub struct Data {
 }
 
 /// The exact star discrepancy of a point set (no budget).
-fn star_value(p: &PointSet) -> f64 {
+pub fn star_value(p: &PointSet) -> f64 {
     let o = StarOptions {
         budget: Budget::unlimited(),
         par: Par::Auto,

@@ -5,6 +5,7 @@ mod arms;
 mod coverage;
 mod coverage_figs;
 mod coverage_floors;
+mod crosslib;
 mod cube;
 mod discrepancy;
 mod figures;

@@ -61,11 +61,12 @@ pub fn main(args: &[String]) -> i32 {
     let mut r = Report::default();
     crate::report::start_heartbeat();
     let progress = |m: &str| crate::report::progress(m);
-    let plain: [(&str, Section); 4] = [
+    let plain: [(&str, Section); 5] = [
         ("cube", crate::cube::run),
         ("spaces", crate::spaces::run),
         ("several", crate::several::run),
         ("arms", crate::arms::run),
+        ("crosslib", crate::crosslib::run),
     ];
     for (name, section) in plain {
         if run(name) {
@@ -262,6 +263,7 @@ pub const SECTIONS: &[&str] = &[
     "spaces",
     "several",
     "arms",
+    "crosslib",
     "discrepancy",
     "scatter",
     "floors",
