@@ -30,7 +30,6 @@ Usage: peers.py [DEM_BINARY]   (needs numpy, scipy, qmcpy)
 import os
 import subprocess
 import sys
-from fractions import Fraction
 
 import numpy as np
 import qmcpy
@@ -38,18 +37,12 @@ import scipy
 from scipy.stats import qmc
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-PRIMES = [2, 3, 5, 7, 11]
+# the same radical inverse as the DEM timings' sets (docs/dem_compare.py)
+sys.path.insert(0, os.path.dirname(HERE))
+from dem_compare import PRIMES, radical_inverse  # noqa: E402
+
 N = 1000
 DIMS = [2, 5]
-
-
-def radical_inverse(i, b):
-    f, den = Fraction(0), 1
-    while i > 0:
-        den *= b
-        i, r = divmod(i, b)
-        f += Fraction(r, den)
-    return float(f)
 
 
 def halton(n, d):

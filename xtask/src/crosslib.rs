@@ -43,7 +43,7 @@ struct Row {
 
 fn rows() -> Vec<Row> {
     use std::f64::consts::PI;
-    let zeta = |alpha: i32| match alpha {
+    let zeta = |alpha: u8| match alpha {
         2 => PI.powi(2) / 6.0,
         4 => PI.powi(4) / 90.0,
         _ => PI.powi(6) / 945.0,
@@ -53,6 +53,11 @@ fn rows() -> Vec<Row> {
         what,
         l2: Some((kind, unit)),
         m,
+    };
+    // `eta(x, x) = 2 zeta(alpha)` (docs/qmc.md table 1)
+    let periodic = |alpha: u8, name, what| {
+        let m = 1.0 + 2.0 * zeta(alpha);
+        row(name, what, L2Kind::Periodic(alpha), false, m)
     };
     vec![
         row("CD", "centered", L2Kind::Centered, false, 1.5),
@@ -74,27 +79,9 @@ fn rows() -> Vec<Row> {
             0.25,
         ),
         row("S2", "symmetric", L2Kind::Symmetric, false, 2.0),
-        row(
-            "P2",
-            "periodic, alpha = 2",
-            L2Kind::Periodic(2),
-            false,
-            1.0 + 2.0 * zeta(2),
-        ),
-        row(
-            "P4",
-            "periodic, alpha = 4",
-            L2Kind::Periodic(4),
-            false,
-            1.0 + 2.0 * zeta(4),
-        ),
-        row(
-            "P6",
-            "periodic, alpha = 6",
-            L2Kind::Periodic(6),
-            false,
-            1.0 + 2.0 * zeta(6),
-        ),
+        periodic(2, "P2", "periodic, alpha = 2"),
+        periodic(4, "P4", "periodic, alpha = 4"),
+        periodic(6, "P6", "periodic, alpha = 6"),
         Row {
             name: "star",
             what: "star discrepancy, sup over anchored boxes",
