@@ -53,7 +53,7 @@ mod sweep2d;
 
 use crate::{Bounds, BoxWitness, DiscrepancyError, PointSet};
 use input::Pts;
-use ldc_core::{Budget, Meter, Par};
+use ldc_core::{Budget, Meter, Par, Stop};
 use std::time::Duration;
 
 /// A value of the star discrepancy attained by a box (internal: the
@@ -113,8 +113,8 @@ pub struct StarOptions {
     /// Independent restarts of the heuristic (default 8), run in parallel;
     /// their number, not the thread count, fixes the result.
     pub restarts: usize,
-    /// Heuristic iterations per restart of the warm start of the bounds
-    /// (default 2000; 0 to skip).
+    /// Heuristic iterations per restart of the warm start of the bounds and
+    /// of the exact decomposition in `d >= 3` (default 2000; 0 to skip).
     pub warm_start: usize,
 }
 
@@ -154,7 +154,7 @@ impl StarOptions {
 /// `opts.budget` returns the best value found as the lower bound, upper 1.
 pub fn star_exact(points: &PointSet, opts: &StarOptions) -> Result<Bounds, DiscrepancyError> {
     let p = Pts::from_set(points)?;
-    exact_run(&p, opts.par, &opts.budget.start())
+    exact_run(&p, opts, &opts.budget.start())
 }
 
 /// The name reported as `method` by the exact algorithm for dimension `d`:
@@ -168,18 +168,80 @@ pub fn exact_method_name(d: usize) -> &'static str {
     }
 }
 
-fn exact_run(p: &Pts, par: Par, meter: &Meter) -> Result<Bounds, DiscrepancyError> {
+fn exact_run(p: &Pts, opts: &StarOptions, meter: &Meter) -> Result<Bounds, DiscrepancyError> {
     let name = exact_method_name(p.d);
     let (r, stop) = match p.d {
         1 => (exact::exact_1d(p), None),
-        2 => sweep2d::exact_sweep_2d(p, par, meter)?,
-        _ => exact::exact_dem(p, par, meter, 0.0)?,
+        2 => sweep2d::exact_sweep_2d(p, opts.par, meter)?,
+        _ => exact_warm(p, opts, meter)?,
     };
     let b = match stop {
         None => Bounds::exact(r.value, name),
         Some(s) => Bounds::stopped(r.value, 1.0, s, name),
     };
     Ok(b.with_witness(r.attained))
+}
+
+/// Seconds per restart iteration of the heuristic and coordinate of a point
+/// on one core (measured: 8 restarts of 4000 iterations take 0.71 s at
+/// `n = 4096, d = 3` and 0.20 s at `n = 1000, d = 5`).
+const HEURISTIC_COORD_SECONDS: f64 = 1.5e-9;
+
+/// Share of the exact decomposition's estimated time given to the
+/// heuristic that seeds it. The seed saves about 12 % of the decomposition's
+/// instructions at `d = 5` and little at `d <= 4`, where cells are few and
+/// cheap, so the heuristic gets a small share: 2000 iterations at
+/// `n = 1000, d = 5`, about 80 at `d = 4` and 30 at `n = 4096, d = 3`.
+const WARM_SHARE: f64 = 0.002;
+
+/// Iterations per restart of the seeding heuristic (8 restarts).
+fn warm_iterations(n: usize, d: usize) -> usize {
+    let per_iteration = 8.0 * (n * d) as f64 * HEURISTIC_COORD_SECONDS;
+    (WARM_SHARE * exact_cost_estimate(n, d) / per_iteration) as usize
+}
+
+/// DEM's decomposition seeded with the value of the heuristic run for
+/// [`warm_iterations`] (at most `opts.warm_start`) iterations per restart
+/// (docs/qmc.md section 10): a
+/// cell whose bound is below a value already attained cannot hold the
+/// maximum, so the seed prunes cells from the start. The value and the box
+/// (the first in slab order attaining it) are the same with any seed. If
+/// the budget stops the decomposition, the better of the two boxes found is
+/// the lower bound.
+fn exact_warm(
+    p: &Pts,
+    opts: &StarOptions,
+    meter: &Meter,
+) -> Result<(StarResult, Option<Stop>), DiscrepancyError> {
+    let iterations = warm_iterations(p.n, p.d).min(opts.warm_start);
+    exact_seeded(p, opts, meter, iterations)
+}
+
+/// [`exact_warm`] with the heuristic's `iterations` per restart (0: no seed).
+fn exact_seeded(
+    p: &Pts,
+    opts: &StarOptions,
+    meter: &Meter,
+    iterations: usize,
+) -> Result<(StarResult, Option<Stop>), DiscrepancyError> {
+    let warm = match iterations {
+        0 => None,
+        iterations => {
+            let h = heuristic::HeuristicOptions {
+                seed: opts.seed,
+                iterations,
+                restarts: 8,
+                par: opts.par,
+            };
+            Some(heuristic::run(p, &h, meter)?)
+        }
+    };
+    let seed = warm.as_ref().map_or(0.0, |w| w.value);
+    let (r, stop) = exact::exact_dem(p, opts.par, meter, seed)?;
+    match warm {
+        Some(w) if stop.is_some() && w.value > r.value => Ok((w, stop)),
+        _ => Ok((r, stop)),
+    }
 }
 
 /// Certified `[lower, upper]` with `upper - lower <= opts.gap`, unless the
@@ -330,7 +392,7 @@ pub fn star_discrepancy(points: &PointSet, opts: &StarOptions) -> Result<Bounds,
         m => m,
     };
     match method {
-        StarMethod::Exact => exact_run(&p, opts.par, &meter),
+        StarMethod::Exact => exact_run(&p, opts, &meter),
         StarMethod::Heuristic => heuristic_run(&p, opts, &meter),
         _ => bounds::run(&p, opts, &meter),
     }

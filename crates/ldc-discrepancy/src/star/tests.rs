@@ -357,6 +357,39 @@ proptest! {
 /// The 2D sweep against the DEM decomposition and brute force: random
 /// sets, tie-heavy grid sets (coordinates 0 and 1 included), Halton, a
 /// point at the origin; the same double (bits), and its box recounted.
+/// The heuristic's seed only prunes: seeded or not (0 iterations), and
+/// seeded with the answer itself (the hardest pruning), the decomposition
+/// gives the same value and the same box, on one thread and two; tie-heavy
+/// grid sets included.
+#[test]
+fn seeded_decomposition_keeps_value_and_box() {
+    let meter = Budget::unlimited().start();
+    let sets = [
+        lcg_points(300, 3, 5, 0),
+        lcg_points(200, 3, 6, 8),
+        lcg_points(120, 4, 7, 0),
+        lcg_points(90, 5, 8, 6),
+        halton(150, 4),
+    ];
+    for p in &sets {
+        let pts = Pts::from_set(p).unwrap();
+        let (plain, _) = exact::exact_dem(&pts, Par::Seq, &meter, 0.0).unwrap();
+        let (top, _) = exact::exact_dem(&pts, Par::threads_n(2), &meter, plain.value).unwrap();
+        for (iterations, par) in [(0, Par::Seq), (2000, Par::Seq), (2000, Par::threads_n(2))] {
+            let (r, stop) = exact_seeded(&pts, &opts(par), &meter, iterations).unwrap();
+            assert!(stop.is_none());
+            assert_eq!(r.value.to_bits(), plain.value.to_bits());
+            assert_eq!(r.attained.corner, plain.attained.corner);
+            assert_eq!(r.attained.kind, plain.attained.kind);
+        }
+        // and through the public entry point
+        let b = star_exact(p, &opts(Par::Seq)).unwrap();
+        assert_eq!(b.lower.to_bits(), plain.value.to_bits());
+        assert_eq!(witness(&b).corner, plain.attained.corner);
+        assert_eq!(top.attained.corner, plain.attained.corner);
+    }
+}
+
 #[test]
 fn sweep_2d_equals_dem_and_brute_force() {
     let meter = Budget::unlimited().start();
