@@ -202,12 +202,11 @@ fn warm_iterations(n: usize, d: usize) -> usize {
 
 /// DEM's decomposition seeded with the value of the heuristic run for
 /// [`warm_iterations`] (at most `opts.warm_start`) iterations per restart
-/// (docs/qmc.md section 10): a
-/// cell whose bound is below a value already attained cannot hold the
-/// maximum, so the seed prunes cells from the start. The value and the box
-/// (the first in slab order attaining it) are the same with any seed. If
-/// the budget stops the decomposition, the better of the two boxes found is
-/// the lower bound.
+/// (docs/qmc.md section 10): a cell whose bound is below a value already
+/// attained cannot hold the maximum, so the seed prunes cells from the
+/// start. The value and the box (the first in slab order attaining it) are
+/// the same with any seed. If the budget stops the decomposition, the
+/// better of the two boxes found is the lower bound.
 fn exact_warm(
     p: &Pts,
     opts: &StarOptions,
