@@ -32,6 +32,10 @@ pub(super) fn lib_err(t: &Table, e: DiscrepancyError) -> CliError {
         DiscrepancyError::Par(_) | DiscrepancyError::Internal(_) => {
             CliError::failure(e.to_string())
         }
+        // the flag that gave them, not the input file
+        DiscrepancyError::InvalidWeights { name, detail } => {
+            CliError::usage(format!("--{}: {detail}", name.replace(' ', "-")))
+        }
         _ => CliError::usage(format!("{}: {e}", t.source)),
     }
 }

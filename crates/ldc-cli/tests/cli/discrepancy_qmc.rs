@@ -60,7 +60,7 @@ fn bad_weights_and_alpha_are_refused_with_the_valid_values() {
         "--weights",
         "1,2,3",
     ]);
-    assert!(e.contains("weights") && e.contains("d = 2"), "{e}");
+    assert!(e.contains("--weights: ") && e.contains("d = 2"), "{e}");
     let e = refused(&[
         "discrepancy",
         "--input",
@@ -70,7 +70,7 @@ fn bad_weights_and_alpha_are_refused_with_the_valid_values() {
         "--weights",
         "1,-1",
     ]);
-    assert!(e.contains("entry 1") && e.contains(">= 0"), "{e}");
+    assert!(e.contains("--weights: entry 1") && e.contains(">= 0"), "{e}");
     let e = refused(&[
         "discrepancy",
         "--input",
