@@ -70,7 +70,10 @@ fn bad_weights_and_alpha_are_refused_with_the_valid_values() {
         "--weights",
         "1,-1",
     ]);
-    assert!(e.contains("--weights: entry 1") && e.contains(">= 0"), "{e}");
+    assert!(
+        e.contains("--weights: entry 1") && e.contains(">= 0"),
+        "{e}"
+    );
     let e = refused(&[
         "discrepancy",
         "--input",
