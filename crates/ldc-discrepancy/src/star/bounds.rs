@@ -41,7 +41,7 @@
 //! depend on the thread count, so neither does the result.
 
 use super::exact::{make_box, programme_sides, Choices, Rows};
-use super::heuristic::{self, HeuristicOptions};
+use super::heuristic;
 use super::input::{volume, Pts};
 use super::StarOptions;
 use crate::{Bounds, BoxKind, DiscrepancyError};
@@ -579,13 +579,7 @@ pub(crate) fn run(p: &Pts, opts: &StarOptions, meter: &Meter) -> Result<Bounds, 
         kind: BoxKind::Open,
     };
     if opts.warm_start > 0 {
-        let h = HeuristicOptions {
-            seed: opts.seed,
-            iterations: opts.warm_start,
-            restarts: 8,
-            par: opts.par,
-        };
-        let r = heuristic::run(p, &h, &meter.share(0.25))?;
+        let r = heuristic::warm_start(p, opts, opts.warm_start, &meter.share(0.25))?;
         low = Low {
             value: r.value,
             corner: r.attained.corner,

@@ -171,6 +171,23 @@ impl Search<'_> {
     }
 }
 
+/// The warm start of the bounds and of the exact decomposition: 8
+/// restarts of `iterations` each, seeded by `opts.seed`, on `opts.par`.
+pub(crate) fn warm_start(
+    p: &Pts,
+    opts: &super::StarOptions,
+    iterations: usize,
+    meter: &Meter,
+) -> Result<StarResult, DiscrepancyError> {
+    let h = HeuristicOptions {
+        seed: opts.seed,
+        iterations,
+        restarts: 8,
+        par: opts.par,
+    };
+    run(p, &h, meter)
+}
+
 pub(crate) fn run(
     p: &Pts,
     opts: &HeuristicOptions,

@@ -225,15 +225,7 @@ fn exact_seeded(
 ) -> Result<(StarResult, Option<Stop>), DiscrepancyError> {
     let warm = match iterations {
         0 => None,
-        iterations => {
-            let h = heuristic::HeuristicOptions {
-                seed: opts.seed,
-                iterations,
-                restarts: 8,
-                par: opts.par,
-            };
-            Some(heuristic::run(p, &h, meter)?)
-        }
+        iterations => Some(heuristic::warm_start(p, opts, iterations, meter)?),
     };
     let seed = warm.as_ref().map_or(0.0, |w| w.value);
     let (r, stop) = exact::exact_dem(p, opts.par, meter, seed)?;
