@@ -123,6 +123,9 @@ impl FoldedArc {
         // Phi is increasing in t; moving with a_k < 0 decreases t.
         let target = p0 + r * self.ak;
         let t = self.phi_inv(target)?;
-        Ok((t - self.x0) / self.ak)
+        // `phi_inv(phi(x0))` rounds to within a few ulps of `x0`, so near
+        // `r = 0` the quotient can come out a few ulps below 0; the arc
+        // length it approximates is not negative
+        Ok(((t - self.x0) / self.ak).max(0.0))
     }
 }

@@ -2,7 +2,7 @@
 
 use ldcurves::prelude::*;
 
-use crate::{parse_csv, run};
+use crate::{ok, parse_csv, run};
 
 #[test]
 fn step_rows_match_the_library() {
@@ -173,4 +173,28 @@ fn high_dimensions_dispatch() {
     assert!(rows
         .iter()
         .all(|r| r[1..].iter().all(|v| (0.0..=1.0).contains(v))));
+}
+
+/// The torus's first sample (curve parameter 0), with a step longer than
+/// the curve: the folded table's inverse at 0 came out a few ulps below 0
+/// and the command exited 2 after writing its header (found by the fuzzer).
+#[test]
+fn torus_first_sample_with_a_step_beyond_the_length() {
+    let out = ok(&[
+        "curve",
+        "--space",
+        "torus",
+        "--direction",
+        "sqrt-primes",
+        "--start",
+        "0.25,0.001",
+        "--length",
+        "1.651062909588538",
+        "--step",
+        "2.1135023414315635",
+        "--quiet",
+    ]);
+    let (_, rows) = parse_csv(&out);
+    assert_eq!(rows.len(), 1, "{out}");
+    assert!(rows[0][0] == 0.0 && rows[0][1] == 0.25, "{out}");
 }
